@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// What the isolator reads each perception tick: the paper's symbolic predicates
+/// (object, segment, clear, onground, handempty, holding) with positions, and the
+/// executor's expectation of the world at that tick. Perception produces
+/// Observation; the plan executor (or a recorded trace) produces Expectation.
+/// Both are plain data so the isolator runs unchanged on a real robot.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace faultline::isolation {
+
+/// Object identifiers index the episode's object list (0..num_objects-1).
+inline constexpr int kNoObject = -1;
+
+/// object(o) with its position, plus clear(o) and onground(o).
+struct ObjectPercept {
+  int object = kNoObject;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< centroid, believed world frame [m]
+  double score = 0.0;      ///< detector match score in [0, 1]
+  bool clear = true;       ///< nothing is on top of it
+  bool onground = true;    ///< it rests on the ground plane (not on another object)
+};
+
+/// segment(s): a point cluster that matched no object template.
+struct SegmentPercept {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();       ///< centroid, believed world frame [m]
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< axis-aligned size [m]
+  int num_points = 0;
+};
+
+/// One tick of predicates.
+struct Observation {
+  double time_s = 0.0;
+  std::vector<ObjectPercept> objects;
+  std::vector<SegmentPercept> segments;
+  bool handempty = true;
+  int holding = kNoObject;    ///< holding(o), from the gripper pressure pads
+  double grip_force_N = 0.0;  ///< summed normal force on both finger pads [N]
+};
+
+/// Where the executor believes an object is, and whether the camera should see it.
+struct ExpectedObject {
+  int object = kNoObject;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< believed world frame [m]
+  bool visible = true;   ///< inside the camera frustum and not occluded by the robot
+  bool onground = true;  ///< expected to rest on the ground (false: on another object or held)
+};
+
+/// The executor's world model at a tick.
+struct Expectation {
+  std::vector<ExpectedObject> objects;
+  int holding = kNoObject;  ///< object that should be in the gripper, or kNoObject
+};
+
+}  // namespace faultline::isolation

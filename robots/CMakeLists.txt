@@ -1,0 +1,1 @@
+# robots: being written (physics helper)

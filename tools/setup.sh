@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package faultline needs, and nothing when all are present.
+# Idempotent and non-interactive: `apt-get update` runs once, only if something is missing.
+# Usage: tools/setup.sh [--isolation-only]
+set -euo pipefail
+
+core=(build-essential cmake ninja-build pkg-config git
+      libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+      libgtest-dev libgmock-dev libbenchmark-dev)
+sim=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
+     libassimp-dev libosmesa6-dev libopencv-dev libpcl-dev)
+
+packages=("${core[@]}")
+if [[ "${1:-}" != "--isolation-only" ]]; then
+  packages+=("${sim[@]}")
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+  command -v sudo >/dev/null || { echo "setup: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo=(sudo)
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
