@@ -32,3 +32,13 @@ if(FAULTLINE_BUILD_SIM)
     endif()
   endforeach()
 endif()
+
+# The isolation-only configuration and an installed-package consumer, built in a
+# scratch tree. Skipped inside that very configuration (no recursion).
+if(FAULTLINE_BUILD_SIM)
+  add_test(NAME IsolationOnly.BuildsTestsInstallsAndLinksFromConsumer
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${FAULTLINE_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_BINARY_DIR}/isolation-only-check
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/isolation_only.cmake)
+  set_tests_properties(IsolationOnly.BuildsTestsInstallsAndLinksFromConsumer PROPERTIES TIMEOUT 900)
+endif()

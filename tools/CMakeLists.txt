@@ -9,7 +9,8 @@ add_library(faultline_tools STATIC
   src/cli.cc
   src/hmm_command.cc
   src/isolate_command.cc
-  src/trace_json.cc)
+  src/trace_json.cc
+  src/json_reader.cc)
 target_include_directories(faultline_tools PUBLIC src)
 target_link_libraries(faultline_tools
   PUBLIC faultline::isolation faultline::isolation_yaml CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,1 +1,226 @@
-// placeholder: being written
+#include "faultline/isolation/features.h"
+
+#include <array>
+#include <cmath>
+
+namespace faultline::isolation {
+namespace {
+
+constexpr std::array<std::string_view, kNumVisionSymbols> kVisionNames = {
+    "unobserved", "detected", "displaced", "unrecognised", "missing"};
+constexpr std::array<std::string_view, kNumGripperSymbols> kGripperNames = {
+    "idle", "holding", "weak", "empty"};
+constexpr std::array<std::string_view, kNumLocalizationSymbols> kLocalizationNames = {
+    "no_reference", "consistent", "common_shift", "partial_shift"};
+constexpr std::array<std::string_view, kNumExternalSymbols> kExternalNames = {
+    "no_reference", "as_expected", "displaced", "gone", "all_shifted"};
+
+template <std::size_t N>
+std::optional<int> FindName(const std::array<std::string_view, N>& names, std::string_view name) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+const ExpectedObject* FindExpected(const Expectation& expect, int object) noexcept {
+  for (const ExpectedObject& e : expect.objects) {
+    if (e.object == object) return &e;
+  }
+  return nullptr;
+}
+
+// The highest-scoring detection of `object` (several can occur with clutter).
+const ObjectPercept* FindDetection(const Observation& obs, int object) noexcept {
+  const ObjectPercept* best = nullptr;
+  for (const ObjectPercept& p : obs.objects) {
+    if (p.object == object && (best == nullptr || p.score > best->score)) best = &p;
+  }
+  return best;
+}
+
+// An object the camera should see: expected in view and not in the hand.
+bool InView(const ExpectedObject& e, const Expectation& expect) noexcept {
+  return e.visible && e.object != expect.holding;
+}
+
+// Something other than object(o) where o should be: an unmatched segment, or a
+// detection of another object (misidentification).
+bool SomethingElseNear(const Observation& obs, int object, const Eigen::Vector3d& p_W,
+                       double tolerance_m) noexcept {
+  for (const SegmentPercept& s : obs.segments) {
+    if ((s.p_W - p_W).norm() <= tolerance_m) return true;
+  }
+  for (const ObjectPercept& p : obs.objects) {
+    if (p.object != object && (p.p_W - p_W).norm() <= tolerance_m) return true;
+  }
+  return false;
+}
+
+// Planar displacements of the detected in-view objects. A localization error
+// moves every perceived position by (about) one planar offset.
+struct ShiftStats {
+  int detected = 0;    // in-view objects with a detection
+  int displaced = 0;   // of those, farther than the tolerance (planar)
+  bool agree = true;   // every displaced offset within shift_agreement of their mean
+};
+
+ShiftStats ComputeShift(const Observation& obs, const Expectation& expect,
+                        const FeatureParams& params) noexcept {
+  ShiftStats stats;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const ExpectedObject& e : expect.objects) {
+    if (!InView(e, expect)) continue;
+    const ObjectPercept* d = FindDetection(obs, e.object);
+    if (d == nullptr) continue;
+    ++stats.detected;
+    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
+    if (offset.norm() > params.position_tolerance_m) {
+      ++stats.displaced;
+      sum += offset;
+    }
+  }
+  if (stats.displaced < 2) return stats;
+  const Eigen::Vector2d mean = sum / stats.displaced;
+  for (const ExpectedObject& e : expect.objects) {
+    if (!InView(e, expect)) continue;
+    const ObjectPercept* d = FindDetection(obs, e.object);
+    if (d == nullptr) continue;
+    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
+    if (offset.norm() > params.position_tolerance_m &&
+        (offset - mean).norm() > params.shift_agreement_m) {
+      stats.agree = false;
+    }
+  }
+  return stats;
+}
+
+}  // namespace
+
+std::string_view FailureTypeKey(FailureType type) {
+  switch (type) {
+    case FailureType::kVision: return "vision";
+    case FailureType::kGripper: return "gripper";
+    case FailureType::kLocalization: return "localization";
+    case FailureType::kExternal: return "external";
+  }
+  return "?";
+}
+
+std::string_view FailureTypeLabel(FailureType type) {
+  switch (type) {
+    case FailureType::kVision: return "Vision";
+    case FailureType::kGripper: return "Gripper";
+    case FailureType::kLocalization: return "Localization";
+    case FailureType::kExternal: return "ExternalEvent";
+  }
+  return "?";
+}
+
+std::optional<FailureType> ParseFailureType(std::string_view key) {
+  for (FailureType t : kAllFailureTypes) {
+    if (FailureTypeKey(t) == key) return t;
+  }
+  return std::nullopt;
+}
+
+bool IsPerObject(FailureType type) { return type == FailureType::kVision; }
+
+int NumSymbols(FailureType type) {
+  switch (type) {
+    case FailureType::kVision: return kNumVisionSymbols;
+    case FailureType::kGripper: return kNumGripperSymbols;
+    case FailureType::kLocalization: return kNumLocalizationSymbols;
+    case FailureType::kExternal: return kNumExternalSymbols;
+  }
+  return 0;
+}
+
+std::string_view SymbolName(FailureType type, int symbol) {
+  if (symbol < 0 || symbol >= NumSymbols(type)) return "?";
+  const auto i = static_cast<std::size_t>(symbol);
+  switch (type) {
+    case FailureType::kVision: return kVisionNames[i];
+    case FailureType::kGripper: return kGripperNames[i];
+    case FailureType::kLocalization: return kLocalizationNames[i];
+    case FailureType::kExternal: return kExternalNames[i];
+  }
+  return "?";
+}
+
+std::optional<int> ParseSymbol(FailureType type, std::string_view name) {
+  switch (type) {
+    case FailureType::kVision: return FindName(kVisionNames, name);
+    case FailureType::kGripper: return FindName(kGripperNames, name);
+    case FailureType::kLocalization: return FindName(kLocalizationNames, name);
+    case FailureType::kExternal: return FindName(kExternalNames, name);
+  }
+  return std::nullopt;
+}
+
+int VisionFeature(int object, const Observation& obs, const Expectation& expect,
+                  const FeatureParams& params) noexcept {
+  const ExpectedObject* e = FindExpected(expect, object);
+  if (e == nullptr || !InView(*e, expect)) return kVisionUnobserved;
+  if (const ObjectPercept* d = FindDetection(obs, object)) {
+    return (d->p_W - e->p_W).norm() <= params.position_tolerance_m ? kVisionDetected
+                                                                   : kVisionDisplaced;
+  }
+  return SomethingElseNear(obs, object, e->p_W, params.position_tolerance_m)
+             ? kVisionUnrecognised
+             : kVisionMissing;
+}
+
+int GripperFeature(const Observation& obs, const Expectation& expect,
+                   const FeatureParams& params) noexcept {
+  if (expect.holding == kNoObject) return kGripperIdle;
+  if (obs.handempty || obs.holding != expect.holding) return kGripperEmpty;
+  return obs.grip_force_N >= params.min_grip_force_N ? kGripperHolding : kGripperWeak;
+}
+
+int LocalizationFeature(const Observation& obs, const Expectation& expect,
+                        const FeatureParams& params) noexcept {
+  const ShiftStats s = ComputeShift(obs, expect, params);
+  if (s.detected == 0) return kLocalizationNoReference;
+  if (s.displaced == 0) return kLocalizationConsistent;
+  if (s.displaced == s.detected && s.agree) return kLocalizationCommonShift;
+  return kLocalizationPartialShift;
+}
+
+int ExternalFeature(const Observation& obs, const Expectation& expect,
+                    const FeatureParams& params) noexcept {
+  int in_view = 0;
+  int gone = 0;
+  int moved = 0;  // displaced in 3-D or toppled (onground changed)
+  for (const ExpectedObject& e : expect.objects) {
+    if (!InView(e, expect)) continue;
+    ++in_view;
+    const ObjectPercept* d = FindDetection(obs, e.object);
+    if (d == nullptr) {
+      if (!SomethingElseNear(obs, e.object, e.p_W, params.position_tolerance_m)) ++gone;
+      continue;
+    }
+    if ((d->p_W - e.p_W).norm() > params.position_tolerance_m || d->onground != e.onground) {
+      ++moved;
+    }
+  }
+  if (in_view == 0) return kExternalNoReference;
+  if (gone > 0) return kExternalGone;
+  if (moved == 0) return kExternalAsExpected;
+  const ShiftStats s = ComputeShift(obs, expect, params);
+  if (s.detected >= 2 && s.displaced == s.detected && s.agree) return kExternalAllShifted;
+  return kExternalDisplaced;
+}
+
+int ComputeFeature(FailureType type, int object, const Observation& obs,
+                   const Expectation& expect, const FeatureParams& params) noexcept {
+  switch (type) {
+    case FailureType::kVision: return VisionFeature(object, obs, expect, params);
+    case FailureType::kGripper: return GripperFeature(obs, expect, params);
+    case FailureType::kLocalization: return LocalizationFeature(obs, expect, params);
+    case FailureType::kExternal: return ExternalFeature(obs, expect, params);
+  }
+  return 0;
+}
+
+}  // namespace faultline::isolation

@@ -1,1 +1,368 @@
-// placeholder: being written
+#include "faultline/isolation/isolator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace faultline::isolation {
+namespace {
+
+using Pair = std::array<std::array<double, 2>, 2>;
+
+std::vector<double> LogVector(const std::vector<double>& p) {
+  std::vector<double> out(p.size());
+  std::transform(p.begin(), p.end(), out.begin(), SafeLog);
+  return out;
+}
+
+std::string InstanceName(FailureType type, const std::string& object) {
+  std::string name(FailureTypeLabel(type));
+  if (IsPerObject(type)) return name + "(" + object + ")";
+  if (type == FailureType::kExternal) return name;
+  return name + "(Robot)";
+}
+
+}  // namespace
+
+IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> object_names,
+                             int max_nodes)
+    : params_(std::move(params)), object_names_(std::move(object_names)), max_nodes_(max_nodes) {
+  ValidateParams(params_);
+  if (max_nodes_ < 1) throw std::invalid_argument("max_nodes must be at least 1");
+  std::set<std::string> seen;
+  for (const std::string& name : object_names_) {
+    if (name.empty()) throw std::invalid_argument("objects: an object name is empty");
+    if (!seen.insert(name).second) {
+      throw std::invalid_argument("objects: '" + name + "' is listed twice");
+    }
+  }
+  // Fixed instance order: Vision(o) in object order, then the robot/world models.
+  for (int o = 0; o < static_cast<int>(object_names_.size()); ++o) {
+    instances_.push_back({FailureType::kVision, o,
+                          InstanceName(FailureType::kVision, object_names_[static_cast<std::size_t>(o)])});
+  }
+  for (FailureType t : {FailureType::kGripper, FailureType::kLocalization, FailureType::kExternal}) {
+    instances_.push_back({t, kNoObject, InstanceName(t, "")});
+  }
+  for (FailureType t : kAllFailureTypes) {
+    const FailureModelParams& m = params_.models[static_cast<std::size_t>(t)];
+    Tables& tab = tables_[static_cast<std::size_t>(t)];
+    tab.log_cpt_s = LogVector(m.cpt_success);
+    tab.log_cpt_f = LogVector(m.cpt_failure);
+    tab.tick_onset = m.tick_onset;
+    tab.log_stay = SafeLog(1.0 - m.tick_onset);
+    tab.log_start = SafeLog(m.tick_onset);
+    tab.log_a = {{{SafeLog(1.0 - m.onset), SafeLog(m.onset)},
+                  {SafeLog(m.recovery), SafeLog(1.0 - m.recovery)}}};
+    const std::array<double, 2> first{SafeLog(1.0 - m.prior_failure), SafeLog(m.prior_failure)};
+    tab.log_first = {{first, first}};
+  }
+}
+
+int IsolatorModel::ObjectIndex(std::string_view name) const {
+  for (std::size_t i = 0; i < object_names_.size(); ++i) {
+    if (object_names_[i] == name) return static_cast<int>(i);
+  }
+  return kNoObject;
+}
+
+int IsolatorModel::InstanceIndex(FailureType type, int object) const {
+  for (std::size_t i = 0; i < instances_.size(); ++i) {
+    const ModelInstance& inst = instances_[i];
+    if (inst.type == type && (!IsPerObject(type) || inst.object == object)) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void IsolatorModel::RelatedInstances(const std::string& action, std::span<const int> args,
+                                     std::vector<int>* out) const {
+  const auto it = params_.relations.find(action);
+  if (it == params_.relations.end()) {
+    throw std::invalid_argument("action '" + action + "' is not in the relation table");
+  }
+  for (const Relation& r : it->second) {
+    if (!IsPerObject(r.type)) {
+      out->push_back(InstanceIndex(r.type));
+      continue;
+    }
+    if (r.argument >= static_cast<int>(args.size())) {
+      throw std::invalid_argument("action '" + action + "' relates " +
+                                  std::string(FailureTypeKey(r.type)) + " to argument " +
+                                  std::to_string(r.argument + 1) + ", but has only " +
+                                  std::to_string(args.size()) + " arguments");
+    }
+    const int object = args[static_cast<std::size_t>(r.argument)];
+    if (object < 0 || object >= static_cast<int>(object_names_.size())) {
+      throw std::invalid_argument("action '" + action + "' argument " +
+                                  std::to_string(r.argument + 1) + " is not a known object");
+    }
+    out->push_back(InstanceIndex(r.type, object));
+  }
+}
+
+IsolatorState::IsolatorState(const IsolatorModel& model)
+    : instances_(static_cast<std::size_t>(model.num_instances())) {
+  for (InstanceState& s : instances_) s.nodes.reserve(static_cast<std::size_t>(model.max_nodes()));
+  active_.reserve(instances_.size());
+}
+
+void IsolatorState::Reset() {
+  for (InstanceState& s : instances_) {
+    s.nodes.clear();
+    s.log_q0 = {0.0, kLogZero};
+    s.carried = false;
+    s.open = false;
+  }
+  active_.clear();
+  in_action_ = false;
+  num_plans_ = 0;
+}
+
+namespace {
+
+// Filtered belief over the last node's latent value, normalised, in log space.
+std::array<double, 2> FilteredLastBelief(const IsolatorModel& model, const InstanceState& s,
+                                         FailureType type) {
+  const IsolatorModel::Tables& tab = model.tables(type);
+  std::array<double, 2> alpha = s.log_q0;
+  for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a;
+    const Pair& e = s.nodes[n].log_evidence_exact;
+    std::array<double, 2> next{kLogZero, kLogZero};
+    for (int z = 0; z < 2; ++z) {
+      for (int k = 0; k < 2; ++k) next[z] = LogAdd(next[z], alpha[k] + trans[k][z] + e[k][z]);
+    }
+    alpha = next;
+  }
+  const double norm = LogAdd(alpha[0], alpha[1]);
+  return {alpha[0] - norm, alpha[1] - norm};
+}
+
+}  // namespace
+
+void BeginPlan(const IsolatorModel& model, IsolatorState* state) {
+  if (state->in_action_) throw std::logic_error("BeginPlan while an action is open");
+  for (std::size_t i = 0; i < state->instances_.size(); ++i) {
+    InstanceState& s = state->instances_[i];
+    if (model.params().carry_belief && !s.nodes.empty()) {
+      s.log_q0 = FilteredLastBelief(model, s, model.instances()[i].type);
+      s.carried = true;
+    } else if (!model.params().carry_belief || state->num_plans_ == 0) {
+      s.log_q0 = {0.0, kLogZero};
+      s.carried = false;
+    }
+    // An instance with no node in the previous plan keeps its z_0 belief.
+    s.nodes.clear();
+  }
+  ++state->num_plans_;
+}
+
+void BeginAction(const IsolatorModel& model, int action_index, const std::string& action,
+                 std::span<const int> object_args, double time_s, IsolatorState* state) {
+  if (state->in_action_) throw std::logic_error("BeginAction while another action is open");
+  if (state->num_plans_ == 0) BeginPlan(model, state);
+  state->active_.clear();
+  model.RelatedInstances(action, object_args, &state->active_);
+  for (int i : state->active_) {
+    InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
+    if (static_cast<int>(s.nodes.size()) >= model.max_nodes()) {
+      throw std::length_error(model.instances()[static_cast<std::size_t>(i)].name + ": plan has more than " +
+                              std::to_string(model.max_nodes()) + " related actions (max_nodes)");
+    }
+    UpperNode node;
+    node.action_index = action_index;
+    node.start_time_s = time_s;
+    node.onset_time_s = time_s;
+    s.nodes.push_back(node);  // within reserved capacity: no allocation
+    s.open = true;
+    s.sum_log_s = s.sum_log_f = 0.0;
+    s.fwd_s = s.fwd_f = 0.0;
+    s.min_log_s = s.min_log_f = 0.0;
+    s.vit_s = s.vit_f = 0.0;
+    s.vit_onset_s = time_s;
+    s.last_symbol = -1;
+  }
+  state->in_action_ = true;
+}
+
+void Update(const IsolatorModel& model, const Observation& obs, const Expectation& expect,
+            IsolatorState* state) noexcept {
+  if (!state->in_action_) return;
+  const FeatureParams& fp = model.params().features;
+  for (int i : state->active_) {
+    const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
+    InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
+    const IsolatorModel::Tables& tab = model.tables(inst.type);
+    const int y = ComputeFeature(inst.type, inst.object, obs, expect, fp);
+    const double ls = tab.log_cpt_s[static_cast<std::size_t>(y)];
+    const double lf = tab.log_cpt_f[static_cast<std::size_t>(y)];
+    UpperNode& node = s.nodes.back();
+    if (node.num_ticks == 0) {
+      s.sum_log_s = ls;
+      s.sum_log_f = lf;
+      s.fwd_s = tab.log_stay + ls;
+      s.fwd_f = tab.log_start + lf;
+      s.min_log_s = ls;
+      s.min_log_f = lf;
+      s.vit_s = tab.log_stay + ls;
+      s.vit_f = tab.log_start + lf;
+      s.vit_onset_s = obs.time_s;
+    } else {
+      s.sum_log_s += ls;
+      s.sum_log_f += lf;
+      // Forward step of the fresh-onset child: F is absorbing.
+      s.fwd_f = LogAdd(s.fwd_s + tab.log_start, s.fwd_f) + lf;
+      s.fwd_s = s.fwd_s + tab.log_stay + ls;
+      s.min_log_s = std::min(s.min_log_s, ls);
+      s.min_log_f = std::min(s.min_log_f, lf);
+      // Viterbi step: v_t(s) = max_k v_t-1(k) a(k, s) b_s(y_t).
+      const double from_s = s.vit_s + tab.log_start;
+      if (from_s > s.vit_f) {
+        s.vit_f = from_s + lf;
+        s.vit_onset_s = obs.time_s;
+      } else {
+        s.vit_f += lf;
+      }
+      s.vit_s = s.vit_s + tab.log_stay + ls;
+    }
+    s.last_symbol = y;
+    ++node.num_ticks;
+  }
+}
+
+void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) {
+  if (!state->in_action_) throw std::logic_error("EndAction without an open action");
+  for (int i : state->active_) {
+    const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
+    InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
+    const IsolatorModel::Tables& tab = model.tables(inst.type);
+    UpperNode& node = s.nodes.back();
+    node.end_time_s = time_s;
+    const int T = node.num_ticks;
+    if (T == 0) {
+      // No observation during the action: evidence 1 for every configuration.
+      node.log_evidence_exact = {{{0.0, 0.0}, {0.0, 0.0}}};
+      node.log_evidence_paper = node.log_evidence_exact;
+    } else {
+      // P(x_T = F) of the fresh child = 1 - (1 - h)^T, computed stably.
+      const double log_p_end_f =
+          std::log(-std::expm1(static_cast<double>(T) * std::log1p(-tab.tick_onset)));
+      node.log_evidence_exact[kSuccess][kSuccess] = s.sum_log_s;
+      node.log_evidence_exact[kFailure][kSuccess] = s.sum_log_s;
+      node.log_evidence_exact[kSuccess][kFailure] = s.fwd_f - log_p_end_f;
+      node.log_evidence_exact[kFailure][kFailure] = s.sum_log_f;
+      node.log_evidence_paper = {{{s.min_log_s, s.min_log_f}, {s.min_log_s, s.min_log_f}}};
+      node.onset_time_s = s.vit_onset_s;
+    }
+    s.open = false;
+  }
+  state->active_.clear();
+  state->in_action_ = false;
+}
+
+UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState& state,
+                                 int instance, VerticalMode mode) {
+  const InstanceState& s = state.instances()[static_cast<std::size_t>(instance)];
+  const IsolatorModel::Tables& tab = model.tables(model.instances()[static_cast<std::size_t>(instance)].type);
+  const std::size_t K = s.nodes.size();
+  UpperChainResult out;
+  if (K == 0) return out;
+  // psi_n(k, z) = log T_n(k, z) + log e_n(k, z), with z_0 ~ q0.
+  std::vector<Pair> psi(K);
+  for (std::size_t n = 0; n < K; ++n) {
+    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a;
+    const Pair& e = mode == VerticalMode::kExact ? s.nodes[n].log_evidence_exact
+                                                 : s.nodes[n].log_evidence_paper;
+    for (int k = 0; k < 2; ++k) {
+      for (int z = 0; z < 2; ++z) psi[n][k][z] = trans[k][z] + e[k][z];
+    }
+  }
+  std::vector<std::array<double, 2>> alpha(K), beta(K);
+  for (int z = 0; z < 2; ++z) {
+    alpha[0][z] = LogAdd(s.log_q0[0] + psi[0][0][z], s.log_q0[1] + psi[0][1][z]);
+  }
+  for (std::size_t n = 1; n < K; ++n) {
+    for (int z = 0; z < 2; ++z) {
+      alpha[n][z] = LogAdd(alpha[n - 1][0] + psi[n][0][z], alpha[n - 1][1] + psi[n][1][z]);
+    }
+  }
+  beta[K - 1] = {0.0, 0.0};
+  for (std::size_t n = K - 1; n-- > 0;) {
+    for (int k = 0; k < 2; ++k) {
+      beta[n][k] = LogAdd(psi[n + 1][k][0] + beta[n + 1][0], psi[n + 1][k][1] + beta[n + 1][1]);
+    }
+  }
+  out.log_evidence = LogAdd(alpha[K - 1][0], alpha[K - 1][1]);
+  out.p_failure.resize(K);
+  for (std::size_t n = 0; n < K; ++n) {
+    const double lf = alpha[n][1] + beta[n][1];
+    const double ls = alpha[n][0] + beta[n][0];
+    out.p_failure[n] = std::exp(lf - LogAdd(ls, lf));
+  }
+  // Viterbi over z_1..z_K (z_0 maximised out); ties keep success.
+  std::vector<std::array<double, 2>> v(K);
+  std::vector<std::array<int, 2>> back(K);
+  for (int z = 0; z < 2; ++z) {
+    v[0][z] = std::max(s.log_q0[0] + psi[0][0][z], s.log_q0[1] + psi[0][1][z]);
+  }
+  for (std::size_t n = 1; n < K; ++n) {
+    for (int z = 0; z < 2; ++z) {
+      const double from_s = v[n - 1][0] + psi[n][0][z];
+      const double from_f = v[n - 1][1] + psi[n][1][z];
+      back[n][z] = from_f > from_s ? kFailure : kSuccess;
+      v[n][z] = std::max(from_s, from_f);
+    }
+  }
+  out.labels.resize(K);
+  int z = v[K - 1][1] > v[K - 1][0] ? kFailure : kSuccess;
+  for (std::size_t n = K; n-- > 0;) {
+    out.labels[n] = z;
+    if (n > 0) z = back[n][z];
+  }
+  return out;
+}
+
+IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, VerticalMode mode) {
+  IsolationResult result;
+  result.mode = mode;
+  result.threshold = model.params().threshold;
+  for (int i = 0; i < model.num_instances(); ++i) {
+    const InstanceState& s = state.instances()[static_cast<std::size_t>(i)];
+    if (s.nodes.empty()) continue;
+    const UpperChainResult chain = SolveUpperChain(model, state, i, mode);
+    const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
+    ModelBelief b;
+    b.instance = i;
+    b.name = inst.name;
+    b.type = inst.type;
+    b.object = inst.object;
+    b.log_evidence = chain.log_evidence;
+    for (std::size_t n = 0; n < s.nodes.size(); ++n) {
+      const bool failed = chain.labels[n] == kFailure;
+      b.nodes.push_back({s.nodes[n].action_index, chain.p_failure[n], failed});
+      b.probability = std::max(b.probability, chain.p_failure[n]);
+      if (!failed) continue;
+      if (b.onset_action < 0) {
+        b.onset_action = s.nodes[n].action_index;
+        // A fault entering from a success-labelled (or fresh) predecessor started
+        // inside this action: the lower Viterbi's onset; else it was already active.
+        const bool fresh = n == 0 ? !s.carried || s.log_q0[1] < s.log_q0[0]
+                                  : chain.labels[n - 1] == kSuccess;
+        b.onset_time_s = fresh ? s.nodes[n].onset_time_s : s.nodes[n].start_time_s;
+      }
+      if (chain.p_failure[n] >= result.threshold) b.isolated = true;
+    }
+    result.beliefs.push_back(std::move(b));
+  }
+  std::stable_sort(result.beliefs.begin(), result.beliefs.end(),
+                   [](const ModelBelief& a, const ModelBelief& b) { return a.probability > b.probability; });
+  for (const ModelBelief& b : result.beliefs) {
+    if (b.isolated) result.candidates.push_back(b);
+  }
+  return result;
+}
+
+}  // namespace faultline::isolation

@@ -1,1 +1,97 @@
-// placeholder: being written
+#include "faultline/isolation/params.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace faultline::isolation {
+namespace {
+
+[[noreturn]] void Reject(const std::string& field, const std::string& message) {
+  throw std::invalid_argument(field + ": " + message);
+}
+
+void CheckProbability(const std::string& field, double p) {
+  if (!std::isfinite(p) || p < 0.0 || p > 1.0) {
+    std::ostringstream msg;
+    msg << p << " is not a probability in [0, 1]";
+    Reject(field, msg.str());
+  }
+}
+
+void CheckCpt(const std::string& field, const std::vector<double>& cpt, FailureType type) {
+  if (static_cast<int>(cpt.size()) != NumSymbols(type)) {
+    Reject(field, "has " + std::to_string(cpt.size()) + " entries, the " +
+                      std::string(FailureTypeKey(type)) + " alphabet has " +
+                      std::to_string(NumSymbols(type)));
+  }
+  double sum = 0.0;
+  for (std::size_t k = 0; k < cpt.size(); ++k) {
+    CheckProbability(field + "." + std::string(SymbolName(type, static_cast<int>(k))), cpt[k]);
+    sum += cpt[k];
+  }
+  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "sums to " << sum << ", not 1";
+    Reject(field, msg.str());
+  }
+}
+
+}  // namespace
+
+std::string_view VerticalModeKey(VerticalMode mode) {
+  return mode == VerticalMode::kPaper ? "paper" : "exact";
+}
+
+void ValidateParams(const IsolatorParams& params) {
+  if (params.version != 1) {
+    Reject("version", std::to_string(params.version) + " is not a supported version (1)");
+  }
+  if (!std::isfinite(params.threshold) || params.threshold <= 0.0 || params.threshold > 1.0) {
+    Reject("threshold", "must be in (0, 1]");
+  }
+  const FeatureParams& f = params.features;
+  if (!(f.position_tolerance_m > 0.0) || !std::isfinite(f.position_tolerance_m)) {
+    Reject("features.position_tolerance_m", "must be a positive distance");
+  }
+  if (!(f.shift_agreement_m > 0.0) || !std::isfinite(f.shift_agreement_m)) {
+    Reject("features.shift_agreement_m", "must be a positive distance");
+  }
+  if (!(f.min_grip_force_N >= 0.0) || !std::isfinite(f.min_grip_force_N)) {
+    Reject("features.min_grip_force_N", "must be a non-negative force");
+  }
+  for (const auto& [action, related] : params.relations) {
+    if (action.empty()) Reject("relations", "an action name is empty");
+    for (std::size_t i = 0; i < related.size(); ++i) {
+      const Relation& r = related[i];
+      const std::string field = "relations." + action + "[" + std::to_string(i) + "]";
+      if (IsPerObject(r.type) && r.argument < 0) {
+        Reject(field, std::string(FailureTypeKey(r.type)) + " needs an object argument");
+      }
+      if (!IsPerObject(r.type) && r.argument >= 0) {
+        Reject(field, std::string(FailureTypeKey(r.type)) + " takes no argument");
+      }
+      for (std::size_t j = 0; j < i; ++j) {
+        if (related[j].type == r.type && related[j].argument == r.argument) {
+          Reject(field, "is listed twice");
+        }
+      }
+    }
+  }
+  for (FailureType t : kAllFailureTypes) {
+    const FailureModelParams& m = params.models[static_cast<std::size_t>(t)];
+    const std::string field = "models." + std::string(FailureTypeKey(t));
+    CheckProbability(field + ".prior", m.prior_failure);
+    CheckProbability(field + ".onset", m.onset);
+    CheckProbability(field + ".recovery", m.recovery);
+    CheckProbability(field + ".tick_onset", m.tick_onset);
+    if (m.tick_onset <= 0.0) {
+      Reject(field + ".tick_onset", "must be > 0: a fault must be able to start within an action");
+    }
+    CheckCpt(field + ".cpt.success", m.cpt_success, t);
+    CheckCpt(field + ".cpt.failure", m.cpt_failure, t);
+  }
+}
+
+}  // namespace faultline::isolation

@@ -1,1 +1,164 @@
-// placeholder: being written
+#include "faultline/isolation/params_yaml.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "faultline/isolation/strict_yaml.h"
+
+namespace faultline::isolation {
+namespace {
+
+using faultline::yaml::MapReader;
+using faultline::yaml::YamlError;
+
+// "vision(arg1)" -> {kVision, 0}; "gripper" -> {kGripper, -1}.
+Relation ParseRelation(const YAML::Node& node, const MapReader& parent, const std::string& key) {
+  const std::string text = faultline::yaml::AsString(node, parent.file(), parent.Path(key));
+  std::string type_key = text;
+  int argument = -1;
+  const auto open = text.find('(');
+  if (open != std::string::npos) {
+    const auto close = text.find(')', open);
+    const std::string inner =
+        close == std::string::npos ? "" : text.substr(open + 1, close - open - 1);
+    if (close != text.size() - 1 || inner.rfind("arg", 0) != 0 || inner.size() < 4) {
+      parent.FailAt(node, key, "'" + text + "' is not of the form type or type(argN)");
+    }
+    try {
+      argument = std::stoi(inner.substr(3)) - 1;
+    } catch (const std::exception&) {
+      parent.FailAt(node, key, "'" + text + "' has a bad argument number");
+    }
+    if (argument < 0 || argument > 7) {
+      parent.FailAt(node, key, "'" + text + "': argument numbers run from arg1 to arg8");
+    }
+    type_key = text.substr(0, open);
+  }
+  const auto type = ParseFailureType(type_key);
+  if (!type) {
+    parent.FailAt(node, key, "unknown failure model type '" + type_key +
+                                 "' (expected vision, gripper, localization or external)");
+  }
+  if (IsPerObject(*type) && argument < 0) {
+    parent.FailAt(node, key, "'" + text + "' needs an object argument, e.g. " + type_key + "(arg1)");
+  }
+  if (!IsPerObject(*type) && argument >= 0) {
+    parent.FailAt(node, key, "'" + text + "' takes no argument");
+  }
+  return {*type, argument};
+}
+
+std::vector<double> ParseCpt(MapReader cpt, FailureType type) {
+  std::vector<double> p(static_cast<std::size_t>(NumSymbols(type)), 0.0);
+  for (const std::string& key : cpt.Keys()) {
+    const auto symbol = ParseSymbol(type, key);
+    if (!symbol) {
+      std::string names;
+      for (int s = 0; s < NumSymbols(type); ++s) {
+        names += (s ? ", " : "") + std::string(SymbolName(type, s));
+      }
+      cpt.Fail(key, "unknown " + std::string(FailureTypeKey(type)) + " symbol '" + key +
+                        "' (expected: " + names + ")");
+    }
+  }
+  double sum = 0.0;
+  for (int s = 0; s < NumSymbols(type); ++s) {
+    const std::string name(SymbolName(type, s));
+    p[static_cast<std::size_t>(s)] = cpt.DoubleIn(name, 0.0, 1.0);
+    sum += p[static_cast<std::size_t>(s)];
+  }
+  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "probabilities sum to " << sum << ", not 1";
+    throw YamlError(faultline::yaml::Where(cpt.file(), cpt.node(), cpt.Path("")) + msg.str());
+  }
+  cpt.Finish();
+  return p;
+}
+
+FailureModelParams ParseModel(MapReader m, FailureType type) {
+  FailureModelParams out;
+  out.prior_failure = m.DoubleIn("prior", 0.0, 1.0);
+  out.onset = m.DoubleIn("onset", 0.0, 1.0);
+  out.recovery = m.DoubleIn("recovery", 0.0, 1.0);
+  out.tick_onset = m.DoubleIn("tick_onset", 0.0, 1.0);
+  if (out.tick_onset <= 0.0) m.Fail("tick_onset", "must be > 0: a fault must be able to start within an action");
+  MapReader cpt = m.Map("cpt");
+  out.cpt_success = ParseCpt(cpt.Map("success"), type);
+  out.cpt_failure = ParseCpt(cpt.Map("failure"), type);
+  cpt.Finish();
+  m.Finish();
+  return out;
+}
+
+IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
+  MapReader r(root, file);
+  IsolatorParams p;
+  p.version = r.Int("version");
+  if (p.version != 1) r.Fail("version", "unsupported version " + std::to_string(p.version) + " (this build reads 1)");
+  const std::string mode = r.String("mode", "exact");
+  if (mode == "exact") {
+    p.mode = VerticalMode::kExact;
+  } else if (mode == "paper") {
+    p.mode = VerticalMode::kPaper;
+  } else {
+    r.Fail("mode", "unknown mode '" + mode + "' (expected paper or exact)");
+  }
+  p.threshold = r.DoubleIn("threshold", 0.0, 1.0);
+  if (p.threshold <= 0.0) r.Fail("threshold", "must be > 0");
+  p.carry_belief = r.Bool("carry_belief", true);
+  if (auto f = r.OptionalNode("features")) {
+    MapReader fr(*f, file, "features");
+    p.features.position_tolerance_m = fr.DoubleIn("position_tolerance_m", 1e-4, 10.0, p.features.position_tolerance_m);
+    p.features.shift_agreement_m = fr.DoubleIn("shift_agreement_m", 1e-4, 10.0, p.features.shift_agreement_m);
+    p.features.min_grip_force_N = fr.DoubleIn("min_grip_force_N", 0.0, 1e4, p.features.min_grip_force_N);
+    fr.Finish();
+  }
+  MapReader rel = r.Map("relations");
+  for (const std::string& action : rel.Keys()) {
+    const YAML::Node list = rel.Node(action);
+    if (!list.IsSequence()) rel.FailAt(list, action, "expected a list of failure models");
+    std::vector<Relation> related;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = action + "[" + std::to_string(i) + "]";
+      Relation x = ParseRelation(list[i], rel, key);
+      for (const Relation& y : related) {
+        if (y.type == x.type && y.argument == x.argument) rel.FailAt(list[i], key, "listed twice");
+      }
+      related.push_back(x);
+    }
+    p.relations[action] = std::move(related);
+  }
+  MapReader models = r.Map("models");
+  for (const std::string& key : models.Keys()) {
+    if (!ParseFailureType(key)) {
+      models.Fail(key, "unknown failure model type '" + key +
+                           "' (expected vision, gripper, localization or external)");
+    }
+  }
+  for (FailureType t : kAllFailureTypes) {
+    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t);
+  }
+  models.Finish();
+  r.Finish();
+  try {
+    ValidateParams(p);  // a second line of defence; the checks above name the line
+  } catch (const std::invalid_argument& e) {
+    throw YamlError(file + ": " + e.what());
+  }
+  return p;
+}
+
+}  // namespace
+
+IsolatorParams LoadParamsFile(const std::string& path) {
+  return ParseRoot(faultline::yaml::LoadFile(path), path);
+}
+
+IsolatorParams ParseParams(const std::string& text, const std::string& source_name) {
+  return ParseRoot(faultline::yaml::LoadString(text, source_name), source_name);
+}
+
+}  // namespace faultline::isolation

@@ -166,6 +166,7 @@ MapReader::MapReader(YAML::Node node, std::string file, std::string key_path)
 }
 
 std::string MapReader::Path(const std::string& key) const {
+  if (key.empty()) return key_path_;
   return key_path_.empty() ? key : key_path_ + "." + key;
 }
 

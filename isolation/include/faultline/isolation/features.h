@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// features_i: what each failure model looks at in one tick. Every function maps
+/// an Observation (predicates) plus the executor's Expectation to one discrete
+/// symbol of a small alphabet; the model's CPTs give P(symbol | success) and
+/// P(symbol | failure). All functions are noexcept and allocate nothing.
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "faultline/isolation/observation.h"
+
+namespace faultline::isolation {
+
+/// The failure hypotheses of Altan & Sariel-Talay 2014 (DESIGN.md section 4).
+enum class FailureType : int { kVision = 0, kGripper = 1, kLocalization = 2, kExternal = 3 };
+inline constexpr int kNumFailureTypes = 4;
+inline constexpr std::array<FailureType, kNumFailureTypes> kAllFailureTypes = {
+    FailureType::kVision, FailureType::kGripper, FailureType::kLocalization,
+    FailureType::kExternal};
+
+/// "vision", "gripper", "localization", "external" (the parameter-file keys).
+std::string_view FailureTypeKey(FailureType type);
+/// "Vision", "Gripper", "Localization", "ExternalEvent" (the paper's model names).
+std::string_view FailureTypeLabel(FailureType type);
+std::optional<FailureType> ParseFailureType(std::string_view key);
+/// True for models with one instance per object (Vision(o)); false for robot- or
+/// world-level models (one instance each).
+bool IsPerObject(FailureType type);
+
+/// Vision(o): what the camera shows where o should be.
+enum VisionSymbol : int {
+  kVisionUnobserved = 0,  ///< o not expected in view (or held): no evidence
+  kVisionDetected,        ///< object(o) detected within tolerance of its expected position
+  kVisionDisplaced,       ///< object(o) detected, but away from its expected position
+  kVisionUnrecognised,    ///< no object(o), but a segment or another object is where o should be
+  kVisionMissing,         ///< nothing at all where o should be
+  kNumVisionSymbols
+};
+
+/// Gripper(Robot): the pressure pads against what the hand should hold.
+enum GripperSymbol : int {
+  kGripperIdle = 0,   ///< nothing expected in the hand: no evidence
+  kGripperHolding,    ///< holding(o) as expected with a normal grip force
+  kGripperWeak,       ///< holding(o) as expected but the grip force is below normal
+  kGripperEmpty,      ///< handempty (or another object) while o should be held
+  kNumGripperSymbols
+};
+
+/// Localization(Robot): do the detected objects agree with the believed pose?
+enum LocalizationSymbol : int {
+  kLocalizationNoReference = 0,  ///< no expected-visible object detected: no evidence
+  kLocalizationConsistent,       ///< every detected object is where it should be
+  kLocalizationCommonShift,      ///< every detected object is displaced by one common offset
+  kLocalizationPartialShift,     ///< some displaced, some not, or offsets disagree
+  kNumLocalizationSymbols
+};
+
+/// ExternalEvent: has the world changed in a way the robot did not cause?
+enum ExternalSymbol : int {
+  kExternalNoReference = 0,  ///< no object expected in view: no evidence
+  kExternalAsExpected,       ///< every expected object is (at least as a segment) in place
+  kExternalDisplaced,        ///< an object moved or toppled while others stayed in place
+  kExternalGone,             ///< nothing at all where an expected object should be
+  kExternalAllShifted,       ///< every object displaced by one offset (points to localization)
+  kNumExternalSymbols
+};
+
+/// Number of symbols of a model type's alphabet.
+int NumSymbols(FailureType type);
+/// Symbol names, as used for CPT keys in the parameter file.
+std::string_view SymbolName(FailureType type, int symbol);
+std::optional<int> ParseSymbol(FailureType type, std::string_view name);
+
+/// Thresholds the feature functions use; filled from the parameter file.
+struct FeatureParams {
+  /// A detection farther than this from its expected position is displaced [m].
+  /// Default: 5 cm, five times the 1 cm segmentation accuracy.
+  double position_tolerance_m = 0.05;
+  /// Two displacements agree (a common shift) when they differ by less than this [m].
+  double shift_agreement_m = 0.04;
+  /// Grip force below this, while holding, is a weak grip [N].
+  double min_grip_force_N = 2.0;
+};
+
+int VisionFeature(int object, const Observation& obs, const Expectation& expect,
+                  const FeatureParams& params) noexcept;
+int GripperFeature(const Observation& obs, const Expectation& expect,
+                   const FeatureParams& params) noexcept;
+int LocalizationFeature(const Observation& obs, const Expectation& expect,
+                        const FeatureParams& params) noexcept;
+int ExternalFeature(const Observation& obs, const Expectation& expect,
+                    const FeatureParams& params) noexcept;
+
+/// Dispatches on the model type (object is ignored for robot-level models).
+int ComputeFeature(FailureType type, int object, const Observation& obs,
+                   const Expectation& expect, const FeatureParams& params) noexcept;
+
+}  // namespace faultline::isolation

@@ -1,0 +1,232 @@
+#pragma once
+/// @file
+/// Parallel hierarchical HMMs for failure isolation (Altan & Sariel-Talay 2014,
+/// Algorithms 1 and 2), one per failure hypothesis instance, in a Model/Data split:
+/// IsolatorModel is validated once and immutable; IsolatorState is the per-episode
+/// mutable data, preallocated so that the per-tick Update allocates nothing.
+///
+/// Generative model of one instance i (all arithmetic in log space):
+///  - Upper level: one node n = 1..K per plan step related to i, latent
+///    z_n in {S, F}. A virtual predecessor z_0 holds the belief carried from the
+///    previous plan (or "success" in a fresh plan, with P(z_1 = F) = prior).
+///    P(z_n | z_n-1) = A with A(S,F) = onset, A(F,S) = recovery.
+///  - Lower level: one tick t = 1..T_n while the related action runs, latent x_t,
+///    symbol y_t = features_i(Observation, Expectation), P(y | x) from the CPTs.
+///    Child HMM entered from the parent transition (z_n-1 -> z_n):
+///      z_n = S             : x_t = S for every tick;
+///      z_n-1 = F, z_n = F  : x_t = F for every tick (an active fault stays active);
+///      z_n-1 = S, z_n = F  : a new fault starts at some tick: x_1 ~ [1-h, h],
+///                            B = [[1-h, h], [0, 1]], conditioned on x_T = F,
+///                            h = tick_onset.
+///  - Vertical transition (end of the action), evidence e_n(z_n-1, z_n):
+///      exact: P(y_1..T | z_n-1, z_n) under the child HMM (forward algorithm);
+///      paper: min_t P(y_t | z_n), the paper's minimum observation probability.
+///  - On a failure: forward-backward over the upper chain gives P(z_n = F | y)
+///    (true posteriors in exact mode), Viterbi labels the nodes, and a model is a
+///    candidate when a failure-labelled node has P(z_n = F | y) >= threshold.
+
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "faultline/isolation/features.h"
+#include "faultline/isolation/log_math.h"
+#include "faultline/isolation/observation.h"
+#include "faultline/isolation/params.h"
+
+namespace faultline::isolation {
+
+/// One failure hypothesis: Vision(o) for each object, Gripper(Robot),
+/// Localization(Robot), ExternalEvent.
+struct ModelInstance {
+  FailureType type = FailureType::kVision;
+  int object = kNoObject;  ///< for Vision(o); kNoObject otherwise
+  std::string name;        ///< "Vision(red_box)", "Gripper(Robot)", ...
+};
+
+/// The immutable, validated model: parameters, object names, instances, and the
+/// log-space tables the per-tick update reads.
+class IsolatorModel {
+ public:
+  /// Throws std::invalid_argument for invalid parameters (ValidateParams), an
+  /// empty or duplicated object name, or max_nodes < 1.
+  IsolatorModel(IsolatorParams params, std::vector<std::string> object_names,
+                int max_nodes = 256);
+
+  const IsolatorParams& params() const { return params_; }
+  const std::vector<std::string>& object_names() const { return object_names_; }
+  const std::vector<ModelInstance>& instances() const { return instances_; }
+  int num_instances() const { return static_cast<int>(instances_.size()); }
+  /// Upper nodes an instance can hold in one plan (plan length bound).
+  int max_nodes() const { return max_nodes_; }
+
+  /// Object index of `name`, or kNoObject.
+  int ObjectIndex(std::string_view name) const;
+  /// Instance index of (type, object); object is ignored for robot-level types.
+  int InstanceIndex(FailureType type, int object = kNoObject) const;
+
+  /// Appends to `out` the instances the relation table links to `action` whose
+  /// object arguments are `args` (object indices; kNoObject for a non-object
+  /// argument such as a location). Throws std::invalid_argument naming the action
+  /// when it is not in the table or a related argument is missing or not an object.
+  void RelatedInstances(const std::string& action, std::span<const int> args,
+                        std::vector<int>* out) const;
+
+  /// log P(y | S) and log P(y | F) for a type and symbol.
+  double log_emission_success(FailureType t, int y) const { return tables(t).log_cpt_s[y]; }
+  double log_emission_failure(FailureType t, int y) const { return tables(t).log_cpt_f[y]; }
+
+  /// Log-space tables of one type, precomputed from FailureModelParams.
+  struct Tables {
+    std::vector<double> log_cpt_s, log_cpt_f;
+    double log_stay = 0.0;     ///< log(1 - tick_onset)
+    double log_start = 0.0;    ///< log(tick_onset)
+    double tick_onset = 0.0;
+    std::array<std::array<double, 2>, 2> log_a{};      ///< upper transition A
+    std::array<std::array<double, 2>, 2> log_first{};  ///< z_0 -> z_1 in a fresh plan
+  };
+  const Tables& tables(FailureType t) const { return tables_[static_cast<std::size_t>(t)]; }
+
+ private:
+  IsolatorParams params_;
+  std::vector<std::string> object_names_;
+  std::vector<ModelInstance> instances_;
+  int max_nodes_;
+  std::array<Tables, kNumFailureTypes> tables_;
+};
+
+/// Latent values at every node.
+enum Latent : int { kSuccess = 0, kFailure = 1 };
+
+/// One upper-level node: a related action and the evidence its lower chain sent up.
+struct UpperNode {
+  int action_index = -1;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+  int num_ticks = 0;
+  /// e(z_prev, z) in both vertical modes, so one run scores both.
+  std::array<std::array<double, 2>, 2> log_evidence_exact{};
+  std::array<std::array<double, 2>, 2> log_evidence_paper{};
+  /// Lower-level Viterbi: MAP onset time of a fault starting in this action [s].
+  double onset_time_s = 0.0;
+};
+
+/// Per-instance mutable data.
+struct InstanceState {
+  std::vector<UpperNode> nodes;  ///< capacity max_nodes, reserved once
+  /// Belief over z_0 (log) and whether node 1 uses A (carried) or the prior.
+  std::array<double, 2> log_q0{0.0, kLogZero};
+  bool carried = false;
+  // Lower-level accumulators of the open node.
+  bool open = false;
+  double sum_log_s = 0.0;  ///< all-success chain
+  double sum_log_f = 0.0;  ///< active-fault chain
+  double fwd_s = 0.0;      ///< fresh child forward log alpha_t(S)
+  double fwd_f = 0.0;      ///< fresh child forward log alpha_t(F)
+  double min_log_s = 0.0;  ///< paper mode running minima
+  double min_log_f = 0.0;
+  double vit_s = 0.0;      ///< lower Viterbi scores
+  double vit_f = 0.0;
+  double vit_onset_s = 0.0;
+  int last_symbol = -1;    ///< symbol of the latest tick (for traces)
+};
+
+/// Everything that changes during an episode. Construct once per model; reuse
+/// across episodes with Reset().
+class IsolatorState {
+ public:
+  explicit IsolatorState(const IsolatorModel& model);
+
+  /// Forgets all plans and beliefs (a new episode).
+  void Reset();
+
+  const std::vector<InstanceState>& instances() const { return instances_; }
+  /// Instances related to the running action.
+  const std::vector<int>& active() const { return active_; }
+  bool in_action() const { return in_action_; }
+  int num_plans() const { return num_plans_; }
+
+ private:
+  friend void BeginPlan(const IsolatorModel&, IsolatorState*);
+  friend void BeginAction(const IsolatorModel&, int, const std::string&, std::span<const int>,
+                          double, IsolatorState*);
+  friend void Update(const IsolatorModel&, const Observation&, const Expectation&,
+                     IsolatorState*) noexcept;
+  friend void EndAction(const IsolatorModel&, double, IsolatorState*);
+
+  std::vector<InstanceState> instances_;
+  std::vector<int> active_;  // capacity num_instances, reserved once
+  bool in_action_ = false;
+  int num_plans_ = 0;
+  double tick_time_s_ = 0.0;
+};
+
+/// Starts a plan. With params.carry_belief, each instance's filtered belief at the
+/// end of the previous plan becomes its z_0 and the first node is entered through
+/// A; otherwise (and for the first plan) z_0 = S and P(z_1 = F) = prior.
+void BeginPlan(const IsolatorModel& model, IsolatorState* state);
+
+/// Algorithm 2's addNewState for the related instances (a new upper node each)
+/// and extendPreviousState for the others (no node, no evidence). Throws
+/// std::invalid_argument for an unknown action, std::length_error when an
+/// instance's plan exceeds max_nodes, std::logic_error when an action is open.
+void BeginAction(const IsolatorModel& model, int action_index, const std::string& action,
+                 std::span<const int> object_args, double time_s, IsolatorState* state);
+
+/// One perception tick: lower-level update (forward, Viterbi, paper minima) of
+/// every active instance. Allocates nothing. Ticks outside an action are ignored.
+void Update(const IsolatorModel& model, const Observation& obs, const Expectation& expect,
+            IsolatorState* state) noexcept;
+
+/// Vertical transition: closes the open nodes with their evidence in both modes.
+void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
+
+/// What the upper level concluded about one node.
+struct NodeBelief {
+  int action_index = -1;
+  double p_failure = 0.0;  ///< P(z_n = F | evidence)
+  bool labelled_failure = false;  ///< Viterbi label
+};
+
+/// One model's belief after labelUpperLevelLatents.
+struct ModelBelief {
+  int instance = -1;
+  std::string name;
+  FailureType type = FailureType::kVision;
+  int object = kNoObject;
+  /// Highest P(z_n = F | evidence) over the model's nodes: its belief that it
+  /// failed at some related action (used for ranking and calibration).
+  double probability = 0.0;
+  bool isolated = false;      ///< a failure-labelled node reaches the threshold
+  int onset_action = -1;      ///< action index of the first failure-labelled node
+  double onset_time_s = 0.0;  ///< estimated fault onset (lower-level Viterbi)
+  double log_evidence = 0.0;  ///< log of the upper chain's normaliser
+  std::vector<NodeBelief> nodes;
+};
+
+struct IsolationResult {
+  VerticalMode mode = VerticalMode::kExact;
+  double threshold = 0.5;
+  /// isolateModels: the isolated models, most probable first (ties: instance order).
+  std::vector<ModelBelief> candidates;
+  /// Every instance with at least one node, most probable first.
+  std::vector<ModelBelief> beliefs;
+};
+
+/// labelUpperLevelLatents + isolateModels over all instances, in `mode`. Call
+/// after EndAction of the failed action. Does not modify the state.
+IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, VerticalMode mode);
+
+/// Posteriors of one instance's upper chain: marginals P(z_n = F | evidence) and
+/// Viterbi labels (exposed for tests and debugging).
+struct UpperChainResult {
+  std::vector<double> p_failure;
+  std::vector<int> labels;
+  double log_evidence = 0.0;
+};
+UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState& state,
+                                 int instance, VerticalMode mode);
+
+}  // namespace faultline::isolation

@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// Parameters of the isolator: the action-failure relation table (the paper's
+/// Table 1, as data), each failure model's prior, upper-level transition rates,
+/// lower-level onset hazard and CPTs, the vertical-transition mode and the
+/// isolation threshold. Plain structs; the YAML loader is faultline::isolation_yaml.
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "faultline/isolation/features.h"
+
+namespace faultline::isolation {
+
+/// How a finished action's lower chain becomes evidence for its upper node.
+enum class VerticalMode {
+  /// Altan & Sariel-Talay 2014: the minimum observation probability over the
+  /// action's interval, per latent value. Scores, not likelihoods.
+  kPaper,
+  /// The interval's likelihood under the child HMM entered from the parent's
+  /// transition (forward algorithm): true HHMM posteriors.
+  kExact,
+};
+
+/// "paper" or "exact".
+std::string_view VerticalModeKey(VerticalMode mode);
+
+/// One related model of an action: a type and, for per-object types, which of the
+/// action's arguments (0-based) names the object.
+struct Relation {
+  FailureType type = FailureType::kVision;
+  int argument = -1;  ///< -1 for robot- and world-level models
+};
+
+/// Parameters of one failure model type (shared by all its instances).
+struct FailureModelParams {
+  /// P(z = failure) at the first related action of a plan.
+  double prior_failure = 0.05;
+  /// Upper transition A: P(failure at the next related action | success now).
+  double onset = 0.05;
+  /// Upper transition A: P(success at the next related action | failure now).
+  /// Persistent hardware faults have recovery ~ 0.
+  double recovery = 0.1;
+  /// Lower transition B: per-tick P(fault starts | no fault yet), within an action
+  /// whose node is in failure but whose predecessor was not.
+  double tick_onset = 0.2;
+  /// Emission CPTs over the type's alphabet (features.h): P(symbol | success) and
+  /// P(symbol | failure). Each sums to 1.
+  std::vector<double> cpt_success;
+  std::vector<double> cpt_failure;
+};
+
+struct IsolatorParams {
+  int version = 1;
+  VerticalMode mode = VerticalMode::kExact;
+  /// isolateModels returns a model when a failure-labelled node has at least this
+  /// posterior probability.
+  double threshold = 0.5;
+  /// Carry each model's end-of-plan belief into the next plan (persistent faults).
+  bool carry_belief = true;
+  FeatureParams features;
+  /// action name -> related models (Table 1).
+  std::map<std::string, std::vector<Relation>> relations;
+  /// Indexed by FailureType.
+  std::array<FailureModelParams, kNumFailureTypes> models;
+};
+
+/// Throws std::invalid_argument naming the offending field (e.g.
+/// "models.vision.cpt_failure sums to 0.9, not 1") when a probability is outside
+/// [0, 1] or not finite, a CPT has the wrong size or does not sum to 1, a
+/// relation's argument is out of range, or the threshold is outside (0, 1].
+void ValidateParams(const IsolatorParams& params);
+
+/// Tolerance on CPT sums: values written with 12 significant digits pass.
+inline constexpr double kProbabilitySumTolerance = 1e-9;
+
+}  // namespace faultline::isolation

@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// A recorded plan execution (actions, per-tick predicates and expectations,
+/// monitor verdicts) and its replay through the isolator. A real robot records
+/// the same events live; the JSONL reader lives in tools/.
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "faultline/isolation/isolator.h"
+
+namespace faultline::isolation {
+
+/// The monitor's verdict on an action (DESIGN.md section 2).
+enum class ActionStatus { kInExecution, kSuccess, kFailure };
+std::string_view ActionStatusKey(ActionStatus status);  ///< "inExecution", "success", "failure"
+
+struct PlanStartEvent {};
+struct ActionStartEvent {
+  int index = 0;
+  std::string action;
+  std::vector<std::string> args;  ///< as written: object names or location names
+  double time_s = 0.0;
+};
+struct TickEvent {
+  Observation observation;
+  Expectation expectation;
+};
+struct ActionEndEvent {
+  int index = 0;
+  ActionStatus status = ActionStatus::kSuccess;
+  double time_s = 0.0;
+};
+using TraceEvent = std::variant<PlanStartEvent, ActionStartEvent, TickEvent, ActionEndEvent>;
+
+struct Trace {
+  std::vector<std::string> objects;  ///< object names; Observation ids index this list
+  std::vector<TraceEvent> events;
+};
+
+/// What happened to one action during the replay.
+struct ActionRecord {
+  int index = 0;
+  std::string action;
+  std::vector<std::string> args;
+  ActionStatus status = ActionStatus::kInExecution;
+  double start_time_s = 0.0;
+  double end_time_s = 0.0;
+  int num_ticks = 0;
+  std::vector<std::string> related;  ///< names of the instances it activated
+};
+
+struct ReplayResult {
+  std::vector<ActionRecord> actions;
+  bool failure_detected = false;
+  int failed_action = -1;
+  double detection_time_s = 0.0;
+  IsolationResult paper;  ///< isolation in paper mode (empty without a failure)
+  IsolationResult exact;  ///< isolation in exact mode (empty without a failure)
+};
+
+/// Replays `trace` until the first failed action (the episode stops there, as in
+/// Algorithm 1) and isolates in both modes. The model's object list must equal the
+/// trace's. Throws std::invalid_argument for an inconsistent trace (an action end
+/// without a start, mismatched indices, an unknown action).
+ReplayResult Replay(const IsolatorModel& model, const Trace& trace);
+
+}  // namespace faultline::isolation
