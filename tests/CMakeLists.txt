@@ -22,6 +22,7 @@ target_link_libraries(faultline_test_support PUBLIC GTest::gtest)
 faultline_warnings(faultline_test_support)
 
 add_subdirectory(isolation)
+add_subdirectory(isolation_yaml)
 if(FAULTLINE_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

@@ -1,5 +1,6 @@
 #include "faultline/isolation/strict_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -68,6 +69,22 @@ void CheckNesting(const std::string& text, const std::string& source, int max_de
       if (flow > 0) --flow;
     }
   }
+}
+
+// Levenshtein distance, for "did you mean" hints on short keys.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
 }
 
 std::string JoinKeys(const std::set<std::string>& keys) {
@@ -171,8 +188,11 @@ std::string MapReader::Path(const std::string& key) const {
 }
 
 void MapReader::Fail(const std::string& key, const std::string& message) const {
-  const YAML::Node child = node_[key];
-  FailAt(child.IsDefined() ? child : node_, key, message);
+  // Point at the key itself (a map-valued entry's value starts on the next line).
+  for (const auto& kv : node_) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) FailAt(kv.first, key, message);
+  }
+  FailAt(node_, key, message);
 }
 
 void MapReader::FailAt(const YAML::Node& node, const std::string& key,
@@ -188,7 +208,16 @@ YAML::Node MapReader::Required(const std::string& key) {
   known_.insert(key);
   YAML::Node child = node_[key];
   if (!child.IsDefined() || child.IsNull()) {
-    throw YamlError(Where(file_, node_, key_path_) + "missing required key '" + key + "'");
+    std::string hint;
+    for (const auto& kv : node_) {
+      const std::string other = kv.first.Scalar();
+      if (other != key && EditDistance(other, key) <= 2) {
+        hint = " (found '" + other + "' at line " + std::to_string(kv.first.Mark().line + 1) +
+               ": a typo?)";
+        break;
+      }
+    }
+    throw YamlError(Where(file_, node_, key_path_) + "missing required key '" + key + "'" + hint);
   }
   return child;
 }

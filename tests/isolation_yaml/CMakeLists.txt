@@ -1,0 +1,2 @@
+faultline_test(isolation_yaml_test SOURCES params_yaml_test.cc strict_yaml_test.cc
+  LIBS faultline::isolation_yaml)
