@@ -83,9 +83,13 @@ void IsolatorModel::RelatedInstances(const std::string& action, std::span<const 
   if (it == params_.relations.end()) {
     throw std::invalid_argument("action '" + action + "' is not in the relation table");
   }
+  // An instance related twice by one action (stack(o, o)) still gets one node.
+  auto add = [out](int instance) {
+    if (std::find(out->begin(), out->end(), instance) == out->end()) out->push_back(instance);
+  };
   for (const Relation& r : it->second) {
     if (!IsPerObject(r.type)) {
-      out->push_back(InstanceIndex(r.type));
+      add(InstanceIndex(r.type));
       continue;
     }
     if (r.argument >= static_cast<int>(args.size())) {
@@ -99,7 +103,7 @@ void IsolatorModel::RelatedInstances(const std::string& action, std::span<const 
       throw std::invalid_argument("action '" + action + "' argument " +
                                   std::to_string(r.argument + 1) + " is not a known object");
     }
-    out->push_back(InstanceIndex(r.type, object));
+    add(InstanceIndex(r.type, object));
   }
 }
 
@@ -165,13 +169,23 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
   if (state->in_action_) throw std::logic_error("BeginAction while another action is open");
   if (state->num_plans_ == 0) BeginPlan(model, state);
   state->active_.clear();
-  model.RelatedInstances(action, object_args, &state->active_);
+  try {
+    model.RelatedInstances(action, object_args, &state->active_);
+    // Check every capacity before touching any node: a throw leaves the state as it was.
+    for (int i : state->active_) {
+      if (static_cast<int>(state->instances_[static_cast<std::size_t>(i)].nodes.size()) >=
+          model.max_nodes()) {
+        throw std::length_error(model.instances()[static_cast<std::size_t>(i)].name +
+                                ": plan has more than " + std::to_string(model.max_nodes()) +
+                                " related actions (max_nodes)");
+      }
+    }
+  } catch (...) {
+    state->active_.clear();
+    throw;
+  }
   for (int i : state->active_) {
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
-    if (static_cast<int>(s.nodes.size()) >= model.max_nodes()) {
-      throw std::length_error(model.instances()[static_cast<std::size_t>(i)].name + ": plan has more than " +
-                              std::to_string(model.max_nodes()) + " related actions (max_nodes)");
-    }
     UpperNode node;
     node.action_index = action_index;
     node.start_time_s = time_s;
@@ -302,12 +316,11 @@ UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState
     const double ls = alpha[n][0] + beta[n][0];
     out.p_failure[n] = std::exp(lf - LogAdd(ls, lf));
   }
-  // Viterbi over z_1..z_K (z_0 maximised out); ties keep success.
+  // Viterbi over z_1..z_K; z_0 (the belief carried from the previous plan) is
+  // summed out, not labelled, so v_1 = alpha_1. Ties keep success.
   std::vector<std::array<double, 2>> v(K);
   std::vector<std::array<int, 2>> back(K);
-  for (int z = 0; z < 2; ++z) {
-    v[0][z] = std::max(s.log_q0[0] + psi[0][0][z], s.log_q0[1] + psi[0][1][z]);
-  }
+  v[0] = alpha[0];
   for (std::size_t n = 1; n < K; ++n) {
     for (int z = 0; z < 2; ++z) {
       const double from_s = v[n - 1][0] + psi[n][0][z];

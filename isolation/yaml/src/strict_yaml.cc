@@ -129,14 +129,15 @@ YAML::Node LoadFile(const std::string& path, const LoadLimits& limits) {
 }
 
 std::string Where(const std::string& file, const YAML::Node& node, const std::string& key) {
-  std::string out = file;
+  // A stream, not chained operator+: g++ 12 at -O3 raises a false -Wrestrict on
+  // the temporaries of "a" + std::to_string(...) (GCC bug 105329).
+  std::ostringstream out;
+  out << file;
   const YAML::Mark mark = node.Mark();
-  if (mark.line >= 0) {
-    out += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
-  }
-  out += ": ";
-  if (!key.empty()) out += key + ": ";
-  return out;
+  if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  out << ": ";
+  if (!key.empty()) out << key << ": ";
+  return out.str();
 }
 
 double AsDouble(const YAML::Node& node, const std::string& file, const std::string& key) {

@@ -22,8 +22,9 @@
 ///      exact: P(y_1..T | z_n-1, z_n) under the child HMM (forward algorithm);
 ///      paper: min_t P(y_t | z_n), the paper's minimum observation probability.
 ///  - On a failure: forward-backward over the upper chain gives P(z_n = F | y)
-///    (true posteriors in exact mode), Viterbi labels the nodes, and a model is a
-///    candidate when a failure-labelled node has P(z_n = F | y) >= threshold.
+///    (true posteriors in exact mode), Viterbi labels the nodes (the MAP of
+///    z_1..z_K with z_0 summed out), and a model is a candidate when a
+///    failure-labelled node has P(z_n = F | y) >= threshold.
 
 #include <array>
 #include <span>
@@ -168,10 +169,11 @@ class IsolatorState {
 /// A; otherwise (and for the first plan) z_0 = S and P(z_1 = F) = prior.
 void BeginPlan(const IsolatorModel& model, IsolatorState* state);
 
-/// Algorithm 2's addNewState for the related instances (a new upper node each)
-/// and extendPreviousState for the others (no node, no evidence). Throws
-/// std::invalid_argument for an unknown action, std::length_error when an
-/// instance's plan exceeds max_nodes, std::logic_error when an action is open.
+/// Algorithm 2's addNewState for the related instances (a new upper node each,
+/// one even when the action names the same object twice) and extendPreviousState
+/// for the others (no node, no evidence). Throws std::invalid_argument for an
+/// unknown action, std::length_error when an instance's plan exceeds max_nodes,
+/// std::logic_error when an action is open; a throw leaves the state unchanged.
 void BeginAction(const IsolatorModel& model, int action_index, const std::string& action,
                  std::span<const int> object_args, double time_s, IsolatorState* state);
 

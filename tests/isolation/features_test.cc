@@ -1,0 +1,114 @@
+// features_i: one case per symbol of every alphabet, from hand-built predicates.
+#include <gtest/gtest.h>
+
+#include "faultline/isolation/features.h"
+
+namespace faultline::isolation {
+namespace {
+
+const FeatureParams kParams;  // 5 cm tolerance, 4 cm shift agreement, 2 N grip
+
+Expectation TwoObjects() {
+  Expectation e;
+  e.objects.push_back({0, Eigen::Vector3d(1.0, 0.0, 0.025), true, true});
+  e.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), true, true});
+  return e;
+}
+
+ObjectPercept Seen(int object, double x, double y, double score = 0.9) {
+  ObjectPercept p;
+  p.object = object;
+  p.p_W = Eigen::Vector3d(x, y, 0.025);
+  p.score = score;
+  return p;
+}
+
+TEST(VisionFeature, EverySymbol) {
+  Expectation e = TwoObjects();
+  Observation o;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  o.segments.push_back({Eigen::Vector3d(1.01, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200});
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  o.segments.clear();
+  o.objects.push_back(Seen(1, 1.0, 0.02));  // object 1 detected where 0 should be
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  o.objects = {Seen(0, 1.03, 0.0)};  // 3 cm off: within the 5 cm tolerance
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  o.objects = {Seen(0, 1.3, 0.0)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDisplaced);
+  // The best-scoring detection of the object decides.
+  o.objects = {Seen(0, 1.3, 0.0, 0.4), Seen(0, 1.0, 0.0, 0.95)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  e.objects[0].visible = false;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
+  e.objects[0].visible = true;
+  e.holding = 0;  // a held object is not judged by the camera
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
+  EXPECT_EQ(VisionFeature(5, o, e, kParams), kVisionUnobserved);  // not expected at all
+}
+
+TEST(GripperFeature, EverySymbol) {
+  Expectation e;
+  Observation o;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperIdle);
+  e.holding = 0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);  // handempty
+  o.handempty = false;
+  o.holding = 1;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);  // the wrong object
+  o.holding = 0;
+  o.grip_force_N = 8.0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperHolding);
+  o.grip_force_N = 1.0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperWeak);
+}
+
+TEST(LocalizationFeature, EverySymbol) {
+  const Expectation e = TwoObjects();
+  Observation o;
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationNoReference);
+  o.objects = {Seen(0, 1.0, 0.01), Seen(1, 1.01, 0.5)};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationConsistent);
+  o.objects = {Seen(0, 1.12, -0.15), Seen(1, 1.13, 0.36)};  // both shifted by ~(0.12, -0.15)
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
+  o.objects = {Seen(0, 1.12, -0.15), Seen(1, 1.0, 0.5)};  // one shifted, one in place
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationPartialShift);
+  o.objects = {Seen(0, 1.2, 0.0), Seen(1, 1.0, 0.3)};  // both off, in different directions
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationPartialShift);
+  o.objects = {Seen(0, 1.2, 0.0)};  // the only detected object is off
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
+}
+
+TEST(ExternalFeature, EverySymbol) {
+  Expectation e = TwoObjects();
+  Observation o;
+  o.objects = {Seen(0, 1.0, 0.0), Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  o.objects = {Seen(0, 1.4, 0.3), Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalDisplaced);
+  o.objects = {Seen(0, 1.0, 0.0), Seen(1, 1.0, 0.5)};
+  o.objects[1].onground = false;  // toppled or lifted where it should rest on the ground
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalDisplaced);
+  o.objects = {Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
+  // Present but unrecognised is Vision's business, not an external event.
+  o.segments.push_back({Eigen::Vector3d(1.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200});
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  o.segments.clear();
+  o.objects = {Seen(0, 1.12, -0.15), Seen(1, 1.13, 0.36)};
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAllShifted);
+  for (auto& x : e.objects) x.visible = false;
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalNoReference);
+}
+
+TEST(FeatureNames, RoundTripForEveryTypeAndSymbol) {
+  for (FailureType t : kAllFailureTypes) {
+    EXPECT_EQ(ParseFailureType(FailureTypeKey(t)), t);
+    for (int s = 0; s < NumSymbols(t); ++s) EXPECT_EQ(ParseSymbol(t, SymbolName(t, s)), s);
+    EXPECT_FALSE(ParseSymbol(t, "no-such-symbol").has_value());
+  }
+  EXPECT_FALSE(ParseFailureType("weather").has_value());
+}
+
+}  // namespace
+}  // namespace faultline::isolation
