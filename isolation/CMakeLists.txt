@@ -10,6 +10,7 @@ faultline_module(isolation EXPORT
     src/params.cc
     src/isolator.cc
     src/trace.cc
+    src/calibration.cc
   PUBLIC_DEPS ${SUBSYS_DEPS})
 
 # isolation_yaml: the versioned YAML parameter file loader (and the strict YAML
@@ -19,6 +20,7 @@ faultline_module(isolation_yaml EXPORT
   SOURCES
     yaml/src/strict_yaml.cc
     yaml/src/params_yaml.cc
+    yaml/src/params_writer.cc
   PUBLIC_DEPS faultline::isolation yaml-cpp)
 target_include_directories(faultline_isolation_yaml PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/yaml/include>)

@@ -17,3 +17,6 @@ faultline_test(isolation_isolator_alloc_test
 faultline_test(isolation_features_test
   SOURCES features_test.cc
   LIBS faultline::isolation)
+faultline_test(isolation_calibration_test
+  SOURCES calibration_test.cc
+  LIBS faultline::isolation)

@@ -98,9 +98,6 @@ class IsolatorModel {
   std::array<Tables, kNumFailureTypes> tables_;
 };
 
-/// Latent values at every node.
-enum Latent : int { kSuccess = 0, kFailure = 1 };
-
 /// One upper-level node: a related action and the evidence its lower chain sent up.
 struct UpperNode {
   int action_index = -1;

@@ -14,6 +14,9 @@
 
 namespace faultline::isolation {
 
+/// Latent values at every node of a failure model.
+enum Latent : int { kSuccess = 0, kFailure = 1 };
+
 /// How a finished action's lower chain becomes evidence for its upper node.
 enum class VerticalMode {
   /// Altan & Sariel-Talay 2014: the minimum observation probability over the

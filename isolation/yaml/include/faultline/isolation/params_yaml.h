@@ -16,4 +16,10 @@ namespace faultline::isolation {
 IsolatorParams LoadParamsFile(const std::string& path);
 IsolatorParams ParseParams(const std::string& text, const std::string& source_name);
 
+/// Writes `params` in the file format ParseParams reads, with `comment` (may be
+/// several lines) as a header. Probabilities get 12 significant digits, so every
+/// written distribution sums to 1 within kProbabilitySumTolerance and
+/// ParseParams(WriteParams(p)) equals p to 1e-12.
+std::string WriteParams(const IsolatorParams& params, const std::string& comment);
+
 }  // namespace faultline::isolation

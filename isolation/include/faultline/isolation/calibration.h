@@ -1,0 +1,73 @@
+#pragma once
+/// @file
+/// Estimating the isolator's CPTs and rates from labelled executions, as the
+/// paper derives its observation probabilities from sensor statistics: counts of
+/// (latent, symbol) per model type, of upper-level transitions between related
+/// actions and of within-action fault onsets, turned into probabilities with
+/// additive (Laplace) smoothing. Every estimate reports how many samples it rests on.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "faultline/isolation/params.h"
+
+namespace faultline::isolation {
+
+/// Sufficient statistics for one model type.
+struct TypeCounts {
+  /// emissions[z][y]: ticks with latent z (0 = success, 1 = failure) and symbol y.
+  std::array<std::vector<double>, 2> emissions;
+  /// first[z]: first related action of a plan with latent z (the prior).
+  std::array<double, 2> first{};
+  /// transitions[a][b]: consecutive related actions with latents a -> b (A).
+  std::array<std::array<double, 2>, 2> transitions{};
+  /// Within actions whose node fails after a success: ticks that stay success
+  /// (no onset yet) and ticks at which the fault starts (B's hazard).
+  double onset_stay = 0.0;
+  double onset_start = 0.0;
+};
+
+/// How many samples one estimated distribution rests on.
+struct EstimateSupport {
+  std::string field;  ///< e.g. "models.vision.cpt.failure"
+  double samples = 0.0;
+};
+
+class CalibrationCounts {
+ public:
+  CalibrationCounts();
+
+  /// One perception tick of a related action: the model's symbol and its true latent.
+  void AddTick(FailureType type, int latent, int symbol);
+  /// The latent of the first related action of a plan.
+  void AddFirstNode(FailureType type, int latent);
+  /// Latents of two consecutive related actions.
+  void AddNodeTransition(FailureType type, int from_latent, int to_latent);
+  /// One tick of an action whose fault starts within it: `started` is true at the
+  /// onset tick, false for the success ticks before it (ticks after it are not counted).
+  void AddOnsetTick(FailureType type, bool started);
+
+  void Merge(const CalibrationCounts& other);
+  const TypeCounts& counts(FailureType type) const {
+    return counts_[static_cast<std::size_t>(type)];
+  }
+
+ private:
+  std::array<TypeCounts, kNumFailureTypes> counts_;
+};
+
+struct CalibrationResult {
+  IsolatorParams params;
+  std::vector<EstimateSupport> support;
+};
+
+/// Replaces `base`'s priors, transitions, tick hazards and CPTs by smoothed
+/// estimates (count + pseudocount) / (total + k * pseudocount). An estimate with
+/// no samples at all keeps `base`'s value (and reports 0 samples). The relation
+/// table, mode, threshold and feature tolerances are kept. Throws
+/// std::invalid_argument for a negative or non-finite pseudocount.
+CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
+                            double pseudocount = 1.0);
+
+}  // namespace faultline::isolation

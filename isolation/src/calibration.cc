@@ -1,0 +1,113 @@
+#include "faultline/isolation/calibration.h"
+
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace faultline::isolation {
+namespace {
+
+TypeCounts& At(std::array<TypeCounts, kNumFailureTypes>& c, FailureType t) {
+  return c[static_cast<std::size_t>(t)];
+}
+
+void CheckLatent(int latent) {
+  if (latent != kSuccess && latent != kFailure) {
+    throw std::invalid_argument("latent must be 0 (success) or 1 (failure), got " +
+                                std::to_string(latent));
+  }
+}
+
+// Smoothed distribution over counts; returns false (and leaves `out`) when there
+// is no sample at all.
+bool Smooth(const std::vector<double>& counts, double pseudocount, std::vector<double>* out) {
+  const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
+  if (total <= 0.0) return false;
+  const double denom = total + pseudocount * static_cast<double>(counts.size());
+  out->resize(counts.size());
+  for (std::size_t i = 0; i < counts.size(); ++i) (*out)[i] = (counts[i] + pseudocount) / denom;
+  return true;
+}
+
+}  // namespace
+
+CalibrationCounts::CalibrationCounts() {
+  for (FailureType t : kAllFailureTypes) {
+    for (auto& row : At(counts_, t).emissions) row.assign(static_cast<std::size_t>(NumSymbols(t)), 0.0);
+  }
+}
+
+void CalibrationCounts::AddTick(FailureType type, int latent, int symbol) {
+  CheckLatent(latent);
+  if (symbol < 0 || symbol >= NumSymbols(type)) {
+    throw std::invalid_argument("symbol " + std::to_string(symbol) + " is outside the " +
+                                std::string(FailureTypeKey(type)) + " alphabet");
+  }
+  At(counts_, type).emissions[static_cast<std::size_t>(latent)][static_cast<std::size_t>(symbol)] += 1.0;
+}
+
+void CalibrationCounts::AddFirstNode(FailureType type, int latent) {
+  CheckLatent(latent);
+  At(counts_, type).first[static_cast<std::size_t>(latent)] += 1.0;
+}
+
+void CalibrationCounts::AddNodeTransition(FailureType type, int from_latent, int to_latent) {
+  CheckLatent(from_latent);
+  CheckLatent(to_latent);
+  At(counts_, type).transitions[static_cast<std::size_t>(from_latent)][static_cast<std::size_t>(to_latent)] += 1.0;
+}
+
+void CalibrationCounts::AddOnsetTick(FailureType type, bool started) {
+  (started ? At(counts_, type).onset_start : At(counts_, type).onset_stay) += 1.0;
+}
+
+void CalibrationCounts::Merge(const CalibrationCounts& other) {
+  for (FailureType t : kAllFailureTypes) {
+    TypeCounts& a = At(counts_, t);
+    const TypeCounts& b = other.counts(t);
+    for (std::size_t z = 0; z < 2; ++z) {
+      for (std::size_t y = 0; y < a.emissions[z].size(); ++y) a.emissions[z][y] += b.emissions[z][y];
+      a.first[z] += b.first[z];
+      for (std::size_t k = 0; k < 2; ++k) a.transitions[z][k] += b.transitions[z][k];
+    }
+    a.onset_stay += b.onset_stay;
+    a.onset_start += b.onset_start;
+  }
+}
+
+CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
+                            double pseudocount) {
+  if (!std::isfinite(pseudocount) || pseudocount < 0.0) {
+    throw std::invalid_argument("pseudocount must be finite and >= 0");
+  }
+  CalibrationResult result{base, {}};
+  for (FailureType t : kAllFailureTypes) {
+    const TypeCounts& c = counts.counts(t);
+    FailureModelParams& m = result.params.models[static_cast<std::size_t>(t)];
+    const std::string field = "models." + std::string(FailureTypeKey(t));
+    auto report = [&](const std::string& name, const std::vector<double>& n) {
+      result.support.push_back({field + "." + name, std::accumulate(n.begin(), n.end(), 0.0)});
+    };
+    std::vector<double> p;
+    if (Smooth(c.emissions[0], pseudocount, &p)) m.cpt_success = p;
+    report("cpt.success", c.emissions[0]);
+    if (Smooth(c.emissions[1], pseudocount, &p)) m.cpt_failure = p;
+    report("cpt.failure", c.emissions[1]);
+    const std::vector<double> first{c.first[0], c.first[1]};
+    if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
+    report("prior", first);
+    const std::vector<double> from_s{c.transitions[0][0], c.transitions[0][1]};
+    if (Smooth(from_s, pseudocount, &p)) m.onset = p[1];
+    report("onset", from_s);
+    const std::vector<double> from_f{c.transitions[1][0], c.transitions[1][1]};
+    if (Smooth(from_f, pseudocount, &p)) m.recovery = p[0];
+    report("recovery", from_f);
+    const std::vector<double> hazard{c.onset_stay, c.onset_start};
+    if (Smooth(hazard, pseudocount, &p)) m.tick_onset = p[1];
+    report("tick_onset", hazard);
+  }
+  ValidateParams(result.params);
+  return result;
+}
+
+}  // namespace faultline::isolation

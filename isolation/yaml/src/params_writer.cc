@@ -1,0 +1,61 @@
+#include <sstream>
+
+#include "faultline/isolation/params_yaml.h"
+
+namespace faultline::isolation {
+namespace {
+
+std::string RelationText(const Relation& r) {
+  std::string text(FailureTypeKey(r.type));
+  if (r.argument >= 0) text += "(arg" + std::to_string(r.argument + 1) + ")";
+  return text;
+}
+
+void WriteCpt(std::ostream& out, FailureType t, const std::vector<double>& cpt) {
+  out << '{';
+  for (int s = 0; s < NumSymbols(t); ++s) {
+    out << (s ? ", " : "") << SymbolName(t, s) << ": " << cpt[static_cast<std::size_t>(s)];
+  }
+  out << '}';
+}
+
+}  // namespace
+
+std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
+  ValidateParams(p);
+  std::ostringstream out;
+  out.precision(12);
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  out << "version: " << p.version << "\n"
+      << "mode: " << VerticalModeKey(p.mode) << "\n"
+      << "threshold: " << p.threshold << "\n"
+      << "carry_belief: " << (p.carry_belief ? "true" : "false") << "\n\n"
+      << "features:\n"
+      << "  position_tolerance_m: " << p.features.position_tolerance_m << "\n"
+      << "  shift_agreement_m: " << p.features.shift_agreement_m << "\n"
+      << "  min_grip_force_N: " << p.features.min_grip_force_N << "\n\n"
+      << "relations:\n";
+  for (const auto& [action, related] : p.relations) {
+    out << "  " << action << ": [";
+    for (std::size_t i = 0; i < related.size(); ++i) out << (i ? ", " : "") << RelationText(related[i]);
+    out << "]\n";
+  }
+  out << "\nmodels:\n";
+  for (FailureType t : kAllFailureTypes) {
+    const FailureModelParams& m = p.models[static_cast<std::size_t>(t)];
+    out << "  " << FailureTypeKey(t) << ":\n"
+        << "    prior: " << m.prior_failure << "\n"
+        << "    onset: " << m.onset << "\n"
+        << "    recovery: " << m.recovery << "\n"
+        << "    tick_onset: " << m.tick_onset << "\n"
+        << "    cpt:\n      success: ";
+    WriteCpt(out, t, m.cpt_success);
+    out << "\n      failure: ";
+    WriteCpt(out, t, m.cpt_failure);
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace faultline::isolation

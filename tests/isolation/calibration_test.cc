@@ -1,0 +1,107 @@
+// Calibrate: smoothed counts, exact on small hand-counted data, and consistent on
+// large samples drawn from known parameters.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "faultline/isolation/calibration.h"
+
+namespace faultline::isolation {
+namespace {
+
+IsolatorParams Base() {
+  IsolatorParams p;
+  for (FailureType t : kAllFailureTypes) {
+    const auto n = static_cast<std::size_t>(NumSymbols(t));
+    auto& m = p.models[static_cast<std::size_t>(t)];
+    m.cpt_success.assign(n, 1.0 / static_cast<double>(n));
+    m.cpt_failure.assign(n, 1.0 / static_cast<double>(n));
+  }
+  return p;
+}
+
+const FailureModelParams& Model(const CalibrationResult& r, FailureType t) {
+  return r.params.models[static_cast<std::size_t>(t)];
+}
+
+TEST(Calibrate, SmoothedCountsOnHandCountedData) {
+  CalibrationCounts c;
+  // Gripper, success: holding x3, weak x1 (alphabet idle, holding, weak, empty).
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak);
+  c.AddFirstNode(FailureType::kGripper, kSuccess);
+  c.AddFirstNode(FailureType::kGripper, kFailure);
+  c.AddNodeTransition(FailureType::kGripper, kSuccess, kSuccess);
+  c.AddNodeTransition(FailureType::kGripper, kFailure, kFailure);
+  c.AddOnsetTick(FailureType::kGripper, false);
+  c.AddOnsetTick(FailureType::kGripper, true);
+  const CalibrationResult r = Calibrate(c, Base(), 1.0);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  // (count + 1) / (4 + 4): idle 1/8, holding 4/8, weak 2/8, empty 1/8.
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperIdle], 1.0 / 8);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperHolding], 4.0 / 8);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperWeak], 2.0 / 8);
+  EXPECT_DOUBLE_EQ(g.prior_failure, 2.0 / 4);   // (1 + 1) / (2 + 2)
+  EXPECT_DOUBLE_EQ(g.onset, 1.0 / 3);           // S->F: (0 + 1) / (1 + 2)
+  EXPECT_DOUBLE_EQ(g.recovery, 1.0 / 3);        // F->S: (0 + 1) / (1 + 2)
+  EXPECT_DOUBLE_EQ(g.tick_onset, 2.0 / 4);      // (1 + 1) / (2 + 2)
+  // No failure ticks at all: the base CPT stays, with 0 samples reported.
+  EXPECT_EQ(g.cpt_failure, Base().models[static_cast<std::size_t>(FailureType::kGripper)].cpt_failure);
+  bool found = false;
+  for (const EstimateSupport& s : r.support) {
+    if (s.field == "models.gripper.cpt.failure") {
+      EXPECT_EQ(s.samples, 0.0);
+      found = true;
+    }
+    if (s.field == "models.gripper.cpt.success") {
+      EXPECT_EQ(s.samples, 4.0);
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Calibrate, RecoversKnownCptsFromLargeSamples) {
+  const std::vector<double> truth_s = {0.30, 0.60, 0.04, 0.03, 0.03};
+  const std::vector<double> truth_f = {0.30, 0.05, 0.03, 0.59, 0.03};
+  std::mt19937_64 rng(11);
+  std::discrete_distribution<int> ds(truth_s.begin(), truth_s.end());
+  std::discrete_distribution<int> df(truth_f.begin(), truth_f.end());
+  constexpr int kN = 50000;
+  CalibrationCounts c;
+  for (int i = 0; i < kN; ++i) {
+    c.AddTick(FailureType::kVision, kSuccess, ds(rng));
+    c.AddTick(FailureType::kVision, kFailure, df(rng));
+  }
+  const CalibrationResult r = Calibrate(c, Base(), 1.0);
+  const FailureModelParams& v = Model(r, FailureType::kVision);
+  for (std::size_t y = 0; y < truth_s.size(); ++y) {
+    // 5 binomial standard errors sqrt(p(1-p)/n) (a false alarm ~ 1e-6 per entry),
+    // plus the smoothing bias of at most 5 / n.
+    const double tol_s = 5.0 * std::sqrt(truth_s[y] * (1 - truth_s[y]) / kN) + 5.0 / kN;
+    const double tol_f = 5.0 * std::sqrt(truth_f[y] * (1 - truth_f[y]) / kN) + 5.0 / kN;
+    EXPECT_NEAR(v.cpt_success[y], truth_s[y], tol_s) << y;
+    EXPECT_NEAR(v.cpt_failure[y], truth_f[y], tol_f) << y;
+  }
+}
+
+TEST(Calibrate, MergeEqualsCountingTogether) {
+  CalibrationCounts a, b, both;
+  a.AddTick(FailureType::kExternal, kFailure, kExternalGone);
+  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalGone);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced);
+  a.Merge(b);
+  EXPECT_EQ(a.counts(FailureType::kExternal).emissions[kFailure],
+            both.counts(FailureType::kExternal).emissions[kFailure]);
+}
+
+TEST(Calibrate, RejectsBadInput) {
+  CalibrationCounts c;
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0), std::invalid_argument);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kNumGripperSymbols), std::invalid_argument);
+  EXPECT_THROW(Calibrate(c, Base(), -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace faultline::isolation

@@ -1,0 +1,56 @@
+// WriteParams writes what ParseParams reads back.
+#include <gtest/gtest.h>
+
+#include "faultline/isolation/params_yaml.h"
+#include "test_paths.h"
+
+namespace faultline::isolation {
+namespace {
+
+void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
+  EXPECT_EQ(a.mode, b.mode);
+  EXPECT_DOUBLE_EQ(a.threshold, b.threshold);
+  EXPECT_EQ(a.carry_belief, b.carry_belief);
+  EXPECT_DOUBLE_EQ(a.features.position_tolerance_m, b.features.position_tolerance_m);
+  ASSERT_EQ(a.relations.size(), b.relations.size());
+  for (const auto& [action, related] : a.relations) {
+    ASSERT_EQ(b.relations.count(action), 1u) << action;
+    ASSERT_EQ(related.size(), b.relations.at(action).size()) << action;
+    for (std::size_t i = 0; i < related.size(); ++i) {
+      EXPECT_EQ(related[i].type, b.relations.at(action)[i].type);
+      EXPECT_EQ(related[i].argument, b.relations.at(action)[i].argument);
+    }
+  }
+  for (FailureType t : kAllFailureTypes) {
+    const auto& x = a.models[static_cast<std::size_t>(t)];
+    const auto& y = b.models[static_cast<std::size_t>(t)];
+    // 12 significant digits: relative error below 5e-12.
+    EXPECT_NEAR(x.prior_failure, y.prior_failure, 1e-12);
+    EXPECT_NEAR(x.onset, y.onset, 1e-12);
+    EXPECT_NEAR(x.recovery, y.recovery, 1e-12);
+    EXPECT_NEAR(x.tick_onset, y.tick_onset, 1e-12);
+    for (std::size_t k = 0; k < x.cpt_success.size(); ++k) {
+      EXPECT_NEAR(x.cpt_success[k], y.cpt_success[k], 1e-12);
+      EXPECT_NEAR(x.cpt_failure[k], y.cpt_failure[k], 1e-12);
+    }
+  }
+}
+
+TEST(WriteParams, DefaultFileRoundTrips) {
+  const IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  const std::string text = WriteParams(p, "round trip\nof the default");
+  EXPECT_EQ(text.rfind("# round trip\n# of the default\n", 0), 0u);
+  ExpectEqual(p, ParseParams(text, "written.yaml"));
+}
+
+TEST(WriteParams, UnroundedProbabilitiesStillSumToOne) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  auto& v = p.models[static_cast<std::size_t>(FailureType::kVision)];
+  v.cpt_success = {1.0 / 3, 1.0 / 7, 1.0 / 11, 1.0 / 13, 0.0};
+  v.cpt_success[4] = 1.0 - (1.0 / 3 + 1.0 / 7 + 1.0 / 11 + 1.0 / 13);
+  v.prior_failure = 1.0 / 3;
+  ExpectEqual(p, ParseParams(WriteParams(p, ""), "written.yaml"));
+}
+
+}  // namespace
+}  // namespace faultline::isolation
