@@ -57,6 +57,11 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
                   {SafeLog(m.recovery), SafeLog(1.0 - m.recovery)}}};
     const std::array<double, 2> first{SafeLog(1.0 - m.prior_failure), SafeLog(m.prior_failure)};
     tab.log_first = {{first, first}};
+    tab.log_flat_start = first;
+    const double flat_onset = m.onset / params_.flat_ticks_per_action;
+    const double flat_recovery = m.recovery / params_.flat_ticks_per_action;
+    tab.log_flat = {{{SafeLog(1.0 - flat_onset), SafeLog(flat_onset)},
+                     {SafeLog(flat_recovery), SafeLog(1.0 - flat_recovery)}}};
   }
 }
 
@@ -111,6 +116,7 @@ IsolatorState::IsolatorState(const IsolatorModel& model)
     : instances_(static_cast<std::size_t>(model.num_instances())) {
   for (InstanceState& s : instances_) s.nodes.reserve(static_cast<std::size_t>(model.max_nodes()));
   active_.reserve(instances_.size());
+  last_related_.reserve(instances_.size());
 }
 
 void IsolatorState::Reset() {
@@ -119,8 +125,10 @@ void IsolatorState::Reset() {
     s.log_q0 = {0.0, kLogZero};
     s.carried = false;
     s.open = false;
+    s.flat_ticks = 0;
   }
   active_.clear();
+  last_related_.clear();
   in_action_ = false;
   num_plans_ = 0;
 }
@@ -244,6 +252,14 @@ void Update(const IsolatorModel& model, const Observation& obs, const Expectatio
     }
     s.last_symbol = y;
     ++node.num_ticks;
+    if (s.flat_ticks == 0) {
+      s.flat_alpha = {tab.log_flat_start[0] + ls, tab.log_flat_start[1] + lf};
+    } else {
+      const std::array<double, 2> a = s.flat_alpha;
+      s.flat_alpha[0] = LogAdd(a[0] + tab.log_flat[0][0], a[1] + tab.log_flat[1][0]) + ls;
+      s.flat_alpha[1] = LogAdd(a[0] + tab.log_flat[0][1], a[1] + tab.log_flat[1][1]) + lf;
+    }
+    ++s.flat_ticks;
   }
 }
 
@@ -273,6 +289,7 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
     }
     s.open = false;
   }
+  state->last_related_ = state->active_;  // within reserved capacity
   state->active_.clear();
   state->in_action_ = false;
 }
@@ -338,6 +355,29 @@ UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState
   return out;
 }
 
+namespace {
+
+ModelBelief BeliefOf(const IsolatorModel& model, int instance) {
+  const ModelInstance& inst = model.instances()[static_cast<std::size_t>(instance)];
+  ModelBelief b;
+  b.instance = instance;
+  b.name = inst.name;
+  b.type = inst.type;
+  b.object = inst.object;
+  return b;
+}
+
+// Most probable first (stable: ties keep instance order); candidates = isolated.
+void RankAndSelect(IsolationResult* result) {
+  std::stable_sort(result->beliefs.begin(), result->beliefs.end(),
+                   [](const ModelBelief& a, const ModelBelief& b) { return a.probability > b.probability; });
+  for (const ModelBelief& b : result->beliefs) {
+    if (b.isolated) result->candidates.push_back(b);
+  }
+}
+
+}  // namespace
+
 IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, VerticalMode mode) {
   IsolationResult result;
   result.mode = mode;
@@ -346,12 +386,7 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
     const InstanceState& s = state.instances()[static_cast<std::size_t>(i)];
     if (s.nodes.empty()) continue;
     const UpperChainResult chain = SolveUpperChain(model, state, i, mode);
-    const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
-    ModelBelief b;
-    b.instance = i;
-    b.name = inst.name;
-    b.type = inst.type;
-    b.object = inst.object;
+    ModelBelief b = BeliefOf(model, i);
     b.log_evidence = chain.log_evidence;
     for (std::size_t n = 0; n < s.nodes.size(); ++n) {
       const bool failed = chain.labels[n] == kFailure;
@@ -370,11 +405,39 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
     }
     result.beliefs.push_back(std::move(b));
   }
-  std::stable_sort(result.beliefs.begin(), result.beliefs.end(),
-                   [](const ModelBelief& a, const ModelBelief& b) { return a.probability > b.probability; });
-  for (const ModelBelief& b : result.beliefs) {
-    if (b.isolated) result.candidates.push_back(b);
+  RankAndSelect(&result);
+  return result;
+}
+
+IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state) {
+  IsolationResult result;
+  result.mode = model.params().mode;
+  result.threshold = model.params().threshold;
+  for (int i = 0; i < model.num_instances(); ++i) {
+    const InstanceState& s = state.instances()[static_cast<std::size_t>(i)];
+    if (s.flat_ticks == 0) continue;
+    ModelBelief b = BeliefOf(model, i);
+    b.log_evidence = LogAdd(s.flat_alpha[0], s.flat_alpha[1]);
+    b.probability = std::exp(s.flat_alpha[1] - b.log_evidence);
+    b.isolated = b.probability >= result.threshold;
+    result.beliefs.push_back(std::move(b));
   }
+  RankAndSelect(&result);
+  return result;
+}
+
+IsolationResult IsolateRelationOnly(const IsolatorModel& model, const IsolatorState& state) {
+  IsolationResult result;
+  result.mode = model.params().mode;
+  result.threshold = 0.0;
+  const auto& related = state.last_related();
+  for (int i : related) {
+    ModelBelief b = BeliefOf(model, i);
+    b.probability = 1.0 / static_cast<double>(related.size());
+    b.isolated = true;
+    result.beliefs.push_back(std::move(b));
+  }
+  RankAndSelect(&result);
   return result;
 }
 

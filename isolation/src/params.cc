@@ -51,6 +51,9 @@ void ValidateParams(const IsolatorParams& params) {
   if (!std::isfinite(params.threshold) || params.threshold <= 0.0 || params.threshold > 1.0) {
     Reject("threshold", "must be in (0, 1]");
   }
+  if (!std::isfinite(params.flat_ticks_per_action) || params.flat_ticks_per_action < 1.0) {
+    Reject("baselines.flat_ticks_per_action", "must be at least 1");
+  }
   const FeatureParams& f = params.features;
   if (!(f.position_tolerance_m > 0.0) || !std::isfinite(f.position_tolerance_m)) {
     Reject("features.position_tolerance_m", "must be a positive distance");

@@ -60,6 +60,8 @@ class Replayer {
       result_.detection_time_s = e.time_s;
       result_.paper = Isolate(model_, state_, VerticalMode::kPaper);
       result_.exact = Isolate(model_, state_, VerticalMode::kExact);
+      result_.flat = IsolateFlat(model_, state_);
+      result_.relation_only = IsolateRelationOnly(model_, state_);
     }
   }
 

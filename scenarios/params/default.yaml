@@ -18,6 +18,9 @@ features:
   shift_agreement_m: 0.04      # displaced objects agreeing within this share one offset
   min_grip_force_N: 2.0        # below this, holding(o) is a weak grip
 
+baselines:
+  flat_ticks_per_action: 20    # flat HMM: per-action rates spread over ~2 s at 10 Hz
+
 # The action-failure relation table (Altan & Sariel-Talay 2014, Table 1). One
 # deviation: move-to-loc also relates Gripper(Robot), because the object is carried
 # during move-to-loc and a slipping grip drops it there.

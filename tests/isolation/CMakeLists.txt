@@ -20,3 +20,6 @@ faultline_test(isolation_features_test
 faultline_test(isolation_calibration_test
   SOURCES calibration_test.cc
   LIBS faultline::isolation)
+faultline_test(isolation_baselines_test
+  SOURCES baselines_test.cc
+  LIBS faultline::isolation)

@@ -23,14 +23,15 @@ std::string ActionLabel(const isolation::ActionRecord& a) {
   return a.action + "(" + args + ")";
 }
 
-void PrintIsolation(const isolation::IsolationResult& r, bool primary) {
-  fmt::print("isolation ({} mode{}, threshold {:.2f}):\n", isolation::VerticalModeKey(r.mode),
-             primary ? ", primary" : "", r.threshold);
+void PrintIsolation(const isolation::IsolationResult& r, const std::string& title) {
+  fmt::print("{} (threshold {:.2f}):\n", title, r.threshold);
   if (r.candidates.empty()) fmt::print("  no model reaches the threshold: cause not isolated\n");
   int rank = 0;
   for (const isolation::ModelBelief& b : r.candidates) {
-    fmt::print("  {}. {:<24} P(failure) = {:.3f}   onset: action {} at {:.1f} s\n", ++rank, b.name,
-               b.probability, b.onset_action, b.onset_time_s);
+    const std::string onset = b.onset_action < 0 ? std::string()
+                                                 : fmt::format("   onset: action {} at {:.1f} s",
+                                                               b.onset_action, b.onset_time_s);
+    fmt::print("  {}. {:<24} P(failure) = {:.3f}{}\n", ++rank, b.name, b.probability, onset);
   }
   std::string others;
   for (const isolation::ModelBelief& b : r.beliefs) {
@@ -75,8 +76,16 @@ void RunIsolate(const IsolateOptions& opt) {
   } else {
     fmt::print("failure detected: action {} at {:.1f} s\n", result.failed_action, result.detection_time_s);
     const bool exact_primary = params.mode == isolation::VerticalMode::kExact;
-    PrintIsolation(exact_primary ? result.exact : result.paper, true);
-    PrintIsolation(exact_primary ? result.paper : result.exact, false);
+    PrintIsolation(exact_primary ? result.exact : result.paper,
+                   exact_primary ? "HHMM, exact mode (primary)" : "HHMM, paper mode (primary)");
+    PrintIsolation(exact_primary ? result.paper : result.exact,
+                   exact_primary ? "HHMM, paper mode" : "HHMM, exact mode");
+    PrintIsolation(result.flat, "baseline: flat HMM");
+    std::string related;
+    for (const isolation::ModelBelief& b : result.relation_only.candidates) {
+      related += (related.empty() ? "" : ", ") + b.name;
+    }
+    fmt::print("baseline: relation table: {} (uniform)\n", related);
   }
   if (!file.truth.empty()) {
     std::string truth;

@@ -195,8 +195,7 @@ nlohmann::json ToJson(const isolation::IsolationResult& r) {
   for (const auto& b : r.candidates) candidates.push_back(belief(b));
   nlohmann::json beliefs = nlohmann::json::array();
   for (const auto& b : r.beliefs) beliefs.push_back(belief(b));
-  return {{"mode", std::string(isolation::VerticalModeKey(r.mode))},
-          {"threshold", r.threshold},
+  return {{"threshold", r.threshold},
           {"candidates", std::move(candidates)},
           {"models", std::move(beliefs)}};
 }
@@ -216,7 +215,10 @@ nlohmann::json ToJson(const isolation::ReplayResult& r) {
   nlohmann::json j{{"actions", std::move(actions)}, {"failure_detected", r.failure_detected}};
   if (r.failure_detected) {
     j["detection"] = {{"action", r.failed_action}, {"time_s", r.detection_time_s}};
-    j["isolation"] = {{"paper", ToJson(r.paper)}, {"exact", ToJson(r.exact)}};
+    j["isolation"] = {{"paper", ToJson(r.paper)},
+                      {"exact", ToJson(r.exact)},
+                      {"flat", ToJson(r.flat)},
+                      {"relation_only", ToJson(r.relation_only)}};
   }
   return j;
 }

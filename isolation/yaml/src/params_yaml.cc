@@ -116,6 +116,11 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.features.min_grip_force_N = fr.DoubleIn("min_grip_force_N", 0.0, 1e4, p.features.min_grip_force_N);
     fr.Finish();
   }
+  if (auto b = r.OptionalNode("baselines")) {
+    MapReader br(*b, file, "baselines");
+    p.flat_ticks_per_action = br.DoubleIn("flat_ticks_per_action", 1.0, 1e6, p.flat_ticks_per_action);
+    br.Finish();
+  }
   MapReader rel = r.Map("relations");
   for (const std::string& action : rel.Keys()) {
     const YAML::Node list = rel.Node(action);

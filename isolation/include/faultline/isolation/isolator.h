@@ -87,6 +87,8 @@ class IsolatorModel {
     double tick_onset = 0.0;
     std::array<std::array<double, 2>, 2> log_a{};      ///< upper transition A
     std::array<std::array<double, 2>, 2> log_first{};  ///< z_0 -> z_1 in a fresh plan
+    std::array<double, 2> log_flat_start{};             ///< flat baseline: P(x_1)
+    std::array<std::array<double, 2>, 2> log_flat{};    ///< flat baseline: per tick
   };
   const Tables& tables(FailureType t) const { return tables_[static_cast<std::size_t>(t)]; }
 
@@ -129,6 +131,9 @@ struct InstanceState {
   double vit_f = 0.0;
   double vit_onset_s = 0.0;
   int last_symbol = -1;    ///< symbol of the latest tick (for traces)
+  // Flat-HMM baseline: forward log alpha over every related tick of the episode.
+  std::array<double, 2> flat_alpha{0.0, 0.0};
+  int flat_ticks = 0;
 };
 
 /// Everything that changes during an episode. Construct once per model; reuse
@@ -143,6 +148,8 @@ class IsolatorState {
   const std::vector<InstanceState>& instances() const { return instances_; }
   /// Instances related to the running action.
   const std::vector<int>& active() const { return active_; }
+  /// Instances related to the most recently ended action.
+  const std::vector<int>& last_related() const { return last_related_; }
   bool in_action() const { return in_action_; }
   int num_plans() const { return num_plans_; }
 
@@ -156,6 +163,7 @@ class IsolatorState {
 
   std::vector<InstanceState> instances_;
   std::vector<int> active_;  // capacity num_instances, reserved once
+  std::vector<int> last_related_;
   bool in_action_ = false;
   int num_plans_ = 0;
   double tick_time_s_ = 0.0;
@@ -217,6 +225,16 @@ struct IsolationResult {
 /// labelUpperLevelLatents + isolateModels over all instances, in `mode`. Call
 /// after EndAction of the failed action. Does not modify the state.
 IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, VerticalMode mode);
+
+/// Baseline: a flat two-state HMM per model over all its related ticks, with no
+/// action hierarchy: start P(x_1 = F) = prior, per-tick onset and recovery =
+/// the per-action rates / flat_ticks_per_action, the same CPTs. A model is
+/// isolated when its filtered P(x_T = F | y_1..T) reaches the threshold.
+IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state);
+
+/// Baseline: the relation table alone. Every model related to the last ended
+/// action is a candidate with probability 1 / (number of related models).
+IsolationResult IsolateRelationOnly(const IsolatorModel& model, const IsolatorState& state);
 
 /// Posteriors of one instance's upper chain: marginals P(z_n = F | evidence) and
 /// Viterbi labels (exposed for tests and debugging).

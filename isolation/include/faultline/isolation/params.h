@@ -68,6 +68,9 @@ struct IsolatorParams {
   std::map<std::string, std::vector<Relation>> relations;
   /// Indexed by FailureType.
   std::array<FailureModelParams, kNumFailureTypes> models;
+  /// The flat-HMM baseline spreads each model's per-action onset and recovery
+  /// rates over this many perception ticks (about 2 s of a 10 Hz camera).
+  double flat_ticks_per_action = 20.0;
 };
 
 /// Throws std::invalid_argument naming the offending field (e.g.

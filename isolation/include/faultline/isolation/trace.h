@@ -58,10 +58,12 @@ struct ReplayResult {
   double detection_time_s = 0.0;
   IsolationResult paper;  ///< isolation in paper mode (empty without a failure)
   IsolationResult exact;  ///< isolation in exact mode (empty without a failure)
+  IsolationResult flat;           ///< flat-HMM baseline
+  IsolationResult relation_only;  ///< relation-table baseline
 };
 
 /// Replays `trace` until the first failed action (the episode stops there, as in
-/// Algorithm 1) and isolates in both modes. The model's object list must equal the
+/// Algorithm 1) and isolates in both modes and with both baselines. The model's object list must equal the
 /// trace's. Throws std::invalid_argument for an inconsistent trace (an action end
 /// without a start, mismatched indices, an unknown action).
 ReplayResult Replay(const IsolatorModel& model, const Trace& trace);

@@ -1,0 +1,99 @@
+// The baselines scored beside the HHMM: the flat HMM equals a plain DiscreteHmm
+// run on the concatenated related ticks (independent implementation in hmm.h);
+// the relation-only baseline names every model related to the failed action.
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "brute_force.h"
+#include "faultline/isolation/hmm.h"
+#include "faultline/isolation/isolator.h"
+
+namespace faultline::isolation {
+namespace {
+
+IsolatorParams GripperOnly(std::mt19937_64& rng) {
+  IsolatorParams p;
+  p.relations["grip"] = {Relation{FailureType::kGripper, -1}};
+  p.relations["look"] = {Relation{FailureType::kVision, 0}, Relation{FailureType::kExternal, -1}};
+  p.relations["idle"] = {};
+  p.flat_ticks_per_action = 7.0;
+  for (FailureType t : kAllFailureTypes) {
+    auto& m = p.models[static_cast<std::size_t>(t)];
+    m.prior_failure = testing::UniformIn(rng, 0.05, 0.5);
+    m.onset = testing::UniformIn(rng, 0.05, 0.5);
+    m.recovery = testing::UniformIn(rng, 0.05, 0.5);
+    m.cpt_success = testing::RandomDistribution(rng, NumSymbols(t), 0.0);
+    m.cpt_failure = testing::RandomDistribution(rng, NumSymbols(t), 0.0);
+  }
+  return p;
+}
+
+TEST(FlatBaseline, EqualsDiscreteHmmFilteringOverRelatedTicks) {
+  std::mt19937_64 rng(2024);
+  for (int trial = 0; trial < 200; ++trial) {
+    const IsolatorParams p = GripperOnly(rng);
+    const IsolatorModel model(p, {"box"});
+    IsolatorState state(model);
+    std::vector<int> symbols;  // gripper symbols of related ticks only
+    const int actions = 1 + testing::UniformInt(rng, 4);
+    for (int a = 0; a < actions; ++a) {
+      const bool related = testing::UniformInt(rng, 3) != 0;
+      BeginAction(model, a, related ? "grip" : "idle", {}, a, &state);
+      const int ticks = testing::UniformInt(rng, 5);
+      for (int t = 0; t < ticks; ++t) {
+        const int y = testing::UniformInt(rng, kNumGripperSymbols);
+        Observation obs;
+        Expectation expect;
+        testing::GripperTick(y, p.features, a + 0.1 * t, &obs, &expect);
+        Update(model, obs, expect, &state);
+        if (related) symbols.push_back(y);
+      }
+      EndAction(model, a + 1.0, &state);
+    }
+    const IsolationResult r = IsolateFlat(model, state);
+    if (symbols.empty()) {
+      EXPECT_TRUE(r.beliefs.empty());
+      continue;
+    }
+    const auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    const double on = m.onset / p.flat_ticks_per_action;
+    const double off = m.recovery / p.flat_ticks_per_action;
+    Eigen::Matrix2d trans;
+    trans << 1 - on, on, off, 1 - off;
+    Eigen::MatrixXd emit(2, kNumGripperSymbols);
+    for (int y = 0; y < kNumGripperSymbols; ++y) {
+      emit(0, y) = m.cpt_success[static_cast<std::size_t>(y)];
+      emit(1, y) = m.cpt_failure[static_cast<std::size_t>(y)];
+    }
+    const DiscreteHmm hmm(Eigen::Vector2d(1 - m.prior_failure, m.prior_failure), trans, emit);
+    const PosteriorResult fb = ForwardBackward(hmm, symbols);
+    ASSERT_EQ(r.beliefs.size(), 1u);
+    // Both are log-space sums over <= 20 ticks: agreement to ~1e-14; 1e-12 is ample.
+    EXPECT_NEAR(r.beliefs[0].probability, fb.posteriors(fb.posteriors.rows() - 1, 1), 1e-12);
+    EXPECT_NEAR(r.beliefs[0].log_evidence, fb.log_likelihood, 1e-12 * std::max(1.0, -fb.log_likelihood));
+    EXPECT_EQ(r.beliefs[0].isolated, r.beliefs[0].probability >= p.threshold);
+  }
+}
+
+TEST(RelationOnlyBaseline, NamesEveryModelOfTheLastEndedActionUniformly) {
+  std::mt19937_64 rng(5);
+  const IsolatorModel model(GripperOnly(rng), {"box"});
+  IsolatorState state(model);
+  BeginAction(model, 0, "grip", {}, 0.0, &state);
+  EndAction(model, 1.0, &state);
+  const int box[] = {0};
+  BeginAction(model, 1, "look", box, 1.0, &state);
+  EndAction(model, 2.0, &state);
+  const IsolationResult r = IsolateRelationOnly(model, state);
+  std::vector<std::string> names;
+  for (const ModelBelief& b : r.candidates) {
+    names.push_back(b.name);
+    EXPECT_DOUBLE_EQ(b.probability, 0.5);
+  }
+  EXPECT_THAT(names, ::testing::ElementsAre("Vision(box)", "ExternalEvent"));
+}
+
+}  // namespace
+}  // namespace faultline::isolation
