@@ -7,12 +7,14 @@ set -euo pipefail
 core=(build-essential cmake ninja-build pkg-config git
       libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
-sim=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
-     libassimp-dev libosmesa6-dev libopencv-dev libpcl-dev)
+# The full testbed: simulator, perception, and a single-node Slurm for campaigns.
+full=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
+      libassimp-dev libosmesa6-dev libopencv-dev libpcl-dev
+      slurmctld slurmd slurm-client munge)
 
 packages=("${core[@]}")
 if [[ "${1:-}" != "--isolation-only" ]]; then
-  packages+=("${sim[@]}")
+  packages+=("${full[@]}")
 fi
 
 missing=()
