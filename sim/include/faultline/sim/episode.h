@@ -1,0 +1,96 @@
+#pragma once
+/// @file
+/// One episode: a fresh World for a scenario, its plan executed action by action
+/// by the physical controllers, success judged from ground truth (this issue's
+/// monitor; perception-based predicates replace it later and keep ground truth
+/// alongside for scoring).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "faultline/robots/robot_model.h"
+#include "faultline/sim/world.h"
+#include "faultline/sim/world_config.h"
+
+namespace faultline::sim {
+
+enum class ActionStatus { kInExecution, kSuccess, kFailure };
+const char* StatusName(ActionStatus status);
+
+struct ActionRecord {
+  std::string action;  ///< "pick-up(red_box)"
+  ActionStatus status = ActionStatus::kInExecution;
+  double start_s = 0.0;
+  double end_s = 0.0;
+  std::string reason;  ///< why it failed (empty on success)
+};
+
+struct ObjectState {
+  std::string name;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+};
+
+enum class EpisodeStatus {
+  kRunning,
+  kSucceeded,  ///< every action succeeded
+  kFailed,     ///< an action failed; the rest of the plan was not run
+  kInvalid,    ///< the physics blew up; see invalid_reason
+};
+const char* EpisodeStatusName(EpisodeStatus status);
+
+struct EpisodeResult {
+  EpisodeStatus status = EpisodeStatus::kRunning;
+  std::string invalid_reason;
+  std::vector<ActionRecord> actions;   ///< the actions started so far
+  std::vector<ObjectState> final_objects;
+  double sim_time_s = 0.0;
+};
+
+/// The objects of `scenario` with its jitter applied, drawn from the pose-jitter
+/// stream of `seed` (one x, y, yaw triple per object, in scenario order).
+std::vector<ObjectSpec> JitteredObjects(const Scenario& scenario, std::uint64_t seed);
+
+class ActionController;
+
+/// An episode in progress; step it until done(). Non-copyable, non-movable.
+class Episode {
+ public:
+  /// Builds the world for `scenario` with `seed` (jitter and noise streams).
+  /// `scenario` and `robot` must outlive the episode.
+  Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+  Episode(Episode&&) = delete;
+  Episode& operator=(Episode&&) = delete;
+
+  /// One physics step with the current action's controller; returns that action's
+  /// status after the step (kSuccess/kFailure on the step it finished). Once done(),
+  /// does nothing and returns kFailure.
+  ActionStatus Step();
+  bool done() const;
+  /// Index of the running action (== plan size once done).
+  int current_action() const;
+  World& world();
+  const World& world() const;
+  /// The record so far; final objects are filled once done().
+  const EpisodeResult& result() const;
+
+ private:
+  void StartNextAction();
+  void Finish(EpisodeStatus status);
+
+  const Scenario& scenario_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<ActionController> controller_;
+  int action_ = 0;
+  EpisodeResult result_;
+};
+
+/// Runs a whole episode headless.
+EpisodeResult RunEpisode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed);
+
+}  // namespace faultline::sim

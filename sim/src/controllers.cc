@@ -1,0 +1,412 @@
+#include "controllers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace faultline::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+Eigen::Isometry3d PlanarPose(const Pose2& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
+  return X;
+}
+
+double ObjectHeight(const ObjectSpec& spec) { return spec.size_m.z(); }
+
+// Yaw of an upright object's x axis.
+double ObjectYaw(const Eigen::Isometry3d& X_WO) {
+  const Eigen::Vector3d x = X_WO.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+std::string Format(const char* what, double value, const char* unit) {
+  std::ostringstream out;
+  out.precision(3);
+  out << what << " " << value << " " << unit;
+  return out.str();
+}
+
+}  // namespace
+
+ActionController::ActionController(World* world, const Scenario& scenario, const ActionCall& call)
+    : world_(world), scenario_(scenario) {
+  const int o = call.objects.empty() ? -1 : call.objects[0];
+  const int b = call.objects.size() > 1 ? call.objects[1] : -1;
+  const ActionTimeLimits& limits = scenario.time_limits;
+  double limit_s = limits.manipulate_s;
+  switch (call.type) {
+    case ActionType::kMoveToObj:
+      limit_s = limits.move_s;
+      phases_ = {Navigate([this, o] { return PreGraspPose(o); })};
+      success_check_ = [this, o] { return CheckAtObject(o); };
+      break;
+    case ActionType::kMoveToLoc: {
+      limit_s = limits.move_s;
+      const Pose2 target = scenario.locations.at(call.location);
+      phases_ = {Navigate([target] { return target; })};
+      success_check_ = [this, target] { return CheckAtPose(target); };
+      break;
+    }
+    case ActionType::kPickUp:
+    case ActionType::kUnstack:
+      phases_ = {
+          Grip(false),
+          MoveHand("approach",
+                   [this, o] {
+                     closing_yaw_ = ClosingYaw(o);
+                     const Eigen::Isometry3d X_WO = world_->X_WO(o);
+                     const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(o)) / 2.0;
+                     // Pads reach 2 cm below the grasp frame; grasp no deeper than the pad allows.
+                     const double grasp_z = std::max(X_WO.translation().z(), top - 0.025);
+                     Eigen::Vector3d p = X_WO.translation();
+                     p.z() = grasp_z + params_.approach_height_m;
+                     return TopDown(p, closing_yaw_);
+                   }),
+          MoveHand("descend",
+                   [this] {
+                     Eigen::Isometry3d X = hand_to_;
+                     X.translation().z() -= params_.approach_height_m;
+                     return X_WB() * X;
+                   }),
+          Grip(true),
+          Wait(0.2),
+          MoveHand("lift",
+                   [this] {
+                     Eigen::Isometry3d X = X_WB() * hand_to_;
+                     X.translation().z() += params_.lift_m;
+                     return X;
+                   }),
+          MoveHand("carry", [this] { return CarryPose(); }),
+      };
+      success_check_ = [this, o] { return CheckInHand(o); };
+      break;
+    case ActionType::kPutDown:
+      phases_ = {
+          MoveHand("pre-place",
+                   [this, o] {
+                     const Eigen::Isometry3d X_WB0 = X_WB();
+                     const Eigen::Vector3d p_front = X_WB0 * Eigen::Vector3d(params_.reach_m, 0.0, 0.0);
+                     Eigen::Vector3d p_WO = p_front;
+                     p_WO.z() = world_->SupportHeight_m(p_front.head<2>()) +
+                                ObjectHeight(world_->object_spec(o)) / 2.0 + params_.place_clearance_m;
+                     closing_yaw_ = world_->base_pose().yaw_rad + kPi / 2.0;
+                     Eigen::Isometry3d X = PlaceHand(o, p_WO, closing_yaw_);
+                     X.translation().z() += params_.approach_height_m;
+                     return X;
+                   }),
+          MoveHand("place",
+                   [this] {
+                     Eigen::Isometry3d X = X_WB() * hand_to_;
+                     X.translation().z() -= params_.approach_height_m;
+                     return X;
+                   }),
+          Grip(false),
+          MoveHand("retreat",
+                   [this] {
+                     Eigen::Isometry3d X = X_WB() * hand_to_;
+                     X.translation().z() += params_.approach_height_m;
+                     return X;
+                   }),
+          MoveHand("carry", [this] { return CarryPose(); }),
+      };
+      success_check_ = [this, o] { return CheckResting(o); };
+      break;
+    case ActionType::kStack:
+      phases_ = {
+          Navigate([this, b] { return PreGraspPose(b); }),
+          MoveHand("pre-place",
+                   [this, o, b] {
+                     const Eigen::Isometry3d X_WBase = world_->X_WO(b);
+                     Eigen::Vector3d p_WO = X_WBase.translation();
+                     p_WO.z() += ObjectHeight(world_->object_spec(b)) / 2.0 +
+                                 ObjectHeight(world_->object_spec(o)) / 2.0 + params_.place_clearance_m;
+                     closing_yaw_ = ClosingYaw(b);
+                     Eigen::Isometry3d X = PlaceHand(o, p_WO, closing_yaw_);
+                     X.translation().z() += params_.approach_height_m;
+                     return X;
+                   }),
+          MoveHand("place",
+                   [this] {
+                     Eigen::Isometry3d X = X_WB() * hand_to_;
+                     X.translation().z() -= params_.approach_height_m;
+                     return X;
+                   }),
+          Grip(false),
+          MoveHand("retreat",
+                   [this] {
+                     Eigen::Isometry3d X = X_WB() * hand_to_;
+                     X.translation().z() += params_.approach_height_m;
+                     return X;
+                   }),
+          MoveHand("carry", [this] { return CarryPose(); }),
+      };
+      success_check_ = [this, o, b] { return CheckOn(o, b); };
+      break;
+  }
+  deadline_s_ = world_->time_s() + limit_s;
+  q_command_ = world_->arm_q();
+}
+
+ActionStatus ActionController::Tick() {
+  if (!reason_.empty()) return ActionStatus::kFailure;
+  if (world_->time_s() > deadline_s_) {
+    reason_ = "time limit exceeded in phase '" + phases_[std::min(phase_, phases_.size() - 1)].name + "'";
+    return ActionStatus::kFailure;
+  }
+  while (phase_ < phases_.size()) {
+    Phase& phase = phases_[phase_];
+    if (!phase_started_) {
+      phase_started_ = true;
+      phase_start_s_ = world_->time_s();
+      phase.start();
+      if (!reason_.empty()) return ActionStatus::kFailure;
+    }
+    const PhaseResult r = phase.tick();
+    if (r == PhaseResult::kFailed) return ActionStatus::kFailure;
+    if (r == PhaseResult::kRunning) return ActionStatus::kInExecution;
+    ++phase_;
+    phase_started_ = false;
+  }
+  reason_ = success_check_();
+  return reason_.empty() ? ActionStatus::kSuccess : ActionStatus::kFailure;
+}
+
+ActionController::Phase ActionController::Navigate(std::function<Pose2()> target) {
+  Phase p;
+  p.name = "navigate";
+  p.start = [this, target] {
+    nav_target_ = target();
+    nav_velocity_ = world_->base_velocity();
+  };
+  p.tick = [this] {
+    // Proportional control on the believed pose, saturated in speed and rate-limited
+    // in acceleration so a carried object is not flung; the planar motors then
+    // track this velocity with bounded force.
+    const Pose2 pose = world_->base_pose();
+    const Eigen::Vector2d e(nav_target_.x_m - pose.x_m, nav_target_.y_m - pose.y_m);
+    const double e_yaw = WrapAngle(nav_target_.yaw_rad - pose.yaw_rad);
+    constexpr double kGain = 1.5;  // 1/s
+    Eigen::Vector2d v = kGain * e;
+    if (v.norm() > params_.base_speed_mps) v *= params_.base_speed_mps / v.norm();
+    const double w = std::clamp(kGain * e_yaw, -params_.base_turn_radps, params_.base_turn_radps);
+    const Eigen::Vector3d desired(v.x(), v.y(), w);
+    const double dv_max = params_.base_accel_mps2 * world_->dt_s();
+    nav_velocity_ += (desired - nav_velocity_).cwiseMax(-dv_max).cwiseMin(dv_max);
+    world_->CommandBaseVelocity(nav_velocity_);
+    const bool arrived = e.norm() < 0.003 && std::abs(e_yaw) < 0.003 && world_->base_velocity().norm() < 0.01;
+    if (arrived) {
+      nav_velocity_.setZero();
+      world_->CommandBaseVelocity(nav_velocity_);
+      return PhaseResult::kDone;
+    }
+    return PhaseResult::kRunning;
+  };
+  return p;
+}
+
+ActionController::Phase ActionController::MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target) {
+  Phase p;
+  p.name = std::move(name);
+  p.start = [this, X_WG_target] {
+    const Eigen::Isometry3d X_BW = X_WB().inverse();
+    q_command_ = world_->arm_q();
+    hand_from_ = world_->arm().Forward(q_command_);
+    hand_to_ = X_BW * X_WG_target();
+    const double distance_m = (hand_to_.translation() - hand_from_.translation()).norm();
+    const double angle_rad = Eigen::AngleAxisd(hand_from_.linear().transpose() * hand_to_.linear()).angle();
+    hand_duration_s_ =
+        std::max({0.3, distance_m / params_.hand_speed_mps, angle_rad / params_.hand_turn_radps});
+    if (!world_->arm().Inverse(hand_to_, q_command_)) {
+      std::ostringstream out;
+      out << "hand target (" << hand_to_.translation().transpose() << ") in the base frame is out of reach";
+      reason_ = out.str();
+    }
+  };
+  p.tick = [this] {
+    const double t = world_->time_s() - phase_start_s_ + world_->dt_s();
+    const double u = std::min(1.0, t / hand_duration_s_);
+    const double s = u * u * (3.0 - 2.0 * u);  // smoothstep: zero velocity at both ends
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = hand_from_.translation() + s * (hand_to_.translation() - hand_from_.translation());
+    X.linear() = Eigen::Quaterniond(hand_from_.linear())
+                     .slerp(s, Eigen::Quaterniond(hand_to_.linear()))
+                     .toRotationMatrix();
+    const auto q = world_->arm().Inverse(X, q_command_);
+    if (!q) {
+      reason_ = "no IK solution along the path of phase";
+      return PhaseResult::kFailed;
+    }
+    // Successive targets are a few milliradians apart; a jump means the solver switched
+    // branches near a singularity, and tracking it would whip the arm.
+    constexpr double kMaxJointStep_rad = 0.1;
+    if ((*q - q_command_).cwiseAbs().maxCoeff() > kMaxJointStep_rad) {
+      std::ostringstream out;
+      out << "arm IK jumped between solutions in phase '" << phases_[phase_].name << "' (q from "
+          << q_command_.transpose() << " to " << q->transpose() << ")";
+      reason_ = out.str();
+      return PhaseResult::kFailed;
+    }
+    const Eigen::VectorXd qd = u < 1.0 ? Eigen::VectorXd((*q - q_command_) / world_->dt_s())
+                                       : Eigen::VectorXd::Zero(q->size());
+    q_command_ = *q;
+    world_->CommandArm(q_command_, qd);
+    if (u < 1.0) return PhaseResult::kRunning;
+    // Let the joints settle on the final target (bounded by a short wait).
+    const double error = (world_->arm_q() - q_command_).cwiseAbs().maxCoeff();
+    return error < 2e-3 || t > hand_duration_s_ + 1.0 ? PhaseResult::kDone : PhaseResult::kRunning;
+  };
+  return p;
+}
+
+ActionController::Phase ActionController::Grip(bool close) {
+  Phase p;
+  p.name = close ? "close gripper" : "open gripper";
+  p.start = [this, close] {
+    const GripperParams& g = world_->config().gripper;
+    if (close) {
+      world_->CommandGripper(-g.close_speed_mps, g.grip_force_N);
+    } else {
+      // A position target just inside the limit: Bullet's multibody joint limits are
+      // soft against a motor pushing into them.
+      world_->CommandGripperPosition(world_->finger_open_m() - 0.002, g.open_force_N);
+    }
+  };
+  p.tick = [this, close] {
+    const double t = world_->time_s() - phase_start_s_;
+    const double speed = std::max(std::abs(world_->finger_qd_mps(Finger::kLeft)),
+                                  std::abs(world_->finger_qd_mps(Finger::kRight)));
+    if (close) {
+      // Closed when both fingers have stopped (on the object or at the limit).
+      return (t > 0.15 && speed < 2e-3) || t > 2.0 ? PhaseResult::kDone : PhaseResult::kRunning;
+    }
+    const double opening = std::min(world_->finger_q_m(Finger::kLeft), world_->finger_q_m(Finger::kRight));
+    return opening > world_->finger_open_m() - 0.005 || t > 1.5 ? PhaseResult::kDone : PhaseResult::kRunning;
+  };
+  return p;
+}
+
+ActionController::Phase ActionController::Wait(double duration_s) {
+  Phase p;
+  p.name = "wait";
+  p.start = [] {};
+  p.tick = [this, duration_s] {
+    return world_->time_s() - phase_start_s_ >= duration_s ? PhaseResult::kDone : PhaseResult::kRunning;
+  };
+  return p;
+}
+
+Eigen::Isometry3d ActionController::X_WB() const { return PlanarPose(world_->base_pose()); }
+
+Pose2 ActionController::PreGraspPose(int object) const {
+  // Face the object from where the robot is, at the arm's reach.
+  const Pose2 pose = world_->base_pose();
+  const Eigen::Vector3d p = world_->X_WO(object).translation();
+  const double heading = std::atan2(p.y() - pose.y_m, p.x() - pose.x_m);
+  return {p.x() - params_.reach_m * std::cos(heading), p.y() - params_.reach_m * std::sin(heading), heading};
+}
+
+Eigen::Isometry3d ActionController::TopDown(const Eigen::Vector3d& p_W, double closing_yaw) {
+  // Grasp frame G: +x (approach) down, +y along the closing direction.
+  const Eigen::Vector3d x = -Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d y(std::cos(closing_yaw), std::sin(closing_yaw), 0.0);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear().col(0) = x;
+  X.linear().col(1) = y;
+  X.linear().col(2) = x.cross(y);
+  X.translation() = p_W;
+  return X;
+}
+
+double ActionController::ClosingYaw(int object) const {
+  // Close across a pair of faces of the object (any yaw for a cylinder), choosing the
+  // one nearest the arm's natural closing direction, the base's +y, so the wrist
+  // rolls as little as possible.
+  const double natural = world_->base_pose().yaw_rad + kPi / 2.0;
+  if (world_->object_spec(object).shape == ObjectShape::kCylinder) return natural;
+  const double yaw = ObjectYaw(world_->X_WO(object));
+  double best = yaw;
+  for (int k = 0; k < 4; ++k) {
+    const double candidate = yaw + k * kPi / 2.0;
+    if (std::abs(WrapAngle(candidate - natural)) < std::abs(WrapAngle(best - natural))) best = candidate;
+  }
+  return natural + WrapAngle(best - natural);
+}
+
+Eigen::Isometry3d ActionController::CarryPose() const {
+  double table_top = 0.0;
+  if (world_->config().table) table_top = world_->config().table->size_m.z();
+  const double z = std::max(params_.min_carry_height_m, table_top + 0.15);
+  return X_WB() * TopDown(Eigen::Vector3d(0.42, 0.0, z), kPi / 2.0);
+}
+
+Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const {
+  // The object may sit a little off the grasp frame; carry that offset over.
+  const Eigen::Vector3d offset = world_->X_WG().translation() - world_->X_WO(held).translation();
+  return TopDown(p_WO + offset, closing_yaw);
+}
+
+std::string ActionController::CheckInHand(int object) const {
+  const Eigen::Vector3d p_GO = world_->X_WG().inverse() * world_->X_WO(object).translation();
+  if (p_GO.norm() > 0.03) return Format("object is not in the hand: it is", p_GO.norm(), "m from the grasp frame");
+  if (!world_->PadTouches(Finger::kLeft, object) || !world_->PadTouches(Finger::kRight, object)) {
+    return "object is not held between both pads";
+  }
+  return "";
+}
+
+std::string ActionController::CheckResting(int object) const {
+  const Eigen::Isometry3d X = world_->X_WO(object);
+  const ObjectSpec& spec = world_->object_spec(object);
+  const double support = world_->SupportHeight_m(X.translation().head<2>());
+  const double dz = X.translation().z() - (support + spec.size_m.z() / 2.0);
+  if (std::abs(dz) > 0.01) return Format("object does not rest on the surface: height error", dz, "m");
+  if (X.linear().col(2).z() < std::cos(10.0 * kPi / 180.0)) return "object is tipped over";
+  if (world_->PadTouches(Finger::kLeft, object) || world_->PadTouches(Finger::kRight, object)) {
+    return "object is still in the gripper";
+  }
+  return "";
+}
+
+std::string ActionController::CheckOn(int top, int base) const {
+  const Eigen::Isometry3d X_top = world_->X_WO(top);
+  const Eigen::Isometry3d X_base = world_->X_WO(base);
+  const double dxy = (X_top.translation() - X_base.translation()).head<2>().norm();
+  if (dxy > 0.025) return Format("object is off its base by", dxy, "m");
+  const double expected =
+      (world_->object_spec(top).size_m.z() + world_->object_spec(base).size_m.z()) / 2.0;
+  const double dz = X_top.translation().z() - X_base.translation().z() - expected;
+  if (std::abs(dz) > 0.01) return Format("object is not on its base: height error", dz, "m");
+  if (X_top.linear().col(2).z() < std::cos(10.0 * kPi / 180.0)) return "object is tipped over";
+  if (world_->PadTouches(Finger::kLeft, top) || world_->PadTouches(Finger::kRight, top)) {
+    return "object is still in the gripper";
+  }
+  return "";
+}
+
+std::string ActionController::CheckAtPose(const Pose2& target) const {
+  const Pose2 p = world_->base_pose();
+  const double d = std::hypot(p.x_m - target.x_m, p.y_m - target.y_m);
+  if (d > 0.03) return Format("base is off the location by", d, "m");
+  if (std::abs(WrapAngle(p.yaw_rad - target.yaw_rad)) > 3.0 * kPi / 180.0) return "base heading is off";
+  return "";
+}
+
+std::string ActionController::CheckAtObject(int object) const {
+  const Pose2 p = world_->base_pose();
+  const Eigen::Vector3d o = world_->X_WO(object).translation();
+  const double d = std::hypot(o.x() - p.x_m, o.y() - p.y_m);
+  if (std::abs(d - params_.reach_m) > 0.03) return Format("object is not at reach: distance", d, "m");
+  const double bearing = WrapAngle(std::atan2(o.y() - p.y_m, o.x() - p.x_m) - p.yaw_rad);
+  if (std::abs(bearing) > 3.0 * kPi / 180.0) return "base does not face the object";
+  return "";
+}
+
+}  // namespace faultline::sim

@@ -1,0 +1,90 @@
+#pragma once
+// The physical controller of one plan action (internal to sim). An action is a
+// short sequence of phases (drive the base, move the hand along a straight line,
+// open or close the gripper, wait), followed by a ground-truth success check.
+// Targets are computed when a phase starts, from the robot's believed base pose
+// (odometry) and the objects' poses; in this issue object poses come from the
+// simulator, later from perception.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "faultline/sim/episode.h"
+#include "faultline/sim/world.h"
+#include "faultline/sim/world_config.h"
+
+namespace faultline::sim {
+
+/// Geometry of the bundled robot's manipulation, shared by all actions.
+struct ManipulationParams {
+  double reach_m = 0.55;            ///< base centre to object centre at pre-grasp
+  double approach_height_m = 0.10;  ///< pre-grasp / pre-place height above the target
+  double lift_m = 0.12;
+  double place_clearance_m = 0.003; ///< release height of the object's bottom
+  double min_carry_height_m = 0.45; ///< grasp frame height while carrying
+  double hand_speed_mps = 0.3;
+  double hand_turn_radps = 1.2;
+  double base_speed_mps = 0.4;
+  double base_turn_radps = 0.8;
+  double base_accel_mps2 = 0.6;
+};
+
+class ActionController {
+ public:
+  ActionController(World* world, const Scenario& scenario, const ActionCall& call);
+  /// Runs the controller for the coming physics step; returns the action's status.
+  ActionStatus Tick();
+  const std::string& reason() const { return reason_; }
+
+ private:
+  enum class PhaseResult { kRunning, kDone, kFailed };
+  struct Phase {
+    std::string name;
+    std::function<void()> start;
+    std::function<PhaseResult()> tick;
+  };
+
+  Phase Navigate(std::function<Pose2()> target);
+  Phase MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target);
+  Phase Grip(bool close);
+  Phase Wait(double duration_s);
+
+  Pose2 PreGraspPose(int object) const;
+  Eigen::Isometry3d X_WB() const;  // believed base pose
+  /// Top-down hand pose with the fingers closing along world yaw `closing_yaw`.
+  static Eigen::Isometry3d TopDown(const Eigen::Vector3d& p_W, double closing_yaw);
+  double ClosingYaw(int object) const;
+  Eigen::Isometry3d CarryPose() const;
+  /// Hand pose that puts the held object's centre at p_WO (keeping the current grip offset).
+  Eigen::Isometry3d PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const;
+
+  std::string CheckInHand(int object) const;
+  std::string CheckResting(int object) const;
+  std::string CheckOn(int top, int base) const;
+  std::string CheckAtPose(const Pose2& target) const;
+  std::string CheckAtObject(int object) const;
+
+  World* world_;
+  const Scenario& scenario_;
+  ManipulationParams params_;
+  std::vector<Phase> phases_;
+  std::function<std::string()> success_check_;  // empty string on success
+  std::size_t phase_ = 0;
+  bool phase_started_ = false;
+  double phase_start_s_ = 0.0;
+  double deadline_s_ = 0.0;
+  std::string reason_;
+
+  // State of the running phase.
+  Pose2 nav_target_;
+  Eigen::Vector3d nav_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d hand_from_ = Eigen::Isometry3d::Identity();  // in the base frame
+  Eigen::Isometry3d hand_to_ = Eigen::Isometry3d::Identity();
+  double hand_duration_s_ = 0.0;
+  Eigen::VectorXd q_command_;
+  double closing_yaw_ = 0.0;
+};
+
+}  // namespace faultline::sim

@@ -1,0 +1,133 @@
+#include "faultline/sim/episode.h"
+
+#include "controllers.h"
+#include "faultline/sim/random.h"
+
+namespace faultline::sim {
+
+const char* StatusName(ActionStatus status) {
+  switch (status) {
+    case ActionStatus::kInExecution: return "inExecution";
+    case ActionStatus::kSuccess: return "success";
+    case ActionStatus::kFailure: return "failure";
+  }
+  return "?";
+}
+
+const char* EpisodeStatusName(EpisodeStatus status) {
+  switch (status) {
+    case EpisodeStatus::kRunning: return "running";
+    case EpisodeStatus::kSucceeded: return "succeeded";
+    case EpisodeStatus::kFailed: return "failed";
+    case EpisodeStatus::kInvalid: return "invalid";
+  }
+  return "?";
+}
+
+const char* ActionName(ActionType type) {
+  switch (type) {
+    case ActionType::kMoveToObj: return "move-to-obj";
+    case ActionType::kPickUp: return "pick-up";
+    case ActionType::kMoveToLoc: return "move-to-loc";
+    case ActionType::kPutDown: return "put-down";
+    case ActionType::kStack: return "stack";
+    case ActionType::kUnstack: return "unstack";
+  }
+  return "?";
+}
+
+std::string ActionText(const Scenario& scenario, const ActionCall& call) {
+  std::string out = std::string(ActionName(call.type)) + "(";
+  if (call.type == ActionType::kMoveToLoc) {
+    out += call.location;
+  } else {
+    for (std::size_t i = 0; i < call.objects.size(); ++i) {
+      out += (i > 0 ? ", " : "") + scenario.world.objects.at(static_cast<std::size_t>(call.objects[i])).name;
+    }
+  }
+  return out + ")";
+}
+
+std::vector<ObjectSpec> JitteredObjects(const Scenario& scenario, std::uint64_t seed) {
+  RandomStream rng(seed, StreamId::kPoseJitter);
+  std::vector<ObjectSpec> objects = scenario.world.objects;
+  for (ObjectSpec& o : objects) {
+    // Always three draws per object, so one object's jitter does not depend on
+    // whether another's is zero.
+    const double dx = rng.Uniform(-1.0, 1.0) * scenario.jitter.position_m;
+    const double dy = rng.Uniform(-1.0, 1.0) * scenario.jitter.position_m;
+    const double dyaw = rng.Uniform(-1.0, 1.0) * scenario.jitter.yaw_rad;
+    o.p_WO.x() += dx;
+    o.p_WO.y() += dy;
+    o.yaw_rad += dyaw;
+  }
+  return objects;
+}
+
+Episode::Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed)
+    : scenario_(scenario) {
+  WorldConfig config = scenario.world;
+  config.objects = JitteredObjects(scenario, seed);
+  config.seed = seed;
+  world_ = std::make_unique<World>(config, robot);
+  if (scenario.plan.empty()) Finish(EpisodeStatus::kSucceeded);
+}
+
+Episode::~Episode() = default;
+
+void Episode::StartNextAction() {
+  const ActionCall& call = scenario_.plan[static_cast<std::size_t>(action_)];
+  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, call);
+  ActionRecord record;
+  record.action = ActionText(scenario_, call);
+  record.start_s = world_->time_s();
+  result_.actions.push_back(record);
+}
+
+ActionStatus Episode::Step() {
+  if (done()) return ActionStatus::kFailure;
+  if (!controller_) StartNextAction();
+  ActionStatus status = controller_->Tick();
+  // A finished action still lets this step run, so every Step() advances time.
+  world_->Step();
+  ActionRecord& record = result_.actions.back();
+  record.status = status;
+  record.end_s = world_->time_s();
+  if (!world_->health().valid) {
+    result_.invalid_reason = world_->health().reason;
+    Finish(EpisodeStatus::kInvalid);
+    return status;
+  }
+  if (status == ActionStatus::kFailure) {
+    record.reason = controller_->reason();
+    Finish(EpisodeStatus::kFailed);
+  } else if (status == ActionStatus::kSuccess) {
+    controller_.reset();
+    ++action_;
+    if (action_ == static_cast<int>(scenario_.plan.size())) Finish(EpisodeStatus::kSucceeded);
+  }
+  return status;
+}
+
+void Episode::Finish(EpisodeStatus status) {
+  result_.status = status;
+  result_.sim_time_s = world_->time_s();
+  result_.final_objects.clear();
+  for (int i = 0; i < world_->num_objects(); ++i) {
+    result_.final_objects.push_back({world_->object_spec(i).name, world_->X_WO(i)});
+  }
+}
+
+bool Episode::done() const { return result_.status != EpisodeStatus::kRunning; }
+int Episode::current_action() const { return action_; }
+World& Episode::world() { return *world_; }
+const World& Episode::world() const { return *world_; }
+const EpisodeResult& Episode::result() const { return result_; }
+
+EpisodeResult RunEpisode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed) {
+  Episode episode(scenario, robot, seed);
+  while (!episode.done()) episode.Step();
+  return episode.result();
+}
+
+}  // namespace faultline::sim

@@ -1,0 +1,345 @@
+#include "scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+
+#include "faultline/isolation/strict_yaml.h"
+
+namespace faultline::tools {
+namespace {
+
+using yaml::MapReader;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kHuge = 1e6;
+
+Eigen::Vector3f Color(MapReader& r, const std::string& key, const Eigen::Vector3f& fallback) {
+  if (!r.Has(key)) {
+    r.OptionalNode(key);
+    return fallback;
+  }
+  const std::vector<double> c = r.Doubles(key, 3);
+  for (double v : c) {
+    if (v < 0.0 || v > 1.0) r.Fail(key, "colour components must be in [0, 1]");
+  }
+  return Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+}
+
+sim::ObjectSpec ReadObject(MapReader r) {
+  sim::ObjectSpec o;
+  o.name = r.String("name");
+  if (o.name.empty()) r.Fail("name", "object name is empty");
+  const std::string shape = r.String("shape", "box");
+  if (shape == "box") {
+    o.shape = sim::ObjectShape::kBox;
+    const std::vector<double> s = r.Doubles("size", 3);
+    o.size_m = Eigen::Vector3d(s[0], s[1], s[2]);
+  } else if (shape == "cylinder") {
+    o.shape = sim::ObjectShape::kCylinder;
+    const std::vector<double> s = r.Doubles("size", 2);
+    o.size_m = Eigen::Vector3d(s[0], s[0], s[1]);
+  } else {
+    r.Fail("shape", "unknown shape '" + shape + "' (expected box or cylinder)");
+  }
+  if ((o.size_m.array() <= 0.0).any() || (o.size_m.array() > 10.0).any()) {
+    r.Fail("size", "sizes must be in (0, 10] m");
+  }
+  o.mass_kg = r.Double("mass");
+  // Bullet needs a positive mass for a dynamic body; heavier than 50 kg is no
+  // object this gripper could move and makes the mass ratio unstable.
+  if (!(o.mass_kg > 0.0 && o.mass_kg <= 50.0)) r.Fail("mass", "mass must be in (0, 50] kg");
+  o.rgb = Color(r, "color", o.rgb);
+  o.friction = r.DoubleIn("friction", 0.0, 10.0, o.friction);
+  const std::vector<double> pose = r.Doubles("pose", 4);
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(pose[static_cast<std::size_t>(k)]) > 100.0) r.Fail("pose", "position beyond 100 m");
+  }
+  o.p_WO = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  o.yaw_rad = pose[3];
+  r.Finish();
+  return o;
+}
+
+// Footprint corners of an upright object or table (cylinders as their bounding square).
+std::array<Eigen::Vector2d, 4> Footprint(const Eigen::Vector2d& c, const Eigen::Vector2d& size, double yaw) {
+  const Eigen::Rotation2Dd R(yaw);
+  std::array<Eigen::Vector2d, 4> out;
+  int k = 0;
+  for (double sx : {-0.5, 0.5}) {
+    for (double sy : {-0.5, 0.5}) out[static_cast<std::size_t>(k++)] = c + R * Eigen::Vector2d(sx * size.x(), sy * size.y());
+  }
+  return out;
+}
+
+// Separating-axis test of two rectangles, shrunk by a tolerance so touching faces pass.
+bool FootprintsOverlap(const std::array<Eigen::Vector2d, 4>& a, double yaw_a, const std::array<Eigen::Vector2d, 4>& b,
+                       double yaw_b, double tolerance_m) {
+  for (double yaw : {yaw_a, yaw_a + std::numbers::pi / 2.0, yaw_b, yaw_b + std::numbers::pi / 2.0}) {
+    const Eigen::Vector2d axis(std::cos(yaw), std::sin(yaw));
+    double a_lo = kHuge, a_hi = -kHuge, b_lo = kHuge, b_hi = -kHuge;
+    for (const auto& p : a) {
+      a_lo = std::min(a_lo, p.dot(axis));
+      a_hi = std::max(a_hi, p.dot(axis));
+    }
+    for (const auto& p : b) {
+      b_lo = std::min(b_lo, p.dot(axis));
+      b_hi = std::max(b_hi, p.dot(axis));
+    }
+    if (a_hi - tolerance_m <= b_lo || b_hi - tolerance_m <= a_lo) return false;
+  }
+  return true;
+}
+
+sim::ActionCall ParsePlanStep(const MapReader& r, const YAML::Node& node, const std::string& key,
+                              const sim::Scenario& s) {
+  const std::string text = yaml::AsString(node, r.file(), r.Path(key));
+  static const std::regex kCall(R"(^\s*([a-z-]+)\s*\(([^()]*)\)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, kCall)) {
+    r.FailAt(node, key,
+             "'" + text + "' is not an action call like pick-up(red_box)" +
+                 (text.find('(') != std::string::npos && text.find(')') == std::string::npos
+                      ? " (quote actions with several arguments inside [...])"
+                      : ""));
+  }
+  std::vector<std::string> args;
+  {
+    std::string rest = m[2].str();
+    std::size_t start = 0;
+    while (start <= rest.size()) {
+      const std::size_t comma = rest.find(',', start);
+      std::string arg = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      arg.erase(0, arg.find_first_not_of(" \t"));
+      arg.erase(arg.find_last_not_of(" \t") + 1);
+      args.push_back(arg);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  const std::string name = m[1].str();
+  struct Known {
+    const char* name;
+    sim::ActionType type;
+    std::size_t arity;
+  };
+  static const Known kKnown[] = {
+      {"move-to-obj", sim::ActionType::kMoveToObj, 1}, {"pick-up", sim::ActionType::kPickUp, 1},
+      {"move-to-loc", sim::ActionType::kMoveToLoc, 1}, {"put-down", sim::ActionType::kPutDown, 1},
+      {"stack", sim::ActionType::kStack, 2},           {"unstack", sim::ActionType::kUnstack, 2}};
+  const Known* known = nullptr;
+  for (const Known& k : kKnown) {
+    if (name == k.name) known = &k;
+  }
+  if (known == nullptr) {
+    r.FailAt(node, key,
+             "unknown action '" + name + "' (expected move-to-obj, pick-up, move-to-loc, put-down, stack, unstack)");
+  }
+  if (args.size() != known->arity) {
+    r.FailAt(node, key, name + " takes " + std::to_string(known->arity) + " argument(s), got " +
+                            std::to_string(args.size()));
+  }
+  sim::ActionCall call;
+  call.type = known->type;
+  if (call.type == sim::ActionType::kMoveToLoc) {
+    if (s.locations.count(args[0]) == 0) r.FailAt(node, key, "unknown location '" + args[0] + "'");
+    call.location = args[0];
+    return call;
+  }
+  for (const std::string& a : args) {
+    int index = -1;
+    for (std::size_t i = 0; i < s.world.objects.size(); ++i) {
+      if (s.world.objects[i].name == a) index = static_cast<int>(i);
+    }
+    if (index < 0) r.FailAt(node, key, "unknown object '" + a + "'");
+    call.objects.push_back(index);
+  }
+  if (call.objects.size() == 2 && call.objects[0] == call.objects[1]) {
+    r.FailAt(node, key, "an object cannot be stacked on itself");
+  }
+  return call;
+}
+
+void CheckPlacement(const MapReader& r, const YAML::Node& objects, const sim::Scenario& s) {
+  // Tolerance: 1 mm, well above the file's printed precision and below any real overlap.
+  constexpr double kTolerance_m = 1e-3;
+  const auto& obj = s.world.objects;
+  for (std::size_t i = 0; i < obj.size(); ++i) {
+    const std::string key = "objects[" + std::to_string(i) + "].pose";
+    const double bottom = obj[i].p_WO.z() - obj[i].size_m.z() / 2.0;
+    if (bottom < -kTolerance_m) r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' is below the floor");
+    const auto fi = Footprint(obj[i].p_WO.head<2>(), obj[i].size_m.head<2>(), obj[i].yaw_rad);
+    if (s.world.table) {
+      const sim::TableSpec& t = *s.world.table;
+      const auto ft = Footprint(t.center_xy_m, t.size_m.head<2>(), t.yaw_rad);
+      if (FootprintsOverlap(fi, obj[i].yaw_rad, ft, t.yaw_rad, kTolerance_m) && bottom < t.size_m.z() - kTolerance_m) {
+        r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' is inside the table");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const double lo_i = bottom, hi_i = obj[i].p_WO.z() + obj[i].size_m.z() / 2.0;
+      const double lo_j = obj[j].p_WO.z() - obj[j].size_m.z() / 2.0, hi_j = obj[j].p_WO.z() + obj[j].size_m.z() / 2.0;
+      if (hi_i - kTolerance_m <= lo_j || hi_j - kTolerance_m <= lo_i) continue;
+      const auto fj = Footprint(obj[j].p_WO.head<2>(), obj[j].size_m.head<2>(), obj[j].yaw_rad);
+      if (FootprintsOverlap(fi, obj[i].yaw_rad, fj, obj[j].yaw_rad, kTolerance_m)) {
+        r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' overlaps object '" + obj[j].name + "'");
+      }
+    }
+  }
+}
+
+sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+  MapReader r(root, file);
+  sim::Scenario s;
+  s.source = file;
+  s.name = r.String("name");
+  const int seed = r.Int("seed", 0);
+  if (seed < 0) r.Fail("seed", "seed must be >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+
+  MapReader robot = r.Map("robot");
+  const std::string urdf = robot.String("urdf");
+  s.world.robot.urdf_path = std::filesystem::path(urdf).is_absolute()
+                                ? urdf
+                                : (std::filesystem::path(base_dir) / urdf).lexically_normal().string();
+  if (!std::filesystem::is_regular_file(s.world.robot.urdf_path)) {
+    robot.Fail("urdf", "URDF file '" + s.world.robot.urdf_path + "' does not exist");
+  }
+  const std::vector<double> pose = robot.Doubles("pose", 3);
+  s.world.robot.initial_pose = {pose[0], pose[1], pose[2]};
+  robot.Finish();
+
+  if (r.Has("camera")) {
+    MapReader c = r.Map("camera");
+    sim::CameraParams& cam = s.world.camera;
+    cam.width = c.Int("width", cam.width);
+    cam.height = c.Int("height", cam.height);
+    if (cam.width < 16 || cam.width > 8192) c.Fail("width", "width must be in [16, 8192] pixels");
+    if (cam.height < 16 || cam.height > 8192) c.Fail("height", "height must be in [16, 8192] pixels");
+    cam.fov_deg = c.DoubleIn("fov_deg", 1.0, 170.0, cam.fov_deg);
+    cam.rate_hz = c.DoubleIn("rate_hz", 0.1, 240.0, cam.rate_hz);
+    cam.near_m = c.DoubleIn("near_m", 1e-3, 10.0, cam.near_m);
+    cam.far_m = c.DoubleIn("far_m", 0.1, 1000.0, cam.far_m);
+    if (cam.far_m <= cam.near_m) c.Fail("far_m", "far_m must exceed near_m");
+    c.Finish();
+  } else {
+    r.OptionalNode("camera");
+  }
+
+  const YAML::Node objects = r.Node("objects");
+  if (!objects.IsSequence() || objects.size() == 0) r.FailAt(objects, "objects", "expected a non-empty list of objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    sim::ObjectSpec o = ReadObject(MapReader(objects[i], file, "objects[" + std::to_string(i) + "]"));
+    for (const auto& other : s.world.objects) {
+      if (other.name == o.name) r.FailAt(objects[i], "objects[" + std::to_string(i) + "].name", "duplicate object name '" + o.name + "'");
+    }
+    s.world.objects.push_back(o);
+  }
+
+  if (r.Has("table")) {
+    MapReader t = r.Map("table");
+    sim::TableSpec table;
+    const std::vector<double> c = t.Doubles("center", 2);
+    table.center_xy_m = Eigen::Vector2d(c[0], c[1]);
+    table.yaw_rad = t.Double("yaw", 0.0);
+    if (t.Has("size")) {
+      const std::vector<double> size = t.Doubles("size", 3);
+      table.size_m = Eigen::Vector3d(size[0], size[1], size[2]);
+      if ((table.size_m.array() <= 0.0).any() || (table.size_m.array() > 10.0).any()) {
+        t.Fail("size", "sizes must be in (0, 10] m");
+      }
+    } else {
+      t.OptionalNode("size");
+    }
+    table.rgb = Color(t, "color", table.rgb);
+    table.friction = t.DoubleIn("friction", 0.0, 10.0, table.friction);
+    t.Finish();
+    s.world.table = table;
+  } else {
+    r.OptionalNode("table");
+  }
+
+  if (r.Has("locations")) {
+    MapReader l = r.Map("locations");
+    for (const std::string& key : l.Keys()) {
+      const std::vector<double> p = l.Doubles(key, 3);
+      s.locations[key] = {p[0], p[1], p[2]};
+    }
+    l.Finish();
+  } else {
+    r.OptionalNode("locations");
+  }
+
+  const YAML::Node plan = r.Node("plan");
+  if (!plan.IsSequence() || plan.size() == 0) r.FailAt(plan, "plan", "expected a non-empty list of actions");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    s.plan.push_back(ParsePlanStep(r, plan[i], "plan[" + std::to_string(i) + "]", s));
+  }
+
+  if (r.Has("jitter")) {
+    MapReader j = r.Map("jitter");
+    s.jitter.position_m = j.DoubleIn("position_m", 0.0, 0.2, 0.0);
+    s.jitter.yaw_rad = j.DoubleIn("yaw_deg", 0.0, 180.0, 0.0) * kDegToRad;
+    j.Finish();
+  } else {
+    r.OptionalNode("jitter");
+  }
+  if (r.Has("gripper")) {
+    MapReader g = r.Map("gripper");
+    sim::GripperParams& p = s.world.gripper;
+    p.grip_force_N = g.DoubleIn("grip_force_N", 0.0, 200.0, p.grip_force_N);
+    p.close_speed_mps = g.DoubleIn("close_speed_mps", 1e-3, 1.0, p.close_speed_mps);
+    p.open_force_N = g.DoubleIn("open_force_N", 0.1, 200.0, p.open_force_N);
+    p.pressure_noise_N = g.DoubleIn("pressure_noise_N", 0.0, 10.0, p.pressure_noise_N);
+    g.Finish();
+  } else {
+    r.OptionalNode("gripper");
+  }
+  if (r.Has("physics")) {
+    MapReader p = r.Map("physics");
+    sim::PhysicsParams& ph = s.world.physics;
+    ph.dt_s = p.DoubleIn("dt_s", 1e-4, 0.02, ph.dt_s);
+    ph.solver_iterations = p.Int("solver_iterations", ph.solver_iterations);
+    if (ph.solver_iterations < 1 || ph.solver_iterations > 1000) {
+      p.Fail("solver_iterations", "solver_iterations must be in [1, 1000]");
+    }
+    ph.gravity_W_mps2.z() = -p.DoubleIn("gravity_mps2", 0.0, 100.0, -ph.gravity_W_mps2.z());
+    ph.ground_friction = p.DoubleIn("ground_friction", 0.0, 10.0, ph.ground_friction);
+    ph.max_speed_mps = p.DoubleIn("max_speed_mps", 0.1, 1e4, ph.max_speed_mps);
+    p.Finish();
+  } else {
+    r.OptionalNode("physics");
+  }
+  if (r.Has("time_limits")) {
+    MapReader t = r.Map("time_limits");
+    s.time_limits.move_s = t.DoubleIn("move_s", 0.1, 3600.0, s.time_limits.move_s);
+    s.time_limits.manipulate_s = t.DoubleIn("manipulate_s", 0.1, 3600.0, s.time_limits.manipulate_s);
+    t.Finish();
+  } else {
+    r.OptionalNode("time_limits");
+  }
+  if (auto faults = r.OptionalNode("faults")) {
+    if (!faults->IsSequence()) r.FailAt(*faults, "faults", "expected a list");
+    if (faults->size() > 0) {
+      r.FailAt(*faults, "faults", "fault injection is not implemented in this version; remove the faults");
+    }
+  }
+  r.Finish();
+  CheckPlacement(r, objects, s);
+  return s;
+}
+
+}  // namespace
+
+sim::Scenario LoadScenario(const std::string& path) {
+  const YAML::Node root = yaml::LoadFile(path);
+  return Read(root, path, std::filesystem::absolute(path).parent_path().string());
+}
+
+sim::Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
+                                     const std::string& base_dir) {
+  return Read(yaml::LoadString(text, source_name), source_name, base_dir);
+}
+
+}  // namespace faultline::tools
