@@ -4,6 +4,9 @@ target_sources(faultline_tools PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/sim_commands.cc
   ${CMAKE_CURRENT_LIST_DIR}/src/run_command.cc
   ${CMAKE_CURRENT_LIST_DIR}/src/scenario_loader.cc)
+# `render` (senses work): the camera's images, written through perception's PNG writers.
+target_sources(faultline_tools PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/render_command.cc)
+target_link_libraries(faultline_tools PUBLIC faultline::perception)
 target_link_libraries(faultline_tools PUBLIC faultline::sim faultline::robots faultline::isolation_yaml)
 target_compile_definitions(faultline_tools PUBLIC FAULTLINE_WITH_SIM)
 

@@ -1,11 +1,13 @@
 // The simulator's commands; compiled only with FAULTLINE_BUILD_SIM.
 #include "commands.h"
+#include "render_command.h"
 #include "run_command.h"
 
 namespace faultline::tools {
 
 void AddSimCommands(CLI::App& app) {
   AddRunCommand(app);
+  AddRenderCommand(app);
 }
 
 }  // namespace faultline::tools

@@ -1,0 +1,173 @@
+#pragma once
+/// @file
+/// Perception: one RGB-D frame plus the gripper's pad forces in, one tick of symbolic
+/// predicates (isolation::Observation) out. Knows nothing of the simulator: the same code
+/// runs on a real camera's frames.
+///
+/// Pipeline per tick: depth -> point cloud in the robot's believed world frame; removal of
+/// the horizontal support planes (ground, table) by RANSAC; colour-aware Euclidean
+/// clustering of what remains into segments; template matching of each segment's image
+/// region against the object templates (scored together with the segment's height against
+/// the object model) -> object(o) detections; unmatched segments stay segment(s); then
+/// clear(o), onground(o), handempty and holding(o).
+///
+/// Camera frame C (OpenCV convention): +Z optical axis forward, +X right, +Y down; pixel
+/// (u, v) = (column, row), row 0 at the top, integer coordinates at pixel centres.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "faultline/isolation/observation.h"
+
+namespace faultline::perception {
+
+/// Pinhole intrinsics in pixels, no distortion.
+struct Intrinsics {
+  double fx = 0.0;
+  double fy = 0.0;
+  double cx = 0.0;
+  double cy = 0.0;
+};
+
+/// One RGB-D image as a sensor driver would deliver it.
+struct RgbdFrame {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb8;  ///< 8-bit RGB, row-major, top row first (3*w*h bytes)
+  std::vector<float> depth_m;      ///< camera Z per pixel [m]; 0 = no return (w*h values)
+  Intrinsics intrinsics;
+  /// Camera C in the robot base frame R (from the robot's own kinematics). Perception
+  /// places the cloud in the world through the *believed* base pose, X_WR_believed * X_RC.
+  Eigen::Isometry3d X_RC = Eigen::Isometry3d::Identity();
+  double time_s = 0.0;  ///< capture time, copied into the Observation
+};
+
+/// An object's appearance as seen by the camera: a tight crop around the object with a
+/// mask of the object's pixels.
+struct ObjectTemplate {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb8;  ///< 3*w*h bytes, as RgbdFrame::rgb8
+  std::vector<std::uint8_t> mask;  ///< w*h bytes, non-zero on the object
+};
+
+/// Builds a template from a frame that shows the object alone in front of nothing (depth 0
+/// everywhere else): crop to the pixels with a depth return. Throws std::invalid_argument if
+/// the frame is malformed or shows nothing.
+ObjectTemplate TemplateFromFrame(const RgbdFrame& frame);
+
+enum class ObjectShape { kBox, kCylinder, kSphere };
+
+/// What perception knows about a scenario object.
+struct ObjectModel {
+  std::string name;
+  ObjectShape shape = ObjectShape::kBox;
+  /// kBox: full side lengths; kCylinder: (radius, radius, length) upright; kSphere: (radius,
+  /// -, -). [m]
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  ObjectTemplate appearance;
+};
+
+/// Gripper pressure sensors: normal force on each finger pad.
+struct PadForces {
+  double left_N = 0.0;
+  double right_N = 0.0;
+  /// The object the last grasp was commanded on: pressure says *that* something is held,
+  /// the grasp command says *what* (as on the paper's robot).
+  int grasp_object = isolation::kNoObject;
+};
+
+/// Tuning of the pipeline; the defaults suit a VGA structured-light camera 0.5-2.5 m from
+/// tabletop-sized objects.
+struct PerceptionParams {
+  int pixel_stride = 2;              ///< use every n-th pixel in u and v
+  double max_range_m = 3.5;          ///< ignore returns beyond (noise grows as z^2)
+  /// Expected axial depth noise of the sensor, sigma(z) = sigma_0 + quad * z^2 (its data
+  /// sheet; a Kinect-class default). Widens the plane and top-face bands by 3 and 2 sigma so
+  /// noisy ground does not leak into segments; set both to 0 for an ideal sensor.
+  double depth_sigma_0_m = 0.0005;
+  double depth_sigma_quad_per_m = 0.0019;
+  double plane_distance_m = 0.012;   ///< RANSAC inlier band of a support plane
+  double plane_max_tilt_deg = 5.0;   ///< support planes are horizontal within this
+  int plane_iterations = 200;        ///< RANSAC iterations per plane
+  int ransac_sample_points = 4000;   ///< RANSAC runs on an even subsample of this size
+  double min_plane_fraction = 0.03;  ///< a support plane holds at least this cloud fraction
+  int max_planes = 2;                ///< ground and one table
+  double cluster_tolerance_m = 0.015;  ///< neighbour distance within one segment
+  double chroma_tolerance = 0.08;    ///< max chromaticity difference within one segment
+  int min_segment_points = 25;       ///< smaller clusters are noise
+  double top_band_m = 0.006;         ///< top-face band used for a segment's xy centre
+  double height_sigma_m = 0.02;      ///< tolerance of the height check against a model
+  double min_match_score = 0.75;     ///< detection threshold on the combined score
+  double contact_force_N = 0.5;      ///< a pad touching something reads at least this
+};
+
+/// A point of the segmented cloud, for debugging output.
+struct LabelledPoint {
+  Eigen::Vector3f p_W = Eigen::Vector3f::Zero();  ///< believed world frame [m]
+  std::uint8_t r = 0, g = 0, b = 0;
+  /// kPlaneLabel for support-plane points, kNoiseLabel for points in too small clusters,
+  /// else the segment index (detections first, in Observation::objects order, then
+  /// Observation::segments).
+  int label = 0;
+};
+inline constexpr int kPlaneLabel = -1;
+inline constexpr int kNoiseLabel = -2;
+
+/// Everything behind one Observation, for debugging output.
+struct PerceptionDebug {
+  std::vector<LabelledPoint> cloud;
+  std::vector<double> plane_heights_m;  ///< removed support planes, lowest first
+};
+
+/// Writes `debug.cloud` as a binary PCD file of PointXYZRGBL points (labels as unsigned:
+/// planes and noise become 2^32-1 and 2^32-2). Throws std::runtime_error naming `path` if
+/// it cannot be written.
+void SavePcd(const std::string& path, const PerceptionDebug& debug);
+
+/// Writes the frame's colour as an 8-bit RGB PNG. Throws std::invalid_argument on a
+/// malformed frame, std::runtime_error naming `path` if it cannot be written.
+void SaveRgbPng(const std::string& path, const RgbdFrame& frame);
+
+/// Writes the frame's depth as a 16-bit grey PNG in millimetres, rounded; 0 = no reading
+/// (also depths beyond 65.535 m, which a 16-bit millimetre image cannot hold). Errors as
+/// SaveRgbPng.
+void SaveDepthPngMm(const std::string& path, const RgbdFrame& frame);
+
+/// The perception pipeline for one scenario's objects (immutable once built).
+class Perception {
+ public:
+  /// Validates the models (finite positive sizes, non-empty well-formed templates) and the
+  /// params; throws std::invalid_argument naming the bad object or field. Switches OpenCV to
+  /// single-threaded operation (a process-wide setting): perception stays deterministic
+  /// and takes one core per worker.
+  Perception(std::vector<ObjectModel> models, const PerceptionParams& params = {});
+  ~Perception();
+  Perception(const Perception&) = delete;
+  Perception& operator=(const Perception&) = delete;
+
+  /// One tick. `X_WR_believed` is where the robot believes its base is; positions in the
+  /// result are in that believed world frame. `seed` seeds RANSAC (derive it from the
+  /// episode seed and tick). `debug`, if given, receives the segmented cloud. Throws
+  /// std::invalid_argument on a malformed frame (sizes, intrinsics); an empty scene is an
+  /// Observation without objects or segments.
+  isolation::Observation Perceive(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_believed,
+                                  const PadForces& pads, std::uint64_t seed,
+                                  PerceptionDebug* debug = nullptr) const;
+
+  const std::vector<ObjectModel>& models() const { return models_; }
+  const PerceptionParams& params() const { return params_; }
+
+ private:
+  struct Templates;  // OpenCV images of the models, prepared once
+  std::vector<ObjectModel> models_;
+  PerceptionParams params_;
+  std::unique_ptr<Templates> templates_;
+};
+
+}  // namespace faultline::perception

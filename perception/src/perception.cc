@@ -1,0 +1,524 @@
+#include "faultline/perception/perception.h"
+
+#include "frame_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
+#include <pcl/segmentation/conditional_euclidean_clustering.h>
+
+namespace faultline::perception {
+
+namespace {
+
+using Point = pcl::PointXYZRGB;
+using Cloud = pcl::PointCloud<Point>;
+
+// PCL's sample-consensus models seed their generator with a fixed 12345 (or the wall clock)
+// and offer no setter; the generator is protected, so a thin subclass reseeds it per tick.
+class SeededHorizontalPlane : public pcl::SampleConsensusModelPerpendicularPlane<Point> {
+ public:
+  SeededHorizontalPlane(const Cloud::ConstPtr& cloud, unsigned seed)
+      : pcl::SampleConsensusModelPerpendicularPlane<Point>(cloud) {
+    rng_alg_.seed(seed);
+  }
+};
+
+void Check(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+}  // namespace
+
+namespace internal {
+
+void ValidateFrame(const RgbdFrame& f) {
+  const auto pixels = static_cast<std::size_t>(std::max(f.width, 0)) * std::max(f.height, 0);
+  std::ostringstream size;
+  size << f.width << "x" << f.height;
+  Check(f.width > 0 && f.height > 0, "perception: frame size must be positive, got " + size.str());
+  Check(f.rgb8.size() == 3 * pixels, "perception: a " + size.str() + " frame needs " +
+                                         std::to_string(3 * pixels) + " rgb8 bytes, got " +
+                                         std::to_string(f.rgb8.size()));
+  Check(f.depth_m.size() == pixels, "perception: a " + size.str() + " frame needs " +
+                                        std::to_string(pixels) + " depth values, got " +
+                                        std::to_string(f.depth_m.size()));
+  const auto& k = f.intrinsics;
+  std::ostringstream ks;
+  ks << "fx=" << k.fx << " fy=" << k.fy << " cx=" << k.cx << " cy=" << k.cy;
+  Check(std::isfinite(k.fx) && std::isfinite(k.fy) && k.fx > 0.0 && k.fy > 0.0 &&
+            std::isfinite(k.cx) && std::isfinite(k.cy),
+        "perception: intrinsics need finite fx, fy > 0 and finite cx, cy, got " + ks.str());
+  Check(f.X_RC.matrix().allFinite(), "perception: X_RC is not finite");
+}
+
+}  // namespace internal
+
+namespace {
+
+using internal::ValidateFrame;
+
+void ValidateTemplate(const ObjectTemplate& t, const std::string& name) {
+  const auto pixels = static_cast<std::size_t>(std::max(t.width, 0)) * std::max(t.height, 0);
+  Check(t.width > 0 && t.height > 0 && t.rgb8.size() == 3 * pixels && t.mask.size() == pixels,
+        "perception: object '" + name + "': template must be non-empty with 3*w*h rgb8 and "
+        "w*h mask bytes, got " + std::to_string(t.width) + "x" + std::to_string(t.height) +
+        " with " + std::to_string(t.rgb8.size()) + " and " + std::to_string(t.mask.size()));
+  Check(std::any_of(t.mask.begin(), t.mask.end(), [](std::uint8_t m) { return m != 0; }),
+        "perception: object '" + name + "': template mask is empty");
+}
+
+double ModelHeight(const ObjectModel& m) {
+  return m.shape == ObjectShape::kSphere ? 2.0 * m.size_m.x() : m.size_m.z();
+}
+
+// Colour up to brightness: a matte object under white light keeps its chromaticity on
+// faces lit differently, so segments split where objects of different colour touch.
+Eigen::Vector2f Chroma(const Point& p) {
+  const float sum = static_cast<float>(p.r) + p.g + p.b + 1.f;  // +1: black is defined
+  return {p.r / sum, p.g / sum};
+}
+
+// One cluster of non-plane points and what was measured on it.
+struct Segment {
+  std::vector<int> points;  // indices into the cloud
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();
+  double top_z = 0.0;
+  double support_z = 0.0;
+  bool on_plane = false;
+  int model = isolation::kNoObject;  // the matched object, if any
+  double score = 0.0;
+};
+
+// Scratch memory of one Perceive() call.
+struct Workspace {
+  std::shared_ptr<Cloud> cloud = std::make_shared<Cloud>();
+  std::vector<int> pixel_of;
+  std::vector<float> sigma_of;
+  std::vector<char> removed;
+  pcl::Indices remaining;
+  std::shared_ptr<Cloud> sample_cloud = std::make_shared<Cloud>();
+  std::vector<char> footprint;
+  std::shared_ptr<pcl::Indices> object_indices = std::make_shared<pcl::Indices>();
+  std::vector<float> zs;
+};
+
+}  // namespace
+
+struct Perception::Templates {
+  std::vector<cv::Mat> rgb;   // CV_8UC3 per model
+  std::vector<cv::Mat> mask;  // CV_8UC1 per model
+};
+
+ObjectTemplate TemplateFromFrame(const RgbdFrame& frame) {
+  ValidateFrame(frame);
+  int u0 = frame.width, v0 = frame.height, u1 = -1, v1 = -1;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      if (frame.depth_m[static_cast<std::size_t>(v) * frame.width + u] > 0.f) {
+        u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+      }
+    }
+  }
+  Check(u1 >= 0, "perception: template frame shows nothing (no depth return)");
+  ObjectTemplate t;
+  t.width = u1 - u0 + 1;
+  t.height = v1 - v0 + 1;
+  t.rgb8.resize(3 * static_cast<std::size_t>(t.width) * t.height);
+  t.mask.resize(static_cast<std::size_t>(t.width) * t.height);
+  for (int v = 0; v < t.height; ++v) {
+    for (int u = 0; u < t.width; ++u) {
+      const std::size_t src = static_cast<std::size_t>(v + v0) * frame.width + (u + u0);
+      const std::size_t dst = static_cast<std::size_t>(v) * t.width + u;
+      for (int c = 0; c < 3; ++c) t.rgb8[3 * dst + c] = frame.rgb8[3 * src + c];
+      t.mask[dst] = frame.depth_m[src] > 0.f ? 255 : 0;
+    }
+  }
+  return t;
+}
+
+Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& params)
+    : models_(std::move(models)), params_(params), templates_(std::make_unique<Templates>()) {
+  const auto& p = params_;
+  Check(p.pixel_stride >= 1, "perception: pixel_stride must be >= 1");
+  Check(p.max_range_m > 0.0 && p.plane_distance_m > 0.0 && p.cluster_tolerance_m > 0.0 &&
+            p.top_band_m > 0.0 && p.height_sigma_m > 0.0,
+        "perception: distances (max_range_m, plane_distance_m, cluster_tolerance_m, "
+        "top_band_m, height_sigma_m) must be positive");
+  Check(p.plane_max_tilt_deg >= 0.0 && p.plane_max_tilt_deg < 90.0,
+        "perception: plane_max_tilt_deg must be in [0, 90)");
+  Check(p.plane_iterations >= 1 && p.ransac_sample_points >= 3 && p.max_planes >= 0 &&
+            p.min_segment_points >= 1,
+        "perception: plane_iterations, ransac_sample_points (>= 3), min_segment_points must "
+        "be positive and max_planes >= 0");
+  Check(p.min_plane_fraction > 0.0 && p.min_plane_fraction <= 1.0 && p.chroma_tolerance > 0.0 &&
+            p.min_match_score >= 0.0 && p.min_match_score <= 1.0 && p.contact_force_N >= 0.0,
+        "perception: min_plane_fraction in (0, 1], chroma_tolerance > 0, min_match_score in "
+        "[0, 1], contact_force_N >= 0");
+  for (const ObjectModel& m : models_) {
+    std::ostringstream size;
+    size << m.size_m.transpose();
+    Check(m.size_m.allFinite() && ModelHeight(m) > 0.0 && m.size_m.x() > 0.0,
+          "perception: object '" + m.name + "': size_m must be finite and positive, got [" +
+              size.str() + "]");
+    ValidateTemplate(m.appearance, m.name);
+    const auto& t = m.appearance;
+    templates_->rgb.push_back(
+        cv::Mat(t.height, t.width, CV_8UC3, const_cast<std::uint8_t*>(t.rgb8.data())).clone());
+    templates_->mask.push_back(
+        cv::Mat(t.height, t.width, CV_8UC1, const_cast<std::uint8_t*>(t.mask.data())).clone());
+  }
+  // OpenCV's parallel_for would spread resize and matchTemplate over all cores; campaign
+  // workers own one core each, and serial runs are reproducible.
+  cv::setNumThreads(0);
+}
+
+Perception::~Perception() = default;
+
+isolation::Observation Perception::Perceive(const RgbdFrame& frame,
+                                            const Eigen::Isometry3d& X_WR_believed,
+                                            const PadForces& pads, std::uint64_t seed,
+                                            PerceptionDebug* debug) const {
+  ValidateFrame(frame);
+  const auto& p = params_;
+  const int w = frame.width;
+  const int h = frame.height;
+  const auto& k = frame.intrinsics;
+  const Eigen::Isometry3f X_WC = (X_WR_believed * frame.X_RC).cast<float>();
+
+  // 1. Depth -> cloud in the believed world frame, remembering each point's pixel.
+  // Per-thread buffers reused tick after tick: a VGA cloud is megabytes, and fresh
+  // allocations of that size come from mmap, whose page faults cost more than the maths.
+  thread_local Workspace ws;
+  const auto& cloud = ws.cloud;
+  auto& pixel_of = ws.pixel_of;  // v * w + u
+  auto& sigma_of = ws.sigma_of;  // expected depth noise of the point [m]
+  cloud->clear();
+  pixel_of.clear();
+  sigma_of.clear();
+  const int s = p.pixel_stride;
+  cloud->reserve(static_cast<std::size_t>(w / s + 1) * (h / s + 1));
+  for (int v = 0; v < h; v += s) {
+    for (int u = 0; u < w; u += s) {
+      const int idx = v * w + u;
+      const float z = frame.depth_m[idx];
+      if (!(z > 0.f) || z > p.max_range_m) continue;  // also drops NaN
+      const Eigen::Vector3f p_C(static_cast<float>((u - k.cx) / k.fx) * z,
+                                static_cast<float>((v - k.cy) / k.fy) * z, z);
+      const Eigen::Vector3f p_W = X_WC * p_C;
+      Point pt;
+      pt.x = p_W.x(), pt.y = p_W.y(), pt.z = p_W.z();
+      pt.r = frame.rgb8[3 * idx], pt.g = frame.rgb8[3 * idx + 1], pt.b = frame.rgb8[3 * idx + 2];
+      cloud->push_back(pt);
+      pixel_of.push_back(idx);
+      sigma_of.push_back(static_cast<float>(p.depth_sigma_0_m + p.depth_sigma_quad_per_m * z * z));
+    }
+  }
+  const int n_points = static_cast<int>(cloud->size());
+
+  // 2. Support planes. RANSAC on an even subsample (its cost is iterations x points), then
+  // the plane's inliers are taken from the whole cloud.
+  auto& removed = ws.removed;
+  removed.assign(n_points, 0);
+  std::vector<double> plane_heights;
+  std::vector<std::vector<int>> plane_inliers;
+  for (int plane = 0; plane < p.max_planes; ++plane) {
+    auto& remaining = ws.remaining;
+    remaining.clear();
+    for (int i = 0; i < n_points; ++i) {
+      if (!removed[i]) remaining.push_back(i);
+    }
+    const auto min_inliers = static_cast<std::size_t>(p.min_plane_fraction * n_points);
+    if (remaining.size() < std::max<std::size_t>(min_inliers, 3)) break;
+    // The model gets a cloud of its own: given the full cloud it would first index all of it.
+    const auto& sample = ws.sample_cloud;
+    sample->clear();
+    const std::size_t step =
+        std::max<std::size_t>(1, remaining.size() / static_cast<std::size_t>(p.ransac_sample_points));
+    for (std::size_t i = 0; i < remaining.size(); i += step) sample->push_back((*cloud)[remaining[i]]);
+    auto model = std::make_shared<SeededHorizontalPlane>(
+        sample, static_cast<unsigned>(seed ^ (seed >> 32)) + static_cast<unsigned>(plane));
+    model->setAxis(Eigen::Vector3f::UnitZ());
+    model->setEpsAngle(p.plane_max_tilt_deg * std::numbers::pi / 180.0);
+    pcl::RandomSampleConsensus<Point> ransac(model, p.plane_distance_m);
+    ransac.setMaxIterations(p.plane_iterations);
+    ransac.setNumberOfThreads(-1);  // serial: deterministic, one core per worker
+    if (!ransac.computeModel()) break;
+    Eigen::VectorXf coeffs;
+    ransac.getModelCoefficients(coeffs);
+    if (coeffs.size() != 4 || std::abs(coeffs[2]) < 1e-6f) break;
+    // Least-squares height from the inliers of the whole cloud: the plane is horizontal by
+    // construction, so its height is the mean inlier z.
+    std::vector<int> inliers;
+    double z_sum = 0.0;
+    for (const int i : remaining) {
+      const Point& q = (*cloud)[i];
+      const float dist = coeffs[0] * q.x + coeffs[1] * q.y + coeffs[2] * q.z + coeffs[3];
+      if (std::abs(dist / coeffs.head<3>().norm()) < p.plane_distance_m + 2.0f * sigma_of[i]) {
+        inliers.push_back(i);
+        z_sum += q.z;
+      }
+    }
+    if (inliers.size() < std::max<std::size_t>(min_inliers, 3)) break;
+    for (const int i : inliers) removed[i] = 1;
+    plane_heights.push_back(z_sum / static_cast<double>(inliers.size()));
+    plane_inliers.push_back(std::move(inliers));
+  }
+  // A raised support (table) has a body below its top: points under the top's footprint
+  // belong to the support, not to segments. The footprint is the top's inliers on a grid of
+  // kCell_m, grown by one cell for the rim.
+  const double ground_z = plane_heights.empty()
+                              ? 0.0
+                              : *std::min_element(plane_heights.begin(), plane_heights.end());
+  constexpr double kCell_m = 0.02;
+  for (std::size_t pi = 0; pi < plane_heights.size(); ++pi) {
+    if (plane_heights[pi] == ground_z) continue;
+    Eigen::Array2i lo_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::max());
+    Eigen::Array2i hi_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::min());
+    auto cell_of = [](const Point& q) {
+      return Eigen::Array2i(static_cast<int>(std::floor(q.x / kCell_m)),
+                            static_cast<int>(std::floor(q.y / kCell_m)));
+    };
+    for (const int i : plane_inliers[pi]) {
+      lo_cell = lo_cell.min(cell_of((*cloud)[i]));
+      hi_cell = hi_cell.max(cell_of((*cloud)[i]));
+    }
+    lo_cell -= 1;  // the rim
+    hi_cell += 1;
+    const Eigen::Array2i dims = hi_cell - lo_cell + 1;
+    auto& footprint = ws.footprint;
+    footprint.assign(static_cast<std::size_t>(dims.x()) * dims.y(), 0);
+    for (const int i : plane_inliers[pi]) {
+      const Eigen::Array2i c = cell_of((*cloud)[i]) - lo_cell;
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          footprint[static_cast<std::size_t>(c.x() + dx) * dims.y() + (c.y() + dy)] = 1;
+        }
+      }
+    }
+    for (int i = 0; i < n_points; ++i) {
+      const Point& q = (*cloud)[i];
+      if (removed[i] || q.z >= plane_heights[pi]) continue;
+      const Eigen::Array2i c = cell_of(q) - lo_cell;
+      if ((c >= 0).all() && (c < dims).all() &&
+          footprint[static_cast<std::size_t>(c.x()) * dims.y() + c.y()] != 0) {
+        removed[i] = 1;
+      }
+    }
+  }
+  std::sort(plane_heights.begin(), plane_heights.end());
+
+  // 3. Colour-aware Euclidean clustering of the rest.
+  const auto& object_indices = ws.object_indices;
+  object_indices->clear();
+  for (int i = 0; i < n_points; ++i) {
+    if (!removed[i]) object_indices->push_back(i);
+  }
+  std::vector<Segment> segments;
+  if (!object_indices->empty()) {
+    pcl::ConditionalEuclideanClustering<Point> clustering;
+    clustering.setInputCloud(cloud);
+    clustering.setIndices(object_indices);
+    clustering.setClusterTolerance(static_cast<float>(p.cluster_tolerance_m));
+    clustering.setMinClusterSize(p.min_segment_points);
+    clustering.setMaxClusterSize(n_points);
+    const float chroma_tol = static_cast<float>(p.chroma_tolerance);
+    clustering.setConditionFunction([chroma_tol](const Point& a, const Point& b, float) {
+      return (Chroma(a) - Chroma(b)).norm() < chroma_tol;
+    });
+    pcl::IndicesClusters clusters;
+    clustering.segment(clusters);
+    for (const auto& c : clusters) {
+      Segment seg;
+      seg.points.assign(c.indices.begin(), c.indices.end());
+      segments.push_back(std::move(seg));
+    }
+  }
+
+  // 4. Geometry of each segment. The camera sees the front and top of an object, so the
+  // mean of its points lies towards the camera; the top face is seen whole from above, so
+  // its points give the centre in x, y, and the support below the object gives the bottom.
+  for (Segment& seg : segments) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+    for (const int i : seg.points) {
+      const Eigen::Vector3d q = (*cloud)[i].getVector3fMap().cast<double>();
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    // The top: the 90th percentile of z rather than the maximum, which noise inflates; the
+    // band below it is widened by the expected noise so it still holds the top face.
+    auto& zs = ws.zs;
+    zs.clear();
+    double sigma = 0.0;
+    for (const int i : seg.points) zs.push_back((*cloud)[i].z), sigma += sigma_of[i];
+    sigma /= static_cast<double>(seg.points.size());
+    const auto nth =
+        zs.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(zs.size() - 1));
+    std::nth_element(zs.begin(), nth, zs.end());
+    const double band = p.top_band_m + 2.0 * sigma;
+    Eigen::Vector3d top_sum = Eigen::Vector3d::Zero();
+    int n_top = 0;
+    for (const int i : seg.points) {
+      const Point& q = (*cloud)[i];
+      if (q.z >= *nth - band) top_sum += q.getVector3fMap().cast<double>(), ++n_top;
+    }
+    const Eigen::Vector2d xy = top_sum.head<2>() / n_top;
+    seg.top_z = top_sum.z() / n_top;
+    // The bottom: 2nd percentile, robust to the odd noisy point below the object.
+    const auto low =
+        zs.begin() + static_cast<std::ptrdiff_t>(0.02 * static_cast<double>(zs.size() - 1));
+    std::nth_element(zs.begin(), low, zs.end());
+    const double bottom_z = *low;
+    // Resting on a removed plane if its lowest points reach down to that plane's band (the
+    // band itself went with the plane), else on whatever its lowest points touch.
+    seg.support_z = bottom_z;
+    const double plane_band = p.plane_distance_m + 2.0 * sigma;
+    for (const double z_plane : plane_heights) {
+      if (bottom_z >= z_plane - plane_band && bottom_z <= z_plane + plane_band + p.plane_distance_m) {
+        seg.support_z = z_plane;
+        seg.on_plane = true;
+      }
+    }
+    seg.p_W = Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (seg.top_z + seg.support_z));
+    seg.extent_m = Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), seg.top_z - seg.support_z);
+  }
+
+  // 5. Detection: template matching of each segment's image region (normalised
+  // cross-correlation over the pixels both the segment and the template cover), times a
+  // Gaussian agreement of the segment's height with the model's.
+  struct Candidate {
+    double score;
+    int segment;
+    int model;
+  };
+  std::vector<Candidate> candidates;
+  const cv::Mat image(h, w, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb8.data()));
+  for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
+    const Segment& seg = segments[si];
+    int u0 = w, v0 = h, u1 = 0, v1 = 0;
+    for (const int i : seg.points) {
+      const int u = pixel_of[i] % w, v = pixel_of[i] / w;
+      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
+    }
+    // Each cloud point stands for an s x s block of pixels.
+    u1 = std::min(w - 1, u1 + s - 1);
+    v1 = std::min(h - 1, v1 + s - 1);
+    const cv::Rect roi(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+    cv::Mat seg_mask = cv::Mat::zeros(roi.size(), CV_8UC1);
+    for (const int i : seg.points) {
+      const int u = pixel_of[i] % w - u0, v = pixel_of[i] / w - v0;
+      seg_mask(cv::Rect(u, v, std::min(s, roi.width - u), std::min(s, roi.height - v))) = 255;
+    }
+    const cv::Mat crop = image(roi);
+    for (int mi = 0; mi < static_cast<int>(models_.size()); ++mi) {
+      const double dh = (seg.extent_m.z() - ModelHeight(models_[mi])) / p.height_sigma_m;
+      const double geometry = std::exp(-0.5 * dh * dh);
+      if (geometry < p.min_match_score) continue;  // appearance <= 1 cannot lift it
+      cv::Mat templ, templ_mask;
+      cv::resize(templates_->rgb[mi], templ, roi.size(), 0, 0, cv::INTER_AREA);
+      cv::resize(templates_->mask[mi], templ_mask, roi.size(), 0, 0, cv::INTER_NEAREST);
+      cv::Mat both;
+      cv::bitwise_and(seg_mask, templ_mask, both);
+      // Too little overlap and the correlation says nothing about the object's shape.
+      if (cv::countNonZero(both) < 0.5 * cv::countNonZero(seg_mask)) continue;
+      cv::Mat mask3;
+      cv::merge(std::vector<cv::Mat>{both, both, both}, mask3);
+      cv::Mat result;
+      cv::matchTemplate(crop, templ, result, cv::TM_CCORR_NORMED, mask3);
+      const double appearance = std::clamp(static_cast<double>(result.at<float>(0, 0)), 0.0, 1.0);
+      const double score = appearance * geometry;
+      if (score >= p.min_match_score) candidates.push_back({score, si, mi});
+    }
+  }
+  // Each object is in one place and each segment is one object: best scores first.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.score != b.score ? a.score > b.score
+                              : (a.segment != b.segment ? a.segment < b.segment : a.model < b.model);
+  });
+  std::vector<char> model_taken(models_.size(), 0);
+  for (const Candidate& c : candidates) {
+    Segment& seg = segments[c.segment];
+    if (seg.model != isolation::kNoObject || model_taken[c.model]) continue;
+    seg.model = c.model;
+    seg.score = c.score;
+    model_taken[c.model] = 1;
+  }
+
+  // 6. Predicates.
+  isolation::Observation obs;
+  obs.time_s = frame.time_s;
+  std::vector<int> label_of_segment(segments.size());
+  auto covered_by_other = [&](int si) {
+    // clear(o) fails when another segment rests on top of o: its bottom is near o's top and
+    // its centre lies within o's footprint.
+    const Segment& a = segments[si];
+    // The reach: half the footprint seen, plus the offset of a top-band centre when the
+    // top is hidden (then only the front faces' upper rim is seen, up to half a side away).
+    const double reach = std::max(a.extent_m.x(), a.extent_m.y());
+    for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
+      const Segment& b = segments[j];
+      if (j == si) continue;
+      const bool above = b.support_z >= a.top_z - 2.0 * p.plane_distance_m && b.top_z > a.top_z;
+      if (above && (b.p_W.head<2>() - a.p_W.head<2>()).norm() <= reach) return true;
+    }
+    return false;
+  };
+  for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
+    const Segment& seg = segments[si];
+    if (seg.model == isolation::kNoObject) continue;
+    isolation::ObjectPercept o;
+    o.object = seg.model;
+    // The model's height is better than the measured top, which the noise spreads.
+    o.p_W = Eigen::Vector3d(seg.p_W.x(), seg.p_W.y(),
+                            seg.support_z + 0.5 * ModelHeight(models_[seg.model]));
+    o.score = seg.score;
+    o.clear = !covered_by_other(si);
+    o.onground = seg.on_plane;
+    label_of_segment[si] = static_cast<int>(obs.objects.size());
+    obs.objects.push_back(o);
+  }
+  for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
+    const Segment& seg = segments[si];
+    if (seg.model != isolation::kNoObject) continue;
+    isolation::SegmentPercept sp;
+    sp.p_W = seg.p_W;
+    sp.extent_m = seg.extent_m;
+    sp.num_points = static_cast<int>(seg.points.size());
+    label_of_segment[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
+    obs.segments.push_back(sp);
+  }
+  obs.grip_force_N = pads.left_N + pads.right_N;
+  obs.handempty = !(pads.left_N >= p.contact_force_N && pads.right_N >= p.contact_force_N);
+  obs.holding = obs.handempty ? isolation::kNoObject : pads.grasp_object;
+
+  if (debug != nullptr) {
+    debug->plane_heights_m = plane_heights;
+    debug->cloud.resize(n_points);
+    std::vector<int> label(n_points, kNoiseLabel);
+    for (int i = 0; i < n_points; ++i) {
+      if (removed[i]) label[i] = kPlaneLabel;
+    }
+    for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
+      for (const int i : segments[si].points) label[i] = label_of_segment[si];
+    }
+    for (int i = 0; i < n_points; ++i) {
+      const Point& q = (*cloud)[i];
+      debug->cloud[i] = {q.getVector3fMap(), q.r, q.g, q.b, label[i]};
+    }
+  }
+  return obs;
+}
+
+}  // namespace faultline::perception

@@ -1,0 +1,93 @@
+#pragma once
+/// @file
+/// Off-screen RGB-D camera: draws a RenderScene with OSMesa (Mesa llvmpipe, no display,
+/// no GPU) and returns colour plus metric depth.
+///
+/// Camera frame C (OpenCV convention): +Z is the optical axis (forward), +X points right
+/// in the image, +Y points down. Pixel (u, v) is column u, row v, row 0 at the top; integer
+/// pixel coordinates are pixel centres, so a point p_C projects to
+///   u = fx * x / z + cx,   v = fy * y / z + cy.
+/// Depth is the camera Z of the surface seen through the pixel centre (not the ray length).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "faultline/sim/camera_params.h"
+#include "faultline/sim/render_scene.h"
+
+namespace faultline::sim {
+
+/// Pinhole intrinsics in pixels (OpenCV convention, no distortion).
+struct CameraIntrinsics {
+  double fx = 0.0;
+  double fy = 0.0;
+  double cx = 0.0;
+  double cy = 0.0;
+};
+
+/// One rendered RGB-D image.
+struct CameraFrame {
+  int width = 0;
+  int height = 0;
+  /// Colour, 8-bit RGB, row-major, top row first: 3 * width * height bytes.
+  std::vector<std::uint8_t> rgb8;
+  /// Camera Z of the surface seen through each pixel [m]; 0 means no return (nothing
+  /// closer than the far plane, or a dropout of the noise model). width * height values.
+  std::vector<float> depth_m;
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera C in world W
+};
+
+/// Pinhole intrinsics of a `params.width` x `params.height` image with vertical field of
+/// view `params.fov_deg` and square pixels, principal point at the image centre.
+/// Throws std::invalid_argument when the parameters are not a valid camera.
+CameraIntrinsics IntrinsicsFromParams(const CameraParams& params);
+
+namespace internal {
+class GlContext;
+}  // namespace internal
+
+/// Renders RenderScenes from a camera pose. All Cameras of a process share one OSMesa
+/// context (one per worker process, created on first use, logged once with its
+/// GL_RENDERER); each Camera owns its colour buffer, so rendering reuses memory frame
+/// after frame. Rendering is serialised across Cameras by the shared context's lock.
+class Camera {
+ public:
+  /// Validates `params` (size, field of view, 0 < near_m < far_m); throws
+  /// std::invalid_argument naming the bad value. Throws std::runtime_error if no OSMesa
+  /// context can be created.
+  explicit Camera(const CameraParams& params);
+  ~Camera();
+  Camera(const Camera&) = delete;
+  Camera& operator=(const Camera&) = delete;
+  Camera(Camera&&) = delete;
+  Camera& operator=(Camera&&) = delete;
+
+  /// Renders `scene` seen from camera pose `X_WC` into `frame`, reusing its buffers.
+  /// Throws std::invalid_argument for a primitive with a negative or non-finite size, or
+  /// a kMesh whose vertex count is not a multiple of three.
+  void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame) const;
+
+  /// Convenience form of Render() returning a fresh frame.
+  CameraFrame Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) const;
+
+  const CameraParams& params() const { return params_; }
+  const CameraIntrinsics& intrinsics() const { return intrinsics_; }
+
+  /// GL_RENDERER of the process's context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+  static std::string RendererName();
+
+ private:
+  CameraParams params_;
+  CameraIntrinsics intrinsics_;
+  internal::GlContext* context_;  // process-wide, never owned by a Camera
+  // OSMesa renders into client memory: RGBA8, bottom row first.
+  mutable std::vector<std::uint8_t> rgba_buffer_;
+  mutable std::vector<std::uint32_t> depth_buffer_;
+};
+
+}  // namespace faultline::sim

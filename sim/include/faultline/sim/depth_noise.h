@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// Depth noise of a structured-light RGB-D sensor (Kinect / PrimeSense class), applied to
+/// an ideal rendered depth image:
+///  1. axial noise growing with distance: sigma_z(z) = sigma_0_m + sigma_quad_per_m * z^2
+///     (the quadratic law of Khoshelham & Elberink 2012 and Nguyen et al. 2012);
+///  2. quantisation in disparity: the sensor measures disparity d = fx * baseline / z in
+///     steps of `disparity_step_px`, so depth comes back on the grid z = fx * b / (k * step)
+///     whose spacing grows as z^2;
+///  3. dropouts at depth edges: a pixel whose 4-neighbourhood spans a depth jump larger
+///     than `edge_jump_m` (the projector's shadow and mixed pixels) returns no depth
+///     with probability `edge_dropout_prob`; elsewhere with probability `dropout_prob`.
+/// Gaussian draws use the polar Box-Muller method on std::mt19937_64 output converted to
+/// doubles by hand, so a seed gives the same image with every standard library.
+
+#include <cstdint>
+
+#include "faultline/sim/camera.h"
+
+namespace faultline::sim {
+
+/// Noise model parameters; the defaults approximate a Kinect v1 at VGA.
+struct DepthNoiseParams {
+  double sigma_0_m = 0.0005;         ///< distance-independent axial noise [m]
+  double sigma_quad_per_m = 0.0019;  ///< quadratic growth: sigma_z adds this * z^2 [1/m]
+  double baseline_m = 0.075;         ///< projector-camera baseline [m]
+  double disparity_step_px = 0.125;  ///< disparity resolution (1/8 px sub-pixel) [px]
+  double edge_jump_m = 0.02;         ///< neighbour depth jump that marks an edge [m]
+  double edge_dropout_prob = 0.5;    ///< probability of no return at an edge pixel
+  double dropout_prob = 0.001;       ///< probability of no return elsewhere
+};
+
+/// Validates `params` (non-negative sigmas and thresholds, positive baseline and step,
+/// probabilities in [0, 1]); throws std::invalid_argument naming the bad field.
+void ValidateDepthNoiseParams(const DepthNoiseParams& params);
+
+/// Perturbs `frame->depth_m` in place with the noise model, drawing from a stream seeded
+/// with `seed` (derive it from the episode seed and the tick). Pixels without a return stay
+/// 0. Throws std::invalid_argument for bad params or a frame whose depth size does not match
+/// its width and height.
+void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame);
+
+}  // namespace faultline::sim

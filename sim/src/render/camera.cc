@@ -1,0 +1,386 @@
+// OSMesa RGB-D camera. Fixed-function (compatibility profile) GL: OSMesa's llvmpipe
+// supports it everywhere and a few coloured primitives with one directional light need
+// nothing more.
+#include "faultline/sim/camera.h"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace faultline::sim {
+
+namespace internal {
+
+// The process's single OSMesa context. Created on first use and kept for the life of the
+// process: worker processes render thousands of frames, and creating a context per Camera
+// would rebuild llvmpipe's shader caches each time.
+class GlContext {
+ public:
+  static GlContext& Instance() {
+    static GlContext context;
+    return context;
+  }
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  std::mutex& mutex() { return mutex_; }
+  OSMesaContext handle() const { return context_; }
+  const std::string& renderer() const { return renderer_; }
+
+ private:
+  GlContext() {
+    // llvmpipe spawns one rasteriser thread per core unless told otherwise; campaigns run
+    // one worker per core, so each worker renders on its own thread. Must precede the
+    // first context creation, which is when Mesa reads it. An explicit setting wins.
+    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,   24,
+                           OSMESA_STENCIL_BITS, 0,
+                           OSMESA_ACCUM_BITS,   0,
+                           OSMESA_PROFILE,      OSMESA_COMPAT_PROFILE,
+                           0};
+    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (context_ == nullptr) {
+      throw std::runtime_error("OSMesaCreateContextAttribs failed: no off-screen GL context");
+    }
+    // A 1x1 binding to query the renderer; every Render() rebinds its own buffer.
+    std::uint8_t probe[4] = {};
+    if (OSMesaMakeCurrent(context_, probe, GL_UNSIGNED_BYTE, 1, 1) == GL_FALSE) {
+      throw std::runtime_error("OSMesaMakeCurrent failed on the probe buffer");
+    }
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    renderer_ = name != nullptr ? name : "unknown";
+    // Logged once per process: a silent fall-back to another rasteriser is a common surprise.
+    std::cerr << "faultline camera: GL_RENDERER = " << renderer_
+              << " (LP_NUM_THREADS=" << std::getenv("LP_NUM_THREADS") << ")\n";
+  }
+  ~GlContext() { OSMesaDestroyContext(context_); }
+
+  std::mutex mutex_;
+  OSMesaContext context_ = nullptr;
+  std::string renderer_;
+};
+
+}  // namespace internal
+
+namespace {
+
+// Triangle soup in world coordinates, one normal and colour per vertex.
+struct Mesh {
+  std::vector<float> positions;
+  std::vector<float> normals;
+  std::vector<float> colors;
+
+  void Clear() {
+    positions.clear();
+    normals.clear();
+    colors.clear();
+  }
+  void AddVertex(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& p_G,
+                 const Eigen::Vector3d& n_G, const Eigen::Vector3f& rgb) {
+    const Eigen::Vector3d p_W = X_WG * p_G;
+    const Eigen::Vector3d n_W = X_WG.linear() * n_G;
+    for (int i = 0; i < 3; ++i) {
+      positions.push_back(static_cast<float>(p_W[i]));
+      normals.push_back(static_cast<float>(n_W[i]));
+      colors.push_back(rgb[i]);
+    }
+  }
+  void AddTriangle(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& a,
+                   const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                   const Eigen::Vector3d& n_G, const Eigen::Vector3f& rgb) {
+    AddVertex(X_WG, a, n_G, rgb);
+    AddVertex(X_WG, b, n_G, rgb);
+    AddVertex(X_WG, c, n_G, rgb);
+  }
+  void AddQuad(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+               const Eigen::Vector3d& c, const Eigen::Vector3d& d, const Eigen::Vector3d& n_G,
+               const Eigen::Vector3f& rgb) {
+    AddTriangle(X_WG, a, b, c, n_G, rgb);
+    AddTriangle(X_WG, a, c, d, n_G, rgb);
+  }
+};
+
+// Tessellation of curved primitives: 48 sides keep a 2.5 cm radius cylinder within
+// r * (1 - cos(pi/48)) = 0.05 mm of the true surface.
+constexpr int kRoundSegments = 48;
+constexpr int kSphereRings = 24;
+
+void AddBox(const RenderPrimitive& prim, Mesh* mesh) {
+  const Eigen::Vector3d h = 0.5 * prim.size_m;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3;
+    const int v = (axis + 2) % 3;
+    for (const double sign : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = sign;
+      auto corner = [&](double su, double sv) {
+        Eigen::Vector3d p;
+        p[axis] = sign * h[axis];
+        p[u] = su * h[u];
+        p[v] = sv * h[v];
+        return p;
+      };
+      mesh->AddQuad(prim.X_WG, corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1), n,
+                    prim.rgb);
+    }
+  }
+}
+
+void AddCylinder(const RenderPrimitive& prim, Mesh* mesh) {
+  const double r = prim.size_m.x();
+  const double hz = 0.5 * prim.size_m.z();
+  for (int i = 0; i < kRoundSegments; ++i) {
+    const double a0 = 2.0 * std::numbers::pi * i / kRoundSegments;
+    const double a1 = 2.0 * std::numbers::pi * (i + 1) / kRoundSegments;
+    const Eigen::Vector3d d0(std::cos(a0), std::sin(a0), 0.0);
+    const Eigen::Vector3d d1(std::cos(a1), std::sin(a1), 0.0);
+    const Eigen::Vector3d top(0, 0, hz);
+    const Eigen::Vector3d bottom(0, 0, -hz);
+    // Smooth side: per-vertex radial normals.
+    mesh->AddVertex(prim.X_WG, r * d0 + bottom, d0, prim.rgb);
+    mesh->AddVertex(prim.X_WG, r * d1 + bottom, d1, prim.rgb);
+    mesh->AddVertex(prim.X_WG, r * d1 + top, d1, prim.rgb);
+    mesh->AddVertex(prim.X_WG, r * d0 + bottom, d0, prim.rgb);
+    mesh->AddVertex(prim.X_WG, r * d1 + top, d1, prim.rgb);
+    mesh->AddVertex(prim.X_WG, r * d0 + top, d0, prim.rgb);
+    mesh->AddTriangle(prim.X_WG, top, r * d0 + top, r * d1 + top, Eigen::Vector3d::UnitZ(),
+                      prim.rgb);
+    mesh->AddTriangle(prim.X_WG, bottom, r * d1 + bottom, r * d0 + bottom,
+                      -Eigen::Vector3d::UnitZ(), prim.rgb);
+  }
+}
+
+void AddSphere(const RenderPrimitive& prim, Mesh* mesh) {
+  const double r = prim.size_m.x();
+  auto dir = [](int ring, int seg) {
+    const double theta = std::numbers::pi * ring / kSphereRings;
+    const double phi = 2.0 * std::numbers::pi * seg / kRoundSegments;
+    return Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                           std::cos(theta));
+  };
+  for (int ring = 0; ring < kSphereRings; ++ring) {
+    for (int seg = 0; seg < kRoundSegments; ++seg) {
+      const Eigen::Vector3d a = dir(ring, seg), b = dir(ring + 1, seg);
+      const Eigen::Vector3d c = dir(ring + 1, seg + 1), d = dir(ring, seg + 1);
+      for (const Eigen::Vector3d* n : {&a, &b, &c, &a, &c, &d}) {
+        mesh->AddVertex(prim.X_WG, r * *n, *n, prim.rgb);
+      }
+    }
+  }
+}
+
+void AddPlane(const RenderPrimitive& prim, Mesh* mesh) {
+  const double hx = prim.size_m.x();
+  const double hy = prim.size_m.y();
+  mesh->AddQuad(prim.X_WG, {-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0},
+                Eigen::Vector3d::UnitZ(), prim.rgb);
+}
+
+void AddTriangleSoup(const RenderPrimitive& prim, Mesh* mesh) {
+  const auto& v = prim.mesh_vertices;
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+    const Eigen::Vector3d a = v[i].cast<double>().cwiseProduct(prim.size_m);
+    const Eigen::Vector3d b = v[i + 1].cast<double>().cwiseProduct(prim.size_m);
+    const Eigen::Vector3d c = v[i + 2].cast<double>().cwiseProduct(prim.size_m);
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double norm = n.norm();
+    if (norm > 0.0) mesh->AddTriangle(prim.X_WG, a, b, c, n / norm, prim.rgb);
+  }
+}
+
+void Validate(const RenderPrimitive& prim) {
+  if (!prim.size_m.allFinite() || (prim.size_m.array() < 0.0).any()) {
+    std::ostringstream msg;
+    msg << "render primitive '" << prim.name << "': size_m must be finite and >= 0, got ["
+        << prim.size_m.transpose() << "]";
+    throw std::invalid_argument(msg.str());
+  }
+  if (prim.shape == PrimitiveShape::kMesh && prim.mesh_vertices.size() % 3 != 0) {
+    throw std::invalid_argument("render primitive '" + prim.name + "': mesh has " +
+                                std::to_string(prim.mesh_vertices.size()) +
+                                " vertices, not a multiple of 3");
+  }
+}
+
+void Tessellate(const RenderScene& scene, Mesh* mesh) {
+  mesh->Clear();
+  for (const RenderPrimitive& prim : scene.primitives) {
+    Validate(prim);
+    switch (prim.shape) {
+      case PrimitiveShape::kBox: AddBox(prim, mesh); break;
+      case PrimitiveShape::kCylinder: AddCylinder(prim, mesh); break;
+      case PrimitiveShape::kSphere: AddSphere(prim, mesh); break;
+      case PrimitiveShape::kPlane: AddPlane(prim, mesh); break;
+      case PrimitiveShape::kMesh: AddTriangleSoup(prim, mesh); break;
+    }
+  }
+}
+
+// GL eye coordinates look down -Z with +Y up; the OpenCV camera frame looks down +Z with
+// +Y down: a rotation of pi about X takes one to the other.
+Eigen::Matrix4d ViewMatrix(const Eigen::Isometry3d& X_WC) {
+  Eigen::Matrix4d cv_to_gl = Eigen::Matrix4d::Identity();
+  cv_to_gl(1, 1) = -1.0;
+  cv_to_gl(2, 2) = -1.0;
+  return cv_to_gl * X_WC.inverse().matrix();
+}
+
+}  // namespace
+
+CameraIntrinsics IntrinsicsFromParams(const CameraParams& params) {
+  if (params.width <= 0 || params.height <= 0) {
+    throw std::invalid_argument("camera: width and height must be positive, got " +
+                                std::to_string(params.width) + "x" +
+                                std::to_string(params.height));
+  }
+  if (!(params.fov_deg > 0.0 && params.fov_deg < 180.0)) {
+    throw std::invalid_argument("camera: fov_deg must be in (0, 180), got " +
+                                std::to_string(params.fov_deg));
+  }
+  CameraIntrinsics k;
+  k.fy = 0.5 * params.height / std::tan(0.5 * params.fov_deg * std::numbers::pi / 180.0);
+  k.fx = k.fy;
+  // Integer pixel coordinates are pixel centres, so the image centre is at (w-1)/2.
+  k.cx = 0.5 * (params.width - 1);
+  k.cy = 0.5 * (params.height - 1);
+  return k;
+}
+
+Camera::Camera(const CameraParams& params)
+    : params_(params), intrinsics_(IntrinsicsFromParams(params)) {
+  if (!(params.near_m > 0.0 && params.far_m > params.near_m && std::isfinite(params.far_m))) {
+    throw std::invalid_argument("camera: need 0 < near_m < far_m, got near_m=" +
+                                std::to_string(params.near_m) +
+                                " far_m=" + std::to_string(params.far_m));
+  }
+  context_ = &internal::GlContext::Instance();
+  const auto pixels = static_cast<std::size_t>(params.width) * params.height;
+  rgba_buffer_.resize(4 * pixels);
+  depth_buffer_.resize(pixels);
+}
+
+Camera::~Camera() = default;
+
+std::string Camera::RendererName() { return internal::GlContext::Instance().renderer(); }
+
+CameraFrame Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) const {
+  CameraFrame frame;
+  Render(scene, X_WC, &frame);
+  return frame;
+}
+
+void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
+                    CameraFrame* frame) const {
+  // Tessellation buffers are per thread and reused: no allocation once warmed up.
+  thread_local Mesh mesh;
+  Tessellate(scene, &mesh);
+
+  const int w = params_.width;
+  const int h = params_.height;
+  const double n = params_.near_m;
+  const double f = params_.far_m;
+  const auto& k = intrinsics_;
+  {
+    std::lock_guard<std::mutex> lock(context_->mutex());
+    if (OSMesaMakeCurrent(context_->handle(), rgba_buffer_.data(), GL_UNSIGNED_BYTE, w, h) ==
+        GL_FALSE) {
+      throw std::runtime_error("OSMesaMakeCurrent failed for a " + std::to_string(w) + "x" +
+                               std::to_string(h) + " buffer");
+    }
+    glViewport(0, 0, w, h);
+    glClearColor(0.f, 0.f, 0.f, 1.f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+
+    // Frustum from the intrinsics: the pixel-centre convention puts the image edges half a
+    // pixel beyond the outermost centres.
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-(k.cx + 0.5) * n / k.fx, (w - k.cx - 0.5) * n / k.fx,
+              -(h - k.cy - 0.5) * n / k.fy, (k.cy + 0.5) * n / k.fy, n, f);
+    glMatrixMode(GL_MODELVIEW);
+    const Eigen::Matrix4d view = ViewMatrix(X_WC);
+    glLoadMatrixd(view.data());  // Eigen is column-major, as GL expects
+
+    // One white directional light from above and slightly behind the camera's usual view,
+    // plus ambient, so faces of a box differ in brightness but never go black. Position is
+    // given after the view matrix, so it is a world direction.
+    const GLfloat light_dir_W[4] = {-0.3f, 0.4f, 1.0f, 0.0f};
+    const GLfloat ambient[4] = {0.35f, 0.35f, 0.35f, 1.f};
+    const GLfloat diffuse[4] = {0.65f, 0.65f, 0.65f, 1.f};
+    const GLfloat black[4] = {0.f, 0.f, 0.f, 1.f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
+    glLightfv(GL_LIGHT0, GL_POSITION, light_dir_W);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, black);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glShadeModel(GL_SMOOTH);
+
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
+    glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
+    glColorPointer(3, GL_FLOAT, 0, mesh.colors.data());
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size() / 3));
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+
+    // Depth as the raw integers (24 significant bits scaled to 32): reading GL_FLOAT would
+    // round d to a float whose spacing near 1 is as coarse as the buffer itself.
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth_buffer_.data());
+    glFinish();
+    const GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+      throw std::runtime_error("GL error " + std::to_string(error) + " while rendering");
+    }
+  }
+
+  frame->width = w;
+  frame->height = h;
+  frame->intrinsics = intrinsics_;
+  frame->X_WC = X_WC;
+  const auto pixels = static_cast<std::size_t>(w) * h;
+  frame->rgb8.resize(3 * pixels);
+  frame->depth_m.resize(pixels);
+  // Window depth d = f/(f-n) * (1 - n/z) for camera Z z, so z = n f / (f - d (f - n)).
+  // d = 1 is the cleared background: nothing before the far plane, no return.
+  constexpr double kDepthScale = 1.0 / std::numeric_limits<std::uint32_t>::max();
+  for (int row = 0; row < h; ++row) {
+    const int gl_row = h - 1 - row;  // GL's rows start at the bottom
+    for (int col = 0; col < w; ++col) {
+      const std::size_t src = static_cast<std::size_t>(gl_row) * w + col;
+      const std::size_t dst = static_cast<std::size_t>(row) * w + col;
+      for (int c = 0; c < 3; ++c) frame->rgb8[3 * dst + c] = rgba_buffer_[4 * src + c];
+      const std::uint32_t raw = depth_buffer_[src];
+      if (raw == std::numeric_limits<std::uint32_t>::max()) {
+        frame->depth_m[dst] = 0.f;
+      } else {
+        const double d = raw * kDepthScale;
+        frame->depth_m[dst] = static_cast<float>(n * f / (f - d * (f - n)));
+      }
+    }
+  }
+}
+
+}  // namespace faultline::sim

@@ -1,0 +1,270 @@
+// Perception on hand-built scenes: geometry, predicates, errors.
+#include "faultline/perception/perception.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "faultline/sim/camera.h"
+#include "senses_fixture.h"
+#include "test_paths.h"
+
+namespace faultline::perception {
+namespace {
+
+using testing::BundledObjectModels;
+using testing::MakeScene;
+using testing::Placement;
+using testing::ToPerceptionFrame;
+
+class PerceptionTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    camera_ = new sim::Camera(testing::CameraParamsVga());
+    perception_ = new Perception(BundledObjectModels(*camera_));
+  }
+  static void TearDownTestSuite() {
+    delete perception_;
+    delete camera_;
+  }
+
+  // Renders the scene (noise off) from the robot at X_WR_true.
+  static RgbdFrame See(const sim::RenderScene& scene,
+                       const Eigen::Isometry3d& X_WR_true = Eigen::Isometry3d::Identity()) {
+    return ToPerceptionFrame(camera_->Render(scene, X_WR_true * testing::X_RC()), X_WR_true);
+  }
+
+  static const isolation::ObjectPercept* Find(const isolation::Observation& obs, int object) {
+    for (const auto& o : obs.objects) {
+      if (o.object == object) return &o;
+    }
+    return nullptr;
+  }
+
+  static sim::Camera* camera_;
+  static Perception* perception_;
+};
+sim::Camera* PerceptionTest::camera_ = nullptr;
+Perception* PerceptionTest::perception_ = nullptr;
+
+// An unknown object for clutter: a purple box and a white sphere match no template.
+sim::RenderPrimitive Unknown(sim::PrimitiveShape shape, const Eigen::Vector3d& centre,
+                             const Eigen::Vector3d& size_m, const Eigen::Vector3f& rgb) {
+  sim::RenderPrimitive prim;
+  prim.shape = shape;
+  prim.size_m = size_m;
+  prim.rgb = rgb;
+  prim.X_WG.translation() = centre;
+  return prim;
+}
+
+// Noise off, every object of a cluttered scene comes back, each centre within 1 cm of the
+// truth (the requirement; the estimator's own bias is the top-band's side-face sliver,
+// about band/height * half-depth ~ 3 mm, plus the pixel stride's sampling, < 1 mm).
+TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm) {
+  const std::vector<Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
+                                         {1, 0.85, 0.05, 1.1, 0.0},
+                                         {2, 1.05, 0.20, 0.0, 0.0},
+                                         {3, 1.20, -0.10, 0.0, 0.0}};
+  sim::RenderScene scene = MakeScene(layout);
+  const Eigen::Vector3d purple_centre(0.95, -0.25, 0.04);
+  const Eigen::Vector3d white_centre(1.35, 0.15, 0.035);
+  scene.primitives.push_back(Unknown(sim::PrimitiveShape::kBox, purple_centre,
+                                     {0.07, 0.04, 0.08}, {0.6f, 0.1f, 0.7f}));
+  scene.primitives.push_back(Unknown(sim::PrimitiveShape::kSphere, white_centre,
+                                     {0.035, 0, 0}, {0.95f, 0.95f, 0.95f}));
+  // Noise off: perception configured for an ideal sensor, so its bands are not widened.
+  PerceptionParams ideal;
+  ideal.depth_sigma_0_m = 0.0;
+  ideal.depth_sigma_quad_per_m = 0.0;
+  const Perception perception(BundledObjectModels(*camera_), ideal);
+  const isolation::Observation obs =
+      perception.Perceive(See(scene), Eigen::Isometry3d::Identity(), {}, 1);
+  ASSERT_EQ(obs.objects.size(), layout.size());
+  for (const Placement& p : layout) {
+    const auto* o = Find(obs, p.object);
+    ASSERT_NE(o, nullptr) << testing::BundledObjects()[p.object].name;
+    EXPECT_LT((o->p_W - p.Centre()).norm(), 0.01) << testing::BundledObjects()[p.object].name
+                                                   << " at " << o->p_W.transpose();
+    EXPECT_TRUE(o->clear);
+    EXPECT_TRUE(o->onground);
+    EXPECT_GT(o->score, 0.9);
+  }
+  ASSERT_EQ(obs.segments.size(), 2u);
+  for (const Eigen::Vector3d& truth : {purple_centre, white_centre}) {
+    double best = 1e9;
+    for (const auto& s : obs.segments) best = std::min(best, (s.p_W - truth).norm());
+    EXPECT_LT(best, 0.01) << "unknown object at " << truth.transpose();
+  }
+}
+
+TEST_F(PerceptionTest, StackedBlockCoversTheOneBelow) {
+  // green on red; blue beside them.
+  const std::vector<Placement> layout = {
+      {0, 0.9, 0.0, 0.0, 0.0}, {1, 0.9, 0.0, 0.2, 0.05}, {2, 0.9, 0.2, 0.0, 0.0}};
+  const isolation::Observation obs =
+      perception_->Perceive(See(MakeScene(layout)), Eigen::Isometry3d::Identity(), {}, 2);
+  const auto* red = Find(obs, 0);
+  const auto* green = Find(obs, 1);
+  const auto* blue = Find(obs, 2);
+  ASSERT_TRUE(red && green && blue);
+  EXPECT_FALSE(red->clear);
+  EXPECT_TRUE(red->onground);
+  EXPECT_TRUE(green->clear);
+  EXPECT_FALSE(green->onground);
+  EXPECT_LT((green->p_W - layout[1].Centre()).norm(), 0.01);
+  EXPECT_TRUE(blue->clear);
+  EXPECT_TRUE(blue->onground);
+}
+
+TEST_F(PerceptionTest, TableIsRemovedAndObjectsOnItRestOnASupport) {
+  const std::vector<Placement> layout = {{0, testing::kTableX - 0.1, 0.1, 0.4, testing::kTableTopZ},
+                                         {3, testing::kTableX - 0.15, -0.15, 0.0, testing::kTableTopZ},
+                                         {2, 0.75, 0.0, 0.0, 0.0}};
+  PerceptionDebug debug;
+  const isolation::Observation obs = perception_->Perceive(
+      See(MakeScene(layout, /*with_table=*/true)), Eigen::Isometry3d::Identity(), {}, 3, &debug);
+  ASSERT_EQ(debug.plane_heights_m.size(), 2u) << "first plane at " << debug.plane_heights_m[0];
+  EXPECT_NEAR(debug.plane_heights_m[0], 0.0, 1e-3);
+  EXPECT_NEAR(debug.plane_heights_m[1], testing::kTableTopZ, 1e-3);
+  EXPECT_EQ(obs.objects.size(), 3u);
+  EXPECT_TRUE(obs.segments.empty()) << obs.segments.size() << " segments, first at "
+                                    << (obs.segments.empty() ? Eigen::Vector3d::Zero()
+                                                             : obs.segments[0].p_W).transpose();
+  for (const Placement& p : layout) {
+    const auto* o = Find(obs, p.object);
+    ASSERT_NE(o, nullptr);
+    EXPECT_LT((o->p_W - p.Centre()).norm(), 0.01);
+    EXPECT_TRUE(o->onground);
+  }
+}
+
+// A believed base pose off by 10 cm and 5 deg moves every percept with it, as on a robot.
+TEST_F(PerceptionTest, WrongBelievedPoseShiftsPositions) {
+  const std::vector<Placement> layout = {{0, 0.9, -0.1, 0.0, 0.0}, {3, 1.1, 0.15, 0.0, 0.0}};
+  const RgbdFrame frame = See(MakeScene(layout));
+  const Eigen::Isometry3d X_WR_believed =
+      Eigen::Translation3d(0.0, 0.1, 0.0) * Eigen::AngleAxisd(0.087, Eigen::Vector3d::UnitZ());
+  const isolation::Observation obs = perception_->Perceive(frame, X_WR_believed, {}, 4);
+  for (const Placement& p : layout) {
+    const auto* o = Find(obs, p.object);
+    ASSERT_NE(o, nullptr);
+    EXPECT_LT((o->p_W - X_WR_believed * p.Centre()).norm(), 0.01);
+  }
+}
+
+TEST_F(PerceptionTest, PadForcesGiveHandemptyAndHolding) {
+  const RgbdFrame frame = See(MakeScene({}));
+  const auto empty = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.1, 0.0, 2}, 5);
+  EXPECT_TRUE(empty.handempty);
+  EXPECT_EQ(empty.holding, isolation::kNoObject);
+  const auto one_pad = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 0.1, 2}, 5);
+  EXPECT_TRUE(one_pad.handempty);  // a single touching pad is not a grasp
+  const auto held = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 2.5, 2}, 5);
+  EXPECT_FALSE(held.handempty);
+  EXPECT_EQ(held.holding, 2);
+  EXPECT_DOUBLE_EQ(held.grip_force_N, 5.5);
+}
+
+TEST_F(PerceptionTest, EmptySceneIsAResultNotAnError) {
+  RgbdFrame frame = See(MakeScene({}));
+  const auto ground_only = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6);
+  EXPECT_TRUE(ground_only.objects.empty());
+  EXPECT_TRUE(ground_only.segments.empty());
+  std::fill(frame.depth_m.begin(), frame.depth_m.end(), 0.f);
+  const auto nothing = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6);
+  EXPECT_TRUE(nothing.objects.empty());
+  EXPECT_TRUE(nothing.segments.empty());
+}
+
+TEST_F(PerceptionTest, MalformedFrameIsAnError) {
+  const RgbdFrame good = See(MakeScene({}));
+  RgbdFrame bad = good;
+  bad.depth_m.pop_back();
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+               std::invalid_argument);
+  bad = good;
+  bad.rgb8.resize(10);
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+               std::invalid_argument);
+  bad = good;
+  bad.intrinsics.fx = 0.0;
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+               std::invalid_argument);
+  bad = good;
+  bad.width = 0;
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+               std::invalid_argument);
+}
+
+TEST_F(PerceptionTest, BadModelIsAnError) {
+  std::vector<ObjectModel> models = BundledObjectModels(*camera_);
+  models[1].size_m.z() = -0.05;
+  EXPECT_THROW(Perception{models}, std::invalid_argument);
+  models = BundledObjectModels(*camera_);
+  models[0].appearance.mask.assign(models[0].appearance.mask.size(), 0);
+  EXPECT_THROW(Perception{models}, std::invalid_argument);
+}
+
+TEST_F(PerceptionTest, SameFrameAndSeedGiveTheSameObservation) {
+  const std::vector<Placement> layout = {{0, 0.8, 0.0, 0.2, 0.0}, {2, 1.0, 0.2, 0.9, 0.0}};
+  const RgbdFrame frame = See(MakeScene(layout));
+  const auto a = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8);
+  const auto b = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8);
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    EXPECT_EQ(a.objects[i].object, b.objects[i].object);
+    EXPECT_EQ(a.objects[i].p_W, b.objects[i].p_W);
+    EXPECT_EQ(a.objects[i].score, b.objects[i].score);
+  }
+}
+
+TEST_F(PerceptionTest, SegmentedCloudIsWrittenAsPcd) {
+  PerceptionDebug debug;
+  perception_->Perceive(See(MakeScene({{1, 0.9, 0.0, 0.0, 0.0}})), Eigen::Isometry3d::Identity(),
+                        {}, 9, &debug);
+  const std::string path = testing::MakeTempDir("pcd") + "/cloud.pcd";
+  SavePcd(path, debug);
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.rfind("# .PCD", 0), 0u) << first;
+  EXPECT_THROW(SavePcd("/nonexistent-dir/cloud.pcd", debug), std::runtime_error);
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// The 16-bit depth PNG holds millimetres: read back, every pixel is the rounded depth, and
+// 0 where there was no return. PNG is lossless, so the check is exact.
+TEST_F(PerceptionTest, DepthPngHoldsMillimetres) {
+  RgbdFrame frame = See(MakeScene({{3, 0.9, 0.0, 0.0, 0.0}}));
+  frame.depth_m[0] = 0.f;
+  const std::string dir = testing::MakeTempDir("png");
+  SaveDepthPngMm(dir + "/depth.png", frame);
+  SaveRgbPng(dir + "/rgb.png", frame);
+  const cv::Mat depth = cv::imread(dir + "/depth.png", cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(depth.type(), CV_16UC1);
+  ASSERT_EQ(depth.cols, frame.width);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const float z = frame.depth_m[static_cast<std::size_t>(v) * frame.width + u];
+      ASSERT_EQ(depth.at<std::uint16_t>(v, u), static_cast<std::uint16_t>(std::lround(1000.0 * z)));
+    }
+  }
+  EXPECT_EQ(depth.at<std::uint16_t>(0, 0), 0);
+  const cv::Mat bgr = cv::imread(dir + "/rgb.png", cv::IMREAD_COLOR);
+  ASSERT_EQ(bgr.type(), CV_8UC3);
+  const std::size_t mid = (static_cast<std::size_t>(frame.height / 2) * frame.width + frame.width / 2);
+  EXPECT_EQ(bgr.at<cv::Vec3b>(frame.height / 2, frame.width / 2)[2], frame.rgb8[3 * mid]);
+  RgbdFrame bad = frame;
+  bad.rgb8.clear();
+  EXPECT_THROW(SaveRgbPng(dir + "/bad.png", bad), std::invalid_argument);
+  EXPECT_THROW(SaveDepthPngMm("/nonexistent-dir/depth.png", frame), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace faultline::perception

@@ -1,0 +1,255 @@
+// The OSMesa camera against analytic geometry.
+#include "faultline/sim/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+
+namespace faultline::sim {
+namespace {
+
+// A camera at the origin of W looking along +Z of W (X_WC = identity) unless moved.
+CameraParams SmallParams(int width, int height) {
+  CameraParams params;
+  params.width = width;
+  params.height = height;
+  params.fov_deg = 58.0;
+  return params;
+}
+
+RenderPrimitive Box(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& size_m,
+                    const Eigen::Vector3f& rgb) {
+  RenderPrimitive box;
+  box.shape = PrimitiveShape::kBox;
+  box.X_WG = X_WG;
+  box.size_m = size_m;
+  box.rgb = rgb;
+  return box;
+}
+
+// Ray through the centre of pixel (u, v) against an oriented box (slab method), in C.
+// Returns the camera Z of the first hit and the index of the hit face (axis * 2 + side).
+struct Hit {
+  double z_m;
+  int face;
+};
+std::optional<Hit> RayBox(const CameraIntrinsics& k, int u, int v, const Eigen::Isometry3d& X_CG,
+                          const Eigen::Vector3d& size_m) {
+  const Eigen::Vector3d dir_C((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);  // z component 1
+  const Eigen::Isometry3d X_GC = X_CG.inverse();
+  const Eigen::Vector3d o = X_GC.translation();
+  const Eigen::Vector3d d = X_GC.linear() * dir_C;
+  double t_near = -std::numeric_limits<double>::infinity();
+  double t_far = std::numeric_limits<double>::infinity();
+  int face = -1;
+  for (int a = 0; a < 3; ++a) {
+    const double h = 0.5 * size_m[a];
+    if (std::abs(d[a]) < 1e-15) {
+      if (std::abs(o[a]) > h) return std::nullopt;
+      continue;
+    }
+    double t0 = (-h - o[a]) / d[a], t1 = (h - o[a]) / d[a];
+    int f0 = 2 * a, f1 = 2 * a + 1;
+    if (t0 > t1) std::swap(t0, t1), std::swap(f0, f1);
+    if (t0 > t_near) t_near = t0, face = f0;
+    t_far = std::min(t_far, t1);
+  }
+  if (t_near > t_far || t_near <= 0.0) return std::nullopt;
+  return Hit{t_near, face};  // dir_C has unit z, so the ray parameter is the camera Z
+}
+
+TEST(Intrinsics, FollowFromSizeAndVerticalFieldOfView) {
+  const CameraIntrinsics k = IntrinsicsFromParams(SmallParams(640, 480));
+  EXPECT_NEAR(k.fy, 240.0 / std::tan(29.0 * std::numbers::pi / 180.0), 1e-9);
+  EXPECT_DOUBLE_EQ(k.fx, k.fy);
+  EXPECT_DOUBLE_EQ(k.cx, 319.5);
+  EXPECT_DOUBLE_EQ(k.cy, 239.5);
+}
+
+TEST(Camera, RejectsBadParams) {
+  CameraParams p = SmallParams(0, 480);
+  EXPECT_THROW(Camera{p}, std::invalid_argument);
+  p = SmallParams(64, 48);
+  p.fov_deg = 0.0;
+  EXPECT_THROW(Camera{p}, std::invalid_argument);
+  p = SmallParams(64, 48);
+  p.near_m = 2.0;
+  p.far_m = 1.0;
+  EXPECT_THROW(Camera{p}, std::invalid_argument);
+}
+
+TEST(Camera, RejectsMalformedPrimitive) {
+  const Camera camera(SmallParams(64, 48));
+  RenderScene scene;
+  scene.primitives.push_back(
+      Box(Eigen::Isometry3d::Identity(), {-1.0, 1.0, 1.0}, {1.f, 1.f, 1.f}));
+  EXPECT_THROW(camera.Render(scene, Eigen::Isometry3d::Identity()), std::invalid_argument);
+  RenderPrimitive mesh;
+  mesh.shape = PrimitiveShape::kMesh;
+  mesh.size_m = Eigen::Vector3d::Ones();
+  mesh.mesh_vertices.resize(4);
+  scene.primitives = {mesh};
+  EXPECT_THROW(camera.Render(scene, Eigen::Isometry3d::Identity()), std::invalid_argument);
+}
+
+TEST(Camera, LimitsLlvmpipeToOneThreadAndNamesRenderer) {
+  const Camera camera(SmallParams(32, 24));
+  ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+  EXPECT_FALSE(Camera::RendererName().empty());
+  EXPECT_NE(Camera::RendererName(), "unknown");
+}
+
+// A rotated box at a known pose; at pixels well inside one face, the rendered depth is the
+// ray-plane intersection. Tolerance: the 24-bit window depth d = f/(f-n) (1 - n/z) is
+// quantised in steps of 1/(2^24-1), and dz/dd = z^2 (f-n) / (n f), so one step is
+// z^2 (f-n) / (n f (2^24-1)) (2.4 um at z = 1.4 m, n = 0.05, f = 10); the rasteriser rounds
+// the interpolated d to the nearest step (half a step) and evaluates the plane equation in
+// single precision, whose error on d near 1 is about one step again; the result is stored
+// as a float (relative 2^-24). Two steps plus the float rounding bound all of it.
+TEST(Camera, DepthEqualsRayPlaneIntersection) {
+  const CameraParams params = SmallParams(640, 480);
+  const Camera camera(params);
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d X_WG =
+      Eigen::Translation3d(0.05, -0.03, 1.4) *
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1.0, 0.2).normalized());
+  const Eigen::Vector3d size(0.4, 0.3, 0.25);
+  RenderScene scene;
+  scene.primitives.push_back(Box(X_WG, size, {0.8f, 0.2f, 0.2f}));
+  const CameraFrame frame = camera.Render(scene, X_WC);
+  ASSERT_EQ(frame.depth_m.size(), 640u * 480u);
+
+  const double n = params.near_m, f = params.far_m;
+  int checked = 0;
+  double worst_in_steps = 0.0;
+  for (int v = 4; v < 480; v += 4) {
+    for (int u = 4; u < 640; u += 4) {
+      const auto hit = RayBox(frame.intrinsics, u, v, X_WC.inverse() * X_WG, size);
+      if (!hit) continue;
+      // Only pixels whose 5x5 neighbourhood sees the same face: no silhouette or crease.
+      bool interior = true;
+      for (int dv = -2; dv <= 2 && interior; ++dv) {
+        for (int du = -2; du <= 2 && interior; ++du) {
+          const auto h = RayBox(frame.intrinsics, u + du, v + dv, X_WC.inverse() * X_WG, size);
+          interior = h && h->face == hit->face;
+        }
+      }
+      if (!interior) continue;
+      const double z = hit->z_m;
+      const double step = z * z * (f - n) / (n * f * 16777215.0);
+      const double tol = 2.0 * step + z * 0x1.0p-24;
+      const double rendered = frame.depth_m[static_cast<std::size_t>(v) * 640 + u];
+      EXPECT_NEAR(rendered, z, tol) << "pixel (" << u << ", " << v << ")";
+      worst_in_steps = std::max(worst_in_steps, std::abs(rendered - z) / step);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500);
+  RecordProperty("worst_error_in_depth_steps", std::to_string(worst_in_steps));
+  std::cout << "checked " << checked << " pixels, worst error " << worst_in_steps
+            << " depth-buffer steps\n";
+}
+
+TEST(Camera, NothingBeforeTheFarPlaneReadsZero) {
+  CameraParams params = SmallParams(64, 48);
+  params.far_m = 3.0;
+  const Camera camera(params);
+  RenderScene scene;
+  scene.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 5.0)),
+                                 {10.0, 10.0, 0.1}, {1.f, 1.f, 1.f}));
+  const CameraFrame frame = camera.Render(scene, Eigen::Isometry3d::Identity());
+  for (const float z : frame.depth_m) ASSERT_EQ(z, 0.f);
+}
+
+// OpenCV convention: a box up and to the right of the optical axis (-Y, +X in C) lands in
+// the top-right of the image, with its colour; shading keeps the colour's direction.
+TEST(Camera, ImageAxesFollowOpenCvConvention) {
+  const Camera camera(SmallParams(160, 120));
+  // Camera 2 m above the world origin looking down: C's +Z is W's -Z.
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).matrix();
+  X_WC.translation() = Eigen::Vector3d(0, 0, 2.0);
+  const Eigen::Vector3d p_C(0.4, -0.3, 1.5);  // right and up in the image
+  RenderScene scene;
+  scene.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(X_WC * p_C)),
+                                 {0.1, 0.1, 0.1}, {0.1f, 0.9f, 0.1f}));
+  const CameraFrame frame = camera.Render(scene, X_WC);
+  const auto& k = frame.intrinsics;
+  // Projection of the box's near-face centre (0.05 m closer to the camera).
+  const int u = static_cast<int>(std::lround(k.fx * p_C.x() / (p_C.z() - 0.05) + k.cx));
+  const int v = static_cast<int>(std::lround(k.fy * p_C.y() / (p_C.z() - 0.05) + k.cy));
+  const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+  EXPECT_GT(u, 80);
+  EXPECT_LT(v, 60);
+  EXPECT_NEAR(frame.depth_m[i], p_C.z() - 0.05, 1e-4);
+  EXPECT_GT(frame.rgb8[3 * i + 1], 3 * frame.rgb8[3 * i]);
+  EXPECT_GT(frame.rgb8[3 * i + 1], 3 * frame.rgb8[3 * i + 2]);
+  EXPECT_EQ(frame.depth_m[0], 0.f);  // top-left corner sees nothing
+}
+
+TEST(Camera, CylinderTopAndSphereDepthMatchGeometry) {
+  const Camera camera(SmallParams(320, 240));
+  RenderPrimitive cylinder;
+  cylinder.shape = PrimitiveShape::kCylinder;
+  cylinder.size_m = {0.1, 0.1, 0.3};  // axis along G's z, which faces the camera
+  cylinder.X_WG.translation() = Eigen::Vector3d(-0.2, 0.0, 1.15);
+  RenderPrimitive sphere;
+  sphere.shape = PrimitiveShape::kSphere;
+  sphere.size_m = {0.1, 0.0, 0.0};
+  sphere.X_WG.translation() = Eigen::Vector3d(0.2, 0.0, 1.0);
+  RenderScene scene;
+  scene.primitives = {cylinder, sphere};
+  const CameraFrame frame = camera.Render(scene, Eigen::Isometry3d::Identity());
+  const auto& k = frame.intrinsics;
+  auto depth_at = [&](double x, double z) {
+    const int u = static_cast<int>(std::lround(k.fx * x / z + k.cx));
+    const int v = static_cast<int>(std::lround(k.cy));
+    return frame.depth_m[static_cast<std::size_t>(v) * frame.width + u];
+  };
+  // The cap is a flat disc at z = 1.0; the sphere's pole at z = 0.9 is flattened by the
+  // tessellation by at most r (1 - cos(pi / 24)) = 0.86 mm.
+  EXPECT_NEAR(depth_at(-0.2, 1.0), 1.0, 1e-5);
+  EXPECT_NEAR(depth_at(0.2, 0.9), 0.9, 0.9e-3);
+}
+
+long ResidentKiB() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kib = 0;
+      status >> kib;
+      return kib;
+    }
+  }
+  return -1;
+}
+
+// Thousands of frames in one process without memory growth: after a warm-up (llvmpipe
+// compiles its shaders and the buffers reach their size), the resident set stays put.
+// 2 MiB of slack is far below one leaked 160x120 frame per 100 renders (3000 frames).
+TEST(Camera, ThousandsOfFramesDoNotGrowMemory) {
+  const Camera camera(SmallParams(160, 120));
+  RenderScene scene;
+  scene.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1.0)),
+                                 {0.3, 0.3, 0.3}, {0.5f, 0.5f, 0.9f}));
+  CameraFrame frame;
+  for (int i = 0; i < 200; ++i) camera.Render(scene, Eigen::Isometry3d::Identity(), &frame);
+  const long before = ResidentKiB();
+  for (int i = 0; i < 3000; ++i) {
+    Eigen::Isometry3d X_WC(Eigen::AngleAxisd(0.001 * i, Eigen::Vector3d::UnitY()));
+    camera.Render(scene, X_WC, &frame);
+  }
+  const long after = ResidentKiB();
+  ASSERT_GT(before, 0);
+  EXPECT_LT(after - before, 2048) << "RSS grew from " << before << " to " << after << " KiB";
+}
+
+}  // namespace
+}  // namespace faultline::sim

@@ -1,0 +1,42 @@
+// Milliseconds per perception tick (cloud, planes, segmentation, detection, predicates) on a
+// noisy 640x480 frame of the bundled objects, single-threaded. Goal (issue 4): at most
+// 10 ms per tick.
+#include <benchmark/benchmark.h>
+
+#include "faultline/perception/perception.h"
+#include "faultline/sim/camera.h"
+#include "faultline/sim/depth_noise.h"
+#include "senses_fixture.h"
+
+namespace {
+
+using namespace faultline;
+
+void PerceiveScene(benchmark::State& state, bool with_table) {
+  const sim::Camera camera(testing::CameraParamsVga());
+  const perception::Perception perception(testing::BundledObjectModels(camera));
+  std::vector<testing::Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
+                                            {1, 0.85, 0.05, 1.1, 0.0},
+                                            {3, 0.95, -0.2, 0.0, 0.0}};
+  layout.push_back(with_table ? testing::Placement{2, testing::kTableX - 0.1, 0.1, 0.0,
+                                                   testing::kTableTopZ}
+                              : testing::Placement{2, 1.2, 0.2, 0.0, 0.0});
+  sim::CameraFrame rendered = camera.Render(testing::MakeScene(layout, with_table), testing::X_RC());
+  sim::ApplyDepthNoise(sim::DepthNoiseParams{}, 1, &rendered);
+  const perception::RgbdFrame frame =
+      testing::ToPerceptionFrame(rendered, Eigen::Isometry3d::Identity());
+  std::uint64_t tick = 0;
+  for (auto _ : state) {
+    const isolation::Observation obs =
+        perception.Perceive(frame, Eigen::Isometry3d::Identity(), {}, ++tick);
+    benchmark::DoNotOptimize(obs.objects.data());
+  }
+}
+
+void BM_PerceiveGroundScene(benchmark::State& state) { PerceiveScene(state, false); }
+BENCHMARK(BM_PerceiveGroundScene)->Unit(benchmark::kMillisecond);
+
+void BM_PerceiveTableScene(benchmark::State& state) { PerceiveScene(state, true); }
+BENCHMARK(BM_PerceiveTableScene)->Unit(benchmark::kMillisecond);
+
+}  // namespace

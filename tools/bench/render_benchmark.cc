@@ -1,0 +1,48 @@
+// Milliseconds per 640x480 RGB-D frame: the robot's view of the ground, a table and the
+// bundled objects, rendered by OSMesa llvmpipe on one thread (LP_NUM_THREADS=1), with and
+// without the depth noise model. Goal (issue 4): at most 5 ms per frame.
+#include <benchmark/benchmark.h>
+
+#include "faultline/sim/camera.h"
+#include "faultline/sim/depth_noise.h"
+#include "senses_fixture.h"
+
+namespace {
+
+using namespace faultline;
+
+sim::RenderScene BenchmarkScene() {
+  return testing::MakeScene({{0, 0.75, -0.15, 0.3, 0.0},
+                             {1, 0.85, 0.05, 1.1, 0.0},
+                             {2, testing::kTableX - 0.1, 0.1, 0.0, testing::kTableTopZ},
+                             {3, 0.95, -0.2, 0.0, 0.0}},
+                            /*with_table=*/true);
+}
+
+void BM_RenderVga(benchmark::State& state) {
+  const sim::Camera camera(testing::CameraParamsVga());
+  const sim::RenderScene scene = BenchmarkScene();
+  sim::CameraFrame frame;
+  for (auto _ : state) {
+    camera.Render(scene, testing::X_RC(), &frame);
+    benchmark::DoNotOptimize(frame.depth_m.data());
+  }
+}
+// Process CPU time: llvmpipe rasterises on its own thread.
+BENCHMARK(BM_RenderVga)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+void BM_RenderVgaWithDepthNoise(benchmark::State& state) {
+  const sim::Camera camera(testing::CameraParamsVga());
+  const sim::RenderScene scene = BenchmarkScene();
+  const sim::DepthNoiseParams noise;
+  sim::CameraFrame frame;
+  std::uint64_t tick = 0;
+  for (auto _ : state) {
+    camera.Render(scene, testing::X_RC(), &frame);
+    sim::ApplyDepthNoise(noise, ++tick, &frame);
+    benchmark::DoNotOptimize(frame.depth_m.data());
+  }
+}
+BENCHMARK(BM_RenderVgaWithDepthNoise)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+}  // namespace
