@@ -19,6 +19,7 @@ faultline_module(sim
     src/world.cc
     src/controllers.cc
     src/episode.cc
+    src/faults.cc
     ${FAULTLINE_SIM_RENDER_SOURCES}
   PUBLIC_DEPS ${SUBSYS_DEPS}
   PRIVATE_DEPS ${SUBSYS_PRIVATE_DEPS})

@@ -62,7 +62,7 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
           MoveHand("approach",
                    [this, o] {
                      closing_yaw_ = ClosingYaw(o);
-                     const Eigen::Isometry3d X_WO = world_->X_WO(o);
+                     const Eigen::Isometry3d X_WO = world_->BelievedX_WO(o);
                      const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(o)) / 2.0;
                      // Pads reach 2 cm below the grasp frame; grasp no deeper than the pad allows.
                      const double grasp_z = std::max(X_WO.translation().z(), top - 0.025);
@@ -124,7 +124,7 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
           Navigate([this, b] { return PreGraspPose(b); }),
           MoveHand("pre-place",
                    [this, o, b] {
-                     const Eigen::Isometry3d X_WBase = world_->X_WO(b);
+                     const Eigen::Isometry3d X_WBase = world_->BelievedX_WO(b);
                      Eigen::Vector3d p_WO = X_WBase.translation();
                      p_WO.z() += ObjectHeight(world_->object_spec(b)) / 2.0 +
                                  ObjectHeight(world_->object_spec(o)) / 2.0 + params_.place_clearance_m;
@@ -308,7 +308,7 @@ Eigen::Isometry3d ActionController::X_WB() const { return PlanarPose(world_->bas
 Pose2 ActionController::PreGraspPose(int object) const {
   // Face the object from where the robot is, at the arm's reach.
   const Pose2 pose = world_->base_pose();
-  const Eigen::Vector3d p = world_->X_WO(object).translation();
+  const Eigen::Vector3d p = world_->BelievedX_WO(object).translation();
   const double heading = std::atan2(p.y() - pose.y_m, p.x() - pose.x_m);
   return {p.x() - params_.reach_m * std::cos(heading), p.y() - params_.reach_m * std::sin(heading), heading};
 }
@@ -331,7 +331,7 @@ double ActionController::ClosingYaw(int object) const {
   // rolls as little as possible.
   const double natural = world_->base_pose().yaw_rad + kPi / 2.0;
   if (world_->object_spec(object).shape == ObjectShape::kCylinder) return natural;
-  const double yaw = ObjectYaw(world_->X_WO(object));
+  const double yaw = ObjectYaw(world_->BelievedX_WO(object));
   double best = yaw;
   for (int k = 0; k < 4; ++k) {
     const double candidate = yaw + k * kPi / 2.0;
@@ -344,12 +344,18 @@ Eigen::Isometry3d ActionController::CarryPose() const {
   double table_top = 0.0;
   if (world_->config().table) table_top = world_->config().table->size_m.z();
   const double z = std::max(params_.min_carry_height_m, table_top + 0.15);
-  return X_WB() * TopDown(Eigen::Vector3d(0.42, 0.0, z), kPi / 2.0);
+  // Beside the base's front-left corner, out of the camera's view of the workspace
+  // ahead (the mast camera looks over the arm's home), so the robot sees what it
+  // just set down or is driving to.
+  return X_WB() * TopDown(Eigen::Vector3d(params_.carry_x_m, params_.carry_y_m, z), kPi / 2.0);
 }
 
 Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const {
-  // The object may sit a little off the grasp frame; carry that offset over.
-  const Eigen::Vector3d offset = world_->X_WG().translation() - world_->X_WO(held).translation();
+  // The object may sit a little off the grasp frame; carry that offset over. Both
+  // poses as the robot believes them: the hand from the arm's encoders on the believed
+  // base, the object from perception.
+  const Eigen::Vector3d p_WG = (X_WB() * world_->arm().Forward(world_->arm_q())).translation();
+  const Eigen::Vector3d offset = p_WG - world_->BelievedX_WO(held).translation();
   return TopDown(p_WO + offset, closing_yaw);
 }
 
@@ -392,7 +398,7 @@ std::string ActionController::CheckOn(int top, int base) const {
 }
 
 std::string ActionController::CheckAtPose(const Pose2& target) const {
-  const Pose2 p = world_->base_pose();
+  const Pose2 p = world_->true_base_pose();
   const double d = std::hypot(p.x_m - target.x_m, p.y_m - target.y_m);
   if (d > 0.03) return Format("base is off the location by", d, "m");
   if (std::abs(WrapAngle(p.yaw_rad - target.yaw_rad)) > 3.0 * kPi / 180.0) return "base heading is off";
@@ -400,7 +406,7 @@ std::string ActionController::CheckAtPose(const Pose2& target) const {
 }
 
 std::string ActionController::CheckAtObject(int object) const {
-  const Pose2 p = world_->base_pose();
+  const Pose2 p = world_->true_base_pose();
   const Eigen::Vector3d o = world_->X_WO(object).translation();
   const double d = std::hypot(o.x() - p.x_m, o.y() - p.y_m);
   if (std::abs(d - params_.reach_m) > 0.03) return Format("object is not at reach: distance", d, "m");

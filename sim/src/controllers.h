@@ -3,8 +3,10 @@
 // short sequence of phases (drive the base, move the hand along a straight line,
 // open or close the gripper, wait), followed by a ground-truth success check.
 // Targets are computed when a phase starts, from the robot's believed base pose
-// (odometry) and the objects' poses; in this issue object poses come from the
-// simulator, later from perception.
+// (odometry) and where it believes the objects are (World::BelievedX_WO: the true
+// objects seen from the robot, so an odometry error moves them with the robot, as
+// perception in the believed frame would). The success checks are ground truth:
+// true base pose, true object poses.
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +26,8 @@ struct ManipulationParams {
   double lift_m = 0.12;
   double place_clearance_m = 0.003; ///< release height of the object's bottom
   double min_carry_height_m = 0.45; ///< grasp frame height while carrying
+  double carry_x_m = 0.18;          ///< carry position in the base frame (the home pose's hand)
+  double carry_y_m = 0.50;
   double hand_speed_mps = 0.3;
   double hand_turn_radps = 1.2;
   double base_speed_mps = 0.4;

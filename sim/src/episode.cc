@@ -64,8 +64,20 @@ std::vector<ObjectSpec> JitteredObjects(const Scenario& scenario, std::uint64_t 
   return objects;
 }
 
+namespace {
+
+// Validated before the injector is built from them.
+const std::vector<FaultSpec>& CheckedFaults(const Scenario& scenario) {
+  for (const FaultSpec& f : scenario.faults) {
+    ValidateFault(f, static_cast<int>(scenario.world.objects.size()), static_cast<int>(scenario.plan.size()));
+  }
+  return scenario.faults;
+}
+
+}  // namespace
+
 Episode::Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed)
-    : scenario_(scenario) {
+    : scenario_(scenario), faults_(CheckedFaults(scenario), seed) {
   WorldConfig config = scenario.world;
   config.objects = JitteredObjects(scenario, seed);
   config.seed = seed;
@@ -87,10 +99,14 @@ void Episode::StartNextAction() {
 ActionStatus Episode::Step() {
   if (done()) return ActionStatus::kFailure;
   if (!controller_) StartNextAction();
+  ActionRecord& record = result_.actions.back();
+  // Faults act before the controller reads its sensors, so a fault present from an
+  // action's start is in place when the action computes its targets.
+  faults_.BeforeStep(world_.get(), action_, record.start_s);
   ActionStatus status = controller_->Tick();
   // A finished action still lets this step run, so every Step() advances time.
   world_->Step();
-  ActionRecord& record = result_.actions.back();
+  faults_.AfterStep(*world_);
   record.status = status;
   record.end_s = world_->time_s();
   if (!world_->health().valid) {
@@ -100,11 +116,18 @@ ActionStatus Episode::Step() {
   }
   if (status == ActionStatus::kFailure) {
     record.reason = controller_->reason();
-    Finish(EpisodeStatus::kFailed);
-  } else if (status == ActionStatus::kSuccess) {
+    any_failed_ = true;
+    if (!continue_after_failure_) {
+      Finish(EpisodeStatus::kFailed);
+      return status;
+    }
+  }
+  if (status != ActionStatus::kInExecution) {
     controller_.reset();
     ++action_;
-    if (action_ == static_cast<int>(scenario_.plan.size())) Finish(EpisodeStatus::kSucceeded);
+    if (action_ == static_cast<int>(scenario_.plan.size())) {
+      Finish(any_failed_ ? EpisodeStatus::kFailed : EpisodeStatus::kSucceeded);
+    }
   }
   return status;
 }
@@ -112,16 +135,21 @@ ActionStatus Episode::Step() {
 void Episode::Finish(EpisodeStatus status) {
   result_.status = status;
   result_.sim_time_s = world_->time_s();
+  result_.faults = faults_.records();
   result_.final_objects.clear();
   for (int i = 0; i < world_->num_objects(); ++i) {
     result_.final_objects.push_back({world_->object_spec(i).name, world_->X_WO(i)});
   }
 }
 
+void Episode::ContinueAfterFailure() { continue_after_failure_ = true; }
+
 bool Episode::done() const { return result_.status != EpisodeStatus::kRunning; }
 int Episode::current_action() const { return action_; }
 World& Episode::world() { return *world_; }
 const World& Episode::world() const { return *world_; }
+FaultInjector& Episode::faults() { return faults_; }
+const FaultInjector& Episode::faults() const { return faults_; }
 const EpisodeResult& Episode::result() const { return result_; }
 
 EpisodeResult RunEpisode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed) {

@@ -71,6 +71,13 @@ struct World::Impl {
   double time_s = 0.0;
   PhysicsHealth health;
   RandomStream pressure_noise;
+  // Fault hooks: the gripper command as the controller gave it (its force bound
+  // before scaling), and the odometry error.
+  double gripper_force_N = 0.0;
+  bool gripper_closing = false;
+  double grip_force_scale = 1.0;
+  Pose2 odometry_error;
+  Eigen::Vector3d odometry_error_rate_W = Eigen::Vector3d::Zero();
 
   // Bullet, in construction order (destroyed in reverse by ~Impl).
   btDefaultCollisionConfiguration collision_config;
@@ -326,6 +333,19 @@ struct World::Impl {
     objects.push_back(std::move(body));
   }
 
+  void ApplyGripperForceBound() {
+    for (int f : finger_joints) {
+      motor[static_cast<std::size_t>(f)]->setMaxAppliedImpulse(gripper_force_N * grip_force_scale *
+                                                               config.physics.dt_s);
+    }
+  }
+
+  Pose2 TrueBasePose() const {
+    return {JointPos(base_joints[0]), JointPos(base_joints[1]), JointPos(base_joints[2])};
+  }
+
+  btRigidBody& Object(int index) const { return *objects.at(static_cast<std::size_t>(index)); }
+
   int BulletLink(int joint) const { return robot.joints[static_cast<std::size_t>(joint)].child_link - 1; }
   double JointPos(int joint) const { return multibody->getJointPos(BulletLink(joint)); }
   double JointVel(int joint) const { return multibody->getJointVel(BulletLink(joint)); }
@@ -458,8 +478,10 @@ void World::CommandGripper(double speed_mps, double max_force_N) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
     m->setPositionTarget(0.0, 0.0);
     m->setVelocityTarget(speed_mps, 1.0);
-    m->setMaxAppliedImpulse(max_force_N * impl_->config.physics.dt_s);
   }
+  impl_->gripper_force_N = max_force_N;
+  impl_->gripper_closing = speed_mps < 0.0;
+  impl_->ApplyGripperForceBound();
 }
 
 void World::CommandGripperPosition(double q_m, double max_force_N) {
@@ -468,8 +490,31 @@ void World::CommandGripperPosition(double q_m, double max_force_N) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
     m->setPositionTarget(q_m, kPositionGain);
     m->setVelocityTarget(0.0, 1.0);
-    m->setMaxAppliedImpulse(max_force_N * impl_->config.physics.dt_s);
   }
+  impl_->gripper_force_N = max_force_N;
+  impl_->gripper_closing = false;
+  impl_->ApplyGripperForceBound();
+}
+
+bool World::gripper_closing() const { return impl_->gripper_closing; }
+
+void World::SetGripForceScale(double scale) {
+  impl_->grip_force_scale = scale;
+  impl_->ApplyGripperForceBound();
+}
+
+void World::SetOdometryError(const Pose2& error, const Eigen::Vector3d& error_rate_W) {
+  impl_->odometry_error = error;
+  impl_->odometry_error_rate_W = error_rate_W;
+}
+
+void World::ApplyObjectForce(int index, const Eigen::Vector3d& f_W_N, const Eigen::Vector3d& p_WP) {
+  btRigidBody& body = impl_->Object(index);
+  body.applyForce(ToBt(f_W_N), ToBt(p_WP) - body.getCenterOfMassPosition());
+}
+
+void World::ApplyObjectTorque(int index, const Eigen::Vector3d& tau_W_Nm) {
+  impl_->Object(index).applyTorque(ToBt(tau_W_Nm));
 }
 
 double World::finger_open_m() const {
@@ -477,13 +522,17 @@ double World::finger_open_m() const {
 }
 
 Pose2 World::base_pose() const {
-  return {impl_->JointPos(impl_->base_joints[0]), impl_->JointPos(impl_->base_joints[1]),
-          impl_->JointPos(impl_->base_joints[2])};
+  const Pose2 p = impl_->TrueBasePose();
+  const Pose2& e = impl_->odometry_error;
+  return {p.x_m + e.x_m, p.y_m + e.y_m, p.yaw_rad + e.yaw_rad};
 }
 
+Pose2 World::true_base_pose() const { return impl_->TrueBasePose(); }
+
 Eigen::Vector3d World::base_velocity() const {
-  return {impl_->JointVel(impl_->base_joints[0]), impl_->JointVel(impl_->base_joints[1]),
-          impl_->JointVel(impl_->base_joints[2])};
+  return Eigen::Vector3d(impl_->JointVel(impl_->base_joints[0]), impl_->JointVel(impl_->base_joints[1]),
+                         impl_->JointVel(impl_->base_joints[2])) +
+         impl_->odometry_error_rate_W;
 }
 
 Eigen::VectorXd World::arm_q() const {
@@ -533,8 +582,16 @@ const ObjectSpec& World::object_spec(int index) const { return impl_->config.obj
 Eigen::Isometry3d World::X_WO(int index) const {
   return ToEigen(impl_->objects.at(static_cast<std::size_t>(index))->getWorldTransform());
 }
+Eigen::Isometry3d World::BelievedX_WO(int index) const {
+  const Pose2 b = base_pose();
+  const Pose2 t = true_base_pose();
+  return PlanarPose(b.x_m, b.y_m, 0.0, b.yaw_rad) * PlanarPose(t.x_m, t.y_m, 0.0, t.yaw_rad).inverse() * X_WO(index);
+}
 Eigen::Vector3d World::object_velocity_mps(int index) const {
   return ToEigen(impl_->objects.at(static_cast<std::size_t>(index))->getLinearVelocity());
+}
+Eigen::Vector3d World::object_angular_velocity_radps(int index) const {
+  return ToEigen(impl_->Object(index).getAngularVelocity());
 }
 Eigen::Isometry3d World::X_WL(const std::string& link) const { return impl_->LinkPose(impl_->robot.LinkIndex(link)); }
 Eigen::Isometry3d World::X_WL(int link_index) const { return impl_->LinkPose(link_index); }

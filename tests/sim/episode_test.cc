@@ -44,6 +44,7 @@ TEST_P(BundledScenario, FaultFreeSucceedsOnAtLeast98Of100JitteredSeeds) {
     failures += "\n  seed " + std::to_string(seed) + ": " + EpisodeStatusName(r.status) + " " + r.invalid_reason;
     if (!r.actions.empty()) failures += r.actions.back().action + ": " + r.actions.back().reason;
   }
+  RecordProperty("succeeded_of_100", succeeded);
   EXPECT_GE(succeeded, 98) << failures;
 }
 

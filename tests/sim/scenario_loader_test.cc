@@ -103,9 +103,119 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"UnknownShape", 5,
                     "  - {name: a, shape: cone, size: [0.05, 0.05, 0.05], mass: 0.1, pose: [1.0, 0.0, 0.025, 0.0]}",
                     "5:", "unknown shape 'cone'"},
-        BadScenario{"FaultsNotYetSupported", 2, "faults: [{type: vision}]", "2:", "fault injection is not implemented"},
+        // Faults: each replaces the seed line (2) with a faults list.
+        BadScenario{"FaultsNotAList", 2, "faults: {type: vision}", "2:", "faults: expected a list"},
+        BadScenario{"UnknownFaultType", 2, "faults: [{type: cosmic, onset: {action: 0}}]", "2:",
+                    "faults[0].type: unknown fault type 'cosmic'"},
+        BadScenario{"UnknownFaultMode", 2, "faults: [{type: vision, mode: blur, target: a, onset: {action: 0}}]",
+                    "2:", "faults[0].mode: unknown vision mode 'blur' (expected degrade, misidentify, flicker)"},
+        BadScenario{"UnknownFaultKey", 2, "faults: [{type: vision, target: a, onset: {action: 0}, strength: 2}]",
+                    "2:", "faults[0].strength: unknown key 'strength'"},
+        BadScenario{"UnknownFaultTarget", 2, "faults: [{type: external, target: c, onset: {action: 0}}]", "2:",
+                    "faults[0].target: unknown object 'c'"},
+        BadScenario{"VisionFaultWithoutTarget", 2, "faults: [{type: vision, onset: {action: 0}}]", "2:",
+                    "faults[0]: missing required key 'target'"},
+        BadScenario{"RobotFaultWithTarget", 2, "faults: [{type: gripper, target: a, onset: {action: 1}}]", "2:",
+                    "faults[0].target: has no meaning for gripper weak faults"},
+        BadScenario{"MisidentifyWithoutAs", 2,
+                    "faults: [{type: vision, mode: misidentify, target: a, onset: {action: 0}}]",
+                    "2:", "faults[0]: missing required key 'as'"},
+        BadScenario{"MisidentifiedAsItself", 2,
+                    "faults: [{type: vision, mode: misidentify, target: a, as: a, onset: {action: 0}}]", "2:",
+                    "faults[0].as: an object cannot be misidentified as itself"},
+        BadScenario{"AsWithoutMisidentify", 2, "faults: [{type: vision, target: a, as: b, onset: {action: 0}}]", "2:",
+                    "faults[0].as: has no meaning for vision degrade faults"},
+        BadScenario{"MissingOnset", 2, "faults: [{type: vision, target: a}]", "2:",
+                    "faults[0]: missing required key 'onset'"},
+        BadScenario{"OnsetBeyondThePlan", 2, "faults: [{type: vision, target: a, onset: {action: 4}}]", "2:",
+                    "faults[0].onset.action: onset action 4 is not in the plan of 4 actions"},
+        BadScenario{"NegativeOnsetTime", 2, "faults: [{type: vision, target: a, onset: {action: 0, time_s: -1}}]",
+                    "2:", "faults[0].onset.time_s: onset time must be finite and >= 0 s"},
+        BadScenario{"OnsetActionNotAnInteger", 2, "faults: [{type: vision, target: a, onset: {action: first}}]", "2:",
+                    "faults[0].onset.action: expected an integer"},
+        BadScenario{"IntensityAboveOne", 2, "faults: [{type: vision, target: a, intensity: 1.5, onset: {action: 0}}]",
+                    "2:", "faults[0].intensity: degrade intensity must be in [0, 1]"},
+        BadScenario{"IntensityNotANumber", 2, "faults: [{type: gripper, intensity: strong, onset: {action: 1}}]", "2:",
+                    "faults[0].intensity: expected a number"},
+        BadScenario{"DriftTooFast", 2,
+                    "faults: [{type: localization, mode: drift, intensity: 11, onset: {action: 0}}]", "2:",
+                    "faults[0].intensity: drift rate must be in [0, 10] m/s"},
+        BadScenario{"NanDirection", 2, "faults: [{type: localization, direction_deg: .nan, onset: {action: 0}}]", "2:",
+                    "faults[0].direction_deg: expected a finite number"},
+        BadScenario{"YawOfABias", 2, "faults: [{type: localization, yaw_deg: 5, onset: {action: 0}}]", "2:",
+                    "faults[0].yaw_deg: has no meaning for localization bias faults"},
+        BadScenario{"JumpYawBeyondHalfATurn", 2,
+                    "faults: [{type: localization, mode: jump, yaw_deg: 270, onset: {action: 0}}]", "2:",
+                    "faults[0].yaw_deg: jump yaw error must be in [-180, 180] deg"},
+        BadScenario{"DurationOfAPersistentFault", 2,
+                    "faults: [{type: vision, target: a, duration_s: 2, onset: {action: 0}}]", "2:",
+                    "faults[0].duration_s: a persistent fault has no duration"},
+        BadScenario{"ZeroDuration", 2,
+                    "faults: [{type: vision, target: a, persistent: false, duration_s: 0, onset: {action: 0}}]", "2:",
+                    "faults[0].duration_s: duration must be finite and > 0 s"},
+        BadScenario{"PersistentNotABool", 2,
+                    "faults: [{type: vision, target: a, persistent: maybe, onset: {action: 0}}]",
+                    "2:", "faults[0].persistent"},
+        BadScenario{"IntensityOfAKnock", 2,
+                    "faults: [{type: external, mode: knock, target: a, intensity: 2, onset: {action: 0}}]", "2:",
+                    "faults[0].intensity: has no meaning for external knock faults"},
+        BadScenario{"ZeroOffset", 2, "faults: [{type: external, target: a, offset: [0, 0], onset: {action: 0}}]", "2:",
+                    "faults[0].offset: move offset length must be in (0, 10] m"},
+        BadScenario{"ShortOffset", 2, "faults: [{type: external, target: a, offset: [0.3], onset: {action: 0}}]", "2:",
+                    "faults[0].offset: expected 2 numbers, got 1"},
+        BadScenario{"SecondFaultNamed", 2,
+                    "faults: [{type: vision, target: a, onset: {action: 0}}, "
+                    "{type: gripper, mode: slip, onset: {action: 1}}]",
+                    "2:", "faults[1].mode: unknown gripper mode 'slip'"},
         BadScenario{"MissingPlan", 8, "", "1:1:", "missing required key 'plan'"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return std::string(param_info.param.name); });
+
+TEST(ScenarioLoader, FaultsAsInTheDesignExample) {
+  const sim::Scenario s = LoadScenarioFromString(
+      Replace(2, "faults: [{type: vision, target: b, onset: {action: 0}, persistent: true}]"), "f.yaml",
+      SourcePath("scenarios"));
+  ASSERT_EQ(s.faults.size(), 1u);
+  const sim::FaultSpec& f = s.faults[0];
+  EXPECT_EQ(f.type, sim::FaultType::kVision);
+  EXPECT_EQ(f.mode, "degrade") << "the default vision mode";
+  EXPECT_EQ(f.target, 1);
+  EXPECT_EQ(f.as_object, -1);
+  EXPECT_EQ(f.onset.action, 0);
+  EXPECT_EQ(f.onset.time_s, 0.0);
+  EXPECT_TRUE(f.persistent);
+  EXPECT_EQ(f.intensity, 1.0);
+}
+
+TEST(ScenarioLoader, EveryFaultKeyIsRead) {
+  const sim::Scenario s = LoadScenarioFromString(
+      Replace(2,
+              "faults: [{type: vision, mode: misidentify, target: a, as: b, intensity: 0.5, persistent: false, "
+              "duration_s: 2.5, onset: {action: 1, time_s: 0.75}}, "
+              "{type: localization, mode: jump, intensity: 0.2, direction_deg: 90, yaw_deg: -5, onset: {action: 2}}, "
+              "{type: external, mode: remove, target: b, offset: [0.1, -0.4], onset: {action: 3}}, "
+              "{type: gripper, onset: {action: 1}}]"),
+      "f.yaml", SourcePath("scenarios"));
+  ASSERT_EQ(s.faults.size(), 4u);
+  const sim::FaultSpec& v = s.faults[0];
+  EXPECT_EQ(v.mode, "misidentify");
+  EXPECT_EQ(v.target, 0);
+  EXPECT_EQ(v.as_object, 1);
+  EXPECT_EQ(v.intensity, 0.5);
+  EXPECT_FALSE(v.persistent);
+  EXPECT_EQ(v.duration_s, 2.5);
+  EXPECT_EQ(v.onset.action, 1);
+  EXPECT_EQ(v.onset.time_s, 0.75);
+  const sim::FaultSpec& l = s.faults[1];
+  EXPECT_EQ(l.type, sim::FaultType::kLocalization);
+  EXPECT_EQ(l.target, -1);
+  EXPECT_EQ(l.direction_deg, 90.0);
+  EXPECT_EQ(l.yaw_deg, -5.0);
+  const sim::FaultSpec& e = s.faults[2];
+  EXPECT_EQ(e.mode, "remove");
+  EXPECT_EQ(e.offset_m, Eigen::Vector2d(0.1, -0.4));
+  EXPECT_EQ(s.faults[3].type, sim::FaultType::kGripper);
+  EXPECT_EQ(s.faults[3].mode, "weak") << "the default gripper mode";
+}
 
 TEST(ScenarioLoader, MissingFileNamesTheFile) {
   try {

@@ -1,5 +1,6 @@
 #include "scenario_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -92,6 +93,13 @@ bool FootprintsOverlap(const std::array<Eigen::Vector2d, 4>& a, double yaw_a, co
   return true;
 }
 
+int ObjectIndex(const sim::Scenario& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.world.objects.size(); ++i) {
+    if (s.world.objects[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 sim::ActionCall ParsePlanStep(const MapReader& r, const YAML::Node& node, const std::string& key,
                               const sim::Scenario& s) {
   const std::string text = yaml::AsString(node, r.file(), r.Path(key));
@@ -148,10 +156,7 @@ sim::ActionCall ParsePlanStep(const MapReader& r, const YAML::Node& node, const 
     return call;
   }
   for (const std::string& a : args) {
-    int index = -1;
-    for (std::size_t i = 0; i < s.world.objects.size(); ++i) {
-      if (s.world.objects[i].name == a) index = static_cast<int>(i);
-    }
+    const int index = ObjectIndex(s, a);
     if (index < 0) r.FailAt(node, key, "unknown object '" + a + "'");
     call.objects.push_back(index);
   }
@@ -159,6 +164,95 @@ sim::ActionCall ParsePlanStep(const MapReader& r, const YAML::Node& node, const 
     r.FailAt(node, key, "an object cannot be stacked on itself");
   }
   return call;
+}
+
+// The keys a fault entry may have besides type, mode, onset and persistent: each mode
+// reads only some of the spec's fields, and a key the mode ignores is an error rather
+// than silently without effect.
+bool FaultKeyMeaningful(const std::string& key, sim::FaultType type, const std::string& mode) {
+  using sim::FaultType;
+  if (key == "target") return type == FaultType::kVision || type == FaultType::kExternal;
+  if (key == "as") return mode == "misidentify";
+  if (key == "intensity") return type == FaultType::kVision || type == FaultType::kLocalization || mode == "weak";
+  if (key == "direction_deg") return type == FaultType::kLocalization;
+  if (key == "yaw_deg") return mode == "jump";
+  if (key == "offset") return type == FaultType::kExternal;
+  return true;
+}
+
+sim::FaultSpec ReadFault(MapReader r, const sim::Scenario& s) {
+  sim::FaultSpec f;
+  const std::string type = r.String("type");
+  bool known_type = false;
+  for (sim::FaultType t : {sim::FaultType::kVision, sim::FaultType::kGripper, sim::FaultType::kLocalization,
+                           sim::FaultType::kExternal}) {
+    if (type == sim::FaultTypeName(t)) {
+      f.type = t;
+      known_type = true;
+    }
+  }
+  if (!known_type) {
+    r.Fail("type", "unknown fault type '" + type + "' (expected vision, gripper, localization, external)");
+  }
+  const std::vector<std::string>& modes = sim::FaultModeNames(f.type);
+  f.mode = r.String("mode", modes.front());
+  if (std::find(modes.begin(), modes.end(), f.mode) == modes.end()) {
+    std::string expected;
+    for (const std::string& m : modes) expected += (expected.empty() ? "" : ", ") + m;
+    r.Fail("mode", "unknown " + type + " mode '" + f.mode + "' (expected " + expected + ")");
+  }
+  for (const char* key : {"target", "as", "intensity", "direction_deg", "yaw_deg", "offset"}) {
+    if (r.Has(key) && !FaultKeyMeaningful(key, f.type, f.mode)) {
+      r.Fail(key, "has no meaning for " + type + " " + f.mode + " faults");
+    }
+  }
+  auto object = [&](const char* key) {
+    const std::string name = r.String(key);
+    const int index = ObjectIndex(s, name);
+    if (index < 0) r.Fail(key, "unknown object '" + name + "'");
+    return index;
+  };
+  if (FaultKeyMeaningful("target", f.type, f.mode)) f.target = object("target");
+  if (f.mode == "misidentify") f.as_object = object("as");
+  MapReader onset = r.Map("onset");
+  f.onset.action = onset.Int("action");
+  f.onset.time_s = onset.Double("time_s", 0.0);
+  onset.Finish();
+  f.persistent = r.Bool("persistent", f.persistent);
+  if (f.persistent && r.Has("duration_s")) {
+    r.Fail("duration_s", "a persistent fault has no duration (set persistent: false)");
+  }
+  f.duration_s = r.Double("duration_s", f.duration_s);
+  f.intensity = r.Double("intensity", f.intensity);
+  f.direction_deg = r.Double("direction_deg", f.direction_deg);
+  f.yaw_deg = r.Double("yaw_deg", f.yaw_deg);
+  if (r.Has("offset")) {
+    const std::vector<double> offset = r.Doubles("offset", 2);
+    f.offset_m = Eigen::Vector2d(offset[0], offset[1]);
+  } else {
+    r.OptionalNode("offset");
+  }
+  r.Finish();
+  // The ranges live in sim::ValidateFault, the one definition of what a fault may be;
+  // its field names are the keys here.
+  try {
+    sim::ValidateFault(f, static_cast<int>(s.world.objects.size()), static_cast<int>(s.plan.size()));
+  } catch (const sim::FaultSpecError& e) {
+    // The field's own node if the file has it, else the fault's (a default was bad).
+    // Nodes are copied, never assigned: assigning a yaml-cpp node rebinds the document.
+    const std::string& field = e.field();
+    const YAML::Node& fault = r.node();
+    auto node_of = [&]() -> YAML::Node {
+      if (field.rfind("onset.", 0) == 0) {
+        if (const YAML::Node n = fault["onset"][field.substr(6)]) return n;
+        return fault["onset"];
+      }
+      if (const YAML::Node n = fault[field]) return n;
+      return fault;
+    };
+    r.FailAt(node_of(), field, e.message());
+  }
+  return f;
 }
 
 void CheckPlacement(const MapReader& r, const YAML::Node& objects, const sim::Scenario& s) {
@@ -321,8 +415,8 @@ sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::s
   }
   if (auto faults = r.OptionalNode("faults")) {
     if (!faults->IsSequence()) r.FailAt(*faults, "faults", "expected a list");
-    if (faults->size() > 0) {
-      r.FailAt(*faults, "faults", "fault injection is not implemented in this version; remove the faults");
+    for (std::size_t i = 0; i < faults->size(); ++i) {
+      s.faults.push_back(ReadFault(MapReader((*faults)[i], file, "faults[" + std::to_string(i) + "]"), s));
     }
   }
   r.Finish();

@@ -22,7 +22,23 @@
 ///   gripper: {grip_force_N, close_speed_mps, open_force_N, pressure_noise_N}
 ///   physics: {dt_s, solver_iterations, gravity_mps2, ground_friction, max_speed_mps}
 ///   time_limits: {move_s, manipulate_s}
-///   faults: []                           # fault injection is a later issue: must be empty
+///   faults:                              # optional; injected ground truth (sim/faults.h)
+///     - {type: vision|gripper|localization|external,
+///        mode: ...,          # vision: degrade (default), misidentify, flicker;
+///                            # gripper: weak (default), no_close, drop;
+///                            # localization: bias (default), jump, drift;
+///                            # external: move (default), remove, knock
+///        target: o,          # object name; vision and external only
+///        as: o2,             # misidentify only: the object whose colour o takes
+///        onset: {action: i, time_s: t},   # required; plan index, s after its start
+///        persistent: true,   # false: intermittent, ends after duration_s [s]
+///        intensity: x,       # vision, gripper weak: [0, 1]; localization: [0, 10]
+///                            # m (bias, jump) or m/s (drift)
+///        direction_deg: a,   # localization: offset direction in W
+///        yaw_deg: y,         # jump: yaw error, [-180, 180]
+///        offset: [x, y]}     # external: displacement [m] (knock: its direction)
+///   A key the fault's mode ignores (intensity of a knock, duration_s of a
+///   persistent fault) is an error, as are unknown objects and modes.
 
 #include <string>
 

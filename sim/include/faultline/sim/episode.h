@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "faultline/robots/robot_model.h"
+#include "faultline/sim/faults.h"
 #include "faultline/sim/world.h"
 #include "faultline/sim/world_config.h"
 
@@ -36,7 +37,8 @@ struct ObjectState {
 enum class EpisodeStatus {
   kRunning,
   kSucceeded,  ///< every action succeeded
-  kFailed,     ///< an action failed; the rest of the plan was not run
+  kFailed,     ///< an action failed; the rest of the plan was not run (unless
+               ///< ContinueAfterFailure)
   kInvalid,    ///< the physics blew up; see invalid_reason
 };
 const char* EpisodeStatusName(EpisodeStatus status);
@@ -47,6 +49,8 @@ struct EpisodeResult {
   std::vector<ActionRecord> actions;   ///< the actions started so far
   std::vector<ObjectState> final_objects;
   double sim_time_s = 0.0;
+  /// The injected faults (ground truth), in scenario order; filled once done.
+  std::vector<FaultRecord> faults;
 };
 
 /// The objects of `scenario` with its jitter applied, drawn from the pose-jitter
@@ -58,8 +62,10 @@ class ActionController;
 /// An episode in progress; step it until done(). Non-copyable, non-movable.
 class Episode {
  public:
-  /// Builds the world for `scenario` with `seed` (jitter and noise streams).
-  /// `scenario` and `robot` must outlive the episode.
+  /// Builds the world for `scenario` with `seed` (jitter, noise and fault streams)
+  /// and the fault injector for scenario.faults. `scenario` and `robot` must outlive
+  /// the episode. Throws FaultSpecError (a std::invalid_argument) for a fault that
+  /// does not fit the scenario.
   Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed);
   ~Episode();
   Episode(const Episode&) = delete;
@@ -67,15 +73,24 @@ class Episode {
   Episode(Episode&&) = delete;
   Episode& operator=(Episode&&) = delete;
 
-  /// One physics step with the current action's controller; returns that action's
-  /// status after the step (kSuccess/kFailure on the step it finished). Once done(),
-  /// does nothing and returns kFailure.
+  /// One physics step with the current action's controller, between the fault
+  /// injector's BeforeStep and AfterStep; returns that action's status after the step
+  /// (kSuccess/kFailure on the step it finished). Once done(), does nothing and
+  /// returns kFailure.
   ActionStatus Step();
+  /// From now on a failed action (by the ground-truth check) does not end the
+  /// episode: the next action starts, as on a robot whose own monitor, not the
+  /// simulator, decides when to stop. The episode then ends kFailed after the last
+  /// action if any action failed.
+  void ContinueAfterFailure();
   bool done() const;
   /// Index of the running action (== plan size once done).
   int current_action() const;
   World& world();
   const World& world() const;
+  /// For the perception loop: apply faults().PerturbScene to each camera frame's scene.
+  FaultInjector& faults();
+  const FaultInjector& faults() const;
   /// The record so far; final objects are filled once done().
   const EpisodeResult& result() const;
 
@@ -86,7 +101,10 @@ class Episode {
   const Scenario& scenario_;
   std::unique_ptr<World> world_;
   std::unique_ptr<ActionController> controller_;
+  FaultInjector faults_;
   int action_ = 0;
+  bool continue_after_failure_ = false;
+  bool any_failed_ = false;
   EpisodeResult result_;
 };
 

@@ -17,6 +17,7 @@ namespace faultline::sim {
 enum class StreamId : std::uint64_t {
   kPoseJitter = 1,
   kPressureNoise = 2,
+  kFaultFlicker = 3,
 };
 
 /// The SplitMix64 finaliser (Steele, Lea and Flood 2014): a bijective mix of 64 bits.

@@ -65,11 +65,31 @@ class World {
   void CommandGripper(double speed_mps, double max_force_N);
   /// Both fingers to position `q_m` (see finger_q_m), force bounded by `max_force_N`.
   void CommandGripperPosition(double q_m, double max_force_N);
+  /// Whether the last gripper command closes the fingers (a closing speed).
+  bool gripper_closing() const;
+
+  // --- Fault hooks (sim/faults.h) -------------------------------------------
+  /// Multiplies the force bound of every gripper command, the current one included
+  /// (1 nominal, 0: the fingers exert no force, so they neither close nor hold).
+  void SetGripForceScale(double scale);
+  /// Odometry error, a world-frame offset added to the true planar pose by
+  /// base_pose() (x, y and yaw component-wise), and its rate of change (vx, vy, yaw
+  /// rate), added to base_velocity() as the encoders of a drifting base would report.
+  void SetOdometryError(const Pose2& error, const Eigen::Vector3d& error_rate_W = Eigen::Vector3d::Zero());
+  /// Adds a force [N] at world point p_WP to object `index` for the coming step
+  /// (Bullet clears applied forces after every step).
+  void ApplyObjectForce(int index, const Eigen::Vector3d& f_W_N, const Eigen::Vector3d& p_WP);
+  /// Adds a torque [N m] to object `index` for the coming step.
+  void ApplyObjectTorque(int index, const Eigen::Vector3d& tau_W_Nm);
 
   // --- Robot state ---------------------------------------------------------
-  /// Odometry: the base pose from the planar joints' encoders.
+  /// Odometry, what the robot believes: the true pose plus the odometry error (see
+  /// SetOdometryError; zero unless a localization fault is injected).
   Pose2 base_pose() const;
-  Eigen::Vector3d base_velocity() const;  ///< (vx, vy, yaw rate) in W
+  /// Ground truth: the base pose from the planar joints. Only for scoring and success
+  /// checks, never for what the robot decides.
+  Pose2 true_base_pose() const;
+  Eigen::Vector3d base_velocity() const;  ///< believed (vx, vy, yaw rate) in W
   Eigen::VectorXd arm_q() const;
   Eigen::VectorXd arm_qd() const;
   double finger_q_m(Finger finger) const;  ///< pad face distance from the palm centre line
@@ -90,8 +110,15 @@ class World {
 
   int num_objects() const;
   const ObjectSpec& object_spec(int index) const;
-  Eigen::Isometry3d X_WO(int index) const;
+  Eigen::Isometry3d X_WO(int index) const;  ///< ground truth
+  /// Where the robot believes object `index` is: the true object as seen from the
+  /// true base, placed at the believed base,
+  ///   X_W(believed base) * X_W(true base)^-1 * X_WO(true),
+  /// so an odometry error shifts every object with the robot, as on a real robot
+  /// whose perception runs in its believed frame.
+  Eigen::Isometry3d BelievedX_WO(int index) const;
   Eigen::Vector3d object_velocity_mps(int index) const;
+  Eigen::Vector3d object_angular_velocity_radps(int index) const;  ///< in W
   /// Pose of a robot link frame by URDF link name; throws std::out_of_range.
   Eigen::Isometry3d X_WL(const std::string& link) const;
   Eigen::Isometry3d X_WL(int link_index) const;

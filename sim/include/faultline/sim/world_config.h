@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "faultline/sim/camera_params.h"
+#include "faultline/sim/fault_spec.h"
 
 namespace faultline::sim {
 
@@ -81,9 +82,11 @@ struct RobotParams {
   std::string left_pad_link = "left_pad";
   std::string right_pad_link = "right_pad";
   std::string camera_link = "camera_optical";
-  /// Arm joint positions at the start of an episode (elbow up, hand above the
-  /// base's front, pointing down), in the arm chain's joint order.
-  std::vector<double> home_arm_q = {0.0, -1.50, 2.27, 0.80, 0.0};
+  /// Arm joint positions at the start of an episode, in the arm chain's joint order:
+  /// tucked to the left (pan 90 deg, upper arm leaning out, hand pointing down about
+  /// 0.5 m left of the base centre line), so the mast camera's view of the workspace
+  /// ahead is not blocked by the arm. The controllers' carry pose is the same place.
+  std::vector<double> home_arm_q = {1.5708, -0.9, 1.2, 1.2708, 0.0};
 };
 
 struct WorldConfig {
@@ -127,6 +130,7 @@ struct Scenario {
   std::vector<ActionCall> plan;
   JitterParams jitter;
   ActionTimeLimits time_limits;
+  std::vector<FaultSpec> faults;  ///< injected in this order (DESIGN.md section 5)
 };
 
 /// "pick-up(red_box)" etc., with the scenario's object names.
