@@ -3,12 +3,16 @@
 target_sources(faultline_tools PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/src/sim_commands.cc
   ${CMAKE_CURRENT_LIST_DIR}/src/run_command.cc
+  ${CMAKE_CURRENT_LIST_DIR}/src/episode_loop.cc
+  ${CMAKE_CURRENT_LIST_DIR}/src/monitor.cc
+  ${CMAKE_CURRENT_LIST_DIR}/src/calibrate_command.cc
   ${CMAKE_CURRENT_LIST_DIR}/src/scenario_loader.cc)
 # `render` (senses work): the camera's images, written through perception's PNG writers.
 target_sources(faultline_tools PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/render_command.cc)
 target_link_libraries(faultline_tools PUBLIC faultline::perception)
 target_link_libraries(faultline_tools PUBLIC faultline::sim faultline::robots faultline::isolation_yaml)
 target_compile_definitions(faultline_tools PUBLIC FAULTLINE_WITH_SIM)
+target_compile_definitions(faultline_tools PRIVATE FAULTLINE_SOURCE_DIR="${FAULTLINE_SOURCE_DIR}")
 
 if(FAULTLINE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -17,3 +21,7 @@ if(FAULTLINE_BUILD_BENCHMARKS)
   target_compile_definitions(physics_benchmark PRIVATE FAULTLINE_SOURCE_DIR="${FAULTLINE_SOURCE_DIR}")
   faultline_warnings(physics_benchmark)
 endif()
+
+# Campaign engine (campaign, merge) and scoring (report) declare their sources here.
+include(${CMAKE_CURRENT_LIST_DIR}/campaign.cmake OPTIONAL)
+include(${CMAKE_CURRENT_LIST_DIR}/report.cmake OPTIONAL)

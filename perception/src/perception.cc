@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
@@ -151,6 +152,9 @@ ObjectTemplate TemplateFromFrame(const RgbdFrame& frame) {
 
 Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& params)
     : models_(std::move(models)), params_(params), templates_(std::make_unique<Templates>()) {
+  // A RANSAC search that finds no second support plane (no table in view) is an
+  // ordinary outcome here, not a warning for the console of a thousand-episode campaign.
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   const auto& p = params_;
   Check(p.pixel_stride >= 1, "perception: pixel_stride must be >= 1");
   Check(p.max_range_m > 0.0 && p.plane_distance_m > 0.0 && p.cluster_tolerance_m > 0.0 &&

@@ -1,66 +1,83 @@
 #include "run_command.h"
 
-#include <chrono>
 #include <fstream>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "faultline/robots/robot_model.h"
+#include "episode_loop.h"
+#include "faultline/isolation/params_yaml.h"
 #include "scenario_loader.h"
 
 namespace faultline::tools {
 
-nlohmann::json EpisodeJson(const sim::Scenario& scenario, std::uint64_t seed, const sim::EpisodeResult& result,
-                           double wall_time_s) {
-  nlohmann::json j;
-  j["scenario"] = scenario.name;
-  j["source"] = scenario.source;
-  j["episode"] = 0;
-  j["seed"] = seed;
-  j["status"] = sim::EpisodeStatusName(result.status);
-  j["invalid_reason"] = result.invalid_reason;
-  j["faults"] = nlohmann::json::array();
-  nlohmann::json actions = nlohmann::json::array();
-  for (const sim::ActionRecord& a : result.actions) {
-    actions.push_back({{"action", a.action},
-                       {"status", sim::StatusName(a.status)},
-                       {"start_s", a.start_s},
-                       {"end_s", a.end_s},
-                       {"reason", a.reason}});
+std::string DefaultParamsPath() { return std::string(FAULTLINE_SOURCE_DIR) + "/scenarios/params/default.yaml"; }
+
+void PrintEpisodeSummary(const nlohmann::json& r, std::ostream& out) {
+  const double wall = r.at("wall_time_s").get<double>();
+  const double sim = r.at("sim_time_s").get<double>();
+  out << fmt::format("{} (seed {}): {} after {:.2f} s simulated in {:.2f} s wall ({:.1f}x real time, {} ticks)\n",
+                     r.at("scenario").get<std::string>(), r.at("seed").get<std::uint64_t>(),
+                     r.at("status").get<std::string>(), sim, wall, wall > 0.0 ? sim / wall : 0.0,
+                     r.at("ticks").get<int>());
+  out << fmt::format("  {:<28} {:<12} {:<12} {:>17}\n", "action", "monitor", "truth", "time [s]");
+  for (const auto& a : r.at("actions")) {
+    const std::string times = a.contains("start_s") ? fmt::format("{:7.2f} .. {:7.2f}", a.at("start_s").get<double>(),
+                                                                  a.at("end_s").get<double>())
+                                                    : std::string();
+    out << fmt::format("  {:<28} {:<12} {:<12} {:>17}  {}\n", a.at("action").get<std::string>(),
+                       a.at("status").get<std::string>(), a.at("truth").get<std::string>(), times,
+                       a.value("reason", std::string()));
   }
-  j["actions"] = actions;
-  nlohmann::json objects = nlohmann::json::array();
-  for (const sim::ObjectState& o : result.final_objects) {
-    const Eigen::Vector3d p = o.X_WO.translation();
-    const Eigen::Quaterniond q(o.X_WO.linear());
-    objects.push_back({{"name", o.name}, {"p_W", {p.x(), p.y(), p.z()}}, {"q_WO", {q.w(), q.x(), q.y(), q.z()}}});
+  if (!r.at("invalid_reason").get<std::string>().empty()) {
+    out << "  invalid: " << r.at("invalid_reason").get<std::string>() << "\n";
   }
-  j["objects"] = objects;
-  j["sim_time_s"] = result.sim_time_s;
-  j["wall_time_s"] = wall_time_s;
-  j["version"] = FAULTLINE_VERSION;
-  return j;
+  const auto& d = r.at("detection");
+  if (d.is_null()) {
+    out << "  no failure detected\n";
+  } else {
+    out << fmt::format("  failure detected at {:.2f} s in {}: {}\n", d.at("time_s").get<double>(),
+                       d.at("action").get<std::string>(), d.at("reason").get<std::string>());
+    const auto& iso = r.at("isolation");
+    const double threshold = iso.at("threshold").get<double>();
+    for (const char* mode : {"exact", "paper", "flat", "relation_only"}) {
+      std::string line;
+      int shown = 0;
+      for (const auto& c : iso.at(mode)) {
+        const double p = c.at("probability").get<double>();
+        if (shown == 3 || p <= 0.0) break;
+        line += fmt::format("{}{} {:.3f}{}", shown ? ", " : "", c.at("model").get<std::string>(), p,
+                            p >= threshold ? " *" : "");
+        ++shown;
+      }
+      out << fmt::format("  candidates ({:<13}) {}\n", mode, line.empty() ? "none" : line);
+    }
+  }
+  if (r.at("faults").empty()) {
+    out << "  injected: none\n";
+  } else {
+    for (const auto& f : r.at("faults")) {
+      out << fmt::format("  injected: {}({}) {} intensity {:g}, onset action {} + {:.2f} s{}{}\n",
+                         f.at("type").get<std::string>(), f.at("target").get<std::string>(),
+                         f.at("mode").get<std::string>(), f.at("intensity").get<double>(),
+                         f.at("onset_action").get<int>(), f.at("onset_time_s").get<double>(),
+                         f.at("started").get<bool>() ? fmt::format(", started at {:.2f} s", f.at("start_s").get<double>())
+                                                     : ", never started",
+                         f.at("manifested").get<bool>() ? ", manifested" : ", not manifested");
+    }
+  }
 }
 
 nlohmann::json RunScenario(const RunOptions& options, std::ostream& summary) {
   const sim::Scenario scenario = LoadScenario(options.scenario_path);
-  const robots::RobotModel robot = robots::LoadRobotModel(scenario.world.robot.urdf_path);
-  const std::uint64_t seed = options.seed.value_or(scenario.seed);
-  const auto start = std::chrono::steady_clock::now();
-  const sim::EpisodeResult result = sim::RunEpisode(scenario, robot, seed);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  summary << fmt::format("{} (seed {}): {} after {:.2f} s simulated in {:.2f} s wall ({:.0f}x real time)\n",
-                         scenario.name, seed, sim::EpisodeStatusName(result.status), result.sim_time_s, wall_s,
-                         wall_s > 0.0 ? result.sim_time_s / wall_s : 0.0);
-  for (const sim::ActionRecord& a : result.actions) {
-    summary << fmt::format("  {:<28} {:<11} {:7.2f} .. {:7.2f} s  {}\n", a.action, sim::StatusName(a.status), a.start_s,
-                           a.end_s, a.reason);
-  }
-  if (!result.invalid_reason.empty()) summary << "  invalid: " << result.invalid_reason << "\n";
-  return EpisodeJson(scenario, seed, result, wall_s);
+  EpisodeRunner runner(isolation::LoadParamsFile(options.params_path.empty() ? DefaultParamsPath() : options.params_path));
+  EpisodeOptions episode_options;
+  episode_options.frames_dir = options.frames_dir;
+  episode_options.trace_path = options.trace_path;
+  const nlohmann::json record = runner.Run(scenario, options.seed.value_or(scenario.seed), 0, episode_options);
+  PrintEpisodeSummary(record, summary);
+  return record;
 }
 
 void AddRunCommand(CLI::App& app) {
@@ -68,7 +85,13 @@ void AddRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run one episode of a scenario headless and print its JSON record");
   run->add_option("scenario", options->scenario_path, "Scenario YAML file")->required();
   run->add_option("--seed", options->seed, "Episode seed (default: the scenario's seed)");
+  run->add_option("--params", options->params_path, "Isolator parameter file (default: the bundled one)")
+      ->check(CLI::ExistingFile);
   run->add_option("--out", options->out_path, "Write the JSON line to this file instead of stdout");
+  run->add_option("--frames", options->frames_dir,
+                  "Write per tick RGB PNG, depth PNG (mm), segmented PCD and predicates JSON here");
+  run->add_option("--trace", options->trace_path,
+                  "Write the isolator's inputs as a plan trace (replay it with `faultline isolate`)");
   run->callback([options] {
     const nlohmann::json record = RunScenario(*options, std::cerr);
     const std::string line = record.dump() + "\n";
@@ -76,10 +99,14 @@ void AddRunCommand(CLI::App& app) {
       std::cout << line << std::flush;
       return;
     }
-    std::ofstream out(options->out_path, std::ios::trunc);
-    out << line;
-    out.flush();
-    if (!out) throw InputError(options->out_path + ": cannot write the episode record");
+    const std::string tmp = options->out_path + ".tmp";
+    {
+      std::ofstream out(tmp, std::ios::trunc);
+      out << line;
+      out.flush();
+      if (!out) throw InputError(options->out_path + ": cannot write the episode record");
+    }
+    std::rename(tmp.c_str(), options->out_path.c_str());
   });
 }
 

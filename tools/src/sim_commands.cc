@@ -1,4 +1,5 @@
 // The simulator's commands; compiled only with FAULTLINE_BUILD_SIM.
+#include "calibrate_command.h"
 #include "commands.h"
 #include "render_command.h"
 #include "run_command.h"
@@ -8,6 +9,7 @@ namespace faultline::tools {
 void AddSimCommands(CLI::App& app) {
   AddRunCommand(app);
   AddRenderCommand(app);
+  AddCalibrateCommand(app);
 }
 
 }  // namespace faultline::tools

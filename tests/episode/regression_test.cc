@@ -1,0 +1,125 @@
+// Seeded regression scenarios: every bundled fault scenario (and the fault-free ones)
+// runs through the whole loop; the record's essentials (faults and whether they
+// manifested, detection, top candidates) must equal a golden file, and the isolator
+// must name the injected cause. Regenerate the goldens with FAULTLINE_UPDATE_GOLDEN=1,
+// and say why in the commit message.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "episode_loop.h"
+#include "faultline/isolation/params_yaml.h"
+#include "run_command.h"
+#include "scenario_loader.h"
+#include "test_paths.h"
+
+namespace faultline::tools {
+namespace {
+
+using faultline::testing::SourcePath;
+
+struct Case {
+  std::string scenario;  ///< under scenarios/
+  /// Types the exact-mode isolator must name above its threshold (empty: no detection).
+  std::set<std::string> causes;
+};
+
+std::ostream& operator<<(std::ostream& out, const Case& c) { return out << c.scenario; }
+
+// The record's essentials, the part a behaviour change would move.
+nlohmann::json Essentials(const nlohmann::json& r) {
+  nlohmann::json e;
+  e["status"] = r["status"];
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : r["faults"]) {
+    faults.push_back({{"type", f["type"]}, {"target", f["target"]}, {"mode", f["mode"]},
+                      {"started", f["started"]}, {"manifested", f["manifested"]}});
+  }
+  e["faults"] = faults;
+  nlohmann::json verdicts = nlohmann::json::array();
+  for (const auto& a : r["actions"]) verdicts.push_back(a["action"].get<std::string>() + ": " +
+                                                        a["status"].get<std::string>() + " / truth " +
+                                                        a["truth"].get<std::string>());
+  e["actions"] = verdicts;
+  if (r["detection"].is_null()) {
+    e["detection"] = nullptr;
+  } else {
+    e["detection"] = {{"action_index", r["detection"]["action_index"]}, {"action", r["detection"]["action"]}};
+    const double threshold = r["isolation"]["threshold"].get<double>();
+    for (const char* mode : {"exact", "paper", "flat"}) {
+      nlohmann::json named = nlohmann::json::array();
+      for (const auto& c : r["isolation"][mode]) {
+        if (c["probability"].get<double>() >= threshold) named.push_back(c["model"]);
+      }
+      e["isolated"][mode] = named;
+      e["top"][mode] = r["isolation"][mode][0]["model"];
+    }
+  }
+  return e;
+}
+
+class Regression : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
+  const Case& c = GetParam();
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
+  EpisodeRunner runner(isolation::LoadParamsFile(DefaultParamsPath()));
+  const nlohmann::json record = runner.Run(scenario, scenario.seed, 0);
+  const nlohmann::json got = Essentials(record);
+
+  std::string stem = c.scenario;
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  const std::string golden_path = SourcePath("tests/data/regression/" + stem + ".golden.json");
+  if (std::getenv("FAULTLINE_UPDATE_GOLDEN") != nullptr) {
+    std::filesystem::create_directories(std::filesystem::path(golden_path).parent_path());
+    std::ofstream(golden_path) << got.dump(2) << "\n";
+  }
+  std::ifstream in(golden_path);
+  ASSERT_TRUE(in) << golden_path << " missing; run with FAULTLINE_UPDATE_GOLDEN=1";
+  const nlohmann::json golden = nlohmann::json::parse(in);
+  EXPECT_EQ(got, golden) << "got:\n" << got.dump(2) << "\nfull record:\n" << record.dump(2);
+
+  // Independently of the golden: the right cause, and every injected fault manifested.
+  for (const auto& f : record["faults"]) EXPECT_TRUE(f["manifested"].get<bool>()) << f.dump();
+  if (c.causes.empty()) {
+    EXPECT_TRUE(record["detection"].is_null()) << "false alarm: " << record["detection"].dump();
+    return;
+  }
+  ASSERT_FALSE(record["detection"].is_null()) << "the fault went undetected";
+  std::set<std::string> named;
+  const double threshold = record["isolation"]["threshold"].get<double>();
+  for (const auto& m : record["isolation"]["exact"]) {
+    if (m["probability"].get<double>() >= threshold) named.insert(m["type"].get<std::string>());
+  }
+  EXPECT_EQ(named, c.causes) << record["isolation"]["exact"].dump(2);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Bundled, Regression,
+    ::testing::Values(Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
+                      Case{"faults/vision_degrade_transport", {"vision"}},
+                      Case{"faults/vision_misidentify_tower", {"vision"}},
+                      Case{"faults/gripper_weak_transport", {"gripper"}},
+                      Case{"faults/gripper_no_close_table", {"gripper"}},
+                      Case{"faults/localization_jump_tower", {"localization"}},
+                      Case{"faults/localization_bias_table", {"localization"}},
+                      Case{"faults/localization_jump_transport", {"localization"}},
+                      Case{"faults/external_move_transport", {"external"}},
+                      Case{"faults/external_knock_tower", {"external"}},
+                      Case{"faults/external_remove_table", {"external"}},
+                      Case{"faults/two_faults_tower", {"vision", "gripper"}}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string name = info.param.scenario;
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace faultline::tools
