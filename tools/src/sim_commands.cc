@@ -2,6 +2,7 @@
 #include "calibrate_command.h"
 #include "commands.h"
 #include "render_command.h"
+#include "report/report.h"
 #include "run_command.h"
 
 namespace faultline::tools {
@@ -9,6 +10,7 @@ namespace faultline::tools {
 void AddSimCommands(CLI::App& app) {
   AddRunCommand(app);
   AddRenderCommand(app);
+  AddReportCommand(app);
   AddCalibrateCommand(app);
 }
 

@@ -1,0 +1,448 @@
+#include "report/report.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "json_reader.h"
+#include "report/plots.h"
+#include "report/scoring.h"
+
+namespace faultline::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using internal::IsolatorScore;
+using internal::ScoredEpisode;
+
+constexpr const char* kEpisodesFile = "episodes.jsonl";
+
+// Writes to a temporary file beside `path`, then renames it over `path`, so a reader
+// never sees a half-written file.
+void WriteFileAtomically(const fs::path& path, std::string_view bytes) {
+  static std::atomic<int> counter{0};
+  const fs::path tmp = path.parent_path() /
+                       fmt::format(".{}.tmp-{}-{}", path.filename().string(), static_cast<long>(::getpid()), counter++);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw InputError(path.string() + ": cannot write");
+    }
+  }
+  std::error_code error;
+  fs::rename(tmp, path, error);
+  if (error) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError(path.string() + ": cannot rename the temporary file into place: " + error.message());
+  }
+}
+
+void WriteBytes(const fs::path& path, const std::vector<unsigned char>& bytes, ReportSummary* summary) {
+  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  summary->files.push_back(path.string());
+}
+
+void WriteText(const fs::path& path, const std::string& text, ReportSummary* summary) {
+  WriteFileAtomically(path, text);
+  summary->files.push_back(path.string());
+}
+
+std::string CsvField(const std::string& field) {
+  if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (char c : field) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string ConfusionCsv(const internal::Confusion& confusion) {
+  std::string csv = "truth\\prediction";
+  for (const std::string& label : confusion.labels) csv.append(",").append(CsvField(label));
+  csv += "\n";
+  for (std::size_t i = 0; i < confusion.labels.size(); ++i) {
+    csv += CsvField(confusion.labels[i]);
+    for (int count : confusion.counts[i]) csv.append(",").append(std::to_string(count));
+    csv += "\n";
+  }
+  return csv;
+}
+
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+double Ratio(double numerator, int denominator) {
+  return denominator > 0 ? numerator / denominator : std::numeric_limits<double>::quiet_NaN();
+}
+
+// "0.750 (3/4)", or "n/a" for an empty denominator.
+std::string Rate(int numerator, int denominator) {
+  if (denominator == 0) return "n/a";
+  return fmt::format("{:.3f} ({}/{})", static_cast<double>(numerator) / denominator, numerator, denominator);
+}
+
+std::string Fixed(double v, int digits = 3) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
+
+nlohmann::json MetricsJson(const internal::ConfusionMetrics& m, const internal::Confusion& c) {
+  nlohmann::json per_label = nlohmann::json::object();
+  for (const std::string& label : c.labels) {
+    const internal::LabelMetrics& l = m.per_label.at(label);
+    per_label[label] = {
+        {"support", l.support}, {"predicted", l.predicted},        {"precision", l.precision}, {"recall", l.recall},
+        {"f1", l.f1},           {"zero_division", l.zero_division}};
+  }
+  return {{"labels", c.labels},
+          {"counts", c.counts},
+          {"accuracy", Num(m.accuracy)},
+          {"macro_f1", Num(m.macro_f1)},
+          {"macro_f1_labels", m.macro_labels},
+          {"per_label", per_label}};
+}
+
+// Episode-level facts shared by the isolators (one monitor detects for all of them).
+struct EpisodeCounts {
+  int with_fault = 0, detected_with_fault = 0;
+  int fault_free = 0, detected_fault_free = 0;
+  int unmanifested = 0, detected_unmanifested = 0;
+  int single_fault = 0;
+  std::map<std::string, int> truth_classes;
+  internal::Quantiles time_to_isolation;
+};
+
+EpisodeCounts CountEpisodes(const std::vector<ScoredEpisode>& episodes) {
+  EpisodeCounts c;
+  for (const std::string& label : internal::kClassLabels) c.truth_classes[label] = 0;
+  std::vector<double> times;
+  for (const ScoredEpisode& e : episodes) {
+    ++c.truth_classes[internal::TruthLabel(e).class_label];
+    if (e.truth_models.empty()) {
+      ++c.fault_free;
+      if (e.detected) ++c.detected_fault_free;
+    } else {
+      ++c.with_fault;
+      if (e.detected) ++c.detected_with_fault;
+      if (e.detected && e.onset_to_isolation_s) times.push_back(*e.onset_to_isolation_s);
+    }
+    if (e.truth_models.size() == 1) ++c.single_fault;
+    if (e.unmanifested_only) {
+      ++c.unmanifested;
+      if (e.detected) ++c.detected_unmanifested;
+    }
+  }
+  c.time_to_isolation = internal::ComputeQuantiles(times);
+  return c;
+}
+
+nlohmann::json IsolatorJson(const IsolatorScore& s, const EpisodeCounts& counts) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const internal::CalibrationBin& b : s.calibration.bins) {
+    bins.push_back({{"lower", b.lower},
+                    {"upper", b.upper},
+                    {"count", b.count},
+                    {"mean_probability", Num(b.mean_probability)},
+                    {"observed_frequency", Num(b.observed_frequency)}});
+  }
+  const internal::Quantiles& t = counts.time_to_isolation;
+  return {
+      {"class", MetricsJson(s.class_metrics, s.class_confusion)},
+      {"instance", MetricsJson(s.instance_metrics, s.instance_confusion)},
+      {"accuracy", Num(s.class_metrics.accuracy)},
+      {"macro_f1", Num(s.class_metrics.macro_f1)},
+      {"single_fault",
+       {{"episodes", s.single_fault_episodes},
+        {"class_accuracy", Num(Ratio(s.single_fault_correct_class, s.single_fault_episodes))},
+        {"instance_accuracy", Num(Ratio(s.single_fault_correct_instance, s.single_fault_episodes))}}},
+      {"detection_rate", Num(Ratio(counts.detected_with_fault, counts.with_fault))},
+      {"false_alarm_rate", Num(Ratio(counts.detected_fault_free, counts.fault_free))},
+      {"time_to_isolation_s",
+       {{"count", t.count}, {"mean", Num(t.mean)}, {"median", Num(t.median)}, {"p90", Num(t.p90)}}},
+      {"top2_accuracy",
+       {{"episodes", s.single_fault_episodes}, {"value", Num(Ratio(s.top2_credit, s.single_fault_episodes))}}},
+      {"tied_predictions", s.tied_predictions},
+      {"calibration",
+       {{"pairs", s.calibration.pairs},
+        {"brier", Num(s.calibration.brier)},
+        {"ece", Num(s.calibration.ece)},
+        {"bins", bins}}},
+  };
+}
+
+// The ranking key: accuracy on single manifested faults (all scored episodes if there
+// are none), macro-F1 breaking ties; undefined values rank last.
+std::pair<double, double> RankKey(const IsolatorScore& s) {
+  const double accuracy = s.single_fault_episodes > 0
+                              ? static_cast<double>(s.single_fault_correct_class) / s.single_fault_episodes
+                              : s.class_metrics.accuracy;
+  const auto defined = [](double v) { return std::isfinite(v) ? v : -1.0; };
+  return {defined(accuracy), defined(s.class_metrics.macro_f1)};
+}
+
+std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
+                          const EpisodeCounts& counts, std::string* best_name) {
+  std::vector<const IsolatorScore*> order;
+  for (const IsolatorScore& s : scores) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const IsolatorScore* a, const IsolatorScore* b) { return RankKey(*a) > RankKey(*b); });
+  const IsolatorScore& best = *order[0];
+  const IsolatorScore& second = *order[1];
+  *best_name = best.name;
+  if (episodes.empty()) {
+    best_name->clear();
+    return "No episode was scored, so no isolator can be ranked.\n";
+  }
+  const bool single = counts.single_fault > 0;
+  const std::string what = single ? "class accuracy on single manifested faults" : "class accuracy";
+  const auto correct = [&](const IsolatorScore& s) {
+    return single ? s.single_fault_correct_class
+                  : static_cast<int>(std::count(s.class_correct.begin(), s.class_correct.end(), true));
+  };
+  const int n = single ? counts.single_fault : static_cast<int>(episodes.size());
+  // Discordant episodes: right for one, wrong for the other (McNemar's b and c).
+  int only_best = 0, only_second = 0;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (single && episodes[i].truth_models.size() != 1) continue;
+    if (best.class_correct[i] && !second.class_correct[i]) ++only_best;
+    if (!best.class_correct[i] && second.class_correct[i]) ++only_second;
+  }
+  const double margin = 100.0 * (correct(best) - correct(second)) / std::max(n, 1);
+  std::string text;
+  if (RankKey(best) == RankKey(second)) {
+    text = fmt::format("**No single best isolator**: {} and {} tie on {} ({}) and macro-F1.", best.name, second.name,
+                       what, Rate(correct(best), n));
+  } else {
+    text = fmt::format("**Best: `{}`** by {}: {} against {} for the runner-up `{}`, {:+.1f} percentage points",
+                       best.name, what, Rate(correct(best), n), Rate(correct(second), n), second.name, margin);
+    if (margin == 0.0) text += " (ahead on macro-F1 only)";
+    text += ".";
+  }
+  text += fmt::format(" On the same {} episodes, `{}` is right where `{}` is wrong {} times, the reverse {} times", n,
+                      best.name, second.name, only_best, only_second);
+  text += fmt::format(" (exact McNemar test: p = {:.3g}; below 0.05 the gap is unlikely to be chance).\n",
+                      internal::McNemarExactP(only_best, only_second));
+  return text;
+}
+
+std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
+                           const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
+                           const std::vector<std::pair<std::string, int>>& scenarios, std::string* best_name) {
+  std::string md;
+  std::error_code ignored;
+  fs::path title = fs::weakly_canonical(fs::absolute(dir), ignored);
+  if (title.filename().empty()) title = title.parent_path();  // "DIR/"
+  md += fmt::format("# Failure isolation report: {}\n\n", title.filename().string());
+  md += fmt::format("{} episode records: **{} scored**, {} excluded", records, parsed.scored.size(), parsed.excluded);
+  if (parsed.excluded > 0) {
+    std::vector<std::string> parts;
+    for (const auto& [status, n] : parsed.excluded_by_status) parts.push_back(fmt::format("{} {}", n, status));
+    md += fmt::format(" ({}; not scored)", fmt::join(parts, ", "));
+  }
+  md += ".";
+  if (!scenarios.empty()) {
+    std::vector<std::string> parts;
+    for (const auto& [name, n] : scenarios) parts.push_back(fmt::format("{} ({})", name, n));
+    md += fmt::format(" Scenarios: {}.", fmt::join(parts, ", "));
+  }
+  md += "\n\nTruth class of the scored episodes (the manifested injected faults):\n\n";
+  md += "| none | vision | gripper | localization | external | multiple |\n|---|---|---|---|---|---|\n|";
+  for (const std::string& label : internal::kClassLabels) md += fmt::format(" {} |", counts.truth_classes.at(label));
+  md += "\n\n";
+  md += fmt::format(
+      "Episodes whose injected faults never manifested: {}; they count as `none`, and {} of them raised a "
+      "detection (a false alarm). Detection rate (shared by all isolators: one monitor detects): {}. False-alarm "
+      "rate on the {} episodes without a manifested fault: {}. Time from fault onset to isolation over {} "
+      "detected faults: mean {} s, median {} s, p90 {} s.\n\n",
+      counts.unmanifested, counts.detected_unmanifested, Rate(counts.detected_with_fault, counts.with_fault),
+      counts.fault_free, Rate(counts.detected_fault_free, counts.fault_free), counts.time_to_isolation.count,
+      Fixed(counts.time_to_isolation.mean, 2), Fixed(counts.time_to_isolation.median, 2),
+      Fixed(counts.time_to_isolation.p90, 2));
+
+  md += "## Isolators\n\n";
+  md += fmt::format(
+      "| isolator | accuracy, single manifested fault (n={}) | macro-F1 (class) | false alarms (shared) | top-2 | "
+      "Brier | ECE | "
+      "tied -> multiple |\n|---|---|---|---|---|---|---|---|\n",
+      counts.single_fault);
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} |\n", s.name,
+                      Rate(s.single_fault_correct_class, s.single_fault_episodes), Fixed(s.class_metrics.macro_f1),
+                      Rate(counts.detected_fault_free, counts.fault_free),
+                      Fixed(Ratio(s.top2_credit, s.single_fault_episodes)), Fixed(s.calibration.brier),
+                      Fixed(s.calibration.ece), s.tied_predictions);
+  }
+  md += fmt::format("\n{}\n", BestParagraph(scores, parsed.scored, counts, best_name));
+  md +=
+      "How predictions are scored: no detection is `none`; otherwise the candidates with probability at or above "
+      "the record's threshold, or, if none passes, every model tied with the top probability. Candidates of more "
+      "than one class are `multiple`. A top probability tied between classes therefore scores `multiple`, "
+      "whatever order the record lists them in: the isolator could not discriminate. This is how the relation "
+      "table's uniform output over the related models is scored honestly; the last column counts such episodes. "
+      "Top-2 breaks ties at the second place at random (expected credit). Brier and ECE (10 equal-width bins) "
+      "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes. "
+      "All numbers, per-class precision/recall/F1 and the instance level are in `metrics.json`.\n\n";
+
+  md += "## Confusion matrices (fault class; rows truth, colour = row-normalised rate)\n\n";
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("![{0} class confusion](confusion_{0}_class.png)\n", s.name);
+  }
+  md += "\nInstance level (per model): ";
+  std::vector<std::string> links;
+  for (const IsolatorScore& s : scores) {
+    links.push_back(fmt::format("[{0}](confusion_{0}_instance.png) ([csv](confusion_{0}_instance.csv))", s.name));
+  }
+  md += fmt::format("{}", fmt::join(links, ", ")) + ". Reliability diagrams: ";
+  links.clear();
+  for (const IsolatorScore& s : scores) links.push_back(fmt::format("[{0}](reliability_{0}.png)", s.name));
+  md += fmt::format("{}", fmt::join(links, ", ")) + ".\n";
+  return md;
+}
+
+// Reads DIR/episodes.jsonl keeping each record's file:line.
+std::vector<nlohmann::json> ReadRecords(const std::string& path, std::vector<std::string>* origins) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::vector<nlohmann::json> records;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const JsonPlace place{path, number};
+    nlohmann::json record = ParseJson(line, place);
+    if (!record.is_object()) throw InputError(place.Describe("") + "expected a JSON object, got " + record.dump());
+    records.push_back(std::move(record));
+    if (origins != nullptr) origins->push_back(path + ":" + std::to_string(number));
+  }
+  if (in.bad()) throw InputError(path + ": read error");
+  return records;
+}
+
+ReportSummary WriteReportFrom(const std::string& dir, const std::vector<nlohmann::json>& records,
+                              const std::vector<std::string>& origins) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
+  if (records.empty()) throw InputError(dir + ": no episode records to score");
+  const internal::ParsedRecords parsed = internal::ParseRecords(records, origins);
+  const EpisodeCounts counts = CountEpisodes(parsed.scored);
+  const std::vector<std::string> instance_labels = internal::InstanceLabels(parsed.scored);
+
+  ReportSummary summary;
+  summary.records = static_cast<int>(records.size());
+  summary.scored = static_cast<int>(parsed.scored.size());
+  summary.excluded = parsed.excluded;
+  summary.excluded_by_status = parsed.excluded_by_status;
+  summary.unmanifested = counts.unmanifested;
+  summary.fault_free = counts.fault_free;
+
+  std::vector<IsolatorScore> scores;
+  for (const std::string& name : kReportIsolators) {
+    scores.push_back(internal::ScoreIsolator(name, parsed.scored, instance_labels));
+  }
+  std::map<std::string, int> scenario_counts;
+  for (const nlohmann::json& r : records) {
+    const auto it = r.find("scenario");
+    if (it != r.end() && it->is_string()) ++scenario_counts[it->get<std::string>()];
+  }
+  std::vector<std::pair<std::string, int>> scenarios(scenario_counts.begin(), scenario_counts.end());
+  std::stable_sort(scenarios.begin(), scenarios.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (scenarios.size() > 8) scenarios.resize(8);
+
+  const fs::path out(dir);
+  nlohmann::json metrics;
+  metrics["schema"] = 1;
+  nlohmann::json excluded = {{"total", parsed.excluded}};
+  for (const auto& [status, n] : parsed.excluded_by_status) excluded[status] = n;
+  metrics["episodes"] = {{"records", summary.records},
+                         {"scored", summary.scored},
+                         {"excluded", excluded},
+                         {"unmanifested", {{"count", counts.unmanifested}, {"detected", counts.detected_unmanifested}}},
+                         {"fault_free", counts.fault_free},
+                         {"with_manifested_fault", counts.with_fault},
+                         {"single_fault", counts.single_fault},
+                         {"truth_classes", counts.truth_classes}};
+  metrics["tie_tolerance"] = internal::kTieTolerance;
+  for (const IsolatorScore& s : scores) {
+    metrics["isolators"][s.name] = IsolatorJson(s, counts);
+    IsolatorSummary& head = summary.isolators[s.name];
+    head.accuracy = s.class_metrics.accuracy;
+    head.single_fault_accuracy = Ratio(s.single_fault_correct_class, s.single_fault_episodes);
+    head.macro_f1 = s.class_metrics.macro_f1;
+    head.detection_rate = Ratio(counts.detected_with_fault, counts.with_fault);
+    head.false_alarm_rate = Ratio(counts.detected_fault_free, counts.fault_free);
+    head.top2_accuracy = Ratio(s.top2_credit, s.single_fault_episodes);
+    head.brier = s.calibration.brier;
+    head.ece = s.calibration.ece;
+    for (const char* level : {"class", "instance"}) {
+      const internal::Confusion& c = std::string(level) == "class" ? s.class_confusion : s.instance_confusion;
+      const std::string stem = fmt::format("confusion_{}_{}", s.name, level);
+      WriteText(out / (stem + ".csv"), ConfusionCsv(c), &summary);
+      WriteBytes(out / (stem + ".png"),
+                 internal::ConfusionHeatmapPng(
+                     c, fmt::format("{}: {} confusion, {} episodes (rows truth)", s.name, level, c.Total())),
+                 &summary);
+    }
+    WriteBytes(out / fmt::format("reliability_{}.png", s.name),
+               internal::ReliabilityPng(s.calibration, fmt::format("{}: reliability of the posteriors", s.name)),
+               &summary);
+  }
+  const std::string markdown =
+      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, &summary.best_isolator);
+  metrics["best_isolator"] =
+      summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
+  WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);
+  WriteText(out / "report.md", markdown, &summary);
+  return summary;
+}
+
+}  // namespace
+
+ReportSummary WriteReport(const std::string& dir, const std::vector<nlohmann::json>& records) {
+  return WriteReportFrom(dir, records, {});
+}
+
+std::vector<nlohmann::json> ReadEpisodeRecords(const std::string& path) { return ReadRecords(path, nullptr); }
+
+ReportSummary ReportDirectory(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
+  const std::string path = (fs::path(dir) / kEpisodesFile).string();
+  if (!fs::exists(path)) throw InputError(dir + ": no " + kEpisodesFile + " (is this a campaign directory?)");
+  std::vector<std::string> origins;
+  const std::vector<nlohmann::json> records = ReadRecords(path, &origins);
+  if (records.empty()) throw InputError(path + ": no episode records");
+  return WriteReportFrom(dir, records, origins);
+}
+
+void AddReportCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report", "Score a campaign: confusion matrices, metrics.json, report.md in DIR");
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("DIR", *dir, "campaign directory holding episodes.jsonl")->required();
+  cmd->callback([dir] {
+    const ReportSummary s = ReportDirectory(*dir);
+    std::cout << fmt::format("report: {} records, {} scored, {} excluded, {} with unmanifested faults only\n",
+                             s.records, s.scored, s.excluded, s.unmanifested);
+    for (const std::string& name : kReportIsolators) {
+      const IsolatorSummary& i = s.isolators.at(name);
+      std::cout << fmt::format("  {:<14} single-fault accuracy {}  macro-F1 {}  Brier {}  ECE {}\n", name,
+                               Fixed(i.single_fault_accuracy), Fixed(i.macro_f1), Fixed(i.brier), Fixed(i.ece));
+    }
+    std::cout << "best: " << (s.best_isolator.empty() ? "-" : s.best_isolator) << "; wrote "
+              << (fs::path(*dir) / "report.md").string() << "\n";
+  });
+}
+
+}  // namespace faultline::tools
