@@ -1,5 +1,6 @@
 // The simulator's commands; compiled only with FAULTLINE_BUILD_SIM.
 #include "calibrate_command.h"
+#include "campaign/campaign_command.h"
 #include "commands.h"
 #include "render_command.h"
 #include "report/report.h"
@@ -10,6 +11,7 @@ namespace faultline::tools {
 void AddSimCommands(CLI::App& app) {
   AddRunCommand(app);
   AddRenderCommand(app);
+  AddCampaignCommands(app);
   AddReportCommand(app);
   AddCalibrateCommand(app);
 }
