@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace faultline::sim {
@@ -102,21 +103,8 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
                      X.translation().z() += params_.approach_height_m;
                      return X;
                    }),
-          MoveHand("place",
-                   [this] {
-                     Eigen::Isometry3d X = X_WB() * hand_to_;
-                     X.translation().z() -= params_.approach_height_m;
-                     return X;
-                   }),
-          Grip(false),
-          MoveHand("retreat",
-                   [this] {
-                     Eigen::Isometry3d X = X_WB() * hand_to_;
-                     X.translation().z() += params_.approach_height_m;
-                     return X;
-                   }),
-          MoveHand("carry", [this] { return CarryPose(); }),
       };
+      AppendPlaceAndRetreat();
       success_check_ = [this, o] { return CheckResting(o); };
       break;
     case ActionType::kStack:
@@ -133,21 +121,8 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
                      X.translation().z() += params_.approach_height_m;
                      return X;
                    }),
-          MoveHand("place",
-                   [this] {
-                     Eigen::Isometry3d X = X_WB() * hand_to_;
-                     X.translation().z() -= params_.approach_height_m;
-                     return X;
-                   }),
-          Grip(false),
-          MoveHand("retreat",
-                   [this] {
-                     Eigen::Isometry3d X = X_WB() * hand_to_;
-                     X.translation().z() += params_.approach_height_m;
-                     return X;
-                   }),
-          MoveHand("carry", [this] { return CarryPose(); }),
       };
+      AppendPlaceAndRetreat();
       success_check_ = [this, o, b] { return CheckOn(o, b); };
       break;
   }
@@ -224,7 +199,10 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     const double angle_rad = Eigen::AngleAxisd(hand_from_.linear().transpose() * hand_to_.linear()).angle();
     hand_duration_s_ =
         std::max({0.3, distance_m / params_.hand_speed_mps, angle_rad / params_.hand_turn_radps});
-    if (!world_->arm().Inverse(hand_to_, q_command_)) {
+    joint_space_ = false;
+    if (const auto q_to = world_->arm().Inverse(hand_to_, q_command_)) {
+      q_to_ = *q_to;
+    } else {
       std::ostringstream out;
       out << "hand target (" << hand_to_.translation().transpose() << ") in the base frame is out of reach";
       reason_ = out.str();
@@ -239,10 +217,19 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     X.linear() = Eigen::Quaterniond(hand_from_.linear())
                      .slerp(s, Eigen::Quaterniond(hand_to_.linear()))
                      .toRotationMatrix();
-    const auto q = world_->arm().Inverse(X, q_command_);
+    std::optional<Eigen::VectorXd> q;
+    if (!joint_space_) q = world_->arm().Inverse(X, q_command_);
     if (!q) {
-      reason_ = "no IK solution along the path of phase";
-      return PhaseResult::kFailed;
+      // The straight line leaves the arm's workspace (a 5-DoF arm cannot hold every
+      // top-down yaw everywhere): finish the move in joint space between the two
+      // solutions, as an industrial MoveJ would; both ends are reachable.
+      if (!joint_space_) {
+        joint_space_ = true;
+        q_from_ = q_command_;  // from where the line was left, over the rest of the move
+        s_from_ = s;
+      }
+      const double r = s_from_ < 1.0 ? (s - s_from_) / (1.0 - s_from_) : 1.0;
+      q = Eigen::VectorXd(q_from_ + r * (q_to_ - q_from_));
     }
     // Successive targets are a few milliradians apart; a jump means the solver switched
     // branches near a singularity, and tracking it would whip the arm.
@@ -338,6 +325,23 @@ double ActionController::ClosingYaw(int object) const {
     if (std::abs(WrapAngle(candidate - natural)) < std::abs(WrapAngle(best - natural))) best = candidate;
   }
   return natural + WrapAngle(best - natural);
+}
+
+void ActionController::AppendPlaceAndRetreat() {
+  // From the pre-place pose (the last MoveHand's target, hand_to_): straight down by
+  // the approach height, open, straight up, back to the carry pose.
+  phases_.push_back(MoveHand("place", [this] {
+    Eigen::Isometry3d X = X_WB() * hand_to_;
+    X.translation().z() -= params_.approach_height_m;
+    return X;
+  }));
+  phases_.push_back(Grip(false));
+  phases_.push_back(MoveHand("retreat", [this] {
+    Eigen::Isometry3d X = X_WB() * hand_to_;
+    X.translation().z() += params_.approach_height_m;
+    return X;
+  }));
+  phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
 }
 
 Eigen::Isometry3d ActionController::CarryPose() const {

@@ -54,6 +54,8 @@ class ActionController {
   Phase MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target);
   Phase Grip(bool close);
   Phase Wait(double duration_s);
+  /// put-down and stack after the pre-place pose: place, release, retreat, carry.
+  void AppendPlaceAndRetreat();
 
   Pose2 PreGraspPose(int object) const;
   Eigen::Isometry3d X_WB() const;  // believed base pose
@@ -88,6 +90,9 @@ class ActionController {
   Eigen::Isometry3d hand_to_ = Eigen::Isometry3d::Identity();
   double hand_duration_s_ = 0.0;
   Eigen::VectorXd q_command_;
+  Eigen::VectorXd q_from_, q_to_;  // joint-space ends of the running hand move once the
+  double s_from_ = 0.0;            //   straight line was left (at path parameter s_from_)
+  bool joint_space_ = false;
   double closing_yaw_ = 0.0;
 };
 

@@ -606,6 +606,19 @@ double World::SupportHeight_m(const Eigen::Vector2d& p_xy) const {
   return over ? t.size_m.z() : 0.0;
 }
 
+RenderPrimitive ObjectPrimitive(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO, int index) {
+  RenderPrimitive p;
+  p.shape = spec.shape == ObjectShape::kBox ? PrimitiveShape::kBox : PrimitiveShape::kCylinder;
+  p.X_WG = X_WO;
+  p.size_m = spec.shape == ObjectShape::kBox
+                 ? spec.size_m
+                 : Eigen::Vector3d(spec.size_m.x() / 2.0, spec.size_m.x() / 2.0, spec.size_m.z());
+  p.rgb = spec.rgb;
+  p.object = index;
+  p.name = spec.name;
+  return p;
+}
+
 void World::FillRenderScene(RenderScene* scene) const {
   scene->primitives.clear();
   RenderPrimitive ground;
@@ -646,19 +659,7 @@ void World::FillRenderScene(RenderScene* scene) const {
       scene->primitives.push_back(std::move(p));
     }
   }
-  for (int i = 0; i < num_objects(); ++i) {
-    const ObjectSpec& spec = object_spec(i);
-    RenderPrimitive p;
-    p.shape = spec.shape == ObjectShape::kBox ? PrimitiveShape::kBox : PrimitiveShape::kCylinder;
-    p.X_WG = X_WO(i);
-    p.size_m = spec.shape == ObjectShape::kBox
-                   ? spec.size_m
-                   : Eigen::Vector3d(spec.size_m.x() / 2.0, spec.size_m.x() / 2.0, spec.size_m.z());
-    p.rgb = spec.rgb;
-    p.object = i;
-    p.name = spec.name;
-    scene->primitives.push_back(std::move(p));
-  }
+  for (int i = 0; i < num_objects(); ++i) scene->primitives.push_back(ObjectPrimitive(object_spec(i), X_WO(i), i));
 }
 
 }  // namespace faultline::sim

@@ -37,18 +37,6 @@ Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
   return X;
 }
 
-// The primitive an object is drawn with (sim::World::FillRenderScene's convention).
-sim::RenderPrimitive ObjectPrimitive(const sim::ObjectSpec& spec) {
-  sim::RenderPrimitive p;
-  p.shape = spec.shape == sim::ObjectShape::kBox ? sim::PrimitiveShape::kBox : sim::PrimitiveShape::kCylinder;
-  p.size_m = spec.shape == sim::ObjectShape::kBox
-                 ? spec.size_m
-                 : Eigen::Vector3d(spec.size_m.x() / 2.0, spec.size_m.x() / 2.0, spec.size_m.z());
-  p.rgb = spec.rgb;
-  p.name = spec.name;
-  return p;
-}
-
 // Templates rendered from the object models at startup, as a robot's object database
 // would be built: each object alone on nothing, 0.9 m in front of the base, seen from the
 // robot's own camera mount X_RC.
@@ -57,15 +45,12 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
   std::vector<perception::ObjectModel> models;
   for (const sim::ObjectSpec& spec : scenario.world.objects) {
     sim::RenderScene alone;
-    sim::RenderPrimitive p = ObjectPrimitive(spec);
-    p.X_WG.translation() = Eigen::Vector3d(0.9, 0.0, spec.size_m.z() / 2.0);
-    alone.primitives.push_back(p);
+    alone.primitives.push_back(sim::ObjectPrimitive(
+        spec, Eigen::Isometry3d(Eigen::Translation3d(0.9, 0.0, spec.size_m.z() / 2.0)), static_cast<int>(models.size())));
     perception::ObjectModel m;
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
-    m.size_m = spec.shape == sim::ObjectShape::kBox
-                   ? spec.size_m
-                   : Eigen::Vector3d(spec.size_m.x() / 2.0, spec.size_m.x() / 2.0, spec.size_m.z());
+    m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
     m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera.Render(alone, X_RC), Eigen::Isometry3d::Identity()));
     models.push_back(std::move(m));
   }
@@ -138,17 +123,18 @@ nlohmann::json CandidatesJson(const isolation::IsolatorModel& model, const isola
   // Every model appears: those never related to an action carry probability 0.
   std::vector<bool> listed(static_cast<std::size_t>(model.num_instances()), false);
   nlohmann::json out = nlohmann::json::array();
-  auto add = [&](int instance, double probability) {
+  auto add = [&](int instance, double probability, int onset_action) {
     const isolation::ModelInstance& m = model.instances().at(static_cast<std::size_t>(instance));
     out.push_back({{"model", m.name},
                    {"type", std::string(isolation::FailureTypeKey(m.type))},
                    {"target", TargetName(scenario, m.object)},
-                   {"probability", probability}});
+                   {"probability", probability},
+                   {"onset_action", onset_action < 0 ? nlohmann::json(nullptr) : nlohmann::json(onset_action)}});
     listed[static_cast<std::size_t>(instance)] = true;
   };
-  for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability);
+  for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability, b.onset_action);
   for (int i = 0; i < model.num_instances(); ++i) {
-    if (!listed[static_cast<std::size_t>(i)]) add(i, 0.0);
+    if (!listed[static_cast<std::size_t>(i)]) add(i, 0.0, -1);
   }
   return out;
 }

@@ -22,7 +22,9 @@
 ///                      relation_only: [...]}, each a list of every model
 ///              {model ("Vision(red_box)", "Gripper(Robot)", "Localization(Robot)",
 ///               "ExternalEvent"), type (vision | gripper | localization | external),
-///               target (object name or "robot"), probability}
+///               target (object name or "robot"), probability, onset_action (the
+///               first failure-labelled related action: where the isolator puts the
+///               cause in time; null if none)}
 ///              ranked by probability (ties in model order),
 ///   latency: {onset_to_detection_s, onset_to_isolation_s} (null without a started fault),
 ///   objects: final ground-truth poses [{name, p_W, q_WO}],

@@ -37,6 +37,10 @@ struct PhysicsHealth {
   std::string reason;  ///< e.g. "non-finite state of object 'red_box' at t = 3.2 s"
 };
 
+/// How an object is drawn: its shape, size (a cylinder's as (radius, radius, length)) and
+/// colour at pose X_WO, tagged with its scenario index.
+RenderPrimitive ObjectPrimitive(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO, int index);
+
 class World {
  public:
   /// Builds the world. `robot` must outlive the World. Throws std::invalid_argument
