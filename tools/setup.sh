@@ -10,7 +10,7 @@ core=(build-essential cmake ninja-build pkg-config git
 # The full testbed: simulator, perception, and a single-node Slurm for campaigns.
 full=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
       libassimp-dev libosmesa6-dev libopencv-dev libpcl-dev
-      slurmctld slurmd slurm-client munge)
+      slurmctld slurmd slurm-client munge jq)
 
 packages=("${core[@]}")
 if [[ "${1:-}" != "--isolation-only" ]]; then

@@ -154,7 +154,7 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
     : models_(std::move(models)), params_(params), templates_(std::make_unique<Templates>()) {
   // A RANSAC search that finds no second support plane (no table in view) is an
   // ordinary outcome here, not a warning for the console of a thousand-episode campaign.
-  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const auto& p = params_;
   Check(p.pixel_stride >= 1, "perception: pixel_stride must be >= 1");
   Check(p.max_range_m > 0.0 && p.plane_distance_m > 0.0 && p.cluster_tolerance_m > 0.0 &&

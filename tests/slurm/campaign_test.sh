@@ -75,23 +75,9 @@ trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-# Watchdog (as in cluster_test.sh): at the deadline TERM our children and then this script, so that
-# the EXIT trap still stops the daemons.
-(
-  sleep_pid=
-  trap '[[ -n $sleep_pid ]] && kill "$sleep_pid" 2>/dev/null; exit 0' TERM
-  sleep "$TEST_DEADLINE" >/dev/null 2>&1 &
-  sleep_pid=$!
-  wait "$sleep_pid"
-  echo "[slurm-campaign] FAIL: overall deadline of ${TEST_DEADLINE}s reached; ending the test" >&2
-  kids=()
-  for d in /proc/[0-9]*; do
-    { IFS= read -r line <"$d/stat"; } 2>/dev/null || continue
-    read -r -a f <<<"${line##*) }"
-    if [[ ${f[1]:-} == "$$" && ${d#/proc/} != "$BASHPID" ]]; then kids+=("${d#/proc/}"); fi
-  done
-  kill -TERM "${kids[@]}" "$$" 2>/dev/null
-) &
+# Watchdog (tests/slurm/watchdog.sh): the EXIT trap still runs at the deadline.
+source "$(dirname "${BASH_SOURCE[0]}")/watchdog.sh"
+start_watchdog "[slurm-campaign]" "$TEST_DEADLINE"
 watchdog=$!
 
 wait_job() {

@@ -69,24 +69,9 @@ trap cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
 
-# Watchdog: at the deadline, TERM this script's children (the command it waits on) and then the
-# script itself, so that the EXIT trap stops the daemons (bash runs a trap only once the foreground
-# command has ended). Its sleep has no inherited output, so nothing holds ctest's pipe open.
-(
-  sleep_pid=
-  trap '[[ -n $sleep_pid ]] && kill "$sleep_pid" 2>/dev/null; exit 0' TERM
-  sleep "$TEST_DEADLINE" >/dev/null 2>&1 &
-  sleep_pid=$!
-  wait "$sleep_pid"
-  echo "[slurm-test] FAIL: overall deadline of ${TEST_DEADLINE}s reached; ending the test" >&2
-  kids=()
-  for d in /proc/[0-9]*; do
-    { IFS= read -r line <"$d/stat"; } 2>/dev/null || continue
-    read -r -a f <<<"${line##*) }"
-    if [[ ${f[1]:-} == "$$" && ${d#/proc/} != "$BASHPID" ]]; then kids+=("${d#/proc/}"); fi
-  done
-  kill -TERM "${kids[@]}" "$$" 2>/dev/null
-) &
+# Watchdog (tests/slurm/watchdog.sh): the EXIT trap still runs at the deadline.
+source "$(dirname "${BASH_SOURCE[0]}")/watchdog.sh"
+start_watchdog "[slurm-test]" "$TEST_DEADLINE"
 watchdog=$!
 
 # The array task's command: record the index, fail on purpose while DIR/fail-<ID> exists.

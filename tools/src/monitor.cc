@@ -75,8 +75,8 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
     switch (call.type) {
       case sim::ActionType::kPickUp:
       case sim::ActionType::kUnstack:
-        manipulated = call.objects.at(0);
-        out.holding = grasp_closed ? manipulated : kNoObject;
+        // Expected where it lies until the fingers close on it, in the hand after.
+        out.holding = grasp_closed ? call.objects.at(0) : kNoObject;
         break;
       case sim::ActionType::kPutDown:
       case sim::ActionType::kStack:

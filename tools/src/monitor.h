@@ -70,8 +70,8 @@ class Monitor {
   /// `grasp_closed`: the executor has commanded its fingers closed and their encoders
   /// show them at rest (on an object, or shut on nothing). During pick-up the target
   /// is expected in the hand from then on; during put-down and stack until the fingers
-  /// are commanded open. The object an action manipulates is not expected at its old
-  /// place while the action runs: moving it is the action's effect, judged at the end.
+  /// are commanded open. The object put down or stacked is not expected at its old place
+  /// while the action runs: moving it is the action's effect, judged at the end.
   isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
                                 bool close_commanded, bool grasp_closed) const;
   /// The running action's expected effects against `obs` (at the action's end).

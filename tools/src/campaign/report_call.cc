@@ -1,7 +1,5 @@
 #include "campaign/report_call.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
 
 #include "report/report.h"
@@ -10,12 +8,17 @@ namespace faultline::tools::campaign {
 
 void WriteCampaignReport(const std::string& dir, const std::vector<nlohmann::json>& records, std::ostream& log) {
   const ReportSummary s = WriteReport(dir, records);
-  std::string line = fmt::format("report: {} records, {} scored, {} excluded", s.records, s.scored, s.excluded);
-  if (const auto it = s.isolators.find(s.best_isolator); it != s.isolators.end()) {
-    line += fmt::format("; best isolator {} (accuracy {:.3f}, macro-F1 {:.3f})", s.best_isolator,
-                        it->second.accuracy, it->second.macro_f1);
+  log << fmt::format("report: {} records, {} scored, {} excluded (crashed, timeout, invalid), {} fault-free\n",
+                     s.records, s.scored, s.excluded, s.fault_free);
+  for (const auto& [name, i] : s.isolators) {
+    log << fmt::format("  {:<14} single-fault accuracy {:5.1f}%  macro-F1 {:.3f}  top-2 {:5.1f}%  Brier {:.3f}\n", name,
+                       100.0 * i.single_fault_accuracy, i.macro_f1, 100.0 * i.top2_accuracy, i.brier);
   }
-  log << line << "; written to " << dir << "\n";
+  if (const auto it = s.isolators.find(s.best_isolator); it != s.isolators.end()) {
+    log << fmt::format("  detection rate {:.1f}%, false alarms on {:.1f}% of fault-free episodes; best: {}\n",
+                       100.0 * it->second.detection_rate, 100.0 * it->second.false_alarm_rate, s.best_isolator);
+  }
+  log << "report: " << (s.files.empty() ? dir : s.files.back()) << "\n";
 }
 
 }  // namespace faultline::tools::campaign

@@ -1,0 +1,62 @@
+// faultline calibrate's labelling: a model's latent at a tick is failure while a fault of
+// its type (and object) is active; nodes and onsets follow from the ticks.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "calibrate_command.h"
+#include "commands.h"
+
+namespace faultline::tools {
+namespace {
+
+using isolation::FailureType;
+
+// Two actions; a vision fault on red_box starts at 0.25 s, during the first one.
+nlohmann::json Record() {
+  return nlohmann::json::parse(R"json({
+    "faults": [{"type": "vision", "target": "red_box", "started": true, "start_s": 0.25,
+                "persistent": true, "duration_s": 1.0}],
+    "features": [
+      {"action_index": 0, "times": [0.1, 0.2, 0.3, 0.4],
+       "models": {"Vision(red_box)": "1133", "Vision(blue_box)": "1111", "ExternalEvent": "1111"}},
+      {"action_index": 1, "times": [0.5, 0.6], "models": {"Vision(red_box)": "33"}}]})json");
+}
+
+TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
+  isolation::CalibrationCounts counts;
+  CountEpisode(Record(), "test", &counts);
+  const isolation::TypeCounts& v = counts.counts(FailureType::kVision);
+  // red_box: 2 success ticks "detected" (1), then 2 + 2 failure ticks "unrecognised" (3);
+  // blue_box: 4 success ticks "detected".
+  EXPECT_EQ(v.emissions[0][1], 6.0);
+  EXPECT_EQ(v.emissions[1][3], 4.0);
+  EXPECT_EQ(v.emissions[1][1], 0.0);
+  // First nodes: red_box failed (the fault starts in it), blue_box succeeded; then red F -> F.
+  EXPECT_EQ(v.first[0], 1.0);
+  EXPECT_EQ(v.first[1], 1.0);
+  EXPECT_EQ(v.transitions[1][1], 1.0);
+  // The onset within action 0: two ticks without, then the onset tick.
+  EXPECT_EQ(v.onset_stay, 2.0);
+  EXPECT_EQ(v.onset_start, 1.0);
+  // ExternalEvent saw its ticks as success: the vision fault is not its failure.
+  EXPECT_EQ(counts.counts(FailureType::kExternal).emissions[0][1], 4.0);
+}
+
+TEST(CalibrateCounts, MalformedRecordsAreErrorsNamingWhere) {
+  isolation::CalibrationCounts counts;
+  nlohmann::json r = Record();
+  r["features"][0]["models"]["Vision(red_box)"] = "113";
+  EXPECT_THROW(CountEpisode(r, "runs/x.jsonl:3", &counts), InputError);
+  r = Record();
+  r["features"][0]["models"]["Telepathy"] = "1111";
+  try {
+    CountEpisode(r, "runs/x.jsonl:3", &counts);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("runs/x.jsonl:3: unknown model 'Telepathy'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(CountEpisode(nlohmann::json::object(), "runs/x.jsonl:4", &counts), InputError);
+}
+
+}  // namespace
+}  // namespace faultline::tools
