@@ -76,7 +76,7 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
 }
 
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
-                            double pseudocount) {
+                            double pseudocount, bool tie_no_evidence) {
   if (!std::isfinite(pseudocount) || pseudocount < 0.0) {
     throw std::invalid_argument("pseudocount must be finite and >= 0");
   }
@@ -93,6 +93,17 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
     report("cpt.success", c.emissions[0]);
     if (Smooth(c.emissions[1], pseudocount, &p)) m.cpt_failure = p;
     report("cpt.failure", c.emissions[1]);
+    if (tie_no_evidence) {
+      const double n_s = std::accumulate(c.emissions[0].begin(), c.emissions[0].end(), 0.0);
+      const double n_f = std::accumulate(c.emissions[1].begin(), c.emissions[1].end(), 0.0);
+      const double k = static_cast<double>(c.emissions[0].size());
+      const double p0 = (c.emissions[0][0] + c.emissions[1][0] + 2.0 * pseudocount) / (n_s + n_f + 2.0 * k * pseudocount);
+      for (std::vector<double>* row : {&m.cpt_success, &m.cpt_failure}) {
+        const double rest = 1.0 - (*row)[0];
+        for (std::size_t y = 1; y < row->size(); ++y) (*row)[y] *= rest > 0.0 ? (1.0 - p0) / rest : 0.0;
+        (*row)[0] = p0;
+      }
+    }
     const std::vector<double> first{c.first[0], c.first[1]};
     if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
     report("prior", first);

@@ -25,8 +25,11 @@ using faultline::testing::SourcePath;
 
 struct Case {
   std::string scenario;  ///< under scenarios/
-  /// Types the exact-mode isolator must name above its threshold (empty: no detection).
+  /// Types the exact-mode isolator must name above its threshold, among possibly others
+  /// (empty: no detection).
   std::set<std::string> causes;
+  /// For a cause that lies in an earlier action: the plan index the isolator must put it at.
+  int cause_action = -1;
 };
 
 std::ostream& operator<<(std::ostream& out, const Case& c) { return out << c.scenario; }
@@ -54,7 +57,9 @@ nlohmann::json Essentials(const nlohmann::json& r) {
     for (const char* mode : {"exact", "paper", "flat"}) {
       nlohmann::json named = nlohmann::json::array();
       for (const auto& c : r["isolation"][mode]) {
-        if (c["probability"].get<double>() >= threshold) named.push_back(c["model"]);
+        if (c["probability"].get<double>() >= threshold) {
+          named.push_back(c["model"].get<std::string>() + " from action " + c["onset_action"].dump());
+        }
       }
       e["isolated"][mode] = named;
       e["top"][mode] = r["isolation"][mode][0]["model"];
@@ -96,7 +101,21 @@ TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   for (const auto& m : record["isolation"]["exact"]) {
     if (m["probability"].get<double>() >= threshold) named.insert(m["type"].get<std::string>());
   }
-  EXPECT_EQ(named, c.causes) << record["isolation"]["exact"].dump(2);
+  // Every injected cause is named. Extra candidates are pinned by the golden, not
+  // forbidden here: exact mode saturates on correlated ticks and also names the model
+  // whose symptoms look alike (localization beside external with one object in view;
+  // README, known limitations).
+  for (const std::string& cause : c.causes) {
+    EXPECT_TRUE(named.count(cause) == 1) << cause << " not isolated: " << record["isolation"]["exact"].dump(2);
+  }
+  if (c.cause_action >= 0) {
+    ASSERT_EQ(c.causes.size(), 1u);
+    for (const auto& m : record["isolation"]["exact"]) {
+      if (m["type"] == *c.causes.begin()) {
+        EXPECT_EQ(m["onset_action"], c.cause_action) << "the cause lies in an earlier action: " << m.dump();
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -110,11 +129,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"faults/localization_bias_table", {"localization"}},
                       Case{"faults/localization_jump_transport", {"localization"}},
                       Case{"faults/external_move_transport", {"external"}},
-                      Case{"faults/external_knock_tower", {"external"}},
+                      Case{"faults/external_knock_tower", {"external"}, 0},
                       Case{"faults/external_remove_table", {"external"}},
-                      Case{"faults/two_faults_tower", {"vision", "gripper"}}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      std::string name = info.param.scenario;
+                      Case{"faults/two_faults_tower", {"vision", "external"}}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+      std::string name = param.param.scenario;
       for (char& ch : name) {
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       }

@@ -96,6 +96,30 @@ TEST(Calibrate, MergeEqualsCountingTogether) {
             both.counts(FailureType::kExternal).emissions[kFailure]);
 }
 
+TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
+  CalibrationCounts c;
+  // Gripper, success: idle x6, holding x2; failure: idle x1, empty x3.
+  for (int i = 0; i < 6; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle);
+  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperIdle);
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty);
+  const FailureModelParams untied = Model(Calibrate(c, Base(), 1.0), FailureType::kGripper);
+  const FailureModelParams g = Model(Calibrate(c, Base(), 1.0, /*tie_no_evidence=*/true), FailureType::kGripper);
+  // Pooled idle: (6 + 1 + 2 * 1) / (8 + 4 + 2 * 4 * 1) = 9 / 20.
+  EXPECT_NEAR(g.cpt_success[kGripperIdle], 0.45, 1e-12);
+  EXPECT_NEAR(g.cpt_failure[kGripperIdle], 0.45, 1e-12);
+  // The other symbols keep their untied proportions: success (2+1)/12 of holding,
+  // rescaled from 1 - 7/12 to 1 - 0.45: 3/12 * 0.55 / (5/12) = 0.33.
+  EXPECT_NEAR(g.cpt_success[kGripperHolding], 0.33, 1e-12);
+  EXPECT_NEAR(g.cpt_failure[kGripperEmpty] / g.cpt_failure[kGripperHolding],
+              untied.cpt_failure[kGripperEmpty] / untied.cpt_failure[kGripperHolding], 1e-12);
+  for (const auto* row : {&g.cpt_success, &g.cpt_failure}) {
+    double sum = 0.0;
+    for (double v : *row) sum += v;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+}
+
 TEST(Calibrate, RejectsBadInput) {
   CalibrationCounts c;
   EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0), std::invalid_argument);

@@ -17,13 +17,29 @@ namespace {
 using ::testing::HasSubstr;
 using faultline::testing::SourcePath;
 
+// The hand-written, annotated parameter file (the calibrated default is written by a
+// program: its layout is WriteParams', tested in params_writer_test.cc).
 std::string ReadDefault() {
-  std::ifstream in(SourcePath("scenarios/params/default.yaml"));
+  std::ifstream in(SourcePath("scenarios/params/handset.yaml"));
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(ParamsYaml, BundledDefaultLoadsWithTheRelationTable) {
-  const IsolatorParams p = LoadParamsFile(SourcePath("scenarios/params/default.yaml"));
+TEST(ParamsYaml, BundledCalibratedDefaultLoadsWithTheHandsetRelationsAndTiedNoEvidence) {
+  const IsolatorParams calibrated = LoadParamsFile(SourcePath("scenarios/params/default.yaml"));
+  const IsolatorParams handset = LoadParamsFile(SourcePath("scenarios/params/handset.yaml"));
+  EXPECT_EQ(calibrated.relations.size(), handset.relations.size());
+  for (const auto& [action, related] : handset.relations) {
+    ASSERT_EQ(calibrated.relations.count(action), 1u) << action;
+    EXPECT_EQ(calibrated.relations.at(action).size(), related.size()) << action;
+  }
+  for (FailureType t : kAllFailureTypes) {
+    const FailureModelParams& m = calibrated.models[static_cast<std::size_t>(t)];
+    EXPECT_DOUBLE_EQ(m.cpt_success[0], m.cpt_failure[0]) << FailureTypeKey(t);
+  }
+}
+
+TEST(ParamsYaml, BundledHandsetLoadsWithTheRelationTable) {
+  const IsolatorParams p = LoadParamsFile(SourcePath("scenarios/params/handset.yaml"));
   EXPECT_EQ(p.mode, VerticalMode::kExact);
   EXPECT_DOUBLE_EQ(p.threshold, 0.5);
   ASSERT_EQ(p.relations.count("pick-up"), 1u);
@@ -96,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownSymbol", "success: \\{idle: 0.50,", "success: {idel: 0.50,",
                 "models.gripper.cpt.success.idel: unknown gripper symbol 'idel'"},
         BadCase{"BadMode", "mode: exact ", "mode: fast ", "mode: unknown mode 'fast'"},
-        BadCase{"RelationSyntax", "put-down:    \\[gripper\\]", "put-down:    [gripper(arg1)]",
+        BadCase{"RelationSyntax", "put-down:    \\[gripper", "put-down:    [gripper(arg1)",
                 "relations.put-down[0]: 'gripper(arg1)' takes no argument"},
         BadCase{"RelationNeedsArg", "move-to-obj: \\[vision\\(arg1\\)", "move-to-obj: [vision",
                 "relations.move-to-obj[0]: 'vision' needs an object argument"},

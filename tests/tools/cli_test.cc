@@ -114,7 +114,7 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{}, {"nonsense"}, {"hmm"}, {"hmm", "/no/such/file.json"},
         {"isolate", SourcePath("scenarios/traces/transport_vision.jsonl")},
-        {"isolate", "--params", SourcePath("scenarios/params/default.yaml"), "--bogus", "x"}}) {
+        {"isolate", "--params", SourcePath("scenarios/params/handset.yaml"), "--bogus", "x"}}) {
     const RunResult r = RunCli(args);
     EXPECT_EQ(r.code, kExitUsage) << ::testing::PrintToString(args);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -154,7 +154,7 @@ nlohmann::json Summary(const nlohmann::json& out) {
 
 TEST_P(IsolateGolden, MatchesGoldenFile) {
   const std::string trace = SourcePath("scenarios/traces/" + GetParam() + ".jsonl");
-  const RunResult r = RunCli({"isolate", "--json", "--params", SourcePath("scenarios/params/default.yaml"), trace});
+  const RunResult r = RunCli({"isolate", "--json", "--params", SourcePath("scenarios/params/handset.yaml"), trace});
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json got = Summary(nlohmann::json::parse(r.out));
   const std::string golden_path = SourcePath("tests/data/traces/" + GetParam() + ".golden.json");
@@ -202,7 +202,7 @@ TEST(IsolateExamples, ExactModeNamesTheInjectedCauses) {
       {"transport_two_faults", {"Gripper(Robot)", "ExternalEvent"}},
   };
   for (const auto& c : cases) {
-    const RunResult r = RunCli({"isolate", "--json", "--params", SourcePath("scenarios/params/default.yaml"),
+    const RunResult r = RunCli({"isolate", "--json", "--params", SourcePath("scenarios/params/handset.yaml"),
                              SourcePath(std::string("scenarios/traces/") + c.trace + ".jsonl")});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
@@ -213,7 +213,7 @@ TEST(IsolateExamples, ExactModeNamesTheInjectedCauses) {
 }
 
 TEST(IsolateCommand, TextOutputShowsTraceCandidatesAndTruth) {
-  const RunResult r = RunCli({"isolate", "--params", SourcePath("scenarios/params/default.yaml"),
+  const RunResult r = RunCli({"isolate", "--params", SourcePath("scenarios/params/handset.yaml"),
                            SourcePath("scenarios/traces/transport_vision.jsonl")});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("failure detected: action 1"));
@@ -232,7 +232,7 @@ class IsolateRejects : public ::testing::TestWithParam<BadTraceCase> {};
 TEST_P(IsolateRejects, BadTraceWithFileLineAndKey) {
   const std::string dir = MakeTempDir("trace");
   const std::string path = WriteFile(dir, "bad.jsonl", GetParam().lines);
-  const RunResult r = RunCli({"isolate", "--params", SourcePath("scenarios/params/default.yaml"), path});
+  const RunResult r = RunCli({"isolate", "--params", SourcePath("scenarios/params/handset.yaml"), path});
   EXPECT_EQ(r.code, kExitInputError) << r.err;
   EXPECT_THAT(r.err, HasSubstr(GetParam().message));
   std::filesystem::remove_all(dir);

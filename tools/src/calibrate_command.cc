@@ -176,9 +176,10 @@ void AddCalibrateCommand(CLI::App& app) {
       }
     }
     if (episodes == 0) throw InputError("no usable episode records in the inputs");
-    const isolation::CalibrationResult result = isolation::Calibrate(counts, base, opt->pseudocount);
+    const isolation::CalibrationResult result = isolation::Calibrate(counts, base, opt->pseudocount, /*tie_no_evidence=*/true);
     std::string comment = fmt::format(
-        "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}).\nSamples per estimate:\n",
+        "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; the no-evidence symbols\n"
+        "unobserved, idle and no_reference tied across latents). Samples per estimate:\n",
         episodes, opt->pseudocount);
     for (const isolation::EstimateSupport& s : result.support) {
       comment += fmt::format("  {}: {:g}\n", s.field, s.samples);

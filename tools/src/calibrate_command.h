@@ -9,7 +9,8 @@
 /// *failure* while a fault of its type (and object, for Vision) is active, i.e. started
 /// and not yet ended; an action node is failed when any of its ticks is. The symbols
 /// are the ones the model saw (the record's `features`). Counts are smoothed by
-/// Calibrate (isolation/calibration.h) and the support of every estimate is printed
+/// Calibrate (isolation/calibration.h), the no-evidence symbols tied across latents,
+/// and the support of every estimate is printed
 /// and written into the file's header comment.
 
 #include <string>

@@ -67,7 +67,14 @@ struct CalibrationResult {
 /// no samples at all keeps `base`'s value (and reports 0 samples). The relation
 /// table, mode, threshold and feature tolerances are kept. Throws
 /// std::invalid_argument for a negative or non-finite pseudocount.
+///
+/// With `tie_no_evidence`, each type's "no evidence" symbol (index 0 of every alphabet:
+/// unobserved, idle, no_reference) gets one probability under both latents, the pooled
+/// estimate, and the other symbols of each row are rescaled to fill the rest: its
+/// likelihood ratio is 1. How often a model has nothing to look at depends on how an
+/// episode unfolds (which action ran, where the robot stood), not on the sensor; left
+/// free, a per-tick ratio of that symbol compounds over hundreds of ticks into belief.
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
-                            double pseudocount = 1.0);
+                            double pseudocount = 1.0, bool tie_no_evidence = false);
 
 }  // namespace faultline::isolation
