@@ -1,16 +1,15 @@
 #!/usr/bin/env bash
-# The README's main command: installs what is missing, builds, and runs the main
-# job on the bundled default. Idempotent. Usage: tools/run.sh
+# The README's main command: installs what is missing, builds, and runs the main job on
+# the bundled default. Idempotent. Usage: tools/run.sh [OUT_DIR]
 #
-# Main job (until the simulator-driven campaign lands): replay every bundled
-# example trace of the transport scenario through the isolator with the default
-# parameters, printing the ranked candidate causes beside the recorded truth.
+# Main job: the default fault-injection campaign (scenarios/campaigns/default.yaml:
+# 240 seeded episodes over the three bundled scenarios, every fault class and the
+# fault-free class) on all cores, scored into runs/default/report.md. Run again, it
+# resumes: episodes already on disk are kept, missing ones are run, the report rewritten.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+out="${1:-runs/default}"
 tools/setup.sh
 cmake --preset default
 cmake --build --preset default -j "$(nproc)"
-for trace in scenarios/traces/*.jsonl; do
-  build/default/tools/faultline isolate --params scenarios/params/default.yaml "$trace"
-  echo
-done
+build/default/tools/faultline campaign scenarios/campaigns/default.yaml --out "$out" --jobs "$(nproc)" --resume
