@@ -138,9 +138,11 @@ TEST(CampaignProgram, JobsOneAndJobsTwoGiveIdenticalRecords) {
 
 TEST(CampaignProgram, CrashedAndHungWorkersAreRecordedAndTheRestFinish) {
   const std::string dir = MakeTempDir("campaign-crash");
-  // A copy of the smoke campaign with a short watchdog (paths made absolute).
+  // A copy of the smoke campaign with a shorter watchdog (paths made absolute): long enough
+  // for a normal episode on a loaded 2-core machine (about 5 s alone, twice that when the
+  // suite runs beside it), short enough to end the hung one soon.
   std::string text = ReadText(SourcePath("scenarios/campaigns/smoke.yaml"));
-  text.replace(text.find("timeout_s: 120"), 14, "timeout_s: 8");
+  text.replace(text.find("timeout_s: 120"), 14, "timeout_s: 40");
   for (const std::string rel : {"../params/default.yaml", "../transport.yaml", "../table.yaml"}) {
     text.replace(text.find(rel), rel.size(), SourcePath("scenarios/" + rel.substr(3)));
   }
@@ -154,7 +156,7 @@ TEST(CampaignProgram, CrashedAndHungWorkersAreRecordedAndTheRestFinish) {
   EXPECT_EQ(recs.at(1)["status"], "crashed");
   EXPECT_THAT(recs.at(1)["invalid_reason"].get<std::string>(), HasSubstr("SIGSEGV"));
   EXPECT_EQ(recs.at(3)["status"], "timeout");
-  EXPECT_THAT(recs.at(3)["invalid_reason"].get<std::string>(), HasSubstr("timeout_s = 8"));
+  EXPECT_THAT(recs.at(3)["invalid_reason"].get<std::string>(), HasSubstr("timeout_s = 40"));
   for (int k : {0, 2, 4}) {
     const std::string s = recs.at(k)["status"];
     EXPECT_TRUE(s == "succeeded" || s == "failed" || s == "invalid") << k << ": " << s;
