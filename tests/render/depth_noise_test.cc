@@ -55,6 +55,26 @@ TEST(DepthNoise, AxialNoiseGrowsWithTheSquareOfDistance) {
   }
 }
 
+// The draws are normal in shape, not only in spread: the fractions beyond 1, 2 and 3 sigma
+// over N = 307200 pixels match 2 (1 - Phi(k)) within 5 binomial standard errors
+// sqrt(p (1 - p) / N) (the inverse-CDF table's 4.17-sigma tail cut removes 3e-5).
+TEST(DepthNoise, DrawsHaveGaussianTails) {
+  DepthNoiseParams params;
+  params.disparity_step_px = 1e-9;
+  params.dropout_prob = 0.0;
+  const double z = 1.0;
+  CameraFrame frame = Walls(z, z, 640, 480);
+  ApplyDepthNoise(params, 11, &frame);
+  const double sigma = params.sigma_0_m + params.sigma_quad_per_m * z * z;
+  const double n = static_cast<double>(frame.depth_m.size());
+  for (const double k : {1.0, 2.0, 3.0}) {
+    double beyond = 0.0;
+    for (const float d : frame.depth_m) beyond += std::abs(d - z) > k * sigma ? 1.0 : 0.0;
+    const double p = std::erfc(k / std::sqrt(2.0));
+    EXPECT_NEAR(beyond / n, p, 5.0 * std::sqrt(p * (1.0 - p) / n)) << k << " sigma";
+  }
+}
+
 // Every returned depth sits on the disparity grid z = fx b / (k step), k integer.
 TEST(DepthNoise, DepthIsQuantisedInDisparity) {
   const DepthNoiseParams params;

@@ -45,4 +45,28 @@ void BM_RenderVgaWithDepthNoise(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderVgaWithDepthNoise)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
+// The noise model alone on a frame where every pixel returns (the camera looking down at
+// the floor, as during a pick-up): its worst case per frame.
+void BM_DepthNoiseEveryPixelReturns(benchmark::State& state) {
+  sim::CameraFrame clean;
+  clean.width = 640;
+  clean.height = 480;
+  clean.intrinsics = sim::IntrinsicsFromParams(testing::CameraParamsVga());
+  clean.depth_m.assign(static_cast<std::size_t>(clean.width) * clean.height, 0.0f);
+  for (int r = 0; r < clean.height; ++r) {
+    for (int c = 0; c < clean.width; ++c) {
+      clean.depth_m[static_cast<std::size_t>(r) * clean.width + c] = 0.8f + 0.001f * static_cast<float>(r);
+    }
+  }
+  const sim::DepthNoiseParams noise;
+  sim::CameraFrame frame = clean;
+  std::uint64_t tick = 0;
+  for (auto _ : state) {
+    frame.depth_m = clean.depth_m;
+    sim::ApplyDepthNoise(noise, ++tick, &frame);
+    benchmark::DoNotOptimize(frame.depth_m.data());
+  }
+}
+BENCHMARK(BM_DepthNoiseEveryPixelReturns)->Unit(benchmark::kMillisecond);
+
 }  // namespace

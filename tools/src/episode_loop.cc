@@ -79,7 +79,12 @@ void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera,
     }
     robot_only->primitives.push_back(std::move(q));
   }
-  camera.Render(*robot_only, frame->X_WC, robot_frame);
+  // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
+  camera.RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
+  robot_frame->width = frame->width;
+  robot_frame->height = frame->height;
+  robot_frame->intrinsics = frame->intrinsics;
+  robot_frame->X_WC = frame->X_WC;
   for (std::size_t i = 0; i < frame->depth_m.size(); ++i) {
     const float robot = robot_frame->depth_m[i];
     // The padded robot hull is the nearest surface along this ray, or nearly so.

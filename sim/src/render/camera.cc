@@ -279,8 +279,7 @@ CameraFrame Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_
   return frame;
 }
 
-void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
-                    CameraFrame* frame) const {
+void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) const {
   // Tessellation buffers are per thread and reused: no allocation once warmed up.
   thread_local Mesh mesh;
   Tessellate(scene, &mesh);
@@ -300,7 +299,9 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
     glViewport(0, 0, w, h);
     glClearColor(0.f, 0.f, 0.f, 1.f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const GLboolean write_colour = colour ? GL_TRUE : GL_FALSE;
+    glColorMask(write_colour, write_colour, write_colour, write_colour);
+    glClear(colour ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
@@ -327,7 +328,11 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
     glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
     glLightfv(GL_LIGHT0, GL_SPECULAR, black);
-    glEnable(GL_LIGHTING);
+    if (colour) {
+      glEnable(GL_LIGHTING);
+    } else {
+      glDisable(GL_LIGHTING);  // no colour is written: skip the shading
+    }
     glEnable(GL_LIGHT0);
     glEnable(GL_COLOR_MATERIAL);
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
@@ -356,31 +361,54 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
     }
   }
 
-  frame->width = w;
-  frame->height = h;
-  frame->intrinsics = intrinsics_;
-  frame->X_WC = X_WC;
-  const auto pixels = static_cast<std::size_t>(w) * h;
-  frame->rgb8.resize(3 * pixels);
-  frame->depth_m.resize(pixels);
+}
+
+void Camera::LinearDepth(std::vector<float>* depth_m) const {
+  const int w = params_.width;
+  const int h = params_.height;
+  const double n = params_.near_m;
+  const double f = params_.far_m;
+  depth_m->resize(static_cast<std::size_t>(w) * h);
   // Window depth d = f/(f-n) * (1 - n/z) for camera Z z, so z = n f / (f - d (f - n)).
   // d = 1 is the cleared background: nothing before the far plane, no return.
   constexpr double kDepthScale = 1.0 / std::numeric_limits<std::uint32_t>::max();
   for (int row = 0; row < h; ++row) {
     const int gl_row = h - 1 - row;  // GL's rows start at the bottom
+    const std::uint32_t* src = depth_buffer_.data() + static_cast<std::size_t>(gl_row) * w;
+    float* dst = depth_m->data() + static_cast<std::size_t>(row) * w;
     for (int col = 0; col < w; ++col) {
-      const std::size_t src = static_cast<std::size_t>(gl_row) * w + col;
-      const std::size_t dst = static_cast<std::size_t>(row) * w + col;
-      for (int c = 0; c < 3; ++c) frame->rgb8[3 * dst + c] = rgba_buffer_[4 * src + c];
-      const std::uint32_t raw = depth_buffer_[src];
-      if (raw == std::numeric_limits<std::uint32_t>::max()) {
-        frame->depth_m[dst] = 0.f;
-      } else {
-        const double d = raw * kDepthScale;
-        frame->depth_m[dst] = static_cast<float>(n * f / (f - d * (f - n)));
-      }
+      const std::uint32_t raw = src[col];
+      dst[col] = raw == std::numeric_limits<std::uint32_t>::max()
+                     ? 0.f
+                     : static_cast<float>(n * f / (f - raw * kDepthScale * (f - n)));
     }
   }
+}
+
+void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
+                    CameraFrame* frame) const {
+  Draw(scene, X_WC, /*colour=*/true);
+  const int w = params_.width;
+  const int h = params_.height;
+  frame->width = w;
+  frame->height = h;
+  frame->intrinsics = intrinsics_;
+  frame->X_WC = X_WC;
+  frame->rgb8.resize(3 * static_cast<std::size_t>(w) * h);
+  for (int row = 0; row < h; ++row) {
+    const std::uint8_t* src = rgba_buffer_.data() + 4 * static_cast<std::size_t>(h - 1 - row) * w;
+    std::uint8_t* dst = frame->rgb8.data() + 3 * static_cast<std::size_t>(row) * w;
+    for (int col = 0; col < w; ++col) {
+      for (int c = 0; c < 3; ++c) dst[3 * col + c] = src[4 * col + c];
+    }
+  }
+  LinearDepth(&frame->depth_m);
+}
+
+void Camera::RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
+                         std::vector<float>* depth_m) const {
+  Draw(scene, X_WC, /*colour=*/false);
+  LinearDepth(depth_m);
 }
 
 }  // namespace faultline::sim

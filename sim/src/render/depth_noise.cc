@@ -2,61 +2,78 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "faultline/sim/random.h"
 
 namespace faultline::sim {
 
 namespace {
 
-// Random draws defined by std::mt19937_64's output alone (std::uniform_real_distribution,
-// generate_canonical and std::normal_distribution differ across standard libraries).
-// Each 64-bit output is split into two 32-bit uniforms: 2^-32 resolution is far below
-// anything the noise model resolves, and it halves the generator's cost per pixel.
-class NoiseStream {
- public:
-  explicit NoiseStream(std::uint64_t seed) : rng_(seed) {}
+// Every pixel draws from its own counter-based stream: 64 bits = SplitMix64 of the tick's
+// key advanced by the pixel index (the SplitMix64 generator's output at that position), so
+// a pixel's noise does not depend on how many draws the pixels before it took, and the
+// image is defined by the seed alone on every platform. The top 24 bits give the dropout
+// uniform (resolution 6e-8, far below any dropout probability used), the low 16 bits pick
+// the Gaussian draw from an inverse-CDF table.
+constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
 
-  /// Uniform in [0, 1).
-  double Uniform() {
-    if (has_half_) {
-      has_half_ = false;
-      return static_cast<double>(half_) * 0x1.0p-32;
-    }
-    const std::uint64_t bits = rng_();
-    half_ = static_cast<std::uint32_t>(bits);
-    has_half_ = true;
-    return static_cast<double>(bits >> 32) * 0x1.0p-32;
+inline std::uint64_t PixelBits(std::uint64_t key, std::uint64_t pixel) {
+  return SplitMix64(key + pixel * kGoldenGamma);
+}
+
+// Standard normal quantiles at the midpoints of 2^16 equal-probability cells: a draw is one
+// table read. The discrete distribution has the normal's symmetry, variance 1 - 3e-5 and
+// tails cut at 4.17 sigma (probability 3e-5 of the continuous one), all below what the
+// depth model resolves after disparity quantisation.
+constexpr int kNormalTableBits = 16;
+
+double InverseNormalCdf(double p) {
+  // Acklam's rational approximation (relative error 1.2e-9), refined by one Halley step on
+  // Phi(x) = erfc(-x / sqrt 2) / 2 to full double precision.
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                 6.680131188771972e+01, -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                 3.754408661907416e+00};
+  constexpr double kLow = 0.02425;
+  double x;
+  if (p < kLow || p > 1.0 - kLow) {
+    const double q = std::sqrt(-2.0 * std::log(p < kLow ? p : 1.0 - p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+    if (p > 1.0 - kLow) x = -x;
+  } else {
+    const double q = p - 0.5;
+    const double r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
   }
+  const double e = 0.5 * std::erfc(-x / std::numbers::sqrt2) - p;
+  const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
+  return x - u / (1.0 + 0.5 * x * u);
+}
 
-  /// Standard normal by Marsaglia's polar form of Box-Muller: a uniform point in the unit
-  /// disc gives two independent normals with one log and one sqrt and no trigonometry; the
-  /// second is kept for the next call.
-  double Normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+const std::vector<float>& NormalTable() {
+  static const std::vector<float> table = [] {
+    constexpr int n = 1 << kNormalTableBits;
+    std::vector<float> t(n);
+    for (int k = 0; k < n / 2; ++k) {
+      // Fill the lower half and mirror it: the table is exactly antisymmetric.
+      const auto z = static_cast<float>(InverseNormalCdf((k + 0.5) / n));
+      t[static_cast<std::size_t>(k)] = z;
+      t[static_cast<std::size_t>(n - 1 - k)] = -z;
     }
-    double x, y, r2;
-    do {
-      x = 2.0 * Uniform() - 1.0;
-      y = 2.0 * Uniform() - 1.0;
-      r2 = x * x + y * y;
-    } while (r2 >= 1.0 || r2 == 0.0);
-    const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
-    spare_ = y * scale;
-    has_spare_ = true;
-    return x * scale;
-  }
-
- private:
-  std::mt19937_64 rng_;
-  std::uint32_t half_ = 0;
-  bool has_half_ = false;
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
+    return t;
+  }();
+  return table;
+}
 
 void Require(bool ok, const char* field, double value, const char* rule) {
   if (!ok) {
@@ -91,43 +108,41 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
                                 std::to_string(h) + " but holds " +
                                 std::to_string(frame->depth_m.size()) + " depth values");
   }
-  NoiseStream rng(seed);
+  const std::uint64_t key = SplitMix64(seed);
+  const float* normal = NormalTable().data();
+  const double dropout_threshold = params.dropout_prob * 0x1.0p24;
+  const double edge_dropout_threshold = params.edge_dropout_prob * 0x1.0p24;
   // Edges are judged on the clean image. The copy lives in a per-thread buffer: a fresh
   // megabyte allocation per frame would come from mmap and fault in every page.
   thread_local std::vector<float> ideal;
   ideal = frame->depth_m;
-  const double fb = frame->intrinsics.fx * params.baseline_m;  // disparity = fb / z [px]
-  auto at = [&](int r, int c) { return ideal[static_cast<std::size_t>(r) * w + c]; };
+  // Disparity in quantisation steps: k = fb / (z * step); depth comes back as fb / (k step).
+  const double fb_step = frame->intrinsics.fx * params.baseline_m / params.disparity_step_px;
+  const auto edge_jump = static_cast<float>(params.edge_jump_m);
+  // A neighbour with no return counts as an edge: it is a silhouette against the void.
+  auto jumps = [edge_jump](float z, float zn) { return zn <= 0.f || std::abs(zn - z) > edge_jump; };
   for (int r = 0; r < h; ++r) {
+    const float* row = ideal.data() + static_cast<std::size_t>(r) * w;
+    const float* up = r > 0 ? row - w : nullptr;
+    const float* down = r + 1 < h ? row + w : nullptr;
+    float* out = frame->depth_m.data() + static_cast<std::size_t>(r) * w;
     for (int c = 0; c < w; ++c) {
-      const double z = at(r, c);
-      float& out = frame->depth_m[static_cast<std::size_t>(r) * w + c];
-      if (z <= 0.0) continue;  // no return stays no return; draws nothing
-      // A neighbour with no return counts as an edge: it is a silhouette against the void.
-      bool edge = false;
-      const int dr[4] = {-1, 1, 0, 0};
-      const int dc[4] = {0, 0, -1, 1};
-      for (int i = 0; i < 4 && !edge; ++i) {
-        const int rr = r + dr[i];
-        const int cc = c + dc[i];
-        if (rr < 0 || rr >= h || cc < 0 || cc >= w) continue;
-        const double zn = at(rr, cc);
-        edge = zn <= 0.0 || std::abs(zn - z) > params.edge_jump_m;
-      }
-      if (rng.Uniform() < (edge ? params.edge_dropout_prob : params.dropout_prob)) {
-        out = 0.f;
+      const float z = row[c];
+      if (z <= 0.f) continue;  // no return stays no return; draws nothing
+      const bool edge = (up != nullptr && jumps(z, up[c])) || (down != nullptr && jumps(z, down[c])) ||
+                        (c > 0 && jumps(z, row[c - 1])) || (c + 1 < w && jumps(z, row[c + 1]));
+      const std::uint64_t bits = PixelBits(key, static_cast<std::uint64_t>(r) * w + c);
+      if (static_cast<double>(bits >> 40) < (edge ? edge_dropout_threshold : dropout_threshold)) {
+        out[c] = 0.f;
         continue;
       }
-      const double noise = rng.Normal();
       const double sigma = params.sigma_0_m + params.sigma_quad_per_m * z * z;
-      const double noisy = z + sigma * noise;
-      // Quantise the disparity the sensor would measure; guard against a draw that lands at
-      // or behind the camera (only possible with absurd sigmas).
-      const double disparity = fb / std::max(noisy, 1e-3);
-      // Round half up by truncation: the ratio is positive, and this stays inline.
-      const auto nearest = static_cast<std::int64_t>(disparity / params.disparity_step_px + 0.5);
-      const double steps = std::max(1.0, static_cast<double>(nearest));
-      out = static_cast<float>(fb / (steps * params.disparity_step_px));
+      const double noisy = z + sigma * normal[bits & ((1u << kNormalTableBits) - 1)];
+      // Quantise the disparity the sensor would measure (round half up by truncation: the
+      // ratio is positive); guard against a draw that lands at or behind the camera (only
+      // possible with absurd sigmas).
+      const double steps = std::max(1.0, std::floor(fb_step / std::max(noisy, 1e-3) + 0.5));
+      out[c] = static_cast<float>(fb_step / steps);
     }
   }
 }

@@ -72,6 +72,11 @@ class Camera {
   /// a kMesh whose vertex count is not a multiple of three.
   void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame) const;
 
+  /// Depth only (no shading, no colour written), as Render()'s depth_m: for masks such as a
+  /// robot self filter, where the colour would be thrown away.
+  void RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
+                   std::vector<float>* depth_m) const;
+
   /// Convenience form of Render() returning a fresh frame.
   CameraFrame Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) const;
 
@@ -82,6 +87,11 @@ class Camera {
   static std::string RendererName();
 
  private:
+  // Draws `scene` and reads the depth buffer into depth_buffer_ (and the colour into
+  // rgba_buffer_ when `colour`).
+  void Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) const;
+  // Converts depth_buffer_ to metric camera Z, top row first.
+  void LinearDepth(std::vector<float>* depth_m) const;
   CameraParams params_;
   CameraIntrinsics intrinsics_;
   internal::GlContext* context_;  // process-wide, never owned by a Camera

@@ -10,8 +10,10 @@
 ///  3. dropouts at depth edges: a pixel whose 4-neighbourhood spans a depth jump larger
 ///     than `edge_jump_m` (the projector's shadow and mixed pixels) returns no depth
 ///     with probability `edge_dropout_prob`; elsewhere with probability `dropout_prob`.
-/// Gaussian draws use the polar Box-Muller method on std::mt19937_64 output converted to
-/// doubles by hand, so a seed gives the same image with every standard library.
+/// Each pixel draws from its own counter-based stream (SplitMix64 of the seed and the pixel
+/// index) and takes its Gaussian from a 2^16-entry inverse-CDF table (tails cut at 4.17
+/// sigma), so a seed gives the same image with every standard library and a pixel's noise
+/// does not depend on the others.
 
 #include <cstdint>
 
