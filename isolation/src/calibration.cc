@@ -37,13 +37,15 @@ CalibrationCounts::CalibrationCounts() {
   }
 }
 
-void CalibrationCounts::AddTick(FailureType type, int latent, int symbol) {
+void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, bool new_run) {
   CheckLatent(latent);
   if (symbol < 0 || symbol >= NumSymbols(type)) {
     throw std::invalid_argument("symbol " + std::to_string(symbol) + " is outside the " +
                                 std::string(FailureTypeKey(type)) + " alphabet");
   }
-  At(counts_, type).emissions[static_cast<std::size_t>(latent)][static_cast<std::size_t>(symbol)] += 1.0;
+  TypeCounts& c = At(counts_, type);
+  c.emissions[static_cast<std::size_t>(latent)][static_cast<std::size_t>(symbol)] += 1.0;
+  if (new_run) c.runs += 1.0;
 }
 
 void CalibrationCounts::AddFirstNode(FailureType type, int latent) {
@@ -70,6 +72,7 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
       a.first[z] += b.first[z];
       for (std::size_t k = 0; k < 2; ++k) a.transitions[z][k] += b.transitions[z][k];
     }
+    a.runs += b.runs;
     a.onset_stay += b.onset_stay;
     a.onset_start += b.onset_start;
   }
@@ -88,14 +91,14 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
     auto report = [&](const std::string& name, const std::vector<double>& n) {
       result.support.push_back({field + "." + name, std::accumulate(n.begin(), n.end(), 0.0)});
     };
+    const double n_s = std::accumulate(c.emissions[0].begin(), c.emissions[0].end(), 0.0);
+    const double n_f = std::accumulate(c.emissions[1].begin(), c.emissions[1].end(), 0.0);
     std::vector<double> p;
     if (Smooth(c.emissions[0], pseudocount, &p)) m.cpt_success = p;
     report("cpt.success", c.emissions[0]);
     if (Smooth(c.emissions[1], pseudocount, &p)) m.cpt_failure = p;
     report("cpt.failure", c.emissions[1]);
     if (tie_no_evidence) {
-      const double n_s = std::accumulate(c.emissions[0].begin(), c.emissions[0].end(), 0.0);
-      const double n_f = std::accumulate(c.emissions[1].begin(), c.emissions[1].end(), 0.0);
       const double k = static_cast<double>(c.emissions[0].size());
       const double p0 = (c.emissions[0][0] + c.emissions[1][0] + 2.0 * pseudocount) / (n_s + n_f + 2.0 * k * pseudocount);
       for (std::vector<double>* row : {&m.cpt_success, &m.cpt_failure}) {
@@ -104,6 +107,9 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
         (*row)[0] = p0;
       }
     }
+    // Runs are pooled over both latents, as a run may span a fault's onset.
+    if (n_s + n_f > 0.0) m.evidence_weight = c.runs / (n_s + n_f);
+    result.support.push_back({field + ".evidence_weight", n_s + n_f});
     const std::vector<double> first{c.first[0], c.first[1]};
     if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
     report("prior", first);

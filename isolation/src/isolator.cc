@@ -16,6 +16,13 @@ std::vector<double> LogVector(const std::vector<double>& p) {
   return out;
 }
 
+// w * log p elementwise; w > 0 keeps log(0) = kLogZero.
+std::vector<double> Tempered(const std::vector<double>& log_p, double w) {
+  std::vector<double> out(log_p.size());
+  std::transform(log_p.begin(), log_p.end(), out.begin(), [w](double l) { return w * l; });
+  return out;
+}
+
 std::string InstanceName(FailureType type, const std::string& object) {
   std::string name(FailureTypeLabel(type));
   if (IsPerObject(type)) return name + "(" + object + ")";
@@ -50,6 +57,8 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     Tables& tab = tables_[static_cast<std::size_t>(t)];
     tab.log_cpt_s = LogVector(m.cpt_success);
     tab.log_cpt_f = LogVector(m.cpt_failure);
+    tab.log_cpt_s_tempered = Tempered(tab.log_cpt_s, m.evidence_weight);
+    tab.log_cpt_f_tempered = Tempered(tab.log_cpt_f, m.evidence_weight);
     tab.tick_onset = m.tick_onset;
     tab.log_stay = SafeLog(1.0 - m.tick_onset);
     tab.log_start = SafeLog(m.tick_onset);
@@ -219,16 +228,19 @@ void Update(const IsolatorModel& model, const Observation& obs, const Expectatio
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
     const IsolatorModel::Tables& tab = model.tables(inst.type);
     const int y = ComputeFeature(inst.type, inst.object, obs, expect, fp);
-    const double ls = tab.log_cpt_s[static_cast<std::size_t>(y)];
-    const double lf = tab.log_cpt_f[static_cast<std::size_t>(y)];
+    const auto sym = static_cast<std::size_t>(y);
+    // Tempered log-emissions drive the exact chain and the flat baseline; paper
+    // mode's minima take the raw ones.
+    const double ls = tab.log_cpt_s_tempered[sym];
+    const double lf = tab.log_cpt_f_tempered[sym];
     UpperNode& node = s.nodes.back();
     if (node.num_ticks == 0) {
       s.sum_log_s = ls;
       s.sum_log_f = lf;
       s.fwd_s = tab.log_stay + ls;
       s.fwd_f = tab.log_start + lf;
-      s.min_log_s = ls;
-      s.min_log_f = lf;
+      s.min_log_s = tab.log_cpt_s[sym];
+      s.min_log_f = tab.log_cpt_f[sym];
       s.vit_s = tab.log_stay + ls;
       s.vit_f = tab.log_start + lf;
       s.vit_onset_s = obs.time_s;
@@ -238,8 +250,8 @@ void Update(const IsolatorModel& model, const Observation& obs, const Expectatio
       // Forward step of the fresh-onset child: F is absorbing.
       s.fwd_f = LogAdd(s.fwd_s + tab.log_start, s.fwd_f) + lf;
       s.fwd_s = s.fwd_s + tab.log_stay + ls;
-      s.min_log_s = std::min(s.min_log_s, ls);
-      s.min_log_f = std::min(s.min_log_f, lf);
+      s.min_log_s = std::min(s.min_log_s, tab.log_cpt_s[sym]);
+      s.min_log_f = std::min(s.min_log_f, tab.log_cpt_f[sym]);
       // Viterbi step: v_t(s) = max_k v_t-1(k) a(k, s) b_s(y_t).
       const double from_s = s.vit_s + tab.log_start;
       if (from_s > s.vit_f) {

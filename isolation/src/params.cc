@@ -92,6 +92,11 @@ void ValidateParams(const IsolatorParams& params) {
     if (m.tick_onset <= 0.0) {
       Reject(field + ".tick_onset", "must be > 0: a fault must be able to start within an action");
     }
+    if (!std::isfinite(m.evidence_weight) || m.evidence_weight <= 0.0 || m.evidence_weight > 1.0) {
+      std::ostringstream msg;
+      msg << m.evidence_weight << " is not in (0, 1]";
+      Reject(field + ".evidence_weight", msg.str());
+    }
     CheckCpt(field + ".cpt.success", m.cpt_success, t);
     CheckCpt(field + ".cpt.failure", m.cpt_failure, t);
   }

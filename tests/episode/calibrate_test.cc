@@ -42,6 +42,15 @@ TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
   EXPECT_EQ(counts.counts(FailureType::kExternal).emissions[0][1], 4.0);
 }
 
+TEST(CalibrateCounts, RunsStartAtEachActionAndAtEachSymbolChange) {
+  isolation::CalibrationCounts counts;
+  CountEpisode(Record(), "test", &counts);
+  // Vision: red_box "11|33" then "33" (a new action starts a run), blue_box "1111":
+  // 2 + 1 + 1 runs over 10 ticks. ExternalEvent "1111": 1 run.
+  EXPECT_EQ(counts.counts(FailureType::kVision).runs, 4.0);
+  EXPECT_EQ(counts.counts(FailureType::kExternal).runs, 1.0);
+}
+
 TEST(CalibrateCounts, MalformedRecordsAreErrorsNamingWhere) {
   isolation::CalibrationCounts counts;
   nlohmann::json r = Record();

@@ -1,6 +1,8 @@
 // The baselines scored beside the HHMM: the flat HMM equals a plain DiscreteHmm
-// run on the concatenated related ticks (independent implementation in hmm.h);
+// run on the concatenated related ticks (independent implementation in hmm.h),
+// and with an evidence weight, enumeration over paths (brute_force.h);
 // the relation-only baseline names every model related to the failed action.
+#include <cmath>
 #include <random>
 
 #include <gmock/gmock.h>
@@ -74,6 +76,51 @@ TEST(FlatBaseline, EqualsDiscreteHmmFilteringOverRelatedTicks) {
     EXPECT_NEAR(r.beliefs[0].probability, fb.posteriors(fb.posteriors.rows() - 1, 1), 1e-12);
     EXPECT_NEAR(r.beliefs[0].log_evidence, fb.log_likelihood, 1e-12 * std::max(1.0, -fb.log_likelihood));
     EXPECT_EQ(r.beliefs[0].isolated, r.beliefs[0].probability >= p.threshold);
+  }
+}
+
+TEST(FlatBaseline, TemperedEmissionsEqualEnumerationOverPaths) {
+  // With evidence weight w the flat HMM's tick emissions are P(y | x)^w (not
+  // normalised, so not a DiscreteHmm): checked against the sum over all 2^T latent
+  // paths of the same chain with emission matrix P(y | x)^w.
+  std::mt19937_64 rng(2025);
+  for (int trial = 0; trial < 100; ++trial) {
+    IsolatorParams p = GripperOnly(rng);
+    auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    m.evidence_weight = 1.0 - testing::Uniform01(rng);  // (0, 1]
+    const IsolatorModel model(p, {"box"});
+    IsolatorState state(model);
+    std::vector<int> symbols;
+    BeginAction(model, 0, "grip", {}, 0.0, &state);
+    for (int t = 1 + testing::UniformInt(rng, 12); t > 0; --t) {
+      const int y = testing::UniformInt(rng, kNumGripperSymbols);
+      Observation obs;
+      Expectation expect;
+      testing::GripperTick(y, p.features, 0.1 * static_cast<double>(symbols.size()), &obs, &expect);
+      Update(model, obs, expect, &state);
+      symbols.push_back(y);
+    }
+    EndAction(model, 2.0, &state);
+    const double on = m.onset / p.flat_ticks_per_action;
+    const double off = m.recovery / p.flat_ticks_per_action;
+    Eigen::Matrix2d trans;
+    trans << 1 - on, on, off, 1 - off;
+    Eigen::MatrixXd emit(2, kNumGripperSymbols);
+    for (int y = 0; y < kNumGripperSymbols; ++y) {
+      emit(0, y) = std::pow(m.cpt_success[static_cast<std::size_t>(y)], m.evidence_weight);
+      emit(1, y) = std::pow(m.cpt_failure[static_cast<std::size_t>(y)], m.evidence_weight);
+    }
+    const testing::HmmEnumeration truth =
+        testing::EnumerateHmm(Eigen::Vector2d(1 - m.prior_failure, m.prior_failure), trans, emit, symbols);
+    const IsolationResult r = IsolateFlat(model, state);
+    ASSERT_EQ(r.beliefs.size(), 1u);
+    // <= 2^12 linear-space products of <= 24 factors: relative error <= (2^12 + 24)
+    // eps ~ 1e-12 (naive summation bound); 1e-11 leaves a margin.
+    const auto T = static_cast<Eigen::Index>(symbols.size());
+    EXPECT_NEAR(r.beliefs[0].probability, truth.marginals(T - 1, 1), 1e-11) << "trial " << trial;
+    EXPECT_NEAR(r.beliefs[0].log_evidence, std::log(truth.total),
+                1e-11 * std::max(1.0, -std::log(truth.total)))
+        << "trial " << trial;
   }
 }
 

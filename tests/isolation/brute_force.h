@@ -143,7 +143,15 @@ struct ChainParams {
   double recovery = 0.0;
   double tick_onset = 0.0;  ///< h
   std::vector<double> cpt_s, cpt_f;
+  double evidence_weight = 1.0;  ///< w: exact-mode emissions are P(y | x)^w
 };
+
+/// The exact-mode emission factor of one tick, P(y | x)^w: a tempered likelihood,
+/// not normalised over y for w < 1.
+inline double TemperedEmission(const ChainParams& c, int x, int y) {
+  const auto k = static_cast<std::size_t>(y);
+  return std::pow(x == kFailure ? c.cpt_f[k] : c.cpt_s[k], c.evidence_weight);
+}
 
 /// Upper transition A(k, z).
 inline double UpperA(const ChainParams& c, int k, int z) {
@@ -188,7 +196,8 @@ inline double ChildPathProb(const ChainParams& c, int z_prev, int z, const std::
 
 /// Upper joint weights W[zmask] = P(z_0..z_K, y) summed over every lower path,
 /// zmask bit 0 = z_0, bit n = z_n. q0 = P(z_0). first_via_prior: node 1 is drawn
-/// from [1-prior, prior] (fresh plan) instead of A(z_0, .). Exact vertical mode.
+/// from [1-prior, prior] (fresh plan) instead of A(z_0, .). Exact vertical mode,
+/// tick emissions P(y | x)^w.
 ///
 /// Enumerates every (z, x_1..x_K) jointly: no factorisation over nodes, so this
 /// is the literal sum over all joint assignments.
@@ -228,10 +237,7 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
         xn.resize(y.size());
         for (std::size_t t = 0; t < y.size(); ++t) xn[t] = static_cast<int>((xmask >> bit++) & 1u);
         p *= ChildPathProb(c, zbit(n - 1), zbit(n), xn, p_end_f[static_cast<std::size_t>(n - 1)]);
-        for (std::size_t t = 0; t < y.size(); ++t) {
-          const auto k = static_cast<std::size_t>(y[t]);
-          p *= xn[t] == kFailure ? c.cpt_f[k] : c.cpt_s[k];
-        }
+        for (std::size_t t = 0; t < y.size(); ++t) p *= TemperedEmission(c, xn[t], y[t]);
       }
       sum += p;
     }
@@ -241,7 +247,7 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
 }
 
 /// The same in paper mode: evidence e_n(z_n-1, z_n) = min_t P(y_t | z_n) (1 for
-/// an action without ticks); there are no lower latents to enumerate.
+/// an action without ticks, never tempered); there are no lower latents to enumerate.
 inline std::vector<double> EnumerateHhmmPaper(const ChainParams& c, const std::array<double, 2>& q0,
                                               bool first_via_prior,
                                               const std::vector<std::vector<int>>& nodes) {

@@ -28,8 +28,8 @@ const FailureModelParams& Model(const CalibrationResult& r, FailureType t) {
 TEST(Calibrate, SmoothedCountsOnHandCountedData) {
   CalibrationCounts c;
   // Gripper, success: holding x3, weak x1 (alphabet idle, holding, weak, empty).
-  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding);
-  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak);
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, true);
   c.AddFirstNode(FailureType::kGripper, kSuccess);
   c.AddFirstNode(FailureType::kGripper, kFailure);
   c.AddNodeTransition(FailureType::kGripper, kSuccess, kSuccess);
@@ -70,8 +70,8 @@ TEST(Calibrate, RecoversKnownCptsFromLargeSamples) {
   constexpr int kN = 50000;
   CalibrationCounts c;
   for (int i = 0; i < kN; ++i) {
-    c.AddTick(FailureType::kVision, kSuccess, ds(rng));
-    c.AddTick(FailureType::kVision, kFailure, df(rng));
+    c.AddTick(FailureType::kVision, kSuccess, ds(rng), /*new_run=*/true);
+    c.AddTick(FailureType::kVision, kFailure, df(rng), /*new_run=*/true);
   }
   const CalibrationResult r = Calibrate(c, Base(), 1.0);
   const FailureModelParams& v = Model(r, FailureType::kVision);
@@ -87,22 +87,64 @@ TEST(Calibrate, RecoversKnownCptsFromLargeSamples) {
 
 TEST(Calibrate, MergeEqualsCountingTogether) {
   CalibrationCounts a, b, both;
-  a.AddTick(FailureType::kExternal, kFailure, kExternalGone);
-  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced);
-  both.AddTick(FailureType::kExternal, kFailure, kExternalGone);
-  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced);
+  a.AddTick(FailureType::kExternal, kFailure, kExternalGone, true);
+  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, true);
+  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, false);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalGone, true);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, true);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, false);
   a.Merge(b);
   EXPECT_EQ(a.counts(FailureType::kExternal).emissions[kFailure],
             both.counts(FailureType::kExternal).emissions[kFailure]);
+  EXPECT_EQ(a.counts(FailureType::kExternal).runs, 2.0);
+  EXPECT_EQ(a.counts(FailureType::kExternal).runs, both.counts(FailureType::kExternal).runs);
+}
+
+TEST(Calibrate, EvidenceWeightIsRunsPerTickPooledOverLatents) {
+  // Localization symbols of two related actions (c = consistent, s = common_shift), a fault starting at action 1's fourth tick:
+  //   action 1: c c c | s s      latents S S S F F   runs: c c c, s s       -> 2
+  //   action 2: s s c            latents F F F       runs: s s (new action), c -> 2
+  // 4 runs over 8 ticks (5 failure ticks, 3 success): w = 1/2. The first tick of
+  // an action starts a run even when it repeats the previous action's last symbol.
+  struct Tick {
+    int latent, symbol;
+    bool new_run;
+  };
+  const Tick ticks[] = {
+      {kSuccess, kLocalizationConsistent, true},   {kSuccess, kLocalizationConsistent, false},
+      {kSuccess, kLocalizationConsistent, false},  {kFailure, kLocalizationCommonShift, true},
+      {kFailure, kLocalizationCommonShift, false}, {kFailure, kLocalizationCommonShift, true},
+      {kFailure, kLocalizationCommonShift, false}, {kFailure, kLocalizationConsistent, true}};
+  CalibrationCounts c;
+  for (const Tick& t : ticks) c.AddTick(FailureType::kLocalization, t.latent, t.symbol, t.new_run);
+  EXPECT_EQ(c.counts(FailureType::kLocalization).runs, 4.0);
+  IsolatorParams base = Base();
+  for (auto& m : base.models) m.evidence_weight = 0.25;
+  const CalibrationResult r = Calibrate(c, base, 1.0);
+  EXPECT_DOUBLE_EQ(Model(r, FailureType::kLocalization).evidence_weight, 0.5);
+  // No ticks of the gripper: its base weight stays, with 0 samples.
+  EXPECT_EQ(Model(r, FailureType::kGripper).evidence_weight, 0.25);
+  int found = 0;
+  for (const EstimateSupport& s : r.support) {
+    if (s.field == "models.localization.evidence_weight") {
+      EXPECT_EQ(s.samples, 8.0);
+      ++found;
+    }
+    if (s.field == "models.gripper.evidence_weight") {
+      EXPECT_EQ(s.samples, 0.0);
+      ++found;
+    }
+  }
+  EXPECT_EQ(found, 2);
 }
 
 TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
   CalibrationCounts c;
   // Gripper, success: idle x6, holding x2; failure: idle x1, empty x3.
-  for (int i = 0; i < 6; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle);
-  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding);
-  c.AddTick(FailureType::kGripper, kFailure, kGripperIdle);
-  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty);
+  for (int i = 0; i < 6; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0);
+  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperIdle, true);
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, i == 0);
   const FailureModelParams untied = Model(Calibrate(c, Base(), 1.0), FailureType::kGripper);
   const FailureModelParams g = Model(Calibrate(c, Base(), 1.0, /*tie_no_evidence=*/true), FailureType::kGripper);
   // Pooled idle: (6 + 1 + 2 * 1) / (8 + 4 + 2 * 4 * 1) = 9 / 20.
@@ -122,8 +164,8 @@ TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
 
 TEST(Calibrate, RejectsBadInput) {
   CalibrationCounts c;
-  EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0), std::invalid_argument);
-  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kNumGripperSymbols), std::invalid_argument);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0, true), std::invalid_argument);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kNumGripperSymbols, true), std::invalid_argument);
   EXPECT_THROW(Calibrate(c, Base(), -1.0), std::invalid_argument);
 }
 

@@ -1,5 +1,6 @@
 // The isolator's HHMM (isolator.h) against brute-force enumeration of every joint
-// upper/lower latent assignment of small random models, and paper mode against
+// upper/lower latent assignment of small random models (random evidence weights
+// too: emissions P(y | x)^w), and paper mode and the evidence weight against
 // hand-computed examples.
 #include <algorithm>
 #include <array>
@@ -48,6 +49,7 @@ IsolatorParams MakeParams(const ChainParams& c, bool carry_belief) {
   g.tick_onset = c.tick_onset;
   g.cpt_success = c.cpt_s;
   g.cpt_failure = c.cpt_f;
+  g.evidence_weight = c.evidence_weight;
   return p;
 }
 
@@ -59,6 +61,7 @@ ChainParams RandomChain(std::mt19937_64& rng) {
   c.tick_onset = UniformIn(rng, 0.01, 0.99);
   c.cpt_s = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
   c.cpt_f = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
+  c.evidence_weight = 1.0 - testing::Uniform01(rng);  // (0, 1]
   return c;
 }
 
@@ -225,9 +228,7 @@ TEST(HhmmExactBruteForce, LowerViterbiOnsetIsTheMapOnsetTick) {
       testing::ForEachPath(2, static_cast<int>(y.size()), [&](const std::vector<int>& x) {
         if (x.back() != kFailure) return;
         double p = testing::FreshChainProb(c.tick_onset, x);
-        for (std::size_t t = 0; t < y.size(); ++t) {
-          p *= x[t] == kFailure ? c.cpt_f[static_cast<std::size_t>(y[t])] : c.cpt_s[static_cast<std::size_t>(y[t])];
-        }
+        for (std::size_t t = 0; t < y.size(); ++t) p *= testing::TemperedEmission(c, x[t], y[t]);
         if (p > best) {  // random parameters: exact ties have probability 0
           best = p;
           onset = static_cast<int>(std::find(x.begin(), x.end(), kFailure) - x.begin());
@@ -472,6 +473,89 @@ TEST(HhmmPaperByHand, SingleTickEvidenceIsTheEmissionItself) {
     EXPECT_NEAR(r.p_failure[0], 5.0 / 9.0, kHandTol) << VerticalModeKey(mode);
     EXPECT_THAT(r.labels, ::testing::ElementsAre(kFailure)) << VerticalModeKey(mode);
     EXPECT_NEAR(r.log_evidence, std::log(0.18), kHandTol) << VerticalModeKey(mode);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Evidence weight w: exact mode multiplies each tick's log-emission by w.
+
+TEST(HhmmEvidenceWeight, OneIsTheIndependentTickModelBitForBit) {
+  // w = 1: the exact evidence of a node whose fault state does not change is the
+  // plain sum of the untempered log-emissions, with no rounding difference (w * l
+  // is l for w = 1), so every result from before the weight existed is unchanged.
+  std::mt19937_64 rng(4009);
+  for (int k = 0; k < 50; ++k) {
+    ChainParams c = RandomChain(rng);
+    c.evidence_weight = 1.0;
+    const IsolatorModel model(MakeParams(c, true), {"box"});
+    IsolatorState state(model);
+    const Plan plan = RandomPlan(rng, 3, 5);
+    RunPlan(model, plan, &state);
+    const auto& nodes = state.instances()[static_cast<std::size_t>(Gripper(model))].nodes;
+    const auto symbols = RelatedNodes(plan);
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (symbols[n].empty()) continue;
+      double sum_s = 0.0, sum_f = 0.0;
+      for (int y : symbols[n]) {
+        sum_s += model.log_emission_success(FailureType::kGripper, y);
+        sum_f += model.log_emission_failure(FailureType::kGripper, y);
+      }
+      EXPECT_EQ(nodes[n].log_evidence_exact[kSuccess][kSuccess], sum_s) << "case " << k;
+      EXPECT_EQ(nodes[n].log_evidence_exact[kFailure][kFailure], sum_f) << "case " << k;
+    }
+  }
+}
+
+TEST(HhmmEvidenceWeight, SmallerWeightTempersASaturatedPosterior) {
+  // One node, 30 ticks of "weak": P(weak | S) = 0.1, P(weak | F) = 0.3, a
+  // likelihood ratio of 3. tick_onset = 1: a fault starting in the node is active
+  // from its first tick, so e(S, F) = 0.3^(30 w) and e(S, S) = 0.1^(30 w), and
+  //   P(z_1 = F) = prior 3^(30 w) / (prior 3^(30 w) + 1 - prior).
+  // prior 0.05: w = 1 gives 1 / (1 + 19 / 3^30) = 1 - 9.2e-14 (saturated);
+  // w = 1/30 counts the run once: 0.15 / (0.15 + 0.95) = 3/22.
+  ChainParams c;
+  c.prior = 0.05;
+  c.onset = 0.5;
+  c.recovery = 0.5;
+  c.tick_onset = 1.0;
+  c.cpt_s = {0.1, 0.6, 0.1, 0.2};
+  c.cpt_f = {0.1, 0.2, 0.3, 0.4};
+  const Plan plan{ActionSpec{true, std::vector<int>(30, kGripperWeak)}};
+  const auto posterior = [&](double w) {
+    c.evidence_weight = w;
+    const IsolatorModel model(MakeParams(c, true), {"box"});
+    IsolatorState state(model);
+    RunPlan(model, plan, &state);
+    const UpperChainResult r = SolveUpperChain(model, state, Gripper(model), VerticalMode::kExact);
+    return r.p_failure.at(0);
+  };
+  // 30 log-space additions of O(1) terms: relative error ~ 30 eps |log| ~ 1e-13
+  // on the odds, times P (1 - P) <= 1/4 on the probability: kHandTol holds.
+  const double saturated = posterior(1.0);
+  EXPECT_NEAR(saturated, 1.0 / (1.0 + 19.0 / std::pow(3.0, 30)), kHandTol);
+  EXPECT_GT(saturated, 1.0 - 1e-12);
+  EXPECT_NEAR(posterior(1.0 / 30.0), 3.0 / 22.0, kHandTol);
+}
+
+TEST(HhmmEvidenceWeight, PaperModeIgnoresTheWeight) {
+  // Paper mode's evidence is the minimum observation probability, untempered:
+  // the same plan under w = 1 and w = 0.2 gives identical paper results.
+  std::mt19937_64 rng(4010);
+  for (int k = 0; k < 50; ++k) {
+    ChainParams c = RandomChain(rng);
+    const Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
+    c.evidence_weight = 1.0;
+    const IsolatorModel untempered(MakeParams(c, true), {"box"});
+    c.evidence_weight = 0.2;
+    const IsolatorModel tempered(MakeParams(c, true), {"box"});
+    IsolatorState a(untempered), b(tempered);
+    RunPlan(untempered, plan, &a);
+    RunPlan(tempered, plan, &b);
+    const UpperChainResult ra = SolveUpperChain(untempered, a, Gripper(untempered), VerticalMode::kPaper);
+    const UpperChainResult rb = SolveUpperChain(tempered, b, Gripper(tempered), VerticalMode::kPaper);
+    EXPECT_EQ(ra.p_failure, rb.p_failure) << "case " << k;
+    EXPECT_EQ(ra.labels, rb.labels) << "case " << k;
+    EXPECT_EQ(ra.log_evidence, rb.log_evidence) << "case " << k;
   }
 }
 

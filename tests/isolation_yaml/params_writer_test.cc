@@ -29,6 +29,7 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
     EXPECT_NEAR(x.onset, y.onset, 1e-12);
     EXPECT_NEAR(x.recovery, y.recovery, 1e-12);
     EXPECT_NEAR(x.tick_onset, y.tick_onset, 1e-12);
+    EXPECT_NEAR(x.evidence_weight, y.evidence_weight, 1e-12);
     for (std::size_t k = 0; k < x.cpt_success.size(); ++k) {
       EXPECT_NEAR(x.cpt_success[k], y.cpt_success[k], 1e-12);
       EXPECT_NEAR(x.cpt_failure[k], y.cpt_failure[k], 1e-12);
@@ -50,6 +51,17 @@ TEST(WriteParams, UnroundedProbabilitiesStillSumToOne) {
   v.cpt_success[4] = 1.0 - (1.0 / 3 + 1.0 / 7 + 1.0 / 11 + 1.0 / 13);
   v.prior_failure = 1.0 / 3;
   ExpectEqual(p, ParseParams(WriteParams(p, ""), "written.yaml"));
+}
+
+TEST(WriteParams, EvidenceWeightsRoundTrip) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  const double weights[] = {1.0 / 19.2, 1.0 / 28.4, 1.0 / 23.0, 1.0};  // FailureType order
+  for (FailureType t : kAllFailureTypes) {
+    p.models[static_cast<std::size_t>(t)].evidence_weight = weights[static_cast<std::size_t>(t)];
+  }
+  const std::string text = WriteParams(p, "");
+  EXPECT_NE(text.find("    evidence_weight: 1\n"), std::string::npos);
+  ExpectEqual(p, ParseParams(text, "written.yaml"));
 }
 
 }  // namespace

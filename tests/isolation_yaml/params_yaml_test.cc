@@ -121,9 +121,28 @@ INSTANTIATE_TEST_SUITE_P(
                 "relations.move-to-loc[1]: unknown failure model type 'teleport'"},
         BadCase{"ZeroTickOnset", "tick_onset: 0.2       # B", "tick_onset: 0.0 # B",
                 "models.vision.tick_onset: must be > 0"},
+        BadCase{"EvidenceWeightAboveOne", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    evidence_weight: 1.5 # B",
+                "models.vision.evidence_weight: value 1.5 is outside [0, 1]", 1},
+        BadCase{"ZeroEvidenceWeight", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    evidence_weight: 0 # B",
+                "models.vision.evidence_weight: must be > 0", 1},
         BadCase{"Version", "version: 1", "version: 7", "version: unsupported version 7"},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(ParamsYaml, EvidenceWeightIsOptionalAndDefaultsToOne) {
+  std::string text = ReadDefault();
+  for (FailureType t : kAllFailureTypes) {
+    EXPECT_EQ(ParseParams(text, "handset.yaml").models[static_cast<std::size_t>(t)].evidence_weight, 1.0)
+        << FailureTypeKey(t);
+  }
+  const std::string line = "    tick_onset: 0.2       # B";
+  text.replace(text.find(line), line.size(), "    tick_onset: 0.2\n    evidence_weight: 0.05 # B");
+  const IsolatorParams p = ParseParams(text, "handset.yaml");
+  EXPECT_EQ(p.models[static_cast<std::size_t>(FailureType::kVision)].evidence_weight, 0.05);
+  EXPECT_EQ(p.models[static_cast<std::size_t>(FailureType::kGripper)].evidence_weight, 1.0);
+}
 
 TEST(ParamsYaml, MissingFileNamesThePath) {
   try {

@@ -111,7 +111,7 @@ void CountEpisode(const nlohmann::json& record, const std::string& where, isolat
           throw InputError(fmt::format("{}: model '{}' has symbol '{}' outside its alphabet", where, name, symbols[i]));
         }
         const bool f = active_at(times[i].get<double>());
-        counts->AddTick(type, f ? 1 : 0, y);
+        counts->AddTick(type, f ? 1 : 0, y, /*new_run=*/i == 0 || symbols[i] != symbols[i - 1]);
         if (!f) seen_success = true;
         if (f && !node_failed && seen_success) started_here = true;
         node_failed = node_failed || f;

@@ -51,6 +51,7 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
         << "    onset: " << m.onset << "\n"
         << "    recovery: " << m.recovery << "\n"
         << "    tick_onset: " << m.tick_onset << "\n"
+        << "    evidence_weight: " << m.evidence_weight << "\n"
         << "    cpt:\n      success: ";
     WriteCpt(out, t, m.cpt_success);
     out << "\n      failure: ";

@@ -85,6 +85,8 @@ FailureModelParams ParseModel(MapReader m, FailureType type) {
   out.recovery = m.DoubleIn("recovery", 0.0, 1.0);
   out.tick_onset = m.DoubleIn("tick_onset", 0.0, 1.0);
   if (out.tick_onset <= 0.0) m.Fail("tick_onset", "must be > 0: a fault must be able to start within an action");
+  out.evidence_weight = m.DoubleIn("evidence_weight", 0.0, 1.0, out.evidence_weight);
+  if (out.evidence_weight <= 0.0) m.Fail("evidence_weight", "must be > 0: every tick carries some evidence");
   MapReader cpt = m.Map("cpt");
   out.cpt_success = ParseCpt(cpt.Map("success"), type);
   out.cpt_failure = ParseCpt(cpt.Map("failure"), type);

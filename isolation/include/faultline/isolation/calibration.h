@@ -18,6 +18,9 @@ namespace faultline::isolation {
 struct TypeCounts {
   /// emissions[z][y]: ticks with latent z (0 = success, 1 = failure) and symbol y.
   std::array<std::vector<double>, 2> emissions;
+  /// Ticks that start a run of identical symbols (pooled over both latents):
+  /// ticks / runs is the mean run length, its inverse the evidence weight.
+  double runs = 0.0;
   /// first[z]: first related action of a plan with latent z (the prior).
   std::array<double, 2> first{};
   /// transitions[a][b]: consecutive related actions with latents a -> b (A).
@@ -39,7 +42,9 @@ class CalibrationCounts {
   CalibrationCounts();
 
   /// One perception tick of a related action: the model's symbol and its true latent.
-  void AddTick(FailureType type, int latent, int symbol);
+  /// `new_run`: the tick starts a run of identical symbols (the first tick of the
+  /// action, or a symbol different from the previous tick's).
+  void AddTick(FailureType type, int latent, int symbol, bool new_run);
   /// The latent of the first related action of a plan.
   void AddFirstNode(FailureType type, int latent);
   /// Latents of two consecutive related actions.
@@ -63,9 +68,10 @@ struct CalibrationResult {
 };
 
 /// Replaces `base`'s priors, transitions, tick hazards and CPTs by smoothed
-/// estimates (count + pseudocount) / (total + k * pseudocount). An estimate with
-/// no samples at all keeps `base`'s value (and reports 0 samples). The relation
-/// table, mode, threshold and feature tolerances are kept. Throws
+/// estimates (count + pseudocount) / (total + k * pseudocount), and each evidence
+/// weight by runs / ticks (1 / mean run length, unsmoothed; its support is the
+/// ticks). An estimate with no samples at all keeps `base`'s value (and reports 0
+/// samples). The relation table, mode, threshold and feature tolerances are kept. Throws
 /// std::invalid_argument for a negative or non-finite pseudocount.
 ///
 /// With `tie_no_evidence`, each type's "no evidence" symbol (index 0 of every alphabet:

@@ -12,6 +12,10 @@
 ///    P(z_n | z_n-1) = A with A(S,F) = onset, A(F,S) = recovery.
 ///  - Lower level: one tick t = 1..T_n while the related action runs, latent x_t,
 ///    symbol y_t = features_i(Observation, Expectation), P(y | x) from the CPTs.
+///    Each tick's evidence is tempered: b_x(y) = P(y | x)^w with w = evidence_weight
+///    (a composite likelihood; a symbol persists for many ticks, and w = 1 / mean
+///    run length counts each run of identical symbols about once; w = 1 treats the
+///    ticks as independent).
 ///    Child HMM entered from the parent transition (z_n-1 -> z_n):
 ///      z_n = S             : x_t = S for every tick;
 ///      z_n-1 = F, z_n = F  : x_t = F for every tick (an active fault stays active);
@@ -19,12 +23,14 @@
 ///                            B = [[1-h, h], [0, 1]], conditioned on x_T = F,
 ///                            h = tick_onset.
 ///  - Vertical transition (end of the action), evidence e_n(z_n-1, z_n):
-///      exact: P(y_1..T | z_n-1, z_n) under the child HMM (forward algorithm);
-///      paper: min_t P(y_t | z_n), the paper's minimum observation probability.
+///      exact: the (tempered) likelihood of y_1..T given z_n-1, z_n under the
+///             child HMM (forward algorithm);
+///      paper: min_t P(y_t | z_n), the paper's minimum observation probability
+///             (untempered, as the paper defines it).
 ///  - On a failure: forward-backward over the upper chain gives P(z_n = F | y)
-///    (true posteriors in exact mode), Viterbi labels the nodes (the MAP of
-///    z_1..z_K with z_0 summed out), and a model is a candidate when a
-///    failure-labelled node has P(z_n = F | y) >= threshold.
+///    (exact posteriors of the tempered model in exact mode), Viterbi labels the
+///    nodes (the MAP of z_1..z_K with z_0 summed out), and a model is a candidate
+///    when a failure-labelled node has P(z_n = F | y) >= threshold.
 
 #include <array>
 #include <span>
@@ -75,13 +81,15 @@ class IsolatorModel {
   void RelatedInstances(const std::string& action, std::span<const int> args,
                         std::vector<int>* out) const;
 
-  /// log P(y | S) and log P(y | F) for a type and symbol.
+  /// log P(y | S) and log P(y | F) for a type and symbol (untempered).
   double log_emission_success(FailureType t, int y) const { return tables(t).log_cpt_s[y]; }
   double log_emission_failure(FailureType t, int y) const { return tables(t).log_cpt_f[y]; }
 
   /// Log-space tables of one type, precomputed from FailureModelParams.
   struct Tables {
-    std::vector<double> log_cpt_s, log_cpt_f;
+    std::vector<double> log_cpt_s, log_cpt_f;  ///< log P(y | x): paper mode
+    /// w * log P(y | x), w = evidence_weight: the exact lower chain and the flat baseline.
+    std::vector<double> log_cpt_s_tempered, log_cpt_f_tempered;
     double log_stay = 0.0;     ///< log(1 - tick_onset)
     double log_start = 0.0;    ///< log(tick_onset)
     double tick_onset = 0.0;
@@ -228,8 +236,9 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
 
 /// Baseline: a flat two-state HMM per model over all its related ticks, with no
 /// action hierarchy: start P(x_1 = F) = prior, per-tick onset and recovery =
-/// the per-action rates / flat_ticks_per_action, the same CPTs. A model is
-/// isolated when its filtered P(x_T = F | y_1..T) reaches the threshold.
+/// the per-action rates / flat_ticks_per_action, the same tempered emissions
+/// P(y | x)^evidence_weight. A model is isolated when its filtered
+/// P(x_T = F | y_1..T) reaches the threshold.
 IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state);
 
 /// Baseline: the relation table alone. Every model related to the last ended

@@ -49,6 +49,13 @@ struct FailureModelParams {
   /// Lower transition B: per-tick P(fault starts | no fault yet), within an action
   /// whose node is in failure but whose predecessor was not.
   double tick_onset = 0.2;
+  /// Evidence weight w in (0, 1]: each tick's log-emission log P(y_t | x_t) is
+  /// multiplied by w, a tempered (composite) likelihood P(y_t | x_t)^w. Perception
+  /// ticks are not independent: a symbol persists for L ticks on average (an object
+  /// stays displaced for dozens of ticks), so w = 1/L counts each run of identical
+  /// symbols about once. w = 1 is the independent-tick model. Paper mode's minimum
+  /// observation probability is not tempered.
+  double evidence_weight = 1.0;
   /// Emission CPTs over the type's alphabet (features.h): P(symbol | success) and
   /// P(symbol | failure). Each sums to 1.
   std::vector<double> cpt_success;
@@ -76,7 +83,8 @@ struct IsolatorParams {
 /// Throws std::invalid_argument naming the offending field (e.g.
 /// "models.vision.cpt_failure sums to 0.9, not 1") when a probability is outside
 /// [0, 1] or not finite, a CPT has the wrong size or does not sum to 1, a
-/// relation's argument is out of range, or the threshold is outside (0, 1].
+/// relation's argument is out of range, or the threshold or an evidence weight is
+/// outside (0, 1].
 void ValidateParams(const IsolatorParams& params);
 
 /// Tolerance on CPT sums: values written with 12 significant digits pass.
