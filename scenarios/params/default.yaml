@@ -1,29 +1,33 @@
 # Calibrated by `faultline calibrate` from 240 episodes (pseudocount 1; the no-evidence symbols
 # unobserved, idle and no_reference tied across latents). Samples per estimate:
-#   models.vision.cpt.success: 51771
+#   models.vision.cpt.success: 52732
 #   models.vision.cpt.failure: 3736
+#   models.vision.evidence_weight: 56468
 #   models.vision.prior: 347
-#   models.vision.onset: 456
+#   models.vision.onset: 463
 #   models.vision.recovery: 39
 #   models.vision.tick_onset: 255
-#   models.gripper.cpt.success: 36207
-#   models.gripper.cpt.failure: 3769
+#   models.gripper.cpt.success: 36670
+#   models.gripper.cpt.failure: 3972
+#   models.gripper.evidence_weight: 40642
 #   models.gripper.prior: 205
-#   models.gripper.onset: 351
-#   models.gripper.recovery: 16
-#   models.gripper.tick_onset: 338
-#   models.localization.cpt.success: 41579
-#   models.localization.cpt.failure: 4629
+#   models.gripper.onset: 355
+#   models.gripper.recovery: 17
+#   models.gripper.tick_onset: 342
+#   models.localization.cpt.success: 41698
+#   models.localization.cpt.failure: 5111
+#   models.localization.evidence_weight: 46809
 #   models.localization.prior: 240
-#   models.localization.onset: 494
-#   models.localization.recovery: 22
+#   models.localization.onset: 495
+#   models.localization.recovery: 25
 #   models.localization.tick_onset: 317
-#   models.external.cpt.success: 35848
-#   models.external.cpt.failure: 3186
+#   models.external.cpt.success: 36463
+#   models.external.cpt.failure: 3107
+#   models.external.evidence_weight: 39570
 #   models.external.prior: 240
-#   models.external.onset: 385
+#   models.external.onset: 388
 #   models.external.recovery: 13
-#   models.external.tick_onset: 326
+#   models.external.tick_onset: 320
 version: 1
 mode: exact
 threshold: 0.5
@@ -48,33 +52,37 @@ relations:
 models:
   vision:
     prior: 0.0687679083095
-    onset: 0.0436681222707
+    onset: 0.0430107526882
     recovery: 0.292682926829
     tick_onset: 0.151750972763
+    evidence_weight: 0.0508606644471
     cpt:
-      success: {unobserved: 0.583136696868, detected: 0.33895745465, displaced: 0.0402648836472, unrecognised: 0.013138471176, missing: 0.0245024936587}
-      failure: {unobserved: 0.583136696868, detected: 0.222196005915, displaced: 0.000393267267106, unrecognised: 0.189554822745, missing: 0.00471920720527}
+      success: {unobserved: 0.587326038457, detected: 0.333604710324, displaced: 0.0409260366464, unrecognised: 0.0132833373703, missing: 0.0248598772014}
+      failure: {unobserved: 0.587326038457, detected: 0.218177578915, displaced: 0.000388216332589, unrecognised: 0.189061353971, missing: 0.00504681232366}
   gripper:
     prior: 0.0966183574879
-    onset: 0.070821529745
-    recovery: 0.0555555555556
-    tick_onset: 0.120588235294
+    onset: 0.0728291316527
+    recovery: 0.0526315789474
+    tick_onset: 0.122093023256
+    evidence_weight: 0.0360710594951
     cpt:
-      success: {idle: 0.412890156062, holding: 0.571320360599, weak: 0.000675485918241, empty: 0.0151139974206}
-      failure: {idle: 0.412890156062, holding: 0.261561364508, weak: 0.00808258293757, empty: 0.317465896492}
+      success: {idle: 0.412915129151, holding: 0.572578655636, weak: 0.000666952423571, empty: 0.0138392627891}
+      failure: {idle: 0.412915129151, holding: 0.258926076665, weak: 0.0173617650744, empty: 0.310797029109}
   localization:
     prior: 0.119834710744
-    onset: 0.0625
-    recovery: 0.0416666666667
+    onset: 0.0623742454728
+    recovery: 0.037037037037
     tick_onset: 0.166144200627
+    evidence_weight: 0.041872289517
     cpt:
-      success: {no_reference: 0.429851133806, consistent: 0.563760643603, common_shift: 0.00500569680591, partial_shift: 0.00138252578449}
-      failure: {no_reference: 0.429851133806, consistent: 0.0358834950751, common_shift: 0.491814961912, partial_shift: 0.0424504092065}
+      success: {no_reference: 0.433816775957, consistent: 0.559980608642, common_shift: 0.00490549050697, partial_shift: 0.00129712489367}
+      failure: {no_reference: 0.433816775957, consistent: 0.0310268406775, common_shift: 0.49099409189, partial_shift: 0.0441622914753}
   external:
     prior: 0.0619834710744
-    onset: 0.0645994832041
+    onset: 0.0615384615385
     recovery: 0.0666666666667
-    tick_onset: 0.118902439024
+    tick_onset: 0.11801242236
+    evidence_weight: 0.0649481930756
     cpt:
-      success: {no_reference: 0.285677696957, as_expected: 0.60944508073, displaced: 0.0557236285606, gone: 0.0448276449071, all_shifted: 0.00432594884507}
-      failure: {no_reference: 0.285677696957, as_expected: 0.308567797573, displaced: 0.14140665999, gone: 0.262404111322, all_shifted: 0.00194373415794}
+      success: {no_reference: 0.289590702375, as_expected: 0.602936301676, displaced: 0.0558155886698, gone: 0.0473926058524, all_shifted: 0.00426480142653}
+      failure: {no_reference: 0.289590702375, as_expected: 0.302384312222, displaced: 0.141500351232, gone: 0.264586273195, all_shifted: 0.00193836097578}

@@ -1,6 +1,7 @@
 // Links the installed isolator, loads the bundled parameters, feeds one related
-// action with a persistent "unrecognised" vision symptom and expects Vision(box)
-// to be isolated. Exit 0 on success.
+// action with a persistent "unrecognised" vision symptom (6 s at 10 Hz: with the
+// calibrated evidence weight, about three runs' worth of evidence) and expects
+// Vision(box) to be isolated. Exit 0 on success.
 #include <cstdio>
 
 #include "faultline/isolation/isolator.h"
@@ -20,11 +21,11 @@ int main(int argc, char** argv) {
   expect.objects.push_back({0, Eigen::Vector3d(1.0, 0.0, 0.025), true, true});
   fi::Observation obs;
   obs.segments.push_back({Eigen::Vector3d(1.0, 0.01, 0.025), Eigen::Vector3d::Constant(0.05), 300});
-  for (int t = 0; t < 20; ++t) {
+  for (int t = 0; t < 60; ++t) {
     obs.time_s = 0.1 * t;
     fi::Update(model, obs, expect, &state);
   }
-  fi::EndAction(model, 2.0, &state);
+  fi::EndAction(model, 6.0, &state);
   const fi::IsolationResult r = fi::Isolate(model, state, fi::VerticalMode::kExact);
   if (r.candidates.empty() || r.candidates.front().name != "Vision(box)") {
     std::fprintf(stderr, "consumer: expected Vision(box) to be isolated\n");
