@@ -97,12 +97,13 @@ std::vector<std::string> Lines(const std::string& path) {
   return out;
 }
 
-// Records by episode index, without wall_time_s (the one field that may differ).
+// Records by episode index, without wall_time_s and worker (the fields that depend on the pool).
 std::map<int, nlohmann::json> Records(const std::string& path) {
   std::map<int, nlohmann::json> out;
   for (const std::string& line : Lines(path)) {
     nlohmann::json j = nlohmann::json::parse(line);
     j.erase("wall_time_s");
+    j.erase("worker");
     const int k = j.at("episode").get<int>();
     EXPECT_FALSE(out.count(k)) << "episode " << k << " twice in " << path;
     out[k] = j;

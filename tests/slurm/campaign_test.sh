@@ -84,9 +84,10 @@ wait_job() {
   "$task" wait "$1" "$JOB_TIMEOUT" || fail "job $1 did not finish within ${JOB_TIMEOUT}s"
 }
 
-# Records without wall_time_s, one per line in file order (keys are sorted by the writer, so the
-# text is canonical; compared as text so 64-bit seeds are compared exactly).
-canonical() { sed -E 's/"wall_time_s":[^,}]*,?//' "$1"; }
+# Records without wall_time_s and worker (pool-dependent), one per line in file order (keys are
+# sorted by the writer, so the text is canonical; compared as text so 64-bit seeds are compared
+# exactly).
+canonical() { sed -E 's/"wall_time_s":[^,}]*,?//; s/"worker":\{[^}]*\},?//' "$1"; }
 
 # merged_ok DIR: merged records equal the reference and are sorted 0..EPISODES-1.
 merged_ok() {

@@ -113,11 +113,21 @@ class SignalGuard {
 
 // ---- the worker process --------------------------------------------------------------------
 
+// Resident set size of this process [kB] from /proc/self/statm (pages), or -1 where the
+// file is missing (not Linux).
+long ResidentKb() {
+  std::ifstream statm("/proc/self/statm");
+  long size_pages = 0, resident_pages = 0;
+  if (!(statm >> size_pages >> resident_pages)) return -1;
+  return resident_pages * (::sysconf(_SC_PAGESIZE) / 1024);
+}
+
 [[noreturn]] void WorkerMain(int task_fd, int result_fd, const Campaign& campaign, const TestHooks& hooks) {
   int code = 0;
   try {
     EpisodeRunner runner(campaign.params);
     WriteLineToFd(result_fd, R"({"ready":true})");
+    int episodes_run = 0;
     std::string buffer;
     char chunk[256];
     for (;;) {
@@ -147,6 +157,11 @@ class SignalGuard {
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         record = SyntheticRecord(campaign, spec, "crashed", std::string("exception: ") + e.what(), wall);
       }
+      // Which worker ran it, its how-manieth episode and the worker's resident size after it:
+      // memory growth over a long campaign reads off these (like wall_time_s, they depend on
+      // the pool, not on the episode).
+      record["worker"] = {{"pid", static_cast<long>(::getpid())}, {"episode_in_worker", ++episodes_run},
+                          {"rss_kb", ResidentKb()}};
       WriteLineToFd(result_fd, Dump(record));
     }
   } catch (const std::exception& e) {

@@ -1,5 +1,8 @@
 #include "campaign/report_call.h"
 
+#include <cmath>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "report/report.h"
@@ -15,8 +18,10 @@ void WriteCampaignReport(const std::string& dir, const std::vector<nlohmann::jso
                        100.0 * i.single_fault_accuracy, i.macro_f1, 100.0 * i.top2_accuracy, i.brier);
   }
   if (const auto it = s.isolators.find(s.best_isolator); it != s.isolators.end()) {
-    log << fmt::format("  detection rate {:.1f}%, false alarms on {:.1f}% of fault-free episodes; best: {}\n",
-                       100.0 * it->second.detection_rate, 100.0 * it->second.false_alarm_rate, s.best_isolator);
+    // A rate over no episodes (no fault-free class in the campaign) is NaN: say so in words.
+    auto percent = [](double rate) { return std::isnan(rate) ? std::string("n/a") : fmt::format("{:.1f}%", 100.0 * rate); };
+    log << fmt::format("  detection rate {}, false alarms on {} of fault-free episodes; best: {}\n",
+                       percent(it->second.detection_rate), percent(it->second.false_alarm_rate), s.best_isolator);
   }
   log << "report: " << (s.files.empty() ? dir : s.files.back()) << "\n";
 }
