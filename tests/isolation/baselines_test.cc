@@ -4,6 +4,7 @@
 // the relation-only baseline names every model related to the failed action.
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -30,6 +31,23 @@ IsolatorParams GripperOnly(std::mt19937_64& rng) {
     m.cpt_failure = testing::RandomDistribution(rng, NumSymbols(t), 0.0);
   }
   return p;
+}
+
+// The flat baseline's gripper chain as the isolator defines it: per-tick onset and recovery
+// = the per-action rates / flat_ticks_per_action, emissions P(y | x)^evidence_weight (not
+// normalised unless the weight is 1).
+std::pair<Eigen::Matrix2d, Eigen::MatrixXd> FlatChain(const IsolatorParams& p) {
+  const auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+  const double on = m.onset / p.flat_ticks_per_action;
+  const double off = m.recovery / p.flat_ticks_per_action;
+  Eigen::Matrix2d trans;
+  trans << 1 - on, on, off, 1 - off;
+  Eigen::MatrixXd emit(2, kNumGripperSymbols);
+  for (int y = 0; y < kNumGripperSymbols; ++y) {
+    emit(0, y) = std::pow(m.cpt_success[static_cast<std::size_t>(y)], m.evidence_weight);
+    emit(1, y) = std::pow(m.cpt_failure[static_cast<std::size_t>(y)], m.evidence_weight);
+  }
+  return {trans, emit};
 }
 
 TEST(FlatBaseline, EqualsDiscreteHmmFilteringOverRelatedTicks) {
@@ -60,15 +78,7 @@ TEST(FlatBaseline, EqualsDiscreteHmmFilteringOverRelatedTicks) {
       continue;
     }
     const auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
-    const double on = m.onset / p.flat_ticks_per_action;
-    const double off = m.recovery / p.flat_ticks_per_action;
-    Eigen::Matrix2d trans;
-    trans << 1 - on, on, off, 1 - off;
-    Eigen::MatrixXd emit(2, kNumGripperSymbols);
-    for (int y = 0; y < kNumGripperSymbols; ++y) {
-      emit(0, y) = m.cpt_success[static_cast<std::size_t>(y)];
-      emit(1, y) = m.cpt_failure[static_cast<std::size_t>(y)];
-    }
+    const auto [trans, emit] = FlatChain(p);
     const DiscreteHmm hmm(Eigen::Vector2d(1 - m.prior_failure, m.prior_failure), trans, emit);
     const PosteriorResult fb = ForwardBackward(hmm, symbols);
     ASSERT_EQ(r.beliefs.size(), 1u);
@@ -101,15 +111,7 @@ TEST(FlatBaseline, TemperedEmissionsEqualEnumerationOverPaths) {
       symbols.push_back(y);
     }
     EndAction(model, 2.0, &state);
-    const double on = m.onset / p.flat_ticks_per_action;
-    const double off = m.recovery / p.flat_ticks_per_action;
-    Eigen::Matrix2d trans;
-    trans << 1 - on, on, off, 1 - off;
-    Eigen::MatrixXd emit(2, kNumGripperSymbols);
-    for (int y = 0; y < kNumGripperSymbols; ++y) {
-      emit(0, y) = std::pow(m.cpt_success[static_cast<std::size_t>(y)], m.evidence_weight);
-      emit(1, y) = std::pow(m.cpt_failure[static_cast<std::size_t>(y)], m.evidence_weight);
-    }
+    const auto [trans, emit] = FlatChain(p);
     const testing::HmmEnumeration truth =
         testing::EnumerateHmm(Eigen::Vector2d(1 - m.prior_failure, m.prior_failure), trans, emit, symbols);
     const IsolationResult r = IsolateFlat(model, state);
