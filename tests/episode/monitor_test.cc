@@ -33,7 +33,7 @@ struct Fixture {
     no_robot.width = camera.width;
     no_robot.height = camera.height;
     no_robot.depth_m.assign(static_cast<std::size_t>(camera.width * camera.height), 0.0f);
-    monitor.Anchor({}, CameraMount(), {}, K, camera);
+    monitor.Anchor({}, CameraMount(), K, camera);
   }
 };
 
@@ -46,7 +46,7 @@ isolation::Observation Seen(int object, const Eigen::Vector3d& p, bool onground 
 TEST(Monitor, MoveToObjWantsTheObjectAheadWithinGraspRange) {
   Fixture f;
   const sim::Pose2 base{0.65, 0.3, 0.0};  // transport: red_box at (1.2, 0.3)
-  f.monitor.BeginAction(0, base);
+  f.monitor.BeginAction(0);
   EXPECT_TRUE(f.monitor.Judge(Seen(0, {1.2, 0.3, 0.025}), base).success);
   EXPECT_FALSE(f.monitor.Judge(Seen(0, {1.2, 0.45, 0.025}), base).success) << "15 cm to the side";
   EXPECT_FALSE(f.monitor.Judge(Seen(0, {1.6, 0.3, 0.025}), base).success) << "out of reach";
@@ -57,7 +57,7 @@ TEST(Monitor, MoveToObjWantsTheObjectAheadWithinGraspRange) {
 
 TEST(Monitor, PickUpWantsHoldingFromThePads) {
   Fixture f;
-  f.monitor.BeginAction(1, {});
+  f.monitor.BeginAction(1);
   EXPECT_EQ(f.monitor.grasp_object(), 0) << "the pads learn what is grasped from the command";
   isolation::Observation obs;
   obs.handempty = false;
@@ -69,7 +69,7 @@ TEST(Monitor, PickUpWantsHoldingFromThePads) {
 TEST(Monitor, PutDownWantsTheObjectOngroundAtTheSpotInFront) {
   Fixture f;
   const sim::Pose2 dest{2.0, -0.5, 0.0};
-  f.monitor.BeginAction(3, dest);
+  f.monitor.BeginAction(3);
   EXPECT_TRUE(f.monitor.Judge(Seen(0, {2.55, -0.5, 0.025}), dest).success);
   EXPECT_FALSE(f.monitor.Judge(Seen(0, {2.75, -0.5, 0.025}), dest).success) << "20 cm off the spot";
   isolation::Observation held = Seen(0, {2.55, -0.5, 0.025});
@@ -79,7 +79,7 @@ TEST(Monitor, PutDownWantsTheObjectOngroundAtTheSpotInFront) {
 
 TEST(Monitor, ExpectationFollowsTheCameraTheArmAndTheHand) {
   Fixture f;
-  f.monitor.BeginAction(0, {});
+  f.monitor.BeginAction(0);
   // From the origin the box at (1.2, 0.3) is in view; turned around, it is behind.
   EXPECT_TRUE(f.monitor.Expect({0.0, 0.0, 0.0}, f.no_robot, false, false).objects[0].visible);
   EXPECT_FALSE(f.monitor.Expect({0.0, 0.0, 3.14159}, f.no_robot, false, false).objects[0].visible);
@@ -88,7 +88,7 @@ TEST(Monitor, ExpectationFollowsTheCameraTheArmAndTheHand) {
   arm.depth_m.assign(arm.depth_m.size(), 0.3f);
   EXPECT_FALSE(f.monitor.Expect({0.0, 0.0, 0.0}, arm, false, false).objects[0].visible);
   // During pick-up the box is expected in the hand once the fingers have closed.
-  f.monitor.BeginAction(1, {});
+  f.monitor.BeginAction(1);
   EXPECT_EQ(f.monitor.Expect({}, f.no_robot, true, false).holding, kNoObject);
   EXPECT_EQ(f.monitor.Expect({}, f.no_robot, true, true).holding, 0);
 }

@@ -319,7 +319,7 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
 
   // The executor's world model starts from the task's object poses, re-anchored by a
   // first look (the robot has not moved yet).
-  monitor.Anchor(sense(), X_RC, world.base_pose(), camera.intrinsics(), scenario.world.camera);
+  monitor.Anchor(sense(), X_RC, camera.intrinsics(), scenario.world.camera);
 
   std::string trace;  // JSONL, written at the end when asked for
   auto trace_line = [&](const nlohmann::json& event) {
@@ -358,7 +358,7 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
     for (int o : call.objects) arg_names.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
     trace_line({{"event", "action_start"}, {"index", k}, {"action", sim::ActionName(call.type)}, {"args", arg_names},
                 {"time_s", world.time_s()}});
-    monitor.BeginAction(k, world.base_pose());
+    monitor.BeginAction(k);
   };
   if (!scenario.plan.empty()) begin_action(0);
 
@@ -405,7 +405,7 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
           {"relation_only", CandidatesJson(model, isolation::IsolateRelationOnly(model, state), scenario)}};
       break;
     }
-    monitor.Commit(obs, world.base_pose());
+    monitor.Commit(obs);
     if (k + 1 < static_cast<int>(scenario.plan.size())) begin_action(k + 1);
   }
 

@@ -47,7 +47,7 @@ const isolation::ObjectPercept* Monitor::Find(const isolation::Observation& obs,
 }
 
 void Monitor::Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
-                     const sim::Pose2& /*base_believed*/, const sim::CameraIntrinsics& intrinsics,
+                     const sim::CameraIntrinsics& intrinsics,
                      const sim::CameraParams& camera) {
   X_RC_ = X_RC;
   intrinsics_ = intrinsics;
@@ -59,7 +59,7 @@ void Monitor::Anchor(const isolation::Observation& first_look, const Eigen::Isom
   }
 }
 
-void Monitor::BeginAction(int action_index, const sim::Pose2& /*base_believed*/) {
+void Monitor::BeginAction(int action_index) {
   action_ = action_index;
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   if (call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) grasp_ = call.objects.at(0);
@@ -174,7 +174,7 @@ Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base
   return {};
 }
 
-void Monitor::Commit(const isolation::Observation& obs, const sim::Pose2& /*base_believed*/) {
+void Monitor::Commit(const isolation::Observation& obs) {
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   const int o = call.objects.empty() ? kNoObject : call.objects[0];
   switch (call.type) {

@@ -60,9 +60,8 @@ class Monitor {
   /// Initialises the world model from the task's object poses, re-anchored on the
   /// detections of the first look; stores the camera mount and intrinsics.
   void Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
-              const sim::Pose2& base_believed, const sim::CameraIntrinsics& intrinsics,
-              const sim::CameraParams& camera);
-  void BeginAction(int action_index, const sim::Pose2& base_believed);
+              const sim::CameraIntrinsics& intrinsics, const sim::CameraParams& camera);
+  void BeginAction(int action_index);
   /// The expectation for the isolator at this tick. `robot_depth` is the robot's own
   /// links rendered alone from its camera (the self filter's image, known from the
   /// robot's model and joint encoders): an object behind the arm is not expected to be
@@ -77,7 +76,7 @@ class Monitor {
   /// The running action's expected effects against `obs` (at the action's end).
   Verdict Judge(const isolation::Observation& obs, const sim::Pose2& base_believed) const;
   /// After a success: the world model takes the action's effects.
-  void Commit(const isolation::Observation& obs, const sim::Pose2& base_believed);
+  void Commit(const isolation::Observation& obs);
 
   /// The object the last grasp was commanded on (for the pressure pads), or kNoObject.
   int grasp_object() const { return grasp_; }
