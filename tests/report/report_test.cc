@@ -324,6 +324,36 @@ TEST_F(ReportTest, TwoManifestedFaultsOfDifferentClassesAreMultiple) {
   EXPECT_EQ(instance["per_label"]["multiple"]["support"], 2);
 }
 
+TEST_F(ReportTest, WorkerMemoryIsSummarisedPerWorker) {
+  // Worker 11 runs 150 episodes: 100 MB after the 1st, 110 MB after the 100th, 111.1 MB
+  // after the last (+1.0%); worker 12 runs 2 (no 100th). Records without the field (E0)
+  // are skipped; record order does not matter.
+  std::vector<json> records;
+  json plain = Record(0, {}, nullptr, nullptr, {}, "succeeded");
+  records.push_back(plain);
+  for (int k = 150; k >= 1; --k) {
+    json r = Record(k, {}, nullptr, nullptr, {}, "succeeded");
+    const long kb = k == 1 ? 102400 : k < 150 ? 112640 : 113766;  // 100, 110, 111.1 MB
+    r["worker"] = {{"pid", 11}, {"episode_in_worker", k}, {"rss_kb", kb}};
+    records.push_back(r);
+  }
+  for (int k = 1; k <= 2; ++k) {
+    json r = Record(200 + k, {}, nullptr, nullptr, {}, "succeeded");
+    r["worker"] = {{"pid", 12}, {"episode_in_worker", k}, {"rss_kb", 90000 + k}};
+    records.push_back(r);
+  }
+  WriteReport(dir_, records);
+  const json w = ReadJson(Path("metrics.json"))["workers"];
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], json({{"pid", 11}, {"episodes", 150}, {"rss_kb_first", 102400}, {"rss_kb_at_100", 112640},
+                        {"rss_kb_last", 113766}}));
+  EXPECT_EQ(w[1], json({{"pid", 12}, {"episodes", 2}, {"rss_kb_first", 90001}, {"rss_kb_at_100", nullptr},
+                        {"rss_kb_last", 90002}}));
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("| 11 | 150 | 100.0 MB | 110.0 MB | 111.1 MB | +1.0% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 12 | 2 | 87.9 MB | - | 87.9 MB | - |"), std::string::npos) << md;
+}
+
 TEST_F(ReportTest, PngsDecodeWithTheDocumentedSize) {
   WriteReport(dir_, SixEpisodes());
   for (const std::string& name : kReportIsolators) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -237,6 +238,67 @@ std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::v
   return text;
 }
 
+// Resident size of each campaign worker over the episodes it ran, from the records'
+// optional `worker` field {pid, episode_in_worker, rss_kb} (absent in `faultline run`
+// records): after its first episode, after its 100th (if it ran that many) and after its
+// last. A leak shows as growth from the 100th to the last.
+struct WorkerMemory {
+  long pid = 0;
+  int episodes = 0;  // the highest episode_in_worker seen
+  long first_kb = -1, hundredth_kb = -1, last_kb = -1;
+  int first_index = 0;
+};
+
+std::vector<WorkerMemory> WorkerMemories(const std::vector<nlohmann::json>& records) {
+  std::map<long, WorkerMemory> by_pid;
+  for (const nlohmann::json& r : records) {
+    const auto it = r.find("worker");
+    if (it == r.end() || !it->is_object()) continue;
+    const auto pid = it->find("pid"), index = it->find("episode_in_worker"), rss = it->find("rss_kb");
+    if (pid == it->end() || index == it->end() || rss == it->end() || !pid->is_number_integer() ||
+        !index->is_number_integer() || !rss->is_number_integer() || rss->get<long>() < 0) {
+      continue;
+    }
+    WorkerMemory& w = by_pid[pid->get<long>()];
+    w.pid = pid->get<long>();
+    const int k = index->get<int>();
+    if (w.first_kb < 0 || k < w.first_index) w.first_index = k, w.first_kb = rss->get<long>();
+    if (k == 100) w.hundredth_kb = rss->get<long>();
+    if (k >= w.episodes) w.episodes = k, w.last_kb = rss->get<long>();
+  }
+  std::vector<WorkerMemory> out;
+  for (const auto& [pid, w] : by_pid) out.push_back(w);
+  return out;
+}
+
+nlohmann::json WorkerMemoryJson(const std::vector<WorkerMemory>& workers) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const WorkerMemory& w : workers) {
+    out.push_back({{"pid", w.pid},
+                   {"episodes", w.episodes},
+                   {"rss_kb_first", w.first_kb},
+                   {"rss_kb_at_100", w.hundredth_kb < 0 ? nlohmann::json(nullptr) : nlohmann::json(w.hundredth_kb)},
+                   {"rss_kb_last", w.last_kb}});
+  }
+  return out;
+}
+
+std::string WorkerMemoryMarkdown(const std::vector<WorkerMemory>& workers) {
+  if (workers.empty()) return "";
+  std::string md = "## Memory\n\nResident size of each worker process (the records' `worker.rss_kb`):\n\n";
+  md += "| worker pid | episodes | after its 1st | after its 100th | after its last | last vs 100th |\n";
+  md += "|---|---|---|---|---|---|\n";
+  auto mb = [](long kb) { return static_cast<double>(kb) / 1024.0; };
+  for (const WorkerMemory& w : workers) {
+    const bool has_100 = w.hundredth_kb > 0;
+    md += fmt::format("| {} | {} | {:.1f} MB | {} | {:.1f} MB | {} |\n", w.pid, w.episodes, mb(w.first_kb),
+                      has_100 ? fmt::format("{:.1f} MB", mb(w.hundredth_kb)) : std::string("-"), mb(w.last_kb),
+                      has_100 ? fmt::format("{:+.1f}%", 100.0 * (mb(w.last_kb) / mb(w.hundredth_kb) - 1.0))
+                              : std::string("-"));
+  }
+  return md + "\n";
+}
+
 std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
                            const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
                            const std::vector<std::pair<std::string, int>>& scenarios, std::string* best_name) {
@@ -400,8 +462,11 @@ ReportSummary WriteReportFrom(const std::string& dir, const std::vector<nlohmann
                internal::ReliabilityPng(s.calibration, fmt::format("{}: reliability of the posteriors", s.name)),
                &summary);
   }
+  const std::vector<WorkerMemory> workers = WorkerMemories(records);
+  metrics["workers"] = WorkerMemoryJson(workers);
   const std::string markdown =
-      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, &summary.best_isolator);
+      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, &summary.best_isolator) +
+      WorkerMemoryMarkdown(workers);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
   WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);
