@@ -57,7 +57,7 @@ TEST(DepthNoise, AxialNoiseGrowsWithTheSquareOfDistance) {
 
 // The draws are normal in shape, not only in spread: the fractions beyond 1, 2 and 3 sigma
 // over N = 307200 pixels match 2 (1 - Phi(k)) within 5 binomial standard errors
-// sqrt(p (1 - p) / N) (the inverse-CDF table's 4.17-sigma tail cut removes 3e-5).
+// sqrt(p (1 - p) / N) (the inverse-CDF table's largest draw, 4.32 sigma, cuts off 1.5e-5).
 TEST(DepthNoise, DrawsHaveGaussianTails) {
   DepthNoiseParams params;
   params.disparity_step_px = 1e-9;

@@ -26,9 +26,9 @@ inline std::uint64_t PixelBits(std::uint64_t key, std::uint64_t pixel) {
 }
 
 // Standard normal quantiles at the midpoints of 2^16 equal-probability cells: a draw is one
-// table read. The discrete distribution has the normal's symmetry, variance 1 - 3e-5 and
-// tails cut at 4.17 sigma (probability 3e-5 of the continuous one), all below what the
-// depth model resolves after disparity quantisation.
+// table read. The discrete distribution has the normal's symmetry, variance 1 - 2.0e-5 and
+// its largest value at 4.32 sigma (the continuous normal puts 1.5e-5 beyond that), all below
+// what the depth model resolves after disparity quantisation.
 constexpr int kNormalTableBits = 16;
 
 double InverseNormalCdf(double p) {

@@ -11,7 +11,7 @@
 ///     than `edge_jump_m` (the projector's shadow and mixed pixels) returns no depth
 ///     with probability `edge_dropout_prob`; elsewhere with probability `dropout_prob`.
 /// Each pixel draws from its own counter-based stream (SplitMix64 of the seed and the pixel
-/// index) and takes its Gaussian from a 2^16-entry inverse-CDF table (tails cut at 4.17
+/// index) and takes its Gaussian from a 2^16-entry inverse-CDF table (largest draw 4.32
 /// sigma), so a seed gives the same image with every standard library and a pixel's noise
 /// does not depend on the others.
 
