@@ -2,7 +2,7 @@
 # Campaign throughput and memory (issue 6): runs scenarios/campaigns/throughput.yaml (the
 # transport scenario, full perception) at --jobs 1 and then --jobs 2 into scratch folders and
 # prints episodes/hour/core, the 2-job speed-up and each worker's resident size after its
-# first, 100th and last episode (from the records' "worker" field).
+# first, 100th and last episode (the report's Memory table).
 #   tools/bench/campaign_benchmark.sh [BUILD_DIR] [EPISODES]     (defaults: build/default, 40)
 #   MEMORY_ONLY=1 tools/bench/campaign_benchmark.sh build/default 1000   # --jobs 1 only
 # Run it on an otherwise idle machine: both jobs share the cores with anything else running.
@@ -26,16 +26,8 @@ run() {  # run JOBS -> seconds
   awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
 }
 
-memory() {  # memory DIR: per worker, RSS after its 1st, 100th and last episode
-  jq -r '[.worker.pid, .worker.episode_in_worker, .worker.rss_kb] | @tsv' "$1/episodes.jsonl" |
-    sort -k1,1n -k2,2n | awk '
-      { n[$1] = $2; last[$1] = $3; if ($2 == 1) first[$1] = $3; if ($2 == 100) hundred[$1] = $3 }
-      END { for (p in n) {
-              line = sprintf("  worker %s: %d episodes, RSS after 1st %.1f MB", p, n[p], first[p] / 1024)
-              if (p in hundred) line = line sprintf(", 100th %.1f MB", hundred[p] / 1024)
-              line = line sprintf(", last %.1f MB", last[p] / 1024)
-              if (p in hundred) line = line sprintf(" (last vs 100th: %+.1f%%)", 100 * (last[p] - hundred[p]) / hundred[p])
-              print line } }'
+memory() {  # memory DIR: the report's per-worker resident-size table
+  sed -n '/^| worker pid/,/^$/p' "$1/report.md"
 }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
