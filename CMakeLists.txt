@@ -1,11 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
 project(faultline VERSION 0.1.0 DESCRIPTION "Testbed for robot failure isolation" LANGUAGES C CXX)
 
-# Build options (MuJoCo style). With FAULTLINE_BUILD_SIM=OFF only the isolation
-# core, its YAML parameter loader, the `faultline hmm|isolate` commands and their
-# tests are built; Bullet, PCL, OpenCV, OSMesa, urdfdom and KDL are never searched.
-option(FAULTLINE_BUILD_SIM "Build robots/, sim/ and perception/ (needs Bullet, PCL, OpenCV, OSMesa)" ON)
-option(FAULTLINE_BUILD_TOOLS "Build the faultline command-line program" ON)
+# Build options (MuJoCo style). With FAULTLINE_BUILD_SIM=OFF only the isolation core,
+# its YAML loader, the tools that need no simulator (faultline hmm, isolate, report,
+# calibrate, merge) and their tests are built; Bullet, PCL, OSMesa, urdfdom and KDL are
+# never searched.
+option(FAULTLINE_BUILD_SIM "Build robots/, sim/, perception/ and the testbed (needs Bullet, PCL, OSMesa)" ON)
+option(FAULTLINE_BUILD_TOOLS "Build the tools libraries and the faultline program" ON)
 option(FAULTLINE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FAULTLINE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FAULTLINE_WERROR "Treat compiler warnings as errors (CI)" OFF)
@@ -16,21 +17,39 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
+include(FaultlineDependencies)
 include(FaultlineTargets)
 
 set(FAULTLINE_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Bundled data (scenarios, parameters, robot models) in an installed tree, relative to the
+# prefix; the program looks there first and falls back to the source tree.
+set(FAULTLINE_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/faultline)
 
-# Dependency rule (DESIGN.md section 1), bottom to top:
-#   isolation -> Eigen, std          (isolation/yaml adds yaml-cpp, privately)
-#   robots    -> urdfdom, KDL, assimp
-#   sim       -> robots, Bullet, OSMesa
-#   perception-> isolation (types), PCL, OpenCV
-#   tools     -> everything
+# The generated version header (faultline/version.h), shared by every library.
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/faultline/version.h @ONLY)
+add_library(faultline_version INTERFACE)
+add_library(faultline::version ALIAS faultline_version)
+set_target_properties(faultline_version PROPERTIES EXPORT_NAME version)
+target_include_directories(faultline_version INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS faultline_version EXPORT faultlineTargets)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/faultline/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/faultline)
+
+# Dependency rule (README "Layout and the dependency rule"), bottom to top:
+#   isolation  -> Eigen, std            (isolation/yaml adds yaml-cpp)
+#   robots     -> urdfdom, KDL, assimp
+#   sim        -> robots, Bullet, OSMesa
+#   perception -> isolation (types), PCL, OpenCV
+#   tools      -> common < record < scoring < results      (no simulator)
+#                 testbed (sim, perception) < campaign      (simulator)
+#                 cli: the faultline program over all of them
 add_subdirectory(isolation)
 if(FAULTLINE_BUILD_SIM)
   add_subdirectory(robots)
@@ -45,8 +64,19 @@ if(FAULTLINE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Exported package: find_package(faultline COMPONENTS isolation) in a user's project.
+# Bundled data for an installed faultline program.
+if(FAULTLINE_BUILD_TOOLS)
+  install(DIRECTORY scenarios/ DESTINATION ${FAULTLINE_INSTALL_DATADIR}/scenarios)
+  if(FAULTLINE_BUILD_SIM)
+    install(DIRECTORY robots/urdf/ DESTINATION ${FAULTLINE_INSTALL_DATADIR}/robots/urdf)
+  endif()
+endif()
+
+# One exported package with components: find_package(faultline COMPONENTS isolation
+# isolation_yaml) in a user's project.
 include(CMakePackageConfigHelpers)
+install(EXPORT faultlineTargets NAMESPACE faultline::
+        FILE faultlineTargets.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/faultline)
 configure_package_config_file(cmake/faultlineConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/faultlineConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/faultline)

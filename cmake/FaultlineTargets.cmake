@@ -10,7 +10,8 @@ function(faultline_warnings target)
 endfunction()
 
 # faultline_module(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...] [EXPORT])
-# One library per module, alias faultline::<name>, public headers in include/.
+# One library per module, alias faultline::<name>, public headers in include/. EXPORT adds
+# it to the one installed package (faultlineTargets, components by EXPORT_NAME).
 function(faultline_module name)
   cmake_parse_arguments(ARG "EXPORT" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(faultline_${name} ${ARG_SOURCES})
@@ -23,12 +24,9 @@ function(faultline_module name)
   target_compile_features(faultline_${name} PUBLIC cxx_std_20)
   faultline_warnings(faultline_${name})
   if(ARG_EXPORT)
-    install(TARGETS faultline_${name} EXPORT faultline_${name}Targets
+    install(TARGETS faultline_${name} EXPORT faultlineTargets
       ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
       LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
     install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-    install(EXPORT faultline_${name}Targets NAMESPACE faultline::
-      FILE faultline_${name}Targets.cmake
-      DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/faultline)
   endif()
 endfunction()

@@ -1,8 +1,6 @@
 # isolation: the HHMM failure isolator. Depends on Eigen and the standard library
 # only, so a real robot can link it without the simulator.
 set(SUBSYS_DEPS Eigen3::Eigen)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-
 faultline_module(isolation EXPORT
   SOURCES
     src/hmm.cc
@@ -15,13 +13,4 @@ faultline_module(isolation EXPORT
 
 # isolation_yaml: the versioned YAML parameter file loader (and the strict YAML
 # reader every faultline loader shares). Separate so the core has no YAML dependency.
-find_package(yaml-cpp REQUIRED)
-faultline_module(isolation_yaml EXPORT
-  SOURCES
-    yaml/src/strict_yaml.cc
-    yaml/src/params_yaml.cc
-    yaml/src/params_writer.cc
-  PUBLIC_DEPS faultline::isolation yaml-cpp)
-target_include_directories(faultline_isolation_yaml PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/yaml/include>)
-install(DIRECTORY yaml/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+add_subdirectory(yaml)

@@ -1,16 +1,10 @@
 # perception: RGB-D frame -> point cloud -> support planes, segments, template detections ->
 # isolation::Observation. Never sees the simulator. PCL and OpenCV stay private: the public
 # headers use std and Eigen only.
-#
-# Only the PCL components used are requested: the full PCL package drags in VTK and its
-# include paths, which multiplies compile times.
-find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree sample_consensus segmentation io)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 set(SUBSYS_DEPS faultline::isolation)
 set(SUBSYS_PRIVATE_DEPS ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
   ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_IO_LIBRARIES}
   opencv_core opencv_imgproc opencv_imgcodecs)
-
 faultline_module(perception
   SOURCES
     src/perception.cc

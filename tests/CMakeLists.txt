@@ -1,8 +1,8 @@
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # faultline_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, tests
-# discovered by ctest, run from the source tree so data paths are stable.
+# discovered by ctest, run from the source tree so data paths are stable. A test links
+# the library it tests, never the CLI (the CLI's own tests excepted) or another test.
 function(faultline_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -12,34 +12,35 @@ function(faultline_test name)
     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Shared test support: data path helper and a main that fails on warnings.
-add_library(faultline_test_support STATIC support/test_main.cc support/test_paths.cc)
+# Shared test support: data paths, golden files, and a main that fails on warnings.
+add_library(faultline_test_support STATIC support/test_main.cc support/test_paths.cc support/golden.cc)
 target_include_directories(faultline_test_support PUBLIC support)
-target_compile_definitions(faultline_test_support PUBLIC
+target_compile_definitions(faultline_test_support PRIVATE
   FAULTLINE_SOURCE_DIR="${FAULTLINE_SOURCE_DIR}"
   FAULTLINE_BINARY_DIR="${CMAKE_BINARY_DIR}")
-target_link_libraries(faultline_test_support PUBLIC GTest::gtest)
+target_link_libraries(faultline_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
 faultline_warnings(faultline_test_support)
 
+# Bottom to top, as the libraries.
 add_subdirectory(isolation)
 add_subdirectory(isolation_yaml)
 if(FAULTLINE_BUILD_TOOLS)
-  add_subdirectory(tools)
+  add_subdirectory(record)
+  add_subdirectory(scoring)
+  add_subdirectory(cli)
 endif()
 if(FAULTLINE_BUILD_SIM)
-  add_subdirectory(slurm)
-  add_subdirectory(campaign)
-  add_subdirectory(report)
-  foreach(dir robots sim render perception episode)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-      add_subdirectory(${dir})
-    endif()
-  endforeach()
-endif()
-
-# The isolation-only configuration and an installed-package consumer, built in a
-# scratch tree. Skipped inside that very configuration (no recursion).
-if(FAULTLINE_BUILD_SIM)
+  add_subdirectory(robots)
+  add_subdirectory(sim)
+  add_subdirectory(render)
+  add_subdirectory(perception)
+  if(FAULTLINE_BUILD_TOOLS)
+    add_subdirectory(testbed)
+    add_subdirectory(campaign)
+    add_subdirectory(slurm)
+  endif()
+  # The isolation-only configuration and an installed-package consumer, built in a
+  # scratch tree (not inside that very configuration: no recursion).
   add_test(NAME IsolationOnly.BuildsTestsInstallsAndLinksFromConsumer
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${FAULTLINE_SOURCE_DIR}
       -DWORK_DIR=${CMAKE_BINARY_DIR}/isolation-only-check

@@ -11,5 +11,5 @@ cd "$(dirname "$0")/.."
 out="${1:-runs/default}"
 tools/setup.sh
 cmake --preset default
-cmake --build --preset default -j "$(nproc)"
+cmake --build --preset default -j "$(nproc)" --target faultline   # the program only, not the test suite
 build/default/tools/faultline campaign scenarios/campaigns/default.yaml --out "$out" --jobs "$(nproc)" --resume

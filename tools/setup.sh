@@ -4,12 +4,14 @@
 # Usage: tools/setup.sh [--isolation-only]
 set -euo pipefail
 
+# Without the simulator: the isolator, records, scoring (OpenCV draws its figures) and the
+# commands hmm, isolate, report, calibrate, merge.
 core=(build-essential cmake ninja-build pkg-config git
-      libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+      libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libopencv-dev
       libgtest-dev libgmock-dev libbenchmark-dev)
 # The full testbed: simulator, perception, and a single-node Slurm for campaigns.
 full=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
-      libassimp-dev libosmesa6-dev libopencv-dev libpcl-dev
+      libassimp-dev libosmesa6-dev libpcl-dev
       slurmctld slurmd slurm-client munge jq)
 
 packages=("${core[@]}")

@@ -1,4 +1,4 @@
-// Campaign files and episode derivation (tools/src/campaign/campaign_spec.h): the
+// Campaign files and episode derivation (faultline/campaign/campaign_spec.h): the
 // random stream against SplitMix64's reference values and an independent
 // re-implementation, purity of DeriveEpisode in (master_seed, k), a golden list of
 // the smoke campaign's episodes, and the error contract of campaign files.
@@ -14,11 +14,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "campaign/campaign_spec.h"
+#include "faultline/campaign/campaign_spec.h"
 #include "faultline/isolation/strict_yaml.h"
+#include "golden.h"
 #include "test_paths.h"
 
-namespace faultline::tools::campaign {
+namespace faultline::campaign {
 namespace {
 
 using ::testing::ContainsRegex;
@@ -92,14 +93,7 @@ TEST_F(SmokeCampaign, EpisodesMatchTheGoldenList) {
   const Campaign& c = Get();
   nlohmann::json specs = nlohmann::json::array();
   for (int k = 0; k < c.episodes; ++k) specs.push_back(SpecJson(c, DeriveEpisode(c, k)));
-  const std::string path = SourcePath("tests/campaign/data/smoke_specs.json");
-  if (const char* u = std::getenv("FAULTLINE_UPDATE_GOLDEN"); u != nullptr && std::string(u) == "1") {
-    std::ofstream(path) << specs.dump(1) << "\n";
-    GTEST_SKIP() << "rewrote " << path;
-  }
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path;
-  const nlohmann::json golden = nlohmann::json::parse(in);
+  const nlohmann::json golden = faultline::testing::GoldenFor(specs, "tests/campaign/data/smoke_specs.json", 1);
   ASSERT_EQ(golden.size(), specs.size());
   for (std::size_t k = 0; k < specs.size(); ++k) EXPECT_EQ(specs[k], golden[k]) << "episode " << k;
   // The first episodes' seeds and scenarios are the independently computed ones above
@@ -237,4 +231,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<ErrorRow>& p) { return p.param.name; });
 
 }  // namespace
-}  // namespace faultline::tools::campaign
+}  // namespace faultline::campaign

@@ -7,7 +7,8 @@
 #include "faultline/perception/perception.h"
 #include "faultline/sim/camera.h"
 #include "faultline/sim/depth_noise.h"
-#include "senses_fixture.h"
+#include "faultline/testbed/reference_scenes.h"
+#include "faultline/testbed/senses.h"
 
 namespace faultline::perception {
 namespace {
@@ -24,11 +25,11 @@ bool Visible(const sim::CameraFrame& frame, const Eigen::Vector3d& p_W) {
 }
 
 TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
-  const sim::Camera camera(testing::CameraParamsVga());
-  const Perception perception(testing::BundledObjectModels(camera));
+  const sim::Camera camera(testbed::CameraParamsVga());
+  const Perception perception(testbed::BundledObjectModels(camera));
   const sim::DepthNoiseParams noise;
   std::mt19937_64 rng(20261212);
-  const int num_objects = static_cast<int>(testing::BundledObjects().size());
+  const int num_objects = static_cast<int>(testbed::BundledObjects().size());
   // With noise on a percept is "at" its object when within 3 cm: sigma_z at 1.5 m is
   // 4.8 mm and the top band averages dozens of points, so 3 cm is the misidentification
   // scale (objects are >= 12 cm apart), not a precision claim.
@@ -36,15 +37,15 @@ TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
   int visible = 0, named = 0, absent = 0, phantom = 0, reports = 0, wrong_reports = 0;
   int predicates = 0, predicates_ok = 0, segments = 0;
   for (int layout_index = 0; layout_index < 100; ++layout_index) {
-    const std::vector<testing::Placement> layout = testing::RandomLayout(&rng);
-    sim::CameraFrame frame = camera.Render(testing::MakeScene(layout), testing::X_RC());
+    const std::vector<testbed::Placement> layout = testbed::RandomLayout(&rng);
+    sim::CameraFrame frame = camera.Render(testbed::MakeScene(layout), testbed::X_RC());
     sim::ApplyDepthNoise(noise, 1000 + layout_index, &frame);
     const isolation::Observation obs = perception.Perceive(
-        testing::ToPerceptionFrame(frame, Eigen::Isometry3d::Identity()),
+        testbed::ToPerceptionFrame(frame, Eigen::Isometry3d::Identity()),
         Eigen::Isometry3d::Identity(), {}, layout_index);
     segments += static_cast<int>(obs.segments.size());
     for (int o = 0; o < num_objects; ++o) {
-      const testing::Placement* truth = nullptr;
+      const testbed::Placement* truth = nullptr;
       for (const auto& p : layout) {
         if (p.object == o) truth = &p;
       }

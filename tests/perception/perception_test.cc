@@ -10,21 +10,22 @@
 #include <string>
 
 #include "faultline/sim/camera.h"
-#include "senses_fixture.h"
+#include "faultline/testbed/reference_scenes.h"
+#include "faultline/testbed/senses.h"
 #include "test_paths.h"
 
 namespace faultline::perception {
 namespace {
 
-using testing::BundledObjectModels;
-using testing::MakeScene;
-using testing::Placement;
-using testing::ToPerceptionFrame;
+using testbed::BundledObjectModels;
+using testbed::MakeScene;
+using testbed::Placement;
+using testbed::ToPerceptionFrame;
 
 class PerceptionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    camera_ = new sim::Camera(testing::CameraParamsVga());
+    camera_ = new sim::Camera(testbed::CameraParamsVga());
     perception_ = new Perception(BundledObjectModels(*camera_));
   }
   static void TearDownTestSuite() {
@@ -35,7 +36,7 @@ class PerceptionTest : public ::testing::Test {
   // Renders the scene (noise off) from the robot at X_WR_true.
   static RgbdFrame See(const sim::RenderScene& scene,
                        const Eigen::Isometry3d& X_WR_true = Eigen::Isometry3d::Identity()) {
-    return ToPerceptionFrame(camera_->Render(scene, X_WR_true * testing::X_RC()), X_WR_true);
+    return ToPerceptionFrame(camera_->Render(scene, X_WR_true * testbed::X_RC()), X_WR_true);
   }
 
   static const isolation::ObjectPercept* Find(const isolation::Observation& obs, int object) {
@@ -87,8 +88,8 @@ TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm)
   ASSERT_EQ(obs.objects.size(), layout.size());
   for (const Placement& p : layout) {
     const auto* o = Find(obs, p.object);
-    ASSERT_NE(o, nullptr) << testing::BundledObjects()[p.object].name;
-    EXPECT_LT((o->p_W - p.Centre()).norm(), 0.01) << testing::BundledObjects()[p.object].name
+    ASSERT_NE(o, nullptr) << testbed::BundledObjects()[p.object].name;
+    EXPECT_LT((o->p_W - p.Centre()).norm(), 0.01) << testbed::BundledObjects()[p.object].name
                                                    << " at " << o->p_W.transpose();
     EXPECT_TRUE(o->clear);
     EXPECT_TRUE(o->onground);
@@ -122,15 +123,15 @@ TEST_F(PerceptionTest, StackedBlockCoversTheOneBelow) {
 }
 
 TEST_F(PerceptionTest, TableIsRemovedAndObjectsOnItRestOnASupport) {
-  const std::vector<Placement> layout = {{0, testing::kTableX - 0.1, 0.1, 0.4, testing::kTableTopZ},
-                                         {3, testing::kTableX - 0.15, -0.15, 0.0, testing::kTableTopZ},
+  const std::vector<Placement> layout = {{0, testbed::kTableX - 0.1, 0.1, 0.4, testbed::kTableTopZ},
+                                         {3, testbed::kTableX - 0.15, -0.15, 0.0, testbed::kTableTopZ},
                                          {2, 0.75, 0.0, 0.0, 0.0}};
   PerceptionDebug debug;
   const isolation::Observation obs = perception_->Perceive(
       See(MakeScene(layout, /*with_table=*/true)), Eigen::Isometry3d::Identity(), {}, 3, &debug);
   ASSERT_EQ(debug.plane_heights_m.size(), 2u) << "first plane at " << debug.plane_heights_m[0];
   EXPECT_NEAR(debug.plane_heights_m[0], 0.0, 1e-3);
-  EXPECT_NEAR(debug.plane_heights_m[1], testing::kTableTopZ, 1e-3);
+  EXPECT_NEAR(debug.plane_heights_m[1], testbed::kTableTopZ, 1e-3);
   EXPECT_EQ(obs.objects.size(), 3u);
   EXPECT_TRUE(obs.segments.empty()) << obs.segments.size() << " segments, first at "
                                     << (obs.segments.empty() ? Eigen::Vector3d::Zero()

@@ -13,7 +13,7 @@ set_tests_properties(Slurm.SingleNodeClusterRunsAJobArray PROPERTIES
 # The smoke campaign as a 4-shard job array (tools/slurm/submit.sh, campaign.sbatch), merged and
 # compared with a one-process run; a failed shard is found and resubmitted alone. Same needs as above
 # plus jq; its own watchdog (170 s) still stops the daemons.
-if(TARGET faultline)
+if(TRUE)
   add_test(NAME Slurm.CampaignShardsMergeAndResubmitOnlyTheFailedShard
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:faultline>)
   set_tests_properties(Slurm.CampaignShardsMergeAndResubmitOnlyTheFailedShard PROPERTIES

@@ -6,25 +6,26 @@
 #include "faultline/perception/perception.h"
 #include "faultline/sim/camera.h"
 #include "faultline/sim/depth_noise.h"
-#include "senses_fixture.h"
+#include "faultline/testbed/reference_scenes.h"
+#include "faultline/testbed/senses.h"
 
 namespace {
 
 using namespace faultline;
 
 void PerceiveScene(benchmark::State& state, bool with_table) {
-  const sim::Camera camera(testing::CameraParamsVga());
-  const perception::Perception perception(testing::BundledObjectModels(camera));
-  std::vector<testing::Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
+  const sim::Camera camera(testbed::CameraParamsVga());
+  const perception::Perception perception(testbed::BundledObjectModels(camera));
+  std::vector<testbed::Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
                                             {1, 0.85, 0.05, 1.1, 0.0},
                                             {3, 0.95, -0.2, 0.0, 0.0}};
-  layout.push_back(with_table ? testing::Placement{2, testing::kTableX - 0.1, 0.1, 0.0,
-                                                   testing::kTableTopZ}
-                              : testing::Placement{2, 1.2, 0.2, 0.0, 0.0});
-  sim::CameraFrame rendered = camera.Render(testing::MakeScene(layout, with_table), testing::X_RC());
+  layout.push_back(with_table ? testbed::Placement{2, testbed::kTableX - 0.1, 0.1, 0.0,
+                                                   testbed::kTableTopZ}
+                              : testbed::Placement{2, 1.2, 0.2, 0.0, 0.0});
+  sim::CameraFrame rendered = camera.Render(testbed::MakeScene(layout, with_table), testbed::X_RC());
   sim::ApplyDepthNoise(sim::DepthNoiseParams{}, 1, &rendered);
   const perception::RgbdFrame frame =
-      testing::ToPerceptionFrame(rendered, Eigen::Isometry3d::Identity());
+      testbed::ToPerceptionFrame(rendered, Eigen::Isometry3d::Identity());
   std::uint64_t tick = 0;
   for (auto _ : state) {
     const isolation::Observation obs =

@@ -1,19 +1,22 @@
 // Physics stepping of the transport scene without rendering: the robot carrying the
 // box through the scenario. Reports the real-time factor (simulated seconds per
 // wall-clock second) as the counter `rtf`.
+#include <string>
+
 #include <benchmark/benchmark.h>
 
 #include "faultline/robots/robot_model.h"
 #include "faultline/sim/episode.h"
-#include "scenario_loader.h"
+#include "faultline/common/data_paths.h"
+#include "faultline/testbed/scenario_loader.h"
 
 namespace {
 
-const char* kScenario = FAULTLINE_SOURCE_DIR "/scenarios/transport.yaml";
+std::string TransportScenario() { return faultline::common::BundledDataDir() + "/scenarios/transport.yaml"; }
 
 // A whole episode: world construction plus every controller and physics step.
 void BM_TransportEpisode(benchmark::State& state) {
-  const faultline::sim::Scenario scenario = faultline::tools::LoadScenario(kScenario);
+  const faultline::sim::Scenario scenario = faultline::testbed::LoadScenario(TransportScenario());
   const faultline::robots::RobotModel robot = faultline::robots::LoadRobotModel(scenario.world.robot.urdf_path);
   double simulated_s = 0.0;
   for (auto _ : state) {
@@ -27,7 +30,7 @@ BENCHMARK(BM_TransportEpisode)->Unit(benchmark::kMillisecond)->MeasureProcessCPU
 
 // Bare world stepping with the robot holding still (no controller, no IK).
 void BM_TransportWorldStep(benchmark::State& state) {
-  const faultline::sim::Scenario scenario = faultline::tools::LoadScenario(kScenario);
+  const faultline::sim::Scenario scenario = faultline::testbed::LoadScenario(TransportScenario());
   const faultline::robots::RobotModel robot = faultline::robots::LoadRobotModel(scenario.world.robot.urdf_path);
   faultline::sim::World world(scenario.world, robot);
   for (auto _ : state) world.Step();

@@ -5,26 +5,27 @@
 
 #include "faultline/sim/camera.h"
 #include "faultline/sim/depth_noise.h"
-#include "senses_fixture.h"
+#include "faultline/testbed/reference_scenes.h"
+#include "faultline/testbed/senses.h"
 
 namespace {
 
 using namespace faultline;
 
 sim::RenderScene BenchmarkScene() {
-  return testing::MakeScene({{0, 0.75, -0.15, 0.3, 0.0},
+  return testbed::MakeScene({{0, 0.75, -0.15, 0.3, 0.0},
                              {1, 0.85, 0.05, 1.1, 0.0},
-                             {2, testing::kTableX - 0.1, 0.1, 0.0, testing::kTableTopZ},
+                             {2, testbed::kTableX - 0.1, 0.1, 0.0, testbed::kTableTopZ},
                              {3, 0.95, -0.2, 0.0, 0.0}},
                             /*with_table=*/true);
 }
 
 void BM_RenderVga(benchmark::State& state) {
-  const sim::Camera camera(testing::CameraParamsVga());
+  const sim::Camera camera(testbed::CameraParamsVga());
   const sim::RenderScene scene = BenchmarkScene();
   sim::CameraFrame frame;
   for (auto _ : state) {
-    camera.Render(scene, testing::X_RC(), &frame);
+    camera.Render(scene, testbed::X_RC(), &frame);
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
 }
@@ -32,13 +33,13 @@ void BM_RenderVga(benchmark::State& state) {
 BENCHMARK(BM_RenderVga)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_RenderVgaWithDepthNoise(benchmark::State& state) {
-  const sim::Camera camera(testing::CameraParamsVga());
+  const sim::Camera camera(testbed::CameraParamsVga());
   const sim::RenderScene scene = BenchmarkScene();
   const sim::DepthNoiseParams noise;
   sim::CameraFrame frame;
   std::uint64_t tick = 0;
   for (auto _ : state) {
-    camera.Render(scene, testing::X_RC(), &frame);
+    camera.Render(scene, testbed::X_RC(), &frame);
     sim::ApplyDepthNoise(noise, ++tick, &frame);
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
@@ -51,7 +52,7 @@ void BM_DepthNoiseEveryPixelReturns(benchmark::State& state) {
   sim::CameraFrame clean;
   clean.width = 640;
   clean.height = 480;
-  clean.intrinsics = sim::IntrinsicsFromParams(testing::CameraParamsVga());
+  clean.intrinsics = sim::IntrinsicsFromParams(testbed::CameraParamsVga());
   clean.depth_m.assign(static_cast<std::size_t>(clean.width) * clean.height, 0.0f);
   for (int r = 0; r < clean.height; ++r) {
     for (int c = 0; c < clean.width; ++c) {

@@ -11,6 +11,8 @@ struct CameraParams {
   double rate_hz = 10.0;   ///< perception ticks per simulated second
   double near_m = 0.05;    ///< near clipping plane
   double far_m = 10.0;     ///< far clipping plane; depth beyond reads 0 (no return)
+
+  bool operator==(const CameraParams&) const = default;
 };
 
 }  // namespace faultline::sim

@@ -1,0 +1,62 @@
+// The trace format: what the episode loop writes (TraceEventLine) reads back
+// (LoadTraceFile) to the same events.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "faultline/record/trace_file.h"
+#include "test_paths.h"
+
+namespace faultline::record {
+namespace {
+
+TEST(TraceFile, WrittenEventsReadBackEqual) {
+  const std::vector<std::string> objects = {"red_box", "blue_box"};
+  isolation::TickEvent tick;
+  tick.observation.time_s = 0.25;
+  tick.observation.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), 0.875, true, false});
+  tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312});
+  tick.observation.handempty = false;
+  tick.observation.holding = 0;
+  tick.observation.grip_force_N = 11.5;
+  tick.expectation.objects.push_back({0, Eigen::Vector3d(1.25, 0.0, 0.025), false, true});
+  tick.expectation.holding = 0;
+  const std::vector<isolation::TraceEvent> events = {
+      isolation::PlanStartEvent{}, isolation::ActionStartEvent{0, "move-to-loc", {"dest"}, 0.0}, tick,
+      isolation::ActionEndEvent{0, isolation::ActionStatus::kFailure, 0.5}};
+  const std::string path = faultline::testing::MakeTempDir("trace") + "/t.jsonl";
+  {
+    std::ofstream out(path);
+    out << TraceHeaderLine("written", objects);
+    for (const auto& e : events) out << TraceEventLine(e, objects);
+  }
+  const TraceFile file = LoadTraceFile(path);
+  EXPECT_EQ(file.name, "written");
+  EXPECT_EQ(file.trace.objects, objects);
+  ASSERT_EQ(file.trace.events.size(), events.size());
+  const auto& start = std::get<isolation::ActionStartEvent>(file.trace.events[1]);
+  EXPECT_EQ(start.action, "move-to-loc");
+  EXPECT_EQ(start.args, std::vector<std::string>{"dest"});
+  const auto& t = std::get<isolation::TickEvent>(file.trace.events[2]);
+  EXPECT_EQ(t.observation.time_s, 0.25);
+  ASSERT_EQ(t.observation.objects.size(), 1u);
+  EXPECT_EQ(t.observation.objects[0].object, 1);
+  EXPECT_EQ(t.observation.objects[0].p_W, Eigen::Vector3d(1.0, 0.5, 0.025));
+  EXPECT_EQ(t.observation.objects[0].score, 0.875);
+  EXPECT_FALSE(t.observation.objects[0].onground);
+  ASSERT_EQ(t.observation.segments.size(), 1u);
+  EXPECT_EQ(t.observation.segments[0].num_points, 312);
+  EXPECT_EQ(t.observation.segments[0].extent_m, Eigen::Vector3d(0.05, 0.05, 0.025));
+  EXPECT_FALSE(t.observation.handempty);
+  EXPECT_EQ(t.observation.holding, 0);
+  EXPECT_EQ(t.observation.grip_force_N, 11.5);
+  ASSERT_EQ(t.expectation.objects.size(), 1u);
+  EXPECT_FALSE(t.expectation.objects[0].visible);
+  EXPECT_EQ(t.expectation.holding, 0);
+  const auto& end = std::get<isolation::ActionEndEvent>(file.trace.events[3]);
+  EXPECT_EQ(end.status, isolation::ActionStatus::kFailure);
+  EXPECT_EQ(end.time_s, 0.5);
+}
+
+}  // namespace
+}  // namespace faultline::record

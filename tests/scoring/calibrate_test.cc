@@ -1,0 +1,75 @@
+// faultline calibrate's labelling: a model's latent at a tick is failure while a fault of
+// its type (and object) is active; nodes and onsets follow from the ticks.
+#include <gtest/gtest.h>
+
+#include "faultline/common/input_error.h"
+#include "faultline/scoring/calibration_records.h"
+
+namespace faultline::scoring {
+namespace {
+
+using isolation::FailureType;
+
+// Two actions; a vision fault on red_box starts at 0.25 s, during the first one.
+record::EpisodeRecord Record() {
+  record::EpisodeRecord r;
+  r.status = record::kFailed;
+  record::FaultTruth f;
+  f.type = "vision";
+  f.target = "red_box";
+  f.started = true;
+  f.start_s = 0.25;
+  f.persistent = true;
+  f.duration_s = 1.0;
+  r.faults = {f};
+  r.features = {{0, {0.1, 0.2, 0.3, 0.4}, {{"Vision(red_box)", "1133"}, {"Vision(blue_box)", "1111"}, {"ExternalEvent", "1111"}}},
+                {1, {0.5, 0.6}, {{"Vision(red_box)", "33"}}}};
+  return r;
+}
+
+TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
+  isolation::CalibrationCounts counts;
+  CountEpisode(Record(), "test", &counts);
+  const isolation::TypeCounts& v = counts.counts(FailureType::kVision);
+  // red_box: 2 success ticks "detected" (1), then 2 + 2 failure ticks "unrecognised" (3);
+  // blue_box: 4 success ticks "detected".
+  EXPECT_EQ(v.emissions[0][1], 6.0);
+  EXPECT_EQ(v.emissions[1][3], 4.0);
+  EXPECT_EQ(v.emissions[1][1], 0.0);
+  // First nodes: red_box failed (the fault starts in it), blue_box succeeded; then red F -> F.
+  EXPECT_EQ(v.first[0], 1.0);
+  EXPECT_EQ(v.first[1], 1.0);
+  EXPECT_EQ(v.transitions[1][1], 1.0);
+  // The onset within action 0: two ticks without, then the onset tick.
+  EXPECT_EQ(v.onset_stay, 2.0);
+  EXPECT_EQ(v.onset_start, 1.0);
+  // ExternalEvent saw its ticks as success: the vision fault is not its failure.
+  EXPECT_EQ(counts.counts(FailureType::kExternal).emissions[0][1], 4.0);
+}
+
+TEST(CalibrateCounts, RunsStartAtEachActionAndAtEachSymbolChange) {
+  isolation::CalibrationCounts counts;
+  CountEpisode(Record(), "test", &counts);
+  // Vision: red_box "11|33" then "33" (a new action starts a run), blue_box "1111":
+  // 2 + 1 + 1 runs over 10 ticks. ExternalEvent "1111": 1 run.
+  EXPECT_EQ(counts.counts(FailureType::kVision).runs, 4.0);
+  EXPECT_EQ(counts.counts(FailureType::kExternal).runs, 1.0);
+}
+
+TEST(CalibrateCounts, MalformedRecordsAreErrorsNamingWhere) {
+  isolation::CalibrationCounts counts;
+  record::EpisodeRecord r = Record();
+  r.features[0].models["Vision(red_box)"] = "1193";  // 9: outside Vision's alphabet
+  EXPECT_THROW(CountEpisode(r, "runs/x.jsonl:3", &counts), InputError);
+  r = Record();
+  r.features[0].models["Telepathy"] = "1111";
+  try {
+    CountEpisode(r, "runs/x.jsonl:3", &counts);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("runs/x.jsonl:3: unknown model 'Telepathy'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace faultline::scoring

@@ -1,0 +1,509 @@
+// Scoring of campaigns against hand-built records whose matrices, metrics and
+// calibration are counted by hand in the comments.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "faultline/common/input_error.h"
+#include "faultline/record/episode_record.h"
+#include "faultline/scoring/plots.h"
+#include "faultline/scoring/report.h"
+#include "faultline/scoring/scoring.h"
+#include "test_paths.h"
+
+namespace faultline::scoring {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Sums of at most 16 products of one-decimal numbers: rounding stays below 1e-15 each;
+// 1e-12 is far above that and far below any digit a report prints.
+constexpr double kTol = 1e-12;
+
+json Fault(const std::string& type, const std::string& target, bool manifested) {
+  return {{"type", type},      {"target", target},        {"mode", "m"},
+          {"onset_action", 0}, {"onset_time_s", 0.0},     {"persistent", true},
+          {"duration_s", 1.0}, {"intensity", 1},          {"started", true},
+          {"start_s", 0.5},    {"manifested", manifested}};
+}
+
+// Candidates in the order Vision(red_box), Gripper(Robot), Localization(Robot), ExternalEvent.
+json Candidates(double vision, double gripper, double localization, double external) {
+  return json::array(
+      {{{"model", "Vision(red_box)"}, {"type", "vision"}, {"target", "red_box"}, {"probability", vision}, {"onset_action", nullptr}},
+       {{"model", "Gripper(Robot)"}, {"type", "gripper"}, {"target", "robot"}, {"probability", gripper}, {"onset_action", nullptr}},
+       {{"model", "Localization(Robot)"}, {"type", "localization"}, {"target", "robot"}, {"probability", localization}, {"onset_action", nullptr}},
+       {{"model", "ExternalEvent"}, {"type", "external"}, {"target", "robot"}, {"probability", external}, {"onset_action", nullptr}}});
+}
+
+// A scored record; `candidates` null means no detection. Every isolator gets the same
+// list unless `per_isolator` overrides one.
+json Record(int episode, const std::vector<json>& faults, const json& candidates,
+            const json& onset_to_detection_s = nullptr, const std::map<std::string, json>& per_isolator = {},
+            const std::string& status = "failed") {
+  json r = {{"schema", record::kEpisodeSchema},
+            {"version", "test"},
+            {"scenario", "pick_red"},
+            {"source", "pick_red.yaml"},
+            {"episode", episode},
+            {"seed", episode},
+            {"status", status},
+            {"invalid_reason", ""},
+            {"faults", json(faults)},
+            {"actions", json::array()},
+            {"objects", json::array()},
+            {"features", json::array()},
+            {"sim_time_s", 0.0},
+            {"wall_time_s", 0.0},
+            {"ticks", 0}};
+  if (candidates.is_null()) {
+    r["detection"] = nullptr;
+    r["isolation"] = nullptr;
+  } else {
+    r["detection"] = {{"action_index", 1}, {"action", "pick(red_box)"}, {"time_s", 3.0}, {"reason", "r"}};
+    json isolation = {{"threshold", 0.5}};
+    for (const std::string& name : kReportIsolators) {
+      const auto it = per_isolator.find(name);
+      isolation[name] = it == per_isolator.end() ? candidates : it->second;
+    }
+    r["isolation"] = isolation;
+  }
+  r["latency"] = {{"onset_to_detection_s", onset_to_detection_s}};
+  return r;
+}
+
+// The hand-built records above, read as every reader reads them (record::FromJson).
+ReportSummary WriteReport(const std::string& dir, const std::vector<json>& records) {
+  std::vector<record::EpisodeRecord> typed;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    typed.push_back(record::FromJson(records[i], "record " + std::to_string(i + 1)));
+  }
+  return scoring::WriteReport(dir, typed);
+}
+
+// Six episodes, threshold 0.5, the same lists for every isolator:
+//   E1 truth Vision(red_box), lists V .7 G .2 L .1 X 0  -> vision (passes)
+//   E2 truth Gripper,         lists V .3 G .6 L .1 X 0  -> gripper
+//   E3 truth Gripper,         lists V .8 G .1 L .1 X 0  -> vision (wrong)
+//   E4 no fault, no detection                            -> none
+//   E5 no fault, detected,    lists V .2 G .1 L .4 X .3 -> none passes, top L alone -> localization
+//   E6 truth Localization, no detection                  -> none
+std::vector<json> SixEpisodes() {
+  return {Record(1, {Fault("vision", "red_box", true)}, Candidates(0.7, 0.2, 0.1, 0.0), 2.0),
+          Record(2, {Fault("gripper", "robot", true)}, Candidates(0.3, 0.6, 0.1, 0.0), 4.0),
+          Record(3, {Fault("gripper", "robot", true)}, Candidates(0.8, 0.1, 0.1, 0.0), 9.0),
+          Record(4, {}, nullptr, nullptr, {}, "succeeded"),
+          Record(5, {}, Candidates(0.2, 0.1, 0.4, 0.3)),
+          Record(6, {Fault("localization", "robot", true)}, nullptr)};
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json ReadJson(const std::string& path) { return json::parse(ReadText(path)); }
+
+void WriteLines(const std::string& path, const std::vector<std::string>& lines) {
+  std::ofstream out(path, std::ios::binary);
+  for (const std::string& line : lines) out << line << "\n";
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = faultline::testing::MakeTempDir("report"); }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string Path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  std::string dir_;
+};
+
+TEST_F(ReportTest, ClassConfusionCsvMatchesHandCount) {
+  WriteReport(dir_, SixEpisodes());
+  // Rows truth, columns prediction: none row E4 -> none, E5 -> localization; vision row
+  // E1; gripper row E2 -> gripper, E3 -> vision; localization row E6 -> none.
+  EXPECT_EQ(ReadText(Path("confusion_exact_class.csv")),
+            "truth\\prediction,none,vision,gripper,localization,external,multiple\n"
+            "none,1,0,0,1,0,0\n"
+            "vision,0,1,0,0,0,0\n"
+            "gripper,0,1,1,0,0,0\n"
+            "localization,1,0,0,0,0,0\n"
+            "external,0,0,0,0,0,0\n"
+            "multiple,0,0,0,0,0,0\n");
+}
+
+TEST_F(ReportTest, InstanceConfusionCsvListsModelsBetweenNoneAndMultiple) {
+  WriteReport(dir_, SixEpisodes());
+  EXPECT_EQ(ReadText(Path("confusion_flat_instance.csv")),
+            "truth\\prediction,none,Vision(red_box),Gripper(Robot),Localization(Robot),ExternalEvent,multiple\n"
+            "none,1,0,0,1,0,0\n"
+            "Vision(red_box),0,1,0,0,0,0\n"
+            "Gripper(Robot),0,1,1,0,0,0\n"
+            "Localization(Robot),1,0,0,0,0,0\n"
+            "ExternalEvent,0,0,0,0,0,0\n"
+            "multiple,0,0,0,0,0,0\n");
+}
+
+TEST_F(ReportTest, PrecisionRecallF1AndMacroF1MatchHandCount) {
+  WriteReport(dir_, SixEpisodes());
+  const json m = ReadJson(Path("metrics.json"))["isolators"]["paper"];
+  const json& per = m["class"]["per_label"];
+  // none: tp 1 (E4), support 2 (E4 E5), predicted 2 (E4 E6): P 1/2, R 1/2, F1 1/2.
+  EXPECT_NEAR(per["none"]["precision"].get<double>(), 0.5, kTol);
+  EXPECT_NEAR(per["none"]["recall"].get<double>(), 0.5, kTol);
+  EXPECT_NEAR(per["none"]["f1"].get<double>(), 0.5, kTol);
+  // vision: tp 1, support 1, predicted 2 (E1 E3): P 1/2, R 1, F1 2*1/(2+1+0) = 2/3.
+  EXPECT_NEAR(per["vision"]["precision"].get<double>(), 0.5, kTol);
+  EXPECT_NEAR(per["vision"]["recall"].get<double>(), 1.0, kTol);
+  EXPECT_NEAR(per["vision"]["f1"].get<double>(), 2.0 / 3.0, kTol);
+  // gripper: tp 1, support 2, predicted 1: P 1, R 1/2, F1 2/(2+0+1) = 2/3.
+  EXPECT_NEAR(per["gripper"]["precision"].get<double>(), 1.0, kTol);
+  EXPECT_NEAR(per["gripper"]["recall"].get<double>(), 0.5, kTol);
+  EXPECT_NEAR(per["gripper"]["f1"].get<double>(), 2.0 / 3.0, kTol);
+  // localization: tp 0, support 1 (E6), predicted 1 (E5): all 0, all defined.
+  EXPECT_EQ(per["localization"]["f1"].get<double>(), 0.0);
+  EXPECT_TRUE(per["localization"]["zero_division"].empty());
+  // external and multiple never occur: 0 and flagged.
+  EXPECT_EQ(per["external"]["zero_division"], json::array({"precision", "recall", "f1"}));
+  EXPECT_EQ(per["multiple"]["precision"].get<double>(), 0.0);
+  // Macro over the four labels that occur: (1/2 + 2/3 + 2/3 + 0) / 4 = 11/24.
+  EXPECT_NEAR(m["macro_f1"].get<double>(), 11.0 / 24.0, kTol);
+  EXPECT_EQ(m["class"]["macro_f1_labels"], json::array({"none", "vision", "gripper", "localization"}));
+  // Accuracy: E1 E2 E4 right of 6.
+  EXPECT_NEAR(m["accuracy"].get<double>(), 0.5, kTol);
+}
+
+TEST_F(ReportTest, DetectionFalseAlarmTopTwoAndTimeToIsolationMatchHandCount) {
+  WriteReport(dir_, SixEpisodes());
+  const json m = ReadJson(Path("metrics.json"))["isolators"]["exact"];
+  // Manifested faults E1 E2 E3 E6, detected 3; fault-free E4 E5, detected 1.
+  EXPECT_NEAR(m["detection_rate"].get<double>(), 0.75, kTol);
+  EXPECT_NEAR(m["false_alarm_rate"].get<double>(), 0.5, kTol);
+  // Single faults E1 E2 E3 E6: class right E1 E2.
+  EXPECT_EQ(m["single_fault"]["episodes"], 4);
+  EXPECT_NEAR(m["single_fault"]["class_accuracy"].get<double>(), 0.5, kTol);
+  // Top-2: E1 {V, G} hit; E2 {G, V} hit; E3 V first, then G and L tied for one place:
+  // a random tie break keeps G half the time -> 1/2; E6 undetected -> 0. (1+1+.5+0)/4.
+  EXPECT_NEAR(m["top2_accuracy"]["value"].get<double>(), 0.625, kTol);
+  // Onset to isolation of detected manifested faults: 2, 4, 9 s. Mean 5, median 4,
+  // p90 at position 0.9 * 2 = 1.8: 4 + 0.8 * (9 - 4) = 8.
+  EXPECT_EQ(m["time_to_detection_s"]["count"], 3);
+  EXPECT_NEAR(m["time_to_detection_s"]["mean"].get<double>(), 5.0, kTol);
+  EXPECT_NEAR(m["time_to_detection_s"]["median"].get<double>(), 4.0, kTol);
+  EXPECT_NEAR(m["time_to_detection_s"]["p90"].get<double>(), 8.0, kTol);
+}
+
+TEST_F(ReportTest, BrierAndEceMatchHandCount) {
+  WriteReport(dir_, SixEpisodes());
+  const json c = ReadJson(Path("metrics.json"))["isolators"]["relation_only"]["calibration"];
+  // 16 pairs from E1 E2 E3 E5 (4 candidates each). Squared errors:
+  //   E1 (V true): .09 .04 .01 0 = .14     E2 (G true): .16 .09 .01 0 = .26
+  //   E3 (G true): V .64 G .81 L .01 0 = 1.46     E5 (none): .04 .01 .16 .09 = .30
+  // Brier = 2.16 / 16 = 0.135.
+  EXPECT_EQ(c["pairs"], 16);
+  EXPECT_NEAR(c["brier"].get<double>(), 0.135, kTol);
+  // Bins: 0.0 n3 gap 0; 0.1 n5 (E3's G true) mean .1 obs .2 gap .1; 0.2 n2 gap .2;
+  // 0.3 n2 gap .3; 0.4 n1 gap .4; 0.6 n1 (true) gap .4; 0.7 n1 (true) gap .3;
+  // 0.8 n1 (false) gap .8. ECE = (0 + .5 + .4 + .6 + .4 + .4 + .3 + .8) / 16 = 3.4 / 16.
+  EXPECT_NEAR(c["ece"].get<double>(), 3.4 / 16.0, kTol);
+  EXPECT_EQ(c["bins"][1]["count"], 5);
+  EXPECT_NEAR(c["bins"][1]["observed_frequency"].get<double>(), 0.2, kTol);
+  EXPECT_TRUE(c["bins"][5]["mean_probability"].is_null());  // empty bin
+}
+
+TEST(ReportCalibration, TopBinIncludesProbabilityOne) {
+  // (1, 1) and (0.95, 0): both in [0.9, 1]; mean p .975, obs .5, ECE .475;
+  // Brier (0 + .9025) / 2.
+  const internal::Calibration c = internal::ComputeCalibration({{1.0, 1}, {0.95, 0}});
+  EXPECT_EQ(c.bins[9].count, 2);
+  EXPECT_NEAR(c.ece, 0.475, kTol);
+  EXPECT_NEAR(c.brier, 0.45125, kTol);
+}
+
+TEST(ReportMcNemar, ExactPValuesMatchBinomialSums) {
+  // b 0, c 5: 2 * C(5,0) / 2^5 = 0.0625. b 1, c 4: 2 * (1 + 5) / 32 = 0.375.
+  // b 3, c 3: 2 * (1 + 6 + 15 + 20) / 64 > 1 -> 1. No disagreement -> 1.
+  // Tolerance: a handful of exp(lgamma) terms, each within ~1e-14 relative.
+  EXPECT_NEAR(internal::McNemarExactP(0, 5), 0.0625, 1e-12);
+  EXPECT_NEAR(internal::McNemarExactP(4, 1), 0.375, 1e-12);
+  EXPECT_EQ(internal::McNemarExactP(3, 3), 1.0);
+  EXPECT_EQ(internal::McNemarExactP(0, 0), 1.0);
+}
+
+TEST(ReportPredict, TopTiedAcrossClassesBelowThresholdIsMultiple) {
+  // The relation table's uniform output: nobody reaches 0.5, V and G share the top.
+  const std::vector<internal::Candidate> ranked = {
+      {"Vision(red_box)", "vision", 0.4}, {"Gripper(Robot)", "gripper", 0.4}, {"ExternalEvent", "external", 0.2}};
+  const internal::Prediction p = internal::Predict(ranked, 0.5, true);
+  EXPECT_EQ(p.label.class_label, "multiple");
+  EXPECT_EQ(p.label.instance_label, "multiple");
+  EXPECT_TRUE(p.from_tie);
+}
+
+TEST(ReportPredict, TopTiedWithinOneClassKeepsClassButNotInstance) {
+  const std::vector<internal::Candidate> ranked = {
+      {"Vision(a)", "vision", 0.4}, {"Vision(b)", "vision", 0.4}, {"Gripper(Robot)", "gripper", 0.2}};
+  const internal::Prediction p = internal::Predict(ranked, 0.5, true);
+  EXPECT_EQ(p.label.class_label, "vision");
+  EXPECT_EQ(p.label.instance_label, "multiple");
+}
+
+TEST(ReportPredict, TieBelowTheTopDoesNotMatter) {
+  const std::vector<internal::Candidate> ranked = {
+      {"Vision(a)", "vision", 0.45}, {"Gripper(Robot)", "gripper", 0.275}, {"ExternalEvent", "external", 0.275}};
+  const internal::Prediction p = internal::Predict(ranked, 0.5, true);
+  EXPECT_EQ(p.label.instance_label, "Vision(a)");
+  EXPECT_FALSE(p.from_tie);
+}
+
+TEST(ReportPredict, AllCandidatesAtOrAboveThresholdArePredicted) {
+  const std::vector<internal::Candidate> ranked = {{"Vision(a)", "vision", 0.5}, {"Gripper(Robot)", "gripper", 0.5}};
+  const internal::Prediction p = internal::Predict(ranked, 0.5, true);
+  EXPECT_EQ(p.label.class_label, "multiple");
+  EXPECT_FALSE(p.from_tie);  // both passed; no tie break was needed
+  EXPECT_EQ(internal::Predict(ranked, 0.5, false).label.class_label, "none");
+}
+
+TEST_F(ReportTest, RelationTableUniformOutputScoresMultipleAndIsCounted) {
+  // Truth Vision(red_box); exact is sure, relation_only spreads 1/3 over V, G and L.
+  const double third = 1.0 / 3.0;
+  const std::vector<json> records = {Record(1, {Fault("vision", "red_box", true)}, Candidates(0.9, 0.05, 0.05, 0.0),
+                                            1.0, {{"relation_only", Candidates(third, third, third, 0.0)}})};
+  const ReportSummary s = WriteReport(dir_, records);
+  const json m = ReadJson(Path("metrics.json"))["isolators"];
+  EXPECT_EQ(m["relation_only"]["class"]["counts"][1][5], 1);  // vision row, multiple column
+  EXPECT_EQ(m["relation_only"]["tied_predictions"], 1);
+  EXPECT_EQ(m["exact"]["class"]["counts"][1][1], 1);
+  // Top-2 of the uniform list: 2 of 3 tied models kept at random, 1 of them vision:
+  // 1 - C(2,2)/C(3,2) = 2/3.
+  EXPECT_NEAR(m["relation_only"]["top2_accuracy"]["value"].get<double>(), 2.0 / 3.0, kTol);
+  EXPECT_NEAR(s.isolators.at("relation_only").single_fault_accuracy, 0.0, kTol);
+  EXPECT_EQ(s.best_isolator, "exact");  // exact, paper, flat tie; the first in report order
+}
+
+TEST_F(ReportTest, UnmanifestedFaultsCountAsNoneAndAreListed) {
+  // E1: a gripper fault that never manifested, yet detected and blamed on the gripper.
+  // E2: an unmanifested vision fault, not detected.
+  const std::vector<json> records = {Record(1, {Fault("gripper", "robot", false)}, Candidates(0.1, 0.8, 0.1, 0.0)),
+                                     Record(2, {Fault("vision", "red_box", false)}, nullptr)};
+  const ReportSummary s = WriteReport(dir_, records);
+  EXPECT_EQ(s.unmanifested, 2);
+  const json m = ReadJson(Path("metrics.json"));
+  EXPECT_EQ(m["episodes"]["unmanifested"], json({{"count", 2}, {"detected", 1}}));
+  const json& exact = m["isolators"]["exact"];
+  EXPECT_EQ(exact["class"]["counts"][0], json::array({1, 0, 1, 0, 0, 0}));  // none row: none 1, gripper 1
+  EXPECT_NEAR(exact["false_alarm_rate"].get<double>(), 0.5, kTol);
+  EXPECT_TRUE(exact["detection_rate"].is_null());  // no manifested fault at all
+  // Calibration: the unmanifested gripper model is not a manifested fault: every
+  // indicator is 0, Brier = (.01 + .64 + .01 + 0) / 4.
+  EXPECT_NEAR(exact["calibration"]["brier"].get<double>(), 0.165, kTol);
+}
+
+TEST_F(ReportTest, ExcludedStatusesAreCountedNotScored) {
+  std::vector<json> records = SixEpisodes();
+  records.push_back(Record(7, {}, nullptr, nullptr, {}, "crashed"));
+  records.push_back(Record(8, {Fault("gripper", "robot", false)}, nullptr, nullptr, {}, "timeout"));
+  records.push_back(Record(9, {Fault("vision", "red_box", true)}, nullptr, nullptr, {}, "invalid"));
+  const ReportSummary s = WriteReport(dir_, records);
+  EXPECT_EQ(s.records, 9);
+  EXPECT_EQ(s.scored, 6);
+  EXPECT_EQ(s.excluded, 3);
+  const json m = ReadJson(Path("metrics.json"));
+  EXPECT_EQ(m["episodes"]["excluded"], json({{"total", 3}, {"crashed", 1}, {"timeout", 1}, {"invalid", 1}}));
+  int total = 0;
+  for (const auto& row : m["isolators"]["exact"]["class"]["counts"]) {
+    for (const auto& c : row) total += c.get<int>();
+  }
+  EXPECT_EQ(total, 6);
+}
+
+TEST_F(ReportTest, TwoManifestedFaultsOfDifferentClassesAreMultiple) {
+  const std::vector<json> records = {
+      Record(1, {Fault("vision", "red_box", true), Fault("gripper", "robot", true)}, Candidates(0.6, 0.3, 0.1, 0.0)),
+      // Two vision faults on different objects: one class, two models.
+      Record(2, {Fault("vision", "red_box", true), Fault("vision", "blue_box", true)}, nullptr)};
+  WriteReport(dir_, records);
+  const json m = ReadJson(Path("metrics.json"));
+  EXPECT_EQ(m["episodes"]["truth_classes"]["multiple"], 1);
+  EXPECT_EQ(m["episodes"]["truth_classes"]["vision"], 1);
+  EXPECT_EQ(m["episodes"]["single_fault"], 0);
+  const json& instance = m["isolators"]["exact"]["instance"];
+  const std::vector<std::string> labels = instance["labels"].get<std::vector<std::string>>();
+  EXPECT_EQ(labels.front(), "none");
+  EXPECT_EQ(labels[1], "Vision(blue_box)");
+  EXPECT_EQ(labels.back(), "multiple");
+  EXPECT_EQ(instance["per_label"]["multiple"]["support"], 2);
+}
+
+TEST_F(ReportTest, WorkerMemoryIsSummarisedPerWorker) {
+  // Worker 11 runs 150 episodes: 100 MB after the 1st, 110 MB after the 100th, 111.1 MB
+  // after the last (+1.0%); worker 12 runs 2 (no 100th). Records without the field (E0)
+  // are skipped; record order does not matter.
+  std::vector<json> records;
+  json plain = Record(0, {}, nullptr, nullptr, {}, "succeeded");
+  records.push_back(plain);
+  for (int k = 150; k >= 1; --k) {
+    json r = Record(k, {}, nullptr, nullptr, {}, "succeeded");
+    const long kb = k == 1 ? 102400 : k < 150 ? 112640 : 113766;  // 100, 110, 111.1 MB
+    r["worker"] = {{"pid", 11}, {"episode_in_worker", k}, {"rss_kb", kb}};
+    records.push_back(r);
+  }
+  for (int k = 1; k <= 2; ++k) {
+    json r = Record(200 + k, {}, nullptr, nullptr, {}, "succeeded");
+    r["worker"] = {{"pid", 12}, {"episode_in_worker", k}, {"rss_kb", 90000 + k}};
+    records.push_back(r);
+  }
+  WriteReport(dir_, records);
+  const json w = ReadJson(Path("metrics.json"))["workers"];
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0], json({{"pid", 11}, {"episodes", 150}, {"rss_kb_first", 102400}, {"rss_kb_at_100", 112640},
+                        {"rss_kb_last", 113766}}));
+  EXPECT_EQ(w[1], json({{"pid", 12}, {"episodes", 2}, {"rss_kb_first", 90001}, {"rss_kb_at_100", nullptr},
+                        {"rss_kb_last", 90002}}));
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("| 11 | 150 | 100.0 MB | 110.0 MB | 111.1 MB | +1.0% |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 12 | 2 | 87.9 MB | - | 87.9 MB | - |"), std::string::npos) << md;
+}
+
+TEST_F(ReportTest, PngsDecodeWithTheDocumentedSize) {
+  WriteReport(dir_, SixEpisodes());
+  for (const std::string& name : kReportIsolators) {
+    for (const char* level : {"class", "instance"}) {
+      const cv::Mat image = cv::imread(Path("confusion_" + name + "_" + std::string(level) + ".png"), cv::IMREAD_COLOR);
+      ASSERT_FALSE(image.empty()) << name << " " << level;
+      // 6 labels, 90 px cells: 220 + 6 * 90 = 760 wide, 240 + 540 = 780 high.
+      EXPECT_EQ(image.cols, 760);
+      EXPECT_EQ(image.rows, 780);
+    }
+    const cv::Mat reliability = cv::imread(Path("reliability_" + name + ".png"), cv::IMREAD_COLOR);
+    ASSERT_FALSE(reliability.empty());
+    EXPECT_EQ(reliability.cols, 600);
+    EXPECT_EQ(reliability.rows, 560);
+  }
+}
+
+TEST_F(ReportTest, LargeInstanceMatrixUsesSmallerCells) {
+  // Six Vision models + 3 robot models + none + multiple = 11 labels, 60 px cells:
+  // 220 + 660 = 880 wide, 240 + 660 = 900 high.
+  json list = json::array();
+  for (const char* o : {"a", "b", "c", "d", "e", "f"}) {
+    list.push_back({{"model", std::string("Vision(") + o + ")"},
+                    {"type", "vision"},
+                    {"target", o},
+                    {"probability", 0.1},
+                    {"onset_action", nullptr}});
+  }
+  list.push_back({{"model", "Gripper(Robot)"},
+                  {"type", "gripper"},
+                  {"target", "robot"},
+                  {"probability", 0.4},
+                  {"onset_action", nullptr}});
+  WriteReport(dir_, {Record(1, {Fault("gripper", "robot", true)}, list)});
+  const cv::Mat image = cv::imread(Path("confusion_exact_instance.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 880);
+  EXPECT_EQ(image.rows, 900);
+}
+
+TEST_F(ReportTest, WritesReportMarkdownWithImagesAndNoTemporaryFiles) {
+  const ReportSummary s = WriteReport(dir_, SixEpisodes());
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("![exact class confusion](confusion_exact_class.png)"), std::string::npos);
+  EXPECT_NE(md.find("| `relation_only` |"), std::string::npos);
+  EXPECT_NE(md.find("could not discriminate"), std::string::npos);
+  EXPECT_EQ(s.files.back(), Path("report.md"));
+  // 4 isolators x (2 CSV + 2 heatmaps + 1 reliability) + metrics.json + report.md.
+  EXPECT_EQ(s.files.size(), 22u);
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
+  }
+}
+
+TEST_F(ReportTest, ReportDirectoryReadsEpisodesJsonl) {
+  std::vector<std::string> lines;
+  for (const json& r : SixEpisodes()) lines.push_back(r.dump());
+  lines.insert(lines.begin() + 2, "");  // blank lines are skipped
+  WriteLines(Path("episodes.jsonl"), lines);
+  const ReportSummary s = ReportDirectory(dir_);
+  EXPECT_EQ(s.scored, 6);
+  EXPECT_TRUE(fs::exists(Path("report.md")));
+}
+
+TEST_F(ReportTest, SyntaxErrorNamesFileAndLine) {
+  WriteLines(Path("episodes.jsonl"), {SixEpisodes()[0].dump(), "", "{\"status\": "});
+  try {
+    ReportDirectory(dir_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("episodes.jsonl:3:"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ReportTest, BadRecordNamesFileLineAndKey) {
+  json bad = SixEpisodes()[0];
+  bad["isolation"]["flat"][1]["probability"] = "high";
+  WriteLines(Path("episodes.jsonl"), {SixEpisodes()[1].dump(), bad.dump()});
+  try {
+    ReportDirectory(dir_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("episodes.jsonl:2: isolation.flat[1].probability"), std::string::npos) << what;
+  }
+}
+
+TEST_F(ReportTest, UnknownStatusAndNonObjectLinesAreErrors) {
+  WriteLines(Path("episodes.jsonl"), {"[1, 2]"});
+  EXPECT_THROW(ReportDirectory(dir_), InputError);
+  json r = SixEpisodes()[0];
+  r["status"] = "exploded";
+  try {
+    WriteReport(dir_, {r});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("record 1: status: unknown status 'exploded'"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(ReportTest, EmptyDirectoryIsAClearError) {
+  try {
+    ReportDirectory(dir_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no episodes.jsonl"), std::string::npos) << e.what();
+  }
+  WriteLines(Path("episodes.jsonl"), {});
+  try {
+    ReportDirectory(dir_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no episode records"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(WriteReport(dir_, std::vector<json>{}), InputError);
+}
+
+TEST_F(ReportTest, SummaryCountsTheScoredEpisodesAndSaysNaForEmptyRates) {
+  std::ostringstream out;
+  PrintReportSummary(WriteReport(dir_, SixEpisodes()), out);
+  EXPECT_NE(out.str().find("6 scored"), std::string::npos) << out.str();
+  // Only faulty episodes: no false-alarm rate to give.
+  std::ostringstream faulty;
+  PrintReportSummary(WriteReport(dir_, {SixEpisodes()[0]}), faulty);
+  EXPECT_NE(faulty.str().find("false alarms on n/a"), std::string::npos) << faulty.str();
+}
+
+}  // namespace
+}  // namespace faultline::scoring

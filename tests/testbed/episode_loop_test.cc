@@ -1,0 +1,138 @@
+// The episode loop: perception drives the monitor, the isolator sees predicates only.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "faultline/testbed/episode_loop.h"
+#include "faultline/isolation/params_yaml.h"
+#include "faultline/isolation/trace.h"
+#include "faultline/common/data_paths.h"
+#include "faultline/testbed/scenario_runs.h"
+#include "faultline/testbed/scenario_loader.h"
+#include "test_paths.h"
+#include "faultline/record/trace_file.h"
+
+namespace faultline::testbed {
+namespace {
+
+using faultline::testing::MakeTempDir;
+using faultline::testing::SourcePath;
+
+isolation::IsolatorParams DefaultParams() { return isolation::LoadParamsFile(common::DefaultParamsPath()); }
+
+TEST(EpisodeLoop, FaultFreeTransportPassesEveryActionWithoutAlarm) {
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  EpisodeRunner runner(DefaultParams());
+  const nlohmann::json r = record::ToJson(runner.Run(scenario, 7, 0));
+  EXPECT_EQ(r["status"], "succeeded") << r.dump(2);
+  EXPECT_TRUE(r["detection"].is_null());
+  for (const auto& a : r["actions"]) {
+    EXPECT_EQ(a["status"], "success") << a.dump();
+    EXPECT_EQ(a["truth"], "success") << a.dump();
+  }
+  // 10 Hz over some 17 s of simulated time.
+  EXPECT_GT(r["ticks"].get<int>(), 120);
+  EXPECT_TRUE(r["faults"].empty());
+}
+
+// The issue-3 success rates must hold with the perception-driven monitor: it hides no
+// real failure (here seed 8 of blocks_tower really knocks its top block off) and raises at
+// most one false alarm in 12 seeds, the campaign goal of <= 5% false alarms (0.6 expected
+// in 12 at that rate). Blocks-tower seed 9 has one: a template-match miss on the single
+// frame that ends move-to-obj (README, known limitations). The rate over 300 seeds is
+// measured by scenarios/campaigns/fault_free.yaml.
+class PerceivedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PerceivedScenario, FaultFreeMonitorAgreesWithTruthOnJitteredSeeds) {
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/" + GetParam() + ".yaml"));
+  EpisodeRunner runner(DefaultParams());
+  int truth_succeeded = 0;
+  int false_alarms = 0;
+  std::string missed, alarms;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const nlohmann::json r = record::ToJson(runner.Run(scenario, seed, static_cast<int>(seed)));
+    bool truth_failed = false;
+    for (const auto& a : r["actions"]) truth_failed = truth_failed || a["truth"] == "failure";
+    const bool detected = !r["detection"].is_null();
+    if (!truth_failed) ++truth_succeeded;
+    if (truth_failed && !detected) missed += "\n  seed " + std::to_string(seed);
+    if (!truth_failed && detected) {
+      ++false_alarms;
+      alarms += "\n  seed " + std::to_string(seed) + ": " + r["detection"].dump();
+    }
+  }
+  EXPECT_TRUE(missed.empty()) << "real failures the monitor did not see:" << missed;
+  EXPECT_LE(false_alarms, 1) << "false alarms:" << alarms;
+  EXPECT_GE(truth_succeeded, 11);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
+
+TEST(EpisodeLoop, FramesWritesImagesCloudsAndPredicatesPerTick) {
+  const std::string dir = MakeTempDir("frames");
+  sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  scenario.plan.resize(1);  // move-to-obj only: a few dozen ticks
+  EpisodeRunner runner(DefaultParams());
+  EpisodeOptions options;
+  options.frames_dir = dir;
+  const nlohmann::json r = record::ToJson(runner.Run(scenario, 7, 0, options));
+  const int ticks = r["ticks"].get<int>();
+  ASSERT_GT(ticks, 5);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    (void)e;
+    ++files;
+  }
+  EXPECT_EQ(files, 4 * ticks);
+  for (const char* suffix : {"_rgb.png", "_depth.png", "_cloud.pcd", "_predicates.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/tick_00003" + suffix)) << suffix;
+  }
+  std::ifstream in(dir + "/tick_00003_predicates.json");
+  const nlohmann::json p = nlohmann::json::parse(in);
+  EXPECT_EQ(p["tick"], 3);
+  EXPECT_TRUE(p.contains("objects") && p.contains("segments") && p.contains("handempty"));
+}
+
+// The isolator sees only predicates: the trace of its inputs, replayed by `isolate`
+// without any fault ground truth, gives exactly the in-loop candidates.
+TEST(EpisodeLoop, InLoopIsolationEqualsReplayOfPredicatesAlone) {
+  const std::string dir = MakeTempDir("trace");
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  const isolation::IsolatorParams params = DefaultParams();
+  EpisodeRunner runner(params);
+  EpisodeOptions options;
+  options.trace_path = dir + "/trace.jsonl";
+  const nlohmann::json r = record::ToJson(runner.Run(scenario, scenario.seed, 0, options));
+  ASSERT_FALSE(r["detection"].is_null()) << "the weak grip drops the box: " << r.dump(2);
+
+  const record::TraceFile file = record::LoadTraceFile(options.trace_path);
+  const isolation::IsolatorModel model(params, file.trace.objects);
+  const isolation::ReplayResult replay = isolation::Replay(model, file.trace);
+  ASSERT_TRUE(replay.failure_detected);
+  EXPECT_EQ(replay.failed_action, r["detection"]["action_index"].get<int>());
+  auto expect_same = [&](const isolation::IsolationResult& res, const char* mode) {
+    const auto& listed = r["isolation"][mode];
+    for (const isolation::ModelBelief& b : res.beliefs) {
+      bool found = false;
+      for (const auto& c : listed) {
+        if (c["model"] == b.name) {
+          found = true;
+          EXPECT_DOUBLE_EQ(c["probability"].get<double>(), b.probability) << mode << " " << b.name;
+        }
+      }
+      EXPECT_TRUE(found) << mode << " " << b.name;
+    }
+    ASSERT_FALSE(res.beliefs.empty());
+    EXPECT_EQ(listed[0]["model"], res.beliefs[0].name) << mode;
+  };
+  expect_same(replay.exact, "exact");
+  expect_same(replay.paper, "paper");
+  expect_same(replay.flat, "flat");
+  expect_same(replay.relation_only, "relation_only");
+}
+
+}  // namespace
+}  // namespace faultline::testbed

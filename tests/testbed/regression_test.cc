@@ -1,0 +1,152 @@
+// Seeded regression scenarios: every bundled fault scenario (and the fault-free ones)
+// runs through the whole loop; the record's essentials (faults and whether they
+// manifested, detection, top candidates) must equal a golden file, and the isolator
+// must name the injected cause. Regenerate the goldens with FAULTLINE_UPDATE_GOLDEN=1,
+// and say why in the commit message.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "faultline/testbed/episode_loop.h"
+#include "faultline/isolation/params_yaml.h"
+#include "faultline/common/data_paths.h"
+#include "faultline/testbed/scenario_runs.h"
+#include "faultline/testbed/scenario_loader.h"
+#include "golden.h"
+#include "test_paths.h"
+
+namespace faultline::testbed {
+namespace {
+
+using faultline::testing::SourcePath;
+
+struct Case {
+  std::string scenario;  ///< under scenarios/
+  /// Types the exact-mode isolator must name above its threshold, among possibly others
+  /// (empty: no detection).
+  std::set<std::string> causes;
+  /// For a cause that lies in an earlier action: the plan index the isolator must put it at.
+  int cause_action = -1;
+  /// A known miss: this one of `causes` must NOT be isolated (the golden pins what is
+  /// named instead), so that a fix shows up here too; `why` says what hides it.
+  std::string missed = "";
+  std::string why = "";
+};
+
+std::ostream& operator<<(std::ostream& out, const Case& c) { return out << c.scenario; }
+
+// The record's essentials, the part a behaviour change would move.
+nlohmann::json Essentials(const record::EpisodeRecord& r) {
+  nlohmann::json e;
+  e["status"] = r.status;
+  nlohmann::json faults = nlohmann::json::array();
+  for (const record::FaultTruth& f : r.faults) {
+    faults.push_back({{"type", f.type}, {"target", f.target}, {"mode", f.mode}, {"started", f.started},
+                      {"manifested", f.manifested}});
+  }
+  e["faults"] = faults;
+  nlohmann::json verdicts = nlohmann::json::array();
+  for (const record::ActionOutcome& a : r.actions) verdicts.push_back(a.action + ": " + a.status + " / truth " + a.truth);
+  e["actions"] = verdicts;
+  if (!r.detection) {
+    e["detection"] = nullptr;
+    return e;
+  }
+  e["detection"] = {{"action_index", r.detection->action_index}, {"action", r.detection->action}};
+  for (const char* mode : {"exact", "paper", "flat"}) {
+    const std::vector<record::Candidate>& list = r.isolation->isolators.at(mode);
+    nlohmann::json named = nlohmann::json::array();
+    for (const record::Candidate& c : list) {
+      if (c.probability >= r.isolation->threshold) {
+        named.push_back(c.model + " from action " + (c.onset_action ? std::to_string(*c.onset_action) : "null"));
+      }
+    }
+    e["isolated"][mode] = named;
+    e["top"][mode] = list.at(0).model;
+  }
+  return e;
+}
+
+class Regression : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
+  const Case& c = GetParam();
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
+  EpisodeRunner runner(isolation::LoadParamsFile(common::DefaultParamsPath()));
+  const record::EpisodeRecord record = runner.Run(scenario, scenario.seed, 0);
+  std::string stem = c.scenario;
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  faultline::testing::ExpectMatchesGolden(Essentials(record), "tests/data/regression/" + stem + ".golden.json",
+                                          "full record:\n" + record::ToJson(record).dump(2));
+
+  // Independently of the golden: the right cause, and every injected fault manifested.
+  for (const record::FaultTruth& f : record.faults) EXPECT_TRUE(f.manifested) << f.type << " " << f.target;
+  if (c.causes.empty()) {
+    EXPECT_FALSE(record.detection) << "false alarm: " << record.detection->reason;
+    return;
+  }
+  ASSERT_TRUE(record.detection) << "the fault went undetected";
+  const std::vector<record::Candidate>& exact = record.isolation->isolators.at("exact");
+  const std::string exact_text = record::ToJson(record)["isolation"]["exact"].dump(2);
+  std::set<std::string> named;
+  for (const record::Candidate& m : exact) {
+    if (m.probability >= record.isolation->threshold) named.insert(m.type);
+  }
+  // Every injected cause is named, except a known miss. Extra candidates are pinned by the
+  // golden, not forbidden here: the model whose symptoms look alike can be named too
+  // (localization beside external with one object in view; README, known limitations).
+  for (const std::string& cause : c.causes) {
+    if (cause == c.missed) {
+      EXPECT_EQ(named.count(cause), 0u) << cause << " is isolated now, though listed as a known miss ("
+                                        << c.why << "): update the case";
+      continue;
+    }
+    EXPECT_TRUE(named.count(cause) == 1) << cause << " not isolated: " << exact_text;
+  }
+  if (c.cause_action >= 0) {
+    ASSERT_EQ(c.causes.size(), 1u);
+    for (const record::Candidate& m : exact) {
+      if (m.type == *c.causes.begin()) {
+        EXPECT_EQ(m.onset_action, c.cause_action) << "the cause lies in an earlier action: " << m.model;
+      }
+    }
+  }
+}
+
+// Why the tempered exact mode (evidence_weight from calibration) misses these causes.
+constexpr const char* kLostFromView =
+    "the robot drives to the wrong place, the objects leave the view: ExternalEvent reads 'gone' for "
+    "the rest of the action while Localization has no reference, so external outweighs localization";
+constexpr const char* kOneReference =
+    "one displaced object is all that shows: Localization reads it as a common shift, and with "
+    "tempered evidence neither model clears the threshold alone";
+
+INSTANTIATE_TEST_SUITE_P(
+    Bundled, Regression,
+    ::testing::Values(Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
+                      Case{"faults/vision_degrade_transport", {"vision"}},
+                      Case{"faults/vision_misidentify_tower", {"vision"}},
+                      Case{"faults/gripper_weak_transport", {"gripper"}},
+                      Case{"faults/gripper_no_close_table", {"gripper"}},
+                      Case{"faults/localization_jump_tower", {"localization"}, -1, "localization", kLostFromView},
+                      Case{"faults/localization_bias_table", {"localization"}},
+                      Case{"faults/localization_jump_transport", {"localization"}, -1, "localization", kLostFromView},
+                      Case{"faults/external_move_transport", {"external"}, -1, "external", kOneReference},
+                      Case{"faults/external_knock_tower", {"external"}, 0},
+                      Case{"faults/external_remove_table", {"external"}},
+                      Case{"faults/two_faults_tower", {"vision", "external"}, -1, "external", kOneReference}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+      std::string name = param.param.scenario;
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace faultline::testbed

@@ -1,0 +1,41 @@
+// `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]`:
+// the isolator's parameters estimated from labelled episode records
+// (scoring/calibration_records.h), written with the support of every estimate.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "faultline/common/data_paths.h"
+#include "faultline/common/files.h"
+#include "faultline/isolation/params_yaml.h"
+#include "faultline/scoring/calibration_records.h"
+
+namespace faultline::cli {
+
+void AddCalibrateCommand(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out_path;
+    std::string base_path;
+    double pseudocount = 1.0;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Estimate isolator CPTs and rates from labelled episode records");
+  cmd->add_option("episodes", opt->inputs, "Campaign folders (episodes*.jsonl) or JSONL files")->required();
+  cmd->add_option("--out", opt->out_path, "Parameter file to write (YAML)")->required();
+  cmd->add_option("--base", opt->base_path, "Parameters to start from (default: the bundled ones)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);
+  cmd->callback([opt] {
+    const std::string base_path = opt->base_path.empty() ? common::DefaultParamsPath() : opt->base_path;
+    const isolation::IsolatorParams base = isolation::LoadParamsFile(base_path);
+    const scoring::CalibrationRun run = scoring::CalibrateFromRecords(opt->inputs, base, opt->pseudocount);
+    common::WriteFileAtomic(opt->out_path, isolation::WriteParams(run.result.params, run.header));
+    std::cerr << run.header
+              << fmt::format("calibrate: {} episodes, base {} -> {}\n", run.episodes, base_path, opt->out_path);
+  });
+}
+
+}  // namespace faultline::cli

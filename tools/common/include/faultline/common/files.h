@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// Durable file output, the one mechanism every faultline output goes through (DESIGN.md
+/// section 10: a result written with rename but without fsync can be empty after a crash).
+
+#include <cstddef>
+#include <string>
+
+namespace faultline::common {
+
+/// Writes `text` to `path` durably. A regular file (or a path that does not exist yet) is
+/// replaced atomically: temporary file beside it, write, fsync, rename over `path`, fsync
+/// of the directory; readers see the old or the new contents, never a part. Anything else
+/// that already exists at `path` (a device such as /dev/null, a FIFO) is written directly,
+/// never renamed over. Throws InputError naming `path` when it is a directory, its folder
+/// does not exist or is not writable, or a write fails.
+void WriteFileAtomic(const std::string& path, const std::string& text);
+
+/// Writes all of `text` to the open descriptor `fd` (retrying short writes and EINTR).
+/// Throws InputError naming `path` on failure (ENOSPC included).
+void WriteAll(int fd, const std::string& text, const std::string& path);
+
+/// fsyncs the directory `dir` ("" = the working directory) so that a file created or
+/// renamed in it survives a crash. Best effort: file systems that refuse directory
+/// descriptors are ignored.
+void FsyncDirectory(const std::string& dir);
+
+/// Reads a whole regular file. Throws InputError naming `path` if it is missing, not a
+/// regular file (a directory, say), unreadable, or larger than `max_bytes`.
+std::string ReadTextFile(const std::string& path, std::size_t max_bytes);
+
+}  // namespace faultline::common

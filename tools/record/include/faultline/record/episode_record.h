@@ -1,0 +1,190 @@
+#pragma once
+/// @file
+/// The episode record (DESIGN.md section 7): one JSON line per episode, typed. Every
+/// writer builds an EpisodeRecord and every reader (scoring, calibration, merge, resume,
+/// the summary printer, the regression tests) goes through FromJson, never through raw
+/// JSON.
+///
+/// Schema versions (the `schema` key; records without it are schema 1):
+///   1  (faultline 0.1.0 until 2026-12-16) latency held `onset_to_isolation_s`, always equal
+///      to `onset_to_detection_s` (isolation ran at the detecting tick); campaign records of
+///      crashed and timeout episodes carried the planned faults' `as`, `direction_deg`,
+///      `yaw_deg`, `offset_m` and a null `start_s`. Read: the duplicate latency is dropped,
+///      the planned-fault details are dropped, a null start_s reads as 0 (never started).
+///   2  this layout. A record of a later schema is refused with a message saying so.
+///
+/// Layout (schema 2), units in the key names:
+///   schema, version (software), scenario, source (scenario file), episode, seed,
+///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
+///   invalid_reason,
+///   faults: [{type, target (object name or "robot"), mode, onset_action, onset_time_s,
+///             persistent, duration_s, intensity, started, start_s, manifested}],
+///   actions: [{action, status (the monitor's verdict), truth (ground-truth outcome),
+///              start_s, end_s, reason}]  (an action never run has action, status, truth),
+///   detection: null | {action_index, action, time_s, reason},
+///   isolation: null | {threshold, exact: [...], paper: [...], flat: [...],
+///                      relation_only: [...]}, each every model {model, type, target,
+///              probability, onset_action (null if none)}, ranked by probability,
+///   latency: {onset_to_detection_s: null | s},
+///   objects: final ground-truth poses [{name, p_W, q_WO (w, x, y, z)}],
+///   features: [{action_index, times: [tick times], models: {model name: one digit per
+///             tick, the model's feature symbol}}],
+///   sim_time_s, wall_time_s, ticks,
+///   worker (campaigns only): {pid, episode_in_worker, rss_kb}.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace faultline::record {
+
+/// The schema this build writes.
+inline constexpr int kEpisodeSchema = 2;
+
+/// An injected fault as ground truth (never seen by the monitor or the isolator).
+struct FaultTruth {
+  std::string type;    ///< vision | gripper | localization | external
+  std::string target;  ///< object name, or "robot"
+  std::string mode;
+  int onset_action = 0;
+  double onset_time_s = 0.0;
+  bool persistent = true;
+  double duration_s = 0.0;
+  double intensity = 0.0;
+  bool started = false;
+  double start_s = 0.0;  ///< simulated time the fault began (0 if never started)
+  bool manifested = false;
+
+  bool operator==(const FaultTruth&) const = default;
+};
+
+/// One plan step: the monitor's verdict beside the ground truth.
+struct ActionOutcome {
+  std::string action;  ///< "pick-up(red_box)"
+  std::string status;  ///< monitor: success | failure | inExecution | invalid | not_run
+  std::string truth;   ///< ground truth: success | failure | inExecution | not_run
+  bool ran = false;    ///< false: never started (start_s, end_s and reason absent)
+  double start_s = 0.0;
+  double end_s = 0.0;
+  std::string reason;  ///< the controller's ground-truth reason
+
+  bool operator==(const ActionOutcome&) const = default;
+};
+
+struct Detection {
+  int action_index = 0;
+  std::string action;
+  double time_s = 0.0;
+  std::string reason;  ///< the monitor's check that failed
+
+  bool operator==(const Detection&) const = default;
+};
+
+/// One model's isolation result.
+struct Candidate {
+  std::string model;   ///< "Vision(red_box)", "Gripper(Robot)", ...
+  std::string type;    ///< vision | gripper | localization | external
+  std::string target;  ///< object name, or "robot"
+  double probability = 0.0;
+  std::optional<int> onset_action;  ///< first failure-labelled related action
+
+  bool operator==(const Candidate&) const = default;
+};
+
+/// The isolators every record holds, in report order.
+inline const std::vector<std::string> kIsolatorNames = {"exact", "paper", "flat", "relation_only"};
+
+struct Isolation {
+  double threshold = 0.0;
+  /// Per isolator (exact, paper, flat, relation_only), every model ranked by probability.
+  std::map<std::string, std::vector<Candidate>> isolators;
+
+  bool operator==(const Isolation&) const = default;
+};
+
+struct ObjectPose {
+  std::string name;
+  std::array<double, 3> p_W{};
+  std::array<double, 4> q_WO{1.0, 0.0, 0.0, 0.0};  ///< w, x, y, z
+
+  bool operator==(const ObjectPose&) const = default;
+};
+
+/// The symbols each active model saw during one action (what `calibrate` counts).
+struct ActionFeatures {
+  int action_index = 0;
+  std::vector<double> times_s;
+  /// Model name -> one digit per tick, the model's feature symbol.
+  std::map<std::string, std::string> models;
+
+  bool operator==(const ActionFeatures&) const = default;
+};
+
+/// The campaign worker that ran the episode (depends on the pool, like wall_time_s).
+struct WorkerInfo {
+  long pid = 0;
+  int episode_in_worker = 0;
+  long rss_kb = 0;
+
+  bool operator==(const WorkerInfo&) const = default;
+};
+
+/// Episode statuses: scored ones and the ones only counted.
+inline constexpr const char* kSucceeded = "succeeded";
+inline constexpr const char* kFailed = "failed";
+inline constexpr const char* kInvalid = "invalid";
+inline constexpr const char* kCrashed = "crashed";
+inline constexpr const char* kTimeout = "timeout";
+
+struct EpisodeRecord {
+  int schema = kEpisodeSchema;
+  std::string version;  ///< software version that wrote it
+  std::string scenario;
+  std::string source;
+  int episode = 0;
+  std::uint64_t seed = 0;
+  std::string status;  ///< kSucceeded, kFailed, kInvalid, kCrashed or kTimeout
+  std::string invalid_reason;
+  std::vector<FaultTruth> faults;
+  std::vector<ActionOutcome> actions;
+  std::optional<Detection> detection;
+  std::optional<Isolation> isolation;
+  std::optional<double> onset_to_detection_s;  ///< null without a started fault or a detection
+  std::vector<ObjectPose> objects;
+  std::vector<ActionFeatures> features;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  int ticks = 0;
+  std::optional<WorkerInfo> worker;
+
+  /// Succeeded or failed: the episodes that are scored.
+  bool scored() const { return status == kSucceeded || status == kFailed; }
+
+  bool operator==(const EpisodeRecord&) const = default;
+};
+
+/// The record as JSON, schema kEpisodeSchema.
+nlohmann::json ToJson(const EpisodeRecord& record);
+
+/// Reads a record of schema 1 or 2. Strict: unknown keys, missing keys, wrong types,
+/// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
+/// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused.
+EpisodeRecord FromJson(const nlohmann::json& json, const std::string& where);
+
+/// Parses one JSON line and reads it (FromJson). Throws InputError naming `where`.
+EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where);
+
+/// Reads a JSON Lines file of records (blank lines skipped). Throws InputError naming
+/// path:line, or when the file is missing.
+std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path);
+
+/// Model name of an injected fault: Vision(<target>), Gripper(Robot),
+/// Localization(Robot), ExternalEvent. Throws std::invalid_argument for an unknown type.
+std::string FaultModelName(const std::string& type, const std::string& target);
+
+}  // namespace faultline::record

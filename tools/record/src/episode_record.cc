@@ -1,0 +1,321 @@
+#include "faultline/record/episode_record.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "faultline/common/input_error.h"
+#include "faultline/common/json_reader.h"
+
+namespace faultline::record {
+namespace {
+
+using common::JsonObject;
+using common::JsonPlace;
+using nlohmann::json;
+
+const std::set<std::string> kStatuses = {kSucceeded, kFailed, kInvalid, kCrashed, kTimeout};
+const std::set<std::string> kFaultTypes = {"vision", "gripper", "localization", "external"};
+
+json Nullable(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+json Nullable(const std::optional<int>& v) { return v ? json(*v) : json(nullptr); }
+
+std::string Item(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+
+// A required JSON integer that fits `long`.
+long Long(JsonObject& obj, const std::string& key) {
+  const json& v = obj.Get(key);
+  if (!v.is_number_integer()) obj.Fail(key, "expected an integer, got " + v.dump());
+  return v.get<long>();
+}
+
+std::optional<double> OptionalDouble(JsonObject& obj, const std::string& key) {
+  const json* v = obj.Find(key);
+  if (v == nullptr) return std::nullopt;
+  return common::AsDouble(*v, obj.place(), obj.Path(key));
+}
+
+std::string FaultType(JsonObject& obj, const std::string& key) {
+  const std::string type = obj.String(key);
+  if (kFaultTypes.count(type) == 0) {
+    obj.Fail(key, "unknown type '" + type + "' (vision | gripper | localization | external)");
+  }
+  return type;
+}
+
+FaultTruth ReadFault(JsonObject& f, int schema) {
+  FaultTruth out;
+  out.type = FaultType(f, "type");
+  out.target = f.String("target");
+  out.mode = f.String("mode");
+  out.onset_action = f.Int("onset_action");
+  out.onset_time_s = f.Double("onset_time_s");
+  const json& persistent = f.Get("persistent");
+  if (!persistent.is_boolean()) f.Fail("persistent", "expected true or false, got " + persistent.dump());
+  out.persistent = persistent.get<bool>();
+  out.duration_s = f.Double("duration_s");
+  out.intensity = f.Double("intensity");
+  const json& started = f.Get("started");
+  if (!started.is_boolean()) f.Fail("started", "expected true or false, got " + started.dump());
+  out.started = started.get<bool>();
+  f.Get("start_s");  // required; null only in schema-1 records of episodes that never started
+  out.start_s = OptionalDouble(f, "start_s").value_or(0.0);
+  if (schema >= 2 && f.Find("start_s") == nullptr) f.Fail("start_s", "expected a number, got null");
+  const json& manifested = f.Get("manifested");
+  if (!manifested.is_boolean()) f.Fail("manifested", "expected true or false, got " + manifested.dump());
+  out.manifested = manifested.get<bool>();
+  if (schema == 1) {
+    // Planned-fault details that schema-1 crashed/timeout records carried.
+    for (const char* key : {"as", "direction_deg", "yaw_deg", "offset_m"}) f.Find(key);
+  }
+  f.Finish();
+  return out;
+}
+
+Candidate ReadCandidate(JsonObject& c) {
+  Candidate out;
+  out.model = c.String("model");
+  out.type = FaultType(c, "type");
+  out.target = c.String("target");
+  out.probability = c.Double("probability");
+  if (out.probability < -1e-9 || out.probability > 1.0 + 1e-9) {
+    c.Fail("probability", "not in [0, 1]: " + std::to_string(out.probability));
+  }
+  c.Get("onset_action");
+  if (const json* onset = c.Find("onset_action")) out.onset_action = common::AsInt(*onset, c.place(), c.Path("onset_action"));
+  c.Finish();
+  return out;
+}
+
+Isolation ReadIsolation(JsonObject& iso) {
+  Isolation out;
+  out.threshold = iso.Double("threshold");
+  for (const std::string& name : kIsolatorNames) {
+    const json& list = iso.Array(name);
+    std::vector<Candidate>& candidates = out.isolators[name];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      JsonObject c(list[i], iso.place(), iso.Path(Item(name, i)));
+      candidates.push_back(ReadCandidate(c));
+    }
+  }
+  iso.Finish();
+  return out;
+}
+
+ActionOutcome ReadAction(JsonObject& a) {
+  ActionOutcome out;
+  out.action = a.String("action");
+  out.status = a.String("status");
+  out.truth = a.String("truth");
+  out.ran = a.Has("start_s");
+  if (out.ran) {
+    out.start_s = a.Double("start_s");
+    out.end_s = a.Double("end_s");
+    out.reason = a.String("reason");
+  }
+  a.Finish();
+  return out;
+}
+
+ObjectPose ReadPose(JsonObject& o) {
+  ObjectPose out;
+  out.name = o.String("name");
+  const std::vector<double> p = o.Doubles("p_W", 3);
+  const std::vector<double> q = o.Doubles("q_WO", 4);
+  std::copy(p.begin(), p.end(), out.p_W.begin());
+  std::copy(q.begin(), q.end(), out.q_WO.begin());
+  o.Finish();
+  return out;
+}
+
+ActionFeatures ReadFeatures(JsonObject& f) {
+  ActionFeatures out;
+  out.action_index = f.Int("action_index");
+  out.times_s = f.Doubles("times");
+  const json& models = f.Get("models");
+  if (!models.is_object()) f.Fail("models", "expected an object of model -> symbols, got " + models.dump());
+  for (const auto& [name, symbols] : models.items()) {
+    if (!symbols.is_string()) f.Fail("models." + name, "expected a string of symbol digits");
+    const std::string s = symbols.get<std::string>();
+    if (s.size() != out.times_s.size()) {
+      f.Fail("models." + name, std::to_string(s.size()) + " symbols for " + std::to_string(out.times_s.size()) +
+                                   " ticks");
+    }
+    for (char ch : s) {
+      if (ch < '0' || ch > '9') f.Fail("models." + name, std::string("symbol '") + ch + "' is not a digit");
+    }
+    out.models[name] = s;
+  }
+  f.Finish();
+  return out;
+}
+
+template <typename T, typename Read>
+std::vector<T> ReadList(JsonObject& obj, const std::string& key, Read read) {
+  const json& list = obj.Array(key);
+  std::vector<T> out;
+  out.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    JsonObject item(list[i], obj.place(), obj.Path(Item(key, i)));
+    out.push_back(read(item));
+  }
+  return out;
+}
+
+}  // namespace
+
+json ToJson(const EpisodeRecord& r) {
+  json faults = json::array();
+  for (const FaultTruth& f : r.faults) {
+    faults.push_back({{"type", f.type}, {"target", f.target}, {"mode", f.mode}, {"onset_action", f.onset_action},
+                      {"onset_time_s", f.onset_time_s}, {"persistent", f.persistent}, {"duration_s", f.duration_s},
+                      {"intensity", f.intensity}, {"started", f.started}, {"start_s", f.start_s},
+                      {"manifested", f.manifested}});
+  }
+  json actions = json::array();
+  for (const ActionOutcome& a : r.actions) {
+    json j = {{"action", a.action}, {"status", a.status}, {"truth", a.truth}};
+    if (a.ran) {
+      j["start_s"] = a.start_s;
+      j["end_s"] = a.end_s;
+      j["reason"] = a.reason;
+    }
+    actions.push_back(std::move(j));
+  }
+  json detection = nullptr;
+  if (r.detection) {
+    detection = {{"action_index", r.detection->action_index}, {"action", r.detection->action},
+                 {"time_s", r.detection->time_s}, {"reason", r.detection->reason}};
+  }
+  json isolation = nullptr;
+  if (r.isolation) {
+    isolation = {{"threshold", r.isolation->threshold}};
+    for (const auto& [name, candidates] : r.isolation->isolators) {
+      json list = json::array();
+      for (const Candidate& c : candidates) {
+        list.push_back({{"model", c.model}, {"type", c.type}, {"target", c.target}, {"probability", c.probability},
+                        {"onset_action", Nullable(c.onset_action)}});
+      }
+      isolation[name] = std::move(list);
+    }
+  }
+  json objects = json::array();
+  for (const ObjectPose& o : r.objects) objects.push_back({{"name", o.name}, {"p_W", o.p_W}, {"q_WO", o.q_WO}});
+  json features = json::array();
+  for (const ActionFeatures& f : r.features) {
+    features.push_back({{"action_index", f.action_index}, {"times", f.times_s}, {"models", f.models}});
+  }
+  json j = {{"schema", r.schema},
+            {"version", r.version},
+            {"scenario", r.scenario},
+            {"source", r.source},
+            {"episode", r.episode},
+            {"seed", r.seed},
+            {"status", r.status},
+            {"invalid_reason", r.invalid_reason},
+            {"faults", std::move(faults)},
+            {"actions", std::move(actions)},
+            {"detection", std::move(detection)},
+            {"isolation", std::move(isolation)},
+            {"latency", {{"onset_to_detection_s", Nullable(r.onset_to_detection_s)}}},
+            {"objects", std::move(objects)},
+            {"features", std::move(features)},
+            {"sim_time_s", r.sim_time_s},
+            {"wall_time_s", r.wall_time_s},
+            {"ticks", r.ticks}};
+  if (r.worker) {
+    j["worker"] = {{"pid", r.worker->pid}, {"episode_in_worker", r.worker->episode_in_worker},
+                   {"rss_kb", r.worker->rss_kb}};
+  }
+  return j;
+}
+
+EpisodeRecord FromJson(const json& j, const std::string& where) {
+  JsonObject obj(j, JsonPlace{where, 0});
+  EpisodeRecord r;
+  r.schema = obj.Int("schema", 1);
+  if (r.schema < 1) obj.Fail("schema", "must be >= 1");
+  if (r.schema > kEpisodeSchema) {
+    obj.Fail("schema", "record schema " + std::to_string(r.schema) + " is newer than this faultline reads (" +
+                           std::to_string(kEpisodeSchema) + "); use the faultline version that wrote it");
+  }
+  r.version = obj.String("version");
+  r.scenario = obj.String("scenario");
+  r.source = obj.String("source");
+  r.episode = obj.Int("episode");
+  const json& seed = obj.Get("seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
+    obj.Fail("seed", "expected a non-negative integer, got " + seed.dump());
+  }
+  r.seed = seed.get<std::uint64_t>();
+  r.status = obj.String("status");
+  if (kStatuses.count(r.status) == 0) {
+    obj.Fail("status", "unknown status '" + r.status + "' (succeeded | failed | invalid | crashed | timeout)");
+  }
+  r.invalid_reason = obj.String("invalid_reason");
+  const int schema = r.schema;
+  r.faults = ReadList<FaultTruth>(obj, "faults", [schema](JsonObject& f) { return ReadFault(f, schema); });
+  r.actions = ReadList<ActionOutcome>(obj, "actions", ReadAction);
+  obj.Get("detection");
+  if (obj.Has("detection")) {
+    JsonObject d = obj.Object("detection");
+    r.detection = Detection{d.Int("action_index"), d.String("action"), d.Double("time_s"), d.String("reason")};
+    d.Finish();
+  }
+  obj.Get("isolation");
+  if (obj.Has("isolation")) {
+    JsonObject iso = obj.Object("isolation");
+    r.isolation = ReadIsolation(iso);
+  }
+  if (r.detection && !r.isolation) obj.Fail("isolation", "missing or null although a failure was detected");
+  obj.Get("latency");
+  if (obj.Has("latency")) {
+    JsonObject latency = obj.Object("latency");
+    r.onset_to_detection_s = OptionalDouble(latency, "onset_to_detection_s");
+    if (schema == 1) latency.Find("onset_to_isolation_s");  // schema 1: a copy of the above
+    latency.Finish();
+  }
+  r.objects = ReadList<ObjectPose>(obj, "objects", ReadPose);
+  r.features = ReadList<ActionFeatures>(obj, "features", ReadFeatures);
+  r.sim_time_s = obj.Double("sim_time_s");
+  r.wall_time_s = obj.Double("wall_time_s");
+  r.ticks = obj.Int("ticks");
+  if (obj.Has("worker")) {
+    JsonObject w = obj.Object("worker");
+    r.worker = WorkerInfo{Long(w, "pid"), w.Int("episode_in_worker"), Long(w, "rss_kb")};
+    w.Finish();
+  } else {
+    obj.Find("worker");
+  }
+  obj.Finish();
+  return r;
+}
+
+EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where) {
+  return FromJson(common::ParseJson(line, JsonPlace{where, 0}), where);
+}
+
+std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the episode records");
+  std::vector<EpisodeRecord> out;
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    out.push_back(ParseRecordLine(line, path + ":" + std::to_string(line_no)));
+  }
+  return out;
+}
+
+std::string FaultModelName(const std::string& type, const std::string& target) {
+  if (type == "vision") return "Vision(" + target + ")";
+  if (type == "gripper") return "Gripper(Robot)";
+  if (type == "localization") return "Localization(Robot)";
+  if (type == "external") return "ExternalEvent";
+  throw std::invalid_argument("unknown fault type '" + type + "'");
+}
+
+}  // namespace faultline::record

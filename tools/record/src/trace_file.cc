@@ -1,0 +1,285 @@
+#include "faultline/record/trace_file.h"
+
+#include <fstream>
+#include <variant>
+
+#include "faultline/common/input_error.h"
+#include "faultline/common/json_reader.h"
+
+namespace faultline::record {
+namespace {
+
+using common::JsonObject;
+using common::JsonPlace;
+
+using isolation::kNoObject;
+
+constexpr std::size_t kMaxTraceBytes = std::size_t{256} << 20;
+constexpr int kMaxRepeat = 100000;
+
+class TraceParser {
+ public:
+  explicit TraceParser(std::string path) : path_(std::move(path)) {}
+
+  TraceFile Parse() {
+    std::ifstream in(path_);
+    if (!in) throw InputError(path_ + ": cannot open file");
+    std::string line;
+    int number = 0;
+    std::size_t bytes = 0;
+    while (std::getline(in, line)) {
+      ++number;
+      bytes += line.size() + 1;
+      if (bytes > kMaxTraceBytes) throw InputError(path_ + ": trace larger than 256 MiB");
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const JsonPlace place{path_, number};
+      const nlohmann::json doc = ParseJson(line, place);
+      JsonObject obj(doc, place);
+      ParseEvent(obj);
+    }
+    if (!have_header_) throw InputError(path_ + ": empty trace (no episode line)");
+    return std::move(out_);
+  }
+
+ private:
+  void ParseEvent(JsonObject& obj) {
+    const std::string event = obj.String("event");
+    if (!have_header_ && event != "episode") {
+      obj.Fail("event", "the first line must be the episode header, got '" + event + "'");
+    }
+    if (event == "episode") {
+      if (have_header_) obj.Fail("event", "a second episode header");
+      ParseHeader(obj);
+    } else if (event == "plan") {
+      out_.trace.events.push_back(isolation::PlanStartEvent{});
+    } else if (event == "action_start") {
+      isolation::ActionStartEvent e;
+      e.index = obj.Int("index");
+      e.action = obj.String("action");
+      e.args = obj.Strings("args");
+      e.time_s = obj.Double("time_s");
+      out_.trace.events.push_back(std::move(e));
+    } else if (event == "tick") {
+      ParseTick(obj);
+    } else if (event == "action_end") {
+      isolation::ActionEndEvent e;
+      e.index = obj.Int("index");
+      const std::string status = obj.String("status");
+      if (status == "success") {
+        e.status = isolation::ActionStatus::kSuccess;
+      } else if (status == "failure") {
+        e.status = isolation::ActionStatus::kFailure;
+      } else {
+        obj.Fail("status", "expected success or failure, got '" + status + "'");
+      }
+      e.time_s = obj.Double("time_s");
+      out_.trace.events.push_back(e);
+    } else {
+      obj.Fail("event", "unknown event '" + event +
+                            "' (expected episode, plan, action_start, tick or action_end)");
+    }
+    obj.Finish();
+  }
+
+  void ParseHeader(JsonObject& obj) {
+    have_header_ = true;
+    out_.name = obj.String("name", "");
+    out_.trace.objects = obj.Strings("objects");
+    if (const nlohmann::json* list_ptr = obj.Find("truth")) {
+      const nlohmann::json& list = *list_ptr;
+      if (!list.is_array()) obj.Fail("truth", "expected a list of injected faults");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        JsonObject t(list[i], obj.place(), "truth[" + std::to_string(i) + "]");
+        out_.truth.push_back({t.String("type"), t.String("target", ""), t.String("note", "")});
+        t.Finish();
+      }
+    }
+  }
+
+  int Object(JsonObject& obj, const std::string& key, bool allow_null) {
+    const std::string name = allow_null ? obj.StringOrNull(key) : obj.String(key);
+    if (name.empty() && allow_null) return kNoObject;
+    for (std::size_t i = 0; i < out_.trace.objects.size(); ++i) {
+      if (out_.trace.objects[i] == name) return static_cast<int>(i);
+    }
+    obj.Fail(key, "unknown object '" + name + "' (not in the episode's objects)");
+  }
+
+  Eigen::Vector3d Point(JsonObject& obj, const std::string& key) {
+    const std::vector<double> p = obj.Doubles(key, 3);
+    return {p[0], p[1], p[2]};
+  }
+
+  void ParseTick(JsonObject& obj) {
+    const double time_s = obj.Double("time_s");
+    const int repeat = obj.Int("repeat", 1);
+    const double dt_s = obj.Double("dt_s", 0.1);
+    if (repeat < 1 || repeat > kMaxRepeat) obj.Fail("repeat", "must be in [1, 100000]");
+    if (dt_s <= 0.0) obj.Fail("dt_s", "must be > 0");
+    isolation::TickEvent tick;
+    JsonObject expect = obj.Object("expect");
+    const nlohmann::json& expected = expect.Array("objects");
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      JsonObject e(expected[i], obj.place(), "expect.objects[" + std::to_string(i) + "]");
+      isolation::ExpectedObject x;
+      x.object = Object(e, "name", false);
+      x.p_W = Point(e, "p");
+      x.visible = e.Bool("visible", true);
+      x.onground = e.Bool("onground", true);
+      e.Finish();
+      tick.expectation.objects.push_back(x);
+    }
+    tick.expectation.holding = Object(expect, "holding", true);
+    expect.Finish();
+
+    JsonObject observe = obj.Object("observe");
+    const nlohmann::json& seen = observe.Array("objects");
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      JsonObject o(seen[i], obj.place(), "observe.objects[" + std::to_string(i) + "]");
+      isolation::ObjectPercept x;
+      x.object = Object(o, "name", false);
+      x.p_W = Point(o, "p");
+      x.score = o.Double("score", 1.0);
+      x.clear = o.Bool("clear", true);
+      x.onground = o.Bool("onground", true);
+      o.Finish();
+      tick.observation.objects.push_back(x);
+    }
+    if (const nlohmann::json* segs_ptr = observe.Find("segments")) {
+      const nlohmann::json& segs = *segs_ptr;
+      if (!segs.is_array()) observe.Fail("segments", "expected a list of segments");
+      for (std::size_t i = 0; i < segs.size(); ++i) {
+        JsonObject s(segs[i], obj.place(), "observe.segments[" + std::to_string(i) + "]");
+        isolation::SegmentPercept x;
+        x.p_W = Point(s, "p");
+        if (s.Has("extent")) x.extent_m = Point(s, "extent");
+        x.num_points = s.Int("points", 0);
+        s.Finish();
+        tick.observation.segments.push_back(x);
+      }
+    }
+    tick.observation.handempty = observe.Bool("handempty", true);
+    tick.observation.holding = Object(observe, "holding", true);
+    tick.observation.grip_force_N = observe.Double("grip_force_N", 0.0);
+    observe.Finish();
+    for (int k = 0; k < repeat; ++k) {
+      tick.observation.time_s = time_s + k * dt_s;
+      out_.trace.events.push_back(tick);
+    }
+  }
+
+  std::string path_;
+  TraceFile out_;
+  bool have_header_ = false;
+};
+
+}  // namespace
+
+TraceFile LoadTraceFile(const std::string& path) { return TraceParser(path).Parse(); }
+
+namespace {
+
+nlohmann::json Vec(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+struct EventJson {
+  const std::vector<std::string>& objects;
+
+  nlohmann::json Name(int o) const {
+    return o == kNoObject ? nlohmann::json(nullptr) : nlohmann::json(objects.at(static_cast<std::size_t>(o)));
+  }
+  nlohmann::json operator()(const isolation::PlanStartEvent&) const { return {{"event", "plan"}}; }
+  nlohmann::json operator()(const isolation::ActionStartEvent& e) const {
+    return {{"event", "action_start"}, {"index", e.index}, {"action", e.action}, {"args", e.args},
+            {"time_s", e.time_s}};
+  }
+  nlohmann::json operator()(const isolation::ActionEndEvent& e) const {
+    return {{"event", "action_end"}, {"index", e.index}, {"status", std::string(isolation::ActionStatusKey(e.status))},
+            {"time_s", e.time_s}};
+  }
+  nlohmann::json operator()(const isolation::TickEvent& t) const {
+    nlohmann::json expected = nlohmann::json::array();
+    for (const isolation::ExpectedObject& e : t.expectation.objects) {
+      expected.push_back({{"name", Name(e.object)}, {"p", Vec(e.p_W)}, {"visible", e.visible}, {"onground", e.onground}});
+    }
+    nlohmann::json seen = nlohmann::json::array();
+    for (const isolation::ObjectPercept& o : t.observation.objects) {
+      seen.push_back({{"name", Name(o.object)}, {"p", Vec(o.p_W)}, {"score", o.score}, {"clear", o.clear},
+                      {"onground", o.onground}});
+    }
+    nlohmann::json segments = nlohmann::json::array();
+    for (const isolation::SegmentPercept& s : t.observation.segments) {
+      segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points}});
+    }
+    return {{"event", "tick"},
+            {"time_s", t.observation.time_s},
+            {"expect", {{"objects", expected}, {"holding", Name(t.expectation.holding)}}},
+            {"observe",
+             {{"objects", seen},
+              {"segments", segments},
+              {"handempty", t.observation.handempty},
+              {"holding", Name(t.observation.holding)},
+              {"grip_force_N", t.observation.grip_force_N}}}};
+  }
+};
+
+}  // namespace
+
+std::string TraceHeaderLine(const std::string& name, const std::vector<std::string>& objects) {
+  return nlohmann::json{{"event", "episode"}, {"name", name}, {"objects", objects}}.dump() + "\n";
+}
+
+std::string TraceEventLine(const isolation::TraceEvent& event, const std::vector<std::string>& objects) {
+  return std::visit(EventJson{objects}, event).dump() + "\n";
+}
+
+nlohmann::json ToJson(const isolation::IsolationResult& r) {
+  auto belief = [](const isolation::ModelBelief& b) {
+    nlohmann::json nodes = nlohmann::json::array();
+    for (const auto& n : b.nodes) {
+      nodes.push_back({{"action", n.action_index}, {"p_failure", n.p_failure},
+                       {"label", n.labelled_failure ? "failure" : "success"}});
+    }
+    nlohmann::json j{{"model", b.name},
+                     {"type", std::string(isolation::FailureTypeKey(b.type))},
+                     {"probability", b.probability},
+                     {"isolated", b.isolated},
+                     {"nodes", std::move(nodes)}};
+    if (b.onset_action >= 0) {
+      j["onset_action"] = b.onset_action;
+      j["onset_time_s"] = b.onset_time_s;
+    }
+    return j;
+  };
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const auto& b : r.candidates) candidates.push_back(belief(b));
+  nlohmann::json beliefs = nlohmann::json::array();
+  for (const auto& b : r.beliefs) beliefs.push_back(belief(b));
+  return {{"threshold", r.threshold},
+          {"candidates", std::move(candidates)},
+          {"models", std::move(beliefs)}};
+}
+
+nlohmann::json ToJson(const isolation::ReplayResult& r) {
+  nlohmann::json actions = nlohmann::json::array();
+  for (const auto& a : r.actions) {
+    actions.push_back({{"index", a.index},
+                       {"action", a.action},
+                       {"args", a.args},
+                       {"status", std::string(isolation::ActionStatusKey(a.status))},
+                       {"start_time_s", a.start_time_s},
+                       {"end_time_s", a.end_time_s},
+                       {"ticks", a.num_ticks},
+                       {"related", a.related}});
+  }
+  nlohmann::json j{{"actions", std::move(actions)}, {"failure_detected", r.failure_detected}};
+  if (r.failure_detected) {
+    j["detection"] = {{"action", r.failed_action}, {"time_s", r.detection_time_s}};
+    j["isolation"] = {{"paper", ToJson(r.paper)},
+                      {"exact", ToJson(r.exact)},
+                      {"flat", ToJson(r.flat)},
+                      {"relation_only", ToJson(r.relation_only)}};
+  }
+  return j;
+}
+
+}  // namespace faultline::record

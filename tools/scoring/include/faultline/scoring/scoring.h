@@ -1,0 +1,173 @@
+#pragma once
+/// @file
+/// Scoring of episode records, without files or drawing (used by report.cc, tested
+/// directly). Labels, predictions, confusion matrices, per-label metrics, top-2 and
+/// calibration, as described in report.h.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "faultline/record/episode_record.h"
+
+namespace faultline::scoring::internal {
+
+/// Class labels, in matrix order.
+inline const std::vector<std::string> kClassLabels = {"none",         "vision",   "gripper",
+                                                      "localization", "external", "multiple"};
+inline const std::string kNone = "none";
+inline const std::string kMultiple = "multiple";
+
+/// Probabilities within this of the top one count as tied with it. Posteriors are
+/// normalised doubles (rounding ~1e-15 per model) written with round-trip precision, so
+/// anything below 1e-9 is numerical noise, and nothing a person reads is that small.
+inline constexpr double kTieTolerance = 1e-9;
+
+/// Bins of the expected calibration error and the reliability diagram.
+inline constexpr int kCalibrationBins = 10;
+
+struct Candidate {
+  std::string model;  ///< "Vision(red_box)", ...
+  std::string type;   ///< vision | gripper | localization | external
+  double probability = 0.0;
+};
+
+/// One succeeded or failed episode, reduced to what scoring needs.
+struct ScoredEpisode {
+  std::string origin;  ///< "episodes.jsonl:12" or "record 3", for messages
+  int episode = 0;
+  std::set<std::string> truth_models;                    ///< manifested injected faults as model names
+  std::map<std::string, std::string> truth_model_types;  ///< model -> type
+  bool unmanifested_only = false;                        ///< faults injected, none manifested
+  bool detected = false;
+  double threshold = 0.0;  ///< the record's isolation threshold
+  std::optional<double> onset_to_detection_s;
+  /// Per isolator, candidates by descending probability (ties in record order); empty
+  /// without a detection.
+  std::map<std::string, std::vector<Candidate>> ranked;
+};
+
+/// All records, split.
+struct ParsedRecords {
+  std::vector<ScoredEpisode> scored;
+  std::map<std::string, int> excluded_by_status;  ///< invalid | crashed | timeout -> count
+  int excluded = 0;
+};
+
+/// Reduces `records` (already validated by record::FromJson); origins[i] names record i
+/// (empty: "record <i+1>").
+ParsedRecords ParseRecords(const std::vector<record::EpisodeRecord>& records, const std::vector<std::string>& origins);
+
+using record::FaultModelName;
+
+struct Label {
+  std::string class_label;     ///< one of kClassLabels
+  std::string instance_label;  ///< none | multiple | a model name
+};
+
+/// Truth: none without a manifested fault; else one class / one model, or multiple.
+Label TruthLabel(const ScoredEpisode& episode);
+
+struct Prediction {
+  std::set<std::string> models;  ///< the predicted set (empty: none)
+  Label label;
+  bool from_tie = false;  ///< no candidate passed the threshold and the top was tied
+};
+
+/// The prediction rule of report.h: none without a detection; else the candidates at
+/// or above `threshold`; if none passes, every model tied with the top probability.
+/// One class -> that class, more -> multiple; one model -> it, more -> multiple.
+Prediction Predict(const std::vector<Candidate>& ranked, double threshold, bool detected);
+
+/// Rows truth, columns prediction, over `labels`.
+struct Confusion {
+  std::vector<std::string> labels;
+  std::vector<std::vector<int>> counts;       ///< counts[truth][prediction]
+  int Index(const std::string& label) const;  ///< throws std::out_of_range
+  void Add(const std::string& truth, const std::string& prediction);
+  int Total() const;
+};
+
+struct LabelMetrics {
+  int support = 0;    ///< row sum (truth)
+  int predicted = 0;  ///< column sum
+  double precision = 0.0, recall = 0.0, f1 = 0.0;
+  /// Metrics whose denominator was zero (reported as 0): "precision", "recall", "f1".
+  std::vector<std::string> zero_division;
+};
+
+struct ConfusionMetrics {
+  double accuracy = 0.0;  ///< NaN for an empty matrix
+  std::map<std::string, LabelMetrics> per_label;
+  /// Mean F1 over labels present in truth or prediction (sklearn's default label set);
+  /// NaN if there are none.
+  double macro_f1 = 0.0;
+  std::vector<std::string> macro_labels;
+};
+
+ConfusionMetrics ComputeMetrics(const Confusion& confusion);
+
+/// Top-2 credit of one single-fault episode: 1 if the truth class is among the classes
+/// of the two top-ranked models. Ties across the second place are broken at random, so
+/// the credit is the probability of a hit under a uniform tie break (the record's model
+/// order would otherwise decide). 0 without candidates.
+double TopTwoCredit(const std::vector<Candidate>& ranked, const std::string& truth_class);
+
+struct CalibrationBin {
+  double lower = 0.0, upper = 0.0;
+  int count = 0;
+  double mean_probability = 0.0;    ///< NaN if empty
+  double observed_frequency = 0.0;  ///< NaN if empty
+};
+
+struct Calibration {
+  int pairs = 0;
+  double brier = 0.0;  ///< mean (p - y)^2; NaN without pairs
+  double ece = 0.0;    ///< sum_b n_b / N |mean p_b - mean y_b|; NaN without pairs
+  std::array<CalibrationBin, kCalibrationBins> bins;
+};
+
+/// Pairs (probability, indicator); bin b holds p in [b/10, (b+1)/10), the last bin
+/// includes 1 (probabilities are clamped into [0, 1] for binning only).
+Calibration ComputeCalibration(const std::vector<std::pair<double, int>>& pairs);
+
+struct Quantiles {
+  int count = 0;
+  double mean = 0.0, median = 0.0, p90 = 0.0;  ///< NaN without values
+};
+
+/// Mean, median and 90th percentile (linear interpolation between order statistics at
+/// position q (n - 1), numpy's default).
+Quantiles ComputeQuantiles(std::vector<double> values);
+
+/// Two-sided exact McNemar p-value for paired classifiers: `b` episodes only the first
+/// got right, `c` only the second: min(1, 2 P[Binomial(b + c, 1/2) <= min(b, c)]).
+/// 1 when b + c = 0.
+double McNemarExactP(int b, int c);
+
+/// Everything scored for one isolator.
+struct IsolatorScore {
+  std::string name;
+  Confusion class_confusion, instance_confusion;
+  ConfusionMetrics class_metrics, instance_metrics;
+  int single_fault_episodes = 0;
+  int single_fault_correct_class = 0, single_fault_correct_instance = 0;
+  double top2_credit = 0.0;  ///< sum over single-fault episodes
+  int tied_predictions = 0;
+  Calibration calibration;
+  /// Per scored episode (in order): class prediction correct?
+  std::vector<bool> class_correct;
+};
+
+/// Scores one isolator on all scored episodes. `instance_labels` is the matrix order.
+IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpisode>& episodes,
+                            const std::vector<std::string>& instance_labels);
+
+/// none, every Vision(...) model sorted, Gripper(Robot), Localization(Robot),
+/// ExternalEvent, other models sorted, multiple: every model in any truth or candidate list.
+std::vector<std::string> InstanceLabels(const std::vector<ScoredEpisode>& episodes);
+
+}  // namespace faultline::scoring::internal

@@ -1,0 +1,151 @@
+#include "faultline/scoring/calibration_records.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "faultline/common/input_error.h"
+
+namespace faultline::scoring {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ActiveWindow {
+  isolation::FailureType type;
+  std::string target;  // object name, or "robot"
+  double start_s = 0.0;
+  double end_s = 0.0;  // infinity when persistent
+};
+
+std::vector<ActiveWindow> Windows(const record::EpisodeRecord& record) {
+  std::vector<ActiveWindow> out;
+  for (const record::FaultTruth& f : record.faults) {
+    if (!f.started) continue;
+    const auto type = isolation::ParseFailureType(f.type);
+    if (!type) continue;
+    out.push_back({*type, f.target, f.start_s,
+                   f.persistent ? std::numeric_limits<double>::infinity() : f.start_s + f.duration_s});
+  }
+  return out;
+}
+
+// "Vision(red_box)" -> (kVision, "red_box"); robot-level models -> (type, "robot").
+std::optional<std::pair<isolation::FailureType, std::string>> ParseModelName(const std::string& name) {
+  for (isolation::FailureType t : isolation::kAllFailureTypes) {
+    const std::string label(isolation::FailureTypeLabel(t));
+    if (name.rfind(label, 0) != 0) continue;
+    if (!isolation::IsPerObject(t)) return std::make_pair(t, std::string("robot"));
+    if (name.size() > label.size() + 2 && name[label.size()] == '(' && name.back() == ')') {
+      return std::make_pair(t, name.substr(label.size() + 1, name.size() - label.size() - 2));
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<fs::path> RecordFiles(const std::vector<std::string>& inputs) {
+  std::vector<fs::path> files;
+  for (const std::string& in : inputs) {
+    const fs::path p(in);
+    if (fs::is_directory(p)) {
+      std::vector<fs::path> found;
+      for (const auto& e : fs::directory_iterator(p)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("episodes", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path());
+      }
+      if (found.empty()) throw InputError(in + ": no episodes*.jsonl in this folder");
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::is_regular_file(p)) {
+      files.push_back(p);
+    } else {
+      throw InputError(in + ": no such file or folder");
+    }
+  }
+  return files;
+}
+
+}  // namespace
+
+void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
+                  isolation::CalibrationCounts* counts) {
+  const std::vector<ActiveWindow> windows = Windows(record);
+  struct Chain {
+    isolation::FailureType type;
+    std::vector<int> node_latents;
+  };
+  std::map<std::string, Chain> chains;  // per model instance, its related actions in order
+  for (const record::ActionFeatures& action : record.features) {
+    const std::vector<double>& times = action.times_s;
+    for (const auto& [name, symbols] : action.models) {
+      const auto parsed = ParseModelName(name);
+      if (!parsed) throw InputError(fmt::format("{}: unknown model '{}' in features", where, name));
+      const auto [type, target] = *parsed;
+      auto active_at = [&](double t) {
+        for (const ActiveWindow& w : windows) {
+          const bool matches = w.type == type && (!isolation::IsPerObject(type) || w.target == target);
+          if (matches && t >= w.start_s && t < w.end_s) return true;
+        }
+        return false;
+      };
+      bool node_failed = false;
+      bool started_here = false;
+      bool seen_success = false;
+      for (std::size_t i = 0; i < symbols.size(); ++i) {
+        const int y = symbols[i] - '0';
+        if (y < 0 || y >= isolation::NumSymbols(type)) {
+          throw InputError(fmt::format("{}: model '{}' has symbol '{}' outside its alphabet", where, name, symbols[i]));
+        }
+        const bool f = active_at(times[i]);
+        counts->AddTick(type, f ? 1 : 0, y, /*new_run=*/i == 0 || symbols[i] != symbols[i - 1]);
+        if (!f) seen_success = true;
+        if (f && !node_failed && seen_success) started_here = true;
+        node_failed = node_failed || f;
+      }
+      if (started_here) {
+        // Hazard of a fault starting within the action: success ticks, then the onset tick.
+        for (std::size_t i = 0; i < symbols.size(); ++i) {
+          const bool f = active_at(times[i]);
+          counts->AddOnsetTick(type, f);
+          if (f) break;
+        }
+      }
+      Chain& chain = chains.try_emplace(name, Chain{type, {}}).first->second;
+      chain.node_latents.push_back(node_failed ? 1 : 0);
+    }
+  }
+  for (const auto& [name, chain] : chains) {
+    counts->AddFirstNode(chain.type, chain.node_latents.front());
+    for (std::size_t n = 1; n < chain.node_latents.size(); ++n) {
+      counts->AddNodeTransition(chain.type, chain.node_latents[n - 1], chain.node_latents[n]);
+    }
+  }
+}
+
+CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
+                                    double pseudocount) {
+  isolation::CalibrationCounts counts;
+  CalibrationRun run;
+  for (const fs::path& file : RecordFiles(inputs)) {
+    const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(file.string());
+    for (const record::EpisodeRecord& r : records) {
+      if (!r.scored()) continue;
+      CountEpisode(r, fmt::format("{}: episode {}", file.string(), r.episode), &counts);
+      ++run.episodes;
+    }
+  }
+  if (run.episodes == 0) throw InputError("no usable episode records in the inputs");
+  run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true);
+  run.header = fmt::format(
+      "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; the no-evidence symbols\n"
+      "unobserved, idle and no_reference tied across latents). Samples per estimate:\n",
+      run.episodes, pseudocount);
+  for (const isolation::EstimateSupport& e : run.result.support) run.header += fmt::format("  {}: {:g}\n", e.field, e.samples);
+  return run;
+}
+
+}  // namespace faultline::scoring

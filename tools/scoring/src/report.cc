@@ -1,0 +1,458 @@
+#include "faultline/scoring/report.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "faultline/common/files.h"
+#include "faultline/common/input_error.h"
+#include "faultline/scoring/plots.h"
+#include "faultline/scoring/scoring.h"
+
+namespace faultline::scoring {
+namespace {
+
+namespace fs = std::filesystem;
+using internal::IsolatorScore;
+using internal::ScoredEpisode;
+
+constexpr const char* kEpisodesFile = "episodes.jsonl";
+
+void WriteFileAtomically(const fs::path& path, std::string_view bytes) {
+  common::WriteFileAtomic(path.string(), std::string(bytes));
+}
+
+void WriteBytes(const fs::path& path, const std::vector<unsigned char>& bytes, ReportSummary* summary) {
+  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  summary->files.push_back(path.string());
+}
+
+void WriteText(const fs::path& path, const std::string& text, ReportSummary* summary) {
+  WriteFileAtomically(path, text);
+  summary->files.push_back(path.string());
+}
+
+std::string CsvField(const std::string& field) {
+  if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
+  std::string quoted = "\"";
+  for (char c : field) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string ConfusionCsv(const internal::Confusion& confusion) {
+  std::string csv = "truth\\prediction";
+  for (const std::string& label : confusion.labels) csv.append(",").append(CsvField(label));
+  csv += "\n";
+  for (std::size_t i = 0; i < confusion.labels.size(); ++i) {
+    csv += CsvField(confusion.labels[i]);
+    for (int count : confusion.counts[i]) csv.append(",").append(std::to_string(count));
+    csv += "\n";
+  }
+  return csv;
+}
+
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+double Ratio(double numerator, int denominator) {
+  return denominator > 0 ? numerator / denominator : std::numeric_limits<double>::quiet_NaN();
+}
+
+// "0.750 (3/4)", or "n/a" for an empty denominator.
+std::string Rate(int numerator, int denominator) {
+  if (denominator == 0) return "n/a";
+  return fmt::format("{:.3f} ({}/{})", static_cast<double>(numerator) / denominator, numerator, denominator);
+}
+
+std::string Fixed(double v, int digits = 3) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
+
+nlohmann::json MetricsJson(const internal::ConfusionMetrics& m, const internal::Confusion& c) {
+  nlohmann::json per_label = nlohmann::json::object();
+  for (const std::string& label : c.labels) {
+    const internal::LabelMetrics& l = m.per_label.at(label);
+    per_label[label] = {
+        {"support", l.support}, {"predicted", l.predicted},        {"precision", l.precision}, {"recall", l.recall},
+        {"f1", l.f1},           {"zero_division", l.zero_division}};
+  }
+  return {{"labels", c.labels},
+          {"counts", c.counts},
+          {"accuracy", Num(m.accuracy)},
+          {"macro_f1", Num(m.macro_f1)},
+          {"macro_f1_labels", m.macro_labels},
+          {"per_label", per_label}};
+}
+
+// Episode-level facts shared by the isolators (one monitor detects for all of them).
+struct EpisodeCounts {
+  int with_fault = 0, detected_with_fault = 0;
+  int fault_free = 0, detected_fault_free = 0;
+  int unmanifested = 0, detected_unmanifested = 0;
+  int single_fault = 0;
+  std::map<std::string, int> truth_classes;
+  internal::Quantiles time_to_detection;
+};
+
+EpisodeCounts CountEpisodes(const std::vector<ScoredEpisode>& episodes) {
+  EpisodeCounts c;
+  for (const std::string& label : internal::kClassLabels) c.truth_classes[label] = 0;
+  std::vector<double> times;
+  for (const ScoredEpisode& e : episodes) {
+    ++c.truth_classes[internal::TruthLabel(e).class_label];
+    if (e.truth_models.empty()) {
+      ++c.fault_free;
+      if (e.detected) ++c.detected_fault_free;
+    } else {
+      ++c.with_fault;
+      if (e.detected) ++c.detected_with_fault;
+      if (e.detected && e.onset_to_detection_s) times.push_back(*e.onset_to_detection_s);
+    }
+    if (e.truth_models.size() == 1) ++c.single_fault;
+    if (e.unmanifested_only) {
+      ++c.unmanifested;
+      if (e.detected) ++c.detected_unmanifested;
+    }
+  }
+  c.time_to_detection = internal::ComputeQuantiles(times);
+  return c;
+}
+
+nlohmann::json IsolatorJson(const IsolatorScore& s, const EpisodeCounts& counts) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const internal::CalibrationBin& b : s.calibration.bins) {
+    bins.push_back({{"lower", b.lower},
+                    {"upper", b.upper},
+                    {"count", b.count},
+                    {"mean_probability", Num(b.mean_probability)},
+                    {"observed_frequency", Num(b.observed_frequency)}});
+  }
+  const internal::Quantiles& t = counts.time_to_detection;
+  return {
+      {"class", MetricsJson(s.class_metrics, s.class_confusion)},
+      {"instance", MetricsJson(s.instance_metrics, s.instance_confusion)},
+      {"accuracy", Num(s.class_metrics.accuracy)},
+      {"macro_f1", Num(s.class_metrics.macro_f1)},
+      {"single_fault",
+       {{"episodes", s.single_fault_episodes},
+        {"class_accuracy", Num(Ratio(s.single_fault_correct_class, s.single_fault_episodes))},
+        {"instance_accuracy", Num(Ratio(s.single_fault_correct_instance, s.single_fault_episodes))}}},
+      {"detection_rate", Num(Ratio(counts.detected_with_fault, counts.with_fault))},
+      {"false_alarm_rate", Num(Ratio(counts.detected_fault_free, counts.fault_free))},
+      {"time_to_detection_s",
+       {{"count", t.count}, {"mean", Num(t.mean)}, {"median", Num(t.median)}, {"p90", Num(t.p90)}}},
+      {"top2_accuracy",
+       {{"episodes", s.single_fault_episodes}, {"value", Num(Ratio(s.top2_credit, s.single_fault_episodes))}}},
+      {"tied_predictions", s.tied_predictions},
+      {"calibration",
+       {{"pairs", s.calibration.pairs},
+        {"brier", Num(s.calibration.brier)},
+        {"ece", Num(s.calibration.ece)},
+        {"bins", bins}}},
+  };
+}
+
+// The ranking key: accuracy on single manifested faults (all scored episodes if there
+// are none), macro-F1 breaking ties; undefined values rank last.
+std::pair<double, double> RankKey(const IsolatorScore& s) {
+  const double accuracy = s.single_fault_episodes > 0
+                              ? static_cast<double>(s.single_fault_correct_class) / s.single_fault_episodes
+                              : s.class_metrics.accuracy;
+  const auto defined = [](double v) { return std::isfinite(v) ? v : -1.0; };
+  return {defined(accuracy), defined(s.class_metrics.macro_f1)};
+}
+
+std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
+                          const EpisodeCounts& counts, std::string* best_name) {
+  std::vector<const IsolatorScore*> order;
+  for (const IsolatorScore& s : scores) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const IsolatorScore* a, const IsolatorScore* b) { return RankKey(*a) > RankKey(*b); });
+  const IsolatorScore& best = *order[0];
+  const IsolatorScore& second = *order[1];
+  *best_name = best.name;
+  if (episodes.empty()) {
+    best_name->clear();
+    return "No episode was scored, so no isolator can be ranked.\n";
+  }
+  const bool single = counts.single_fault > 0;
+  const std::string what = single ? "class accuracy on single manifested faults" : "class accuracy";
+  const auto correct = [&](const IsolatorScore& s) {
+    return single ? s.single_fault_correct_class
+                  : static_cast<int>(std::count(s.class_correct.begin(), s.class_correct.end(), true));
+  };
+  const int n = single ? counts.single_fault : static_cast<int>(episodes.size());
+  // Discordant episodes: right for one, wrong for the other (McNemar's b and c).
+  int only_best = 0, only_second = 0;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (single && episodes[i].truth_models.size() != 1) continue;
+    if (best.class_correct[i] && !second.class_correct[i]) ++only_best;
+    if (!best.class_correct[i] && second.class_correct[i]) ++only_second;
+  }
+  const double margin = 100.0 * (correct(best) - correct(second)) / std::max(n, 1);
+  std::string text;
+  if (RankKey(best) == RankKey(second)) {
+    text = fmt::format("**No single best isolator**: {} and {} tie on {} ({}) and macro-F1.", best.name, second.name,
+                       what, Rate(correct(best), n));
+  } else {
+    text = fmt::format("**Best: `{}`** by {}: {} against {} for the runner-up `{}`, {:+.1f} percentage points",
+                       best.name, what, Rate(correct(best), n), Rate(correct(second), n), second.name, margin);
+    if (margin == 0.0) text += " (ahead on macro-F1 only)";
+    text += ".";
+  }
+  text += fmt::format(" On the same {} episodes, `{}` is right where `{}` is wrong {} times, the reverse {} times", n,
+                      best.name, second.name, only_best, only_second);
+  text += fmt::format(" (exact McNemar test: p = {:.3g}; below 0.05 the gap is unlikely to be chance).\n",
+                      internal::McNemarExactP(only_best, only_second));
+  return text;
+}
+
+// Resident size of each campaign worker over the episodes it ran, from the records'
+// optional `worker` field {pid, episode_in_worker, rss_kb} (absent in `faultline run`
+// records): after its first episode, after its 100th (if it ran that many) and after its
+// last. A leak shows as growth from the 100th to the last.
+struct WorkerMemory {
+  long pid = 0;
+  int episodes = 0;  // the highest episode_in_worker seen
+  long first_kb = -1, hundredth_kb = -1, last_kb = -1;
+  int first_index = 0;
+};
+
+std::vector<WorkerMemory> WorkerMemories(const std::vector<record::EpisodeRecord>& records) {
+  std::map<long, WorkerMemory> by_pid;
+  for (const record::EpisodeRecord& r : records) {
+    if (!r.worker || r.worker->rss_kb < 0) continue;
+    WorkerMemory& w = by_pid[r.worker->pid];
+    w.pid = r.worker->pid;
+    const int k = r.worker->episode_in_worker;
+    const long rss = r.worker->rss_kb;
+    if (w.first_kb < 0 || k < w.first_index) w.first_index = k, w.first_kb = rss;
+    if (k == 100) w.hundredth_kb = rss;
+    if (k >= w.episodes) w.episodes = k, w.last_kb = rss;
+  }
+  std::vector<WorkerMemory> out;
+  for (const auto& [pid, w] : by_pid) out.push_back(w);
+  return out;
+}
+
+nlohmann::json WorkerMemoryJson(const std::vector<WorkerMemory>& workers) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const WorkerMemory& w : workers) {
+    out.push_back({{"pid", w.pid},
+                   {"episodes", w.episodes},
+                   {"rss_kb_first", w.first_kb},
+                   {"rss_kb_at_100", w.hundredth_kb < 0 ? nlohmann::json(nullptr) : nlohmann::json(w.hundredth_kb)},
+                   {"rss_kb_last", w.last_kb}});
+  }
+  return out;
+}
+
+std::string WorkerMemoryMarkdown(const std::vector<WorkerMemory>& workers) {
+  if (workers.empty()) return "";
+  std::string md = "## Memory\n\nResident size of each worker process (the records' `worker.rss_kb`):\n\n";
+  md += "| worker pid | episodes | after its 1st | after its 100th | after its last | last vs 100th |\n";
+  md += "|---|---|---|---|---|---|\n";
+  auto mb = [](long kb) { return static_cast<double>(kb) / 1024.0; };
+  for (const WorkerMemory& w : workers) {
+    const bool has_100 = w.hundredth_kb > 0;
+    md += fmt::format("| {} | {} | {:.1f} MB | {} | {:.1f} MB | {} |\n", w.pid, w.episodes, mb(w.first_kb),
+                      has_100 ? fmt::format("{:.1f} MB", mb(w.hundredth_kb)) : std::string("-"), mb(w.last_kb),
+                      has_100 ? fmt::format("{:+.1f}%", 100.0 * (mb(w.last_kb) / mb(w.hundredth_kb) - 1.0))
+                              : std::string("-"));
+  }
+  return md + "\n";
+}
+
+std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
+                           const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
+                           const std::vector<std::pair<std::string, int>>& scenarios, std::string* best_name) {
+  std::string md;
+  std::error_code ignored;
+  fs::path title = fs::weakly_canonical(fs::absolute(dir), ignored);
+  if (title.filename().empty()) title = title.parent_path();  // "DIR/"
+  md += fmt::format("# Failure isolation report: {}\n\n", title.filename().string());
+  md += fmt::format("{} episode records: **{} scored**, {} excluded", records, parsed.scored.size(), parsed.excluded);
+  if (parsed.excluded > 0) {
+    std::vector<std::string> parts;
+    for (const auto& [status, n] : parsed.excluded_by_status) parts.push_back(fmt::format("{} {}", n, status));
+    md += fmt::format(" ({}; not scored)", fmt::join(parts, ", "));
+  }
+  md += ".";
+  if (!scenarios.empty()) {
+    std::vector<std::string> parts;
+    for (const auto& [name, n] : scenarios) parts.push_back(fmt::format("{} ({})", name, n));
+    md += fmt::format(" Scenarios: {}.", fmt::join(parts, ", "));
+  }
+  md += "\n\nTruth class of the scored episodes (the manifested injected faults):\n\n";
+  md += "| none | vision | gripper | localization | external | multiple |\n|---|---|---|---|---|---|\n|";
+  for (const std::string& label : internal::kClassLabels) md += fmt::format(" {} |", counts.truth_classes.at(label));
+  md += "\n\n";
+  md += fmt::format(
+      "Episodes whose injected faults never manifested: {}; they count as `none`, and {} of them raised a "
+      "detection (a false alarm). Detection rate (shared by all isolators: one monitor detects): {}. False-alarm "
+      "rate on the {} episodes without a manifested fault: {}. Time from fault onset to isolation over {} "
+      "detected faults: mean {} s, median {} s, p90 {} s.\n\n",
+      counts.unmanifested, counts.detected_unmanifested, Rate(counts.detected_with_fault, counts.with_fault),
+      counts.fault_free, Rate(counts.detected_fault_free, counts.fault_free), counts.time_to_detection.count,
+      Fixed(counts.time_to_detection.mean, 2), Fixed(counts.time_to_detection.median, 2),
+      Fixed(counts.time_to_detection.p90, 2));
+
+  md += "## Isolators\n\n";
+  md += fmt::format(
+      "| isolator | accuracy, single manifested fault (n={}) | macro-F1 (class) | false alarms (shared) | top-2 | "
+      "Brier | ECE | "
+      "tied -> multiple |\n|---|---|---|---|---|---|---|---|\n",
+      counts.single_fault);
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} |\n", s.name,
+                      Rate(s.single_fault_correct_class, s.single_fault_episodes), Fixed(s.class_metrics.macro_f1),
+                      Rate(counts.detected_fault_free, counts.fault_free),
+                      Fixed(Ratio(s.top2_credit, s.single_fault_episodes)), Fixed(s.calibration.brier),
+                      Fixed(s.calibration.ece), s.tied_predictions);
+  }
+  md += fmt::format("\n{}\n", BestParagraph(scores, parsed.scored, counts, best_name));
+  md +=
+      "How predictions are scored: no detection is `none`; otherwise the candidates with probability at or above "
+      "the record's threshold, or, if none passes, every model tied with the top probability. Candidates of more "
+      "than one class are `multiple`. A top probability tied between classes therefore scores `multiple`, "
+      "whatever order the record lists them in: the isolator could not discriminate. This is how the relation "
+      "table's uniform output over the related models is scored honestly; the last column counts such episodes. "
+      "Top-2 breaks ties at the second place at random (expected credit). Brier and ECE (10 equal-width bins) "
+      "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes. "
+      "All numbers, per-class precision/recall/F1 and the instance level are in `metrics.json`.\n\n";
+
+  md += "## Confusion matrices (fault class; rows truth, colour = row-normalised rate)\n\n";
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("![{0} class confusion](confusion_{0}_class.png)\n", s.name);
+  }
+  md += "\nInstance level (per model): ";
+  std::vector<std::string> links;
+  for (const IsolatorScore& s : scores) {
+    links.push_back(fmt::format("[{0}](confusion_{0}_instance.png) ([csv](confusion_{0}_instance.csv))", s.name));
+  }
+  md += fmt::format("{}", fmt::join(links, ", ")) + ". Reliability diagrams: ";
+  links.clear();
+  for (const IsolatorScore& s : scores) links.push_back(fmt::format("[{0}](reliability_{0}.png)", s.name));
+  md += fmt::format("{}", fmt::join(links, ", ")) + ".\n";
+  return md;
+}
+
+}  // namespace
+
+ReportSummary WriteReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
+                          const std::vector<std::string>& origins) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
+  if (records.empty()) throw InputError(dir + ": no episode records to score");
+  const internal::ParsedRecords parsed = internal::ParseRecords(records, origins);
+  const EpisodeCounts counts = CountEpisodes(parsed.scored);
+  const std::vector<std::string> instance_labels = internal::InstanceLabels(parsed.scored);
+
+  ReportSummary summary;
+  summary.records = static_cast<int>(records.size());
+  summary.scored = static_cast<int>(parsed.scored.size());
+  summary.excluded = parsed.excluded;
+  summary.excluded_by_status = parsed.excluded_by_status;
+  summary.unmanifested = counts.unmanifested;
+  summary.fault_free = counts.fault_free;
+
+  std::vector<IsolatorScore> scores;
+  for (const std::string& name : kReportIsolators) {
+    scores.push_back(internal::ScoreIsolator(name, parsed.scored, instance_labels));
+  }
+  std::map<std::string, int> scenario_counts;
+  for (const record::EpisodeRecord& r : records) ++scenario_counts[r.scenario];
+  std::vector<std::pair<std::string, int>> scenarios(scenario_counts.begin(), scenario_counts.end());
+  std::stable_sort(scenarios.begin(), scenarios.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (scenarios.size() > 8) scenarios.resize(8);
+
+  const fs::path out(dir);
+  nlohmann::json metrics;
+  metrics["schema"] = 1;
+  nlohmann::json excluded = {{"total", parsed.excluded}};
+  for (const auto& [status, n] : parsed.excluded_by_status) excluded[status] = n;
+  metrics["episodes"] = {{"records", summary.records},
+                         {"scored", summary.scored},
+                         {"excluded", excluded},
+                         {"unmanifested", {{"count", counts.unmanifested}, {"detected", counts.detected_unmanifested}}},
+                         {"fault_free", counts.fault_free},
+                         {"with_manifested_fault", counts.with_fault},
+                         {"single_fault", counts.single_fault},
+                         {"truth_classes", counts.truth_classes}};
+  metrics["tie_tolerance"] = internal::kTieTolerance;
+  for (const IsolatorScore& s : scores) {
+    metrics["isolators"][s.name] = IsolatorJson(s, counts);
+    IsolatorSummary& head = summary.isolators[s.name];
+    head.accuracy = s.class_metrics.accuracy;
+    head.single_fault_accuracy = Ratio(s.single_fault_correct_class, s.single_fault_episodes);
+    head.macro_f1 = s.class_metrics.macro_f1;
+    head.detection_rate = Ratio(counts.detected_with_fault, counts.with_fault);
+    head.false_alarm_rate = Ratio(counts.detected_fault_free, counts.fault_free);
+    head.top2_accuracy = Ratio(s.top2_credit, s.single_fault_episodes);
+    head.brier = s.calibration.brier;
+    head.ece = s.calibration.ece;
+    for (const char* level : {"class", "instance"}) {
+      const internal::Confusion& c = std::string(level) == "class" ? s.class_confusion : s.instance_confusion;
+      const std::string stem = fmt::format("confusion_{}_{}", s.name, level);
+      WriteText(out / (stem + ".csv"), ConfusionCsv(c), &summary);
+      WriteBytes(out / (stem + ".png"),
+                 internal::ConfusionHeatmapPng(
+                     c, fmt::format("{}: {} confusion, {} episodes (rows truth)", s.name, level, c.Total())),
+                 &summary);
+    }
+    WriteBytes(out / fmt::format("reliability_{}.png", s.name),
+               internal::ReliabilityPng(s.calibration, fmt::format("{}: reliability of the posteriors", s.name)),
+               &summary);
+  }
+  const std::vector<WorkerMemory> workers = WorkerMemories(records);
+  metrics["workers"] = WorkerMemoryJson(workers);
+  const std::string markdown =
+      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, &summary.best_isolator) +
+      WorkerMemoryMarkdown(workers);
+  metrics["best_isolator"] =
+      summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
+  WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);
+  WriteText(out / "report.md", markdown, &summary);
+  return summary;
+}
+
+ReportSummary ReportDirectory(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
+  const std::string path = (fs::path(dir) / kEpisodesFile).string();
+  if (!fs::exists(path)) throw InputError(dir + ": no " + kEpisodesFile + " (is this a campaign directory?)");
+  const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(path);
+  if (records.empty()) throw InputError(path + ": no episode records");
+  std::vector<std::string> origins;
+  for (const record::EpisodeRecord& r : records) origins.push_back(path + ": episode " + std::to_string(r.episode));
+  return WriteReport(dir, records, origins);
+}
+
+void PrintReportSummary(const ReportSummary& s, std::ostream& out) {
+  out << fmt::format("report: {} records, {} scored, {} excluded (crashed, timeout, invalid), {} fault-free, {} with "
+                     "unmanifested faults only\n",
+                     s.records, s.scored, s.excluded, s.fault_free, s.unmanifested);
+  auto percent = [](double rate) { return std::isfinite(rate) ? fmt::format("{:.1f}%", 100.0 * rate) : "n/a"; };
+  for (const std::string& name : kReportIsolators) {
+    const IsolatorSummary& i = s.isolators.at(name);
+    out << fmt::format("  {:<14} single-fault accuracy {:>6}  macro-F1 {}  top-2 {:>6}  Brier {}  ECE {}\n", name,
+                       percent(i.single_fault_accuracy), Fixed(i.macro_f1), percent(i.top2_accuracy), Fixed(i.brier),
+                       Fixed(i.ece));
+  }
+  if (!s.isolators.empty()) {
+    const IsolatorSummary& any = s.isolators.begin()->second;  // one monitor: the same for every isolator
+    out << fmt::format("  detection rate {}, false alarms on {} of fault-free episodes; best: {}\n",
+                       percent(any.detection_rate), percent(any.false_alarm_rate),
+                       s.best_isolator.empty() ? "-" : s.best_isolator);
+  }
+  out << "report: " << (s.files.empty() ? std::string("(nothing written)") : s.files.back()) << "\n";
+}
+
+}  // namespace faultline::scoring

@@ -1,0 +1,333 @@
+#include "faultline/scoring/scoring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+
+namespace faultline::scoring::internal {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Candidates of one isolator, by descending probability: the schema ranks them already;
+// sorting (stable: ties keep record order) makes the scoring independent of that promise.
+std::vector<Candidate> Ranked(const std::vector<record::Candidate>& list) {
+  std::vector<Candidate> ranked;
+  for (const record::Candidate& c : list) ranked.push_back({c.model, c.type, c.probability});
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.probability > b.probability; });
+  return ranked;
+}
+
+ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string& origin) {
+  ScoredEpisode e;
+  e.origin = origin;
+  e.episode = record.episode;
+  for (const record::FaultTruth& f : record.faults) {
+    if (!f.manifested) continue;
+    const std::string model = FaultModelName(f.type, f.target);
+    e.truth_models.insert(model);
+    e.truth_model_types[model] = f.type;
+  }
+  e.unmanifested_only = !record.faults.empty() && e.truth_models.empty();
+  e.detected = record.detection.has_value();
+  if (e.detected) {
+    e.threshold = record.isolation->threshold;
+    for (const std::string& name : record::kIsolatorNames) e.ranked[name] = Ranked(record.isolation->isolators.at(name));
+  }
+  e.onset_to_detection_s = record.onset_to_detection_s;
+  return e;
+}
+
+double Choose(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double c = 1.0;
+  for (int i = 0; i < k; ++i) c = c * (n - i) / (i + 1);
+  return c;
+}
+
+std::string ClassOf(const std::set<std::string>& types) {
+  if (types.empty()) return kNone;
+  return types.size() == 1 ? *types.begin() : kMultiple;
+}
+
+std::string InstanceOf(const std::set<std::string>& models) {
+  if (models.empty()) return kNone;
+  return models.size() == 1 ? *models.begin() : kMultiple;
+}
+
+}  // namespace
+
+ParsedRecords ParseRecords(const std::vector<record::EpisodeRecord>& records, const std::vector<std::string>& origins) {
+  ParsedRecords out;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const record::EpisodeRecord& r = records[i];
+    if (!r.scored()) {
+      ++out.excluded;
+      ++out.excluded_by_status[r.status];
+      continue;
+    }
+    out.scored.push_back(
+        ParseScored(r, i < origins.size() && !origins[i].empty() ? origins[i] : "record " + std::to_string(i + 1)));
+  }
+  return out;
+}
+
+Label TruthLabel(const ScoredEpisode& episode) {
+  std::set<std::string> types;
+  for (const auto& [model, type] : episode.truth_model_types) types.insert(type);
+  return {ClassOf(types), InstanceOf(episode.truth_models)};
+}
+
+Prediction Predict(const std::vector<Candidate>& ranked, double threshold, bool detected) {
+  Prediction p;
+  if (!detected || ranked.empty()) {
+    p.label = {kNone, kNone};
+    return p;
+  }
+  std::set<std::string> types;
+  for (const Candidate& c : ranked) {
+    if (c.probability >= threshold) {
+      p.models.insert(c.model);
+      types.insert(c.type);
+    }
+  }
+  if (p.models.empty()) {
+    double top = ranked.front().probability;
+    for (const Candidate& c : ranked) top = std::max(top, c.probability);
+    for (const Candidate& c : ranked) {
+      if (c.probability >= top - kTieTolerance) {
+        p.models.insert(c.model);
+        types.insert(c.type);
+      }
+    }
+    p.from_tie = p.models.size() > 1;
+  }
+  p.label = {ClassOf(types), InstanceOf(p.models)};
+  return p;
+}
+
+int Confusion::Index(const std::string& label) const {
+  const auto it = std::find(labels.begin(), labels.end(), label);
+  if (it == labels.end()) throw std::out_of_range("confusion matrix has no label '" + label + "'");
+  return static_cast<int>(it - labels.begin());
+}
+
+void Confusion::Add(const std::string& truth, const std::string& prediction) {
+  if (counts.size() != labels.size()) {
+    counts.assign(labels.size(), std::vector<int>(labels.size(), 0));
+  }
+  ++counts[Index(truth)][Index(prediction)];
+}
+
+int Confusion::Total() const {
+  int total = 0;
+  for (const auto& row : counts) {
+    for (int c : row) total += c;
+  }
+  return total;
+}
+
+ConfusionMetrics ComputeMetrics(const Confusion& confusion) {
+  ConfusionMetrics m;
+  const std::size_t n = confusion.labels.size();
+  std::vector<std::vector<int>> counts = confusion.counts;
+  if (counts.size() != n) counts.assign(n, std::vector<int>(n, 0));
+  int total = 0, correct = 0;
+  double f1_sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    LabelMetrics l;
+    const int tp = counts[i][i];
+    for (std::size_t j = 0; j < n; ++j) {
+      l.support += counts[i][j];
+      l.predicted += counts[j][i];
+      total += counts[i][j];
+    }
+    correct += tp;
+    const int fp = l.predicted - tp, fn = l.support - tp;
+    if (l.predicted > 0) {
+      l.precision = static_cast<double>(tp) / l.predicted;
+    } else {
+      l.zero_division.push_back("precision");
+    }
+    if (l.support > 0) {
+      l.recall = static_cast<double>(tp) / l.support;
+    } else {
+      l.zero_division.push_back("recall");
+    }
+    // 2PR/(P+R) = 2tp/(2tp+fp+fn) wherever both are defined.
+    if (2 * tp + fp + fn > 0) {
+      l.f1 = 2.0 * tp / (2 * tp + fp + fn);
+    } else {
+      l.zero_division.push_back("f1");
+    }
+    if (l.support > 0 || l.predicted > 0) {
+      m.macro_labels.push_back(confusion.labels[i]);
+      f1_sum += l.f1;
+    }
+    m.per_label[confusion.labels[i]] = l;
+  }
+  m.accuracy = total > 0 ? static_cast<double>(correct) / total : kNaN;
+  m.macro_f1 = m.macro_labels.empty() ? kNaN : f1_sum / static_cast<double>(m.macro_labels.size());
+  return m;
+}
+
+double TopTwoCredit(const std::vector<Candidate>& ranked, const std::string& truth_class) {
+  if (ranked.empty()) return 0.0;
+  std::vector<Candidate> sorted = ranked;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.probability > b.probability; });
+  int slots = 2;
+  std::size_t i = 0;
+  while (i < sorted.size() && slots > 0) {
+    // The group of models tied with sorted[i].
+    std::size_t j = i;
+    int hits = 0;
+    while (j < sorted.size() && sorted[j].probability >= sorted[i].probability - kTieTolerance) {
+      if (sorted[j].type == truth_class) ++hits;
+      ++j;
+    }
+    const int group = static_cast<int>(j - i);
+    if (group <= slots) {
+      if (hits > 0) return 1.0;
+      slots -= group;
+    } else {
+      // `slots` of `group` chosen uniformly: P(no hit) = C(group - hits, slots) / C(group, slots).
+      return 1.0 - Choose(group - hits, slots) / Choose(group, slots);
+    }
+    i = j;
+  }
+  return 0.0;
+}
+
+double McNemarExactP(int b, int c) {
+  const int n = b + c, k_max = std::min(b, c);
+  if (n == 0) return 1.0;
+  // Sum of C(n, k) / 2^n in log space: n can be thousands of episodes.
+  double tail = 0.0;
+  for (int k = 0; k <= k_max; ++k) {
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) - n * std::log(2.0));
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
+Calibration ComputeCalibration(const std::vector<std::pair<double, int>>& pairs) {
+  Calibration c;
+  std::array<double, kCalibrationBins> sum_p{}, sum_y{};
+  double squared = 0.0;
+  for (int b = 0; b < kCalibrationBins; ++b) {
+    c.bins[b].lower = static_cast<double>(b) / kCalibrationBins;
+    c.bins[b].upper = static_cast<double>(b + 1) / kCalibrationBins;
+  }
+  for (const auto& [p, y] : pairs) {
+    squared += (p - y) * (p - y);
+    const double clamped = std::clamp(p, 0.0, 1.0);
+    const int b = std::min(kCalibrationBins - 1, static_cast<int>(std::floor(clamped * kCalibrationBins)));
+    ++c.bins[b].count;
+    sum_p[b] += p;
+    sum_y[b] += y;
+  }
+  c.pairs = static_cast<int>(pairs.size());
+  if (c.pairs == 0) {
+    c.brier = c.ece = kNaN;
+  } else {
+    c.brier = squared / c.pairs;
+    c.ece = 0.0;
+  }
+  for (int b = 0; b < kCalibrationBins; ++b) {
+    CalibrationBin& bin = c.bins[b];
+    if (bin.count == 0) {
+      bin.mean_probability = bin.observed_frequency = kNaN;
+      continue;
+    }
+    bin.mean_probability = sum_p[b] / bin.count;
+    bin.observed_frequency = sum_y[b] / bin.count;
+    c.ece += static_cast<double>(bin.count) / c.pairs * std::abs(bin.mean_probability - bin.observed_frequency);
+  }
+  return c;
+}
+
+Quantiles ComputeQuantiles(std::vector<double> values) {
+  Quantiles q;
+  q.count = static_cast<int>(values.size());
+  if (values.empty()) {
+    q.mean = q.median = q.p90 = kNaN;
+    return q;
+  }
+  std::sort(values.begin(), values.end());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  q.mean = sum / static_cast<double>(values.size());
+  const auto at = [&values](double fraction) {
+    const double pos = fraction * static_cast<double>(values.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  };
+  q.median = at(0.5);
+  q.p90 = at(0.9);
+  return q;
+}
+
+IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpisode>& episodes,
+                            const std::vector<std::string>& instance_labels) {
+  IsolatorScore s;
+  s.name = name;
+  s.class_confusion.labels = kClassLabels;
+  s.class_confusion.counts.assign(kClassLabels.size(), std::vector<int>(kClassLabels.size(), 0));
+  s.instance_confusion.labels = instance_labels;
+  s.instance_confusion.counts.assign(instance_labels.size(), std::vector<int>(instance_labels.size(), 0));
+  std::vector<std::pair<double, int>> pairs;
+  static const std::vector<Candidate> kNoCandidates;
+  for (const ScoredEpisode& e : episodes) {
+    const auto it = e.ranked.find(name);
+    const std::vector<Candidate>& ranked = it == e.ranked.end() ? kNoCandidates : it->second;
+    const Label truth = TruthLabel(e);
+    const Prediction prediction = Predict(ranked, e.threshold, e.detected);
+    s.class_confusion.Add(truth.class_label, prediction.label.class_label);
+    s.instance_confusion.Add(truth.instance_label, prediction.label.instance_label);
+    s.class_correct.push_back(truth.class_label == prediction.label.class_label);
+    if (prediction.from_tie) ++s.tied_predictions;
+    if (e.truth_models.size() == 1) {
+      ++s.single_fault_episodes;
+      if (truth.class_label == prediction.label.class_label) ++s.single_fault_correct_class;
+      if (truth.instance_label == prediction.label.instance_label) ++s.single_fault_correct_instance;
+      s.top2_credit += e.detected ? TopTwoCredit(ranked, truth.class_label) : 0.0;
+    }
+    if (e.detected) {
+      for (const Candidate& c : ranked) pairs.emplace_back(c.probability, e.truth_models.count(c.model) ? 1 : 0);
+    }
+  }
+  s.class_metrics = ComputeMetrics(s.class_confusion);
+  s.instance_metrics = ComputeMetrics(s.instance_confusion);
+  s.calibration = ComputeCalibration(pairs);
+  return s;
+}
+
+std::vector<std::string> InstanceLabels(const std::vector<ScoredEpisode>& episodes) {
+  std::set<std::string> vision, other;
+  const std::vector<std::string> robot_models = {"Gripper(Robot)", "Localization(Robot)", "ExternalEvent"};
+  const auto add = [&](const std::string& model) {
+    if (model.rfind("Vision(", 0) == 0) {
+      vision.insert(model);
+    } else if (std::find(robot_models.begin(), robot_models.end(), model) == robot_models.end()) {
+      other.insert(model);
+    }
+  };
+  for (const ScoredEpisode& e : episodes) {
+    for (const std::string& m : e.truth_models) add(m);
+    for (const auto& [isolator, ranked] : e.ranked) {
+      for (const Candidate& c : ranked) add(c.model);
+    }
+  }
+  std::vector<std::string> labels = {kNone};
+  labels.insert(labels.end(), vision.begin(), vision.end());
+  labels.insert(labels.end(), robot_models.begin(), robot_models.end());
+  labels.insert(labels.end(), other.begin(), other.end());
+  labels.push_back(kMultiple);
+  return labels;
+}
+
+}  // namespace faultline::scoring::internal

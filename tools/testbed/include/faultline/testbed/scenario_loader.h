@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// Reads a scenario file (DESIGN.md section 6) into sim::Scenario, strictly:
+/// unknown keys, wrong types and impossible values (negative mass, overlapping
+/// objects, an object below the floor, unknown actions, objects or locations in the
+/// plan) are faultline::yaml::YamlError naming the file, line and key.
+///
+/// Format (lengths in m, masses in kg, angles in rad unless the key says _deg):
+///   name: transport-basic                # required
+///   seed: 7                              # default 0; `faultline run --seed` overrides
+///   robot: {urdf: ../robots/urdf/faultline_mm.urdf, pose: [x, y, yaw]}
+///                                        # urdf relative to the scenario file
+///   camera: {width, height, fov_deg, rate_hz, near_m, far_m}     # optional
+///   objects:                             # required, at least one
+///     - {name, shape: box|cylinder, size: [sx, sy, sz] | [diameter, height],
+///        mass, color: [r, g, b], friction, pose: [x, y, z, yaw]}
+///   table: {center: [x, y], yaw, size: [sx, sy, height], color, friction}  # optional
+///   locations: {dest: [x, y, yaw]}       # robot base poses for move-to-loc
+///   plan: [move-to-obj(o), pick-up(o), move-to-loc(l), put-down(o),
+///          "stack(o, b)", "unstack(o, b)"]   # quote multi-argument actions in [..]
+///   jitter: {position_m, yaw_deg}        # optional per-episode pose jitter
+///   gripper: {grip_force_N, close_speed_mps, open_force_N, pressure_noise_N}
+///   physics: {dt_s, solver_iterations, gravity_mps2, ground_friction, max_speed_mps}
+///   time_limits: {move_s, manipulate_s}
+///   faults:                              # optional; injected ground truth (sim/faults.h)
+///     - {type: vision|gripper|localization|external,
+///        mode: ...,          # vision: degrade (default), misidentify, flicker;
+///                            # gripper: weak (default), no_close, drop;
+///                            # localization: bias (default), jump, drift;
+///                            # external: move (default), remove, knock
+///        target: o,          # object name; vision and external only
+///        as: o2,             # misidentify only: the object whose colour o takes
+///        onset: {action: i, time_s: t},   # required; plan index, s after its start
+///        persistent: true,   # false: intermittent, ends after duration_s [s]
+///        intensity: x,       # vision, gripper weak: [0, 1]; localization: [0, 10]
+///                            # m (bias, jump) or m/s (drift)
+///        direction_deg: a,   # localization: offset direction in W
+///        yaw_deg: y,         # jump: yaw error, [-180, 180]
+///        offset: [x, y]}     # external: displacement [m] (knock: its direction)
+///   A key the fault's mode ignores (intensity of a knock, duration_s of a
+///   persistent fault) is an error, as are unknown objects and modes.
+
+#include <string>
+
+#include "faultline/sim/world_config.h"
+
+namespace faultline::testbed {
+
+/// Loads and validates `path`. Throws faultline::yaml::YamlError.
+sim::Scenario LoadScenario(const std::string& path);
+
+/// Same for YAML text; relative URDF paths resolve against `base_dir`.
+sim::Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
+                                     const std::string& base_dir);
+
+}  // namespace faultline::testbed

@@ -1,0 +1,464 @@
+#include "faultline/testbed/episode_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "faultline/common/files.h"
+#include "faultline/isolation/isolator.h"
+#include "faultline/perception/perception.h"
+#include "faultline/robots/robot_model.h"
+#include "faultline/sim/camera.h"
+#include "faultline/sim/depth_noise.h"
+#include "faultline/sim/episode.h"
+#include "faultline/sim/faults.h"
+#include "faultline/record/trace_file.h"
+#include "faultline/sim/random.h"
+#include "faultline/testbed/monitor.h"
+#include "faultline/testbed/senses.h"
+#include "faultline/version.h"
+
+namespace faultline::testbed {
+namespace {
+
+using isolation::kNoObject;
+
+// Finger encoder speed below which a closing gripper has come to rest [m/s]: a
+// twentieth of the 5 cm/s closing speed.
+constexpr double kFingerAtRest_mps = 0.0025;
+
+Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
+  return X;
+}
+
+// Templates rendered from the object models at startup, as a robot's object database
+// would be built: each object alone on nothing, 0.9 m in front of the base, seen from the
+// robot's own camera mount X_RC.
+std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, const sim::Camera& camera,
+                                                  const Eigen::Isometry3d& X_RC) {
+  std::vector<perception::ObjectModel> models;
+  for (const sim::ObjectSpec& spec : scenario.world.objects) {
+    sim::RenderScene alone;
+    alone.primitives.push_back(sim::ObjectPrimitive(
+        spec, Eigen::Isometry3d(Eigen::Translation3d(0.9, 0.0, spec.size_m.z() / 2.0)), static_cast<int>(models.size())));
+    perception::ObjectModel m;
+    m.name = spec.name;
+    m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
+    m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
+    m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera.Render(alone, X_RC), Eigen::Isometry3d::Identity()));
+    models.push_back(std::move(m));
+  }
+  return models;
+}
+
+bool IsRobotPrimitive(const sim::RenderPrimitive& p) {
+  return p.object < 0 && p.name != "ground" && p.name != "table";
+}
+
+// Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
+// links, inflated by `padding_m`, are rendered alone; pixels where a link is the nearest
+// surface lose their depth return, so the arm and mast never become segments.
+void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera, double padding_m,
+                       sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
+  robot_only->primitives.clear();
+  for (const sim::RenderPrimitive& p : scene.primitives) {
+    if (!IsRobotPrimitive(p)) continue;
+    sim::RenderPrimitive q = p;
+    switch (q.shape) {
+      case sim::PrimitiveShape::kBox: q.size_m.array() += 2.0 * padding_m; break;
+      case sim::PrimitiveShape::kCylinder:
+      case sim::PrimitiveShape::kSphere: q.size_m.array() += padding_m; break;
+      case sim::PrimitiveShape::kMesh:
+      case sim::PrimitiveShape::kPlane: break;
+    }
+    robot_only->primitives.push_back(std::move(q));
+  }
+  // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
+  camera.RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
+  robot_frame->width = frame->width;
+  robot_frame->height = frame->height;
+  robot_frame->intrinsics = frame->intrinsics;
+  robot_frame->X_WC = frame->X_WC;
+  for (std::size_t i = 0; i < frame->depth_m.size(); ++i) {
+    const float robot = robot_frame->depth_m[i];
+    // The padded robot hull is the nearest surface along this ray, or nearly so.
+    if (robot > 0.0f && (frame->depth_m[i] == 0.0f || robot <= frame->depth_m[i] + 2.0f * static_cast<float>(padding_m))) {
+      frame->depth_m[i] = 0.0f;
+    }
+  }
+}
+
+nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Scenario& scenario) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const isolation::ObjectPercept& o : obs.objects) {
+    objects.push_back({{"object", scenario.world.objects.at(static_cast<std::size_t>(o.object)).name},
+                       {"p_W", {o.p_W.x(), o.p_W.y(), o.p_W.z()}},
+                       {"score", o.score},
+                       {"clear", o.clear},
+                       {"onground", o.onground}});
+  }
+  nlohmann::json segments = nlohmann::json::array();
+  for (const isolation::SegmentPercept& s : obs.segments) {
+    segments.push_back({{"p_W", {s.p_W.x(), s.p_W.y(), s.p_W.z()}},
+                        {"extent_m", {s.extent_m.x(), s.extent_m.y(), s.extent_m.z()}},
+                        {"num_points", s.num_points}});
+  }
+  return {{"time_s", obs.time_s},
+          {"objects", objects},
+          {"segments", segments},
+          {"handempty", obs.handempty},
+          {"holding", obs.holding == kNoObject
+                          ? nlohmann::json(nullptr)
+                          : nlohmann::json(scenario.world.objects.at(static_cast<std::size_t>(obs.holding)).name)},
+          {"grip_force_N", obs.grip_force_N}};
+}
+
+std::string TargetName(const sim::Scenario& scenario, int object) {
+  return object < 0 ? std::string("robot") : scenario.world.objects.at(static_cast<std::size_t>(object)).name;
+}
+
+
+std::vector<record::Candidate> Candidates(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
+                                          const sim::Scenario& scenario) {
+  // Every model appears: those never related to an action carry probability 0.
+  std::vector<bool> listed(static_cast<std::size_t>(model.num_instances()), false);
+  std::vector<record::Candidate> out;
+  auto add = [&](int instance, double probability, int onset_action) {
+    const isolation::ModelInstance& m = model.instances().at(static_cast<std::size_t>(instance));
+    out.push_back({m.name, std::string(isolation::FailureTypeKey(m.type)), TargetName(scenario, m.object), probability,
+                   onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
+    listed[static_cast<std::size_t>(instance)] = true;
+  };
+  for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability, b.onset_action);
+  for (int i = 0; i < model.num_instances(); ++i) {
+    if (!listed[static_cast<std::size_t>(i)]) add(i, 0.0, -1);
+  }
+  return out;
+}
+
+std::vector<record::FaultTruth> Faults(const std::vector<sim::FaultRecord>& records, const sim::Scenario& scenario) {
+  std::vector<record::FaultTruth> out;
+  for (const sim::FaultRecord& r : records) {
+    const sim::FaultSpec& f = r.spec;
+    out.push_back({sim::FaultTypeName(f.type), TargetName(scenario, f.target), f.mode, f.onset.action, f.onset.time_s,
+                   f.persistent, f.duration_s, f.intensity, r.started, r.start_s, r.manifested});
+  }
+  return out;
+}
+
+record::ObjectPose Pose(const std::string& name, const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = X.translation();
+  const Eigen::Quaterniond q(X.linear());
+  return {name, {p.x(), p.y(), p.z()}, {q.w(), q.x(), q.y(), q.z()}};
+}
+
+std::vector<std::string> ObjectNames(const sim::Scenario& scenario) {
+  std::vector<std::string> names;
+  for (const sim::ObjectSpec& o : scenario.world.objects) names.push_back(o.name);
+  return names;
+}
+
+}  // namespace
+
+struct EpisodeRunner::Impl {
+  isolation::IsolatorParams params;
+  std::map<std::string, std::unique_ptr<robots::RobotModel>> robots;
+  std::unique_ptr<sim::Camera> camera;
+  sim::CameraParams camera_params;  // what `camera` was built from
+  struct PerScenario {
+    std::unique_ptr<perception::Perception> perception;
+    std::unique_ptr<isolation::IsolatorModel> model;
+  };
+  std::map<std::string, PerScenario> scenarios;
+  // Buffers reused frame after frame.
+  sim::RenderScene scene, robot_only;
+  sim::CameraFrame frame, robot_frame;
+
+  const robots::RobotModel& Robot(const std::string& urdf) {
+    auto& slot = robots[urdf];
+    if (!slot) slot = std::make_unique<robots::RobotModel>(robots::LoadRobotModel(urdf));
+    return *slot;
+  }
+
+  // The camera is rebuilt whenever any of its parameters differ (resolution, field of
+  // view, clip planes, rate): a camera from another scenario must never be reused.
+  sim::Camera& CameraFor(const sim::CameraParams& p) {
+    if (!camera || !(p == camera_params)) {
+      camera = std::make_unique<sim::Camera>(p);
+      camera_params = p;
+    }
+    return *camera;
+  }
+};
+
+namespace {
+
+// One episode: the loop of Algorithm 1 over a fresh sim::Episode, with the caches of the
+// runner. Run() once.
+class EpisodeLoop {
+ public:
+  EpisodeLoop(EpisodeRunner::Impl* runner, const sim::Scenario& scenario, std::uint64_t seed, int episode_index,
+              const EpisodeOptions& options)
+      : im_(*runner),
+        scenario_(scenario),
+        seed_(seed),
+        episode_index_(episode_index),
+        options_(options),
+        camera_(im_.CameraFor(scenario.world.camera)),
+        episode_(scenario, im_.Robot(scenario.world.robot.urdf_path), seed),
+        world_(episode_.world()),
+        object_names_(ObjectNames(scenario)),
+        X_RC_(PlanarPose(world_.true_base_pose()).inverse() * world_.X_WC()),
+        per_(PerScenario()),
+        state_(*per_.model),
+        monitor_(scenario, MonitorParams{}),
+        symbols_(static_cast<std::size_t>(per_.model->num_instances())) {
+    episode_.ContinueAfterFailure();
+    steps_per_tick_ = std::max(1, static_cast<int>(std::lround(1.0 / (scenario.world.camera.rate_hz * world_.dt_s()))));
+    if (!options.frames_dir.empty()) {
+      frames_dir_ = options.frames_dir;
+      std::filesystem::create_directories(*frames_dir_);
+    }
+  }
+
+  record::EpisodeRecord Run();
+
+ private:
+  const EpisodeRunner::Impl::PerScenario& PerScenario();
+  isolation::Observation Sense();
+  void WriteFrames(const perception::RgbdFrame& rgbd, const perception::PerceptionDebug& debug,
+                   const isolation::Observation& obs) const;
+  void Trace(const isolation::TraceEvent& event) {
+    if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
+  }
+  void BeginAction(int k);
+  void CloseFeatures(int k);
+  // Judges action k at its end from `obs`; on a failure, isolates. True when it succeeded.
+  bool EndAction(int k, const isolation::Observation& obs);
+  record::EpisodeRecord MakeRecord(double wall_time_s) const;
+
+  EpisodeRunner::Impl& im_;
+  const sim::Scenario& scenario_;
+  const std::uint64_t seed_;
+  const int episode_index_;
+  const EpisodeOptions& options_;
+  sim::Camera& camera_;
+  sim::Episode episode_;
+  sim::World& world_;
+  const std::vector<std::string> object_names_;
+  const Eigen::Isometry3d X_RC_;
+  const EpisodeRunner::Impl::PerScenario& per_;
+  isolation::IsolatorState state_;
+  Monitor monitor_;
+  int steps_per_tick_ = 1;
+  std::optional<std::filesystem::path> frames_dir_;
+
+  int tick_ = 0;
+  std::string trace_;  // JSONL, written at the end when asked for
+  std::vector<std::string> verdicts_;
+  std::optional<record::Detection> detection_;
+  std::optional<record::Isolation> isolation_;
+  // Per action, the symbol each active model saw at each tick (for `calibrate`).
+  std::vector<record::ActionFeatures> features_;
+  std::vector<std::string> symbols_;
+  std::vector<double> tick_times_;
+};
+
+const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
+  EpisodeRunner::Impl::PerScenario& per = im_.scenarios[scenario_.source + "#" + scenario_.name];
+  if (!per.perception) {
+    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, camera_, X_RC_));
+    per.model = std::make_unique<isolation::IsolatorModel>(im_.params, object_names_);
+  }
+  return per;
+}
+
+// One perception tick: render (with vision faults), self-filter, depth noise, perceive
+// through the believed base pose, with the pressure pads.
+isolation::Observation EpisodeLoop::Sense() {
+  world_.FillRenderScene(&im_.scene);
+  episode_.faults().PerturbScene(world_, &im_.scene);
+  camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
+  RemoveRobotPixels(im_.scene, camera_, 0.01, &im_.robot_only, &im_.robot_frame, &im_.frame);
+  const std::uint64_t tick_seed =
+      sim::SplitMix64(sim::SplitMix64(seed_) ^ (0x7469636bULL + static_cast<std::uint64_t>(tick_)));
+  sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im_.frame);
+  perception::PadForces pads;
+  pads.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
+  pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
+  pads.grasp_object = monitor_.grasp_object();
+  const Eigen::Isometry3d X_WR_believed = PlanarPose(world_.base_pose());
+  perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, PlanarPose(world_.true_base_pose()), world_.time_s());
+  perception::PerceptionDebug debug;
+  isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
+                                                        frames_dir_ ? &debug : nullptr);
+  if (frames_dir_) WriteFrames(rgbd, debug, obs);
+  ++tick_;
+  return obs;
+}
+
+void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perception::PerceptionDebug& debug,
+                              const isolation::Observation& obs) const {
+  const std::string stem = (*frames_dir_ / fmt::format("tick_{:05d}", tick_)).string();
+  perception::SaveRgbPng(stem + "_rgb.png", rgbd);
+  perception::SaveDepthPngMm(stem + "_depth.png", rgbd);
+  perception::SavePcd(stem + "_cloud.pcd", debug);
+  nlohmann::json j = ObservationJson(obs, scenario_);
+  j["tick"] = tick_;
+  j["action_index"] = episode_.current_action();
+  common::WriteFileAtomic(stem + "_predicates.json", j.dump(2) + "\n");
+}
+
+void EpisodeLoop::BeginAction(int k) {
+  const sim::ActionCall& call = scenario_.plan[static_cast<std::size_t>(k)];
+  std::vector<int> args = call.objects;
+  if (call.type == sim::ActionType::kMoveToLoc) args = {kNoObject};
+  isolation::BeginAction(*per_.model, k, sim::ActionName(call.type), args, world_.time_s(), &state_);
+  isolation::ActionStartEvent start{k, sim::ActionName(call.type), {}, world_.time_s()};
+  if (call.type == sim::ActionType::kMoveToLoc) start.args.push_back(call.location);
+  for (int o : call.objects) start.args.push_back(object_names_.at(static_cast<std::size_t>(o)));
+  Trace(start);
+  monitor_.BeginAction(k);
+}
+
+void EpisodeLoop::CloseFeatures(int k) {
+  record::ActionFeatures f;
+  f.action_index = k;
+  f.times_s = tick_times_;
+  for (int i : state_.active()) {
+    f.models[per_.model->instances()[static_cast<std::size_t>(i)].name] = symbols_[static_cast<std::size_t>(i)];
+  }
+  features_.push_back(std::move(f));
+  for (std::string& x : symbols_) x.clear();
+  tick_times_.clear();
+}
+
+bool EpisodeLoop::EndAction(int k, const isolation::Observation& obs) {
+  const isolation::IsolatorModel& model = *per_.model;
+  const Verdict verdict = monitor_.Judge(obs, world_.base_pose());
+  isolation::EndAction(model, world_.time_s(), &state_);
+  Trace(isolation::ActionEndEvent{
+      k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure, world_.time_s()});
+  verdicts_.push_back(verdict.success ? "success" : "failure");
+  if (verdict.success) return true;
+  detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
+                                 world_.time_s(), verdict.reason};
+  isolation_ = record::Isolation{model.params().threshold, {}};
+  auto& by = isolation_->isolators;
+  by["exact"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kExact), scenario_);
+  by["paper"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kPaper), scenario_);
+  by["flat"] = Candidates(model, isolation::IsolateFlat(model, state_), scenario_);
+  by["relation_only"] = Candidates(model, isolation::IsolateRelationOnly(model, state_), scenario_);
+  return false;
+}
+
+record::EpisodeRecord EpisodeLoop::Run() {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const isolation::IsolatorModel& model = *per_.model;
+  isolation::BeginPlan(model, &state_);
+  // The executor's world model starts from the task's object poses, re-anchored by a
+  // first look (the robot has not moved yet).
+  monitor_.Anchor(Sense(), X_RC_, camera_.intrinsics(), scenario_.world.camera);
+  if (!options_.trace_path.empty()) {
+    trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
+  }
+  if (!scenario_.plan.empty()) BeginAction(0);
+
+  int steps = 0;
+  while (!episode_.done()) {
+    const int k = episode_.current_action();
+    const sim::ActionStatus status = episode_.Step();
+    ++steps;
+    if (!world_.health().valid) break;
+    const bool ended = status != sim::ActionStatus::kInExecution;
+    if (!ended && steps % steps_per_tick_ != 0) continue;
+    const isolation::Observation obs = Sense();
+    const bool fingers_at_rest = std::abs(world_.finger_qd_mps(sim::Finger::kLeft)) < kFingerAtRest_mps &&
+                                 std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
+    const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
+                                                          world_.gripper_closing() && fingers_at_rest);
+    isolation::Update(model, obs, expect, &state_);
+    if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+    tick_times_.push_back(obs.time_s);
+    for (int i : state_.active()) {
+      symbols_[static_cast<std::size_t>(i)] +=
+          static_cast<char>('0' + state_.instances()[static_cast<std::size_t>(i)].last_symbol);
+    }
+    if (!ended) continue;
+    CloseFeatures(k);
+    // The controller has finished its motions: the monitor judges from the predicates.
+    if (!EndAction(k, obs)) break;
+    monitor_.Commit(obs);
+    if (k + 1 < static_cast<int>(scenario_.plan.size())) BeginAction(k + 1);
+  }
+  if (!options_.trace_path.empty()) common::WriteFileAtomic(options_.trace_path, trace_);
+  return MakeRecord(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+}
+
+record::EpisodeRecord EpisodeLoop::MakeRecord(double wall_time_s) const {
+  const sim::EpisodeResult& truth = episode_.result();
+  const bool invalid = !world_.health().valid;
+  record::EpisodeRecord r;
+  r.version = kVersion;
+  r.scenario = scenario_.name;
+  r.source = scenario_.source;
+  r.episode = episode_index_;
+  r.seed = seed_;
+  r.status = invalid ? record::kInvalid : (detection_ ? record::kFailed : record::kSucceeded);
+  r.invalid_reason = invalid ? world_.health().reason : std::string();
+  r.faults = Faults(episode_.faults().records(), scenario_);
+  for (std::size_t i = 0; i < scenario_.plan.size(); ++i) {
+    record::ActionOutcome a;
+    a.action = sim::ActionText(scenario_, scenario_.plan[i]);
+    if (i < truth.actions.size()) {
+      const sim::ActionRecord& t = truth.actions[i];
+      a.status = i < verdicts_.size() ? verdicts_[i] : std::string(invalid ? "invalid" : "inExecution");
+      a.truth = t.status == sim::ActionStatus::kInExecution ? "inExecution" : sim::StatusName(t.status);
+      a.ran = true;
+      a.start_s = t.start_s;
+      a.end_s = t.end_s;
+      a.reason = t.reason;
+    } else {
+      a.status = "not_run";
+      a.truth = "not_run";
+    }
+    r.actions.push_back(std::move(a));
+  }
+  r.detection = detection_;
+  r.isolation = isolation_;
+  // Latency from the earliest started fault.
+  std::optional<double> onset;
+  for (const sim::FaultRecord& f : episode_.faults().records()) {
+    if (f.started) onset = std::min(onset.value_or(f.start_s), f.start_s);
+  }
+  if (onset && detection_) r.onset_to_detection_s = detection_->time_s - *onset;
+  for (int i = 0; i < world_.num_objects(); ++i) r.objects.push_back(Pose(world_.object_spec(i).name, world_.X_WO(i)));
+  r.features = features_;
+  r.sim_time_s = world_.time_s();
+  r.ticks = tick_;
+  r.wall_time_s = wall_time_s;
+  return r;
+}
+
+}  // namespace
+
+EpisodeRunner::EpisodeRunner(isolation::IsolatorParams params) : impl_(std::make_unique<Impl>()) {
+  impl_->params = std::move(params);
+}
+EpisodeRunner::~EpisodeRunner() = default;
+
+record::EpisodeRecord EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t seed, int episode_index,
+                                         const EpisodeOptions& options) {
+  return EpisodeLoop(impl_.get(), scenario, seed, episode_index, options).Run();
+}
+
+}  // namespace faultline::testbed

@@ -1,0 +1,197 @@
+#include "faultline/testbed/monitor.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace faultline::testbed {
+namespace {
+
+using isolation::kNoObject;
+
+Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
+  return X;
+}
+
+}  // namespace
+
+Monitor::Monitor(const sim::Scenario& scenario, const MonitorParams& params)
+    : scenario_(scenario), params_(params) {
+  for (int i = 0; i < static_cast<int>(scenario.world.objects.size()); ++i) {
+    const sim::ObjectSpec& spec = scenario.world.objects[static_cast<std::size_t>(i)];
+    isolation::ExpectedObject e;
+    e.object = i;
+    e.p_W = spec.p_WO;
+    // An object whose task pose is above its support's top rests on another object.
+    e.onground = true;
+    map_.push_back(e);
+  }
+  // Stacked in the task: centre higher than its own half height above the floor or table.
+  for (isolation::ExpectedObject& e : map_) {
+    const sim::ObjectSpec& spec = scenario.world.objects[static_cast<std::size_t>(e.object)];
+    const double support = scenario.world.table ? scenario.world.table->size_m.z() : 0.0;
+    e.onground = spec.p_WO.z() <= spec.size_m.z() / 2.0 + 0.01 ||
+                 std::abs(spec.p_WO.z() - (support + spec.size_m.z() / 2.0)) <= 0.01;
+  }
+}
+
+const isolation::ObjectPercept* Monitor::Find(const isolation::Observation& obs, int object) const {
+  for (const isolation::ObjectPercept& p : obs.objects) {
+    if (p.object == object) return &p;
+  }
+  return nullptr;
+}
+
+void Monitor::Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
+                     const sim::CameraIntrinsics& intrinsics,
+                     const sim::CameraParams& camera) {
+  X_RC_ = X_RC;
+  intrinsics_ = intrinsics;
+  width_ = camera.width;
+  height_ = camera.height;
+  for (isolation::ExpectedObject& e : map_) {
+    const isolation::ObjectPercept* d = Find(first_look, e.object);
+    if (d != nullptr && (d->p_W - e.p_W).head<2>().norm() <= params_.anchor_gate_m) e.p_W = d->p_W;
+  }
+}
+
+void Monitor::BeginAction(int action_index) {
+  action_ = action_index;
+  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  if (call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) grasp_ = call.objects.at(0);
+}
+
+isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
+                                       bool close_commanded, bool grasp_closed) const {
+  isolation::Expectation out;
+  out.holding = holding_;
+  int manipulated = kNoObject;
+  if (action_ >= 0) {
+    const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+    switch (call.type) {
+      case sim::ActionType::kPickUp:
+      case sim::ActionType::kUnstack:
+        // Expected where it lies until the fingers close on it, in the hand after.
+        out.holding = grasp_closed ? call.objects.at(0) : kNoObject;
+        break;
+      case sim::ActionType::kPutDown:
+      case sim::ActionType::kStack:
+        manipulated = call.objects.at(0);
+        out.holding = close_commanded ? manipulated : kNoObject;
+        break;
+      case sim::ActionType::kMoveToObj:
+      case sim::ActionType::kMoveToLoc: break;
+    }
+  }
+  const Eigen::Isometry3d X_CW = (PlanarPose(base_believed) * X_RC_).inverse();
+  out.objects = map_;
+  for (isolation::ExpectedObject& e : out.objects) {
+    if (e.object == manipulated) {
+      e.visible = false;
+      continue;
+    }
+    const Eigen::Vector3d p_C = X_CW * e.p_W;
+    if (p_C.z() < params_.min_depth_m) {
+      e.visible = false;
+      continue;
+    }
+    const double u = intrinsics_.fx * p_C.x() / p_C.z() + intrinsics_.cx;
+    const double v = intrinsics_.fy * p_C.y() / p_C.z() + intrinsics_.cy;
+    const double m = params_.visible_margin_px;
+    e.visible = u >= m && u <= width_ - 1 - m && v >= m && v <= height_ - 1 - m;
+    if (e.visible && robot_depth.width == width_ && robot_depth.height == height_) {
+      const auto i = static_cast<std::size_t>(std::lround(v)) * static_cast<std::size_t>(width_) +
+                     static_cast<std::size_t>(std::lround(u));
+      const float arm = robot_depth.depth_m[i];
+      if (arm > 0.0f && arm < p_C.z()) e.visible = false;  // the robot's own links are in front
+    }
+  }
+  return out;
+}
+
+Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base) const {
+  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  const int o = call.objects.empty() ? kNoObject : call.objects[0];
+  const std::string name = o == kNoObject ? "" : scenario_.world.objects[static_cast<std::size_t>(o)].name;
+  auto fail = [](std::string why) { return Verdict{false, std::move(why)}; };
+  switch (call.type) {
+    case sim::ActionType::kMoveToObj: {
+      const isolation::ObjectPercept* d = Find(obs, o);
+      if (d == nullptr) return fail(fmt::format("object({}) not perceived", name));
+      const Eigen::Vector3d p_B = PlanarPose(base).inverse() * d->p_W;
+      if (p_B.x() < params_.reach_min_m || p_B.x() > params_.reach_max_m ||
+          std::abs(p_B.y()) > params_.reach_lateral_m) {
+        return fail(fmt::format("object({}) at ({:.2f}, {:.2f}) m in the base frame, outside the grasp range", name,
+                                p_B.x(), p_B.y()));
+      }
+      return {};
+    }
+    case sim::ActionType::kPickUp:
+    case sim::ActionType::kUnstack:
+      if (obs.handempty || obs.holding != o) return fail(fmt::format("not holding({})", name));
+      return {};
+    case sim::ActionType::kMoveToLoc: {
+      const sim::Pose2& l = scenario_.locations.at(call.location);
+      const double d = std::hypot(base.x_m - l.x_m, base.y_m - l.y_m);
+      const double dyaw = std::abs(std::remainder(base.yaw_rad - l.yaw_rad, 2.0 * std::numbers::pi));
+      if (d > params_.at_location_m || dyaw > params_.at_location_rad) {
+        return fail(fmt::format("base {:.2f} m, {:.2f} rad from {}", d, dyaw, call.location));
+      }
+      if (holding_ != kNoObject && (obs.handempty || obs.holding != holding_)) {
+        return fail(fmt::format("no longer holding({})",
+                                scenario_.world.objects[static_cast<std::size_t>(holding_)].name));
+      }
+      return {};
+    }
+    case sim::ActionType::kPutDown: {
+      if (!obs.handempty) return fail("hand not empty after put-down");
+      const isolation::ObjectPercept* d = Find(obs, o);
+      if (d == nullptr) return fail(fmt::format("object({}) not perceived after put-down", name));
+      const Eigen::Vector3d spot = PlanarPose(base) * Eigen::Vector3d(params_.place_reach_m, 0.0, 0.0);
+      const double e = (d->p_W - spot).head<2>().norm();
+      if (!d->onground || e > params_.place_tolerance_m) {
+        return fail(fmt::format("object({}) not onground at the put-down spot ({:.2f} m off)", name, e));
+      }
+      return {};
+    }
+    case sim::ActionType::kStack: {
+      const int b = call.objects.at(1);
+      if (!obs.handempty) return fail("hand not empty after stack");
+      const isolation::ObjectPercept* d = Find(obs, o);
+      if (d == nullptr) return fail(fmt::format("object({}) not perceived after stack", name));
+      const double e = (d->p_W - map_[static_cast<std::size_t>(b)].p_W).head<2>().norm();
+      if (d->onground || e > params_.stack_tolerance_m || d->p_W.z() <= map_[static_cast<std::size_t>(b)].p_W.z()) {
+        return fail(fmt::format("object({}) not on({}) ({:.3f} m off)", name,
+                                scenario_.world.objects[static_cast<std::size_t>(b)].name, e));
+      }
+      return {};
+    }
+  }
+  return {};
+}
+
+void Monitor::Commit(const isolation::Observation& obs) {
+  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  const int o = call.objects.empty() ? kNoObject : call.objects[0];
+  switch (call.type) {
+    case sim::ActionType::kMoveToObj:
+    case sim::ActionType::kMoveToLoc: break;
+    case sim::ActionType::kPickUp:
+    case sim::ActionType::kUnstack: holding_ = o; break;
+    case sim::ActionType::kPutDown:
+    case sim::ActionType::kStack: {
+      holding_ = kNoObject;
+      grasp_ = kNoObject;
+      isolation::ExpectedObject& e = map_[static_cast<std::size_t>(o)];
+      if (const isolation::ObjectPercept* d = Find(obs, o)) e.p_W = d->p_W;
+      e.onground = call.type == sim::ActionType::kPutDown;
+      break;
+    }
+  }
+}
+
+}  // namespace faultline::testbed

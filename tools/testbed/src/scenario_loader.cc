@@ -1,0 +1,440 @@
+#include "faultline/testbed/scenario_loader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <regex>
+
+#include "faultline/isolation/strict_yaml.h"
+
+namespace faultline::testbed {
+namespace {
+
+using yaml::MapReader;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kHuge = 1e6;
+
+Eigen::Vector3f Color(MapReader& r, const std::string& key, const Eigen::Vector3f& fallback) {
+  if (!r.Has(key)) {
+    r.OptionalNode(key);
+    return fallback;
+  }
+  const std::vector<double> c = r.Doubles(key, 3);
+  for (double v : c) {
+    if (v < 0.0 || v > 1.0) r.Fail(key, "colour components must be in [0, 1]");
+  }
+  return Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+}
+
+sim::ObjectSpec ReadObject(MapReader r) {
+  sim::ObjectSpec o;
+  o.name = r.String("name");
+  if (o.name.empty()) r.Fail("name", "object name is empty");
+  const std::string shape = r.String("shape", "box");
+  if (shape == "box") {
+    o.shape = sim::ObjectShape::kBox;
+    const std::vector<double> s = r.Doubles("size", 3);
+    o.size_m = Eigen::Vector3d(s[0], s[1], s[2]);
+  } else if (shape == "cylinder") {
+    o.shape = sim::ObjectShape::kCylinder;
+    const std::vector<double> s = r.Doubles("size", 2);
+    o.size_m = Eigen::Vector3d(s[0], s[0], s[1]);
+  } else {
+    r.Fail("shape", "unknown shape '" + shape + "' (expected box or cylinder)");
+  }
+  if ((o.size_m.array() <= 0.0).any() || (o.size_m.array() > 10.0).any()) {
+    r.Fail("size", "sizes must be in (0, 10] m");
+  }
+  o.mass_kg = r.Double("mass");
+  // Bullet needs a positive mass for a dynamic body; heavier than 50 kg is no
+  // object this gripper could move and makes the mass ratio unstable.
+  if (!(o.mass_kg > 0.0 && o.mass_kg <= 50.0)) r.Fail("mass", "mass must be in (0, 50] kg");
+  o.rgb = Color(r, "color", o.rgb);
+  o.friction = r.DoubleIn("friction", 0.0, 10.0, o.friction);
+  const std::vector<double> pose = r.Doubles("pose", 4);
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(pose[static_cast<std::size_t>(k)]) > 100.0) r.Fail("pose", "position beyond 100 m");
+  }
+  o.p_WO = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  o.yaw_rad = pose[3];
+  r.Finish();
+  return o;
+}
+
+// Footprint corners of an upright object or table (cylinders as their bounding square).
+std::array<Eigen::Vector2d, 4> Footprint(const Eigen::Vector2d& c, const Eigen::Vector2d& size, double yaw) {
+  const Eigen::Rotation2Dd R(yaw);
+  std::array<Eigen::Vector2d, 4> out;
+  int k = 0;
+  for (double sx : {-0.5, 0.5}) {
+    for (double sy : {-0.5, 0.5}) out[static_cast<std::size_t>(k++)] = c + R * Eigen::Vector2d(sx * size.x(), sy * size.y());
+  }
+  return out;
+}
+
+// Separating-axis test of two rectangles, shrunk by a tolerance so touching faces pass.
+bool FootprintsOverlap(const std::array<Eigen::Vector2d, 4>& a, double yaw_a, const std::array<Eigen::Vector2d, 4>& b,
+                       double yaw_b, double tolerance_m) {
+  for (double yaw : {yaw_a, yaw_a + std::numbers::pi / 2.0, yaw_b, yaw_b + std::numbers::pi / 2.0}) {
+    const Eigen::Vector2d axis(std::cos(yaw), std::sin(yaw));
+    double a_lo = kHuge, a_hi = -kHuge, b_lo = kHuge, b_hi = -kHuge;
+    for (const auto& p : a) {
+      a_lo = std::min(a_lo, p.dot(axis));
+      a_hi = std::max(a_hi, p.dot(axis));
+    }
+    for (const auto& p : b) {
+      b_lo = std::min(b_lo, p.dot(axis));
+      b_hi = std::max(b_hi, p.dot(axis));
+    }
+    if (a_hi - tolerance_m <= b_lo || b_hi - tolerance_m <= a_lo) return false;
+  }
+  return true;
+}
+
+int ObjectIndex(const sim::Scenario& s, const std::string& name) {
+  for (std::size_t i = 0; i < s.world.objects.size(); ++i) {
+    if (s.world.objects[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+sim::ActionCall ParsePlanStep(const MapReader& r, const YAML::Node& node, const std::string& key,
+                              const sim::Scenario& s) {
+  const std::string text = yaml::AsString(node, r.file(), r.Path(key));
+  static const std::regex kCall(R"(^\s*([a-z-]+)\s*\(([^()]*)\)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, kCall)) {
+    r.FailAt(node, key,
+             "'" + text + "' is not an action call like pick-up(red_box)" +
+                 (text.find('(') != std::string::npos && text.find(')') == std::string::npos
+                      ? " (quote actions with several arguments inside [...])"
+                      : ""));
+  }
+  std::vector<std::string> args;
+  {
+    std::string rest = m[2].str();
+    std::size_t start = 0;
+    while (start <= rest.size()) {
+      const std::size_t comma = rest.find(',', start);
+      std::string arg = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      arg.erase(0, arg.find_first_not_of(" \t"));
+      arg.erase(arg.find_last_not_of(" \t") + 1);
+      args.push_back(arg);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  const std::string name = m[1].str();
+  struct Known {
+    const char* name;
+    sim::ActionType type;
+    std::size_t arity;
+  };
+  static const Known kKnown[] = {
+      {"move-to-obj", sim::ActionType::kMoveToObj, 1}, {"pick-up", sim::ActionType::kPickUp, 1},
+      {"move-to-loc", sim::ActionType::kMoveToLoc, 1}, {"put-down", sim::ActionType::kPutDown, 1},
+      {"stack", sim::ActionType::kStack, 2},           {"unstack", sim::ActionType::kUnstack, 2}};
+  const Known* known = nullptr;
+  for (const Known& k : kKnown) {
+    if (name == k.name) known = &k;
+  }
+  if (known == nullptr) {
+    r.FailAt(node, key,
+             "unknown action '" + name + "' (expected move-to-obj, pick-up, move-to-loc, put-down, stack, unstack)");
+  }
+  if (args.size() != known->arity) {
+    r.FailAt(node, key, name + " takes " + std::to_string(known->arity) + " argument(s), got " +
+                            std::to_string(args.size()));
+  }
+  sim::ActionCall call;
+  call.type = known->type;
+  if (call.type == sim::ActionType::kMoveToLoc) {
+    if (s.locations.count(args[0]) == 0) r.FailAt(node, key, "unknown location '" + args[0] + "'");
+    call.location = args[0];
+    return call;
+  }
+  for (const std::string& a : args) {
+    const int index = ObjectIndex(s, a);
+    if (index < 0) r.FailAt(node, key, "unknown object '" + a + "'");
+    call.objects.push_back(index);
+  }
+  if (call.objects.size() == 2 && call.objects[0] == call.objects[1]) {
+    r.FailAt(node, key, "an object cannot be stacked on itself");
+  }
+  return call;
+}
+
+// The keys a fault entry may have besides type, mode, onset and persistent: each mode
+// reads only some of the spec's fields, and a key the mode ignores is an error rather
+// than silently without effect.
+bool FaultKeyMeaningful(const std::string& key, sim::FaultType type, const std::string& mode) {
+  using sim::FaultType;
+  if (key == "target") return type == FaultType::kVision || type == FaultType::kExternal;
+  if (key == "as") return mode == "misidentify";
+  if (key == "intensity") return type == FaultType::kVision || type == FaultType::kLocalization || mode == "weak";
+  if (key == "direction_deg") return type == FaultType::kLocalization;
+  if (key == "yaw_deg") return mode == "jump";
+  if (key == "offset") return type == FaultType::kExternal;
+  return true;
+}
+
+sim::FaultSpec ReadFault(MapReader r, const sim::Scenario& s) {
+  sim::FaultSpec f;
+  const std::string type = r.String("type");
+  bool known_type = false;
+  for (sim::FaultType t : {sim::FaultType::kVision, sim::FaultType::kGripper, sim::FaultType::kLocalization,
+                           sim::FaultType::kExternal}) {
+    if (type == sim::FaultTypeName(t)) {
+      f.type = t;
+      known_type = true;
+    }
+  }
+  if (!known_type) {
+    r.Fail("type", "unknown fault type '" + type + "' (expected vision, gripper, localization, external)");
+  }
+  const std::vector<std::string>& modes = sim::FaultModeNames(f.type);
+  f.mode = r.String("mode", modes.front());
+  if (std::find(modes.begin(), modes.end(), f.mode) == modes.end()) {
+    std::string expected;
+    for (const std::string& m : modes) expected += (expected.empty() ? "" : ", ") + m;
+    r.Fail("mode", "unknown " + type + " mode '" + f.mode + "' (expected " + expected + ")");
+  }
+  for (const char* key : {"target", "as", "intensity", "direction_deg", "yaw_deg", "offset"}) {
+    if (r.Has(key) && !FaultKeyMeaningful(key, f.type, f.mode)) {
+      r.Fail(key, "has no meaning for " + type + " " + f.mode + " faults");
+    }
+  }
+  auto object = [&](const char* key) {
+    const std::string name = r.String(key);
+    const int index = ObjectIndex(s, name);
+    if (index < 0) r.Fail(key, "unknown object '" + name + "'");
+    return index;
+  };
+  if (FaultKeyMeaningful("target", f.type, f.mode)) f.target = object("target");
+  if (f.mode == "misidentify") f.as_object = object("as");
+  MapReader onset = r.Map("onset");
+  f.onset.action = onset.Int("action");
+  f.onset.time_s = onset.Double("time_s", 0.0);
+  onset.Finish();
+  f.persistent = r.Bool("persistent", f.persistent);
+  if (f.persistent && r.Has("duration_s")) {
+    r.Fail("duration_s", "a persistent fault has no duration (set persistent: false)");
+  }
+  f.duration_s = r.Double("duration_s", f.duration_s);
+  f.intensity = r.Double("intensity", f.intensity);
+  f.direction_deg = r.Double("direction_deg", f.direction_deg);
+  f.yaw_deg = r.Double("yaw_deg", f.yaw_deg);
+  if (r.Has("offset")) {
+    const std::vector<double> offset = r.Doubles("offset", 2);
+    f.offset_m = Eigen::Vector2d(offset[0], offset[1]);
+  } else {
+    r.OptionalNode("offset");
+  }
+  r.Finish();
+  // The ranges live in sim::ValidateFault, the one definition of what a fault may be;
+  // its field names are the keys here.
+  try {
+    sim::ValidateFault(f, static_cast<int>(s.world.objects.size()), static_cast<int>(s.plan.size()));
+  } catch (const sim::FaultSpecError& e) {
+    // The field's own node if the file has it, else the fault's (a default was bad).
+    // Nodes are copied, never assigned: assigning a yaml-cpp node rebinds the document.
+    const std::string& field = e.field();
+    const YAML::Node& fault = r.node();
+    auto node_of = [&]() -> YAML::Node {
+      if (field.rfind("onset.", 0) == 0) {
+        if (const YAML::Node n = fault["onset"][field.substr(6)]) return n;
+        return fault["onset"];
+      }
+      if (const YAML::Node n = fault[field]) return n;
+      return fault;
+    };
+    r.FailAt(node_of(), field, e.message());
+  }
+  return f;
+}
+
+void CheckPlacement(const MapReader& r, const YAML::Node& objects, const sim::Scenario& s) {
+  // Tolerance: 1 mm, well above the file's printed precision and below any real overlap.
+  constexpr double kTolerance_m = 1e-3;
+  const auto& obj = s.world.objects;
+  for (std::size_t i = 0; i < obj.size(); ++i) {
+    const std::string key = "objects[" + std::to_string(i) + "].pose";
+    const double bottom = obj[i].p_WO.z() - obj[i].size_m.z() / 2.0;
+    if (bottom < -kTolerance_m) r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' is below the floor");
+    const auto fi = Footprint(obj[i].p_WO.head<2>(), obj[i].size_m.head<2>(), obj[i].yaw_rad);
+    if (s.world.table) {
+      const sim::TableSpec& t = *s.world.table;
+      const auto ft = Footprint(t.center_xy_m, t.size_m.head<2>(), t.yaw_rad);
+      if (FootprintsOverlap(fi, obj[i].yaw_rad, ft, t.yaw_rad, kTolerance_m) && bottom < t.size_m.z() - kTolerance_m) {
+        r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' is inside the table");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const double lo_i = bottom, hi_i = obj[i].p_WO.z() + obj[i].size_m.z() / 2.0;
+      const double lo_j = obj[j].p_WO.z() - obj[j].size_m.z() / 2.0, hi_j = obj[j].p_WO.z() + obj[j].size_m.z() / 2.0;
+      if (hi_i - kTolerance_m <= lo_j || hi_j - kTolerance_m <= lo_i) continue;
+      const auto fj = Footprint(obj[j].p_WO.head<2>(), obj[j].size_m.head<2>(), obj[j].yaw_rad);
+      if (FootprintsOverlap(fi, obj[i].yaw_rad, fj, obj[j].yaw_rad, kTolerance_m)) {
+        r.FailAt(objects[i]["pose"], key, "object '" + obj[i].name + "' overlaps object '" + obj[j].name + "'");
+      }
+    }
+  }
+}
+
+// Reads the optional section `key` of `r` with `read(MapReader&)`, then rejects unknown
+// keys in it; an absent section keeps the defaults.
+template <typename Read>
+void OptionalSection(MapReader& r, const std::string& key, Read read) {
+  if (!r.Has(key)) {
+    r.OptionalNode(key);
+    return;
+  }
+  MapReader section = r.Map(key);
+  read(section);
+  section.Finish();
+}
+
+void ReadRobot(MapReader& r, const std::string& base_dir, sim::Scenario* s) {
+  MapReader robot = r.Map("robot");
+  const std::string urdf = robot.String("urdf");
+  s->world.robot.urdf_path = std::filesystem::path(urdf).is_absolute()
+                                 ? urdf
+                                 : (std::filesystem::path(base_dir) / urdf).lexically_normal().string();
+  if (!std::filesystem::is_regular_file(s->world.robot.urdf_path)) {
+    robot.Fail("urdf", "URDF file '" + s->world.robot.urdf_path + "' does not exist");
+  }
+  const std::vector<double> pose = robot.Doubles("pose", 3);
+  s->world.robot.initial_pose = {pose[0], pose[1], pose[2]};
+  robot.Finish();
+}
+
+void ReadCamera(MapReader& c, sim::CameraParams* cam) {
+  cam->width = c.Int("width", cam->width);
+  cam->height = c.Int("height", cam->height);
+  if (cam->width < 16 || cam->width > 8192) c.Fail("width", "width must be in [16, 8192] pixels");
+  if (cam->height < 16 || cam->height > 8192) c.Fail("height", "height must be in [16, 8192] pixels");
+  cam->fov_deg = c.DoubleIn("fov_deg", 1.0, 170.0, cam->fov_deg);
+  cam->rate_hz = c.DoubleIn("rate_hz", 0.1, 240.0, cam->rate_hz);
+  cam->near_m = c.DoubleIn("near_m", 1e-3, 10.0, cam->near_m);
+  cam->far_m = c.DoubleIn("far_m", 0.1, 1000.0, cam->far_m);
+  if (cam->far_m <= cam->near_m) c.Fail("far_m", "far_m must exceed near_m");
+}
+
+YAML::Node ReadObjects(MapReader& r, const std::string& file, sim::Scenario* s) {
+  const YAML::Node objects = r.Node("objects");
+  if (!objects.IsSequence() || objects.size() == 0) r.FailAt(objects, "objects", "expected a non-empty list of objects");
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string key = "objects[" + std::to_string(i) + "]";
+    sim::ObjectSpec o = ReadObject(MapReader(objects[i], file, key));
+    for (const auto& other : s->world.objects) {
+      if (other.name == o.name) r.FailAt(objects[i], key + ".name", "duplicate object name '" + o.name + "'");
+    }
+    s->world.objects.push_back(o);
+  }
+  return objects;
+}
+
+sim::TableSpec ReadTable(MapReader& t) {
+  sim::TableSpec table;
+  const std::vector<double> c = t.Doubles("center", 2);
+  table.center_xy_m = Eigen::Vector2d(c[0], c[1]);
+  table.yaw_rad = t.Double("yaw", 0.0);
+  if (t.Has("size")) {
+    const std::vector<double> size = t.Doubles("size", 3);
+    table.size_m = Eigen::Vector3d(size[0], size[1], size[2]);
+    if ((table.size_m.array() <= 0.0).any() || (table.size_m.array() > 10.0).any()) {
+      t.Fail("size", "sizes must be in (0, 10] m");
+    }
+  } else {
+    t.OptionalNode("size");
+  }
+  table.rgb = Color(t, "color", table.rgb);
+  table.friction = t.DoubleIn("friction", 0.0, 10.0, table.friction);
+  return table;
+}
+
+void ReadPlan(MapReader& r, sim::Scenario* s) {
+  const YAML::Node plan = r.Node("plan");
+  if (!plan.IsSequence() || plan.size() == 0) r.FailAt(plan, "plan", "expected a non-empty list of actions");
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    s->plan.push_back(ParsePlanStep(r, plan[i], "plan[" + std::to_string(i) + "]", *s));
+  }
+}
+
+void ReadGripper(MapReader& g, sim::GripperParams* p) {
+  p->grip_force_N = g.DoubleIn("grip_force_N", 0.0, 200.0, p->grip_force_N);
+  p->close_speed_mps = g.DoubleIn("close_speed_mps", 1e-3, 1.0, p->close_speed_mps);
+  p->open_force_N = g.DoubleIn("open_force_N", 0.1, 200.0, p->open_force_N);
+  p->pressure_noise_N = g.DoubleIn("pressure_noise_N", 0.0, 10.0, p->pressure_noise_N);
+}
+
+void ReadPhysics(MapReader& p, sim::PhysicsParams* ph) {
+  ph->dt_s = p.DoubleIn("dt_s", 1e-4, 0.02, ph->dt_s);
+  ph->solver_iterations = p.Int("solver_iterations", ph->solver_iterations);
+  if (ph->solver_iterations < 1 || ph->solver_iterations > 1000) {
+    p.Fail("solver_iterations", "solver_iterations must be in [1, 1000]");
+  }
+  ph->gravity_W_mps2.z() = -p.DoubleIn("gravity_mps2", 0.0, 100.0, -ph->gravity_W_mps2.z());
+  ph->ground_friction = p.DoubleIn("ground_friction", 0.0, 10.0, ph->ground_friction);
+  ph->max_speed_mps = p.DoubleIn("max_speed_mps", 0.1, 1e4, ph->max_speed_mps);
+}
+
+void ReadFaults(MapReader& r, const std::string& file, sim::Scenario* s) {
+  if (auto faults = r.OptionalNode("faults")) {
+    if (!faults->IsSequence()) r.FailAt(*faults, "faults", "expected a list");
+    for (std::size_t i = 0; i < faults->size(); ++i) {
+      s->faults.push_back(ReadFault(MapReader((*faults)[i], file, "faults[" + std::to_string(i) + "]"), *s));
+    }
+  }
+}
+
+sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+  MapReader r(root, file);
+  sim::Scenario s;
+  s.source = file;
+  s.name = r.String("name");
+  const int seed = r.Int("seed", 0);
+  if (seed < 0) r.Fail("seed", "seed must be >= 0");
+  s.seed = static_cast<std::uint64_t>(seed);
+  ReadRobot(r, base_dir, &s);
+  OptionalSection(r, "camera", [&](MapReader& c) { ReadCamera(c, &s.world.camera); });
+  const YAML::Node objects = ReadObjects(r, file, &s);
+  OptionalSection(r, "table", [&](MapReader& t) { s.world.table = ReadTable(t); });
+  OptionalSection(r, "locations", [&](MapReader& l) {
+    for (const std::string& key : l.Keys()) {
+      const std::vector<double> p = l.Doubles(key, 3);
+      s.locations[key] = {p[0], p[1], p[2]};
+    }
+  });
+  ReadPlan(r, &s);
+  OptionalSection(r, "jitter", [&](MapReader& j) {
+    s.jitter.position_m = j.DoubleIn("position_m", 0.0, 0.2, 0.0);
+    s.jitter.yaw_rad = j.DoubleIn("yaw_deg", 0.0, 180.0, 0.0) * kDegToRad;
+  });
+  OptionalSection(r, "gripper", [&](MapReader& g) { ReadGripper(g, &s.world.gripper); });
+  OptionalSection(r, "physics", [&](MapReader& p) { ReadPhysics(p, &s.world.physics); });
+  OptionalSection(r, "time_limits", [&](MapReader& t) {
+    s.time_limits.move_s = t.DoubleIn("move_s", 0.1, 3600.0, s.time_limits.move_s);
+    s.time_limits.manipulate_s = t.DoubleIn("manipulate_s", 0.1, 3600.0, s.time_limits.manipulate_s);
+  });
+  ReadFaults(r, file, &s);
+  r.Finish();
+  CheckPlacement(r, objects, s);
+  return s;
+}
+
+}  // namespace
+
+sim::Scenario LoadScenario(const std::string& path) {
+  const YAML::Node root = yaml::LoadFile(path);
+  return Read(root, path, std::filesystem::absolute(path).parent_path().string());
+}
+
+sim::Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
+                                     const std::string& base_dir) {
+  return Read(yaml::LoadString(text, source_name), source_name, base_dir);
+}
+
+}  // namespace faultline::testbed
