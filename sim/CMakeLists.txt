@@ -16,6 +16,7 @@ set(SUBSYS_PRIVATE_DEPS PkgConfig::bullet ${FAULTLINE_SIM_RENDER_DEPS})
 faultline_module(sim
   SOURCES
     src/random.cc
+    src/world_config.cc
     src/world.cc
     src/controllers.cc
     src/episode.cc

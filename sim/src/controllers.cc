@@ -13,13 +13,6 @@ constexpr double kPi = std::numbers::pi;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
-Eigen::Isometry3d PlanarPose(const Pose2& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-  return X;
-}
-
 double ObjectHeight(const ObjectSpec& spec) { return spec.size_m.z(); }
 
 // Yaw of an upright object's x axis.
@@ -290,7 +283,7 @@ ActionController::Phase ActionController::Wait(double duration_s) {
   return p;
 }
 
-Eigen::Isometry3d ActionController::X_WB() const { return PlanarPose(world_->base_pose()); }
+Eigen::Isometry3d ActionController::X_WB() const { return ToIsometry(world_->base_pose()); }
 
 Pose2 ActionController::PreGraspPose(int object) const {
   // Face the object from where the robot is, at the arm's reach.

@@ -53,11 +53,9 @@ btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
-Eigen::Isometry3d PlanarPose(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
+// The table's box frame: centred over its footprint, halfway between floor and top.
+Eigen::Isometry3d TablePose(const TableSpec& t) {
+  return ToIsometry(Pose2{t.center_xy_m.x(), t.center_xy_m.y(), t.yaw_rad}, t.size_m.z() / 2.0);
 }
 
 }  // namespace
@@ -320,8 +318,7 @@ struct World::Impl {
     btVector3 inertia(0, 0, 0);
     shape->calculateLocalInertia(spec.mass_kg, inertia);
     btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, shape, inertia);
-    info.m_startWorldTransform =
-        ToBt(PlanarPose(spec.p_WO.x(), spec.p_WO.y(), spec.p_WO.z(), spec.yaw_rad));
+    info.m_startWorldTransform = ToBt(ToIsometry(Pose2{spec.p_WO.x(), spec.p_WO.y(), spec.yaw_rad}, spec.p_WO.z()));
     info.m_friction = spec.friction;
     info.m_linearDamping = 0.0;
     info.m_angularDamping = 0.0;
@@ -426,8 +423,7 @@ World::World(const WorldConfig& config, const robots::RobotModel& robot)
               config.physics.ground_friction);
   if (config.table) {
     const TableSpec& t = *config.table;
-    w.AddStatic(w.Own(std::make_unique<btBoxShape>(ToBt(t.size_m / 2.0))),
-                ToBt(PlanarPose(t.center_xy_m.x(), t.center_xy_m.y(), t.size_m.z() / 2.0, t.yaw_rad)), t.friction);
+    w.AddStatic(w.Own(std::make_unique<btBoxShape>(ToBt(t.size_m / 2.0))), ToBt(TablePose(t)), t.friction);
   }
   w.BuildRobot();
   for (const ObjectSpec& o : config.objects) w.AddObject(o);
@@ -585,7 +581,7 @@ Eigen::Isometry3d World::X_WO(int index) const {
 Eigen::Isometry3d World::BelievedX_WO(int index) const {
   const Pose2 b = base_pose();
   const Pose2 t = true_base_pose();
-  return PlanarPose(b.x_m, b.y_m, 0.0, b.yaw_rad) * PlanarPose(t.x_m, t.y_m, 0.0, t.yaw_rad).inverse() * X_WO(index);
+  return ToIsometry(b) * ToIsometry(t).inverse() * X_WO(index);
 }
 Eigen::Vector3d World::object_velocity_mps(int index) const {
   return ToEigen(impl_->objects.at(static_cast<std::size_t>(index))->getLinearVelocity());
@@ -631,7 +627,7 @@ void World::FillRenderScene(RenderScene* scene) const {
     const TableSpec& t = *impl_->config.table;
     RenderPrimitive table;
     table.shape = PrimitiveShape::kBox;
-    table.X_WG = PlanarPose(t.center_xy_m.x(), t.center_xy_m.y(), t.size_m.z() / 2.0, t.yaw_rad);
+    table.X_WG = TablePose(t);
     table.size_m = t.size_m;
     table.rgb = t.rgb;
     table.name = "table";

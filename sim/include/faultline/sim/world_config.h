@@ -25,6 +25,10 @@ struct Pose2 {
   double yaw_rad = 0.0;
 };
 
+/// The 3D pose of planar pose `p` at height `z_m`: a rotation of p.yaw_rad about +z and
+/// the translation (p.x_m, p.y_m, z_m). For a base pose of the robot (R in W) this is X_WR.
+Eigen::Isometry3d ToIsometry(const Pose2& p, double z_m = 0.0);
+
 enum class ObjectShape { kBox, kCylinder };
 
 struct ObjectSpec {
