@@ -107,9 +107,8 @@ bool InView(const World& world, const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p_C = world.X_WC().inverse() * p_W;
   if (p_C.z() < params.near_m) return false;
   // Pixel centres are integers, so the image spans [-0.5, size - 0.5].
-  const double u = k.fx * p_C.x() / p_C.z() + k.cx;
-  const double v = k.fy * p_C.y() / p_C.z() + k.cy;
-  return u >= -0.5 && u <= params.width - 0.5 && v >= -0.5 && v <= params.height - 0.5;
+  const Eigen::Vector2d uv = Project(k, p_C);
+  return uv.x() >= -0.5 && uv.x() <= params.width - 0.5 && uv.y() >= -0.5 && uv.y() <= params.height - 0.5;
 }
 
 }  // namespace

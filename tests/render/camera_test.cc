@@ -72,6 +72,17 @@ TEST(Intrinsics, FollowFromSizeAndVerticalFieldOfView) {
   EXPECT_DOUBLE_EQ(k.cy, 239.5);
 }
 
+// Hand-computed: u = 500 * 0.2 / 2 + 319.5 = 369.5, v = 400 * -0.1 / 2 + 239.5 = 219.5
+// (every intermediate rounds to the integer it is meant to be, so within 4 ulps).
+TEST(Project, FollowsThePinholeModel) {
+  const CameraIntrinsics k{500.0, 400.0, 319.5, 239.5};
+  const Eigen::Vector2d uv = Project(k, Eigen::Vector3d(0.2, -0.1, 2.0));
+  EXPECT_DOUBLE_EQ(uv.x(), 369.5);
+  EXPECT_DOUBLE_EQ(uv.y(), 219.5);
+  // The optical axis meets the image at the principal point, at any depth.
+  EXPECT_EQ(Project(k, Eigen::Vector3d(0.0, 0.0, 0.7)), Eigen::Vector2d(319.5, 239.5));
+}
+
 TEST(Camera, RejectsBadParams) {
   CameraParams p = SmallParams(0, 480);
   EXPECT_THROW(Camera{p}, std::invalid_argument);

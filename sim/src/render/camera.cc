@@ -256,6 +256,10 @@ CameraIntrinsics IntrinsicsFromParams(const CameraParams& params) {
   return k;
 }
 
+Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C) {
+  return Eigen::Vector2d(k.fx * p_C.x() / p_C.z() + k.cx, k.fy * p_C.y() / p_C.z() + k.cy);
+}
+
 Camera::Camera(const CameraParams& params)
     : params_(params), intrinsics_(IntrinsicsFromParams(params)) {
   if (!(params.near_m > 0.0 && params.far_m > params.near_m && std::isfinite(params.far_m))) {

@@ -29,6 +29,13 @@ struct CameraIntrinsics {
   double cy = 0.0;
 };
 
+/// Pixel coordinates (u, v) of camera-frame point p_C by the pinhole model,
+///   u = fx * x / z + cx,   v = fy * y / z + cy
+/// (column u, row v; integer values are pixel centres, so the image spans
+/// [-0.5, width - 0.5] x [-0.5, height - 0.5]). Meaningful only in front of the camera,
+/// p_C.z() > 0, which the caller checks.
+Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C);
+
 /// One rendered RGB-D image.
 struct CameraFrame {
   int width = 0;
