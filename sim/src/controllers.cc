@@ -39,88 +39,101 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
   switch (call.type) {
     case ActionType::kMoveToObj:
       limit_s = limits.move_s;
-      phases_ = {Navigate([this, o] { return PreGraspPose(o); })};
-      success_check_ = [this, o] { return CheckAtObject(o); };
+      PlanMoveToObject(o);
       break;
-    case ActionType::kMoveToLoc: {
+    case ActionType::kMoveToLoc:
       limit_s = limits.move_s;
-      const Pose2 target = scenario.locations.at(call.location);
-      phases_ = {Navigate([target] { return target; })};
-      success_check_ = [this, target] { return CheckAtPose(target); };
+      PlanMoveToLocation(scenario.locations.at(call.location));
       break;
-    }
     case ActionType::kPickUp:
-    case ActionType::kUnstack:
-      phases_ = {
-          Grip(false),
-          MoveHand("approach",
-                   [this, o] {
-                     closing_yaw_ = ClosingYaw(o);
-                     const Eigen::Isometry3d X_WO = world_->BelievedX_WO(o);
-                     const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(o)) / 2.0;
-                     // Pads reach 2 cm below the grasp frame; grasp no deeper than the pad allows.
-                     const double grasp_z = std::max(X_WO.translation().z(), top - 0.025);
-                     Eigen::Vector3d p = X_WO.translation();
-                     p.z() = grasp_z + params_.approach_height_m;
-                     return TopDown(p, closing_yaw_);
-                   }),
-          MoveHand("descend",
-                   [this] {
-                     Eigen::Isometry3d X = hand_to_;
-                     X.translation().z() -= params_.approach_height_m;
-                     return X_WB() * X;
-                   }),
-          Grip(true),
-          Wait(0.2),
-          MoveHand("lift",
-                   [this] {
-                     Eigen::Isometry3d X = X_WB() * hand_to_;
-                     X.translation().z() += params_.lift_m;
-                     return X;
-                   }),
-          MoveHand("carry", [this] { return CarryPose(); }),
-      };
-      success_check_ = [this, o] { return CheckInHand(o); };
-      break;
-    case ActionType::kPutDown:
-      phases_ = {
-          MoveHand("pre-place",
-                   [this, o] {
-                     const Eigen::Isometry3d X_WB0 = X_WB();
-                     const Eigen::Vector3d p_front = X_WB0 * Eigen::Vector3d(params_.reach_m, 0.0, 0.0);
-                     Eigen::Vector3d p_WO = p_front;
-                     p_WO.z() = world_->SupportHeight_m(p_front.head<2>()) +
-                                ObjectHeight(world_->object_spec(o)) / 2.0 + params_.place_clearance_m;
-                     closing_yaw_ = world_->base_pose().yaw_rad + kPi / 2.0;
-                     Eigen::Isometry3d X = PlaceHand(o, p_WO, closing_yaw_);
-                     X.translation().z() += params_.approach_height_m;
-                     return X;
-                   }),
-      };
-      AppendPlaceAndRetreat();
-      success_check_ = [this, o] { return CheckResting(o); };
-      break;
-    case ActionType::kStack:
-      phases_ = {
-          Navigate([this, b] { return PreGraspPose(b); }),
-          MoveHand("pre-place",
-                   [this, o, b] {
-                     const Eigen::Isometry3d X_WBase = world_->BelievedX_WO(b);
-                     Eigen::Vector3d p_WO = X_WBase.translation();
-                     p_WO.z() += ObjectHeight(world_->object_spec(b)) / 2.0 +
-                                 ObjectHeight(world_->object_spec(o)) / 2.0 + params_.place_clearance_m;
-                     closing_yaw_ = ClosingYaw(b);
-                     Eigen::Isometry3d X = PlaceHand(o, p_WO, closing_yaw_);
-                     X.translation().z() += params_.approach_height_m;
-                     return X;
-                   }),
-      };
-      AppendPlaceAndRetreat();
-      success_check_ = [this, o, b] { return CheckOn(o, b); };
-      break;
+    case ActionType::kUnstack: PlanPickUp(o); break;
+    case ActionType::kPutDown: PlanPutDown(o); break;
+    case ActionType::kStack: PlanStack(o, b); break;
   }
   deadline_s_ = world_->time_s() + limit_s;
   q_command_ = world_->arm_q();
+}
+
+void ActionController::PlanMoveToObject(int object) {
+  phases_ = {Navigate([this, object] { return PreGraspPose(object); })};
+  success_check_ = [this, object] { return CheckAtObject(object); };
+}
+
+void ActionController::PlanMoveToLocation(const Pose2& target) {
+  phases_ = {Navigate([target] { return target; })};
+  success_check_ = [this, target] { return CheckAtPose(target); };
+}
+
+void ActionController::PlanPickUp(int object) {
+  phases_ = {
+      Grip(false),
+      MoveHand("approach", [this, object] { return ApproachPose(object); }),
+      MoveHand("descend",
+               [this] {
+                 Eigen::Isometry3d X = hand_to_;
+                 X.translation().z() -= params_.approach_height_m;
+                 return X_WB() * X;
+               }),
+      Grip(true),
+      Wait(0.2),
+      MoveHand("lift",
+               [this] {
+                 Eigen::Isometry3d X = X_WB() * hand_to_;
+                 X.translation().z() += params_.lift_m;
+                 return X;
+               }),
+      MoveHand("carry", [this] { return CarryPose(); }),
+  };
+  success_check_ = [this, object] { return CheckInHand(object); };
+}
+
+void ActionController::PlanPutDown(int held) {
+  phases_ = {MoveHand("pre-place", [this, held] { return PrePlaceOnSurfacePose(held); })};
+  AppendPlaceAndRetreat();
+  success_check_ = [this, held] { return CheckResting(held); };
+}
+
+void ActionController::PlanStack(int held, int base) {
+  phases_ = {
+      Navigate([this, base] { return PreGraspPose(base); }),
+      MoveHand("pre-place", [this, held, base] { return PrePlaceOnObjectPose(held, base); }),
+  };
+  AppendPlaceAndRetreat();
+  success_check_ = [this, held, base] { return CheckOn(held, base); };
+}
+
+Eigen::Isometry3d ActionController::ApproachPose(int object) {
+  closing_yaw_ = ClosingYaw(object);
+  const Eigen::Isometry3d X_WO = world_->BelievedX_WO(object);
+  const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(object)) / 2.0;
+  // Pads reach 2 cm below the grasp frame; grasp no deeper than the pad allows.
+  const double grasp_z = std::max(X_WO.translation().z(), top - 0.025);
+  Eigen::Vector3d p = X_WO.translation();
+  p.z() = grasp_z + params_.approach_height_m;
+  return TopDown(p, closing_yaw_);
+}
+
+Eigen::Isometry3d ActionController::PrePlaceOnSurfacePose(int held) {
+  const Eigen::Isometry3d X_WB0 = X_WB();
+  const Eigen::Vector3d p_front = X_WB0 * Eigen::Vector3d(params_.reach_m, 0.0, 0.0);
+  Eigen::Vector3d p_WO = p_front;
+  p_WO.z() = world_->SupportHeight_m(p_front.head<2>()) + ObjectHeight(world_->object_spec(held)) / 2.0 +
+             params_.place_clearance_m;
+  closing_yaw_ = world_->base_pose().yaw_rad + kPi / 2.0;
+  Eigen::Isometry3d X = PlaceHand(held, p_WO, closing_yaw_);
+  X.translation().z() += params_.approach_height_m;
+  return X;
+}
+
+Eigen::Isometry3d ActionController::PrePlaceOnObjectPose(int held, int base) {
+  const Eigen::Isometry3d X_WBase = world_->BelievedX_WO(base);
+  Eigen::Vector3d p_WO = X_WBase.translation();
+  p_WO.z() += ObjectHeight(world_->object_spec(base)) / 2.0 + ObjectHeight(world_->object_spec(held)) / 2.0 +
+              params_.place_clearance_m;
+  closing_yaw_ = ClosingYaw(base);
+  Eigen::Isometry3d X = PlaceHand(held, p_WO, closing_yaw_);
+  X.translation().z() += params_.approach_height_m;
+  return X;
 }
 
 ActionStatus ActionController::Tick() {

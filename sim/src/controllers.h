@@ -50,6 +50,13 @@ class ActionController {
     std::function<PhaseResult()> tick;
   };
 
+  // The phases and success check of each action type.
+  void PlanMoveToObject(int object);
+  void PlanMoveToLocation(const Pose2& target);
+  void PlanPickUp(int object);  // pick-up and unstack
+  void PlanPutDown(int held);
+  void PlanStack(int held, int base);
+
   Phase Navigate(std::function<Pose2()> target);
   Phase MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target);
   Phase Grip(bool close);
@@ -58,6 +65,13 @@ class ActionController {
   void AppendPlaceAndRetreat();
 
   Pose2 PreGraspPose(int object) const;
+  // Hand targets computed as their phase starts; each sets closing_yaw_.
+  /// Above the object's grasp point by the approach height.
+  Eigen::Isometry3d ApproachPose(int object);
+  /// Above where the held object will rest on the surface at reach ahead of the base.
+  Eigen::Isometry3d PrePlaceOnSurfacePose(int held);
+  /// Above where the held object will rest on top of object `base`.
+  Eigen::Isometry3d PrePlaceOnObjectPose(int held, int base);
   Eigen::Isometry3d X_WB() const;  // believed base pose
   /// Top-down hand pose with the fingers closing along world yaw `closing_yaw`.
   static Eigen::Isometry3d TopDown(const Eigen::Vector3d& p_W, double closing_yaw);

@@ -32,6 +32,10 @@ constexpr int kObjectGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kRobotGroup = 1 << 6;
 constexpr int kAll = btBroadphaseProxy::AllFilter;
 
+// Radius of the point-sized collider that keeps a link without collision geometry in
+// its motor's simulation island (World::Impl::AddLinkColliders); it collides with nothing.
+constexpr double kIslandAnchorRadius_m = 1e-3;
+
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 
@@ -160,65 +164,89 @@ struct World::Impl {
     statics.push_back(std::move(body));
   }
 
+  // The robot, in a fixed order (Bullet's results depend on the order of bodies and
+  // constraints): the multibody, its initial base pose, link colliders, joint motors and
+  // limits, mimic gears, then the arm, gripper and camera wiring.
   void BuildRobot() {
+    CreateMultiBody();
+    SetInitialBasePose();
+    AddLinkColliders();
+    AddJointMotorsAndLimits();
+    AddMimicGears();
+    WireArm();
+    WireGripperAndCamera();
+    UpdateTransforms();
+  }
+
+  // One Featherstone link per model link after the root; the root is fixed: the base
+  // moves through its planar joints.
+  void CreateMultiBody() {
     const auto& links = robot.links;
-    const auto& joints = robot.joints;
     const int num_links = static_cast<int>(links.size()) - 1;
     const robots::Link& root = links[0];
-    // The root is fixed: the base moves through its planar joints.
     multibody = std::make_unique<btMultiBody>(num_links, root.mass_kg, ToBt(root.inertia_diag_kgm2),
                                               /*fixedBase=*/true, /*canSleep=*/false);
     multibody->setBaseWorldTransform(ToBt(root.X_LI));
-    for (int i = 1; i <= num_links; ++i) {
-      const robots::Link& link = links[i];
-      const robots::Joint& j = joints[static_cast<std::size_t>(link.parent_joint)];
-      const robots::Link& parent = links[static_cast<std::size_t>(j.parent_link)];
-      // Bullet's link frames are the principal inertial frames: Ip (parent), Ic (child).
-      const Eigen::Isometry3d X_IpJ = parent.X_LI.inverse() * j.X_PJ;
-      const Eigen::Matrix3d R_IcJ = link.X_LI.linear().transpose();
-      const btQuaternion rot_parent_to_this = ToBtQuat(R_IcJ * X_IpJ.linear().transpose());
-      const btVector3 parent_com_to_pivot = ToBt(X_IpJ.translation());
-      const btVector3 pivot_to_com = ToBt(R_IcJ * link.X_LI.translation());
-      const btVector3 axis = ToBt(R_IcJ * j.axis);
-      const btScalar mass = link.mass_kg;
-      const btVector3 inertia = ToBt(link.inertia_diag_kgm2);
-      const int parent_index = j.parent_link - 1;
-      switch (j.type) {
-        case robots::JointType::kFixed:
-          multibody->setupFixed(i - 1, mass, inertia, parent_index, rot_parent_to_this, parent_com_to_pivot,
-                                pivot_to_com, true);
-          break;
-        case robots::JointType::kRevolute:
-        case robots::JointType::kContinuous:
-          multibody->setupRevolute(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
-                                   parent_com_to_pivot, pivot_to_com, true);
-          break;
-        case robots::JointType::kPrismatic:
-          multibody->setupPrismatic(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
-                                    parent_com_to_pivot, pivot_to_com, true);
-          break;
-      }
-    }
+    for (int i = 1; i <= num_links; ++i) SetupLink(i);
     multibody->finalizeMultiDof();
     // Real joints have no built-in viscous damping in this model; Bullet's default adds some.
     multibody->setLinearDamping(0.0);
     multibody->setAngularDamping(0.0);
     multibody->setHasSelfCollision(false);
     dynamics.addMultiBody(multibody.get(), kRobotGroup, kAll ^ kRobotGroup);
+  }
 
+  // Model link i (>= 1) as Bullet link i - 1, jointed to its parent by its parent joint.
+  void SetupLink(int i) {
+    const robots::Link& link = robot.links[static_cast<std::size_t>(i)];
+    const robots::Joint& j = robot.joints[static_cast<std::size_t>(link.parent_joint)];
+    const robots::Link& parent = robot.links[static_cast<std::size_t>(j.parent_link)];
+    // Bullet's link frames are the principal inertial frames: Ip (parent), Ic (child).
+    const Eigen::Isometry3d X_IpJ = parent.X_LI.inverse() * j.X_PJ;
+    const Eigen::Matrix3d R_IcJ = link.X_LI.linear().transpose();
+    const btQuaternion rot_parent_to_this = ToBtQuat(R_IcJ * X_IpJ.linear().transpose());
+    const btVector3 parent_com_to_pivot = ToBt(X_IpJ.translation());
+    const btVector3 pivot_to_com = ToBt(R_IcJ * link.X_LI.translation());
+    const btVector3 axis = ToBt(R_IcJ * j.axis);
+    const btScalar mass = link.mass_kg;
+    const btVector3 inertia = ToBt(link.inertia_diag_kgm2);
+    const int parent_index = j.parent_link - 1;
+    switch (j.type) {
+      case robots::JointType::kFixed:
+        multibody->setupFixed(i - 1, mass, inertia, parent_index, rot_parent_to_this, parent_com_to_pivot,
+                              pivot_to_com, true);
+        break;
+      case robots::JointType::kRevolute:
+      case robots::JointType::kContinuous:
+        multibody->setupRevolute(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
+                                 parent_com_to_pivot, pivot_to_com, true);
+        break;
+      case robots::JointType::kPrismatic:
+        multibody->setupPrismatic(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
+                                  parent_com_to_pivot, pivot_to_com, true);
+        break;
+    }
+  }
+
+  void SetInitialBasePose() {
     base_joints = {Joint(config.robot.base_x_joint), Joint(config.robot.base_y_joint),
                    Joint(config.robot.base_yaw_joint)};
     const Pose2& p = config.robot.initial_pose;
     multibody->setJointPos(robot.joints[base_joints[0]].child_link - 1, p.x_m);
     multibody->setJointPos(robot.joints[base_joints[1]].child_link - 1, p.y_m);
     multibody->setJointPos(robot.joints[base_joints[2]].child_link - 1, p.yaw_rad);
+  }
 
+  void AddLinkColliders() {
+    const auto& links = robot.links;
+    const auto& joints = robot.joints;
+    const int num_links = static_cast<int>(links.size()) - 1;
     link_collider.assign(links.size(), nullptr);
     // Bullet solves a joint motor in the simulation island of its link's collider and
     // drops it when the link has none, so a moving link without collision geometry
     // (the base's planar carriages) gets a point-sized collider that collides with
     // nothing.
-    btCollisionShape* island_anchor = Own(std::make_unique<btSphereShape>(1e-3));
+    btCollisionShape* island_anchor = Own(std::make_unique<btSphereShape>(kIslandAnchorRadius_m));
     for (int i = 1; i <= num_links; ++i) {
       const robots::Link& link = links[i];
       const bool moving = joints[static_cast<std::size_t>(link.parent_joint)].type != robots::JointType::kFixed;
@@ -243,8 +271,11 @@ struct World::Impl {
       link_collider[static_cast<std::size_t>(i)] = collider.get();
       colliders.push_back(std::move(collider));
     }
+  }
 
-    // One motor per moving joint, its impulse bounded by the URDF effort, plus limits.
+  // One motor per moving joint, its impulse bounded by the URDF effort, plus limits.
+  void AddJointMotorsAndLimits() {
+    const auto& joints = robot.joints;
     motor.assign(joints.size(), nullptr);
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const robots::Joint& j = joints[k];
@@ -262,9 +293,12 @@ struct World::Impl {
         constraints.push_back(std::move(limit));
       }
     }
+  }
 
-    // URDF <mimic>: q = multiplier * q_leader + offset, enforced by a gear constraint
-    // (Bullet's rows: qd_A + ratio qd_B = 0 and q_A + ratio q_B = target).
+  // URDF <mimic>: q = multiplier * q_leader + offset, enforced by a gear constraint
+  // (Bullet's rows: qd_A + ratio qd_B = 0 and q_A + ratio q_B = target).
+  void AddMimicGears() {
+    const auto& joints = robot.joints;
     for (const robots::Joint& j : joints) {
       if (j.mimic_joint.empty()) continue;
       const robots::Joint& leader = joints[static_cast<std::size_t>(Joint(j.mimic_joint))];
@@ -278,7 +312,10 @@ struct World::Impl {
       dynamics.addMultiBodyConstraint(gear.get());
       constraints.push_back(std::move(gear));
     }
+  }
 
+  // The arm chain from the arm root to the grasp link, at its home joint positions.
+  void WireArm() {
     arm = std::make_unique<robots::ChainKinematics>(robot, config.robot.arm_root_link, config.robot.grasp_link);
     for (const std::string& name : arm->joint_names()) arm_joints.push_back(Joint(name));
     if (config.robot.home_arm_q.size() != arm_joints.size()) {
@@ -288,18 +325,22 @@ struct World::Impl {
     for (std::size_t k = 0; k < arm_joints.size(); ++k) {
       multibody->setJointPos(BulletLink(arm_joints[k]), config.robot.home_arm_q[k]);
     }
+  }
+
+  // Fingers, pads, grasp frame and camera by name; the fingers start open.
+  void WireGripperAndCamera() {
     finger_joints = {Joint(config.robot.left_finger_joint), Joint(config.robot.right_finger_joint)};
     pad_links = {Link(config.robot.left_pad_link), Link(config.robot.right_pad_link)};
     grasp_link = Link(config.robot.grasp_link);
     camera_link = Link(config.robot.camera_link);
     for (int pad : pad_links) {
       if (link_collider[static_cast<std::size_t>(pad)] == nullptr) {
-        throw std::invalid_argument(robot.source + ": pad link '" + links[pad].name + "' has no collision geometry");
+        throw std::invalid_argument(robot.source + ": pad link '" + robot.links[pad].name +
+                                    "' has no collision geometry");
       }
     }
     // Start with the fingers open, holding still at their targets.
     for (int f : finger_joints) multibody->setJointPos(robot.joints[f].child_link - 1, robot.joints[f].upper);
-    UpdateTransforms();
   }
 
   void UpdateTransforms() {
