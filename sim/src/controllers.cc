@@ -10,6 +10,9 @@ namespace faultline::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// The arm's natural closing direction in the base frame, with the wrist not rolled: the
+// fingers close along the base's +y.
+constexpr double kArmClosingYaw_rad = kPi / 2.0;
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -31,7 +34,11 @@ std::string Format(const char* what, double value, const char* unit) {
 }  // namespace
 
 ActionController::ActionController(World* world, const Scenario& scenario, const ActionCall& call)
-    : world_(world), scenario_(scenario) {
+    : world_(world),
+      scenario_(scenario),
+      navigation_(scenario.navigation),
+      manipulation_(scenario.manipulation),
+      checks_(scenario.success_checks) {
   const int o = call.objects.empty() ? -1 : call.objects[0];
   const int b = call.objects.size() > 1 ? call.objects[1] : -1;
   const ActionTimeLimits& limits = scenario.time_limits;
@@ -71,15 +78,15 @@ void ActionController::PlanPickUp(int object) {
       MoveHand("descend",
                [this] {
                  Eigen::Isometry3d X = hand_to_;
-                 X.translation().z() -= params_.approach_height_m;
+                 X.translation().z() -= manipulation_.approach_height_m;
                  return X_WB() * X;
                }),
       Grip(true),
-      Wait(0.2),
+      Wait(manipulation_.grasp_settle_s),
       MoveHand("lift",
                [this] {
                  Eigen::Isometry3d X = X_WB() * hand_to_;
-                 X.translation().z() += params_.lift_m;
+                 X.translation().z() += manipulation_.lift_m;
                  return X;
                }),
       MoveHand("carry", [this] { return CarryPose(); }),
@@ -106,22 +113,23 @@ Eigen::Isometry3d ActionController::ApproachPose(int object) {
   closing_yaw_ = ClosingYaw(object);
   const Eigen::Isometry3d X_WO = world_->BelievedX_WO(object);
   const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(object)) / 2.0;
-  // Pads reach 2 cm below the grasp frame; grasp no deeper than the pad allows.
-  const double grasp_z = std::max(X_WO.translation().z(), top - 0.025);
+  // No deeper below the top than the pads reach below the grasp frame, and not below the
+  // object's centre.
+  const double grasp_z = std::max(X_WO.translation().z(), top - manipulation_.max_grasp_depth_m);
   Eigen::Vector3d p = X_WO.translation();
-  p.z() = grasp_z + params_.approach_height_m;
+  p.z() = grasp_z + manipulation_.approach_height_m;
   return TopDown(p, closing_yaw_);
 }
 
 Eigen::Isometry3d ActionController::PrePlaceOnSurfacePose(int held) {
   const Eigen::Isometry3d X_WB0 = X_WB();
-  const Eigen::Vector3d p_front = X_WB0 * Eigen::Vector3d(params_.reach_m, 0.0, 0.0);
+  const Eigen::Vector3d p_front = X_WB0 * Eigen::Vector3d(manipulation_.reach_m, 0.0, 0.0);
   Eigen::Vector3d p_WO = p_front;
   p_WO.z() = world_->SupportHeight_m(p_front.head<2>()) + ObjectHeight(world_->object_spec(held)) / 2.0 +
-             params_.place_clearance_m;
-  closing_yaw_ = world_->base_pose().yaw_rad + kPi / 2.0;
+             manipulation_.place_clearance_m;
+  closing_yaw_ = world_->base_pose().yaw_rad + kArmClosingYaw_rad;
   Eigen::Isometry3d X = PlaceHand(held, p_WO, closing_yaw_);
-  X.translation().z() += params_.approach_height_m;
+  X.translation().z() += manipulation_.approach_height_m;
   return X;
 }
 
@@ -129,10 +137,10 @@ Eigen::Isometry3d ActionController::PrePlaceOnObjectPose(int held, int base) {
   const Eigen::Isometry3d X_WBase = world_->BelievedX_WO(base);
   Eigen::Vector3d p_WO = X_WBase.translation();
   p_WO.z() += ObjectHeight(world_->object_spec(base)) / 2.0 + ObjectHeight(world_->object_spec(held)) / 2.0 +
-              params_.place_clearance_m;
+              manipulation_.place_clearance_m;
   closing_yaw_ = ClosingYaw(base);
   Eigen::Isometry3d X = PlaceHand(held, p_WO, closing_yaw_);
-  X.translation().z() += params_.approach_height_m;
+  X.translation().z() += manipulation_.approach_height_m;
   return X;
 }
 
@@ -174,15 +182,16 @@ ActionController::Phase ActionController::Navigate(std::function<Pose2()> target
     const Pose2 pose = world_->base_pose();
     const Eigen::Vector2d e(nav_target_.x_m - pose.x_m, nav_target_.y_m - pose.y_m);
     const double e_yaw = WrapAngle(nav_target_.yaw_rad - pose.yaw_rad);
-    constexpr double kGain = 1.5;  // 1/s
-    Eigen::Vector2d v = kGain * e;
-    if (v.norm() > params_.base_speed_mps) v *= params_.base_speed_mps / v.norm();
-    const double w = std::clamp(kGain * e_yaw, -params_.base_turn_radps, params_.base_turn_radps);
+    const NavigationParams& n = navigation_;
+    Eigen::Vector2d v = n.gain_per_s * e;
+    if (v.norm() > n.max_speed_mps) v *= n.max_speed_mps / v.norm();
+    const double w = std::clamp(n.gain_per_s * e_yaw, -n.max_yaw_rate_radps, n.max_yaw_rate_radps);
     const Eigen::Vector3d desired(v.x(), v.y(), w);
-    const double dv_max = params_.base_accel_mps2 * world_->dt_s();
+    const double dv_max = n.max_accel_mps2 * world_->dt_s();
     nav_velocity_ += (desired - nav_velocity_).cwiseMax(-dv_max).cwiseMin(dv_max);
     world_->CommandBaseVelocity(nav_velocity_);
-    const bool arrived = e.norm() < 0.003 && std::abs(e_yaw) < 0.003 && world_->base_velocity().norm() < 0.01;
+    const bool arrived = e.norm() < n.arrive_position_m && std::abs(e_yaw) < n.arrive_yaw_rad &&
+                         world_->base_velocity().norm() < n.arrive_speed_mps;
     if (arrived) {
       nav_velocity_.setZero();
       world_->CommandBaseVelocity(nav_velocity_);
@@ -203,8 +212,8 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     hand_to_ = X_BW * X_WG_target();
     const double distance_m = (hand_to_.translation() - hand_from_.translation()).norm();
     const double angle_rad = Eigen::AngleAxisd(hand_from_.linear().transpose() * hand_to_.linear()).angle();
-    hand_duration_s_ =
-        std::max({0.3, distance_m / params_.hand_speed_mps, angle_rad / params_.hand_turn_radps});
+    const ManipulationParams& m = manipulation_;
+    hand_duration_s_ = std::max({m.min_hand_move_s, distance_m / m.hand_speed_mps, angle_rad / m.hand_turn_radps});
     joint_space_ = false;
     if (const auto q_to = world_->arm().Inverse(hand_to_, q_command_)) {
       q_to_ = *q_to;
@@ -239,8 +248,7 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     }
     // Successive targets are a few milliradians apart; a jump means the solver switched
     // branches near a singularity, and tracking it would whip the arm.
-    constexpr double kMaxJointStep_rad = 0.1;
-    if ((*q - q_command_).cwiseAbs().maxCoeff() > kMaxJointStep_rad) {
+    if ((*q - q_command_).cwiseAbs().maxCoeff() > manipulation_.max_ik_step_rad) {
       std::ostringstream out;
       out << "arm IK jumped between solutions in phase '" << phases_[phase_].name << "' (q from "
           << q_command_.transpose() << " to " << q->transpose() << ")";
@@ -254,7 +262,9 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     if (u < 1.0) return PhaseResult::kRunning;
     // Let the joints settle on the final target (bounded by a short wait).
     const double error = (world_->arm_q() - q_command_).cwiseAbs().maxCoeff();
-    return error < 2e-3 || t > hand_duration_s_ + 1.0 ? PhaseResult::kDone : PhaseResult::kRunning;
+    return error < manipulation_.hand_settle_tolerance_rad || t > hand_duration_s_ + manipulation_.hand_settle_timeout_s
+               ? PhaseResult::kDone
+               : PhaseResult::kRunning;
   };
   return p;
 }
@@ -269,19 +279,24 @@ ActionController::Phase ActionController::Grip(bool close) {
     } else {
       // A position target just inside the limit: Bullet's multibody joint limits are
       // soft against a motor pushing into them.
-      world_->CommandGripperPosition(world_->finger_open_m() - 0.002, g.open_force_N);
+      world_->CommandGripperPosition(world_->finger_open_m() - manipulation_.gripper_open_margin_m, g.open_force_N);
     }
   };
   p.tick = [this, close] {
+    const ManipulationParams& m = manipulation_;
     const double t = world_->time_s() - phase_start_s_;
     const double speed = std::max(std::abs(world_->finger_qd_mps(Finger::kLeft)),
                                   std::abs(world_->finger_qd_mps(Finger::kRight)));
     if (close) {
       // Closed when both fingers have stopped (on the object or at the limit).
-      return (t > 0.15 && speed < 2e-3) || t > 2.0 ? PhaseResult::kDone : PhaseResult::kRunning;
+      return (t > m.gripper_close_min_s && speed < m.gripper_stopped_mps) || t > m.gripper_close_timeout_s
+                 ? PhaseResult::kDone
+                 : PhaseResult::kRunning;
     }
     const double opening = std::min(world_->finger_q_m(Finger::kLeft), world_->finger_q_m(Finger::kRight));
-    return opening > world_->finger_open_m() - 0.005 || t > 1.5 ? PhaseResult::kDone : PhaseResult::kRunning;
+    return opening > world_->finger_open_m() - m.gripper_open_tolerance_m || t > m.gripper_open_timeout_s
+               ? PhaseResult::kDone
+               : PhaseResult::kRunning;
   };
   return p;
 }
@@ -303,7 +318,8 @@ Pose2 ActionController::PreGraspPose(int object) const {
   const Pose2 pose = world_->base_pose();
   const Eigen::Vector3d p = world_->BelievedX_WO(object).translation();
   const double heading = std::atan2(p.y() - pose.y_m, p.x() - pose.x_m);
-  return {p.x() - params_.reach_m * std::cos(heading), p.y() - params_.reach_m * std::sin(heading), heading};
+  const double reach_m = manipulation_.reach_m;
+  return {p.x() - reach_m * std::cos(heading), p.y() - reach_m * std::sin(heading), heading};
 }
 
 Eigen::Isometry3d ActionController::TopDown(const Eigen::Vector3d& p_W, double closing_yaw) {
@@ -322,11 +338,11 @@ double ActionController::ClosingYaw(int object) const {
   // Close across a pair of faces of the object (any yaw for a cylinder), choosing the
   // one nearest the arm's natural closing direction, the base's +y, so the wrist
   // rolls as little as possible.
-  const double natural = world_->base_pose().yaw_rad + kPi / 2.0;
+  const double natural = world_->base_pose().yaw_rad + kArmClosingYaw_rad;
   if (world_->object_spec(object).shape == ObjectShape::kCylinder) return natural;
   const double yaw = ObjectYaw(world_->BelievedX_WO(object));
   double best = yaw;
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4; ++k) {  // a box's face pairs repeat every quarter turn
     const double candidate = yaw + k * kPi / 2.0;
     if (std::abs(WrapAngle(candidate - natural)) < std::abs(WrapAngle(best - natural))) best = candidate;
   }
@@ -338,13 +354,13 @@ void ActionController::AppendPlaceAndRetreat() {
   // the approach height, open, straight up, back to the carry pose.
   phases_.push_back(MoveHand("place", [this] {
     Eigen::Isometry3d X = X_WB() * hand_to_;
-    X.translation().z() -= params_.approach_height_m;
+    X.translation().z() -= manipulation_.approach_height_m;
     return X;
   }));
   phases_.push_back(Grip(false));
   phases_.push_back(MoveHand("retreat", [this] {
     Eigen::Isometry3d X = X_WB() * hand_to_;
-    X.translation().z() += params_.approach_height_m;
+    X.translation().z() += manipulation_.approach_height_m;
     return X;
   }));
   phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
@@ -353,11 +369,11 @@ void ActionController::AppendPlaceAndRetreat() {
 Eigen::Isometry3d ActionController::CarryPose() const {
   double table_top = 0.0;
   if (world_->config().table) table_top = world_->config().table->size_m.z();
-  const double z = std::max(params_.min_carry_height_m, table_top + 0.15);
+  const double z = std::max(manipulation_.min_carry_height_m, table_top + manipulation_.carry_above_table_m);
   // Beside the base's front-left corner, out of the camera's view of the workspace
   // ahead (the mast camera looks over the arm's home), so the robot sees what it
   // just set down or is driving to.
-  return X_WB() * TopDown(Eigen::Vector3d(params_.carry_x_m, params_.carry_y_m, z), kPi / 2.0);
+  return X_WB() * TopDown(Eigen::Vector3d(manipulation_.carry_x_m, manipulation_.carry_y_m, z), kArmClosingYaw_rad);
 }
 
 Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const {
@@ -371,7 +387,9 @@ Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p
 
 std::string ActionController::CheckInHand(int object) const {
   const Eigen::Vector3d p_GO = world_->X_WG().inverse() * world_->X_WO(object).translation();
-  if (p_GO.norm() > 0.03) return Format("object is not in the hand: it is", p_GO.norm(), "m from the grasp frame");
+  if (p_GO.norm() > checks_.in_hand_distance_m) {
+    return Format("object is not in the hand: it is", p_GO.norm(), "m from the grasp frame");
+  }
   if (!world_->PadTouches(Finger::kLeft, object) || !world_->PadTouches(Finger::kRight, object)) {
     return "object is not held between both pads";
   }
@@ -383,8 +401,10 @@ std::string ActionController::CheckResting(int object) const {
   const ObjectSpec& spec = world_->object_spec(object);
   const double support = world_->SupportHeight_m(X.translation().head<2>());
   const double dz = X.translation().z() - (support + spec.size_m.z() / 2.0);
-  if (std::abs(dz) > 0.01) return Format("object does not rest on the surface: height error", dz, "m");
-  if (X.linear().col(2).z() < std::cos(10.0 * kPi / 180.0)) return "object is tipped over";
+  if (std::abs(dz) > checks_.rest_height_tolerance_m) {
+    return Format("object does not rest on the surface: height error", dz, "m");
+  }
+  if (X.linear().col(2).z() < std::cos(checks_.upright_tolerance_rad)) return "object is tipped over";
   if (world_->PadTouches(Finger::kLeft, object) || world_->PadTouches(Finger::kRight, object)) {
     return "object is still in the gripper";
   }
@@ -395,12 +415,12 @@ std::string ActionController::CheckOn(int top, int base) const {
   const Eigen::Isometry3d X_top = world_->X_WO(top);
   const Eigen::Isometry3d X_base = world_->X_WO(base);
   const double dxy = (X_top.translation() - X_base.translation()).head<2>().norm();
-  if (dxy > 0.025) return Format("object is off its base by", dxy, "m");
+  if (dxy > checks_.stack_offset_tolerance_m) return Format("object is off its base by", dxy, "m");
   const double expected =
       (world_->object_spec(top).size_m.z() + world_->object_spec(base).size_m.z()) / 2.0;
   const double dz = X_top.translation().z() - X_base.translation().z() - expected;
-  if (std::abs(dz) > 0.01) return Format("object is not on its base: height error", dz, "m");
-  if (X_top.linear().col(2).z() < std::cos(10.0 * kPi / 180.0)) return "object is tipped over";
+  if (std::abs(dz) > checks_.rest_height_tolerance_m) return Format("object is not on its base: height error", dz, "m");
+  if (X_top.linear().col(2).z() < std::cos(checks_.upright_tolerance_rad)) return "object is tipped over";
   if (world_->PadTouches(Finger::kLeft, top) || world_->PadTouches(Finger::kRight, top)) {
     return "object is still in the gripper";
   }
@@ -410,8 +430,8 @@ std::string ActionController::CheckOn(int top, int base) const {
 std::string ActionController::CheckAtPose(const Pose2& target) const {
   const Pose2 p = world_->true_base_pose();
   const double d = std::hypot(p.x_m - target.x_m, p.y_m - target.y_m);
-  if (d > 0.03) return Format("base is off the location by", d, "m");
-  if (std::abs(WrapAngle(p.yaw_rad - target.yaw_rad)) > 3.0 * kPi / 180.0) return "base heading is off";
+  if (d > checks_.position_tolerance_m) return Format("base is off the location by", d, "m");
+  if (std::abs(WrapAngle(p.yaw_rad - target.yaw_rad)) > checks_.heading_tolerance_rad) return "base heading is off";
   return "";
 }
 
@@ -419,9 +439,11 @@ std::string ActionController::CheckAtObject(int object) const {
   const Pose2 p = world_->true_base_pose();
   const Eigen::Vector3d o = world_->X_WO(object).translation();
   const double d = std::hypot(o.x() - p.x_m, o.y() - p.y_m);
-  if (std::abs(d - params_.reach_m) > 0.03) return Format("object is not at reach: distance", d, "m");
+  if (std::abs(d - manipulation_.reach_m) > checks_.position_tolerance_m) {
+    return Format("object is not at reach: distance", d, "m");
+  }
   const double bearing = WrapAngle(std::atan2(o.y() - p.y_m, o.x() - p.x_m) - p.yaw_rad);
-  if (std::abs(bearing) > 3.0 * kPi / 180.0) return "base does not face the object";
+  if (std::abs(bearing) > checks_.heading_tolerance_rad) return "base does not face the object";
   return "";
 }
 

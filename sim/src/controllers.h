@@ -6,7 +6,8 @@
 // (odometry) and where it believes the objects are (World::BelievedX_WO: the true
 // objects seen from the robot, so an odometry error moves them with the robot, as
 // perception in the believed frame would). The success checks are ground truth:
-// true base pose, true object poses.
+// true base pose, true object poses. Their tuning is the scenario's navigation,
+// manipulation and success_checks params (world_config.h).
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,24 +20,9 @@
 
 namespace faultline::sim {
 
-/// Geometry of the bundled robot's manipulation, shared by all actions.
-struct ManipulationParams {
-  double reach_m = 0.55;            ///< base centre to object centre at pre-grasp
-  double approach_height_m = 0.10;  ///< pre-grasp / pre-place height above the target
-  double lift_m = 0.12;
-  double place_clearance_m = 0.003; ///< release height of the object's bottom
-  double min_carry_height_m = 0.45; ///< grasp frame height while carrying
-  double carry_x_m = 0.18;          ///< carry position in the base frame (the home pose's hand)
-  double carry_y_m = 0.50;
-  double hand_speed_mps = 0.3;
-  double hand_turn_radps = 1.2;
-  double base_speed_mps = 0.4;
-  double base_turn_radps = 0.8;
-  double base_accel_mps2 = 0.6;
-};
-
 class ActionController {
  public:
+  /// `scenario` (whose params Episode validated) must outlive the controller.
   ActionController(World* world, const Scenario& scenario, const ActionCall& call);
   /// Runs the controller for the coming physics step; returns the action's status.
   ActionStatus Tick();
@@ -88,7 +74,10 @@ class ActionController {
 
   World* world_;
   const Scenario& scenario_;
-  ManipulationParams params_;
+  // The scenario's tuning (validated by Episode).
+  const NavigationParams& navigation_;
+  const ManipulationParams& manipulation_;
+  const SuccessCheckParams& checks_;
   std::vector<Phase> phases_;
   std::function<std::string()> success_check_;  // empty string on success
   std::size_t phase_ = 0;

@@ -78,6 +78,9 @@ const std::vector<FaultSpec>& CheckedFaults(const Scenario& scenario) {
 
 Episode::Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed)
     : scenario_(scenario), faults_(CheckedFaults(scenario), seed) {
+  ValidateNavigationParams(scenario.navigation);
+  ValidateManipulationParams(scenario.manipulation);
+  ValidateSuccessCheckParams(scenario.success_checks);
   WorldConfig config = scenario.world;
   config.objects = JitteredObjects(scenario, seed);
   config.seed = seed;

@@ -32,6 +32,26 @@ constexpr int kObjectGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kRobotGroup = 1 << 6;
 constexpr int kAll = btBroadphaseProxy::AllFilter;
 
+// Convex-plane and convex-convex pairs otherwise add one contact point per step and rely
+// on the manifold cache, which lets a resting box rock and creep; the multipoint variants
+// find a whole face's contacts at once, with PyBullet's settings: 3 perturbation
+// iterations, used when a pair has fewer than 3 contact points.
+constexpr int kMultipointIterations = 3;
+constexpr int kMultipointMinPoints = 3;
+
+// A motor's velocity gain (Bullet's kd): 1 aims each step at the commanded velocity.
+constexpr double kVelocityGain = 1.0;
+
+// An object whose centre is below this height has fallen through the ground.
+constexpr double kFellThroughZ_m = -0.5;
+
+// A pad touches an object when one of their contact points is closer than this.
+constexpr double kPadTouchDistance_m = 1e-3;
+
+// The ground as drawn: a grey square, 40 m across.
+constexpr double kGroundHalfSize_m = 20.0;
+constexpr float kGroundGrey = 0.6f;
+
 // Radius of the point-sized collider that keeps a link without collision geometry in
 // its motor's simulation island (World::Impl::AddLinkColliders); it collides with nothing.
 constexpr double kIslandAnchorRadius_m = 1e-3;
@@ -307,7 +327,7 @@ struct World::Impl {
           btVector3(0, 0, 0), btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(-j.mimic_multiplier);
       gear->setRelativePositionTarget(j.mimic_offset);
-      gear->setErp(0.2);
+      gear->setErp(config.servo.mimic_erp);
       gear->setMaxAppliedImpulse(j.effort * config.physics.dt_s);
       dynamics.addMultiBodyConstraint(gear.get());
       constraints.push_back(std::move(gear));
@@ -410,7 +430,7 @@ struct World::Impl {
         why << "non-finite state of object '" << name << "'";
       } else if (v.length() > vmax) {
         why << "object '" << name << "' moves at " << v.length() << " m/s";
-      } else if (p.z() < -0.5) {
+      } else if (p.z() < kFellThroughZ_m) {
         why << "object '" << name << "' fell through the ground";
       }
     }
@@ -451,12 +471,10 @@ struct World::Impl {
 
 World::World(const WorldConfig& config, const robots::RobotModel& robot)
     : impl_(std::make_unique<Impl>(config, robot)) {
+  ValidateJointServoParams(config.servo);
   Impl& w = *impl_;
-  // Convex-plane and convex-convex pairs otherwise add one contact point per step
-  // and rely on the manifold cache, which lets a resting box rock and creep; the
-  // multipoint variants find a whole face's contacts at once (as PyBullet does).
-  w.collision_config.setPlaneConvexMultipointIterations(3, 3);
-  w.collision_config.setConvexConvexMultipointIterations(3, 3);
+  w.collision_config.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointMinPoints);
+  w.collision_config.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointMinPoints);
   w.dynamics.setGravity(ToBt(config.physics.gravity_W_mps2));
   w.dynamics.getSolverInfo().m_numIterations = config.physics.solver_iterations;
   // Fixed order: ground, table, robot, objects.
@@ -494,27 +512,27 @@ const WorldConfig& World::config() const { return impl_->config; }
 void World::CommandBaseVelocity(const Eigen::Vector3d& v_W) {
   for (int k = 0; k < 3; ++k) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(impl_->base_joints[k])];
-    m->setVelocityTarget(v_W(k), 1.0);
-    m->setPositionTarget(0.0, 0.0);
+    m->setVelocityTarget(v_W(k), kVelocityGain);
+    m->setPositionTarget(0.0, 0.0);  // velocity control only
   }
 }
 
 void World::CommandArm(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  // Position gain 0.2 of Bullet's motor constraint: the joint error decays with a
-  // time constant of dt / 0.2 (21 ms at 240 Hz), bounded by the joint's effort.
-  constexpr double kPositionGain = 0.2;
+  // The joint error decays with a time constant of dt / arm_position_gain, bounded by
+  // the joint's effort (JointServoParams).
+  const double position_gain = impl_->config.servo.arm_position_gain;
   for (std::size_t k = 0; k < impl_->arm_joints.size(); ++k) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(impl_->arm_joints[k])];
-    m->setPositionTarget(q(static_cast<Eigen::Index>(k)), kPositionGain);
-    m->setVelocityTarget(qd(static_cast<Eigen::Index>(k)), 1.0);
+    m->setPositionTarget(q(static_cast<Eigen::Index>(k)), position_gain);
+    m->setVelocityTarget(qd(static_cast<Eigen::Index>(k)), kVelocityGain);
   }
 }
 
 void World::CommandGripper(double speed_mps, double max_force_N) {
   for (int f : impl_->finger_joints) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
-    m->setPositionTarget(0.0, 0.0);
-    m->setVelocityTarget(speed_mps, 1.0);
+    m->setPositionTarget(0.0, 0.0);  // velocity control only
+    m->setVelocityTarget(speed_mps, kVelocityGain);
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = speed_mps < 0.0;
@@ -522,11 +540,11 @@ void World::CommandGripper(double speed_mps, double max_force_N) {
 }
 
 void World::CommandGripperPosition(double q_m, double max_force_N) {
-  constexpr double kPositionGain = 0.2;  // as for the arm
+  const double position_gain = impl_->config.servo.finger_position_gain;
   for (int f : impl_->finger_joints) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
-    m->setPositionTarget(q_m, kPositionGain);
-    m->setVelocityTarget(0.0, 1.0);
+    m->setPositionTarget(q_m, position_gain);
+    m->setVelocityTarget(0.0, kVelocityGain);
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = false;
@@ -609,7 +627,7 @@ bool World::PadTouches(Finger finger, int index) const {
   const btCollisionObject* body = impl_->objects.at(static_cast<std::size_t>(index)).get();
   bool touches = false;
   impl_->ForEachPadContact(finger, [&](const btCollisionObject* other, const btManifoldPoint& pt) {
-    if (other == body && pt.getDistance() < 1e-3) touches = true;
+    if (other == body && pt.getDistance() < kPadTouchDistance_m) touches = true;
   });
   return touches;
 }
@@ -660,8 +678,8 @@ void World::FillRenderScene(RenderScene* scene) const {
   scene->primitives.clear();
   RenderPrimitive ground;
   ground.shape = PrimitiveShape::kPlane;
-  ground.size_m = Eigen::Vector3d(20.0, 20.0, 0.0);
-  ground.rgb = Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+  ground.size_m = Eigen::Vector3d(kGroundHalfSize_m, kGroundHalfSize_m, 0.0);
+  ground.rgb = Eigen::Vector3f::Constant(kGroundGrey);
   ground.name = "ground";
   scene->primitives.push_back(ground);
   if (impl_->config.table) {

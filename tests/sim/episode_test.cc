@@ -1,4 +1,5 @@
 // Whole episodes of the bundled scenarios: success rates, determinism, grasping.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,18 @@ TEST(Episode, PhysicsBlowUpEndsTheEpisodeAsInvalid) {
   EXPECT_EQ(r.status, EpisodeStatus::kInvalid);
   EXPECT_THAT(r.invalid_reason, HasSubstr("out of bounds"));
   ASSERT_EQ(r.final_objects.size(), 1u);
+}
+
+TEST(Episode, InvalidControllerParamsAreAnError) {
+  Loaded l = Load("transport");
+  l.scenario.navigation.max_speed_mps = 0.0;
+  EXPECT_THROW({ Episode e(l.scenario, l.robot, 1); }, std::invalid_argument);
+  l.scenario.navigation = NavigationParams{};
+  l.scenario.manipulation.hand_speed_mps = -0.3;
+  EXPECT_THROW({ Episode e(l.scenario, l.robot, 1); }, std::invalid_argument);
+  l.scenario.manipulation = ManipulationParams{};
+  l.scenario.success_checks.upright_tolerance_rad = 0.0;
+  EXPECT_THROW({ Episode e(l.scenario, l.robot, 1); }, std::invalid_argument);
 }
 
 }  // namespace

@@ -196,5 +196,16 @@ TEST_F(WorldPhysics, UnknownRobotPartIsAnError) {
   }
 }
 
+TEST_F(WorldPhysics, InvalidServoGainIsAnError) {
+  WorldConfig c = BoxWorld(Eigen::Vector3d(5.0, 0.0, 0.025), 0.8);
+  c.servo.arm_position_gain = 0.0;
+  try {
+    World world(c, robot_);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("servo: arm_position_gain"));
+  }
+}
+
 }  // namespace
 }  // namespace faultline::sim

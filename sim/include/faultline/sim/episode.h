@@ -65,7 +65,8 @@ class Episode {
   /// Builds the world for `scenario` with `seed` (jitter, noise and fault streams)
   /// and the fault injector for scenario.faults. `scenario` and `robot` must outlive
   /// the episode. Throws FaultSpecError (a std::invalid_argument) for a fault that
-  /// does not fit the scenario.
+  /// does not fit the scenario, and std::invalid_argument for invalid navigation,
+  /// manipulation or success-check params (Validate*Params in world_config.h).
   Episode(const Scenario& scenario, const robots::RobotModel& robot, std::uint64_t seed);
   ~Episode();
   Episode(const Episode&) = delete;

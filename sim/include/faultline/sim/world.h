@@ -44,7 +44,8 @@ RenderPrimitive ObjectPrimitive(const ObjectSpec& spec, const Eigen::Isometry3d&
 class World {
  public:
   /// Builds the world. `robot` must outlive the World. Throws std::invalid_argument
-  /// when the configuration names robot parts the model does not have.
+  /// when the configuration names robot parts the model does not have or its servo gains
+  /// are invalid (ValidateJointServoParams).
   World(const WorldConfig& config, const robots::RobotModel& robot);
   ~World();
   World(const World&) = delete;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +72,23 @@ struct GripperParams {
   double pressure_noise_N = 0.05;   ///< standard deviation of each pad reading
 };
 
+/// Gains of the robot's joint motors (Bullet's multibody motor constraints). A motor
+/// aims each step at the velocity target plus `position_gain` x (position error) / dt, so
+/// a position error decays with a time constant of dt / position_gain (21 ms for 0.2 at
+/// 240 Hz), within the force bound. Each gain must be in (0, 1]: more than 1 overshoots
+/// every step.
+struct JointServoParams {
+  double arm_position_gain = 0.2;     ///< arm joints (World::CommandArm)
+  double finger_position_gain = 0.2;  ///< fingers under position control (CommandGripperPosition)
+  /// Error reduction of the gear constraints that enforce URDF <mimic> joints: the
+  /// fraction of the mimic error corrected per step.
+  double mimic_erp = 0.2;
+};
+
+/// Validates `params` (every gain in (0, 1]); throws std::invalid_argument naming the bad
+/// field and value.
+void ValidateJointServoParams(const JointServoParams& params);
+
 /// Names of the robot's parts in its URDF (defaults: robots/urdf/faultline_mm.urdf).
 struct RobotParams {
   /// The URDF the caller loads the robots::RobotModel from (World takes the model).
@@ -99,6 +117,7 @@ struct WorldConfig {
   std::optional<TableSpec> table;
   PhysicsParams physics;
   GripperParams gripper;
+  JointServoParams servo;
   CameraParams camera;
   std::uint64_t seed = 0;  ///< for the world's noise streams (pressure)
 };
@@ -125,6 +144,107 @@ struct ActionTimeLimits {
   double manipulate_s = 25.0;
 };
 
+/// How the base drives to a target pose (move-to-obj, move-to-loc, and stack's approach
+/// to its base object): proportional control on the believed pose, saturated in speed and
+/// rate-limited in acceleration so a carried object is not flung; the planar joints'
+/// motors track the commanded velocity with bounded force.
+struct NavigationParams {
+  double gain_per_s = 1.5;        ///< commanded velocity per unit of pose error [1/s]
+  double max_speed_mps = 0.4;     ///< bound on the commanded planar speed
+  double max_yaw_rate_radps = 0.8;
+  /// Bound on the change of each commanded velocity component per second [m/s^2 for x
+  /// and y, rad/s^2 for yaw].
+  double max_accel_mps2 = 0.6;
+  /// Arrival: the believed position error below arrive_position_m, the heading error
+  /// below arrive_yaw_rad, and the norm of the believed (vx, vy, yaw rate) below
+  /// arrive_speed_mps (m/s and rad/s taken alike).
+  double arrive_position_m = 0.003;
+  double arrive_yaw_rad = 0.003;
+  double arrive_speed_mps = 0.01;
+};
+
+/// Where and how fast the arm and gripper move in pick-up, unstack, put-down and stack.
+/// Heights and positions are of the grasp frame G (world z up; the base frame's origin is
+/// on the ground, so base-frame and world heights agree).
+struct ManipulationParams {
+  /// Base centre to object centre when the base faces an object (move-to-obj, stack's
+  /// approach) and to the put-down spot straight ahead of the base [m].
+  double reach_m = 0.55;
+  /// Pre-grasp and pre-place pose this high above the grasp or place pose; the hand
+  /// descends, and after placing retreats, by this much [m].
+  double approach_height_m = 0.10;
+  /// The grasp frame goes at most this far below the object's top (the pads' reach below
+  /// the grasp frame), and never below the object's centre [m].
+  double max_grasp_depth_m = 0.025;
+  double grasp_settle_s = 0.2;       ///< wait after the gripper closed, before lifting
+  double lift_m = 0.12;              ///< straight up after the grasp
+  double place_clearance_m = 0.003;  ///< height of the held object's bottom above its support at release
+  /// Carry pose: the grasp frame at (carry_x_m, carry_y_m) in the base frame (the home
+  /// pose's hand, beside the base's front-left corner and out of the camera's view of the
+  /// workspace ahead), at the higher of min_carry_height_m and carry_above_table_m above
+  /// the table top (above the ground when there is no table).
+  double carry_x_m = 0.18;
+  double carry_y_m = 0.50;
+  double min_carry_height_m = 0.45;
+  double carry_above_table_m = 0.15;
+  /// A straight-line hand move lasts the longest of min_hand_move_s, its distance at
+  /// hand_speed_mps and its rotation at hand_turn_radps.
+  double hand_speed_mps = 0.3;
+  double hand_turn_radps = 1.2;
+  double min_hand_move_s = 0.3;
+  /// Largest change of any arm joint between successive IK targets [rad]; successive
+  /// targets are a few milliradians apart, so a larger jump means the solver switched
+  /// branches near a singularity, and the action fails rather than whip the arm.
+  double max_ik_step_rad = 0.1;
+  /// A hand move ends once every arm joint is within hand_settle_tolerance_rad of its
+  /// final target, or hand_settle_timeout_s after the path's end.
+  double hand_settle_tolerance_rad = 2e-3;
+  double hand_settle_timeout_s = 1.0;
+  /// Opening: a position target gripper_open_margin_m inside the fingers' upper limit
+  /// (Bullet's multibody joint limits are soft against a motor pushing into them), done
+  /// when both fingers are within gripper_open_tolerance_m of the limit or after
+  /// gripper_open_timeout_s.
+  double gripper_open_margin_m = 0.002;
+  double gripper_open_tolerance_m = 0.005;
+  double gripper_open_timeout_s = 1.5;
+  /// Closing (at GripperParams::close_speed_mps): done when both fingers move slower than
+  /// gripper_stopped_mps (on the object or at the limit), but not before
+  /// gripper_close_min_s, or after gripper_close_timeout_s.
+  double gripper_stopped_mps = 2e-3;
+  double gripper_close_min_s = 0.15;
+  double gripper_close_timeout_s = 2.0;
+};
+
+/// The ground-truth checks (true poses) that decide whether an action succeeded, run
+/// when its last phase ends.
+struct SuccessCheckParams {
+  /// pick-up, unstack: the object's centre within this of the grasp frame (and touching
+  /// both pads) [m].
+  double in_hand_distance_m = 0.03;
+  /// put-down, stack: the object's centre within this of its resting height on the
+  /// surface or on its base object [m].
+  double rest_height_tolerance_m = 0.01;
+  /// stack: horizontal offset of the top object's centre from its base's [m].
+  double stack_offset_tolerance_m = 0.025;
+  /// put-down, stack: the object's z axis within this of vertical (not tipped over).
+  double upright_tolerance_rad = 10.0 * std::numbers::pi / 180.0;
+  /// move-to-loc: the base's distance from the location; move-to-obj: the error of its
+  /// distance to the object from ManipulationParams::reach_m [m].
+  double position_tolerance_m = 0.03;
+  /// move-to-loc: the base's heading error; move-to-obj: the object's bearing off the
+  /// base's heading.
+  double heading_tolerance_rad = 3.0 * std::numbers::pi / 180.0;
+};
+
+/// Validate the controllers' parameters: gains, speeds, rates, reach, tolerances,
+/// min_hand_move_s and max_ik_step_rad finite and > 0 (they divide or are limits that a
+/// zero would make unreachable); heights, depths, clearances, waits and timeouts finite
+/// and >= 0; the carry position finite; the success checks' angle tolerances at most pi.
+/// Each throws std::invalid_argument naming the struct, the bad field and its value.
+void ValidateNavigationParams(const NavigationParams& params);
+void ValidateManipulationParams(const ManipulationParams& params);
+void ValidateSuccessCheckParams(const SuccessCheckParams& params);
+
 struct Scenario {
   std::string name;
   std::string source;  ///< the file it came from
@@ -134,6 +254,9 @@ struct Scenario {
   std::vector<ActionCall> plan;
   JitterParams jitter;
   ActionTimeLimits time_limits;
+  NavigationParams navigation;
+  ManipulationParams manipulation;
+  SuccessCheckParams success_checks;
   std::vector<FaultSpec> faults;  ///< injected in this order (DESIGN.md section 5)
 };
 
