@@ -1,9 +1,11 @@
 #pragma once
 /// @file
 /// One episode: a fresh World for a scenario, its plan executed action by action
-/// by the physical controllers, success judged from ground truth (this issue's
-/// monitor; perception-based predicates replace it later and keep ground truth
-/// alongside for scoring).
+/// by the physical controllers, each action's success judged from ground truth (true
+/// base and object poses, SuccessCheckParams). This is the simulator's truth: the
+/// robot's own perception-based monitor (tools/src/monitor.h) decides in the episode
+/// loop, which runs the episode with ContinueAfterFailure and records this truth
+/// next to the monitor's verdict for scoring.
 
 #include <memory>
 #include <string>
