@@ -24,8 +24,8 @@ bool Visible(const sim::CameraFrame& frame, const Eigen::Vector3d& p_W) {
 }
 
 TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
-  const sim::Camera camera(testing::CameraParamsVga());
-  const Perception perception(testing::BundledObjectModels(camera));
+  sim::Camera camera(testing::CameraParamsVga());
+  const Perception perception(testing::BundledObjectModels(&camera));
   const sim::DepthNoiseParams noise;
   std::mt19937_64 rng(20261212);
   const int num_objects = static_cast<int>(testing::BundledObjects().size());

@@ -25,7 +25,7 @@ class PerceptionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     camera_ = new sim::Camera(testing::CameraParamsVga());
-    perception_ = new Perception(BundledObjectModels(*camera_));
+    perception_ = new Perception(BundledObjectModels(camera_));
   }
   static void TearDownTestSuite() {
     delete perception_;
@@ -81,7 +81,7 @@ TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm)
   PerceptionParams ideal;
   ideal.depth_sigma_0_m = 0.0;
   ideal.depth_sigma_quad_per_m = 0.0;
-  const Perception perception(BundledObjectModels(*camera_), ideal);
+  const Perception perception(BundledObjectModels(camera_), ideal);
   const isolation::Observation obs =
       perception.Perceive(See(scene), Eigen::Isometry3d::Identity(), {}, 1);
   ASSERT_EQ(obs.objects.size(), layout.size());
@@ -202,10 +202,10 @@ TEST_F(PerceptionTest, MalformedFrameIsAnError) {
 }
 
 TEST_F(PerceptionTest, BadModelIsAnError) {
-  std::vector<ObjectModel> models = BundledObjectModels(*camera_);
+  std::vector<ObjectModel> models = BundledObjectModels(camera_);
   models[1].size_m.z() = -0.05;
   EXPECT_THROW(Perception{models}, std::invalid_argument);
-  models = BundledObjectModels(*camera_);
+  models = BundledObjectModels(camera_);
   models[0].appearance.mask.assign(models[0].appearance.mask.size(), 0);
   EXPECT_THROW(Perception{models}, std::invalid_argument);
 }

@@ -100,13 +100,13 @@ std::vector<Placement> RandomLayout(std::mt19937_64* rng) {
   return layout;
 }
 
-std::vector<perception::ObjectModel> BundledObjectModels(const sim::Camera& camera) {
+std::vector<perception::ObjectModel> BundledObjectModels(sim::Camera* camera) {
   std::vector<perception::ObjectModel> models;
   for (int i = 0; i < static_cast<int>(BundledObjects().size()); ++i) {
     const BundledObject& o = BundledObjects()[i];
     sim::RenderScene alone = MakeScene({Placement{i, 0.9, 0.0, 0.0, 0.0}});
     alone.primitives.erase(alone.primitives.begin());  // no ground: background reads 0
-    const sim::CameraFrame frame = camera.Render(alone, X_RC());
+    const sim::CameraFrame frame = camera->Render(alone, X_RC());
     perception::ObjectModel m;
     m.name = o.name;
     m.shape = o.shape == sim::PrimitiveShape::kBox ? perception::ObjectShape::kBox

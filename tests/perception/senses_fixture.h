@@ -68,6 +68,6 @@ using tools::ToPerceptionFrame;
 
 /// Object models of the bundled set with templates rendered by `camera` from the robot's
 /// viewpoint (object alone at 0.9 m in front, yaw 0).
-std::vector<perception::ObjectModel> BundledObjectModels(const sim::Camera& camera);
+std::vector<perception::ObjectModel> BundledObjectModels(sim::Camera* camera);
 
 }  // namespace faultline::testing

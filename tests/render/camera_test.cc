@@ -96,7 +96,7 @@ TEST(Camera, RejectsBadParams) {
 }
 
 TEST(Camera, RejectsMalformedPrimitive) {
-  const Camera camera(SmallParams(64, 48));
+  Camera camera(SmallParams(64, 48));
   RenderScene scene;
   scene.primitives.push_back(
       Box(Eigen::Isometry3d::Identity(), {-1.0, 1.0, 1.0}, {1.f, 1.f, 1.f}));
@@ -109,8 +109,28 @@ TEST(Camera, RejectsMalformedPrimitive) {
   EXPECT_THROW(camera.Render(scene, Eigen::Isometry3d::Identity()), std::invalid_argument);
 }
 
+// The Camera's scratch (tessellation, colour and depth buffers) keeps nothing of one frame
+// in the next: a scene rendered again after another one comes out the same.
+TEST(Camera, RenderingAnotherSceneInBetweenChangesNothing) {
+  Camera camera(SmallParams(64, 48));
+  RenderScene a, b;
+  a.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.0, 1.0)), {0.3, 0.2, 0.2},
+                             {0.9f, 0.1f, 0.1f}));
+  RenderPrimitive sphere;
+  sphere.shape = PrimitiveShape::kSphere;
+  sphere.size_m = {0.2, 0.0, 0.0};
+  sphere.X_WG.translation() = Eigen::Vector3d(-0.1, 0.05, 0.8);
+  b.primitives = {sphere, a.primitives.front()};
+  const CameraFrame first = camera.Render(a, Eigen::Isometry3d::Identity());
+  const CameraFrame other = camera.Render(b, Eigen::Isometry3d::Identity());
+  const CameraFrame again = camera.Render(a, Eigen::Isometry3d::Identity());
+  EXPECT_NE(other.depth_m, first.depth_m);
+  EXPECT_EQ(again.depth_m, first.depth_m);
+  EXPECT_EQ(again.rgb8, first.rgb8);
+}
+
 TEST(Camera, LimitsLlvmpipeToOneThreadAndNamesRenderer) {
-  const Camera camera(SmallParams(32, 24));
+  Camera camera(SmallParams(32, 24));
   ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
   EXPECT_FALSE(Camera::RendererName().empty());
   EXPECT_NE(Camera::RendererName(), "unknown");
@@ -125,7 +145,7 @@ TEST(Camera, LimitsLlvmpipeToOneThreadAndNamesRenderer) {
 // as a float (relative 2^-24). Two steps plus the float rounding bound all of it.
 TEST(Camera, DepthEqualsRayPlaneIntersection) {
   const CameraParams params = SmallParams(640, 480);
-  const Camera camera(params);
+  Camera camera(params);
   const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   const Eigen::Isometry3d X_WG =
       Eigen::Translation3d(0.05, -0.03, 1.4) *
@@ -170,7 +190,7 @@ TEST(Camera, DepthEqualsRayPlaneIntersection) {
 TEST(Camera, NothingBeforeTheFarPlaneReadsZero) {
   CameraParams params = SmallParams(64, 48);
   params.far_m = 3.0;
-  const Camera camera(params);
+  Camera camera(params);
   RenderScene scene;
   scene.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 5.0)),
                                  {10.0, 10.0, 0.1}, {1.f, 1.f, 1.f}));
@@ -181,7 +201,7 @@ TEST(Camera, NothingBeforeTheFarPlaneReadsZero) {
 // OpenCV convention: a box up and to the right of the optical axis (-Y, +X in C) lands in
 // the top-right of the image, with its colour; shading keeps the colour's direction.
 TEST(Camera, ImageAxesFollowOpenCvConvention) {
-  const Camera camera(SmallParams(160, 120));
+  Camera camera(SmallParams(160, 120));
   // Camera 2 m above the world origin looking down: C's +Z is W's -Z.
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).matrix();
@@ -205,7 +225,7 @@ TEST(Camera, ImageAxesFollowOpenCvConvention) {
 }
 
 TEST(Camera, CylinderTopAndSphereDepthMatchGeometry) {
-  const Camera camera(SmallParams(320, 240));
+  Camera camera(SmallParams(320, 240));
   RenderPrimitive cylinder;
   cylinder.shape = PrimitiveShape::kCylinder;
   cylinder.size_m = {0.1, 0.1, 0.3};  // axis along G's z, which faces the camera
@@ -246,7 +266,7 @@ long ResidentKiB() {
 // compiles its shaders and the buffers reach their size), the resident set stays put.
 // 2 MiB of slack is far below one leaked 160x120 frame per 100 renders (3000 frames).
 TEST(Camera, ThousandsOfFramesDoNotGrowMemory) {
-  const Camera camera(SmallParams(160, 120));
+  Camera camera(SmallParams(160, 120));
   RenderScene scene;
   scene.primitives.push_back(Box(Eigen::Isometry3d(Eigen::Translation3d(0, 0, 1.0)),
                                  {0.3, 0.3, 0.3}, {0.5f, 0.5f, 0.9f}));

@@ -35,6 +35,19 @@ TEST(DepthNoise, SameSeedSameImageOtherSeedOtherImage) {
   EXPECT_NE(a.depth_m, c.depth_m);
 }
 
+// The workspace is scratch only: one reused across frames of other sizes and contents gives
+// each frame exactly what a fresh workspace gives.
+TEST(DepthNoise, ReusedWorkspaceCarriesNothingBetweenFrames) {
+  const DepthNoiseParams params;
+  DepthNoiseWorkspace workspace;
+  for (const CameraFrame& clean : {Walls(0.9, 0.6, 64, 48), Walls(1.5, 1.5), Walls(2.0, 1.2, 32, 24)}) {
+    CameraFrame reused = clean, fresh = clean;
+    ApplyDepthNoise(params, 5, &reused, &workspace);
+    ApplyDepthNoise(params, 5, &fresh);
+    EXPECT_EQ(reused.depth_m, fresh.depth_m) << clean.width << "x" << clean.height;
+  }
+}
+
 // Without quantisation (a vanishing disparity step) and dropouts, the spread about the true
 // depth is sigma_0 + k z^2. Over N = 76800 draws the sample standard deviation has relative
 // standard error 1/sqrt(2N) = 0.26%; 2% is about 8 standard errors.

@@ -13,8 +13,8 @@ namespace {
 using namespace faultline;
 
 void PerceiveScene(benchmark::State& state, bool with_table) {
-  const sim::Camera camera(testing::CameraParamsVga());
-  const perception::Perception perception(testing::BundledObjectModels(camera));
+  sim::Camera camera(testing::CameraParamsVga());
+  const perception::Perception perception(testing::BundledObjectModels(&camera));
   std::vector<testing::Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
                                             {1, 0.85, 0.05, 1.1, 0.0},
                                             {3, 0.95, -0.2, 0.0, 0.0}};

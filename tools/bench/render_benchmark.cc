@@ -20,7 +20,7 @@ sim::RenderScene BenchmarkScene() {
 }
 
 void BM_RenderVga(benchmark::State& state) {
-  const sim::Camera camera(testing::CameraParamsVga());
+  sim::Camera camera(testing::CameraParamsVga());
   const sim::RenderScene scene = BenchmarkScene();
   sim::CameraFrame frame;
   for (auto _ : state) {
@@ -32,14 +32,15 @@ void BM_RenderVga(benchmark::State& state) {
 BENCHMARK(BM_RenderVga)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_RenderVgaWithDepthNoise(benchmark::State& state) {
-  const sim::Camera camera(testing::CameraParamsVga());
+  sim::Camera camera(testing::CameraParamsVga());
   const sim::RenderScene scene = BenchmarkScene();
   const sim::DepthNoiseParams noise;
   sim::CameraFrame frame;
+  sim::DepthNoiseWorkspace workspace;
   std::uint64_t tick = 0;
   for (auto _ : state) {
     camera.Render(scene, testing::X_RC(), &frame);
-    sim::ApplyDepthNoise(noise, ++tick, &frame);
+    sim::ApplyDepthNoise(noise, ++tick, &frame, &workspace);
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
 }
@@ -60,10 +61,11 @@ void BM_DepthNoiseEveryPixelReturns(benchmark::State& state) {
   }
   const sim::DepthNoiseParams noise;
   sim::CameraFrame frame = clean;
+  sim::DepthNoiseWorkspace workspace;
   std::uint64_t tick = 0;
   for (auto _ : state) {
     frame.depth_m = clean.depth_m;
-    sim::ApplyDepthNoise(noise, ++tick, &frame);
+    sim::ApplyDepthNoise(noise, ++tick, &frame, &workspace);
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
 }

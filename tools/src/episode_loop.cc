@@ -40,7 +40,7 @@ Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
 // Templates rendered from the object models at startup, as a robot's object database
 // would be built: each object alone on nothing, 0.9 m in front of the base, seen from the
 // robot's own camera mount X_RC.
-std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, const sim::Camera& camera,
+std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, sim::Camera* camera,
                                                   const Eigen::Isometry3d& X_RC) {
   std::vector<perception::ObjectModel> models;
   for (const sim::ObjectSpec& spec : scenario.world.objects) {
@@ -51,7 +51,7 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
     m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
-    m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera.Render(alone, X_RC), Eigen::Isometry3d::Identity()));
+    m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera->Render(alone, X_RC), Eigen::Isometry3d::Identity()));
     models.push_back(std::move(m));
   }
   return models;
@@ -64,7 +64,7 @@ bool IsRobotPrimitive(const sim::RenderPrimitive& p) {
 // Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
 // links, inflated by `padding_m`, are rendered alone; pixels where a link is the nearest
 // surface lose their depth return, so the arm and mast never become segments.
-void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera, double padding_m,
+void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, double padding_m,
                        sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
   robot_only->primitives.clear();
   for (const sim::RenderPrimitive& p : scene.primitives) {
@@ -80,7 +80,7 @@ void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera,
     robot_only->primitives.push_back(std::move(q));
   }
   // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
-  camera.RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
+  camera->RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
   robot_frame->width = frame->width;
   robot_frame->height = frame->height;
   robot_frame->intrinsics = frame->intrinsics;
@@ -229,6 +229,7 @@ struct EpisodeRunner::Impl {
   // Buffers reused frame after frame.
   sim::RenderScene scene, robot_only;
   sim::CameraFrame frame, robot_frame;
+  sim::DepthNoiseWorkspace depth_noise;
 
   const robots::RobotModel& Robot(const std::string& urdf) {
     auto& slot = robots[urdf];
@@ -265,7 +266,7 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
 
   Impl::PerScenario& per = im.scenarios[scenario.source + "#" + scenario.name];
   if (!per.perception) {
-    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario, camera, X_RC));
+    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario, &camera, X_RC));
     std::vector<std::string> names;
     for (const sim::ObjectSpec& o : scenario.world.objects) names.push_back(o.name);
     per.model = std::make_unique<isolation::IsolatorModel>(im.params, names);
@@ -291,9 +292,9 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
     world.FillRenderScene(&im.scene);
     episode.faults().PerturbScene(world, &im.scene);
     camera.Render(im.scene, world.X_WC(), &im.frame);
-    RemoveRobotPixels(im.scene, camera, 0.01, &im.robot_only, &im.robot_frame, &im.frame);
+    RemoveRobotPixels(im.scene, &camera, 0.01, &im.robot_only, &im.robot_frame, &im.frame);
     const std::uint64_t tick_seed = sim::SplitMix64(sim::SplitMix64(seed) ^ (0x7469636bULL + static_cast<std::uint64_t>(tick)));
-    sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im.frame);
+    sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im.frame, &im.depth_noise);
     perception::PadForces pads;
     pads.left_N = world.MeasurePadForce_N(sim::Finger::kLeft);
     pads.right_N = world.MeasurePadForce_N(sim::Finger::kRight);

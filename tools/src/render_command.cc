@@ -23,7 +23,7 @@ void RenderScenario(const std::string& scenario_path, const std::string& out_dir
   const sim::World world(scenario.world, robot);
   sim::RenderScene scene;
   world.FillRenderScene(&scene);
-  const sim::Camera camera(scenario.world.camera);
+  sim::Camera camera(scenario.world.camera);
   const Eigen::Isometry3d X_WC = world.X_WC();
   sim::CameraFrame rendered = camera.Render(scene, X_WC);
 

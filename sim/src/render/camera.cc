@@ -70,10 +70,6 @@ class GlContext {
   std::string renderer_;
 };
 
-}  // namespace internal
-
-namespace {
-
 // Triangle soup in world coordinates, one normal and colour per vertex.
 struct Mesh {
   std::vector<float> positions;
@@ -109,6 +105,12 @@ struct Mesh {
     AddTriangle(X_WG, a, c, d, n_G, rgb);
   }
 };
+
+}  // namespace internal
+
+namespace {
+
+using internal::Mesh;
 
 // Tessellation of curved primitives: 48 sides keep a 2.5 cm radius cylinder within
 // r * (1 - cos(pi/48)) = 0.05 mm of the true surface.
@@ -268,6 +270,7 @@ Camera::Camera(const CameraParams& params)
                                 " far_m=" + std::to_string(params.far_m));
   }
   context_ = &internal::GlContext::Instance();
+  mesh_ = std::make_unique<Mesh>();
   const auto pixels = static_cast<std::size_t>(params.width) * params.height;
   rgba_buffer_.resize(4 * pixels);
   depth_buffer_.resize(pixels);
@@ -277,15 +280,15 @@ Camera::~Camera() = default;
 
 std::string Camera::RendererName() { return internal::GlContext::Instance().renderer(); }
 
-CameraFrame Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) const {
+CameraFrame Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) {
   CameraFrame frame;
   Render(scene, X_WC, &frame);
   return frame;
 }
 
-void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) const {
-  // Tessellation buffers are per thread and reused: no allocation once warmed up.
-  thread_local Mesh mesh;
+void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) {
+  // The mesh's buffers keep their capacity: no allocation once warmed up.
+  Mesh& mesh = *mesh_;
   Tessellate(scene, &mesh);
 
   const int w = params_.width;
@@ -389,8 +392,7 @@ void Camera::LinearDepth(std::vector<float>* depth_m) const {
   }
 }
 
-void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
-                    CameraFrame* frame) const {
+void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame) {
   Draw(scene, X_WC, /*colour=*/true);
   const int w = params_.width;
   const int h = params_.height;
@@ -410,7 +412,7 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
 }
 
 void Camera::RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
-                         std::vector<float>* depth_m) const {
+                         std::vector<float>* depth_m) {
   Draw(scene, X_WC, /*colour=*/false);
   LinearDepth(depth_m);
 }

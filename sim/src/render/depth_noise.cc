@@ -98,7 +98,8 @@ void ValidateDepthNoiseParams(const DepthNoiseParams& p) {
           "in [0, 1]");
 }
 
-void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame) {
+void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame,
+                     DepthNoiseWorkspace* workspace) {
   ValidateDepthNoiseParams(params);
   const int w = frame->width;
   const int h = frame->height;
@@ -112,9 +113,9 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
   const float* normal = NormalTable().data();
   const double dropout_threshold = params.dropout_prob * 0x1.0p24;
   const double edge_dropout_threshold = params.edge_dropout_prob * 0x1.0p24;
-  // Edges are judged on the clean image. The copy lives in a per-thread buffer: a fresh
-  // megabyte allocation per frame would come from mmap and fault in every page.
-  thread_local std::vector<float> ideal;
+  // Edges are judged on the clean image, copied into the workspace (which keeps its
+  // capacity from frame to frame).
+  std::vector<float>& ideal = workspace->ideal_depth_m;
   ideal = frame->depth_m;
   // Disparity in quantisation steps: k = fb / (z * step); depth comes back as fb / (k step).
   const double fb_step = frame->intrinsics.fx * params.baseline_m / params.disparity_step_px;
@@ -145,6 +146,11 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
       out[c] = static_cast<float>(fb_step / steps);
     }
   }
+}
+
+void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame) {
+  DepthNoiseWorkspace workspace;
+  ApplyDepthNoise(params, seed, frame, &workspace);
 }
 
 }  // namespace faultline::sim

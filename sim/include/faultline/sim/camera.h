@@ -10,6 +10,7 @@
 /// Depth is the camera Z of the surface seen through the pixel centre (not the ray length).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,12 +57,15 @@ CameraIntrinsics IntrinsicsFromParams(const CameraParams& params);
 
 namespace internal {
 class GlContext;
+struct Mesh;
 }  // namespace internal
 
 /// Renders RenderScenes from a camera pose. All Cameras of a process share one OSMesa
 /// context (one per worker process, created on first use, logged once with its
-/// GL_RENDERER); each Camera owns its colour buffer, so rendering reuses memory frame
-/// after frame. Rendering is serialised across Cameras by the shared context's lock.
+/// GL_RENDERER), and rendering is serialised across Cameras by its lock. Each Camera owns
+/// its scratch memory (the tessellated scene, the colour and depth buffers OSMesa draws
+/// into), so rendering reuses memory frame after frame and changes the Camera: the
+/// render methods are non-const, and a Camera renders on one thread at a time.
 class Camera {
  public:
   /// Validates `params` (size, field of view, 0 < near_m < far_m); throws
@@ -77,15 +81,15 @@ class Camera {
   /// Renders `scene` seen from camera pose `X_WC` into `frame`, reusing its buffers.
   /// Throws std::invalid_argument for a primitive with a negative or non-finite size, or
   /// a kMesh whose vertex count is not a multiple of three.
-  void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame) const;
+  void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame);
 
   /// Depth only (no shading, no colour written), as Render()'s depth_m: for masks such as a
   /// robot self filter, where the colour would be thrown away.
   void RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
-                   std::vector<float>* depth_m) const;
+                   std::vector<float>* depth_m);
 
   /// Convenience form of Render() returning a fresh frame.
-  CameraFrame Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC) const;
+  CameraFrame Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC);
 
   const CameraParams& params() const { return params_; }
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
@@ -94,17 +98,19 @@ class Camera {
   static std::string RendererName();
 
  private:
-  // Draws `scene` and reads the depth buffer into depth_buffer_ (and the colour into
-  // rgba_buffer_ when `colour`).
-  void Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) const;
+  // Tessellates `scene` into mesh_, draws it and reads the depth buffer into depth_buffer_
+  // (and the colour into rgba_buffer_ when `colour`).
+  void Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour);
   // Converts depth_buffer_ to metric camera Z, top row first.
   void LinearDepth(std::vector<float>* depth_m) const;
   CameraParams params_;
   CameraIntrinsics intrinsics_;
   internal::GlContext* context_;  // process-wide, never owned by a Camera
-  // OSMesa renders into client memory: RGBA8, bottom row first.
-  mutable std::vector<std::uint8_t> rgba_buffer_;
-  mutable std::vector<std::uint32_t> depth_buffer_;
+  // Scratch, reused frame after frame: the scene as triangles in W, and the client memory
+  // OSMesa renders into (RGBA8 and 32-bit depth, bottom row first).
+  std::unique_ptr<internal::Mesh> mesh_;
+  std::vector<std::uint8_t> rgba_buffer_;
+  std::vector<std::uint32_t> depth_buffer_;
 };
 
 }  // namespace faultline::sim

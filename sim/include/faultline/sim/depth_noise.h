@@ -16,6 +16,7 @@
 /// does not depend on the others.
 
 #include <cstdint>
+#include <vector>
 
 #include "faultline/sim/camera.h"
 
@@ -36,10 +37,22 @@ struct DepthNoiseParams {
 /// probabilities in [0, 1]); throws std::invalid_argument naming the bad field.
 void ValidateDepthNoiseParams(const DepthNoiseParams& params);
 
+/// Scratch memory of ApplyDepthNoise: a copy of the clean depth image, on which edges are
+/// judged. Keep one next to the frames it noises and pass it to every call: once it has
+/// held a frame of the size, no call allocates (a fresh megabyte per frame would come
+/// from mmap and fault in every page). It carries nothing from one call to the next.
+struct DepthNoiseWorkspace {
+  std::vector<float> ideal_depth_m;
+};
+
 /// Perturbs `frame->depth_m` in place with the noise model, drawing from a stream seeded
-/// with `seed` (derive it from the episode seed and the tick). Pixels without a return stay
-/// 0. Throws std::invalid_argument for bad params or a frame whose depth size does not match
-/// its width and height.
+/// with `seed` (derive it from the episode seed and the tick), using `workspace` as
+/// scratch. Pixels without a return stay 0. Throws std::invalid_argument for bad params or
+/// a frame whose depth size does not match its width and height.
+void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame,
+                     DepthNoiseWorkspace* workspace);
+
+/// Convenience form with a workspace of its own, allocated for this call.
 void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame);
 
 }  // namespace faultline::sim
