@@ -5,6 +5,7 @@ set(SUBSYS_PRIVATE_DEPS PkgConfig::bullet PkgConfig::OSMesa)
 faultline_module(sim
   SOURCES
     src/random.cc
+    src/world_config.cc
     src/world.cc
     src/controllers.cc
     src/episode.cc

@@ -32,6 +32,30 @@ constexpr int kObjectGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kRobotGroup = 1 << 6;
 constexpr int kAll = btBroadphaseProxy::AllFilter;
 
+// Convex-plane and convex-convex pairs otherwise add one contact point per step and rely
+// on the manifold cache, which lets a resting box rock and creep; the multipoint variants
+// find a whole face's contacts at once, with PyBullet's settings: 3 perturbation
+// iterations, used when a pair has fewer than 3 contact points.
+constexpr int kMultipointIterations = 3;
+constexpr int kMultipointMinPoints = 3;
+
+// A motor's velocity gain (Bullet's kd): 1 aims each step at the commanded velocity.
+constexpr double kVelocityGain = 1.0;
+
+// An object whose centre is below this height has fallen through the ground.
+constexpr double kFellThroughZ_m = -0.5;
+
+// A pad touches an object when one of their contact points is closer than this.
+constexpr double kPadTouchDistance_m = 1e-3;
+
+// The ground as drawn: a grey square, 40 m across.
+constexpr double kGroundHalfSize_m = 20.0;
+constexpr float kGroundGrey = 0.6f;
+
+// Radius of the point-sized collider that keeps a link without collision geometry in
+// its motor's simulation island (World::Impl::AddLinkColliders); it collides with nothing.
+constexpr double kIslandAnchorRadius_m = 1e-3;
+
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
 
@@ -53,11 +77,9 @@ btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 
-Eigen::Isometry3d PlanarPose(double x, double y, double z, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
+// The table's box frame: centred over its footprint, halfway between floor and top.
+Eigen::Isometry3d TablePose(const TableSpec& t) {
+  return ToIsometry(Pose2{t.center_xy_m.x(), t.center_xy_m.y(), t.yaw_rad}, t.size_m.z() / 2.0);
 }
 
 }  // namespace
@@ -162,65 +184,89 @@ struct World::Impl {
     statics.push_back(std::move(body));
   }
 
+  // The robot, in a fixed order (Bullet's results depend on the order of bodies and
+  // constraints): the multibody, its initial base pose, link colliders, joint motors and
+  // limits, mimic gears, then the arm, gripper and camera wiring.
   void BuildRobot() {
+    CreateMultiBody();
+    SetInitialBasePose();
+    AddLinkColliders();
+    AddJointMotorsAndLimits();
+    AddMimicGears();
+    WireArm();
+    WireGripperAndCamera();
+    UpdateTransforms();
+  }
+
+  // One Featherstone link per model link after the root; the root is fixed: the base
+  // moves through its planar joints.
+  void CreateMultiBody() {
     const auto& links = robot.links;
-    const auto& joints = robot.joints;
     const int num_links = static_cast<int>(links.size()) - 1;
     const robots::Link& root = links[0];
-    // The root is fixed: the base moves through its planar joints.
     multibody = std::make_unique<btMultiBody>(num_links, root.mass_kg, ToBt(root.inertia_diag_kgm2),
                                               /*fixedBase=*/true, /*canSleep=*/false);
     multibody->setBaseWorldTransform(ToBt(root.X_LI));
-    for (int i = 1; i <= num_links; ++i) {
-      const robots::Link& link = links[i];
-      const robots::Joint& j = joints[static_cast<std::size_t>(link.parent_joint)];
-      const robots::Link& parent = links[static_cast<std::size_t>(j.parent_link)];
-      // Bullet's link frames are the principal inertial frames: Ip (parent), Ic (child).
-      const Eigen::Isometry3d X_IpJ = parent.X_LI.inverse() * j.X_PJ;
-      const Eigen::Matrix3d R_IcJ = link.X_LI.linear().transpose();
-      const btQuaternion rot_parent_to_this = ToBtQuat(R_IcJ * X_IpJ.linear().transpose());
-      const btVector3 parent_com_to_pivot = ToBt(X_IpJ.translation());
-      const btVector3 pivot_to_com = ToBt(R_IcJ * link.X_LI.translation());
-      const btVector3 axis = ToBt(R_IcJ * j.axis);
-      const btScalar mass = link.mass_kg;
-      const btVector3 inertia = ToBt(link.inertia_diag_kgm2);
-      const int parent_index = j.parent_link - 1;
-      switch (j.type) {
-        case robots::JointType::kFixed:
-          multibody->setupFixed(i - 1, mass, inertia, parent_index, rot_parent_to_this, parent_com_to_pivot,
-                                pivot_to_com, true);
-          break;
-        case robots::JointType::kRevolute:
-        case robots::JointType::kContinuous:
-          multibody->setupRevolute(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
-                                   parent_com_to_pivot, pivot_to_com, true);
-          break;
-        case robots::JointType::kPrismatic:
-          multibody->setupPrismatic(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
-                                    parent_com_to_pivot, pivot_to_com, true);
-          break;
-      }
-    }
+    for (int i = 1; i <= num_links; ++i) SetupLink(i);
     multibody->finalizeMultiDof();
     // Real joints have no built-in viscous damping in this model; Bullet's default adds some.
     multibody->setLinearDamping(0.0);
     multibody->setAngularDamping(0.0);
     multibody->setHasSelfCollision(false);
     dynamics.addMultiBody(multibody.get(), kRobotGroup, kAll ^ kRobotGroup);
+  }
 
+  // Model link i (>= 1) as Bullet link i - 1, jointed to its parent by its parent joint.
+  void SetupLink(int i) {
+    const robots::Link& link = robot.links[static_cast<std::size_t>(i)];
+    const robots::Joint& j = robot.joints[static_cast<std::size_t>(link.parent_joint)];
+    const robots::Link& parent = robot.links[static_cast<std::size_t>(j.parent_link)];
+    // Bullet's link frames are the principal inertial frames: Ip (parent), Ic (child).
+    const Eigen::Isometry3d X_IpJ = parent.X_LI.inverse() * j.X_PJ;
+    const Eigen::Matrix3d R_IcJ = link.X_LI.linear().transpose();
+    const btQuaternion rot_parent_to_this = ToBtQuat(R_IcJ * X_IpJ.linear().transpose());
+    const btVector3 parent_com_to_pivot = ToBt(X_IpJ.translation());
+    const btVector3 pivot_to_com = ToBt(R_IcJ * link.X_LI.translation());
+    const btVector3 axis = ToBt(R_IcJ * j.axis);
+    const btScalar mass = link.mass_kg;
+    const btVector3 inertia = ToBt(link.inertia_diag_kgm2);
+    const int parent_index = j.parent_link - 1;
+    switch (j.type) {
+      case robots::JointType::kFixed:
+        multibody->setupFixed(i - 1, mass, inertia, parent_index, rot_parent_to_this, parent_com_to_pivot,
+                              pivot_to_com, true);
+        break;
+      case robots::JointType::kRevolute:
+      case robots::JointType::kContinuous:
+        multibody->setupRevolute(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
+                                 parent_com_to_pivot, pivot_to_com, true);
+        break;
+      case robots::JointType::kPrismatic:
+        multibody->setupPrismatic(i - 1, mass, inertia, parent_index, rot_parent_to_this, axis,
+                                  parent_com_to_pivot, pivot_to_com, true);
+        break;
+    }
+  }
+
+  void SetInitialBasePose() {
     base_joints = {Joint(config.robot.base_x_joint), Joint(config.robot.base_y_joint),
                    Joint(config.robot.base_yaw_joint)};
     const Pose2& p = config.robot.initial_pose;
     multibody->setJointPos(robot.joints[base_joints[0]].child_link - 1, p.x_m);
     multibody->setJointPos(robot.joints[base_joints[1]].child_link - 1, p.y_m);
     multibody->setJointPos(robot.joints[base_joints[2]].child_link - 1, p.yaw_rad);
+  }
 
+  void AddLinkColliders() {
+    const auto& links = robot.links;
+    const auto& joints = robot.joints;
+    const int num_links = static_cast<int>(links.size()) - 1;
     link_collider.assign(links.size(), nullptr);
     // Bullet solves a joint motor in the simulation island of its link's collider and
     // drops it when the link has none, so a moving link without collision geometry
     // (the base's planar carriages) gets a point-sized collider that collides with
     // nothing.
-    btCollisionShape* island_anchor = Own(std::make_unique<btSphereShape>(1e-3));
+    btCollisionShape* island_anchor = Own(std::make_unique<btSphereShape>(kIslandAnchorRadius_m));
     for (int i = 1; i <= num_links; ++i) {
       const robots::Link& link = links[i];
       const bool moving = joints[static_cast<std::size_t>(link.parent_joint)].type != robots::JointType::kFixed;
@@ -245,8 +291,11 @@ struct World::Impl {
       link_collider[static_cast<std::size_t>(i)] = collider.get();
       colliders.push_back(std::move(collider));
     }
+  }
 
-    // One motor per moving joint, its impulse bounded by the URDF effort, plus limits.
+  // One motor per moving joint, its impulse bounded by the URDF effort, plus limits.
+  void AddJointMotorsAndLimits() {
+    const auto& joints = robot.joints;
     motor.assign(joints.size(), nullptr);
     for (std::size_t k = 0; k < joints.size(); ++k) {
       const robots::Joint& j = joints[k];
@@ -264,9 +313,12 @@ struct World::Impl {
         constraints.push_back(std::move(limit));
       }
     }
+  }
 
-    // URDF <mimic>: q = multiplier * q_leader + offset, enforced by a gear constraint
-    // (Bullet's rows: qd_A + ratio qd_B = 0 and q_A + ratio q_B = target).
+  // URDF <mimic>: q = multiplier * q_leader + offset, enforced by a gear constraint
+  // (Bullet's rows: qd_A + ratio qd_B = 0 and q_A + ratio q_B = target).
+  void AddMimicGears() {
+    const auto& joints = robot.joints;
     for (const robots::Joint& j : joints) {
       if (j.mimic_joint.empty()) continue;
       const robots::Joint& leader = joints[static_cast<std::size_t>(Joint(j.mimic_joint))];
@@ -275,12 +327,15 @@ struct World::Impl {
           btVector3(0, 0, 0), btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
       gear->setGearRatio(-j.mimic_multiplier);
       gear->setRelativePositionTarget(j.mimic_offset);
-      gear->setErp(0.2);
+      gear->setErp(config.servo.mimic_erp);
       gear->setMaxAppliedImpulse(j.effort * config.physics.dt_s);
       dynamics.addMultiBodyConstraint(gear.get());
       constraints.push_back(std::move(gear));
     }
+  }
 
+  // The arm chain from the arm root to the grasp link, at its home joint positions.
+  void WireArm() {
     arm = std::make_unique<robots::ChainKinematics>(robot, config.robot.arm_root_link, config.robot.grasp_link);
     for (const std::string& name : arm->joint_names()) arm_joints.push_back(Joint(name));
     if (config.robot.home_arm_q.size() != arm_joints.size()) {
@@ -290,18 +345,22 @@ struct World::Impl {
     for (std::size_t k = 0; k < arm_joints.size(); ++k) {
       multibody->setJointPos(BulletLink(arm_joints[k]), config.robot.home_arm_q[k]);
     }
+  }
+
+  // Fingers, pads, grasp frame and camera by name; the fingers start open.
+  void WireGripperAndCamera() {
     finger_joints = {Joint(config.robot.left_finger_joint), Joint(config.robot.right_finger_joint)};
     pad_links = {Link(config.robot.left_pad_link), Link(config.robot.right_pad_link)};
     grasp_link = Link(config.robot.grasp_link);
     camera_link = Link(config.robot.camera_link);
     for (int pad : pad_links) {
       if (link_collider[static_cast<std::size_t>(pad)] == nullptr) {
-        throw std::invalid_argument(robot.source + ": pad link '" + links[pad].name + "' has no collision geometry");
+        throw std::invalid_argument(robot.source + ": pad link '" + robot.links[pad].name +
+                                    "' has no collision geometry");
       }
     }
     // Start with the fingers open, holding still at their targets.
     for (int f : finger_joints) multibody->setJointPos(robot.joints[f].child_link - 1, robot.joints[f].upper);
-    UpdateTransforms();
   }
 
   void UpdateTransforms() {
@@ -320,8 +379,7 @@ struct World::Impl {
     btVector3 inertia(0, 0, 0);
     shape->calculateLocalInertia(spec.mass_kg, inertia);
     btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, shape, inertia);
-    info.m_startWorldTransform =
-        ToBt(PlanarPose(spec.p_WO.x(), spec.p_WO.y(), spec.p_WO.z(), spec.yaw_rad));
+    info.m_startWorldTransform = ToBt(ToIsometry(Pose2{spec.p_WO.x(), spec.p_WO.y(), spec.yaw_rad}, spec.p_WO.z()));
     info.m_friction = spec.friction;
     info.m_linearDamping = 0.0;
     info.m_angularDamping = 0.0;
@@ -372,7 +430,7 @@ struct World::Impl {
         why << "non-finite state of object '" << name << "'";
       } else if (v.length() > vmax) {
         why << "object '" << name << "' moves at " << v.length() << " m/s";
-      } else if (p.z() < -0.5) {
+      } else if (p.z() < kFellThroughZ_m) {
         why << "object '" << name << "' fell through the ground";
       }
     }
@@ -413,12 +471,10 @@ struct World::Impl {
 
 World::World(const WorldConfig& config, const robots::RobotModel& robot)
     : impl_(std::make_unique<Impl>(config, robot)) {
+  ValidateJointServoParams(config.servo);
   Impl& w = *impl_;
-  // Convex-plane and convex-convex pairs otherwise add one contact point per step
-  // and rely on the manifold cache, which lets a resting box rock and creep; the
-  // multipoint variants find a whole face's contacts at once (as PyBullet does).
-  w.collision_config.setPlaneConvexMultipointIterations(3, 3);
-  w.collision_config.setConvexConvexMultipointIterations(3, 3);
+  w.collision_config.setPlaneConvexMultipointIterations(kMultipointIterations, kMultipointMinPoints);
+  w.collision_config.setConvexConvexMultipointIterations(kMultipointIterations, kMultipointMinPoints);
   w.dynamics.setGravity(ToBt(config.physics.gravity_W_mps2));
   w.dynamics.getSolverInfo().m_numIterations = config.physics.solver_iterations;
   // Fixed order: ground, table, robot, objects.
@@ -426,8 +482,7 @@ World::World(const WorldConfig& config, const robots::RobotModel& robot)
               config.physics.ground_friction);
   if (config.table) {
     const TableSpec& t = *config.table;
-    w.AddStatic(w.Own(std::make_unique<btBoxShape>(ToBt(t.size_m / 2.0))),
-                ToBt(PlanarPose(t.center_xy_m.x(), t.center_xy_m.y(), t.size_m.z() / 2.0, t.yaw_rad)), t.friction);
+    w.AddStatic(w.Own(std::make_unique<btBoxShape>(ToBt(t.size_m / 2.0))), ToBt(TablePose(t)), t.friction);
   }
   w.BuildRobot();
   for (const ObjectSpec& o : config.objects) w.AddObject(o);
@@ -457,27 +512,27 @@ const WorldConfig& World::config() const { return impl_->config; }
 void World::CommandBaseVelocity(const Eigen::Vector3d& v_W) {
   for (int k = 0; k < 3; ++k) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(impl_->base_joints[k])];
-    m->setVelocityTarget(v_W(k), 1.0);
-    m->setPositionTarget(0.0, 0.0);
+    m->setVelocityTarget(v_W(k), kVelocityGain);
+    m->setPositionTarget(0.0, 0.0);  // velocity control only
   }
 }
 
 void World::CommandArm(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  // Position gain 0.2 of Bullet's motor constraint: the joint error decays with a
-  // time constant of dt / 0.2 (21 ms at 240 Hz), bounded by the joint's effort.
-  constexpr double kPositionGain = 0.2;
+  // The joint error decays with a time constant of dt / arm_position_gain, bounded by
+  // the joint's effort (JointServoParams).
+  const double position_gain = impl_->config.servo.arm_position_gain;
   for (std::size_t k = 0; k < impl_->arm_joints.size(); ++k) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(impl_->arm_joints[k])];
-    m->setPositionTarget(q(static_cast<Eigen::Index>(k)), kPositionGain);
-    m->setVelocityTarget(qd(static_cast<Eigen::Index>(k)), 1.0);
+    m->setPositionTarget(q(static_cast<Eigen::Index>(k)), position_gain);
+    m->setVelocityTarget(qd(static_cast<Eigen::Index>(k)), kVelocityGain);
   }
 }
 
 void World::CommandGripper(double speed_mps, double max_force_N) {
   for (int f : impl_->finger_joints) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
-    m->setPositionTarget(0.0, 0.0);
-    m->setVelocityTarget(speed_mps, 1.0);
+    m->setPositionTarget(0.0, 0.0);  // velocity control only
+    m->setVelocityTarget(speed_mps, kVelocityGain);
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = speed_mps < 0.0;
@@ -485,11 +540,11 @@ void World::CommandGripper(double speed_mps, double max_force_N) {
 }
 
 void World::CommandGripperPosition(double q_m, double max_force_N) {
-  constexpr double kPositionGain = 0.2;  // as for the arm
+  const double position_gain = impl_->config.servo.finger_position_gain;
   for (int f : impl_->finger_joints) {
     btMultiBodyJointMotor* m = impl_->motor[static_cast<std::size_t>(f)];
-    m->setPositionTarget(q_m, kPositionGain);
-    m->setVelocityTarget(0.0, 1.0);
+    m->setPositionTarget(q_m, position_gain);
+    m->setVelocityTarget(0.0, kVelocityGain);
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = false;
@@ -572,7 +627,7 @@ bool World::PadTouches(Finger finger, int index) const {
   const btCollisionObject* body = impl_->objects.at(static_cast<std::size_t>(index)).get();
   bool touches = false;
   impl_->ForEachPadContact(finger, [&](const btCollisionObject* other, const btManifoldPoint& pt) {
-    if (other == body && pt.getDistance() < 1e-3) touches = true;
+    if (other == body && pt.getDistance() < kPadTouchDistance_m) touches = true;
   });
   return touches;
 }
@@ -585,7 +640,7 @@ Eigen::Isometry3d World::X_WO(int index) const {
 Eigen::Isometry3d World::BelievedX_WO(int index) const {
   const Pose2 b = base_pose();
   const Pose2 t = true_base_pose();
-  return PlanarPose(b.x_m, b.y_m, 0.0, b.yaw_rad) * PlanarPose(t.x_m, t.y_m, 0.0, t.yaw_rad).inverse() * X_WO(index);
+  return ToIsometry(b) * ToIsometry(t).inverse() * X_WO(index);
 }
 Eigen::Vector3d World::object_velocity_mps(int index) const {
   return ToEigen(impl_->objects.at(static_cast<std::size_t>(index))->getLinearVelocity());
@@ -623,15 +678,15 @@ void World::FillRenderScene(RenderScene* scene) const {
   scene->primitives.clear();
   RenderPrimitive ground;
   ground.shape = PrimitiveShape::kPlane;
-  ground.size_m = Eigen::Vector3d(20.0, 20.0, 0.0);
-  ground.rgb = Eigen::Vector3f(0.6f, 0.6f, 0.6f);
+  ground.size_m = Eigen::Vector3d(kGroundHalfSize_m, kGroundHalfSize_m, 0.0);
+  ground.rgb = Eigen::Vector3f::Constant(kGroundGrey);
   ground.name = "ground";
   scene->primitives.push_back(ground);
   if (impl_->config.table) {
     const TableSpec& t = *impl_->config.table;
     RenderPrimitive table;
     table.shape = PrimitiveShape::kBox;
-    table.X_WG = PlanarPose(t.center_xy_m.x(), t.center_xy_m.y(), t.size_m.z() / 2.0, t.yaw_rad);
+    table.X_WG = TablePose(t);
     table.size_m = t.size_m;
     table.rgb = t.rgb;
     table.name = "table";

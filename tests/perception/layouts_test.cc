@@ -25,8 +25,8 @@ bool Visible(const sim::CameraFrame& frame, const Eigen::Vector3d& p_W) {
 }
 
 TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
-  const sim::Camera camera(testbed::CameraParamsVga());
-  const Perception perception(testbed::BundledObjectModels(camera));
+  sim::Camera camera(testbed::CameraParamsVga());
+  const Perception perception(testbed::BundledObjectModels(&camera));
   const sim::DepthNoiseParams noise;
   std::mt19937_64 rng(20261212);
   const int num_objects = static_cast<int>(testbed::BundledObjects().size());

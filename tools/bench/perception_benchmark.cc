@@ -14,8 +14,8 @@ namespace {
 using namespace faultline;
 
 void PerceiveScene(benchmark::State& state, bool with_table) {
-  const sim::Camera camera(testbed::CameraParamsVga());
-  const perception::Perception perception(testbed::BundledObjectModels(camera));
+  sim::Camera camera(testbed::CameraParamsVga());
+  const perception::Perception perception(testbed::BundledObjectModels(&camera));
   std::vector<testbed::Placement> layout = {{0, 0.75, -0.15, 0.3, 0.0},
                                             {1, 0.85, 0.05, 1.1, 0.0},
                                             {3, 0.95, -0.2, 0.0, 0.0}};

@@ -33,17 +33,10 @@ using isolation::kNoObject;
 // twentieth of the 5 cm/s closing speed.
 constexpr double kFingerAtRest_mps = 0.0025;
 
-Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-  return X;
-}
-
 // Templates rendered from the object models at startup, as a robot's object database
 // would be built: each object alone on nothing, 0.9 m in front of the base, seen from the
 // robot's own camera mount X_RC.
-std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, const sim::Camera& camera,
+std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, sim::Camera* camera,
                                                   const Eigen::Isometry3d& X_RC) {
   std::vector<perception::ObjectModel> models;
   for (const sim::ObjectSpec& spec : scenario.world.objects) {
@@ -54,7 +47,7 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
     m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
-    m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera.Render(alone, X_RC), Eigen::Isometry3d::Identity()));
+    m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera->Render(alone, X_RC), Eigen::Isometry3d::Identity()));
     models.push_back(std::move(m));
   }
   return models;
@@ -67,7 +60,7 @@ bool IsRobotPrimitive(const sim::RenderPrimitive& p) {
 // Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
 // links, inflated by `padding_m`, are rendered alone; pixels where a link is the nearest
 // surface lose their depth return, so the arm and mast never become segments.
-void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera, double padding_m,
+void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, double padding_m,
                        sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
   robot_only->primitives.clear();
   for (const sim::RenderPrimitive& p : scene.primitives) {
@@ -83,7 +76,7 @@ void RemoveRobotPixels(const sim::RenderScene& scene, const sim::Camera& camera,
     robot_only->primitives.push_back(std::move(q));
   }
   // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
-  camera.RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
+  camera->RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
   robot_frame->width = frame->width;
   robot_frame->height = frame->height;
   robot_frame->intrinsics = frame->intrinsics;
@@ -182,6 +175,7 @@ struct EpisodeRunner::Impl {
   // Buffers reused frame after frame.
   sim::RenderScene scene, robot_only;
   sim::CameraFrame frame, robot_frame;
+  sim::DepthNoiseWorkspace depth_noise;
 
   const robots::RobotModel& Robot(const std::string& urdf) {
     auto& slot = robots[urdf];
@@ -217,7 +211,7 @@ class EpisodeLoop {
         episode_(scenario, im_.Robot(scenario.world.robot.urdf_path), seed),
         world_(episode_.world()),
         object_names_(ObjectNames(scenario)),
-        X_RC_(PlanarPose(world_.true_base_pose()).inverse() * world_.X_WC()),
+        X_RC_(sim::ToIsometry(world_.true_base_pose()).inverse() * world_.X_WC()),
         per_(PerScenario()),
         state_(*per_.model),
         monitor_(scenario, MonitorParams{}),
@@ -276,7 +270,7 @@ class EpisodeLoop {
 const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
   EpisodeRunner::Impl::PerScenario& per = im_.scenarios[scenario_.source + "#" + scenario_.name];
   if (!per.perception) {
-    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, camera_, X_RC_));
+    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, &camera_, X_RC_));
     per.model = std::make_unique<isolation::IsolatorModel>(im_.params, object_names_);
   }
   return per;
@@ -288,16 +282,16 @@ isolation::Observation EpisodeLoop::Sense() {
   world_.FillRenderScene(&im_.scene);
   episode_.faults().PerturbScene(world_, &im_.scene);
   camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
-  RemoveRobotPixels(im_.scene, camera_, 0.01, &im_.robot_only, &im_.robot_frame, &im_.frame);
+  RemoveRobotPixels(im_.scene, &camera_, 0.01, &im_.robot_only, &im_.robot_frame, &im_.frame);
   const std::uint64_t tick_seed =
       sim::SplitMix64(sim::SplitMix64(seed_) ^ (0x7469636bULL + static_cast<std::uint64_t>(tick_)));
-  sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im_.frame);
+  sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im_.frame, &im_.depth_noise);
   perception::PadForces pads;
   pads.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
   pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
   pads.grasp_object = monitor_.grasp_object();
-  const Eigen::Isometry3d X_WR_believed = PlanarPose(world_.base_pose());
-  perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, PlanarPose(world_.true_base_pose()), world_.time_s());
+  const Eigen::Isometry3d X_WR_believed = sim::ToIsometry(world_.base_pose());
+  perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, sim::ToIsometry(world_.true_base_pose()), world_.time_s());
   perception::PerceptionDebug debug;
   isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
                                                         frames_dir_ ? &debug : nullptr);

@@ -6,18 +6,8 @@
 #include <fmt/format.h>
 
 namespace faultline::testbed {
-namespace {
 
 using isolation::kNoObject;
-
-Eigen::Isometry3d PlanarPose(const sim::Pose2& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0.0);
-  return X;
-}
-
-}  // namespace
 
 Monitor::Monitor(const sim::Scenario& scenario, const MonitorParams& params)
     : scenario_(scenario), params_(params) {
@@ -87,7 +77,7 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
       case sim::ActionType::kMoveToLoc: break;
     }
   }
-  const Eigen::Isometry3d X_CW = (PlanarPose(base_believed) * X_RC_).inverse();
+  const Eigen::Isometry3d X_CW = (sim::ToIsometry(base_believed) * X_RC_).inverse();
   out.objects = map_;
   for (isolation::ExpectedObject& e : out.objects) {
     if (e.object == manipulated) {
@@ -99,8 +89,9 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
       e.visible = false;
       continue;
     }
-    const double u = intrinsics_.fx * p_C.x() / p_C.z() + intrinsics_.cx;
-    const double v = intrinsics_.fy * p_C.y() / p_C.z() + intrinsics_.cy;
+    const Eigen::Vector2d uv = sim::Project(intrinsics_, p_C);
+    const double u = uv.x();
+    const double v = uv.y();
     const double m = params_.visible_margin_px;
     e.visible = u >= m && u <= width_ - 1 - m && v >= m && v <= height_ - 1 - m;
     if (e.visible && robot_depth.width == width_ && robot_depth.height == height_) {
@@ -122,7 +113,7 @@ Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base
     case sim::ActionType::kMoveToObj: {
       const isolation::ObjectPercept* d = Find(obs, o);
       if (d == nullptr) return fail(fmt::format("object({}) not perceived", name));
-      const Eigen::Vector3d p_B = PlanarPose(base).inverse() * d->p_W;
+      const Eigen::Vector3d p_B = sim::ToIsometry(base).inverse() * d->p_W;
       if (p_B.x() < params_.reach_min_m || p_B.x() > params_.reach_max_m ||
           std::abs(p_B.y()) > params_.reach_lateral_m) {
         return fail(fmt::format("object({}) at ({:.2f}, {:.2f}) m in the base frame, outside the grasp range", name,
@@ -151,7 +142,7 @@ Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base
       if (!obs.handempty) return fail("hand not empty after put-down");
       const isolation::ObjectPercept* d = Find(obs, o);
       if (d == nullptr) return fail(fmt::format("object({}) not perceived after put-down", name));
-      const Eigen::Vector3d spot = PlanarPose(base) * Eigen::Vector3d(params_.place_reach_m, 0.0, 0.0);
+      const Eigen::Vector3d spot = sim::ToIsometry(base) * Eigen::Vector3d(scenario_.manipulation.reach_m, 0.0, 0.0);
       const double e = (d->p_W - spot).head<2>().norm();
       if (!d->onground || e > params_.place_tolerance_m) {
         return fail(fmt::format("object({}) not onground at the put-down spot ({:.2f} m off)", name, e));

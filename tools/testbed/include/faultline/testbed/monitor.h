@@ -11,7 +11,7 @@
 ///  - pick-up(o), unstack(o, b): holding(o) from the pressure pads;
 ///  - move-to-loc(l): the base at l and, if carrying, still holding the object;
 ///  - put-down(o): handempty, object(o) onground within place_tolerance of the spot
-///    in front of the base where it was set down;
+///    in front of the base where it was set down (sim::ManipulationParams::reach_m ahead);
 ///  - stack(o, b): handempty, object(o) not onground, above where b is believed.
 
 #include <string>
@@ -32,8 +32,6 @@ struct MonitorParams {
   double reach_max_m = 0.80;
   /// ... and within this of the base's forward axis [m]: the arm grasps what is ahead.
   double reach_lateral_m = 0.10;
-  /// Where put-down sets the object: this far in front of the base [m] (the controllers').
-  double place_reach_m = 0.55;
   double place_tolerance_m = 0.08;
   /// A stacked object's centre within this of its base's [m]: less than the 5 cm block width
   /// (an offset of a full width would not stand), more than stacking plus perception error.
