@@ -80,9 +80,7 @@ void ValidateTemplate(const ObjectTemplate& t, const std::string& name) {
         "perception: object '" + name + "': template mask is empty");
 }
 
-double ModelHeight(const ObjectModel& m) {
-  return m.shape == ObjectShape::kSphere ? 2.0 * m.size_m.x() : m.size_m.z();
-}
+double ModelHeight(const ObjectModel& m) { return m.size_m.z(); }
 
 // Colour up to brightness: a matte object under white light keeps its chromaticity on
 // faces lit differently, so segments split where objects of different colour touch.
@@ -174,7 +172,7 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
   for (const ObjectModel& m : models_) {
     std::ostringstream size;
     size << m.size_m.transpose();
-    Check(m.size_m.allFinite() && ModelHeight(m) > 0.0 && m.size_m.x() > 0.0,
+    Check(m.size_m.allFinite() && (m.size_m.array() > 0.0).all(),
           "perception: object '" + m.name + "': size_m must be finite and positive, got [" +
               size.str() + "]");
     ValidateTemplate(m.appearance, m.name);

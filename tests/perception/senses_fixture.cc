@@ -111,7 +111,11 @@ std::vector<perception::ObjectModel> BundledObjectModels(const sim::Camera& came
     m.name = o.name;
     m.shape = o.shape == sim::PrimitiveShape::kBox ? perception::ObjectShape::kBox
                                                     : perception::ObjectShape::kCylinder;
-    m.size_m = o.size_m;
+    // The renderer's cylinder is (radius, radius, height); perception's, as sim::ObjectSpec's,
+    // (diameter, diameter, height).
+    m.size_m = o.shape == sim::PrimitiveShape::kCylinder
+                   ? Eigen::Vector3d(2.0 * o.size_m.x(), 2.0 * o.size_m.y(), o.size_m.z())
+                   : o.size_m;
     m.appearance = perception::TemplateFromFrame(
         tools::ToPerceptionFrame(frame, Eigen::Isometry3d::Identity()));
     models.push_back(m);

@@ -50,7 +50,7 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
     perception::ObjectModel m;
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
-    m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
+    m.size_m = spec.size_m;  // perception's convention is sim::ObjectSpec's
     m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera.Render(alone, X_RC), Eigen::Isometry3d::Identity()));
     models.push_back(std::move(m));
   }

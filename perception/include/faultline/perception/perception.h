@@ -67,8 +67,9 @@ enum class ObjectShape { kBox, kCylinder, kSphere };
 struct ObjectModel {
   std::string name;
   ObjectShape shape = ObjectShape::kBox;
-  /// kBox: full side lengths; kCylinder: (radius, radius, length) upright; kSphere: (radius,
-  /// -, -). [m]
+  /// The upright object's extent along its own x, y, z, as sim::ObjectSpec::size_m: kBox:
+  /// side lengths; kCylinder: (diameter, diameter, height); kSphere: (diameter, diameter,
+  /// diameter). Perception reads the height, z. [m]
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
   ObjectTemplate appearance;
 };
