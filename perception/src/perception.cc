@@ -121,6 +121,76 @@ struct Perception::Templates {
   std::vector<cv::Mat> mask;  // CV_8UC1 per model
 };
 
+namespace {
+
+std::string Str(double value) {
+  std::ostringstream os;
+  os << value;
+  return os.str();
+}
+
+// Throws unless `ok`, naming the field, the rule it breaks and its value.
+template <typename T>
+void CheckParam(bool ok, const char* field, const std::string& rule, T value) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "perception: PerceptionParams::" << field << " must be " << rule << ", got " << value;
+  throw std::invalid_argument(os.str());
+}
+
+void CheckPositive(const char* field, double value) {
+  CheckParam(std::isfinite(value) && value > 0.0, field, "finite and > 0", value);
+}
+
+void CheckNonNegative(const char* field, double value) {
+  CheckParam(std::isfinite(value) && value >= 0.0, field, "finite and >= 0", value);
+}
+
+void CheckUnitInterval(const char* field, double value) {
+  CheckParam(value >= 0.0 && value <= 1.0, field, "in [0, 1]", value);
+}
+
+void CheckAtLeast(const char* field, int value, int min) {
+  CheckParam(value >= min, field, ">= " + std::to_string(min), value);
+}
+
+}  // namespace
+
+void PerceptionParams::Validate() const {
+  CheckAtLeast("pixel_stride", pixel_stride, 1);
+  CheckPositive("max_range_m", max_range_m);
+  CheckNonNegative("depth_sigma_0_m", depth_sigma_0_m);
+  CheckNonNegative("depth_sigma_quad_per_m", depth_sigma_quad_per_m);
+  CheckPositive("plane_distance_m", plane_distance_m);
+  CheckNonNegative("plane_band_sigmas", plane_band_sigmas);
+  CheckParam(plane_max_tilt_deg >= 0.0 && plane_max_tilt_deg < 90.0, "plane_max_tilt_deg",
+             "in [0, 90)", plane_max_tilt_deg);
+  CheckAtLeast("plane_iterations", plane_iterations, 1);
+  CheckAtLeast("ransac_sample_points", ransac_sample_points, 3);  // a plane needs 3 points
+  CheckParam(min_plane_fraction > 0.0 && min_plane_fraction <= 1.0, "min_plane_fraction",
+             "in (0, 1]", min_plane_fraction);
+  CheckAtLeast("max_planes", max_planes, 0);
+  CheckPositive("footprint_cell_m", footprint_cell_m);
+  CheckAtLeast("footprint_rim_cells", footprint_rim_cells, 0);
+  CheckPositive("cluster_tolerance_m", cluster_tolerance_m);
+  CheckPositive("chroma_tolerance", chroma_tolerance);
+  CheckAtLeast("min_segment_points", min_segment_points, 1);
+  CheckParam(max_segment_points >= min_segment_points, "max_segment_points",
+             ">= min_segment_points (" + std::to_string(min_segment_points) + ")",
+             max_segment_points);
+  CheckUnitInterval("top_percentile", top_percentile);
+  CheckPositive("top_band_m", top_band_m);
+  CheckNonNegative("top_band_sigmas", top_band_sigmas);
+  CheckUnitInterval("bottom_percentile", bottom_percentile);
+  CheckParam(bottom_percentile <= top_percentile, "bottom_percentile",
+             "<= top_percentile (" + Str(top_percentile) + ")", bottom_percentile);
+  CheckPositive("height_sigma_m", height_sigma_m);
+  CheckUnitInterval("min_template_overlap", min_template_overlap);
+  CheckUnitInterval("min_match_score", min_match_score);
+  CheckNonNegative("stack_contact_m", stack_contact_m);
+  CheckNonNegative("contact_force_N", contact_force_N);
+}
+
 ObjectTemplate TemplateFromFrame(const RgbdFrame& frame) {
   ValidateFrame(frame);
   int u0 = frame.width, v0 = frame.height, u1 = -1, v1 = -1;
@@ -153,22 +223,7 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
   // A RANSAC search that finds no second support plane (no table in view) is an
   // ordinary outcome here, not a warning for the console of a thousand-episode campaign.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  const auto& p = params_;
-  Check(p.pixel_stride >= 1, "perception: pixel_stride must be >= 1");
-  Check(p.max_range_m > 0.0 && p.plane_distance_m > 0.0 && p.cluster_tolerance_m > 0.0 &&
-            p.top_band_m > 0.0 && p.height_sigma_m > 0.0,
-        "perception: distances (max_range_m, plane_distance_m, cluster_tolerance_m, "
-        "top_band_m, height_sigma_m) must be positive");
-  Check(p.plane_max_tilt_deg >= 0.0 && p.plane_max_tilt_deg < 90.0,
-        "perception: plane_max_tilt_deg must be in [0, 90)");
-  Check(p.plane_iterations >= 1 && p.ransac_sample_points >= 3 && p.max_planes >= 0 &&
-            p.min_segment_points >= 1,
-        "perception: plane_iterations, ransac_sample_points (>= 3), min_segment_points must "
-        "be positive and max_planes >= 0");
-  Check(p.min_plane_fraction > 0.0 && p.min_plane_fraction <= 1.0 && p.chroma_tolerance > 0.0 &&
-            p.min_match_score >= 0.0 && p.min_match_score <= 1.0 && p.contact_force_N >= 0.0,
-        "perception: min_plane_fraction in (0, 1], chroma_tolerance > 0, min_match_score in "
-        "[0, 1], contact_force_N >= 0");
+  params_.Validate();
   for (const ObjectModel& m : models_) {
     std::ostringstream size;
     size << m.size_m.transpose();
@@ -260,7 +315,9 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     if (!ransac.computeModel()) break;
     Eigen::VectorXf coeffs;
     ransac.getModelCoefficients(coeffs);
-    if (coeffs.size() != 4 || std::abs(coeffs[2]) < 1e-6f) break;
+    // A degenerate fit (no usable normal): nothing more to remove.
+    constexpr float kMinNormalZ = 1e-6f;
+    if (coeffs.size() != 4 || std::abs(coeffs[2]) < kMinNormalZ) break;
     // Least-squares height from the inliers of the whole cloud: the plane is horizontal by
     // construction, so its height is the mean inlier z.
     std::vector<int> inliers;
@@ -268,7 +325,8 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     for (const int i : remaining) {
       const Point& q = (*cloud)[i];
       const float dist = coeffs[0] * q.x + coeffs[1] * q.y + coeffs[2] * q.z + coeffs[3];
-      if (std::abs(dist / coeffs.head<3>().norm()) < p.plane_distance_m + 2.0f * sigma_of[i]) {
+      if (std::abs(dist / coeffs.head<3>().norm()) <
+          p.plane_distance_m + p.plane_band_sigmas * sigma_of[i]) {
         inliers.push_back(i);
         z_sum += q.z;
       }
@@ -280,32 +338,33 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   }
   // A raised support (table) has a body below its top: points under the top's footprint
   // belong to the support, not to segments. The footprint is the top's inliers on a grid of
-  // kCell_m, grown by one cell for the rim.
+  // footprint_cell_m, grown by footprint_rim_cells for the rim.
   const double ground_z = plane_heights.empty()
                               ? 0.0
                               : *std::min_element(plane_heights.begin(), plane_heights.end());
-  constexpr double kCell_m = 0.02;
+  const double cell_m = p.footprint_cell_m;
+  const int rim = p.footprint_rim_cells;
   for (std::size_t pi = 0; pi < plane_heights.size(); ++pi) {
     if (plane_heights[pi] == ground_z) continue;
     Eigen::Array2i lo_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::max());
     Eigen::Array2i hi_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::min());
-    auto cell_of = [](const Point& q) {
-      return Eigen::Array2i(static_cast<int>(std::floor(q.x / kCell_m)),
-                            static_cast<int>(std::floor(q.y / kCell_m)));
+    auto cell_of = [cell_m](const Point& q) {
+      return Eigen::Array2i(static_cast<int>(std::floor(q.x / cell_m)),
+                            static_cast<int>(std::floor(q.y / cell_m)));
     };
     for (const int i : plane_inliers[pi]) {
       lo_cell = lo_cell.min(cell_of((*cloud)[i]));
       hi_cell = hi_cell.max(cell_of((*cloud)[i]));
     }
-    lo_cell -= 1;  // the rim
-    hi_cell += 1;
+    lo_cell -= rim;
+    hi_cell += rim;
     const Eigen::Array2i dims = hi_cell - lo_cell + 1;
     auto& footprint = ws.footprint;
     footprint.assign(static_cast<std::size_t>(dims.x()) * dims.y(), 0);
     for (const int i : plane_inliers[pi]) {
       const Eigen::Array2i c = cell_of((*cloud)[i]) - lo_cell;
-      for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -rim; dx <= rim; ++dx) {
+        for (int dy = -rim; dy <= rim; ++dy) {
           footprint[static_cast<std::size_t>(c.x() + dx) * dims.y() + (c.y() + dy)] = 1;
         }
       }
@@ -335,7 +394,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     clustering.setIndices(object_indices);
     clustering.setClusterTolerance(static_cast<float>(p.cluster_tolerance_m));
     clustering.setMinClusterSize(p.min_segment_points);
-    clustering.setMaxClusterSize(n_points);
+    clustering.setMaxClusterSize(std::min(n_points, p.max_segment_points));
     const float chroma_tol = static_cast<float>(p.chroma_tolerance);
     clustering.setConditionFunction([chroma_tol](const Point& a, const Point& b, float) {
       return (Chroma(a) - Chroma(b)).norm() < chroma_tol;
@@ -359,7 +418,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);
     }
-    // The top: the 90th percentile of z rather than the maximum, which noise inflates; the
+    // The top: a high percentile of z rather than the maximum, which noise inflates; the
     // band below it is widened by the expected noise so it still holds the top face.
     auto& zs = ws.zs;
     zs.clear();
@@ -367,9 +426,9 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     for (const int i : seg.points) zs.push_back((*cloud)[i].z), sigma += sigma_of[i];
     sigma /= static_cast<double>(seg.points.size());
     const auto nth =
-        zs.begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(zs.size() - 1));
+        zs.begin() + static_cast<std::ptrdiff_t>(p.top_percentile * static_cast<double>(zs.size() - 1));
     std::nth_element(zs.begin(), nth, zs.end());
-    const double band = p.top_band_m + 2.0 * sigma;
+    const double band = p.top_band_m + p.top_band_sigmas * sigma;
     Eigen::Vector3d top_sum = Eigen::Vector3d::Zero();
     int n_top = 0;
     for (const int i : seg.points) {
@@ -378,15 +437,15 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     }
     const Eigen::Vector2d xy = top_sum.head<2>() / n_top;
     seg.top_z = top_sum.z() / n_top;
-    // The bottom: 2nd percentile, robust to the odd noisy point below the object.
+    // The bottom: a low percentile, robust to the odd noisy point below the object.
     const auto low =
-        zs.begin() + static_cast<std::ptrdiff_t>(0.02 * static_cast<double>(zs.size() - 1));
+        zs.begin() + static_cast<std::ptrdiff_t>(p.bottom_percentile * static_cast<double>(zs.size() - 1));
     std::nth_element(zs.begin(), low, zs.end());
     const double bottom_z = *low;
     // Resting on a removed plane if its lowest points reach down to that plane's band (the
     // band itself went with the plane), else on whatever its lowest points touch.
     seg.support_z = bottom_z;
-    const double plane_band = p.plane_distance_m + 2.0 * sigma;
+    const double plane_band = p.plane_distance_m + p.plane_band_sigmas * sigma;
     for (const double z_plane : plane_heights) {
       if (bottom_z >= z_plane - plane_band && bottom_z <= z_plane + plane_band + p.plane_distance_m) {
         seg.support_z = z_plane;
@@ -434,7 +493,9 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
       cv::Mat both;
       cv::bitwise_and(seg_mask, templ_mask, both);
       // Too little overlap and the correlation says nothing about the object's shape.
-      if (cv::countNonZero(both) < 0.5 * cv::countNonZero(seg_mask)) continue;
+      if (cv::countNonZero(both) < p.min_template_overlap * cv::countNonZero(seg_mask)) {
+        continue;
+      }
       cv::Mat mask3;
       cv::merge(std::vector<cv::Mat>{both, both, both}, mask3);
       cv::Mat result;
@@ -472,7 +533,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
       const Segment& b = segments[j];
       if (j == si) continue;
-      const bool above = b.support_z >= a.top_z - 2.0 * p.plane_distance_m && b.top_z > a.top_z;
+      const bool above = b.support_z >= a.top_z - p.stack_contact_m && b.top_z > a.top_z;
       if (above && (b.p_W.head<2>() - a.p_W.head<2>()).norm() <= reach) return true;
     }
     return false;

@@ -10,5 +10,5 @@ faultline_warnings(faultline_senses_fixture)
 # OpenCV reads the debugging PNGs back.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 faultline_test(perception_test
-  SOURCES perception_test.cc layouts_test.cc
+  SOURCES perception_test.cc layouts_test.cc params_test.cc
   LIBS faultline_senses_fixture opencv_core opencv_imgcodecs)

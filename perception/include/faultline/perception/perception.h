@@ -15,6 +15,7 @@
 /// (u, v) = (column, row), row 0 at the top, integer coordinates at pixel centres.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -83,29 +84,73 @@ struct PadForces {
   int grasp_object = isolation::kNoObject;
 };
 
-/// Tuning of the pipeline; the defaults suit a VGA structured-light camera 0.5-2.5 m from
-/// tabletop-sized objects.
+/// Tuning of the pipeline, every number it uses; the defaults suit a VGA structured-light
+/// camera 0.5-2.5 m from tabletop-sized objects. Plain data: a loader in the layer above
+/// fills it, Perception's constructor validates it.
 struct PerceptionParams {
-  int pixel_stride = 2;              ///< use every n-th pixel in u and v
-  double max_range_m = 3.5;          ///< ignore returns beyond (noise grows as z^2)
-  /// Expected axial depth noise of the sensor, sigma(z) = sigma_0 + quad * z^2 (its data
-  /// sheet; a Kinect-class default). Widens the plane and top-face bands by 3 and 2 sigma so
-  /// noisy ground does not leak into segments; set both to 0 for an ideal sensor.
+  // Depth -> cloud.
+  int pixel_stride = 2;      ///< use every n-th pixel in u and v [px]
+  double max_range_m = 3.5;  ///< ignore returns with depth beyond this (noise grows as z^2) [m]
+  /// Expected axial depth noise of the sensor, sigma(z) = depth_sigma_0_m +
+  /// depth_sigma_quad_per_m * z^2 (its data sheet; a Kinect-class default). Widens the
+  /// support-plane band by plane_band_sigmas and the top-face band by top_band_sigmas
+  /// sigma(z) so noisy ground does not leak into segments; set both to 0 for an ideal
+  /// sensor. [m], [1/m]
   double depth_sigma_0_m = 0.0005;
   double depth_sigma_quad_per_m = 0.0019;
-  double plane_distance_m = 0.012;   ///< RANSAC inlier band of a support plane
-  double plane_max_tilt_deg = 5.0;   ///< support planes are horizontal within this
+
+  // Support planes (ground, table) by RANSAC.
+  double plane_distance_m = 0.012;  ///< RANSAC inlier band of a support plane (half-width) [m]
+  /// The plane's inlier band over the whole cloud is plane_distance_m plus this many
+  /// sigma(z) of each point; a segment rests on the plane when its bottom lies in the same
+  /// band (sigma averaged over the segment), or up to plane_distance_m above it. [-]
+  double plane_band_sigmas = 2.0;
+  double plane_max_tilt_deg = 5.0;   ///< support planes are horizontal within this [deg]
   int plane_iterations = 200;        ///< RANSAC iterations per plane
   int ransac_sample_points = 4000;   ///< RANSAC runs on an even subsample of this size
   double min_plane_fraction = 0.03;  ///< a support plane holds at least this cloud fraction
   int max_planes = 2;                ///< ground and one table
-  double cluster_tolerance_m = 0.015;  ///< neighbour distance within one segment
-  double chroma_tolerance = 0.08;    ///< max chromaticity difference within one segment
-  int min_segment_points = 25;       ///< smaller clusters are noise
-  double top_band_m = 0.006;         ///< top-face band used for a segment's xy centre
-  double height_sigma_m = 0.02;      ///< tolerance of the height check against a model
-  double min_match_score = 0.75;     ///< detection threshold on the combined score
-  double contact_force_N = 0.5;      ///< a pad touching something reads at least this
+  /// A raised support (table) has a body below its top: points below the top's footprint,
+  /// rasterised on a grid of this cell size, belong to the support. [m]
+  double footprint_cell_m = 0.02;
+  int footprint_rim_cells = 1;  ///< the footprint grows by this many cells for the rim
+
+  // Segments: colour-aware Euclidean clustering of what the planes leave.
+  double cluster_tolerance_m = 0.015;  ///< neighbour distance within one segment [m]
+  /// Max chromaticity difference within one segment, on (r, g) / (r + g + b + 1) of 8-bit
+  /// colours [-].
+  double chroma_tolerance = 0.08;
+  int min_segment_points = 25;  ///< smaller clusters are noise
+  /// Larger clusters are dropped (as noise); the default sets no limit.
+  int max_segment_points = std::numeric_limits<int>::max();
+  /// A segment's top is this quantile of its points' z (the maximum is inflated by noise).
+  double top_percentile = 0.9;
+  /// Points within this band below the top, plus top_band_sigmas mean sigma(z), form the
+  /// top face, whose mean gives the segment's x, y centre and top height. [m]
+  double top_band_m = 0.006;
+  double top_band_sigmas = 2.0;  ///< see top_band_m [-]
+  /// A segment's bottom is this quantile of its points' z (robust to the odd noisy point
+  /// below the object).
+  double bottom_percentile = 0.02;
+
+  // Detection: template score times height agreement.
+  double height_sigma_m = 0.02;  ///< tolerance of the height check against a model [m]
+  /// Matching is skipped unless the resized template mask covers at least this fraction of
+  /// the segment's pixels (less overlap says nothing about the object's shape). [-]
+  double min_template_overlap = 0.5;
+  double min_match_score = 0.75;  ///< detection threshold on the combined score, in [0, 1]
+
+  // Predicates.
+  /// clear(o) fails when another segment, reaching higher than o, has its bottom at most
+  /// this far below o's top (and its centre within o's footprint). [m]
+  double stack_contact_m = 0.024;
+  /// handempty fails (holding(o) holds) when both pads read at least this force. [N]
+  double contact_force_N = 0.5;
+
+  /// Throws std::invalid_argument naming the first impossible field and its value
+  /// (non-finite or out-of-range numbers, negative tolerances, min > max, quantiles and
+  /// fractions outside [0, 1]).
+  void Validate() const;
 };
 
 /// A point of the segmented cloud, for debugging output.
@@ -144,9 +189,9 @@ void SaveDepthPngMm(const std::string& path, const RgbdFrame& frame);
 class Perception {
  public:
   /// Validates the models (finite positive sizes, non-empty well-formed templates) and the
-  /// params; throws std::invalid_argument naming the bad object or field. Switches OpenCV to
-  /// single-threaded operation (a process-wide setting): perception stays deterministic
-  /// and takes one core per worker.
+  /// params (PerceptionParams::Validate); throws std::invalid_argument naming the bad object
+  /// or field. Switches OpenCV to single-threaded operation (a process-wide setting):
+  /// perception stays deterministic and takes one core per worker.
   Perception(std::vector<ObjectModel> models, const PerceptionParams& params = {});
   ~Perception();
   Perception(const Perception&) = delete;
