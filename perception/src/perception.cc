@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -89,6 +92,26 @@ Eigen::Vector2f Chroma(const Point& p) {
   return {p.r / sum, p.g / sum};
 }
 
+// The frame's returns in the believed world frame, each with its pixel and expected noise.
+struct WorldCloud {
+  std::shared_ptr<Cloud> points = std::make_shared<Cloud>();
+  std::vector<int> pixel_of;    // v * w + u
+  std::vector<float> sigma_of;  // expected depth noise of the point [m]
+};
+
+// Buffers of the support-plane stage.
+struct PlaneScratch {
+  pcl::Indices remaining;
+  std::shared_ptr<Cloud> sample = std::make_shared<Cloud>();
+  std::vector<char> footprint;
+};
+
+// Support planes in the order RANSAC found them, each with its inliers (cloud indices).
+struct SupportPlanes {
+  std::vector<double> heights_m;
+  std::vector<std::vector<int>> inliers;
+};
+
 // One cluster of non-plane points and what was measured on it.
 struct Segment {
   std::vector<int> points;  // indices into the cloud
@@ -101,20 +124,25 @@ struct Segment {
   double score = 0.0;
 };
 
-// Scratch memory of one Perceive() call.
-struct Workspace {
-  std::shared_ptr<Cloud> cloud = std::make_shared<Cloud>();
-  std::vector<int> pixel_of;
-  std::vector<float> sigma_of;
-  std::vector<char> removed;
-  pcl::Indices remaining;
-  std::shared_ptr<Cloud> sample_cloud = std::make_shared<Cloud>();
-  std::vector<char> footprint;
-  std::shared_ptr<pcl::Indices> object_indices = std::make_shared<pcl::Indices>();
-  std::vector<float> zs;
+// A possible detection: segment `segment` is model `model` with this score.
+struct Candidate {
+  double score;
+  int segment;
+  int model;
 };
 
 }  // namespace
+
+struct PerceptionWorkspace::Impl {
+  WorldCloud cloud;
+  std::vector<char> removed;  // per cloud point: 1 if it belongs to a support
+  PlaneScratch planes;
+  std::shared_ptr<pcl::Indices> object_indices = std::make_shared<pcl::Indices>();
+  std::vector<float> zs;  // one segment's z values
+};
+
+PerceptionWorkspace::PerceptionWorkspace() : impl_(std::make_unique<Impl>()) {}
+PerceptionWorkspace::~PerceptionWorkspace() = default;
 
 struct Perception::Templates {
   std::vector<cv::Mat> rgb;   // CV_8UC3 per model
@@ -244,29 +272,21 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
 
 Perception::~Perception() = default;
 
-isolation::Observation Perception::Perceive(const RgbdFrame& frame,
-                                            const Eigen::Isometry3d& X_WR_believed,
-                                            const PadForces& pads, std::uint64_t seed,
-                                            PerceptionDebug* debug) const {
-  ValidateFrame(frame);
-  const auto& p = params_;
+namespace {
+
+// Stage 1: depth -> cloud in the believed world frame, remembering each point's pixel.
+void BuildWorldCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_believed,
+                     const PerceptionParams& p, WorldCloud* out) {
   const int w = frame.width;
   const int h = frame.height;
   const auto& k = frame.intrinsics;
   const Eigen::Isometry3f X_WC = (X_WR_believed * frame.X_RC).cast<float>();
-
-  // 1. Depth -> cloud in the believed world frame, remembering each point's pixel.
-  // Per-thread buffers reused tick after tick: a VGA cloud is megabytes, and fresh
-  // allocations of that size come from mmap, whose page faults cost more than the maths.
-  thread_local Workspace ws;
-  const auto& cloud = ws.cloud;
-  auto& pixel_of = ws.pixel_of;  // v * w + u
-  auto& sigma_of = ws.sigma_of;  // expected depth noise of the point [m]
-  cloud->clear();
-  pixel_of.clear();
-  sigma_of.clear();
+  Cloud& cloud = *out->points;
+  cloud.clear();
+  out->pixel_of.clear();
+  out->sigma_of.clear();
   const int s = p.pixel_stride;
-  cloud->reserve(static_cast<std::size_t>(w / s + 1) * (h / s + 1));
+  cloud.reserve(static_cast<std::size_t>(w / s + 1) * (h / s + 1));
   for (int v = 0; v < h; v += s) {
     for (int u = 0; u < w; u += s) {
       const int idx = v * w + u;
@@ -278,35 +298,41 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
       Point pt;
       pt.x = p_W.x(), pt.y = p_W.y(), pt.z = p_W.z();
       pt.r = frame.rgb8[3 * idx], pt.g = frame.rgb8[3 * idx + 1], pt.b = frame.rgb8[3 * idx + 2];
-      cloud->push_back(pt);
-      pixel_of.push_back(idx);
-      sigma_of.push_back(static_cast<float>(p.depth_sigma_0_m + p.depth_sigma_quad_per_m * z * z));
+      cloud.push_back(pt);
+      out->pixel_of.push_back(idx);
+      out->sigma_of.push_back(
+          static_cast<float>(p.depth_sigma_0_m + p.depth_sigma_quad_per_m * z * z));
     }
   }
-  const int n_points = static_cast<int>(cloud->size());
+}
 
-  // 2. Support planes. RANSAC on an even subsample (its cost is iterations x points), then
-  // the plane's inliers are taken from the whole cloud.
-  auto& removed = ws.removed;
-  removed.assign(n_points, 0);
-  std::vector<double> plane_heights;
-  std::vector<std::vector<int>> plane_inliers;
+// Stage 2a: up to max_planes horizontal planes, removed from the cloud in turn. RANSAC runs
+// on an even subsample (its cost is iterations x points), then the plane's inliers are
+// taken from the whole cloud.
+SupportPlanes FindSupportPlanes(const WorldCloud& cloud, const PerceptionParams& p,
+                                std::uint64_t seed, PlaneScratch* scratch,
+                                std::vector<char>* removed) {
+  const Cloud& points = *cloud.points;
+  const int n_points = static_cast<int>(points.size());
+  // A plane needs 3 points; min_plane_fraction may ask for more.
+  const std::size_t min_inliers =
+      std::max<std::size_t>(static_cast<std::size_t>(p.min_plane_fraction * n_points), 3);
+  SupportPlanes planes;
   for (int plane = 0; plane < p.max_planes; ++plane) {
-    auto& remaining = ws.remaining;
+    auto& remaining = scratch->remaining;
     remaining.clear();
     for (int i = 0; i < n_points; ++i) {
-      if (!removed[i]) remaining.push_back(i);
+      if (!(*removed)[i]) remaining.push_back(i);
     }
-    const auto min_inliers = static_cast<std::size_t>(p.min_plane_fraction * n_points);
-    if (remaining.size() < std::max<std::size_t>(min_inliers, 3)) break;
+    if (remaining.size() < min_inliers) break;
     // The model gets a cloud of its own: given the full cloud it would first index all of it.
-    const auto& sample = ws.sample_cloud;
-    sample->clear();
-    const std::size_t step =
-        std::max<std::size_t>(1, remaining.size() / static_cast<std::size_t>(p.ransac_sample_points));
-    for (std::size_t i = 0; i < remaining.size(); i += step) sample->push_back((*cloud)[remaining[i]]);
+    Cloud& sample = *scratch->sample;
+    sample.clear();
+    const std::size_t step = std::max<std::size_t>(
+        1, remaining.size() / static_cast<std::size_t>(p.ransac_sample_points));
+    for (std::size_t i = 0; i < remaining.size(); i += step) sample.push_back(points[remaining[i]]);
     auto model = std::make_shared<SeededHorizontalPlane>(
-        sample, static_cast<unsigned>(seed ^ (seed >> 32)) + static_cast<unsigned>(plane));
+        scratch->sample, static_cast<unsigned>(seed ^ (seed >> 32)) + static_cast<unsigned>(plane));
     model->setAxis(Eigen::Vector3f::UnitZ());
     model->setEpsAngle(p.plane_max_tilt_deg * std::numbers::pi / 180.0);
     pcl::RandomSampleConsensus<Point> ransac(model, p.plane_distance_m);
@@ -323,221 +349,273 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     std::vector<int> inliers;
     double z_sum = 0.0;
     for (const int i : remaining) {
-      const Point& q = (*cloud)[i];
+      const Point& q = points[i];
       const float dist = coeffs[0] * q.x + coeffs[1] * q.y + coeffs[2] * q.z + coeffs[3];
       if (std::abs(dist / coeffs.head<3>().norm()) <
-          p.plane_distance_m + p.plane_band_sigmas * sigma_of[i]) {
+          p.plane_distance_m + p.plane_band_sigmas * cloud.sigma_of[i]) {
         inliers.push_back(i);
         z_sum += q.z;
       }
     }
-    if (inliers.size() < std::max<std::size_t>(min_inliers, 3)) break;
-    for (const int i : inliers) removed[i] = 1;
-    plane_heights.push_back(z_sum / static_cast<double>(inliers.size()));
-    plane_inliers.push_back(std::move(inliers));
+    if (inliers.size() < min_inliers) break;
+    for (const int i : inliers) (*removed)[i] = 1;
+    planes.heights_m.push_back(z_sum / static_cast<double>(inliers.size()));
+    planes.inliers.push_back(std::move(inliers));
   }
-  // A raised support (table) has a body below its top: points under the top's footprint
-  // belong to the support, not to segments. The footprint is the top's inliers on a grid of
-  // footprint_cell_m, grown by footprint_rim_cells for the rim.
-  const double ground_z = plane_heights.empty()
-                              ? 0.0
-                              : *std::min_element(plane_heights.begin(), plane_heights.end());
+  return planes;
+}
+
+// Stage 2b: a raised support (table) has a body below its top: points under the top's
+// footprint belong to the support, not to segments. The footprint is the top's inliers on
+// a grid of footprint_cell_m, grown by footprint_rim_cells for the rim.
+void RemoveSupportBodies(const WorldCloud& cloud, const SupportPlanes& planes,
+                         const PerceptionParams& p, std::vector<char>* footprint,
+                         std::vector<char>* removed) {
+  if (planes.heights_m.empty()) return;
+  const Cloud& points = *cloud.points;
+  const double ground_z = *std::min_element(planes.heights_m.begin(), planes.heights_m.end());
   const double cell_m = p.footprint_cell_m;
   const int rim = p.footprint_rim_cells;
-  for (std::size_t pi = 0; pi < plane_heights.size(); ++pi) {
-    if (plane_heights[pi] == ground_z) continue;
+  auto cell_of = [cell_m](const Point& q) {
+    return Eigen::Array2i(static_cast<int>(std::floor(q.x / cell_m)),
+                          static_cast<int>(std::floor(q.y / cell_m)));
+  };
+  for (std::size_t pi = 0; pi < planes.heights_m.size(); ++pi) {
+    const double top_z = planes.heights_m[pi];
+    if (top_z == ground_z) continue;
     Eigen::Array2i lo_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::max());
     Eigen::Array2i hi_cell = Eigen::Array2i::Constant(std::numeric_limits<int>::min());
-    auto cell_of = [cell_m](const Point& q) {
-      return Eigen::Array2i(static_cast<int>(std::floor(q.x / cell_m)),
-                            static_cast<int>(std::floor(q.y / cell_m)));
-    };
-    for (const int i : plane_inliers[pi]) {
-      lo_cell = lo_cell.min(cell_of((*cloud)[i]));
-      hi_cell = hi_cell.max(cell_of((*cloud)[i]));
+    for (const int i : planes.inliers[pi]) {
+      lo_cell = lo_cell.min(cell_of(points[i]));
+      hi_cell = hi_cell.max(cell_of(points[i]));
     }
     lo_cell -= rim;
     hi_cell += rim;
     const Eigen::Array2i dims = hi_cell - lo_cell + 1;
-    auto& footprint = ws.footprint;
-    footprint.assign(static_cast<std::size_t>(dims.x()) * dims.y(), 0);
-    for (const int i : plane_inliers[pi]) {
-      const Eigen::Array2i c = cell_of((*cloud)[i]) - lo_cell;
+    footprint->assign(static_cast<std::size_t>(dims.x()) * dims.y(), 0);
+    for (const int i : planes.inliers[pi]) {
+      const Eigen::Array2i c = cell_of(points[i]) - lo_cell;
       for (int dx = -rim; dx <= rim; ++dx) {
         for (int dy = -rim; dy <= rim; ++dy) {
-          footprint[static_cast<std::size_t>(c.x() + dx) * dims.y() + (c.y() + dy)] = 1;
+          (*footprint)[static_cast<std::size_t>(c.x() + dx) * dims.y() + (c.y() + dy)] = 1;
         }
       }
     }
-    for (int i = 0; i < n_points; ++i) {
-      const Point& q = (*cloud)[i];
-      if (removed[i] || q.z >= plane_heights[pi]) continue;
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+      const Point& q = points[i];
+      if ((*removed)[i] || q.z >= top_z) continue;
       const Eigen::Array2i c = cell_of(q) - lo_cell;
       if ((c >= 0).all() && (c < dims).all() &&
-          footprint[static_cast<std::size_t>(c.x()) * dims.y() + c.y()] != 0) {
-        removed[i] = 1;
+          (*footprint)[static_cast<std::size_t>(c.x()) * dims.y() + c.y()] != 0) {
+        (*removed)[i] = 1;
       }
     }
   }
-  std::sort(plane_heights.begin(), plane_heights.end());
+}
 
-  // 3. Colour-aware Euclidean clustering of the rest.
-  const auto& object_indices = ws.object_indices;
+// Stage 2: support-plane removal. Marks in `removed` the points of the support planes and
+// of the bodies below raised ones; returns the planes' heights, lowest first.
+std::vector<double> RemoveSupports(const WorldCloud& cloud, const PerceptionParams& p,
+                                   std::uint64_t seed, PlaneScratch* scratch,
+                                   std::vector<char>* removed) {
+  removed->assign(cloud.points->size(), 0);
+  SupportPlanes planes = FindSupportPlanes(cloud, p, seed, scratch, removed);
+  RemoveSupportBodies(cloud, planes, p, &scratch->footprint, removed);
+  std::sort(planes.heights_m.begin(), planes.heights_m.end());
+  return std::move(planes.heights_m);
+}
+
+// Stage 3: colour-aware Euclidean clustering of the points no support took.
+std::vector<Segment> ClusterSegments(const WorldCloud& cloud, const std::vector<char>& removed,
+                                     const PerceptionParams& p,
+                                     const std::shared_ptr<pcl::Indices>& object_indices) {
+  const int n_points = static_cast<int>(cloud.points->size());
   object_indices->clear();
   for (int i = 0; i < n_points; ++i) {
     if (!removed[i]) object_indices->push_back(i);
   }
   std::vector<Segment> segments;
-  if (!object_indices->empty()) {
-    pcl::ConditionalEuclideanClustering<Point> clustering;
-    clustering.setInputCloud(cloud);
-    clustering.setIndices(object_indices);
-    clustering.setClusterTolerance(static_cast<float>(p.cluster_tolerance_m));
-    clustering.setMinClusterSize(p.min_segment_points);
-    clustering.setMaxClusterSize(std::min(n_points, p.max_segment_points));
-    const float chroma_tol = static_cast<float>(p.chroma_tolerance);
-    clustering.setConditionFunction([chroma_tol](const Point& a, const Point& b, float) {
-      return (Chroma(a) - Chroma(b)).norm() < chroma_tol;
-    });
-    pcl::IndicesClusters clusters;
-    clustering.segment(clusters);
-    for (const auto& c : clusters) {
-      Segment seg;
-      seg.points.assign(c.indices.begin(), c.indices.end());
-      segments.push_back(std::move(seg));
+  if (object_indices->empty()) return segments;
+  pcl::ConditionalEuclideanClustering<Point> clustering;
+  clustering.setInputCloud(cloud.points);
+  clustering.setIndices(object_indices);
+  clustering.setClusterTolerance(static_cast<float>(p.cluster_tolerance_m));
+  clustering.setMinClusterSize(p.min_segment_points);
+  clustering.setMaxClusterSize(std::min(n_points, p.max_segment_points));
+  const float chroma_tol = static_cast<float>(p.chroma_tolerance);
+  clustering.setConditionFunction([chroma_tol](const Point& a, const Point& b, float) {
+    return (Chroma(a) - Chroma(b)).norm() < chroma_tol;
+  });
+  pcl::IndicesClusters clusters;
+  clustering.segment(clusters);
+  for (const auto& c : clusters) {
+    Segment seg;
+    seg.points.assign(c.indices.begin(), c.indices.end());
+    segments.push_back(std::move(seg));
+  }
+  return segments;
+}
+
+// Stage 4: geometry of one segment. The camera sees the front and top of an object, so the
+// mean of its points lies towards the camera; the top face is seen whole from above, so its
+// points give the centre in x, y, and the support below the object gives the bottom.
+void MeasureSegment(const WorldCloud& cloud, const std::vector<double>& plane_heights_m,
+                    const PerceptionParams& p, std::vector<float>* zs, Segment* seg) {
+  const Cloud& points = *cloud.points;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  for (const int i : seg->points) {
+    const Eigen::Vector3d q = points[i].getVector3fMap().cast<double>();
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  // The top: a high percentile of z rather than the maximum, which noise inflates; the band
+  // below it is widened by the expected noise so it still holds the top face.
+  zs->clear();
+  double sigma = 0.0;
+  for (const int i : seg->points) zs->push_back(points[i].z), sigma += cloud.sigma_of[i];
+  sigma /= static_cast<double>(seg->points.size());
+  const auto nth = zs->begin() + static_cast<std::ptrdiff_t>(
+                                     p.top_percentile * static_cast<double>(zs->size() - 1));
+  std::nth_element(zs->begin(), nth, zs->end());
+  const double band = p.top_band_m + p.top_band_sigmas * sigma;
+  Eigen::Vector3d top_sum = Eigen::Vector3d::Zero();
+  int n_top = 0;
+  for (const int i : seg->points) {
+    const Point& q = points[i];
+    if (q.z >= *nth - band) top_sum += q.getVector3fMap().cast<double>(), ++n_top;
+  }
+  const Eigen::Vector2d xy = top_sum.head<2>() / n_top;
+  seg->top_z = top_sum.z() / n_top;
+  const auto low = zs->begin() + static_cast<std::ptrdiff_t>(
+                                     p.bottom_percentile * static_cast<double>(zs->size() - 1));
+  std::nth_element(zs->begin(), low, zs->end());
+  const double bottom_z = *low;
+  // Resting on a removed plane if its lowest points reach down to that plane's band (the
+  // band itself went with the plane), else on whatever its lowest points touch.
+  seg->support_z = bottom_z;
+  const double plane_band = p.plane_distance_m + p.plane_band_sigmas * sigma;
+  for (const double z_plane : plane_heights_m) {
+    if (bottom_z >= z_plane - plane_band &&
+        bottom_z <= z_plane + plane_band + p.plane_distance_m) {
+      seg->support_z = z_plane;
+      seg->on_plane = true;
     }
   }
+  seg->p_W = Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (seg->top_z + seg->support_z));
+  seg->extent_m =
+      Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), seg->top_z - seg->support_z);
+}
 
-  // 4. Geometry of each segment. The camera sees the front and top of an object, so the
-  // mean of its points lies towards the camera; the top face is seen whole from above, so
-  // its points give the centre in x, y, and the support below the object gives the bottom.
-  for (Segment& seg : segments) {
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
-    for (const int i : seg.points) {
-      const Eigen::Vector3d q = (*cloud)[i].getVector3fMap().cast<double>();
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    // The top: a high percentile of z rather than the maximum, which noise inflates; the
-    // band below it is widened by the expected noise so it still holds the top face.
-    auto& zs = ws.zs;
-    zs.clear();
-    double sigma = 0.0;
-    for (const int i : seg.points) zs.push_back((*cloud)[i].z), sigma += sigma_of[i];
-    sigma /= static_cast<double>(seg.points.size());
-    const auto nth =
-        zs.begin() + static_cast<std::ptrdiff_t>(p.top_percentile * static_cast<double>(zs.size() - 1));
-    std::nth_element(zs.begin(), nth, zs.end());
-    const double band = p.top_band_m + p.top_band_sigmas * sigma;
-    Eigen::Vector3d top_sum = Eigen::Vector3d::Zero();
-    int n_top = 0;
-    for (const int i : seg.points) {
-      const Point& q = (*cloud)[i];
-      if (q.z >= *nth - band) top_sum += q.getVector3fMap().cast<double>(), ++n_top;
-    }
-    const Eigen::Vector2d xy = top_sum.head<2>() / n_top;
-    seg.top_z = top_sum.z() / n_top;
-    // The bottom: a low percentile, robust to the odd noisy point below the object.
-    const auto low =
-        zs.begin() + static_cast<std::ptrdiff_t>(p.bottom_percentile * static_cast<double>(zs.size() - 1));
-    std::nth_element(zs.begin(), low, zs.end());
-    const double bottom_z = *low;
-    // Resting on a removed plane if its lowest points reach down to that plane's band (the
-    // band itself went with the plane), else on whatever its lowest points touch.
-    seg.support_z = bottom_z;
-    const double plane_band = p.plane_distance_m + p.plane_band_sigmas * sigma;
-    for (const double z_plane : plane_heights) {
-      if (bottom_z >= z_plane - plane_band && bottom_z <= z_plane + plane_band + p.plane_distance_m) {
-        seg.support_z = z_plane;
-        seg.on_plane = true;
-      }
-    }
-    seg.p_W = Eigen::Vector3d(xy.x(), xy.y(), 0.5 * (seg.top_z + seg.support_z));
-    seg.extent_m = Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), seg.top_z - seg.support_z);
+// The segment's pixels in the image: the bounding rectangle `roi` and, within it, a mask of
+// the segment. Each cloud point stands for a stride x stride block of pixels.
+cv::Mat SegmentMask(const Segment& seg, const WorldCloud& cloud, int width, int height,
+                    int stride, cv::Rect* roi) {
+  int u0 = width, v0 = height, u1 = 0, v1 = 0;
+  for (const int i : seg.points) {
+    const int u = cloud.pixel_of[i] % width, v = cloud.pixel_of[i] / width;
+    u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
   }
+  u1 = std::min(width - 1, u1 + stride - 1);
+  v1 = std::min(height - 1, v1 + stride - 1);
+  *roi = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  cv::Mat mask = cv::Mat::zeros(roi->size(), CV_8UC1);
+  for (const int i : seg.points) {
+    const int u = cloud.pixel_of[i] % width - u0, v = cloud.pixel_of[i] / width - v0;
+    mask(cv::Rect(u, v, std::min(stride, roi->width - u), std::min(stride, roi->height - v))) =
+        255;
+  }
+  return mask;
+}
 
-  // 5. Detection: template matching of each segment's image region (normalised
-  // cross-correlation over the pixels both the segment and the template cover), times a
-  // Gaussian agreement of the segment's height with the model's.
-  struct Candidate {
-    double score;
-    int segment;
-    int model;
-  };
+// Appearance score in [0, 1] of a template on a segment's crop: normalised cross-correlation
+// over the pixels both the segment and the resized template cover; nullopt when they
+// overlap too little for the correlation to say anything about the object's shape.
+std::optional<double> AppearanceScore(const cv::Mat& crop, const cv::Mat& seg_mask,
+                                      const cv::Mat& template_rgb, const cv::Mat& template_mask,
+                                      const PerceptionParams& p) {
+  cv::Mat templ, templ_mask;
+  cv::resize(template_rgb, templ, crop.size(), 0, 0, cv::INTER_AREA);
+  cv::resize(template_mask, templ_mask, crop.size(), 0, 0, cv::INTER_NEAREST);
+  cv::Mat both;
+  cv::bitwise_and(seg_mask, templ_mask, both);
+  if (cv::countNonZero(both) < p.min_template_overlap * cv::countNonZero(seg_mask)) {
+    return std::nullopt;
+  }
+  cv::Mat mask3;
+  cv::merge(std::vector<cv::Mat>{both, both, both}, mask3);
+  cv::Mat result;
+  cv::matchTemplate(crop, templ, result, cv::TM_CCORR_NORMED, mask3);
+  return std::clamp(static_cast<double>(result.at<float>(0, 0)), 0.0, 1.0);
+}
+
+// Stage 5: detection. Each segment is scored against each model (appearance times a
+// Gaussian agreement of the segment's height with the model's); then each object is in one
+// place and each segment is one object: best scores first.
+void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
+                   const std::vector<ObjectModel>& models,
+                   const std::vector<cv::Mat>& template_rgb,
+                   const std::vector<cv::Mat>& template_mask, const PerceptionParams& p,
+                   std::vector<Segment>* segments) {
   std::vector<Candidate> candidates;
-  const cv::Mat image(h, w, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb8.data()));
-  for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
-    const Segment& seg = segments[si];
-    int u0 = w, v0 = h, u1 = 0, v1 = 0;
-    for (const int i : seg.points) {
-      const int u = pixel_of[i] % w, v = pixel_of[i] / w;
-      u0 = std::min(u0, u), v0 = std::min(v0, v), u1 = std::max(u1, u), v1 = std::max(v1, v);
-    }
-    // Each cloud point stands for an s x s block of pixels.
-    u1 = std::min(w - 1, u1 + s - 1);
-    v1 = std::min(h - 1, v1 + s - 1);
-    const cv::Rect roi(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
-    cv::Mat seg_mask = cv::Mat::zeros(roi.size(), CV_8UC1);
-    for (const int i : seg.points) {
-      const int u = pixel_of[i] % w - u0, v = pixel_of[i] / w - v0;
-      seg_mask(cv::Rect(u, v, std::min(s, roi.width - u), std::min(s, roi.height - v))) = 255;
-    }
+  const cv::Mat image(frame.height, frame.width, CV_8UC3,
+                      const_cast<std::uint8_t*>(frame.rgb8.data()));
+  for (int si = 0; si < static_cast<int>(segments->size()); ++si) {
+    const Segment& seg = (*segments)[si];
+    cv::Rect roi;
+    const cv::Mat seg_mask =
+        SegmentMask(seg, cloud, frame.width, frame.height, p.pixel_stride, &roi);
     const cv::Mat crop = image(roi);
-    for (int mi = 0; mi < static_cast<int>(models_.size()); ++mi) {
-      const double dh = (seg.extent_m.z() - ModelHeight(models_[mi])) / p.height_sigma_m;
+    for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
+      const double dh = (seg.extent_m.z() - ModelHeight(models[mi])) / p.height_sigma_m;
       const double geometry = std::exp(-0.5 * dh * dh);
       if (geometry < p.min_match_score) continue;  // appearance <= 1 cannot lift it
-      cv::Mat templ, templ_mask;
-      cv::resize(templates_->rgb[mi], templ, roi.size(), 0, 0, cv::INTER_AREA);
-      cv::resize(templates_->mask[mi], templ_mask, roi.size(), 0, 0, cv::INTER_NEAREST);
-      cv::Mat both;
-      cv::bitwise_and(seg_mask, templ_mask, both);
-      // Too little overlap and the correlation says nothing about the object's shape.
-      if (cv::countNonZero(both) < p.min_template_overlap * cv::countNonZero(seg_mask)) {
-        continue;
-      }
-      cv::Mat mask3;
-      cv::merge(std::vector<cv::Mat>{both, both, both}, mask3);
-      cv::Mat result;
-      cv::matchTemplate(crop, templ, result, cv::TM_CCORR_NORMED, mask3);
-      const double appearance = std::clamp(static_cast<double>(result.at<float>(0, 0)), 0.0, 1.0);
-      const double score = appearance * geometry;
+      const std::optional<double> appearance =
+          AppearanceScore(crop, seg_mask, template_rgb[mi], template_mask[mi], p);
+      if (!appearance) continue;
+      const double score = *appearance * geometry;
       if (score >= p.min_match_score) candidates.push_back({score, si, mi});
     }
   }
-  // Each object is in one place and each segment is one object: best scores first.
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return a.score != b.score ? a.score > b.score
                               : (a.segment != b.segment ? a.segment < b.segment : a.model < b.model);
   });
-  std::vector<char> model_taken(models_.size(), 0);
+  std::vector<char> model_taken(models.size(), 0);
   for (const Candidate& c : candidates) {
-    Segment& seg = segments[c.segment];
+    Segment& seg = (*segments)[c.segment];
     if (seg.model != isolation::kNoObject || model_taken[c.model]) continue;
     seg.model = c.model;
     seg.score = c.score;
     model_taken[c.model] = 1;
   }
+}
 
-  // 6. Predicates.
+// clear(o) fails when another segment rests on top of segment `si`: its bottom is near the
+// top of `si` and its centre lies within the footprint of `si`.
+bool CoveredByOther(const std::vector<Segment>& segments, int si, const PerceptionParams& p) {
+  const Segment& a = segments[si];
+  // The reach: half the footprint seen, plus the offset of a top-band centre when the top is
+  // hidden (then only the front faces' upper rim is seen, up to half a side away).
+  const double reach = std::max(a.extent_m.x(), a.extent_m.y());
+  for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
+    const Segment& b = segments[j];
+    if (j == si) continue;
+    const bool above = b.support_z >= a.top_z - p.stack_contact_m && b.top_z > a.top_z;
+    if (above && (b.p_W.head<2>() - a.p_W.head<2>()).norm() <= reach) return true;
+  }
+  return false;
+}
+
+// Stage 6: predicates. object(o) with clear(o) and onground(o) for each detection,
+// segment(s) for the rest, handempty and holding(o) from the pads. `label_of_segment`
+// receives each segment's index in the output (detections first, then segments).
+isolation::Observation MakeObservation(double time_s, const std::vector<Segment>& segments,
+                                       const std::vector<ObjectModel>& models,
+                                       const PadForces& pads, const PerceptionParams& p,
+                                       std::vector<int>* label_of_segment) {
   isolation::Observation obs;
-  obs.time_s = frame.time_s;
-  std::vector<int> label_of_segment(segments.size());
-  auto covered_by_other = [&](int si) {
-    // clear(o) fails when another segment rests on top of o: its bottom is near o's top and
-    // its centre lies within o's footprint.
-    const Segment& a = segments[si];
-    // The reach: half the footprint seen, plus the offset of a top-band centre when the
-    // top is hidden (then only the front faces' upper rim is seen, up to half a side away).
-    const double reach = std::max(a.extent_m.x(), a.extent_m.y());
-    for (int j = 0; j < static_cast<int>(segments.size()); ++j) {
-      const Segment& b = segments[j];
-      if (j == si) continue;
-      const bool above = b.support_z >= a.top_z - p.stack_contact_m && b.top_z > a.top_z;
-      if (above && (b.p_W.head<2>() - a.p_W.head<2>()).norm() <= reach) return true;
-    }
-    return false;
-  };
+  obs.time_s = time_s;
+  label_of_segment->assign(segments.size(), 0);
   for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
     const Segment& seg = segments[si];
     if (seg.model == isolation::kNoObject) continue;
@@ -545,11 +623,11 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     o.object = seg.model;
     // The model's height is better than the measured top, which the noise spreads.
     o.p_W = Eigen::Vector3d(seg.p_W.x(), seg.p_W.y(),
-                            seg.support_z + 0.5 * ModelHeight(models_[seg.model]));
+                            seg.support_z + 0.5 * ModelHeight(models[seg.model]));
     o.score = seg.score;
-    o.clear = !covered_by_other(si);
+    o.clear = !CoveredByOther(segments, si, p);
     o.onground = seg.on_plane;
-    label_of_segment[si] = static_cast<int>(obs.objects.size());
+    (*label_of_segment)[si] = static_cast<int>(obs.objects.size());
     obs.objects.push_back(o);
   }
   for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
@@ -559,27 +637,57 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
     sp.p_W = seg.p_W;
     sp.extent_m = seg.extent_m;
     sp.num_points = static_cast<int>(seg.points.size());
-    label_of_segment[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
+    (*label_of_segment)[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
     obs.segments.push_back(sp);
   }
   obs.grip_force_N = pads.left_N + pads.right_N;
   obs.handempty = !(pads.left_N >= p.contact_force_N && pads.right_N >= p.contact_force_N);
   obs.holding = obs.handempty ? isolation::kNoObject : pads.grasp_object;
+  return obs;
+}
 
+// The labelled cloud and the plane heights behind one Observation.
+void FillDebug(const WorldCloud& cloud, const std::vector<char>& removed,
+               const std::vector<Segment>& segments, const std::vector<int>& label_of_segment,
+               const std::vector<double>& plane_heights_m, PerceptionDebug* debug) {
+  const int n_points = static_cast<int>(cloud.points->size());
+  debug->plane_heights_m = plane_heights_m;
+  debug->cloud.resize(n_points);
+  std::vector<int> label(n_points, kNoiseLabel);
+  for (int i = 0; i < n_points; ++i) {
+    if (removed[i]) label[i] = kPlaneLabel;
+  }
+  for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
+    for (const int i : segments[si].points) label[i] = label_of_segment[si];
+  }
+  for (int i = 0; i < n_points; ++i) {
+    const Point& q = (*cloud.points)[i];
+    debug->cloud[i] = {q.getVector3fMap(), q.r, q.g, q.b, label[i]};
+  }
+}
+
+}  // namespace
+
+isolation::Observation Perception::Perceive(const RgbdFrame& frame,
+                                            const Eigen::Isometry3d& X_WR_believed,
+                                            const PadForces& pads, std::uint64_t seed,
+                                            PerceptionWorkspace* workspace,
+                                            PerceptionDebug* debug) const {
+  ValidateFrame(frame);
+  Check(workspace != nullptr, "perception: Perceive needs a PerceptionWorkspace, got null");
+  PerceptionWorkspace::Impl& ws = *workspace->impl_;
+  BuildWorldCloud(frame, X_WR_believed, params_, &ws.cloud);
+  const std::vector<double> plane_heights_m =
+      RemoveSupports(ws.cloud, params_, seed, &ws.planes, &ws.removed);
+  std::vector<Segment> segments =
+      ClusterSegments(ws.cloud, ws.removed, params_, ws.object_indices);
+  for (Segment& seg : segments) MeasureSegment(ws.cloud, plane_heights_m, params_, &ws.zs, &seg);
+  DetectObjects(frame, ws.cloud, models_, templates_->rgb, templates_->mask, params_, &segments);
+  std::vector<int> label_of_segment;
+  isolation::Observation obs =
+      MakeObservation(frame.time_s, segments, models_, pads, params_, &label_of_segment);
   if (debug != nullptr) {
-    debug->plane_heights_m = plane_heights;
-    debug->cloud.resize(n_points);
-    std::vector<int> label(n_points, kNoiseLabel);
-    for (int i = 0; i < n_points; ++i) {
-      if (removed[i]) label[i] = kPlaneLabel;
-    }
-    for (int si = 0; si < static_cast<int>(segments.size()); ++si) {
-      for (const int i : segments[si].points) label[i] = label_of_segment[si];
-    }
-    for (int i = 0; i < n_points; ++i) {
-      const Point& q = (*cloud)[i];
-      debug->cloud[i] = {q.getVector3fMap(), q.r, q.g, q.b, label[i]};
-    }
+    FillDebug(ws.cloud, ws.removed, segments, label_of_segment, plane_heights_m, debug);
   }
   return obs;
 }

@@ -26,6 +26,7 @@ bool Visible(const sim::CameraFrame& frame, const Eigen::Vector3d& p_W) {
 TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
   const sim::Camera camera(testing::CameraParamsVga());
   const Perception perception(testing::BundledObjectModels(camera));
+  PerceptionWorkspace workspace;
   const sim::DepthNoiseParams noise;
   std::mt19937_64 rng(20261212);
   const int num_objects = static_cast<int>(testing::BundledObjects().size());
@@ -41,7 +42,7 @@ TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
     sim::ApplyDepthNoise(noise, 1000 + layout_index, &frame);
     const isolation::Observation obs = perception.Perceive(
         testing::ToPerceptionFrame(frame, Eigen::Isometry3d::Identity()),
-        Eigen::Isometry3d::Identity(), {}, layout_index);
+        Eigen::Isometry3d::Identity(), {}, layout_index, &workspace);
     segments += static_cast<int>(obs.segments.size());
     for (int o = 0; o < num_objects; ++o) {
       const testing::Placement* truth = nullptr;

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "faultline/sim/camera.h"
 #include "senses_fixture.h"
@@ -26,8 +28,10 @@ class PerceptionTest : public ::testing::Test {
   static void SetUpTestSuite() {
     camera_ = new sim::Camera(testing::CameraParamsVga());
     perception_ = new Perception(BundledObjectModels(*camera_));
+    workspace_ = new PerceptionWorkspace;
   }
   static void TearDownTestSuite() {
+    delete workspace_;
     delete perception_;
     delete camera_;
   }
@@ -47,9 +51,11 @@ class PerceptionTest : public ::testing::Test {
 
   static sim::Camera* camera_;
   static Perception* perception_;
+  static PerceptionWorkspace* workspace_;  // shared by the tests, as by ticks of an episode
 };
 sim::Camera* PerceptionTest::camera_ = nullptr;
 Perception* PerceptionTest::perception_ = nullptr;
+PerceptionWorkspace* PerceptionTest::workspace_ = nullptr;
 
 // An unknown object for clutter: a purple box and a white sphere match no template.
 sim::RenderPrimitive Unknown(sim::PrimitiveShape shape, const Eigen::Vector3d& centre,
@@ -83,7 +89,7 @@ TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm)
   ideal.depth_sigma_quad_per_m = 0.0;
   const Perception perception(BundledObjectModels(*camera_), ideal);
   const isolation::Observation obs =
-      perception.Perceive(See(scene), Eigen::Isometry3d::Identity(), {}, 1);
+      perception.Perceive(See(scene), Eigen::Isometry3d::Identity(), {}, 1, workspace_);
   ASSERT_EQ(obs.objects.size(), layout.size());
   for (const Placement& p : layout) {
     const auto* o = Find(obs, p.object);
@@ -107,7 +113,8 @@ TEST_F(PerceptionTest, StackedBlockCoversTheOneBelow) {
   const std::vector<Placement> layout = {
       {0, 0.9, 0.0, 0.0, 0.0}, {1, 0.9, 0.0, 0.2, 0.05}, {2, 0.9, 0.2, 0.0, 0.0}};
   const isolation::Observation obs =
-      perception_->Perceive(See(MakeScene(layout)), Eigen::Isometry3d::Identity(), {}, 2);
+      perception_->Perceive(See(MakeScene(layout)), Eigen::Isometry3d::Identity(), {}, 2,
+                            workspace_);
   const auto* red = Find(obs, 0);
   const auto* green = Find(obs, 1);
   const auto* blue = Find(obs, 2);
@@ -127,7 +134,8 @@ TEST_F(PerceptionTest, TableIsRemovedAndObjectsOnItRestOnASupport) {
                                          {2, 0.75, 0.0, 0.0, 0.0}};
   PerceptionDebug debug;
   const isolation::Observation obs = perception_->Perceive(
-      See(MakeScene(layout, /*with_table=*/true)), Eigen::Isometry3d::Identity(), {}, 3, &debug);
+      See(MakeScene(layout, /*with_table=*/true)), Eigen::Isometry3d::Identity(), {}, 3, workspace_,
+      &debug);
   ASSERT_EQ(debug.plane_heights_m.size(), 2u) << "first plane at " << debug.plane_heights_m[0];
   EXPECT_NEAR(debug.plane_heights_m[0], 0.0, 1e-3);
   EXPECT_NEAR(debug.plane_heights_m[1], testing::kTableTopZ, 1e-3);
@@ -149,7 +157,7 @@ TEST_F(PerceptionTest, WrongBelievedPoseShiftsPositions) {
   const RgbdFrame frame = See(MakeScene(layout));
   const Eigen::Isometry3d X_WR_believed =
       Eigen::Translation3d(0.0, 0.1, 0.0) * Eigen::AngleAxisd(0.087, Eigen::Vector3d::UnitZ());
-  const isolation::Observation obs = perception_->Perceive(frame, X_WR_believed, {}, 4);
+  const isolation::Observation obs = perception_->Perceive(frame, X_WR_believed, {}, 4, workspace_);
   for (const Placement& p : layout) {
     const auto* o = Find(obs, p.object);
     ASSERT_NE(o, nullptr);
@@ -159,12 +167,15 @@ TEST_F(PerceptionTest, WrongBelievedPoseShiftsPositions) {
 
 TEST_F(PerceptionTest, PadForcesGiveHandemptyAndHolding) {
   const RgbdFrame frame = See(MakeScene({}));
-  const auto empty = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.1, 0.0, 2}, 5);
+  const auto empty = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.1, 0.0, 2}, 5,
+                                           workspace_);
   EXPECT_TRUE(empty.handempty);
   EXPECT_EQ(empty.holding, isolation::kNoObject);
-  const auto one_pad = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 0.1, 2}, 5);
+  const auto one_pad = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 0.1, 2}, 5,
+                                             workspace_);
   EXPECT_TRUE(one_pad.handempty);  // a single touching pad is not a grasp
-  const auto held = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 2.5, 2}, 5);
+  const auto held = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 2.5, 2}, 5,
+                                          workspace_);
   EXPECT_FALSE(held.handempty);
   EXPECT_EQ(held.holding, 2);
   EXPECT_DOUBLE_EQ(held.grip_force_N, 5.5);
@@ -172,11 +183,13 @@ TEST_F(PerceptionTest, PadForcesGiveHandemptyAndHolding) {
 
 TEST_F(PerceptionTest, EmptySceneIsAResultNotAnError) {
   RgbdFrame frame = See(MakeScene({}));
-  const auto ground_only = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6);
+  const auto ground_only =
+      perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6, workspace_);
   EXPECT_TRUE(ground_only.objects.empty());
   EXPECT_TRUE(ground_only.segments.empty());
   std::fill(frame.depth_m.begin(), frame.depth_m.end(), 0.f);
-  const auto nothing = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6);
+  const auto nothing =
+      perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 6, workspace_);
   EXPECT_TRUE(nothing.objects.empty());
   EXPECT_TRUE(nothing.segments.empty());
 }
@@ -185,19 +198,19 @@ TEST_F(PerceptionTest, MalformedFrameIsAnError) {
   const RgbdFrame good = See(MakeScene({}));
   RgbdFrame bad = good;
   bad.depth_m.pop_back();
-  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7, workspace_),
                std::invalid_argument);
   bad = good;
   bad.rgb8.resize(10);
-  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7, workspace_),
                std::invalid_argument);
   bad = good;
   bad.intrinsics.fx = 0.0;
-  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7, workspace_),
                std::invalid_argument);
   bad = good;
   bad.width = 0;
-  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7),
+  EXPECT_THROW(perception_->Perceive(bad, Eigen::Isometry3d::Identity(), {}, 7, workspace_),
                std::invalid_argument);
 }
 
@@ -213,8 +226,8 @@ TEST_F(PerceptionTest, BadModelIsAnError) {
 TEST_F(PerceptionTest, SameFrameAndSeedGiveTheSameObservation) {
   const std::vector<Placement> layout = {{0, 0.8, 0.0, 0.2, 0.0}, {2, 1.0, 0.2, 0.9, 0.0}};
   const RgbdFrame frame = See(MakeScene(layout));
-  const auto a = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8);
-  const auto b = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8);
+  const auto a = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8, workspace_);
+  const auto b = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 8, workspace_);
   ASSERT_EQ(a.objects.size(), b.objects.size());
   for (std::size_t i = 0; i < a.objects.size(); ++i) {
     EXPECT_EQ(a.objects[i].object, b.objects[i].object);
@@ -223,10 +236,76 @@ TEST_F(PerceptionTest, SameFrameAndSeedGiveTheSameObservation) {
   }
 }
 
+// Exact equality of every field: a workspace is scratch memory only, so nothing may differ.
+void ExpectSameObservation(const isolation::Observation& a, const isolation::Observation& b) {
+  EXPECT_EQ(a.time_s, b.time_s);
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    EXPECT_EQ(a.objects[i].object, b.objects[i].object);
+    EXPECT_EQ(a.objects[i].p_W, b.objects[i].p_W);
+    EXPECT_EQ(a.objects[i].score, b.objects[i].score);
+    EXPECT_EQ(a.objects[i].clear, b.objects[i].clear);
+    EXPECT_EQ(a.objects[i].onground, b.objects[i].onground);
+  }
+  ASSERT_EQ(a.segments.size(), b.segments.size());
+  for (std::size_t i = 0; i < a.segments.size(); ++i) {
+    EXPECT_EQ(a.segments[i].p_W, b.segments[i].p_W);
+    EXPECT_EQ(a.segments[i].extent_m, b.segments[i].extent_m);
+    EXPECT_EQ(a.segments[i].num_points, b.segments[i].num_points);
+  }
+  EXPECT_EQ(a.handempty, b.handempty);
+  EXPECT_EQ(a.holding, b.holding);
+  EXPECT_EQ(a.grip_force_N, b.grip_force_N);
+}
+
+void ExpectSameDebug(const PerceptionDebug& a, const PerceptionDebug& b) {
+  EXPECT_EQ(a.plane_heights_m, b.plane_heights_m);
+  ASSERT_EQ(a.cloud.size(), b.cloud.size());
+  for (std::size_t i = 0; i < a.cloud.size(); ++i) {
+    ASSERT_EQ(a.cloud[i].p_W, b.cloud[i].p_W) << "point " << i;
+    ASSERT_EQ(a.cloud[i].label, b.cloud[i].label) << "point " << i;
+  }
+}
+
+// One workspace carried through frames of different size and content (a table scene, whose
+// footprint buffer the others do not use, a stack, clutter, nothing at all) gives what a
+// fresh workspace gives on each frame.
+TEST_F(PerceptionTest, ReusedWorkspaceGivesTheSameObservationAsAFreshOne) {
+  std::vector<RgbdFrame> frames = {
+      See(MakeScene({{0, testing::kTableX - 0.1, 0.1, 0.4, testing::kTableTopZ},
+                     {2, 0.75, 0.0, 0.0, 0.0}},
+                    /*with_table=*/true)),
+      See(MakeScene({{0, 0.9, 0.0, 0.0, 0.0}, {1, 0.9, 0.0, 0.2, 0.05}, {3, 1.1, 0.2, 0.0, 0.0}})),
+      See(MakeScene({})),
+      See(MakeScene({{0, 0.75, -0.15, 0.3, 0.0}, {1, 0.85, 0.05, 1.1, 0.0},
+                     {2, 1.05, 0.20, 0.0, 0.0}, {3, 1.20, -0.10, 0.0, 0.0}}))};
+  frames.push_back(frames[0]);
+  std::fill(frames[2].depth_m.begin(), frames[2].depth_m.end(), 0.f);
+  PerceptionWorkspace reused;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    const PadForces pads{1.0, 1.0, static_cast<int>(i % 4)};
+    PerceptionDebug debug_reused, debug_fresh;
+    const isolation::Observation a = perception_->Perceive(
+        frames[i], Eigen::Isometry3d::Identity(), pads, 100 + i, &reused, &debug_reused);
+    PerceptionWorkspace fresh;
+    const isolation::Observation b = perception_->Perceive(
+        frames[i], Eigen::Isometry3d::Identity(), pads, 100 + i, &fresh, &debug_fresh);
+    ExpectSameObservation(a, b);
+    ExpectSameDebug(debug_reused, debug_fresh);
+  }
+}
+
+TEST_F(PerceptionTest, NullWorkspaceIsAnError) {
+  const RgbdFrame frame = See(MakeScene({}));
+  EXPECT_THROW(perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 1, nullptr),
+               std::invalid_argument);
+}
+
 TEST_F(PerceptionTest, SegmentedCloudIsWrittenAsPcd) {
   PerceptionDebug debug;
   perception_->Perceive(See(MakeScene({{1, 0.9, 0.0, 0.0, 0.0}})), Eigen::Isometry3d::Identity(),
-                        {}, 9, &debug);
+                        {}, 9, workspace_, &debug);
   const std::string path = testing::MakeTempDir("pcd") + "/cloud.pcd";
   SavePcd(path, debug);
   std::ifstream in(path);

@@ -25,10 +25,11 @@ void PerceiveScene(benchmark::State& state, bool with_table) {
   sim::ApplyDepthNoise(sim::DepthNoiseParams{}, 1, &rendered);
   const perception::RgbdFrame frame =
       testing::ToPerceptionFrame(rendered, Eigen::Isometry3d::Identity());
+  perception::PerceptionWorkspace workspace;
   std::uint64_t tick = 0;
   for (auto _ : state) {
     const isolation::Observation obs =
-        perception.Perceive(frame, Eigen::Isometry3d::Identity(), {}, ++tick);
+        perception.Perceive(frame, Eigen::Isometry3d::Identity(), {}, ++tick, &workspace);
     benchmark::DoNotOptimize(obs.objects.data());
   }
 }

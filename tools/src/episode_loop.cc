@@ -229,6 +229,7 @@ struct EpisodeRunner::Impl {
   // Buffers reused frame after frame.
   sim::RenderScene scene, robot_only;
   sim::CameraFrame frame, robot_frame;
+  perception::PerceptionWorkspace perception_workspace;
 
   const robots::RobotModel& Robot(const std::string& urdf) {
     auto& slot = robots[urdf];
@@ -302,7 +303,8 @@ nlohmann::json EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t s
     perception::RgbdFrame rgbd = ToPerceptionFrame(im.frame, PlanarPose(world.true_base_pose()), world.time_s());
     perception::PerceptionDebug debug;
     isolation::Observation obs =
-        perceive.Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed), frames_dir ? &debug : nullptr);
+        perceive.Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed), &im.perception_workspace,
+                          frames_dir ? &debug : nullptr);
     if (frames_dir) {
       const std::string stem = (*frames_dir / fmt::format("tick_{:05d}", tick)).string();
       perception::SaveRgbPng(stem + "_rgb.png", rgbd);

@@ -185,6 +185,26 @@ void SaveRgbPng(const std::string& path, const RgbdFrame& frame);
 /// SaveRgbPng.
 void SaveDepthPngMm(const std::string& path, const RgbdFrame& frame);
 
+/// Scratch memory of Perception::Perceive: the frame's cloud and the stages' buffers,
+/// reused tick after tick (a VGA cloud is megabytes, and fresh allocations of that size come
+/// from mmap, whose page faults cost more than the maths). Create one per loop that
+/// perceives and pass it to every call (concurrent calls need one each); it carries nothing
+/// from one call's result into the next, so any workspace gives the same Observation.
+class PerceptionWorkspace {
+ public:
+  PerceptionWorkspace();
+  ~PerceptionWorkspace();
+  PerceptionWorkspace(const PerceptionWorkspace&) = delete;
+  PerceptionWorkspace& operator=(const PerceptionWorkspace&) = delete;
+  PerceptionWorkspace(PerceptionWorkspace&&) = delete;
+  PerceptionWorkspace& operator=(PerceptionWorkspace&&) = delete;
+
+ private:
+  friend class Perception;
+  struct Impl;  // PCL and OpenCV buffers, defined in perception.cc
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The perception pipeline for one scenario's objects (immutable once built).
 class Perception {
  public:
@@ -199,11 +219,13 @@ class Perception {
 
   /// One tick. `X_WR_believed` is where the robot believes its base is; positions in the
   /// result are in that believed world frame. `seed` seeds RANSAC (derive it from the
-  /// episode seed and tick). `debug`, if given, receives the segmented cloud. Throws
-  /// std::invalid_argument on a malformed frame (sizes, intrinsics); an empty scene is an
+  /// episode seed and tick). `workspace` is the caller's scratch memory (not null).
+  /// `debug`, if given, receives the segmented cloud. Throws std::invalid_argument on a
+  /// malformed frame (sizes, intrinsics) or a null workspace; an empty scene is an
   /// Observation without objects or segments.
   isolation::Observation Perceive(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_believed,
                                   const PadForces& pads, std::uint64_t seed,
+                                  PerceptionWorkspace* workspace,
                                   PerceptionDebug* debug = nullptr) const;
 
   const std::vector<ObjectModel>& models() const { return models_; }
