@@ -46,7 +46,7 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
     perception::ObjectModel m;
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
-    m.size_m = alone.primitives.front().size_m;  // perception's convention is the renderer's
+    m.size_m = spec.size_m;  // perception's convention is sim::ObjectSpec's
     m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera->Render(alone, X_RC), Eigen::Isometry3d::Identity()));
     models.push_back(std::move(m));
   }
@@ -176,6 +176,7 @@ struct EpisodeRunner::Impl {
   sim::RenderScene scene, robot_only;
   sim::CameraFrame frame, robot_frame;
   sim::DepthNoiseWorkspace depth_noise;
+  perception::PerceptionWorkspace perception_workspace;
 
   const robots::RobotModel& Robot(const std::string& urdf) {
     auto& slot = robots[urdf];
@@ -294,7 +295,7 @@ isolation::Observation EpisodeLoop::Sense() {
   perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, sim::ToIsometry(world_.true_base_pose()), world_.time_s());
   perception::PerceptionDebug debug;
   isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
-                                                        frames_dir_ ? &debug : nullptr);
+                                                        &im_.perception_workspace, frames_dir_ ? &debug : nullptr);
   if (frames_dir_) WriteFrames(rgbd, debug, obs);
   ++tick_;
   return obs;
