@@ -24,7 +24,7 @@ using faultline::testing::SourcePath;
 isolation::IsolatorParams DefaultParams() { return isolation::LoadParamsFile(common::DefaultParamsPath()); }
 
 TEST(EpisodeLoop, FaultFreeTransportPassesEveryActionWithoutAlarm) {
-  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
   EpisodeRunner runner(DefaultParams());
   const nlohmann::json r = record::ToJson(runner.Run(scenario, 7, 0));
   EXPECT_EQ(r["status"], "succeeded") << r.dump(2);
@@ -47,7 +47,7 @@ TEST(EpisodeLoop, FaultFreeTransportPassesEveryActionWithoutAlarm) {
 class PerceivedScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PerceivedScenario, FaultFreeMonitorAgreesWithTruthOnJitteredSeeds) {
-  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/" + GetParam() + ".yaml"));
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/" + GetParam() + ".yaml"));
   EpisodeRunner runner(DefaultParams());
   int truth_succeeded = 0;
   int false_alarms = 0;
@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transp
 
 TEST(EpisodeLoop, FramesWritesImagesCloudsAndPredicatesPerTick) {
   const std::string dir = MakeTempDir("frames");
-  sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
   scenario.plan.resize(1);  // move-to-obj only: a few dozen ticks
   EpisodeRunner runner(DefaultParams());
   EpisodeOptions options;
@@ -100,7 +100,7 @@ TEST(EpisodeLoop, FramesWritesImagesCloudsAndPredicatesPerTick) {
 // without any fault ground truth, gives exactly the in-loop candidates.
 TEST(EpisodeLoop, InLoopIsolationEqualsReplayOfPredicatesAlone) {
   const std::string dir = MakeTempDir("trace");
-  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
   const isolation::IsolatorParams params = DefaultParams();
   EpisodeRunner runner(params);
   EpisodeOptions options;

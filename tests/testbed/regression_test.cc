@@ -76,7 +76,7 @@ class Regression : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   const Case& c = GetParam();
-  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
   EpisodeRunner runner(isolation::LoadParamsFile(common::DefaultParamsPath()));
   const record::EpisodeRecord record = runner.Run(scenario, scenario.seed, 0);
   std::string stem = c.scenario;

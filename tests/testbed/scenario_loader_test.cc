@@ -167,8 +167,40 @@ INSTANTIATE_TEST_SUITE_P(
                     "faults: [{type: vision, target: a, onset: {action: 0}}, "
                     "{type: gripper, mode: slip, onset: {action: 1}}]",
                     "2:", "faults[1].mode: unknown gripper mode 'slip'"},
-        BadScenario{"MissingPlan", 8, "", "1:1:", "missing required key 'plan'"}),
+        BadScenario{"MissingPlan", 8, "", "1:1:", "missing required key 'plan'"},
+        BadScenario{"ImpossibleReach", 2, "manipulation: {lift_m: 0.1, reach_m: -0.5}", "2:29: manipulation.reach_m",
+                    "reach_m must be finite and > 0, got -0.5"},
+        BadScenario{"UnknownPerceptionKey", 2, "perception: {min_match: 0.5}", "2:14: perception.min_match",
+                    "unknown key 'min_match'"},
+        BadScenario{"MonitorReachInverted", 2, "monitor: {reach_min_m: 0.9}", "2:11: monitor.reach_min_m",
+                    "reach_min_m (0.9) must be below reach_max_m (0.8)"},
+        BadScenario{"DepthNoiseProbability", 2, "depth_noise: {dropout_prob: 1.5}", "2:15: depth_noise.dropout_prob",
+                    "dropout_prob"},
+        BadScenario{"PerceptionIntegerField", 2, "perception: {pixel_stride: 1.5}", "2:28: perception.pixel_stride",
+                    "integer"}),
     [](const ::testing::TestParamInfo<BadScenario>& param_info) { return std::string(param_info.param.name); });
+
+// Every tuning section sets its struct's fields by name and leaves the rest at the defaults.
+TEST(ScenarioLoader, ParameterSectionsSetTheirFields) {
+  const Scenario s = LoadScenarioFromString(
+      Replace(2,
+              "seed: 1\nnavigation: {max_speed_mps: 0.3}\nmanipulation: {reach_m: 0.5, lift_m: 0.1}\n"
+              "success_checks: {position_tolerance_m: 0.04}\nservo: {mimic_erp: 0.3}\n"
+              "depth_noise: {dropout_prob: 0.01}\nperception: {min_match_score: 0.8, pixel_stride: 3}\n"
+              "monitor: {place_tolerance_m: 0.1}"),
+      "p.yaml", SourcePath("scenarios"));
+  EXPECT_EQ(s.navigation.max_speed_mps, 0.3);
+  EXPECT_EQ(s.manipulation.reach_m, 0.5);
+  EXPECT_EQ(s.manipulation.lift_m, 0.1);
+  EXPECT_EQ(s.manipulation.approach_height_m, sim::ManipulationParams{}.approach_height_m);
+  EXPECT_EQ(s.success_checks.position_tolerance_m, 0.04);
+  EXPECT_EQ(s.world.servo.mimic_erp, 0.3);
+  EXPECT_EQ(s.depth_noise.dropout_prob, 0.01);
+  EXPECT_EQ(s.perception.min_match_score, 0.8);
+  EXPECT_EQ(s.perception.pixel_stride, 3);
+  EXPECT_EQ(s.monitor.place_tolerance_m, 0.1);
+  EXPECT_EQ(s.monitor.reach_max_m, MonitorParams{}.reach_max_m);
+}
 
 TEST(ScenarioLoader, FaultsAsInTheDesignExample) {
   const sim::Scenario s = LoadScenarioFromString(

@@ -150,7 +150,7 @@ long ResidentKb() {
         for (;;) ::pause();
       }
       const EpisodeSpec spec = DeriveEpisode(campaign, k);
-      const sim::Scenario scenario = EpisodeScenario(campaign, spec);
+      const testbed::Scenario scenario = EpisodeScenario(campaign, spec);
       record::EpisodeRecord record;
       const auto start = Clock::now();
       try {

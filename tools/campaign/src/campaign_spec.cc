@@ -391,8 +391,8 @@ EpisodeSpec DeriveEpisode(const Campaign& c, int k) {
   return spec;
 }
 
-sim::Scenario EpisodeScenario(const Campaign& c, const EpisodeSpec& spec) {
-  sim::Scenario s = c.scenarios.at(static_cast<std::size_t>(spec.scenario)).scenario;
+testbed::Scenario EpisodeScenario(const Campaign& c, const EpisodeSpec& spec) {
+  testbed::Scenario s = c.scenarios.at(static_cast<std::size_t>(spec.scenario)).scenario;
   s.jitter = spec.jitter;
   s.faults = spec.faults;
   return s;

@@ -97,6 +97,11 @@ int JsonObject::Int(const std::string& key, int fallback) {
   known_.insert(key);
   return Has(key) ? AsInt(value_.at(key), place_, Path(key)) : fallback;
 }
+bool JsonObject::Bool(const std::string& key) {
+  const nlohmann::json& v = Get(key);
+  if (!v.is_boolean()) Fail(key, "expected true or false, got " + v.dump());
+  return v.get<bool>();
+}
 bool JsonObject::Bool(const std::string& key, bool fallback) {
   known_.insert(key);
   if (!Has(key)) return fallback;

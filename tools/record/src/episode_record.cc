@@ -51,20 +51,14 @@ FaultTruth ReadFault(JsonObject& f, int schema) {
   out.mode = f.String("mode");
   out.onset_action = f.Int("onset_action");
   out.onset_time_s = f.Double("onset_time_s");
-  const json& persistent = f.Get("persistent");
-  if (!persistent.is_boolean()) f.Fail("persistent", "expected true or false, got " + persistent.dump());
-  out.persistent = persistent.get<bool>();
+  out.persistent = f.Bool("persistent");
   out.duration_s = f.Double("duration_s");
   out.intensity = f.Double("intensity");
-  const json& started = f.Get("started");
-  if (!started.is_boolean()) f.Fail("started", "expected true or false, got " + started.dump());
-  out.started = started.get<bool>();
+  out.started = f.Bool("started");
   f.Get("start_s");  // required; null only in schema-1 records of episodes that never started
   out.start_s = OptionalDouble(f, "start_s").value_or(0.0);
   if (schema >= 2 && f.Find("start_s") == nullptr) f.Fail("start_s", "expected a number, got null");
-  const json& manifested = f.Get("manifested");
-  if (!manifested.is_boolean()) f.Fail("manifested", "expected true or false, got " + manifested.dump());
-  out.manifested = manifested.get<bool>();
+  out.manifested = f.Bool("manifested");
   if (schema == 1) {
     // Planned-fault details that schema-1 crashed/timeout records carried.
     for (const char* key : {"as", "direction_deg", "yaw_deg", "offset_m"}) f.Find(key);

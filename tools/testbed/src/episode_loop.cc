@@ -33,8 +33,19 @@ using isolation::kNoObject;
 // twentieth of the 5 cm/s closing speed.
 constexpr double kFingerAtRest_mps = 0.0025;
 
+// Distance in front of the base at which each object's template is rendered [m]: mid-range
+// of the arm's grasp approach, where most detections happen.
+constexpr double kTemplateDistance_m = 0.9;
+
+// The self filter inflates the robot's links by this [m]: covers the depth noise at the
+// links' range and the pixel at their silhouette.
+constexpr double kSelfFilterPadding_m = 0.01;
+
+// Salt of the per-tick noise streams ("tick" in ASCII), mixed with the episode seed.
+constexpr std::uint64_t kTickStreamSalt = 0x7469636bULL;
+
 // Templates rendered from the object models at startup, as a robot's object database
-// would be built: each object alone on nothing, 0.9 m in front of the base, seen from the
+// would be built: each object alone on nothing, kTemplateDistance_m in front of the base, seen from the
 // robot's own camera mount X_RC.
 std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario, sim::Camera* camera,
                                                   const Eigen::Isometry3d& X_RC) {
@@ -42,7 +53,7 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
   for (const sim::ObjectSpec& spec : scenario.world.objects) {
     sim::RenderScene alone;
     alone.primitives.push_back(sim::ObjectPrimitive(
-        spec, Eigen::Isometry3d(Eigen::Translation3d(0.9, 0.0, spec.size_m.z() / 2.0)), static_cast<int>(models.size())));
+        spec, Eigen::Isometry3d(Eigen::Translation3d(kTemplateDistance_m, 0.0, spec.size_m.z() / 2.0)), static_cast<int>(models.size())));
     perception::ObjectModel m;
     m.name = spec.name;
     m.shape = spec.shape == sim::ObjectShape::kBox ? perception::ObjectShape::kBox : perception::ObjectShape::kCylinder;
@@ -201,7 +212,7 @@ namespace {
 // runner. Run() once.
 class EpisodeLoop {
  public:
-  EpisodeLoop(EpisodeRunner::Impl* runner, const sim::Scenario& scenario, std::uint64_t seed, int episode_index,
+  EpisodeLoop(EpisodeRunner::Impl* runner, const Scenario& scenario, std::uint64_t seed, int episode_index,
               const EpisodeOptions& options)
       : im_(*runner),
         scenario_(scenario),
@@ -215,7 +226,7 @@ class EpisodeLoop {
         X_RC_(sim::ToIsometry(world_.true_base_pose()).inverse() * world_.X_WC()),
         per_(PerScenario()),
         state_(*per_.model),
-        monitor_(scenario, MonitorParams{}),
+        monitor_(scenario, scenario.monitor),
         symbols_(static_cast<std::size_t>(per_.model->num_instances())) {
     episode_.ContinueAfterFailure();
     steps_per_tick_ = std::max(1, static_cast<int>(std::lround(1.0 / (scenario.world.camera.rate_hz * world_.dt_s()))));
@@ -242,7 +253,7 @@ class EpisodeLoop {
   record::EpisodeRecord MakeRecord(double wall_time_s) const;
 
   EpisodeRunner::Impl& im_;
-  const sim::Scenario& scenario_;
+  const Scenario& scenario_;
   const std::uint64_t seed_;
   const int episode_index_;
   const EpisodeOptions& options_;
@@ -271,7 +282,7 @@ class EpisodeLoop {
 const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
   EpisodeRunner::Impl::PerScenario& per = im_.scenarios[scenario_.source + "#" + scenario_.name];
   if (!per.perception) {
-    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, &camera_, X_RC_));
+    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, &camera_, X_RC_), scenario_.perception);
     per.model = std::make_unique<isolation::IsolatorModel>(im_.params, object_names_);
   }
   return per;
@@ -283,10 +294,10 @@ isolation::Observation EpisodeLoop::Sense() {
   world_.FillRenderScene(&im_.scene);
   episode_.faults().PerturbScene(world_, &im_.scene);
   camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
-  RemoveRobotPixels(im_.scene, &camera_, 0.01, &im_.robot_only, &im_.robot_frame, &im_.frame);
+  RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
   const std::uint64_t tick_seed =
-      sim::SplitMix64(sim::SplitMix64(seed_) ^ (0x7469636bULL + static_cast<std::uint64_t>(tick_)));
-  sim::ApplyDepthNoise(sim::DepthNoiseParams{}, tick_seed, &im_.frame, &im_.depth_noise);
+      sim::SplitMix64(sim::SplitMix64(seed_) ^ (kTickStreamSalt + static_cast<std::uint64_t>(tick_)));
+  sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise);
   perception::PadForces pads;
   pads.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
   pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
@@ -451,7 +462,7 @@ EpisodeRunner::EpisodeRunner(isolation::IsolatorParams params) : impl_(std::make
 }
 EpisodeRunner::~EpisodeRunner() = default;
 
-record::EpisodeRecord EpisodeRunner::Run(const sim::Scenario& scenario, std::uint64_t seed, int episode_index,
+record::EpisodeRecord EpisodeRunner::Run(const Scenario& scenario, std::uint64_t seed, int episode_index,
                                          const EpisodeOptions& options) {
   return EpisodeLoop(impl_.get(), scenario, seed, episode_index, options).Run();
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -9,8 +10,37 @@ namespace faultline::testbed {
 
 using isolation::kNoObject;
 
+// A task pose within this of resting on the floor or the table is on the ground [m]; above it
+// the object rests on another.
+constexpr double kRestingTolerance_m = 0.01;
+
+void ValidateMonitorParams(const MonitorParams& p) {
+  auto positive = [](const char* name, double v) {
+    if (!(std::isfinite(v) && v > 0.0)) {
+      throw std::invalid_argument(fmt::format("monitor: {} must be finite and > 0, got {}", name, v));
+    }
+  };
+  positive("reach_min_m", p.reach_min_m);
+  positive("reach_max_m", p.reach_max_m);
+  positive("reach_lateral_m", p.reach_lateral_m);
+  positive("place_tolerance_m", p.place_tolerance_m);
+  positive("stack_tolerance_m", p.stack_tolerance_m);
+  positive("at_location_m", p.at_location_m);
+  positive("at_location_rad", p.at_location_rad);
+  positive("anchor_gate_m", p.anchor_gate_m);
+  positive("min_depth_m", p.min_depth_m);
+  if (!(std::isfinite(p.visible_margin_px) && p.visible_margin_px >= 0.0)) {
+    throw std::invalid_argument(fmt::format("monitor: visible_margin_px must be finite and >= 0, got {}", p.visible_margin_px));
+  }
+  if (p.reach_min_m >= p.reach_max_m) {
+    throw std::invalid_argument(fmt::format("monitor: reach_min_m ({}) must be below reach_max_m ({})", p.reach_min_m,
+                                            p.reach_max_m));
+  }
+}
+
 Monitor::Monitor(const sim::Scenario& scenario, const MonitorParams& params)
     : scenario_(scenario), params_(params) {
+  ValidateMonitorParams(params_);
   for (int i = 0; i < static_cast<int>(scenario.world.objects.size()); ++i) {
     const sim::ObjectSpec& spec = scenario.world.objects[static_cast<std::size_t>(i)];
     isolation::ExpectedObject e;
@@ -24,8 +54,8 @@ Monitor::Monitor(const sim::Scenario& scenario, const MonitorParams& params)
   for (isolation::ExpectedObject& e : map_) {
     const sim::ObjectSpec& spec = scenario.world.objects[static_cast<std::size_t>(e.object)];
     const double support = scenario.world.table ? scenario.world.table->size_m.z() : 0.0;
-    e.onground = spec.p_WO.z() <= spec.size_m.z() / 2.0 + 0.01 ||
-                 std::abs(spec.p_WO.z() - (support + spec.size_m.z() / 2.0)) <= 0.01;
+    e.onground = spec.p_WO.z() <= spec.size_m.z() / 2.0 + kRestingTolerance_m ||
+                 std::abs(spec.p_WO.z() - (support + spec.size_m.z() / 2.0)) <= kRestingTolerance_m;
   }
 }
 

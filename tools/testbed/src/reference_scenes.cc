@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "faultline/sim/world_config.h"
+
 namespace faultline::testbed {
 
 const std::vector<BundledObject>& BundledObjects() {
@@ -65,8 +67,7 @@ sim::RenderScene MakeScene(const std::vector<Placement>& placements, bool with_t
     prim.shape = o.shape;
     prim.size_m = o.size_m;
     prim.rgb = o.rgb;
-    prim.X_WG = Eigen::Translation3d(p.Centre()) *
-                Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ());
+    prim.X_WG = sim::ToIsometry({p.x_m, p.y_m, p.yaw_rad}, p.Centre().z());
     prim.object = p.object;
     prim.name = o.name;
     scene.primitives.push_back(prim);

@@ -7,9 +7,116 @@
 #include <regex>
 
 #include "faultline/isolation/strict_yaml.h"
+#include "params_sections.h"
 
 namespace faultline::testbed {
 namespace {
+
+using internal::ParamField;
+using internal::ReadParamsSection;
+
+const ParamField<sim::NavigationParams> kNavigationFields[] = {
+    {"gain_per_s", &sim::NavigationParams::gain_per_s},
+    {"max_speed_mps", &sim::NavigationParams::max_speed_mps},
+    {"max_yaw_rate_radps", &sim::NavigationParams::max_yaw_rate_radps},
+    {"max_accel_mps2", &sim::NavigationParams::max_accel_mps2},
+    {"arrive_position_m", &sim::NavigationParams::arrive_position_m},
+    {"arrive_yaw_rad", &sim::NavigationParams::arrive_yaw_rad},
+    {"arrive_speed_mps", &sim::NavigationParams::arrive_speed_mps},
+};
+
+const ParamField<sim::ManipulationParams> kManipulationFields[] = {
+    {"reach_m", &sim::ManipulationParams::reach_m},
+    {"approach_height_m", &sim::ManipulationParams::approach_height_m},
+    {"max_grasp_depth_m", &sim::ManipulationParams::max_grasp_depth_m},
+    {"grasp_settle_s", &sim::ManipulationParams::grasp_settle_s},
+    {"lift_m", &sim::ManipulationParams::lift_m},
+    {"place_clearance_m", &sim::ManipulationParams::place_clearance_m},
+    {"carry_x_m", &sim::ManipulationParams::carry_x_m},
+    {"carry_y_m", &sim::ManipulationParams::carry_y_m},
+    {"min_carry_height_m", &sim::ManipulationParams::min_carry_height_m},
+    {"carry_above_table_m", &sim::ManipulationParams::carry_above_table_m},
+    {"hand_speed_mps", &sim::ManipulationParams::hand_speed_mps},
+    {"hand_turn_radps", &sim::ManipulationParams::hand_turn_radps},
+    {"min_hand_move_s", &sim::ManipulationParams::min_hand_move_s},
+    {"max_ik_step_rad", &sim::ManipulationParams::max_ik_step_rad},
+    {"hand_settle_tolerance_rad", &sim::ManipulationParams::hand_settle_tolerance_rad},
+    {"hand_settle_timeout_s", &sim::ManipulationParams::hand_settle_timeout_s},
+    {"gripper_open_margin_m", &sim::ManipulationParams::gripper_open_margin_m},
+    {"gripper_open_tolerance_m", &sim::ManipulationParams::gripper_open_tolerance_m},
+    {"gripper_open_timeout_s", &sim::ManipulationParams::gripper_open_timeout_s},
+    {"gripper_stopped_mps", &sim::ManipulationParams::gripper_stopped_mps},
+    {"gripper_close_min_s", &sim::ManipulationParams::gripper_close_min_s},
+    {"gripper_close_timeout_s", &sim::ManipulationParams::gripper_close_timeout_s},
+};
+
+const ParamField<sim::SuccessCheckParams> kSuccessChecksFields[] = {
+    {"in_hand_distance_m", &sim::SuccessCheckParams::in_hand_distance_m},
+    {"rest_height_tolerance_m", &sim::SuccessCheckParams::rest_height_tolerance_m},
+    {"stack_offset_tolerance_m", &sim::SuccessCheckParams::stack_offset_tolerance_m},
+    {"upright_tolerance_rad", &sim::SuccessCheckParams::upright_tolerance_rad},
+    {"position_tolerance_m", &sim::SuccessCheckParams::position_tolerance_m},
+    {"heading_tolerance_rad", &sim::SuccessCheckParams::heading_tolerance_rad},
+};
+
+const ParamField<sim::JointServoParams> kServoFields[] = {
+    {"arm_position_gain", &sim::JointServoParams::arm_position_gain},
+    {"finger_position_gain", &sim::JointServoParams::finger_position_gain},
+    {"mimic_erp", &sim::JointServoParams::mimic_erp},
+};
+
+const ParamField<sim::DepthNoiseParams> kDepthNoiseFields[] = {
+    {"sigma_0_m", &sim::DepthNoiseParams::sigma_0_m},
+    {"sigma_quad_per_m", &sim::DepthNoiseParams::sigma_quad_per_m},
+    {"baseline_m", &sim::DepthNoiseParams::baseline_m},
+    {"disparity_step_px", &sim::DepthNoiseParams::disparity_step_px},
+    {"edge_jump_m", &sim::DepthNoiseParams::edge_jump_m},
+    {"edge_dropout_prob", &sim::DepthNoiseParams::edge_dropout_prob},
+    {"dropout_prob", &sim::DepthNoiseParams::dropout_prob},
+};
+
+const ParamField<perception::PerceptionParams> kPerceptionFields[] = {
+    {"pixel_stride", &perception::PerceptionParams::pixel_stride},
+    {"max_range_m", &perception::PerceptionParams::max_range_m},
+    {"depth_sigma_0_m", &perception::PerceptionParams::depth_sigma_0_m},
+    {"depth_sigma_quad_per_m", &perception::PerceptionParams::depth_sigma_quad_per_m},
+    {"plane_distance_m", &perception::PerceptionParams::plane_distance_m},
+    {"plane_band_sigmas", &perception::PerceptionParams::plane_band_sigmas},
+    {"plane_max_tilt_deg", &perception::PerceptionParams::plane_max_tilt_deg},
+    {"plane_iterations", &perception::PerceptionParams::plane_iterations},
+    {"ransac_sample_points", &perception::PerceptionParams::ransac_sample_points},
+    {"min_plane_fraction", &perception::PerceptionParams::min_plane_fraction},
+    {"max_planes", &perception::PerceptionParams::max_planes},
+    {"footprint_cell_m", &perception::PerceptionParams::footprint_cell_m},
+    {"footprint_rim_cells", &perception::PerceptionParams::footprint_rim_cells},
+    {"cluster_tolerance_m", &perception::PerceptionParams::cluster_tolerance_m},
+    {"chroma_tolerance", &perception::PerceptionParams::chroma_tolerance},
+    {"min_segment_points", &perception::PerceptionParams::min_segment_points},
+    {"max_segment_points", &perception::PerceptionParams::max_segment_points},
+    {"top_percentile", &perception::PerceptionParams::top_percentile},
+    {"top_band_m", &perception::PerceptionParams::top_band_m},
+    {"top_band_sigmas", &perception::PerceptionParams::top_band_sigmas},
+    {"bottom_percentile", &perception::PerceptionParams::bottom_percentile},
+    {"height_sigma_m", &perception::PerceptionParams::height_sigma_m},
+    {"min_template_overlap", &perception::PerceptionParams::min_template_overlap},
+    {"min_match_score", &perception::PerceptionParams::min_match_score},
+    {"stack_contact_m", &perception::PerceptionParams::stack_contact_m},
+    {"contact_force_N", &perception::PerceptionParams::contact_force_N},
+};
+
+const ParamField<MonitorParams> kMonitorFields[] = {
+    {"reach_min_m", &MonitorParams::reach_min_m},
+    {"reach_max_m", &MonitorParams::reach_max_m},
+    {"reach_lateral_m", &MonitorParams::reach_lateral_m},
+    {"place_tolerance_m", &MonitorParams::place_tolerance_m},
+    {"stack_tolerance_m", &MonitorParams::stack_tolerance_m},
+    {"at_location_m", &MonitorParams::at_location_m},
+    {"at_location_rad", &MonitorParams::at_location_rad},
+    {"anchor_gate_m", &MonitorParams::anchor_gate_m},
+    {"visible_margin_px", &MonitorParams::visible_margin_px},
+    {"min_depth_m", &MonitorParams::min_depth_m},
+};
+
 
 using yaml::MapReader;
 
@@ -390,9 +497,9 @@ void ReadFaults(MapReader& r, const std::string& file, sim::Scenario* s) {
   }
 }
 
-sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
+Scenario Read(const YAML::Node& root, const std::string& file, const std::string& base_dir) {
   MapReader r(root, file);
-  sim::Scenario s;
+  Scenario s;
   s.source = file;
   s.name = r.String("name");
   const int seed = r.Int("seed", 0);
@@ -420,6 +527,14 @@ sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::s
     s.time_limits.manipulate_s = t.DoubleIn("manipulate_s", 0.1, 3600.0, s.time_limits.manipulate_s);
   });
   ReadFaults(r, file, &s);
+  ReadParamsSection(r, "navigation", kNavigationFields, sim::ValidateNavigationParams, &s.navigation);
+  ReadParamsSection(r, "manipulation", kManipulationFields, sim::ValidateManipulationParams, &s.manipulation);
+  ReadParamsSection(r, "success_checks", kSuccessChecksFields, sim::ValidateSuccessCheckParams, &s.success_checks);
+  ReadParamsSection(r, "servo", kServoFields, sim::ValidateJointServoParams, &s.world.servo);
+  ReadParamsSection(r, "depth_noise", kDepthNoiseFields, sim::ValidateDepthNoiseParams, &s.depth_noise);
+  ReadParamsSection(r, "perception", kPerceptionFields,
+                    [](const perception::PerceptionParams& p) { p.Validate(); }, &s.perception);
+  ReadParamsSection(r, "monitor", kMonitorFields, ValidateMonitorParams, &s.monitor);
   r.Finish();
   CheckPlacement(r, objects, s);
   return s;
@@ -427,12 +542,12 @@ sim::Scenario Read(const YAML::Node& root, const std::string& file, const std::s
 
 }  // namespace
 
-sim::Scenario LoadScenario(const std::string& path) {
+Scenario LoadScenario(const std::string& path) {
   const YAML::Node root = yaml::LoadFile(path);
   return Read(root, path, std::filesystem::absolute(path).parent_path().string());
 }
 
-sim::Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
+Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
                                      const std::string& base_dir) {
   return Read(yaml::LoadString(text, source_name), source_name, base_dir);
 }

@@ -19,7 +19,7 @@
 namespace faultline::testbed {
 
 record::EpisodeRecord RunScenarioFile(const ScenarioRunOptions& options) {
-  const sim::Scenario scenario = LoadScenario(options.scenario_path);
+  const Scenario scenario = LoadScenario(options.scenario_path);
   EpisodeRunner runner(isolation::LoadParamsFile(options.params_path.empty() ? common::DefaultParamsPath()
                                                                              : options.params_path));
   return runner.Run(scenario, options.seed.value_or(scenario.seed), 0, options.episode);

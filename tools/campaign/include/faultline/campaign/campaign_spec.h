@@ -47,6 +47,7 @@
 
 #include "faultline/isolation/params.h"
 #include "faultline/sim/world_config.h"
+#include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::campaign {
 
@@ -104,7 +105,7 @@ struct CampaignScenario {
   std::string resolved_path;  ///< absolute
   std::string content_hash;   ///< Fnv1a64Hex of the file's bytes
   double weight = 1.0;
-  sim::Scenario scenario;
+  testbed::Scenario scenario;
 };
 
 struct Campaign {
@@ -154,7 +155,7 @@ Campaign LoadCampaignFromString(const std::string& text, const std::string& sour
 EpisodeSpec DeriveEpisode(const Campaign& campaign, int k);
 
 /// The campaign's scenario with the episode's jitter and faults.
-sim::Scenario EpisodeScenario(const Campaign& campaign, const EpisodeSpec& spec);
+testbed::Scenario EpisodeScenario(const Campaign& campaign, const EpisodeSpec& spec);
 
 /// {episode, seed, scenario, jitter: {position_m, yaw_deg}, faults: [{type, mode,
 /// target, as, onset_action, onset_time_s, persistent, duration_s, intensity,

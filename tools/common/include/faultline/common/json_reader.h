@@ -41,6 +41,7 @@ class JsonObject {
   double Double(const std::string& key, double fallback);
   int Int(const std::string& key);
   int Int(const std::string& key, int fallback);
+  bool Bool(const std::string& key);  ///< required
   bool Bool(const std::string& key, bool fallback);
   /// A list of finite numbers; expected_size < 0 accepts any length.
   std::vector<double> Doubles(const std::string& key, int expected_size = -1);

@@ -16,7 +16,7 @@
 
 #include "faultline/isolation/params.h"
 #include "faultline/record/episode_record.h"
-#include "faultline/sim/world_config.h"
+#include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::testbed {
 
@@ -44,7 +44,7 @@ class EpisodeRunner {
   /// Runs one episode of `scenario` (with its faults and jitter) from `seed` and returns
   /// its record. `episode_index` is copied into the record. A function of its arguments
   /// and the build alone, wall_time_s excepted. Throws on bad input (URDF, scenario).
-  record::EpisodeRecord Run(const sim::Scenario& scenario, std::uint64_t seed, int episode_index,
+  record::EpisodeRecord Run(const Scenario& scenario, std::uint64_t seed, int episode_index,
                             const EpisodeOptions& options = {});
 
   struct Impl;  ///< the caches; defined in episode_loop.cc

@@ -46,6 +46,10 @@ struct MonitorParams {
   double min_depth_m = 0.25;
 };
 
+/// Throws std::invalid_argument naming the field: every distance and angle finite and > 0
+/// (the visibility margin >= 0), reach_min_m < reach_max_m.
+void ValidateMonitorParams(const MonitorParams& params);
+
 struct Verdict {
   bool success = true;
   std::string reason;  ///< why not (empty on success)

@@ -22,6 +22,11 @@
 ///   gripper: {grip_force_N, close_speed_mps, open_force_N, pressure_noise_N}
 ///   physics: {dt_s, solver_iterations, gravity_mps2, ground_friction, max_speed_mps}
 ///   time_limits: {move_s, manipulate_s}
+///   navigation, manipulation, success_checks, servo:   # optional; the controllers'
+///                                        # sim::*Params, every field by its own name
+///   depth_noise: {...}                   # optional; sim::DepthNoiseParams
+///   perception: {...}                    # optional; perception::PerceptionParams
+///   monitor: {...}                       # optional; testbed::MonitorParams
 ///   faults:                              # optional; injected ground truth (sim/faults.h)
 ///     - {type: vision|gripper|localization|external,
 ///        mode: ...,          # vision: degrade (default), misidentify, flicker;
@@ -42,15 +47,27 @@
 
 #include <string>
 
+#include "faultline/perception/perception.h"
+#include "faultline/sim/depth_noise.h"
 #include "faultline/sim/world_config.h"
+#include "faultline/testbed/monitor.h"
 
 namespace faultline::testbed {
 
+/// A scenario as the testbed runs it: the simulated world, plan and faults (sim::Scenario,
+/// all the simulator sees) and the parameters of the robot's senses and software in the
+/// loop, which the simulator never sees.
+struct Scenario : sim::Scenario {
+  sim::DepthNoiseParams depth_noise;       ///< the camera's structured-light noise model
+  perception::PerceptionParams perception;  ///< the perception pipeline's tuning
+  MonitorParams monitor;                    ///< the execution monitor's tolerances
+};
+
 /// Loads and validates `path`. Throws faultline::yaml::YamlError.
-sim::Scenario LoadScenario(const std::string& path);
+Scenario LoadScenario(const std::string& path);
 
 /// Same for YAML text; relative URDF paths resolve against `base_dir`.
-sim::Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
-                                     const std::string& base_dir);
+Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
+                                const std::string& base_dir);
 
 }  // namespace faultline::testbed
