@@ -197,7 +197,7 @@ TEST_F(ReportTest, DetectionFalseAlarmTopTwoAndTimeToIsolationMatchHandCount) {
   // Top-2: E1 {V, G} hit; E2 {G, V} hit; E3 V first, then G and L tied for one place:
   // a random tie break keeps G half the time -> 1/2; E6 undetected -> 0. (1+1+.5+0)/4.
   EXPECT_NEAR(m["top2_accuracy"]["value"].get<double>(), 0.625, kTol);
-  // Onset to isolation of detected manifested faults: 2, 4, 9 s. Mean 5, median 4,
+  // Onset to detection of detected manifested faults: 2, 4, 9 s. Mean 5, median 4,
   // p90 at position 0.9 * 2 = 1.8: 4 + 0.8 * (9 - 4) = 8.
   EXPECT_EQ(m["time_to_detection_s"]["count"], 3);
   EXPECT_NEAR(m["time_to_detection_s"]["mean"].get<double>(), 5.0, kTol);

@@ -298,7 +298,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
   md += fmt::format(
       "Episodes whose injected faults never manifested: {}; they count as `none`, and {} of them raised a "
       "detection (a false alarm). Detection rate (shared by all isolators: one monitor detects): {}. False-alarm "
-      "rate on the {} episodes without a manifested fault: {}. Time from fault onset to isolation over {} "
+      "rate on the {} episodes without a manifested fault: {}. Time from fault onset to detection over {} "
       "detected faults: mean {} s, median {} s, p90 {} s.\n\n",
       counts.unmanifested, counts.detected_unmanifested, Rate(counts.detected_with_fault, counts.with_fault),
       counts.fault_free, Rate(counts.detected_fault_free, counts.fault_free), counts.time_to_detection.count,
