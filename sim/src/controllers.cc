@@ -33,9 +33,11 @@ std::string Format(const char* what, double value, const char* unit) {
 
 }  // namespace
 
-ActionController::ActionController(World* world, const Scenario& scenario, const ActionCall& call)
+ActionController::ActionController(World* world, const Scenario& scenario, const ActionCall& call,
+                                   const ObjectBeliefs* beliefs)
     : world_(world),
       scenario_(scenario),
+      beliefs_(beliefs),
       navigation_(scenario.navigation),
       manipulation_(scenario.manipulation),
       checks_(scenario.success_checks) {
@@ -62,12 +64,12 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
 }
 
 void ActionController::PlanMoveToObject(int object) {
-  phases_ = {Navigate([this, object] { return PreGraspPose(object); })};
+  phases_ = {Navigate([this, object] { return PreGraspPose(object); }, true)};
   success_check_ = [this, object] { return CheckAtObject(object); };
 }
 
 void ActionController::PlanMoveToLocation(const Pose2& target) {
-  phases_ = {Navigate([target] { return target; })};
+  phases_ = {Navigate([target] { return target; }, false)};
   success_check_ = [this, target] { return CheckAtPose(target); };
 }
 
@@ -102,7 +104,7 @@ void ActionController::PlanPutDown(int held) {
 
 void ActionController::PlanStack(int held, int base) {
   phases_ = {
-      Navigate([this, base] { return PreGraspPose(base); }),
+      Navigate([this, base] { return PreGraspPose(base); }, true),
       MoveHand("pre-place", [this, held, base] { return PrePlaceOnObjectPose(held, base); }),
   };
   AppendPlaceAndRetreat();
@@ -111,7 +113,7 @@ void ActionController::PlanStack(int held, int base) {
 
 Eigen::Isometry3d ActionController::ApproachPose(int object) {
   closing_yaw_ = ClosingYaw(object);
-  const Eigen::Isometry3d X_WO = world_->BelievedX_WO(object);
+  const Eigen::Isometry3d X_WO = BelievedX_WO(object);
   const double top = X_WO.translation().z() + ObjectHeight(world_->object_spec(object)) / 2.0;
   // No deeper below the top than the pads reach below the grasp frame, and not below the
   // object's centre.
@@ -134,7 +136,7 @@ Eigen::Isometry3d ActionController::PrePlaceOnSurfacePose(int held) {
 }
 
 Eigen::Isometry3d ActionController::PrePlaceOnObjectPose(int held, int base) {
-  const Eigen::Isometry3d X_WBase = world_->BelievedX_WO(base);
+  const Eigen::Isometry3d X_WBase = BelievedX_WO(base);
   Eigen::Vector3d p_WO = X_WBase.translation();
   p_WO.z() += ObjectHeight(world_->object_spec(base)) / 2.0 + ObjectHeight(world_->object_spec(held)) / 2.0 +
               manipulation_.place_clearance_m;
@@ -168,14 +170,20 @@ ActionStatus ActionController::Tick() {
   return reason_.empty() ? ActionStatus::kSuccess : ActionStatus::kFailure;
 }
 
-ActionController::Phase ActionController::Navigate(std::function<Pose2()> target) {
+ActionController::Phase ActionController::Navigate(std::function<Pose2()> target, bool track) {
   Phase p;
   p.name = "navigate";
   p.start = [this, target] {
     nav_target_ = target();
     nav_velocity_ = world_->base_velocity();
   };
-  p.tick = [this] {
+  p.tick = [this, target, track] {
+    if (track && beliefs_ != nullptr) {
+      // Re-aim at the object as perception now places it.
+      const Pose2 now = target();
+      if (!reason_.empty()) return PhaseResult::kFailed;
+      if (std::hypot(now.x_m - nav_target_.x_m, now.y_m - nav_target_.y_m) > navigation_.retarget_m) nav_target_ = now;
+    }
     // Proportional control on the believed pose, saturated in speed and rate-limited
     // in acceleration so a carried object is not flung; the planar motors then
     // track this velocity with bounded force.
@@ -210,6 +218,7 @@ ActionController::Phase ActionController::MoveHand(std::string name, std::functi
     q_command_ = world_->arm_q();
     hand_from_ = world_->arm().Forward(q_command_);
     hand_to_ = X_BW * X_WG_target();
+    if (!reason_.empty()) return;  // the target was never perceived
     const double distance_m = (hand_to_.translation() - hand_from_.translation()).norm();
     const double angle_rad = Eigen::AngleAxisd(hand_from_.linear().transpose() * hand_to_.linear()).angle();
     const ManipulationParams& m = manipulation_;
@@ -313,10 +322,20 @@ ActionController::Phase ActionController::Wait(double duration_s) {
 
 Eigen::Isometry3d ActionController::X_WB() const { return ToIsometry(world_->base_pose()); }
 
-Pose2 ActionController::PreGraspPose(int object) const {
+Eigen::Isometry3d ActionController::BelievedX_WO(int object, bool to_touch) {
+  if (beliefs_ == nullptr) return world_->BelievedX_WO(object);
+  const ObjectBelief belief = beliefs_->Belief(object);
+  if (to_touch && !belief.perceived && reason_.empty()) {
+    reason_ = "object(" + world_->object_spec(object).name + ") was never perceived";
+  }
+  if (belief.X_GO) return X_WB() * world_->arm().Forward(world_->arm_q()) * *belief.X_GO;
+  return belief.X_WO;
+}
+
+Pose2 ActionController::PreGraspPose(int object) {
   // Face the object from where the robot is, at the arm's reach.
   const Pose2 pose = world_->base_pose();
-  const Eigen::Vector3d p = world_->BelievedX_WO(object).translation();
+  const Eigen::Vector3d p = BelievedX_WO(object, false).translation();
   const double heading = std::atan2(p.y() - pose.y_m, p.x() - pose.x_m);
   const double reach_m = manipulation_.reach_m;
   return {p.x() - reach_m * std::cos(heading), p.y() - reach_m * std::sin(heading), heading};
@@ -334,13 +353,13 @@ Eigen::Isometry3d ActionController::TopDown(const Eigen::Vector3d& p_W, double c
   return X;
 }
 
-double ActionController::ClosingYaw(int object) const {
+double ActionController::ClosingYaw(int object) {
   // Close across a pair of faces of the object (any yaw for a cylinder), choosing the
   // one nearest the arm's natural closing direction, the base's +y, so the wrist
   // rolls as little as possible.
   const double natural = world_->base_pose().yaw_rad + kArmClosingYaw_rad;
   if (world_->object_spec(object).shape == ObjectShape::kCylinder) return natural;
-  const double yaw = ObjectYaw(world_->BelievedX_WO(object));
+  const double yaw = ObjectYaw(BelievedX_WO(object));
   double best = yaw;
   for (int k = 0; k < 4; ++k) {  // a box's face pairs repeat every quarter turn
     const double candidate = yaw + k * kPi / 2.0;
@@ -376,12 +395,12 @@ Eigen::Isometry3d ActionController::CarryPose() const {
   return X_WB() * TopDown(Eigen::Vector3d(manipulation_.carry_x_m, manipulation_.carry_y_m, z), kArmClosingYaw_rad);
 }
 
-Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const {
+Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) {
   // The object may sit a little off the grasp frame; carry that offset over. Both
   // poses as the robot believes them: the hand from the arm's encoders on the believed
   // base, the object from perception.
   const Eigen::Vector3d p_WG = (X_WB() * world_->arm().Forward(world_->arm_q())).translation();
-  const Eigen::Vector3d offset = p_WG - world_->BelievedX_WO(held).translation();
+  const Eigen::Vector3d offset = p_WG - BelievedX_WO(held).translation();
   return TopDown(p_WO + offset, closing_yaw);
 }
 

@@ -2,19 +2,25 @@
 // The physical controller of one plan action (internal to sim). An action is a
 // short sequence of phases (drive the base, move the hand along a straight line,
 // open or close the gripper, wait), followed by a ground-truth success check.
-// Targets are computed when a phase starts, from the robot's believed base pose
-// (odometry) and where it believes the objects are (World::BelievedX_WO: the true
-// objects seen from the robot, so an odometry error moves them with the robot, as
-// perception in the believed frame would). The success checks are ground truth:
-// true base pose, true object poses. Their tuning is the scenario's navigation,
-// manipulation and success_checks params (world_config.h).
+// Targets come from the robot's believed base pose (odometry) and where it believes the
+// objects are: the ObjectBeliefs the episode was given (perception and the world model,
+// closed loop), or without one the oracle World::BelievedX_WO (the true objects seen
+// from the robot, so an odometry error moves them with the robot, as perception in the
+// believed frame would). Hand targets are computed when their phase starts; a drive to an
+// object re-aims while it runs when given beliefs. A drive may aim at an object the robot
+// has never perceived (where the task says it is); a grasp or a stack on it fails the
+// action. The success checks are ground truth: true base pose, true object
+// poses. Their tuning is the scenario's navigation, manipulation and success_checks params
+// (world_config.h).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "faultline/sim/episode.h"
+#include "faultline/sim/object_beliefs.h"
 #include "faultline/sim/world.h"
 #include "faultline/sim/world_config.h"
 
@@ -22,8 +28,9 @@ namespace faultline::sim {
 
 class ActionController {
  public:
-  /// `scenario` (whose params Episode validated) must outlive the controller.
-  ActionController(World* world, const Scenario& scenario, const ActionCall& call);
+  /// `scenario` (whose params Episode validated) and `beliefs` must outlive the
+  /// controller; null `beliefs` is the oracle.
+  ActionController(World* world, const Scenario& scenario, const ActionCall& call, const ObjectBeliefs* beliefs);
   /// Runs the controller for the coming physics step; returns the action's status.
   ActionStatus Tick();
   const std::string& reason() const { return reason_; }
@@ -43,14 +50,15 @@ class ActionController {
   void PlanPutDown(int held);
   void PlanStack(int held, int base);
 
-  Phase Navigate(std::function<Pose2()> target);
+  /// `track`: re-aim while driving when the target's belief moves (with beliefs only).
+  Phase Navigate(std::function<Pose2()> target, bool track);
   Phase MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target);
   Phase Grip(bool close);
   Phase Wait(double duration_s);
   /// put-down and stack after the pre-place pose: place, release, retreat, carry.
   void AppendPlaceAndRetreat();
 
-  Pose2 PreGraspPose(int object) const;
+  Pose2 PreGraspPose(int object);
   // Hand targets computed as their phase starts; each sets closing_yaw_.
   /// Above the object's grasp point by the approach height.
   Eigen::Isometry3d ApproachPose(int object);
@@ -59,12 +67,15 @@ class ActionController {
   /// Above where the held object will rest on top of object `base`.
   Eigen::Isometry3d PrePlaceOnObjectPose(int held, int base);
   Eigen::Isometry3d X_WB() const;  // believed base pose
+  /// Where the robot believes `object` is. For a target it will touch (`to_touch`) and has
+  /// never perceived, sets reason_ (the phase then fails).
+  Eigen::Isometry3d BelievedX_WO(int object, bool to_touch = true);
   /// Top-down hand pose with the fingers closing along world yaw `closing_yaw`.
   static Eigen::Isometry3d TopDown(const Eigen::Vector3d& p_W, double closing_yaw);
-  double ClosingYaw(int object) const;
+  double ClosingYaw(int object);
   Eigen::Isometry3d CarryPose() const;
   /// Hand pose that puts the held object's centre at p_WO (keeping the current grip offset).
-  Eigen::Isometry3d PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) const;
+  Eigen::Isometry3d PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw);
 
   std::string CheckInHand(int object) const;
   std::string CheckResting(int object) const;
@@ -74,6 +85,7 @@ class ActionController {
 
   World* world_;
   const Scenario& scenario_;
+  const ObjectBeliefs* beliefs_;  // null: the oracle
   // The scenario's tuning (validated by Episode).
   const NavigationParams& navigation_;
   const ManipulationParams& manipulation_;

@@ -92,7 +92,7 @@ Episode::~Episode() = default;
 
 void Episode::StartNextAction() {
   const ActionCall& call = scenario_.plan[static_cast<std::size_t>(action_)];
-  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, call);
+  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, call, beliefs_);
   ActionRecord record;
   record.action = ActionText(scenario_, call);
   record.start_s = world_->time_s();
@@ -146,6 +146,7 @@ void Episode::Finish(EpisodeStatus status) {
 }
 
 void Episode::ContinueAfterFailure() { continue_after_failure_ = true; }
+void Episode::SetObjectBeliefs(const ObjectBeliefs* beliefs) { beliefs_ = beliefs; }
 
 bool Episode::done() const { return result_.status != EpisodeStatus::kRunning; }
 int Episode::current_action() const { return action_; }

@@ -62,6 +62,7 @@ void ValidateNavigationParams(const NavigationParams& p) {
   RequirePositive(kName, "arrive_position_m", p.arrive_position_m);
   RequirePositive(kName, "arrive_yaw_rad", p.arrive_yaw_rad);
   RequirePositive(kName, "arrive_speed_mps", p.arrive_speed_mps);
+  RequirePositive(kName, "retarget_m", p.retarget_m);
 }
 
 void ValidateManipulationParams(const ManipulationParams& p) {

@@ -155,6 +155,18 @@ TEST(CampaignFile, BaseOfTheErrorTableLoads) {
   EXPECT_EQ(c.classes[0].intensity.at("degrade").hi, 1.0);
 }
 
+TEST(CampaignFile, ControlReplacesEveryScenariosAndEntersTheIdentity) {
+  const Campaign plain = LoadCampaignFromString(BaseCampaign(), "t.yaml", "/");
+  EXPECT_FALSE(plain.control);
+  const EpisodeSpec spec = DeriveEpisode(plain, 0);
+  EXPECT_EQ(EpisodeScenario(plain, spec).control, testbed::ControlMode::kPerceived);
+  const Campaign oracle = LoadCampaignFromString(BaseCampaign() + "control: oracle\n", "t.yaml", "/");
+  EXPECT_EQ(EpisodeScenario(oracle, spec).control, testbed::ControlMode::kOracle);
+  EXPECT_EQ(ResolvedJson(plain)["scenarios"][0]["control"], "perceived");
+  EXPECT_EQ(ResolvedJson(oracle)["scenarios"][0]["control"], "oracle");
+  EXPECT_EQ(SpecJson(plain, spec), SpecJson(oracle, spec)) << "the episode draws do not depend on it";
+}
+
 struct ErrorRow {
   std::string name;
   std::string from;  // every occurrence replaced in BaseCampaign() (empty: append `to`)
@@ -192,6 +204,7 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CampaignFileError,
     ::testing::Values(
         ErrorRow{"UnknownTopLevelKey", "", "colour: red\n", "t\\.yaml:14:1: ", "unknown key 'colour'"},
+        ErrorRow{"UnknownControl", "", "control: magic\n", "t\\.yaml:14:[0-9]+: control", "unknown control mode 'magic'"},
         ErrorRow{"ZeroEpisodes", "episodes: 10", "episodes: 0", "t\\.yaml:[0-9]+:[0-9]+: episodes", "[1, 10000000]"},
         ErrorRow{"EpisodesNotANumber", "episodes: 10", "episodes: ten", "t\\.yaml:3:11: episodes", "integer"},
         ErrorRow{"NegativeMasterSeed", "master_seed: 7", "master_seed: -1", "t\\.yaml:2:14: master_seed",

@@ -16,6 +16,7 @@ EpisodeRecord FullRecord() {
   r.version = "0.1.0";
   r.scenario = "transport";
   r.source = "scenarios/transport.yaml";
+  r.control = "oracle";
   r.episode = 7;
   r.seed = 18446744073709551557ULL;  // above 2^63: must survive as unsigned
   r.status = kFailed;
@@ -66,9 +67,11 @@ TEST(EpisodeRecord, SyntheticRecordWithoutDetectionRoundTrips) {
 TEST(EpisodeRecord, ReadsSchemaOneRecords) {
   nlohmann::json j = ToJson(FullRecord());
   j.erase("schema");
+  j.erase("control");
   j["latency"]["onset_to_isolation_s"] = 2.75;
   const EpisodeRecord r = FromJson(j, "old.jsonl:3");
   EXPECT_EQ(r.schema, 1);
+  EXPECT_EQ(r.control, "oracle");  // written before the controllers used perception
   EXPECT_EQ(r.onset_to_detection_s, 2.75);
   EXPECT_EQ(r.faults, FullRecord().faults);
 }
@@ -94,7 +97,7 @@ TEST(EpisodeRecord, RefusesALaterSchema) {
   nlohmann::json j = ToJson(FullRecord());
   j["schema"] = kEpisodeSchema + 1;
   EXPECT_THAT([&] { FromJson(j, "new.jsonl:1"); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("new.jsonl:1: schema: record schema 3 is newer")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("new.jsonl:1: schema: record schema 4 is newer")));
 }
 
 TEST(EpisodeRecord, NamesTheKeyOfAMalformedRecord) {
@@ -106,6 +109,8 @@ TEST(EpisodeRecord, NamesTheKeyOfAMalformedRecord) {
   const std::vector<Case> cases = {
       {"unknown key", [](nlohmann::json* j) { (*j)["colour"] = 1; }, "unknown key 'colour'"},
       {"unknown status", [](nlohmann::json* j) { (*j)["status"] = "ok"; }, "status: unknown status 'ok'"},
+      {"unknown control", [](nlohmann::json* j) { (*j)["control"] = "magic"; }, "control: unknown control mode"},
+      {"no control", [](nlohmann::json* j) { j->erase("control"); }, "missing required key 'control'"},
       {"negative seed", [](nlohmann::json* j) { (*j)["seed"] = -1; }, "seed: expected a non-negative integer"},
       {"fault type", [](nlohmann::json* j) { (*j)["faults"][0]["type"] = "cosmic"; }, "faults[0].type: unknown type"},
       {"probability", [](nlohmann::json* j) { (*j)["isolation"]["exact"][0]["probability"] = 1.5; },

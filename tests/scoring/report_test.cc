@@ -54,6 +54,7 @@ json Record(int episode, const std::vector<json>& faults, const json& candidates
             {"version", "test"},
             {"scenario", "pick_red"},
             {"source", "pick_red.yaml"},
+            {"control", "perceived"},
             {"episode", episode},
             {"seed", episode},
             {"status", status},
@@ -375,6 +376,20 @@ TEST_F(ReportTest, WorkerMemoryIsSummarisedPerWorker) {
   const std::string md = ReadText(Path("report.md"));
   EXPECT_NE(md.find("| 11 | 150 | 100.0 MB | 110.0 MB | 111.1 MB | +1.0% |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 12 | 2 | 87.9 MB | - | 87.9 MB | - |"), std::string::npos) << md;
+}
+
+TEST_F(ReportTest, SaysWhichControlModeRanAndWhenModesAreMixed) {
+  WriteReport(dir_, SixEpisodes());
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["episodes"]["control"], json({{"perceived", 6}}));
+  std::string md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("Control: perceived (6)."), std::string::npos) << md;
+  std::vector<json> records = SixEpisodes();
+  records[0]["control"] = "oracle";
+  WriteReport(dir_, records);
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["episodes"]["control"], json({{"oracle", 1}, {"perceived", 5}}));
+  md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("Control: oracle (1), perceived (5) (mixed: the scores below pool both modes)."), std::string::npos)
+      << md;
 }
 
 TEST_F(ReportTest, PngsDecodeWithTheDocumentedSize) {

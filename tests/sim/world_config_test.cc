@@ -123,7 +123,8 @@ TEST(ValidateParams, EveryImpossibleNavigationValueIsRejectedByName) {
                              {"max_accel_mps2", &P::max_accel_mps2, Rule::kPositive},
                              {"arrive_position_m", &P::arrive_position_m, Rule::kPositive},
                              {"arrive_yaw_rad", &P::arrive_yaw_rad, Rule::kPositive},
-                             {"arrive_speed_mps", &P::arrive_speed_mps, Rule::kPositive}},
+                             {"arrive_speed_mps", &P::arrive_speed_mps, Rule::kPositive},
+                             {"retarget_m", &P::retarget_m, Rule::kPositive}},
                             &ValidateNavigationParams);
 }
 

@@ -9,3 +9,6 @@ faultline_test(testbed_episode_loop_test SOURCES episode_loop_test.cc
   LIBS faultline::testbed faultline::isolation_yaml faultline::common)
 faultline_test(testbed_regression_test SOURCES regression_test.cc
   LIBS faultline::testbed faultline::isolation_yaml faultline::common)
+faultline_test(testbed_object_tracker_test SOURCES object_tracker_test.cc LIBS faultline::testbed)
+faultline_test(testbed_closed_loop_test SOURCES closed_loop_test.cc
+  LIBS faultline::testbed faultline::isolation_yaml faultline::common)

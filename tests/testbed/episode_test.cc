@@ -154,6 +154,57 @@ TEST(Episode, PhysicsBlowUpEndsTheEpisodeAsInvalid) {
   ASSERT_EQ(r.final_objects.size(), 1u);
 }
 
+// The controllers' contract with ObjectBeliefs (the testbed's ObjectTracker implements it
+// from perception): they aim at the belief, never at the truth, and refuse to touch what
+// was never perceived.
+class FixedBeliefs final : public ObjectBeliefs {
+ public:
+  explicit FixedBeliefs(ObjectBelief belief) : belief_(std::move(belief)) {}
+  ObjectBelief Belief(int) const override { return belief_; }
+
+ private:
+  ObjectBelief belief_;
+};
+
+TEST(Controllers, DriveToWhereTheObjectIsBelievedNotWhereItIs) {
+  Loaded l = Load("transport");
+  l.scenario.jitter = JitterParams{};
+  l.scenario.plan.resize(1);  // move-to-obj(red_box)
+  const Eigen::Vector3d p_true = l.scenario.world.objects[0].p_WO;
+  const FixedBeliefs beliefs({Eigen::Isometry3d(Eigen::Translation3d(p_true + Eigen::Vector3d(0.0, 0.3, 0.0))), true, std::nullopt});
+  Episode episode(l.scenario, l.robot, 1);
+  episode.SetObjectBeliefs(&beliefs);
+  while (!episode.done()) episode.Step();
+  ASSERT_EQ(episode.result().actions.size(), 1u);
+  EXPECT_EQ(episode.result().actions[0].status, ActionStatus::kFailure);
+  EXPECT_THAT(episode.result().actions[0].reason, HasSubstr("not at reach"));
+  // At reach of the believed box, facing it (the navigation's 3 mm arrival tolerance).
+  const Pose2 base = episode.world().true_base_pose();
+  const Eigen::Vector2d to_belief = (p_true + Eigen::Vector3d(0.0, 0.3, 0.0)).head<2>() - Eigen::Vector2d(base.x_m, base.y_m);
+  EXPECT_NEAR(to_belief.norm(), l.scenario.manipulation.reach_m, 0.005);
+  // Without beliefs the oracle drives to the box itself.
+  EXPECT_EQ(RunEpisode(l.scenario, l.robot, 1).status, EpisodeStatus::kSucceeded);
+}
+
+TEST(Controllers, GraspOnANeverPerceivedObjectFailsWithThatReason) {
+  Loaded l = Load("transport");
+  l.scenario.jitter = JitterParams{};
+  l.scenario.plan.resize(2);  // move-to-obj(red_box), pick-up(red_box)
+  // Where the task says it is, never seen: the drive goes there, the grasp does not start.
+  const FixedBeliefs beliefs(
+      {Eigen::Isometry3d(Eigen::Translation3d(l.scenario.world.objects[0].p_WO)), /*perceived=*/false, std::nullopt});
+  Episode episode(l.scenario, l.robot, 1);
+  episode.SetObjectBeliefs(&beliefs);
+  episode.ContinueAfterFailure();
+  while (!episode.done()) episode.Step();
+  const EpisodeResult& r = episode.result();
+  ASSERT_EQ(r.actions.size(), 2u);
+  EXPECT_EQ(r.actions[0].status, ActionStatus::kSuccess) << r.actions[0].reason;
+  EXPECT_EQ(r.actions[1].status, ActionStatus::kFailure);
+  EXPECT_EQ(r.actions[1].reason, "object(red_box) was never perceived");
+  EXPECT_LT(r.actions[1].end_s - r.actions[1].start_s, 0.1) << "fails as the phase starts";
+}
+
 TEST(Episode, InvalidControllerParamsAreAnError) {
   Loaded l = Load("transport");
   l.scenario.navigation.max_speed_mps = 0.0;

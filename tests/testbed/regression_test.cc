@@ -6,8 +6,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -25,10 +27,9 @@ namespace {
 
 using faultline::testing::SourcePath;
 
-struct Case {
-  std::string scenario;  ///< under scenarios/
-  /// Types the exact-mode isolator must name above its threshold, among possibly others
-  /// (empty: no detection).
+// What the exact-mode isolator must make of one scenario's episode.
+struct Expect {
+  /// Types it must name above its threshold, among possibly others (empty: no detection).
   std::set<std::string> causes;
   /// For a cause that lies in an earlier action: the plan index the isolator must put it at.
   int cause_action = -1;
@@ -38,7 +39,16 @@ struct Case {
   std::string why = "";
 };
 
-std::ostream& operator<<(std::ostream& out, const Case& c) { return out << c.scenario; }
+struct Case {
+  std::string scenario;  ///< under scenarios/
+  Expect oracle;         ///< with `control: oracle`
+  /// With perception in the loop (`control: perceived`), where it differs.
+  std::optional<Expect> perceived = std::nullopt;
+
+  const Expect& For(ControlMode mode) const { return mode == ControlMode::kPerceived && perceived ? *perceived : oracle; }
+};
+
+using Param = std::tuple<Case, ControlMode>;
 
 // The record's essentials, the part a behaviour change would move.
 nlohmann::json Essentials(const record::EpisodeRecord& r) {
@@ -72,22 +82,28 @@ nlohmann::json Essentials(const record::EpisodeRecord& r) {
   return e;
 }
 
-class Regression : public ::testing::TestWithParam<Case> {};
+class Regression : public ::testing::TestWithParam<Param> {};
 
+// The oracle's goldens are the records from before closed-loop control (this mode must
+// reproduce them); the perceived mode's are under perceived/.
 TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
-  const Case& c = GetParam();
-  const Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
+  const auto& [c, mode] = GetParam();
+  const Expect& expect = c.For(mode);
+  Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
+  scenario.control = mode;
   EpisodeRunner runner(isolation::LoadParamsFile(common::DefaultParamsPath()));
   const record::EpisodeRecord record = runner.Run(scenario, scenario.seed, 0);
   std::string stem = c.scenario;
   std::replace(stem.begin(), stem.end(), '/', '_');
-  faultline::testing::ExpectMatchesGolden(Essentials(record), "tests/data/regression/" + stem + ".golden.json",
+  const std::string dir = mode == ControlMode::kOracle ? "tests/data/regression/" : "tests/data/regression/perceived/";
+  faultline::testing::ExpectMatchesGolden(Essentials(record), dir + stem + ".golden.json",
                                           "full record:\n" + record::ToJson(record).dump(2));
 
   // Independently of the golden: the right cause, and every injected fault manifested.
   for (const record::FaultTruth& f : record.faults) EXPECT_TRUE(f.manifested) << f.type << " " << f.target;
-  if (c.causes.empty()) {
-    EXPECT_FALSE(record.detection) << "false alarm: " << record.detection->reason;
+  if (expect.causes.empty()) {
+    EXPECT_FALSE(record.detection) << "detected (" << record.detection->reason << "), though "
+                                   << (expect.why.empty() ? std::string("fault-free") : "a known miss: " + expect.why);
     return;
   }
   ASSERT_TRUE(record.detection) << "the fault went undetected";
@@ -100,19 +116,19 @@ TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   // Every injected cause is named, except a known miss. Extra candidates are pinned by the
   // golden, not forbidden here: the model whose symptoms look alike can be named too
   // (localization beside external with one object in view; README, known limitations).
-  for (const std::string& cause : c.causes) {
-    if (cause == c.missed) {
+  for (const std::string& cause : expect.causes) {
+    if (cause == expect.missed) {
       EXPECT_EQ(named.count(cause), 0u) << cause << " is isolated now, though listed as a known miss ("
-                                        << c.why << "): update the case";
+                                        << expect.why << "): update the case";
       continue;
     }
     EXPECT_TRUE(named.count(cause) == 1) << cause << " not isolated: " << exact_text;
   }
-  if (c.cause_action >= 0) {
-    ASSERT_EQ(c.causes.size(), 1u);
+  if (expect.cause_action >= 0) {
+    ASSERT_EQ(expect.causes.size(), 1u);
     for (const record::Candidate& m : exact) {
-      if (m.type == *c.causes.begin()) {
-        EXPECT_EQ(m.onset_action, c.cause_action) << "the cause lies in an earlier action: " << m.model;
+      if (m.type == *expect.causes.begin()) {
+        EXPECT_EQ(m.onset_action, expect.cause_action) << "the cause lies in an earlier action: " << m.model;
       }
     }
   }
@@ -126,26 +142,39 @@ constexpr const char* kOneReference =
     "one displaced object is all that shows: Localization reads it as a common shift, and with "
     "tempered evidence neither model clears the threshold alone";
 
+// With perception in the loop these faults go undetected (no causes): the robot servos on
+// what it sees, and no check yet notices what changed (the detection issue's static
+// references and per-tick invariants would).
+const Expect kFollowed{{}, -1, "", "the box is seen moving and followed: every action succeeds, nothing is detected"};
+const Expect kUnseenOffset{{}, -1, "",
+                           "the pick-up servos on the box in view and succeeds; move-to-loc then stops off dest, "
+                           "and nothing in view contradicts the believed pose"};
+
 INSTANTIATE_TEST_SUITE_P(
     Bundled, Regression,
-    ::testing::Values(Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
-                      Case{"faults/vision_degrade_transport", {"vision"}},
-                      Case{"faults/vision_misidentify_tower", {"vision"}},
-                      Case{"faults/gripper_weak_transport", {"gripper"}},
-                      Case{"faults/gripper_no_close_table", {"gripper"}},
-                      Case{"faults/localization_jump_tower", {"localization"}, -1, "localization", kLostFromView},
-                      Case{"faults/localization_bias_table", {"localization"}},
-                      Case{"faults/localization_jump_transport", {"localization"}, -1, "localization", kLostFromView},
-                      Case{"faults/external_move_transport", {"external"}, -1, "external", kOneReference},
-                      Case{"faults/external_knock_tower", {"external"}, 0},
-                      Case{"faults/external_remove_table", {"external"}},
-                      Case{"faults/two_faults_tower", {"vision", "external"}, -1, "external", kOneReference}),
-    [](const ::testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.scenario;
+    ::testing::Combine(
+        ::testing::Values(
+            Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
+            Case{"faults/vision_degrade_transport", {{"vision"}}},
+            Case{"faults/vision_misidentify_tower", {{"vision"}}},
+            Case{"faults/gripper_weak_transport", {{"gripper"}}},
+            Case{"faults/gripper_no_close_table", {{"gripper"}}},
+            Case{"faults/localization_jump_tower", {{"localization"}, -1, "localization", kLostFromView},
+                 Expect{{"localization"}}},
+            Case{"faults/localization_bias_table", {{"localization"}}, kUnseenOffset},
+            Case{"faults/localization_jump_transport", {{"localization"}, -1, "localization", kLostFromView},
+                 kUnseenOffset},
+            Case{"faults/external_move_transport", {{"external"}, -1, "external", kOneReference}, kFollowed},
+            Case{"faults/external_knock_tower", {{"external"}, 0}},
+            Case{"faults/external_remove_table", {{"external"}}},
+            Case{"faults/two_faults_tower", {{"vision", "external"}, -1, "external", kOneReference}}),
+        ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
+    [](const ::testing::TestParamInfo<Param>& param) {
+      std::string name = std::get<0>(param.param).scenario;
       for (char& ch : name) {
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       }
-      return name;
+      return name + "_" + ControlModeName(std::get<1>(param.param));
     });
 
 }  // namespace

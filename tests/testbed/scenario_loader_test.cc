@@ -33,6 +33,7 @@ TEST(ScenarioLoader, BundledScenariosLoad) {
   EXPECT_TRUE(LoadScenario(SourcePath("scenarios/table.yaml")).world.table.has_value());
 }
 
+
 // A valid scenario; each case replaces one line (line numbers are 1-based).
 const char* kValid =
     "name: t\n"                                                                         // 1
@@ -43,6 +44,12 @@ const char* kValid =
     "  - {name: b, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1, pose: [1.0, 0.5, 0.025, 0.0]}\n"  // 6
     "locations: {dest: [2.0, 0.0, 0.0]}\n"                                              // 7
     "plan: [move-to-obj(a), pick-up(a), \"stack(a, b)\", move-to-loc(dest)]\n";         // 8
+
+TEST(ScenarioLoader, ControlIsPerceivedUnlessTheFileSaysOracle) {
+  EXPECT_EQ(LoadScenarioFromString(kValid, "p.yaml", SourcePath("scenarios")).control, ControlMode::kPerceived);
+  EXPECT_EQ(LoadScenarioFromString(std::string(kValid) + "control: oracle\n", "o.yaml", SourcePath("scenarios")).control,
+            ControlMode::kOracle);
+}
 
 std::string Replace(int line, const std::string& text) {
   std::string out;
@@ -88,6 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
                     "6:", "objects[1].pose: object 'b' overlaps object 'a'"},
         BadScenario{"ObjectBelowFloor", 5, kObjA + "0.1, pose: [1.0, 0.0, 0.0, 0.0]}", "5:",
                     "object 'a' is below the floor"},
+        BadScenario{"UnknownControlMode", 2, "control: telepathic", "2:", "control: unknown control mode 'telepathic'"},
         BadScenario{"UnknownAction", 8, "plan: [fly-to(a)]", "8:", "plan[0]: unknown action 'fly-to'"},
         BadScenario{"UnknownObjectInPlan", 8, "plan: [pick-up(c)]", "8:", "plan[0]: unknown object 'c'"},
         BadScenario{"UnknownLocation", 8, "plan: [move-to-loc(home)]", "8:", "plan[0]: unknown location 'home'"},

@@ -1,4 +1,4 @@
-// `faultline campaign CAMPAIGN.yaml --out DIR [--episodes N] [--jobs J] [--resume] [--shard I/N]`
+// `faultline campaign CAMPAIGN.yaml --out DIR [--episodes N] [--control MODE] [--jobs J] [--resume] [--shard I/N]`
 // (campaign/campaign_runner.h). Exit codes: 0 when every episode of the shard is recorded
 // (crashed and timeout episodes are results, not errors); on SIGINT/SIGTERM the program ends
 // by that signal (shell status 130/143) after keeping every complete record.
@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "commands.h"
+#include "control_option.h"
 #include "faultline/campaign/campaign_runner.h"
 
 namespace faultline::cli {
@@ -35,6 +36,7 @@ void AddCampaignCommand(CLI::App& app) {
   c->add_option("--out", options->out_dir, "Output directory (campaign.json, episodes*.jsonl, report)")->required();
   c->add_option("--episodes", options->episodes, "Override the campaign's episode count")
       ->check(CLI::Range(1, 10'000'000));
+  AddControlOption(c, &options->control, "the campaign's `control`, else each scenario's");
   c->add_option("--jobs,-j", options->jobs, "Worker processes (default 1)")->check(CLI::Range(1, 1024));
   c->add_flag("--resume", options->resume, "Continue: keep the recorded episodes, run only the missing ones");
   c->add_option("--shard", *shard, "Run only the episodes k with k % N == I, into episodes.shard-I-of-N.jsonl")

@@ -1,11 +1,12 @@
-// `faultline run SCENARIO.yaml [--seed N] [--params P.yaml] [--out FILE] [--frames DIR]
-// [--trace FILE]`: one headless episode with perception, the monitor and the isolator in
+// `faultline run SCENARIO.yaml [--seed N] [--params P.yaml] [--control MODE] [--out FILE]
+// [--frames DIR] [--trace FILE]`: one headless episode with perception, the monitor and the isolator in
 // the loop (testbed/scenario_runs.h). The record (one JSON line) goes to FILE or stdout; a
 // summary for people to stderr (record/summary.h).
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "control_option.h"
 #include "faultline/common/files.h"
 #include "faultline/record/summary.h"
 #include "faultline/testbed/scenario_runs.h"
@@ -20,6 +21,7 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--seed", options->seed, "Episode seed (default: the scenario's seed)");
   run->add_option("--params", options->params_path, "Isolator parameter file (default: the bundled one)")
       ->check(CLI::ExistingFile);
+  AddControlOption(run, &options->control, "the scenario's `control`");
   run->add_option("--out", *out_path, "Write the JSON line to this file instead of stdout");
   run->add_option("--frames", options->episode.frames_dir,
                   "Write per tick RGB PNG, depth PNG (mm), segmented PCD and predicates JSON here");

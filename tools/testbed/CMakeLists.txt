@@ -6,6 +6,7 @@ faultline_module(testbed
   SOURCES
     src/scenario_loader.cc
     src/monitor.cc
+    src/object_tracker.cc
     src/episode_loop.cc
     src/reference_scenes.cc
     src/scenario_runs.cc

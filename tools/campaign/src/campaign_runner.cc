@@ -372,6 +372,7 @@ record::EpisodeRecord SyntheticRecord(const Campaign& campaign, const EpisodeSpe
   r.version = kVersion;
   r.scenario = scenario.name;
   r.source = scenario.source;
+  r.control = testbed::ControlModeName(campaign.control.value_or(cs.scenario.control));
   r.episode = spec.index;
   r.seed = spec.seed;
   r.status = status;
@@ -624,6 +625,7 @@ CampaignOutcome RunCampaign(const CampaignOptions& options, std::ostream& log) {
     if (*options.episodes < 1) throw InputError("--episodes must be at least 1");
     campaign.episodes = *options.episodes;
   }
+  if (options.control) campaign.control = options.control;
   CheckRobots(campaign);
 
   std::error_code ec;

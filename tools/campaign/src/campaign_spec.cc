@@ -211,6 +211,14 @@ Campaign Read(const YAML::Node& root, const std::string& file, const std::string
   c.params_hash = Fnv1a64Hex(ReadBytes(c.params_resolved_path));
   c.params = isolation::LoadParamsFile(c.params_resolved_path);
 
+  if (r.Has("control")) {
+    const std::string control = r.String("control");
+    c.control = testbed::ParseControlMode(control);
+    if (!c.control) r.Fail("control", "unknown control mode '" + control + "' (expected perceived or oracle)");
+  } else {
+    r.OptionalNode("control");
+  }
+
   const YAML::Node list = r.Node("scenarios");
   if (!list.IsSequence() || list.size() == 0) r.FailAt(list, "scenarios", "expected a non-empty list");
   double total = 0.0;
@@ -395,6 +403,7 @@ testbed::Scenario EpisodeScenario(const Campaign& c, const EpisodeSpec& spec) {
   testbed::Scenario s = c.scenarios.at(static_cast<std::size_t>(spec.scenario)).scenario;
   s.jitter = spec.jitter;
   s.faults = spec.faults;
+  if (c.control) s.control = *c.control;
   return s;
 }
 
@@ -429,7 +438,11 @@ nlohmann::json SpecJson(const Campaign& c, const EpisodeSpec& spec) {
 nlohmann::json ResolvedJson(const Campaign& c) {
   nlohmann::json scenarios = nlohmann::json::array();
   for (const CampaignScenario& s : c.scenarios) {
-    scenarios.push_back({{"path", s.path}, {"name", s.scenario.name}, {"weight", s.weight}, {"hash", s.content_hash}});
+    scenarios.push_back({{"path", s.path},
+                         {"name", s.scenario.name},
+                         {"weight", s.weight},
+                         {"hash", s.content_hash},
+                         {"control", testbed::ControlModeName(c.control.value_or(s.scenario.control))}});
   }
   nlohmann::json classes = {{"none", {{"weight", c.none_weight}}}};
   for (const FaultClassConfig& f : c.classes) {

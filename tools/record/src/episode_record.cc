@@ -204,6 +204,7 @@ json ToJson(const EpisodeRecord& r) {
             {"version", r.version},
             {"scenario", r.scenario},
             {"source", r.source},
+            {"control", r.control},
             {"episode", r.episode},
             {"seed", r.seed},
             {"status", r.status},
@@ -237,6 +238,14 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
   r.version = obj.String("version");
   r.scenario = obj.String("scenario");
   r.source = obj.String("source");
+  if (r.schema >= 3) {
+    r.control = obj.String("control");
+    if (r.control != "perceived" && r.control != "oracle") {
+      obj.Fail("control", "unknown control mode '" + r.control + "' (perceived | oracle)");
+    }
+  } else {
+    r.control = "oracle";  // before closed-loop control, the controllers were handed the truth
+  }
   r.episode = obj.Int("episode");
   const json& seed = obj.Get("seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {

@@ -273,7 +273,8 @@ std::string WorkerMemoryMarkdown(const std::vector<WorkerMemory>& workers) {
 
 std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
                            const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
-                           const std::vector<std::pair<std::string, int>>& scenarios, std::string* best_name) {
+                           const std::vector<std::pair<std::string, int>>& scenarios,
+                           const std::map<std::string, int>& control_counts, std::string* best_name) {
   std::string md;
   std::error_code ignored;
   fs::path title = fs::weakly_canonical(fs::absolute(dir), ignored);
@@ -290,6 +291,16 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
     std::vector<std::string> parts;
     for (const auto& [name, n] : scenarios) parts.push_back(fmt::format("{} ({})", name, n));
     md += fmt::format(" Scenarios: {}.", fmt::join(parts, ", "));
+  }
+  if (!control_counts.empty()) {
+    std::vector<std::string> parts;
+    for (const auto& [mode, n] : control_counts) parts.push_back(fmt::format("{} ({})", mode, n));
+    md += fmt::format(" Control: {}{}.", fmt::join(parts, ", "),
+                      control_counts.size() > 1 ? " (mixed: the scores below pool both modes)" : "");
+    if (control_counts.count("oracle") > 0) {
+      md += " `oracle`: the controllers were handed the true objects through the believed base pose (the "
+            "ablation), so vision faults did not change what the robot did.";
+    }
   }
   md += "\n\nTruth class of the scored episodes (the manifested injected faults):\n\n";
   md += "| none | vision | gripper | localization | external | multiple |\n|---|---|---|---|---|---|\n|";
@@ -373,6 +384,8 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   std::stable_sort(scenarios.begin(), scenarios.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
   if (scenarios.size() > 8) scenarios.resize(8);
+  std::map<std::string, int> control_counts;
+  for (const record::EpisodeRecord& r : records) ++control_counts[r.control];
 
   const fs::path out(dir);
   nlohmann::json metrics;
@@ -386,7 +399,8 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
                          {"fault_free", counts.fault_free},
                          {"with_manifested_fault", counts.with_fault},
                          {"single_fault", counts.single_fault},
-                         {"truth_classes", counts.truth_classes}};
+                         {"truth_classes", counts.truth_classes},
+                         {"control", control_counts}};
   metrics["tie_tolerance"] = internal::kTieTolerance;
   for (const IsolatorScore& s : scores) {
     metrics["isolators"][s.name] = IsolatorJson(s, counts);
@@ -415,7 +429,7 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   const std::vector<WorkerMemory> workers = WorkerMemories(records);
   metrics["workers"] = WorkerMemoryJson(workers);
   const std::string markdown =
-      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, &summary.best_isolator) +
+      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts, &summary.best_isolator) +
       WorkerMemoryMarkdown(workers);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);

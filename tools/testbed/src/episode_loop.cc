@@ -21,6 +21,7 @@
 #include "faultline/record/trace_file.h"
 #include "faultline/sim/random.h"
 #include "faultline/testbed/monitor.h"
+#include "faultline/testbed/object_tracker.h"
 #include "faultline/testbed/senses.h"
 #include "faultline/version.h"
 
@@ -227,8 +228,10 @@ class EpisodeLoop {
         per_(PerScenario()),
         state_(*per_.model),
         monitor_(scenario, scenario.monitor),
+        tracker_(scenario),
         symbols_(static_cast<std::size_t>(per_.model->num_instances())) {
     episode_.ContinueAfterFailure();
+    if (scenario.control == ControlMode::kPerceived) episode_.SetObjectBeliefs(&tracker_);
     steps_per_tick_ = std::max(1, static_cast<int>(std::lround(1.0 / (scenario.world.camera.rate_hz * world_.dt_s()))));
     if (!options.frames_dir.empty()) {
       frames_dir_ = options.frames_dir;
@@ -241,6 +244,12 @@ class EpisodeLoop {
  private:
   const EpisodeRunner::Impl::PerScenario& PerScenario();
   isolation::Observation Sense();
+  /// What the controllers aim at from now on (perceived control): `obs` placed through the
+  /// arm's encoders on the believed base.
+  void Track(const isolation::Observation& obs, int holding) {
+    tracker_.Update(obs, sim::ToIsometry(world_.base_pose()) * world_.arm().Forward(world_.arm_q()),
+                    monitor_.grasp_object(), holding);
+  }
   void WriteFrames(const perception::RgbdFrame& rgbd, const perception::PerceptionDebug& debug,
                    const isolation::Observation& obs) const;
   void Trace(const isolation::TraceEvent& event) {
@@ -265,6 +274,7 @@ class EpisodeLoop {
   const EpisodeRunner::Impl::PerScenario& per_;
   isolation::IsolatorState state_;
   Monitor monitor_;
+  ObjectTracker tracker_;
   int steps_per_tick_ = 1;
   std::optional<std::filesystem::path> frames_dir_;
 
@@ -373,7 +383,9 @@ record::EpisodeRecord EpisodeLoop::Run() {
   isolation::BeginPlan(model, &state_);
   // The executor's world model starts from the task's object poses, re-anchored by a
   // first look (the robot has not moved yet).
-  monitor_.Anchor(Sense(), X_RC_, camera_.intrinsics(), scenario_.world.camera);
+  const isolation::Observation first_look = Sense();
+  monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
+  Track(first_look, kNoObject);
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
@@ -392,6 +404,7 @@ record::EpisodeRecord EpisodeLoop::Run() {
                                  std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
     const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
                                                           world_.gripper_closing() && fingers_at_rest);
+    Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
     tick_times_.push_back(obs.time_s);
@@ -417,6 +430,7 @@ record::EpisodeRecord EpisodeLoop::MakeRecord(double wall_time_s) const {
   r.version = kVersion;
   r.scenario = scenario_.name;
   r.source = scenario_.source;
+  r.control = ControlModeName(scenario_.control);
   r.episode = episode_index_;
   r.seed = seed_;
   r.status = invalid ? record::kInvalid : (detection_ ? record::kFailed : record::kSucceeded);

@@ -23,6 +23,7 @@ const ParamField<sim::NavigationParams> kNavigationFields[] = {
     {"arrive_position_m", &sim::NavigationParams::arrive_position_m},
     {"arrive_yaw_rad", &sim::NavigationParams::arrive_yaw_rad},
     {"arrive_speed_mps", &sim::NavigationParams::arrive_speed_mps},
+    {"retarget_m", &sim::NavigationParams::retarget_m},
 };
 
 const ParamField<sim::ManipulationParams> kManipulationFields[] = {
@@ -520,6 +521,10 @@ Scenario Read(const YAML::Node& root, const std::string& file, const std::string
     s.jitter.position_m = j.DoubleIn("position_m", 0.0, 0.2, 0.0);
     s.jitter.yaw_rad = j.DoubleIn("yaw_deg", 0.0, 180.0, 0.0) * kDegToRad;
   });
+  const std::string control = r.String("control", ControlModeName(s.control));
+  const std::optional<ControlMode> mode = ParseControlMode(control);
+  if (!mode) r.Fail("control", "unknown control mode '" + control + "' (expected perceived or oracle)");
+  s.control = *mode;
   OptionalSection(r, "gripper", [&](MapReader& g) { ReadGripper(g, &s.world.gripper); });
   OptionalSection(r, "physics", [&](MapReader& p) { ReadPhysics(p, &s.world.physics); });
   OptionalSection(r, "time_limits", [&](MapReader& t) {
@@ -541,6 +546,14 @@ Scenario Read(const YAML::Node& root, const std::string& file, const std::string
 }
 
 }  // namespace
+
+const char* ControlModeName(ControlMode mode) { return mode == ControlMode::kOracle ? "oracle" : "perceived"; }
+
+std::optional<ControlMode> ParseControlMode(const std::string& name) {
+  if (name == "perceived") return ControlMode::kPerceived;
+  if (name == "oracle") return ControlMode::kOracle;
+  return std::nullopt;
+}
 
 Scenario LoadScenario(const std::string& path) {
   const YAML::Node root = yaml::LoadFile(path);

@@ -19,7 +19,8 @@
 namespace faultline::testbed {
 
 record::EpisodeRecord RunScenarioFile(const ScenarioRunOptions& options) {
-  const Scenario scenario = LoadScenario(options.scenario_path);
+  Scenario scenario = LoadScenario(options.scenario_path);
+  if (options.control) scenario.control = *options.control;
   EpisodeRunner runner(isolation::LoadParamsFile(options.params_path.empty() ? common::DefaultParamsPath()
                                                                              : options.params_path));
   return runner.Run(scenario, options.seed.value_or(scenario.seed), 0, options.episode);

@@ -15,6 +15,7 @@
 
 #include "faultline/robots/robot_model.h"
 #include "faultline/sim/faults.h"
+#include "faultline/sim/object_beliefs.h"
 #include "faultline/sim/world.h"
 #include "faultline/sim/world_config.h"
 
@@ -86,6 +87,11 @@ class Episode {
   /// simulator, decides when to stop. The episode then ends kFailed after the last
   /// action if any action failed.
   void ContinueAfterFailure();
+  /// The controllers take their targets from `beliefs` (which must outlive the episode)
+  /// from the next action on, re-aiming a drive whenever the target's belief moves; null
+  /// (the default) is the oracle, World::BelievedX_WO, with targets fixed when a phase
+  /// starts.
+  void SetObjectBeliefs(const ObjectBeliefs* beliefs);
   bool done() const;
   /// Index of the running action (== plan size once done).
   int current_action() const;
@@ -106,6 +112,7 @@ class Episode {
   std::unique_ptr<ActionController> controller_;
   FaultInjector faults_;
   int action_ = 0;
+  const ObjectBeliefs* beliefs_ = nullptr;
   bool continue_after_failure_ = false;
   bool any_failed_ = false;
   EpisodeResult result_;

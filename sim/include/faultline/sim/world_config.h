@@ -161,6 +161,11 @@ struct NavigationParams {
   double arrive_position_m = 0.003;
   double arrive_yaw_rad = 0.003;
   double arrive_speed_mps = 0.01;
+  /// With perception in the loop (Episode::SetObjectBeliefs), a drive to an object re-aims
+  /// when the pose it would now aim for is this far from the one it is driving to [m]:
+  /// above the tracked position's frame-to-frame spread (a few mm), well below the
+  /// 0.10 m lateral grasp range, so noise does not make the base hunt.
+  double retarget_m = 0.02;
 };
 
 /// Where and how fast the arm and gripper move in pick-up, unstack, put-down and stack.

@@ -72,6 +72,7 @@ struct CampaignOptions {
   std::string campaign_path;
   std::string out_dir;
   std::optional<int> episodes;  ///< overrides the file's episode count
+  std::optional<testbed::ControlMode> control;  ///< overrides the file's control mode
   int jobs = 1;
   bool resume = false;
   int shard_index = 0;

@@ -10,6 +10,8 @@
 ///   episodes: 240                       # required, >= 1 (`--episodes` overrides)
 ///   timeout_s: 300                      # required: wall-clock limit per episode
 ///   params: ../params/default.yaml      # required: isolator parameter file
+///   control: perceived                  # optional: replaces every scenario's `control`
+///                                       #   (perceived | oracle; `--control` overrides)
 ///   scenarios:                          # required, at least one with weight > 0
 ///     - {path: ../transport.yaml, weight: 2}   # weight >= 0, default 1
 ///     - ../table.yaml                          # same as {path: ..., weight: 1}
@@ -120,6 +122,7 @@ struct Campaign {
   isolation::IsolatorParams params;
   std::vector<CampaignScenario> scenarios;
   std::optional<sim::JitterParams> jitter;  ///< replaces every scenario's jitter
+  std::optional<testbed::ControlMode> control;  ///< replaces every scenario's control mode
   double none_weight = 0.0;
   /// Always four entries, in FaultType order (vision, gripper, localization, external).
   std::vector<FaultClassConfig> classes;
@@ -154,7 +157,8 @@ Campaign LoadCampaignFromString(const std::string& text, const std::string& sour
 /// extras: localization direction and yaw, external direction and distance.
 EpisodeSpec DeriveEpisode(const Campaign& campaign, int k);
 
-/// The campaign's scenario with the episode's jitter and faults.
+/// The campaign's scenario with the episode's jitter and faults (and the campaign's
+/// control mode, when it sets one).
 testbed::Scenario EpisodeScenario(const Campaign& campaign, const EpisodeSpec& spec);
 
 /// {episode, seed, scenario, jitter: {position_m, yaw_deg}, faults: [{type, mode,

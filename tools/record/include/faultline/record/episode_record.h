@@ -44,7 +44,9 @@
 namespace faultline::record {
 
 /// The schema this build writes.
-inline constexpr int kEpisodeSchema = 2;
+/// 3: `control` (where the controllers took their targets from); records of schema 1
+/// and 2 predate closed-loop control and read as "oracle".
+inline constexpr int kEpisodeSchema = 3;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -146,6 +148,7 @@ struct EpisodeRecord {
   std::string version;  ///< software version that wrote it
   std::string scenario;
   std::string source;
+  std::string control = "perceived";  ///< "perceived" or "oracle" (testbed::ControlMode)
   int episode = 0;
   std::uint64_t seed = 0;
   std::string status;  ///< kSucceeded, kFailed, kInvalid, kCrashed or kTimeout
@@ -171,7 +174,7 @@ struct EpisodeRecord {
 /// The record as JSON, schema kEpisodeSchema.
 nlohmann::json ToJson(const EpisodeRecord& record);
 
-/// Reads a record of schema 1 or 2. Strict: unknown keys, missing keys, wrong types,
+/// Reads a record of schema 1, 2 or 3. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
 /// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused.
 EpisodeRecord FromJson(const nlohmann::json& json, const std::string& where);

@@ -19,6 +19,9 @@
 ///   plan: [move-to-obj(o), pick-up(o), move-to-loc(l), put-down(o),
 ///          "stack(o, b)", "unstack(o, b)"]   # quote multi-argument actions in [..]
 ///   jitter: {position_m, yaw_deg}        # optional per-episode pose jitter
+///   control: perceived | oracle          # default perceived: the controllers aim at what
+///                                        # perception and the world model believe; oracle:
+///                                        # at the true objects through the believed base
 ///   gripper: {grip_force_N, close_speed_mps, open_force_N, pressure_noise_N}
 ///   physics: {dt_s, solver_iterations, gravity_mps2, ground_friction, max_speed_mps}
 ///   time_limits: {move_s, manipulate_s}
@@ -45,6 +48,7 @@
 ///   A key the fault's mode ignores (intensity of a knock, duration_s of a
 ///   persistent fault) is an error, as are unknown objects and modes.
 
+#include <optional>
 #include <string>
 
 #include "faultline/perception/perception.h"
@@ -54,6 +58,18 @@
 
 namespace faultline::testbed {
 
+/// Where the action controllers take their targets from.
+enum class ControlMode {
+  /// From the robot's own perception and world model (ObjectTracker): a vision fault
+  /// changes what the robot does, as on a real robot.
+  kPerceived,
+  /// The ablation: from World::BelievedX_WO, the true objects through the believed base
+  /// pose, as if perception were perfect.
+  kOracle,
+};
+const char* ControlModeName(ControlMode mode);  ///< "perceived", "oracle"
+std::optional<ControlMode> ParseControlMode(const std::string& name);
+
 /// A scenario as the testbed runs it: the simulated world, plan and faults (sim::Scenario,
 /// all the simulator sees) and the parameters of the robot's senses and software in the
 /// loop, which the simulator never sees.
@@ -61,6 +77,7 @@ struct Scenario : sim::Scenario {
   sim::DepthNoiseParams depth_noise;       ///< the camera's structured-light noise model
   perception::PerceptionParams perception;  ///< the perception pipeline's tuning
   MonitorParams monitor;                    ///< the execution monitor's tolerances
+  ControlMode control = ControlMode::kPerceived;
 };
 
 /// Loads and validates `path`. Throws faultline::yaml::YamlError.

@@ -8,6 +8,7 @@
 
 #include "faultline/record/episode_record.h"
 #include "faultline/testbed/episode_loop.h"
+#include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::testbed {
 
@@ -15,6 +16,7 @@ struct ScenarioRunOptions {
   std::string scenario_path;
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
   std::string params_path;            ///< isolator parameters; empty: the bundled default
+  std::optional<ControlMode> control;  ///< overrides the scenario's control mode
   EpisodeOptions episode;             ///< debug frames and the isolator-input trace
 };
 
