@@ -10,30 +10,22 @@
 #include "faultline/common/data_paths.h"
 #include "faultline/testbed/scenario_runs.h"
 #include "faultline/testbed/scenario_loader.h"
+#include "bundled_scenario.h"
 #include "test_paths.h"
 
 namespace faultline::sim {
 namespace {
 
+using faultline::testing::LoadBundledScenario;
+using faultline::testing::LoadedScenario;
 using faultline::testing::SourcePath;
 using ::testing::AnyOf;
 using ::testing::HasSubstr;
 
-struct Loaded {
-  Scenario scenario;
-  robots::RobotModel robot;
-};
-
-Loaded Load(const std::string& name) {
-  Scenario s = testbed::LoadScenario(SourcePath("scenarios/" + name + ".yaml"));
-  robots::RobotModel r = robots::LoadRobotModel(s.world.robot.urdf_path);
-  return {std::move(s), std::move(r)};
-}
-
 class BundledScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BundledScenario, FaultFreeSucceedsOnAtLeast98Of100JitteredSeeds) {
-  const Loaded l = Load(GetParam());
+  const LoadedScenario l = LoadBundledScenario(GetParam());
   ASSERT_GT(l.scenario.jitter.position_m, 0.0) << "the bundled scenarios jitter object poses";
   int succeeded = 0;
   std::string failures;
@@ -68,7 +60,7 @@ TEST(Episode, SameSeedGivesIdenticalJsonRecords) {
 }
 
 TEST(Episode, JitterStaysWithinItsBounds) {
-  const Loaded l = Load("blocks_tower");
+  const LoadedScenario l = LoadBundledScenario("blocks_tower");
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const std::vector<ObjectSpec> objects = JitteredObjects(l.scenario, seed);
     for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -90,7 +82,7 @@ struct Carry {
 };
 
 Carry RunTransport(double grip_force_N) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.world.gripper.grip_force_N = grip_force_N;
   Episode episode(l.scenario, l.robot, 1);
   Carry c;
@@ -130,7 +122,7 @@ TEST(Grasp, BoxSlipsWhenTheGripForceIsBelowTheFrictionLimit) {
 }
 
 TEST(Episode, UnstackTakesTheTopBlockBackOff) {
-  Loaded l = Load("blocks_tower");
+  LoadedScenario l = LoadBundledScenario("blocks_tower");
   // green on red, then off again, and down on a free spot (put-down places in front of
   // the robot, where the red block would be without the move).
   l.scenario.locations["side"] = Pose2{0.3, -0.8, -1.0};
@@ -145,7 +137,7 @@ TEST(Episode, UnstackTakesTheTopBlockBackOff) {
 }
 
 TEST(Episode, PhysicsBlowUpEndsTheEpisodeAsInvalid) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   // The base drives at up to 0.4 m/s; a 0.1 m/s bound trips the blow-up check.
   l.scenario.world.physics.max_speed_mps = 0.1;
   const EpisodeResult r = RunEpisode(l.scenario, l.robot, 1);
@@ -167,7 +159,7 @@ class FixedBeliefs final : public ObjectBeliefs {
 };
 
 TEST(Controllers, DriveToWhereTheObjectIsBelievedNotWhereItIs) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.jitter = JitterParams{};
   l.scenario.plan.resize(1);  // move-to-obj(red_box)
   const Eigen::Vector3d p_true = l.scenario.world.objects[0].p_WO;
@@ -187,7 +179,7 @@ TEST(Controllers, DriveToWhereTheObjectIsBelievedNotWhereItIs) {
 }
 
 TEST(Controllers, GraspOnANeverPerceivedObjectFailsWithThatReason) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.jitter = JitterParams{};
   l.scenario.plan.resize(2);  // move-to-obj(red_box), pick-up(red_box)
   // Where the task says it is, never seen: the drive goes there, the grasp does not start.
@@ -206,7 +198,7 @@ TEST(Controllers, GraspOnANeverPerceivedObjectFailsWithThatReason) {
 }
 
 TEST(Episode, InvalidControllerParamsAreAnError) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.navigation.max_speed_mps = 0.0;
   EXPECT_THROW({ Episode e(l.scenario, l.robot, 1); }, std::invalid_argument);
   l.scenario.navigation = NavigationParams{};

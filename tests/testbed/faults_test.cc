@@ -13,26 +13,18 @@
 #include "faultline/sim/faults.h"
 #include "faultline/sim/world.h"
 #include "faultline/testbed/scenario_loader.h"
+#include "bundled_scenario.h"
 #include "test_paths.h"
 
 namespace faultline::sim {
 namespace {
 
+using faultline::testing::LoadBundledScenario;
+using faultline::testing::LoadedScenario;
 using faultline::testing::SourcePath;
 using ::testing::HasSubstr;
 
 constexpr double kPi = std::numbers::pi;
-
-struct Loaded {
-  Scenario scenario;
-  robots::RobotModel robot;
-};
-
-Loaded Load(const std::string& name) {
-  Scenario s = testbed::LoadScenario(SourcePath("scenarios/" + name + ".yaml"));
-  robots::RobotModel r = robots::LoadRobotModel(s.world.robot.urdf_path);
-  return {std::move(s), std::move(r)};
-}
 
 FaultSpec Fault(FaultType type, const std::string& mode, int action, double time_s = 0.0) {
   FaultSpec f;
@@ -58,7 +50,7 @@ struct Trace {
 };
 
 Trace RunTransport(const std::vector<FaultSpec>& faults, std::uint64_t seed = 1) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.faults = faults;
   Episode episode(l.scenario, l.robot, seed);
   Trace t;
@@ -151,7 +143,7 @@ TEST(GripperFault, DropWithAnEmptyHandDoesNotManifest) {
 // A plan of one move-to-loc(dest), with a fault from its start.
 EpisodeResult RunMoveToLoc(const FaultSpec& fault, std::vector<double>* odometry_error_m = nullptr,
                            Pose2* final_true = nullptr, Pose2* final_believed = nullptr) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.plan = {{ActionType::kMoveToLoc, {}, "dest"}};
   l.scenario.faults = {fault};
   Episode episode(l.scenario, l.robot, 1);
@@ -558,7 +550,7 @@ TEST(Episode, SameScenarioFaultsAndSeedGiveIdenticalResults) {
 }
 
 TEST(Episode, FaultThatDoesNotFitTheScenarioIsAnError) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.faults = {Fault(FaultType::kVision, "degrade", 7)};
   try {
     Episode episode(l.scenario, l.robot, 1);
@@ -570,7 +562,7 @@ TEST(Episode, FaultThatDoesNotFitTheScenarioIsAnError) {
 }
 
 TEST(Episode, ContinueAfterFailureRunsTheRestOfThePlan) {
-  Loaded l = Load("transport");
+  LoadedScenario l = LoadBundledScenario("transport");
   l.scenario.faults = {Fault(FaultType::kGripper, "no_close", kPickUp)};
   Episode episode(l.scenario, l.robot, 1);
   episode.ContinueAfterFailure();
