@@ -122,6 +122,7 @@ struct Segment {
   bool on_plane = false;
   int model = isolation::kNoObject;  // the matched object, if any
   double score = 0.0;
+  std::optional<double> yaw_rad;  // a detected box's yaw modulo a quarter turn (FitBoxYaw)
 };
 
 // A possible detection: segment `segment` is model `model` with this score.
@@ -138,7 +139,8 @@ struct PerceptionWorkspace::Impl {
   std::vector<char> removed;  // per cloud point: 1 if it belongs to a support
   PlaneScratch planes;
   std::shared_ptr<pcl::Indices> object_indices = std::make_shared<pcl::Indices>();
-  std::vector<float> zs;  // one segment's z values
+  std::vector<float> zs;  // one segment's z values (also the yaw fit's projections)
+  std::vector<Eigen::Vector2f> xy;  // one segment's x, y for the yaw fit
 };
 
 PerceptionWorkspace::PerceptionWorkspace() : impl_(std::make_unique<Impl>()) {}
@@ -215,6 +217,11 @@ void PerceptionParams::Validate() const {
   CheckPositive("height_sigma_m", height_sigma_m);
   CheckUnitInterval("min_template_overlap", min_template_overlap);
   CheckUnitInterval("min_match_score", min_match_score);
+  CheckParam(yaw_extent_quantile >= 0.0 && yaw_extent_quantile < 0.5, "yaw_extent_quantile",
+             "in [0, 0.5)", yaw_extent_quantile);
+  CheckPositive("yaw_size_tolerance_m", yaw_size_tolerance_m);
+  CheckParam(yaw_min_contrast >= 1.0 && std::isfinite(yaw_min_contrast), "yaw_min_contrast",
+             ">= 1 and finite", yaw_min_contrast);
   CheckNonNegative("stack_contact_m", stack_contact_m);
   CheckNonNegative("contact_force_N", contact_force_N);
 }
@@ -590,6 +597,59 @@ void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
   }
 }
 
+// Perimeter of the robust bounding rectangle of `xy` rotated by -yaw, and its sides.
+double RobustPerimeter(const std::vector<Eigen::Vector2f>& xy, double yaw, double quantile,
+                       std::vector<float>* scratch, Eigen::Vector2d* sides) {
+  const float c = static_cast<float>(std::cos(yaw)), s = static_cast<float>(std::sin(yaw));
+  const auto n = static_cast<std::ptrdiff_t>(xy.size());
+  const auto lo = static_cast<std::ptrdiff_t>(quantile * static_cast<double>(n - 1));
+  const std::ptrdiff_t hi = n - 1 - lo;
+  for (int axis = 0; axis < 2; ++axis) {
+    scratch->clear();
+    for (const Eigen::Vector2f& q : xy) {
+      scratch->push_back(axis == 0 ? c * q.x() + s * q.y() : -s * q.x() + c * q.y());
+    }
+    std::nth_element(scratch->begin(), scratch->begin() + hi, scratch->end());
+    const float top = (*scratch)[static_cast<std::size_t>(hi)];
+    std::nth_element(scratch->begin(), scratch->begin() + lo, scratch->begin() + hi);
+    (*sides)[axis] = static_cast<double>(top - (*scratch)[static_cast<std::size_t>(lo)]);
+  }
+  return 2.0 * (sides->x() + sides->y());
+}
+
+// A box's yaw modulo a quarter turn from its segment's footprint (PerceptionParams, "Yaw of
+// a detected box"): the smallest robust perimeter over a 3-degree grid of the quarter turn,
+// refined on a 0.25-degree grid around it; nullopt unless the sides match the model's and
+// the minimum is decisive.
+std::optional<double> FitBoxYaw(const WorldCloud& cloud, const Segment& seg, const ObjectModel& model,
+                                const PerceptionParams& p, std::vector<Eigen::Vector2f>* xy,
+                                std::vector<float>* scratch) {
+  if (model.shape != ObjectShape::kBox) return std::nullopt;
+  xy->clear();
+  for (const int i : seg.points) xy->push_back((*cloud.points)[i].getVector3fMap().head<2>());
+  if (static_cast<int>(xy->size()) < p.min_segment_points) return std::nullopt;
+  constexpr double kQuarter = std::numbers::pi / 2.0;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  Eigen::Vector2d sides;
+  double best_yaw = 0.0, best = std::numeric_limits<double>::infinity();
+  auto consider = [&](double yaw) {
+    const double perimeter = RobustPerimeter(*xy, yaw, p.yaw_extent_quantile, scratch, &sides);
+    if (perimeter < best) best = perimeter, best_yaw = yaw;
+  };
+  for (int k = 0; k < 30; ++k) consider(-kQuarter / 2.0 + 3.0 * k * kDeg);
+  const double coarse = best_yaw;
+  for (int k = -11; k <= 11; ++k) consider(coarse + 0.25 * k * kDeg);
+  const double best_perimeter = RobustPerimeter(*xy, best_yaw, p.yaw_extent_quantile, scratch, &sides);
+  Eigen::Vector2d other;
+  const double across = RobustPerimeter(*xy, best_yaw + kQuarter / 2.0, p.yaw_extent_quantile, scratch, &other);
+  if (across < p.yaw_min_contrast * best_perimeter) return std::nullopt;
+  const Eigen::Vector2d model_sides = model.size_m.head<2>();
+  const bool fits = (sides - model_sides).cwiseAbs().maxCoeff() <= p.yaw_size_tolerance_m ||
+                    (sides - model_sides.reverse()).cwiseAbs().maxCoeff() <= p.yaw_size_tolerance_m;
+  if (!fits) return std::nullopt;
+  return std::remainder(best_yaw, kQuarter);
+}
+
 // clear(o) fails when another segment rests on top of segment `si`: its bottom is near the
 // top of `si` and its centre lies within the footprint of `si`.
 bool CoveredByOther(const std::vector<Segment>& segments, int si, const PerceptionParams& p) {
@@ -627,6 +687,7 @@ isolation::Observation MakeObservation(double time_s, const std::vector<Segment>
     o.score = seg.score;
     o.clear = !CoveredByOther(segments, si, p);
     o.onground = seg.on_plane;
+    o.yaw_rad = seg.yaw_rad;
     (*label_of_segment)[si] = static_cast<int>(obs.objects.size());
     obs.objects.push_back(o);
   }
@@ -683,6 +744,10 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
       ClusterSegments(ws.cloud, ws.removed, params_, ws.object_indices);
   for (Segment& seg : segments) MeasureSegment(ws.cloud, plane_heights_m, params_, &ws.zs, &seg);
   DetectObjects(frame, ws.cloud, models_, templates_->rgb, templates_->mask, params_, &segments);
+  for (Segment& seg : segments) {
+    if (seg.model == isolation::kNoObject) continue;
+    seg.yaw_rad = FitBoxYaw(ws.cloud, seg, models_[seg.model], params_, &ws.xy, &ws.zs);
+  }
   std::vector<int> label_of_segment;
   isolation::Observation obs =
       MakeObservation(frame.time_s, segments, models_, pads, params_, &label_of_segment);

@@ -2,7 +2,10 @@
 // realistic depth noise on: the acceptance numbers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "faultline/perception/perception.h"
 #include "faultline/sim/camera.h"
@@ -37,6 +40,8 @@ TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
   constexpr double kSameObject_m = 0.03;
   int visible = 0, named = 0, absent = 0, phantom = 0, reports = 0, wrong_reports = 0;
   int predicates = 0, predicates_ok = 0, segments = 0;
+  int boxes_seen = 0, yaw_fits = 0;
+  double yaw_error_sum = 0.0, yaw_error_max = 0.0;
   for (int layout_index = 0; layout_index < 100; ++layout_index) {
     const std::vector<testbed::Placement> layout = testbed::RandomLayout(&rng);
     sim::CameraFrame frame = camera.Render(testbed::MakeScene(layout), testbed::X_RC());
@@ -60,6 +65,15 @@ TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
       if (is_visible) {
         ++visible;
         named += seen_at_truth ? 1 : 0;
+      }
+      if (seen_at_truth && perception.models()[o].shape == ObjectShape::kBox) {
+        ++boxes_seen;
+        if (seen->yaw_rad) {
+          const double error = std::abs(std::remainder(*seen->yaw_rad - truth->yaw_rad, std::numbers::pi / 2.0));
+          ++yaw_fits;
+          yaw_error_sum += error;
+          yaw_error_max = std::max(yaw_error_max, error);
+        }
       }
       if (truth == nullptr) {
         ++absent;
@@ -91,13 +105,22 @@ TEST(PerceptionLayouts, FaultFreeDetectionOver100RandomLayouts) {
             << 100.0 * wrong_rate << "%)\n"
             << "object predicates " << predicates << ", matching truth " << predicates_ok << " ("
             << 100.0 * predicate_rate << "%)\n"
-            << "spurious segments " << segments << "\n";
+            << "spurious segments " << segments << "\n"
+            << "boxes seen " << boxes_seen << ", yaw fitted " << yaw_fits << ", error mean "
+            << yaw_error_sum / std::max(yaw_fits, 1) * 180.0 / std::numbers::pi << " deg, max "
+            << yaw_error_max * 180.0 / std::numbers::pi << " deg\n";
   EXPECT_GE(named_rate, 0.99);
   EXPECT_LE(phantom_rate, 0.01);
   EXPECT_LE(wrong_rate, 0.01);
   EXPECT_GE(predicate_rate, 0.99);
   // A segment is an unmatched cluster; in these layouts every cluster is a known object.
   EXPECT_LE(segments, 1);
+  // A box's yaw, one frame with the default depth noise (measured: 80% fitted, mean error
+  // 2.6 deg, max 10 deg; noise-free 100%, 0.3 deg, 4.6 deg). The tracker averages the fits
+  // of successive frames; the grasp needs well under the task's 10 deg jitter.
+  EXPECT_GE(yaw_fits, 0.7 * boxes_seen);
+  EXPECT_LE(yaw_error_sum / std::max(yaw_fits, 1), 4.0 * std::numbers::pi / 180.0);
+  EXPECT_LE(yaw_error_max, 15.0 * std::numbers::pi / 180.0);
 }
 
 }  // namespace

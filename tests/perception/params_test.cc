@@ -58,6 +58,9 @@ std::vector<BadValue> BadValues() {
        "got 1.5"},
       {"min_match_score", [](PerceptionParams* p) { p->min_match_score = -0.1; }, "got -0.1"},
       {"min_match_score", [](PerceptionParams* p) { p->min_match_score = 1.1; }, "got 1.1"},
+      {"yaw_extent_quantile", [](PerceptionParams* p) { p->yaw_extent_quantile = 0.5; }, "got 0.5"},
+      {"yaw_size_tolerance_m", [](PerceptionParams* p) { p->yaw_size_tolerance_m = 0.0; }, "got 0"},
+      {"yaw_min_contrast", [](PerceptionParams* p) { p->yaw_min_contrast = 0.9; }, "got 0.9"},
       {"stack_contact_m", [](PerceptionParams* p) { p->stack_contact_m = -0.024; }, "got -0.024"},
       {"contact_force_N", [](PerceptionParams* p) { p->contact_force_N = -0.5; }, "got -0.5"},
       {"contact_force_N", [nan](PerceptionParams* p) { p->contact_force_N = nan; }, "got nan"},
@@ -104,6 +107,8 @@ TEST(PerceptionParams, RangeBoundariesAreAccepted) {
   p.bottom_percentile = 1.0;
   p.min_template_overlap = 0.0;
   p.min_match_score = 1.0;
+  p.yaw_extent_quantile = 0.0;
+  p.yaw_min_contrast = 1.0;
   p.stack_contact_m = 0.0;
   p.contact_force_N = 0.0;
   EXPECT_NO_THROW(p.Validate());

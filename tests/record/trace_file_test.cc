@@ -14,7 +14,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   const std::vector<std::string> objects = {"red_box", "blue_box"};
   isolation::TickEvent tick;
   tick.observation.time_s = 0.25;
-  tick.observation.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), 0.875, true, false});
+  tick.observation.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), 0.875, true, false, std::nullopt});
   tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312});
   tick.observation.handempty = false;
   tick.observation.holding = 0;

@@ -45,7 +45,7 @@ void Scene(fi::Observation* obs, fi::Expectation* expect) {
     const Eigen::Vector3d p(1.0 + 0.1 * o, 0.2 * (o % 3), 0.025);
     expect->objects.push_back({o, p, true, true});
     // Every third object is displaced, so all feature branches run.
-    obs->objects.push_back({o, p + Eigen::Vector3d(o % 3 == 0 ? 0.2 : 0.0, 0.0, 0.0), 0.9, true, true});
+    obs->objects.push_back({o, p + Eigen::Vector3d(o % 3 == 0 ? 0.2 : 0.0, 0.0, 0.0), 0.9, true, true, std::nullopt});
   }
   obs->segments.push_back({Eigen::Vector3d(3.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 100});
   expect->holding = 0;

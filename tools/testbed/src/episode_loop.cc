@@ -109,7 +109,8 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
                        {"p_W", {o.p_W.x(), o.p_W.y(), o.p_W.z()}},
                        {"score", o.score},
                        {"clear", o.clear},
-                       {"onground", o.onground}});
+                       {"onground", o.onground},
+                       {"yaw_rad", o.yaw_rad ? nlohmann::json(*o.yaw_rad) : nlohmann::json(nullptr)}});
   }
   nlohmann::json segments = nlohmann::json::array();
   for (const isolation::SegmentPercept& s : obs.segments) {

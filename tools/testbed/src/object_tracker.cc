@@ -1,6 +1,7 @@
 #include "faultline/testbed/object_tracker.h"
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 namespace faultline::testbed {
@@ -34,6 +35,8 @@ ObjectTracker::ObjectTracker(const sim::Scenario& scenario) {
     t.X_WO = Eigen::Translation3d(spec.p_WO) * Eigen::AngleAxisd(spec.yaw_rad, Eigen::Vector3d::UnitZ());
     tracks_.push_back(t);
     size_m_.push_back(spec.size_m);
+    yaw_sum_.emplace_back();
+    yaw_weight_.push_back(0.0);
   }
 }
 
@@ -61,18 +64,41 @@ double ObjectTracker::RestingHeight(int o, const Eigen::Vector3d& p_W) const {
 
 void ObjectTracker::Update(const isolation::Observation& obs, const Eigen::Isometry3d& X_WG, int grasping,
                            int holding) {
-  if (holding != held_) {
-    held_ = holding;
-    if (held_ != kNoObject) X_GO_ = GraspedInHand(X_WG, tracks_.at(static_cast<std::size_t>(held_)).X_WO);
+  // The grasp frame pose of an object is fixed once per grasp, when the hand first holds
+  // it: the executor's `holding` flickers while the arm accelerates the fingers, and a pose
+  // re-taken then would be taken from an estimate one tick of hand motion old.
+  if (grasping != captured_) captured_ = kNoObject;
+  if (holding != kNoObject && holding == grasping && captured_ == kNoObject) {
+    captured_ = holding;
+    X_GO_ = GraspedInHand(X_WG, tracks_.at(static_cast<std::size_t>(holding)).X_WO);
+    yaw_sum_[static_cast<std::size_t>(holding)] = {};  // it turns with the hand from here
+    yaw_weight_[static_cast<std::size_t>(holding)] = 0.0;
   }
+  held_ = holding != kNoObject && holding == captured_ ? holding : kNoObject;
   if (held_ != kNoObject) tracks_[static_cast<std::size_t>(held_)].X_WO = X_WG * X_GO_;
   for (const isolation::ObjectPercept& d : obs.objects) {
     if (d.object == held_ || d.object == grasping || d.object < 0 || d.object >= static_cast<int>(tracks_.size())) continue;
     sim::ObjectBelief& t = tracks_[static_cast<std::size_t>(d.object)];
+    if (d.yaw_rad) UpdateYaw(d.object, *d.yaw_rad);
     t.X_WO.translation() = d.p_W;
     if (!d.onground) t.X_WO.translation().z() = RestingHeight(d.object, d.p_W);
     t.perceived = true;
   }
+}
+
+void ObjectTracker::UpdateYaw(int o, double yaw_mod_quarter) {
+  const auto i = static_cast<std::size_t>(o);
+  // Angles modulo a quarter turn average as unit vectors of four times the angle.
+  yaw_sum_[i] = kYawMemory * yaw_sum_[i] + std::polar(1.0, 4.0 * yaw_mod_quarter);
+  yaw_weight_[i] = kYawMemory * yaw_weight_[i] + 1.0;
+  if (std::abs(yaw_sum_[i]) < kYawMinAgreement * yaw_weight_[i]) return;
+  constexpr double kQuarter = std::numbers::pi / 2.0;
+  Eigen::Isometry3d& X_WO = tracks_[i].X_WO;
+  const Eigen::Vector3d x_WO = X_WO.linear().col(0);
+  const double now = std::atan2(x_WO.y(), x_WO.x());
+  // The quarter turn nearest the present estimate (the task's yaw before any fit).
+  const double yaw = now + std::remainder(std::arg(yaw_sum_[i]) / 4.0 - now, kQuarter);
+  X_WO.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 sim::ObjectBelief ObjectTracker::Belief(int index) const {

@@ -101,6 +101,9 @@ const ParamField<perception::PerceptionParams> kPerceptionFields[] = {
     {"height_sigma_m", &perception::PerceptionParams::height_sigma_m},
     {"min_template_overlap", &perception::PerceptionParams::min_template_overlap},
     {"min_match_score", &perception::PerceptionParams::min_match_score},
+    {"yaw_extent_quantile", &perception::PerceptionParams::yaw_extent_quantile},
+    {"yaw_size_tolerance_m", &perception::PerceptionParams::yaw_size_tolerance_m},
+    {"yaw_min_contrast", &perception::PerceptionParams::yaw_min_contrast},
     {"stack_contact_m", &perception::PerceptionParams::stack_contact_m},
     {"contact_force_N", &perception::PerceptionParams::contact_force_N},
 };

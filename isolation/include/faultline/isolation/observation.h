@@ -6,6 +6,7 @@
 /// Observation; the plan executor (or a recorded trace) produces Expectation.
 /// Both are plain data so the isolator runs unchanged on a real robot.
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +23,9 @@ struct ObjectPercept {
   double score = 0.0;      ///< detector match score in [0, 1]
   bool clear = true;       ///< nothing is on top of it
   bool onground = true;    ///< it rests on the ground plane (not on another object)
+  /// A box's yaw modulo a quarter turn, in [-pi/4, pi/4), believed world frame, when the
+  /// footprint fit was decisive; unset for round objects and unclear views. [rad]
+  std::optional<double> yaw_rad;
 };
 
 /// segment(s): a point cluster that matched no object template.

@@ -140,6 +140,21 @@ struct PerceptionParams {
   double min_template_overlap = 0.5;
   double min_match_score = 0.75;  ///< detection threshold on the combined score, in [0, 1]
 
+  // Yaw of a detected box: the rotation of a rectangle whose robust extents over the
+  /// segment's points (x, y) are smallest in perimeter. The camera sees a box's top face
+  /// whole and its near side faces on the footprint's edges, so the footprint is the box's.
+  /// A rectangle's perimeter repeats every quarter turn, so the fit is a yaw modulo a
+  /// quarter turn. The extents along each axis run from this quantile to 1 minus it of
+  /// the points' coordinates (noise spreads a few points beyond the edges). [-]
+  double yaw_extent_quantile = 0.02;
+  /// The fit is kept only when both extents match the model's sides (either way round)
+  /// within this: a box cut by the image border or hidden in part gives the rotation of
+  /// what is seen, not the box's. [m]
+  double yaw_size_tolerance_m = 0.01;
+  /// ... and when the perimeter an eighth of a turn away is at least this many times the
+  /// best (sqrt(2) for a noise-free rectangle, 1 for a circle): the fit is decisive. [-]
+  double yaw_min_contrast = 1.15;
+
   // Predicates.
   /// clear(o) fails when another segment, reaching higher than o, has its bottom at most
   /// this far below o's top (and its centre within o's footprint). [m]
