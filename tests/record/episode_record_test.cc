@@ -1,5 +1,6 @@
 // The typed episode record: ToJson/FromJson round trips, schema-1 records read as they
-// were meant, later schemas and malformed records refused with the key named.
+// were meant, the faults' consequences derived for old schemas and checked for schema 4,
+// later schemas and malformed records refused with the key named.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -25,7 +26,11 @@ EpisodeRecord FullRecord() {
   r.actions = {{"move-to-obj(red_box)", "success", "success", true, 0.0, 3.1, ""},
                {"pick-up(red_box)", "failure", "failure", true, 3.1, 6.0, "grasp: nothing held"},
                {"move-to-loc(dest)", "not_run", "not_run", false, 0.0, 0.0, ""}};
-  r.detection = Detection{1, "pick-up(red_box)", 6.0, "holding(red_box) not perceived"};
+  // The vision fault (onset action 1, started) precedes the failed pick-up; the gripper
+  // fault never started. Set by hand, not by FillConsequences, which the tests check.
+  r.faults[0].consequence = true;
+  r.faults[0].consequence_action = 1;
+  r.detection = Detection{1, "pick-up(red_box)", 6.0, "holding(red_box) expected, the pads read 0.0 N", "held"};
   Isolation iso;
   iso.threshold = 0.5;
   for (const std::string& name : kIsolatorNames) {
@@ -62,10 +67,23 @@ TEST(EpisodeRecord, SyntheticRecordWithoutDetectionRoundTrips) {
   EXPECT_EQ(FromJson(ToJson(r), "test"), r);
 }
 
+// The record as a schema-3 writer wrote it: no consequence fields on the faults, no check
+// on the detection.
+nlohmann::json SchemaThree(const EpisodeRecord& r) {
+  nlohmann::json j = ToJson(r);
+  j["schema"] = 3;
+  j["detection"].erase("check");
+  for (nlohmann::json& f : j["faults"]) {
+    f.erase("consequence");
+    f.erase("consequence_action");
+  }
+  return j;
+}
+
 // A schema-1 line as faultline 0.1.0 wrote it before the schema key existed: latency
 // carried a copy of onset_to_detection_s as onset_to_isolation_s.
 TEST(EpisodeRecord, ReadsSchemaOneRecords) {
-  nlohmann::json j = ToJson(FullRecord());
+  nlohmann::json j = SchemaThree(FullRecord());
   j.erase("schema");
   j.erase("control");
   j["latency"]["onset_to_isolation_s"] = 2.75;
@@ -73,7 +91,76 @@ TEST(EpisodeRecord, ReadsSchemaOneRecords) {
   EXPECT_EQ(r.schema, 1);
   EXPECT_EQ(r.control, "oracle");  // written before the controllers used perception
   EXPECT_EQ(r.onset_to_detection_s, 2.75);
-  EXPECT_EQ(r.faults, FullRecord().faults);
+  EXPECT_EQ(r.faults, FullRecord().faults);  // consequences derived
+  EXPECT_EQ(r.detection->check, "effect");   // the only check there was
+}
+
+TEST(EpisodeRecord, DerivesTheConsequencesOfSchemaThreeRecords) {
+  const EpisodeRecord r = FromJson(SchemaThree(FullRecord()), "old.jsonl:1");
+  EXPECT_EQ(r.schema, 3);
+  ASSERT_EQ(r.faults.size(), 2u);
+  EXPECT_TRUE(r.faults[0].consequence);  // the pick-up (action 1) failed at its onset action
+  EXPECT_EQ(r.faults[0].consequence_action, 1);
+  EXPECT_FALSE(r.faults[1].consequence);  // never started
+  EXPECT_EQ(r.faults[1].consequence_action, std::nullopt);
+  // Written again, it is the current schema's record, equal to one that was never old (its
+  // failure found by the only check there was).
+  EpisodeRecord current = FullRecord();
+  current.detection->check = "effect";
+  EXPECT_EQ(ToJson(r), ToJson(current));
+  EXPECT_EQ(FromJson(ToJson(r), "again").faults, r.faults);
+}
+
+TEST(EpisodeRecord, RefusesConsequenceKeysInSchemaThreeRecords) {
+  nlohmann::json j = ToJson(FullRecord());
+  j["schema"] = 3;
+  EXPECT_THAT([&] { FromJson(j, "old.jsonl:2"); }, ::testing::ThrowsMessage<InputError>(HasSubstr(
+                                                       "old.jsonl:2: faults[0].consequence: unknown key 'consequence'")));
+}
+
+// Four actions around a fault with onset action 1: which of them is its consequence.
+EpisodeRecord ConsequenceCase(const std::vector<std::string>& truths, bool started) {
+  EpisodeRecord r;
+  for (const std::string& truth : truths) {
+    ActionOutcome a;
+    a.action = "a";
+    a.truth = truth;
+    a.status = truth;
+    a.ran = truth != "not_run";
+    r.actions.push_back(a);
+  }
+  FaultTruth f;
+  f.onset_action = 1;
+  f.started = started;
+  r.faults = {f};
+  FillConsequences(&r);
+  return r;
+}
+
+TEST(FillConsequences, FirstGroundTruthFailureAtOrAfterOnsetIsTheConsequence) {
+  // Action 0 failed before the onset action: not this fault's; 2 is the first after it.
+  const EpisodeRecord r = ConsequenceCase({"failure", "success", "failure", "failure"}, true);
+  EXPECT_TRUE(r.faults[0].consequence);
+  EXPECT_EQ(r.faults[0].consequence_action, 2);
+  // The onset action itself counts (the fault acted while it ran).
+  EXPECT_EQ(ConsequenceCase({"success", "failure", "not_run", "not_run"}, true).faults[0].consequence_action, 1);
+}
+
+TEST(FillConsequences, FailureOnlyBeforeOnsetIsNoConsequence) {
+  const EpisodeRecord r = ConsequenceCase({"failure", "success", "success", "inExecution"}, true);
+  EXPECT_FALSE(r.faults[0].consequence);
+  EXPECT_EQ(r.faults[0].consequence_action, std::nullopt);
+}
+
+TEST(FillConsequences, AFaultThatNeverStartedHasNone) {
+  const EpisodeRecord r = ConsequenceCase({"success", "failure", "not_run", "not_run"}, false);
+  EXPECT_FALSE(r.faults[0].consequence);
+  EXPECT_EQ(r.faults[0].consequence_action, std::nullopt);
+}
+
+TEST(FillConsequences, AnEpisodeWithoutActionsHasNone) {
+  const EpisodeRecord r = ConsequenceCase({}, true);
+  EXPECT_FALSE(r.faults[0].consequence);
 }
 
 // Schema-1 crashed/timeout records carried the planned faults' details and a null start_s.
@@ -97,7 +184,8 @@ TEST(EpisodeRecord, RefusesALaterSchema) {
   nlohmann::json j = ToJson(FullRecord());
   j["schema"] = kEpisodeSchema + 1;
   EXPECT_THAT([&] { FromJson(j, "new.jsonl:1"); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("new.jsonl:1: schema: record schema 4 is newer")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("new.jsonl:1: schema: record schema " +
+                                                             std::to_string(kEpisodeSchema + 1) + " is newer")));
 }
 
 TEST(EpisodeRecord, NamesTheKeyOfAMalformedRecord) {
@@ -120,6 +208,39 @@ TEST(EpisodeRecord, NamesTheKeyOfAMalformedRecord) {
        "missing or null although a failure was detected"},
       {"symbols vs ticks", [](nlohmann::json* j) { (*j)["features"][0]["models"]["ExternalEvent"] = "22"; },
        "2 symbols for 3 ticks"},
+      {"unknown check", [](nlohmann::json* j) { (*j)["detection"]["check"] = "hunch"; },
+       "detection.check: expected effect, held, grip, still or seen, got 'hunch'"},
+      {"no check", [](nlohmann::json* j) { (*j)["detection"].erase("check"); }, "missing required key 'check'"},
+      {"consequence missing", [](nlohmann::json* j) { (*j)["faults"][0].erase("consequence"); },
+       "faults[0]: missing required key 'consequence'"},
+      {"consequence_action missing", [](nlohmann::json* j) { (*j)["faults"][0].erase("consequence_action"); },
+       "faults[0]: missing required key 'consequence_action'"},
+      {"consequence not a bool", [](nlohmann::json* j) { (*j)["faults"][0]["consequence"] = 1; },
+       "faults[0].consequence: expected true or false"},
+      {"consequence_action out of range", [](nlohmann::json* j) { (*j)["faults"][0]["consequence_action"] = 3; },
+       "faults[0].consequence_action: 3 is not an action index (the record has 3 actions)"},
+      {"consequence_action negative", [](nlohmann::json* j) { (*j)["faults"][0]["consequence_action"] = -1; },
+       "faults[0].consequence_action: -1 is not an action index"},
+      {"consequence without its action", [](nlohmann::json* j) { (*j)["faults"][0]["consequence_action"] = nullptr; },
+       "faults[0].consequence_action: null although consequence is true"},
+      {"action without a consequence", [](nlohmann::json* j) { (*j)["faults"][1]["consequence_action"] = 1; },
+       "faults[1].consequence_action: set although consequence is false"},
+      {"consequence of a fault that never started",
+       [](nlohmann::json* j) {
+         (*j)["faults"][1]["consequence"] = true;
+         (*j)["faults"][1]["consequence_action"] = 1;
+       },
+       "faults[1].consequence: disagrees with the record's actions: the fault never started"},
+      {"consequence at an action that succeeded",
+       [](nlohmann::json* j) { (*j)["faults"][0]["consequence_action"] = 0; },
+       "faults[0].consequence_action: disagrees with the record's actions: the first action at or after onset "
+       "action 1 that ran and failed by the ground truth is action 1"},
+      {"no consequence although the pick-up failed",
+       [](nlohmann::json* j) {
+         (*j)["faults"][0]["consequence"] = false;
+         (*j)["faults"][0]["consequence_action"] = nullptr;
+       },
+       "faults[0].consequence: disagrees with the record's actions"},
       {"schema-2 copy of the latency", [](nlohmann::json* j) { (*j)["latency"]["onset_to_isolation_s"] = 1.0; },
        "unknown key 'onset_to_isolation_s'"},
   };

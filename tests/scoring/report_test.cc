@@ -1,5 +1,6 @@
 // Scoring of campaigns against hand-built records whose matrices, metrics and
 // calibration are counted by hand in the comments.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,11 +30,23 @@ using nlohmann::json;
 // 1e-12 is far above that and far below any digit a report prints.
 constexpr double kTol = 1e-12;
 
-json Fault(const std::string& type, const std::string& target, bool manifested) {
-  return {{"type", type},      {"target", target},        {"mode", "m"},
-          {"onset_action", 0}, {"onset_time_s", 0.0},     {"persistent", true},
-          {"duration_s", 1.0}, {"intensity", 1},          {"started", true},
-          {"start_s", 0.5},    {"manifested", manifested}};
+// A started fault, onset at action 0. Records without actions (most below) have no
+// consequence; the diagnosis tests add actions and pass the consequence's action.
+json Fault(const std::string& type, const std::string& target, bool manifested,
+           const json& consequence_action = nullptr, double start_s = 0.5, bool started = true) {
+  return {{"type", type},
+          {"target", target},
+          {"mode", "m"},
+          {"onset_action", 0},
+          {"onset_time_s", 0.0},
+          {"persistent", true},
+          {"duration_s", 1.0},
+          {"intensity", 1},
+          {"started", started},
+          {"start_s", start_s},
+          {"manifested", manifested},
+          {"consequence", !consequence_action.is_null()},
+          {"consequence_action", consequence_action}};
 }
 
 // Candidates in the order Vision(red_box), Gripper(Robot), Localization(Robot), ExternalEvent.
@@ -70,7 +83,7 @@ json Record(int episode, const std::vector<json>& faults, const json& candidates
     r["detection"] = nullptr;
     r["isolation"] = nullptr;
   } else {
-    r["detection"] = {{"action_index", 1}, {"action", "pick(red_box)"}, {"time_s", 3.0}, {"reason", "r"}};
+    r["detection"] = {{"action_index", 1}, {"action", "pick(red_box)"}, {"time_s", 3.0}, {"reason", "r"}, {"check", "effect"}};
     json isolation = {{"threshold", 0.5}};
     for (const std::string& name : kReportIsolators) {
       const auto it = per_isolator.find(name);
@@ -518,6 +531,245 @@ TEST_F(ReportTest, SummaryCountsTheScoredEpisodesAndSaysNaForEmptyRates) {
   std::ostringstream faulty;
   PrintReportSummary(WriteReport(dir_, {SixEpisodes()[0]}), faulty);
   EXPECT_NE(faulty.str().find("false alarms on n/a"), std::string::npos) << faulty.str();
+}
+
+// --- Diagnosis metrics (DX competitions) ------------------------------------------------
+
+json Action(const std::string& action, const std::string& truth, double start_s) {
+  return {{"action", action}, {"status", "success"}, {"truth", truth},
+          {"start_s", start_s}, {"end_s", start_s + 3.0}, {"reason", ""}};
+}
+
+// Two actions, move-to-obj then pick-up; the pick-up failed by the ground truth when
+// `pick_failed`, which is then the consequence (action 1) of every started fault. A
+// detection at `detect_s` with `candidates` unless they are null; wall time = episode s.
+json DxRecord(int episode, const std::vector<json>& faults, bool pick_failed, const json& candidates = nullptr,
+              double detect_s = 0.0, const std::map<std::string, json>& per_isolator = {}) {
+  json r = Record(episode, faults, candidates, nullptr, per_isolator, candidates.is_null() ? "succeeded" : "failed");
+  r["actions"] = json::array({Action("move-to-obj(red_box)", "success", 0.0),
+                              Action("pick-up(red_box)", pick_failed ? "failure" : "success", 3.0)});
+  if (!candidates.is_null()) r["detection"]["time_s"] = detect_s;
+  r["wall_time_s"] = static_cast<double>(episode);
+  return r;
+}
+
+// Ten episodes, threshold 0.5 (C = consequential, L = latent, U = unmanifested):
+//   D1  vision C,  start 1, detected at 3 (2 s)  V .7              -> vision, right
+//   D2  vision C,  start 1, not detected
+//   D3  gripper C, start 2, detected at 6 (4 s)  V .8              -> vision, wrong
+//   D4  gripper L, start 1, detected at 10 (9 s) G .6              -> gripper, right
+//   D5  localization L, not detected
+//   D6  external U, started at 1, detected at 5 anyway  X .9
+//   D7  vision U, never started, not detected
+//   D8, D10 fault-free, not detected; D9 fault-free, detected: V .55 G .55 (two pass)
+// relation_only differs in D1 only: 1/3 each on V, G, L (none passes) -> multiple, wrong.
+std::vector<json> TenEpisodes() {
+  const double third = 1.0 / 3.0;
+  return {DxRecord(1, {Fault("vision", "red_box", true, 1, 1.0)}, true, Candidates(0.7, 0.2, 0.1, 0.0), 3.0,
+                   {{"relation_only", Candidates(third, third, third, 0.0)}}),
+          DxRecord(2, {Fault("vision", "red_box", true, 1, 1.0)}, true),
+          DxRecord(3, {Fault("gripper", "robot", true, 1, 2.0)}, true, Candidates(0.8, 0.1, 0.1, 0.0), 6.0),
+          DxRecord(4, {Fault("gripper", "robot", true, nullptr, 1.0)}, false, Candidates(0.3, 0.6, 0.1, 0.0), 10.0),
+          DxRecord(5, {Fault("localization", "robot", true, nullptr, 1.0)}, false),
+          DxRecord(6, {Fault("external", "red_box", false, nullptr, 1.0)}, false, Candidates(0.0, 0.0, 0.1, 0.9), 5.0),
+          DxRecord(7, {Fault("vision", "red_box", false, nullptr, 0.0, /*started=*/false)}, false),
+          DxRecord(8, {}, false),
+          DxRecord(9, {}, false, Candidates(0.55, 0.55, 0.0, 0.0), 4.0),
+          DxRecord(10, {}, false)};
+}
+
+TEST(ReportWilson, MatchesNewcombesPublishedIntervals) {
+  // Newcombe (1998), Stat. Med. 17:857, Table I, method 3 (score, no continuity
+  // correction), printed to 4 decimals: hence the tolerance of half a unit in the 4th.
+  const struct {
+    int x, n;
+    double lower, upper;
+  } cases[] = {{81, 263, 0.2553, 0.3662}, {15, 148, 0.0624, 0.1605}, {0, 20, 0.0, 0.1611}, {1, 29, 0.0061, 0.1718}};
+  for (const auto& c : cases) {
+    const internal::Interval i = internal::WilsonInterval(c.x, c.n);
+    EXPECT_NEAR(i.lower, c.lower, 5e-5) << c.x << "/" << c.n;
+    EXPECT_NEAR(i.upper, c.upper, 5e-5) << c.x << "/" << c.n;
+  }
+}
+
+TEST(ReportWilson, EndsAtZeroAndOneInClosedForm) {
+  // At 0 of n the interval is [0, z^2 / (n + z^2)]; at n of n [n / (n + z^2), 1]. A few
+  // operations on doubles near 1: 1e-15 is rounding.
+  const double z2 = internal::kZ95 * internal::kZ95;
+  const internal::Interval none = internal::WilsonInterval(0, 20), all = internal::WilsonInterval(20, 20);
+  EXPECT_EQ(none.lower, 0.0);
+  EXPECT_NEAR(none.upper, z2 / (20.0 + z2), 1e-15);
+  EXPECT_NEAR(all.lower, 20.0 / (20.0 + z2), 1e-15);
+  EXPECT_EQ(all.upper, 1.0);
+  // Symmetric: x of n mirrors n - x of n.
+  const internal::Interval a = internal::WilsonInterval(3, 11), b = internal::WilsonInterval(8, 11);
+  EXPECT_NEAR(a.lower, 1.0 - b.upper, 1e-15);
+  EXPECT_NEAR(a.upper, 1.0 - b.lower, 1e-15);
+  EXPECT_TRUE(std::isnan(internal::WilsonInterval(0, 0).lower));
+  // 0 of 7 is where the unguarded formula leaves 2.8e-17 of rounding.
+  EXPECT_EQ(internal::WilsonInterval(0, 7).lower, 0.0);
+}
+
+TEST_F(ReportTest, DetectionOfConsequentialLatentAndUnmanifestedFaultsMatchesHandCount) {
+  WriteReport(dir_, TenEpisodes());
+  const json f = ReadJson(Path("metrics.json"))["diagnosis"]["faults"];
+  // Consequential D1 D2 D3, detected D1 D3; latent D4 D5, detected D4; unmanifested D6
+  // D7, detected D6 (D7 never started, so it cannot be).
+  EXPECT_EQ(f["overall"]["consequential"], json({{"count", 3}, {"detected", 2}, {"rate", 2.0 / 3.0}}));
+  EXPECT_EQ(f["overall"]["latent"], json({{"count", 2}, {"detected", 1}, {"rate", 0.5}}));
+  EXPECT_EQ(f["overall"]["unmanifested"], json({{"count", 2}, {"detected", 1}, {"rate", 0.5}}));
+  const json& c = f["by_class"];
+  EXPECT_EQ(c["vision"]["consequential"]["detected"], 1);  // of D1 D2
+  EXPECT_EQ(c["vision"]["consequential"]["count"], 2);
+  EXPECT_EQ(c["vision"]["unmanifested"], json({{"count", 1}, {"detected", 0}, {"rate", 0.0}}));
+  EXPECT_EQ(c["gripper"]["consequential"], json({{"count", 1}, {"detected", 1}, {"rate", 1.0}}));
+  EXPECT_EQ(c["gripper"]["latent"], json({{"count", 1}, {"detected", 1}, {"rate", 1.0}}));
+  EXPECT_EQ(c["localization"]["latent"], json({{"count", 1}, {"detected", 0}, {"rate", 0.0}}));
+  EXPECT_EQ(c["localization"]["consequential"], json({{"count", 0}, {"detected", 0}, {"rate", nullptr}}));
+  EXPECT_EQ(c["external"]["unmanifested"]["detected"], 1);
+}
+
+TEST_F(ReportTest, FalseAlarmsCountOnlyEpisodesWithoutAnyInjectedFault) {
+  WriteReport(dir_, TenEpisodes());
+  const json m = ReadJson(Path("metrics.json"));
+  // D8 D9 D10 have no fault at all; D9 raised a failure: 1/3. Wilson at 1 of 3, by hand
+  // (z^2 = 3.8415): centre (1/3 + z^2/6) / (1 + z^2/3) = 0.42691, half-width
+  // z / (1 + z^2/3) sqrt(2/27 + z^2/36) = 0.36542 -> [0.0615, 0.7923] (4 decimals).
+  const json& fa = m["diagnosis"]["false_alarms"];
+  EXPECT_EQ(fa["fault_free_episodes"], 3);
+  EXPECT_EQ(fa["detected"], 1);
+  EXPECT_NEAR(fa["rate"].get<double>(), 1.0 / 3.0, kTol);
+  EXPECT_EQ(fa["before_fault_start"], 0);  // D6 was detected after its fault started
+  EXPECT_EQ(fa["interval_95"]["method"], "wilson");
+  EXPECT_NEAR(fa["interval_95"]["lower"].get<double>(), 0.0615, 5e-5);
+  EXPECT_NEAR(fa["interval_95"]["upper"].get<double>(), 0.7923, 5e-5);
+  // The older key keeps its meaning: episodes without a manifested fault (D6-D10), of
+  // which D6 and D9 raised a failure.
+  EXPECT_NEAR(m["isolators"]["exact"]["false_alarm_rate"].get<double>(), 0.4, kTol);
+}
+
+TEST_F(ReportTest, TimeToDetectPerClassMatchesHandCount) {
+  WriteReport(dir_, TenEpisodes());
+  const json f = ReadJson(Path("metrics.json"))["diagnosis"]["faults"];
+  // Detected manifested faults: D1 vision 2 s, D3 gripper 4 s, D4 gripper 9 s (D6 is
+  // unmanifested). All: mean 5, median 4, p90 at 1.8: 4 + 0.8 * 5 = 8. Gripper: 4 and 9,
+  // mean and median 6.5, p90 at 0.9: 4 + 0.9 * 5 = 8.5.
+  const json& all = f["overall"]["time_to_detection_s"];
+  EXPECT_EQ(all["count"], 3);
+  EXPECT_NEAR(all["mean"].get<double>(), 5.0, kTol);
+  EXPECT_NEAR(all["median"].get<double>(), 4.0, kTol);
+  EXPECT_NEAR(all["p90"].get<double>(), 8.0, kTol);
+  EXPECT_EQ(f["by_class"]["vision"]["time_to_detection_s"],
+            json({{"count", 1}, {"mean", 2.0}, {"median", 2.0}, {"p90", 2.0}}));
+  const json& g = f["by_class"]["gripper"]["time_to_detection_s"];
+  EXPECT_NEAR(g["mean"].get<double>(), 6.5, kTol);
+  EXPECT_NEAR(g["median"].get<double>(), 6.5, kTol);
+  EXPECT_NEAR(g["p90"].get<double>(), 8.5, kTol);
+  EXPECT_EQ(f["by_class"]["external"]["time_to_detection_s"],
+            json({{"count", 0}, {"mean", nullptr}, {"median", nullptr}, {"p90", nullptr}}));
+  // The records hold no isolation time.
+  EXPECT_TRUE(ReadJson(Path("metrics.json"))["diagnosis"]["time_to_isolation_s"].is_null());
+}
+
+TEST_F(ReportTest, IsolationGivenDetectionAndEndToEndMatchHandCount) {
+  WriteReport(dir_, TenEpisodes());
+  const json i = ReadJson(Path("metrics.json"))["diagnosis"]["isolators"];
+  // Single manifested faults D1-D5; detected D1 D3 D4; exact right on D1 D4.
+  EXPECT_EQ(i["exact"]["isolation"]["overall"],
+            json({{"episodes", 5}, {"detected", 3}, {"correct", 2}, {"accuracy_given_detection", 2.0 / 3.0},
+                  {"end_to_end_accuracy", 0.4}}));
+  // relation_only: D1 scores multiple, so only D4.
+  EXPECT_EQ(i["relation_only"]["isolation"]["overall"]["correct"], 1);
+  EXPECT_NEAR(i["relation_only"]["isolation"]["overall"]["accuracy_given_detection"].get<double>(), 1.0 / 3.0, kTol);
+  const json& by = i["exact"]["isolation"]["by_class"];
+  // vision D1 D2: detected D1, right -> 1/1, 1/2. gripper D3 D4: both detected, D4 right
+  // -> 1/2, 1/2. localization D5: undetected -> undefined, 0/1. external: none.
+  EXPECT_EQ(by["vision"], json({{"episodes", 2}, {"detected", 1}, {"correct", 1}, {"accuracy_given_detection", 1.0},
+                                {"end_to_end_accuracy", 0.5}}));
+  EXPECT_EQ(by["gripper"]["accuracy_given_detection"], 0.5);
+  EXPECT_TRUE(by["localization"]["accuracy_given_detection"].is_null());
+  EXPECT_EQ(by["localization"]["end_to_end_accuracy"], 0.0);
+  EXPECT_EQ(by["external"]["episodes"], 0);
+}
+
+TEST_F(ReportTest, AmbiguityGroupCountsModelsAtOrAboveTheThreshold) {
+  WriteReport(dir_, TenEpisodes());
+  const json i = ReadJson(Path("metrics.json"))["diagnosis"]["isolators"];
+  // Detected episodes D1 D3 D4 D6 D9. exact: one model passes in each but D9 (V and G at
+  // .55): sizes 1 1 1 1 2, mean 6/5. relation_only: D1's thirds pass nowhere: 0 1 1 1 2.
+  EXPECT_EQ(i["exact"]["ambiguity_group"], json({{"episodes", 5}, {"mean", 1.2}, {"sizes", {{"1", 4}, {"2", 1}}}}));
+  EXPECT_EQ(i["relation_only"]["ambiguity_group"],
+            json({{"episodes", 5}, {"mean", 1.0}, {"sizes", {{"0", 1}, {"1", 3}, {"2", 1}}}}));
+}
+
+TEST_F(ReportTest, WallTimePerEpisodeMatchesHandCount) {
+  WriteReport(dir_, TenEpisodes());
+  // Wall times 1..10 s: mean and median 5.5, p90 at 8.1: 9 + 0.1 = 9.1.
+  const json w = ReadJson(Path("metrics.json"))["diagnosis"]["wall_time_s"];
+  EXPECT_EQ(w["count"], 10);
+  EXPECT_NEAR(w["mean"].get<double>(), 5.5, kTol);
+  EXPECT_NEAR(w["median"].get<double>(), 5.5, kTol);
+  EXPECT_NEAR(w["p90"].get<double>(), 9.1, kTol);
+}
+
+TEST_F(ReportTest, ADetectionBeforeTheFaultStartedDoesNotDetectIt) {
+  // The monitor raised a failure at 4 s; the gripper fault started at 5 s. The episode
+  // counts as detected for the older rate, not for the fault (a false alarm, DX-style).
+  WriteReport(dir_,
+              {DxRecord(1, {Fault("gripper", "robot", true, 1, 5.0)}, true, Candidates(0.1, 0.9, 0.0, 0.0), 4.0)});
+  const json m = ReadJson(Path("metrics.json"));
+  EXPECT_NEAR(m["isolators"]["exact"]["detection_rate"].get<double>(), 1.0, kTol);
+  EXPECT_EQ(m["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 0);
+  EXPECT_EQ(m["diagnosis"]["isolators"]["exact"]["isolation"]["overall"]["correct"], 0);
+  EXPECT_EQ(m["diagnosis"]["faults"]["overall"]["time_to_detection_s"]["count"], 0);
+  // Counted as a false alarm apart: the episode is not fault-free.
+  EXPECT_EQ(m["diagnosis"]["false_alarms"]["before_fault_start"], 1);
+  EXPECT_EQ(m["diagnosis"]["false_alarms"]["fault_free_episodes"], 0);
+  EXPECT_NE(ReadText(Path("report.md")).find("A further 1 episode(s) with injected faults raised their failure before"),
+            std::string::npos);
+}
+
+TEST_F(ReportTest, TimeToDetectIsMeasuredFromEachFaultsOwnStart) {
+  // Vision from 1 s and gripper from 3 s, detected at 5 s: 4 s and 2 s. The record's
+  // latency (from the earliest fault) is 4 s for both.
+  json r = DxRecord(1, {Fault("vision", "red_box", true, 1, 1.0), Fault("gripper", "robot", true, 1, 3.0)}, true,
+                    Candidates(0.6, 0.6, 0.0, 0.0), 5.0);
+  r["latency"]["onset_to_detection_s"] = 4.0;
+  WriteReport(dir_, {r});
+  const json f = ReadJson(Path("metrics.json"))["diagnosis"]["faults"];
+  EXPECT_EQ(f["by_class"]["vision"]["time_to_detection_s"]["mean"], 4.0);
+  EXPECT_EQ(f["by_class"]["gripper"]["time_to_detection_s"]["mean"], 2.0);
+  EXPECT_EQ(f["overall"]["consequential"]["detected"], 2);
+  // Two manifested faults: not a single-fault episode, so no isolation counts.
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["isolators"]["exact"]["isolation"]["overall"]["episodes"], 0);
+}
+
+TEST_F(ReportTest, ReportMarkdownHasTheDiagnosisSection) {
+  WriteReport(dir_, TenEpisodes());
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_NE(md.find("## Diagnosis (as the DX competitions score it)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| **all** | 0.667 (2/3) | 0.500 (1/2) | 0.500 (1/2) | 5.00 / 4.00 / 8.00 (3) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| localization | n/a | 0.000 (0/1) | n/a | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("0.333 (1/3), 95% interval [0.061, 0.792] (Wilson score interval)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `exact` | 0.667 (2/3) | 0.400 (2/5) | 1.20 (n=5) | 1: 4, 2: 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `relation_only` | 0.333 (1/3) | 0.200 (1/5) | 1.00 (n=5) | 0: 1, 1: 3, 2: 1 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Time to isolate is not reported: the records hold no isolation time."), std::string::npos) << md;
+  EXPECT_NE(md.find("mean 5.50 s, median 5.50 s, p90 9.10 s (10 episodes)"), std::string::npos) << md;
+}
+
+TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
+  // A schema-3 record has no consequence keys: the reader derives them from the actions,
+  // so old campaigns score the same way.
+  json r = DxRecord(1, {Fault("vision", "red_box", true, 1, 1.0)}, true, Candidates(0.7, 0.2, 0.1, 0.0), 3.0);
+  r["schema"] = 3;
+  r["faults"][0].erase("consequence");
+  r["faults"][0].erase("consequence_action");
+  WriteReport(dir_, {r});
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 1);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // have on a real robot; `control: oracle` hands them the true objects through the believed
 // base pose. Each case runs a seeded scene with and without its fault (and in both modes
 // where they differ) and checks the ground truth of what the robot did.
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -36,6 +37,13 @@ objects:
 record::EpisodeRecord RunEpisode(const Scenario& scenario) {
   EpisodeRunner runner(isolation::LoadParamsFile(common::DefaultParamsPath()));
   return runner.Run(scenario, scenario.seed, 0);
+}
+
+// The consequence of a fault shows only if nothing stops the action first: the monitor's
+// per-tick invariants do (the detection tests), so these runs debounce them away.
+Scenario WithoutInvariants(Scenario s) {
+  s.monitor.debounce_ticks = std::numeric_limits<int>::max();
+  return s;
 }
 
 double HeightOf(const record::EpisodeRecord& r, const std::string& object) {
@@ -89,11 +97,16 @@ constexpr const char* kCompassJump =
     " persistent: true}\n";
 
 TEST(ClosedLoop, LocalizationErrorSendsTheRobotBesideAnObjectOutOfView) {
-  const record::EpisodeRecord faulted =
-      RunEpisode(TwoBoxes(kGreenBehind, std::string(kVisitBoth) + kCompassJump, ControlMode::kPerceived));
+  const Scenario scenario = TwoBoxes(kGreenBehind, std::string(kVisitBoth) + kCompassJump, ControlMode::kPerceived);
+  const record::EpisodeRecord faulted = RunEpisode(WithoutInvariants(scenario));
   ASSERT_EQ(faulted.actions.size(), 2u);
   EXPECT_EQ(faulted.actions[0].truth, "success") << Truths(faulted);
   EXPECT_EQ(faulted.actions[1].truth, "failure") << "stopped beside green" << Truths(faulted);
+  // The monitor sees red where it should not be as the robot turns on its wrong heading.
+  const record::EpisodeRecord watched = RunEpisode(scenario);
+  ASSERT_TRUE(watched.detection) << Truths(watched);
+  EXPECT_EQ(watched.detection->check, "still") << watched.detection->reason;
+  EXPECT_EQ(watched.detection->action_index, 1);
 
   const record::EpisodeRecord clean = RunEpisode(TwoBoxes(kGreenBehind, kVisitBoth, ControlMode::kPerceived));
   for (const record::ActionOutcome& a : clean.actions) EXPECT_EQ(a.truth, "success") << a.action << Truths(clean);
@@ -101,15 +114,19 @@ TEST(ClosedLoop, LocalizationErrorSendsTheRobotBesideAnObjectOutOfView) {
 
 // The bundled scene: the box is pushed 0.3 m aside a second into the approach. With
 // perception in the loop the robot sees it go and follows; the oracle aims once, at the
-// start of the drive, and stops where the box was.
-TEST(ClosedLoop, ObjectMovedDuringTheApproachIsFollowed) {
+// start of the drive, and stops where the box was. The monitor sees the target move.
+TEST(ClosedLoop, ObjectMovedDuringTheApproachIsFollowedAndSeen) {
   Scenario s = LoadScenario(SourcePath("scenarios/faults/external_move_transport.yaml"));
   s.control = ControlMode::kPerceived;
-  const record::EpisodeRecord perceived = RunEpisode(s);
+  const record::EpisodeRecord perceived = RunEpisode(WithoutInvariants(s));
   EXPECT_EQ(perceived.actions.at(0).truth, "success") << Truths(perceived);
   EXPECT_EQ(perceived.actions.at(1).truth, "success") << "and grasps it where it is now" << Truths(perceived);
+  const record::EpisodeRecord watched = RunEpisode(s);
+  ASSERT_TRUE(watched.detection) << Truths(watched);
+  EXPECT_EQ(watched.detection->check, "still") << watched.detection->reason;
+  EXPECT_EQ(watched.detection->action_index, 0);
   s.control = ControlMode::kOracle;
-  const record::EpisodeRecord oracle = RunEpisode(s);
+  const record::EpisodeRecord oracle = RunEpisode(WithoutInvariants(s));
   EXPECT_EQ(oracle.actions.at(0).truth, "failure") << Truths(oracle);
 }
 
@@ -120,7 +137,8 @@ TEST(ClosedLoop, ObjectMovedOnceTheGraspIsPlannedLeavesTheGripperEmpty) {
   const std::string push =
       "faults:\n  - {type: external, target: red_box, mode: move, offset: [0.0, 0.12], onset: {action: 1, time_s: 0.1},"
       " persistent: true}\n";
-  const record::EpisodeRecord faulted = RunEpisode(TwoBoxes(kGreenAside, plan + push, ControlMode::kPerceived));
+  const record::EpisodeRecord faulted =
+      RunEpisode(WithoutInvariants(TwoBoxes(kGreenAside, plan + push, ControlMode::kPerceived)));
   ASSERT_EQ(faulted.actions.size(), 2u);
   EXPECT_EQ(faulted.actions[0].truth, "success") << Truths(faulted);
   EXPECT_EQ(faulted.actions[1].truth, "failure") << Truths(faulted);

@@ -1,5 +1,6 @@
-// The monitor against hand-built predicates: each action's expected effects, and the
-// expectation it hands the isolator (visibility through the camera and past the arm).
+// The monitor against hand-built predicates: each action's expected effects, the vote at
+// an action's end, the per-tick invariants with their debounce window, and the expectation
+// it hands the isolator (visibility through the camera and past the arm).
 #include <gtest/gtest.h>
 
 #include "faultline/testbed/monitor.h"
@@ -22,12 +23,13 @@ Eigen::Isometry3d CameraMount() {
 }
 
 struct Fixture {
-  sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  explicit Fixture(const char* path = "scenarios/transport.yaml") : scenario(LoadScenario(SourcePath(path))) { Init(); }
+  sim::Scenario scenario;
   sim::CameraParams camera{};
   sim::CameraIntrinsics K;
   sim::CameraFrame no_robot;
   Monitor monitor{scenario, MonitorParams{}};
-  Fixture() {
+  void Init() {
     camera = scenario.world.camera;
     K = sim::IntrinsicsFromParams(camera);
     no_robot.width = camera.width;
@@ -39,8 +41,44 @@ struct Fixture {
 
 isolation::Observation Seen(int object, const Eigen::Vector3d& p, bool onground = true) {
   isolation::Observation obs;
-  obs.objects.push_back({object, p, 0.9, true, onground});
+  obs.objects.push_back({object, p, 0.9, true, onground, std::nullopt});
   return obs;
+}
+
+// blocks_tower's task poses of red_block (0) and green_block (1).
+const Eigen::Vector3d kRed(1.2, 0.0, 0.025), kGreen(1.0, 0.6, 0.025);
+
+// An expectation that red_block and green_block are in view where the task put them.
+isolation::Expectation BothInView() {
+  isolation::Expectation e;
+  e.objects = {{0, kRed, true, true}, {1, kGreen, true, true}};
+  return e;
+}
+
+// red_block seen at `red`, green_block where the task put it.
+isolation::Observation BothSeen(const Eigen::Vector3d& red) {
+  isolation::Observation obs = Seen(0, red);
+  obs.objects.push_back({1, kGreen, 0.9, true, true, std::nullopt});
+  return obs;
+}
+
+// transport while carrying red_box (out of view in the hand).
+isolation::Expectation Carrying() {
+  isolation::Expectation e;
+  e.objects = {{0, {1.2, 0.3, 0.025}, false, true}};
+  e.holding = 0;
+  return e;
+}
+
+// Watch over `ticks` ticks of the same predicates, the base at the origin, no robot link in
+// view: the tick (1-based) of the first violation, or 0.
+int FirstViolation(Fixture* f, const isolation::Observation& obs, const isolation::Expectation& expect, int ticks,
+                   std::optional<Violation>* violation, const sim::CameraFrame* robot_depth = nullptr) {
+  for (int t = 1; t <= ticks; ++t) {
+    *violation = f->monitor.Watch(obs, expect, {}, robot_depth != nullptr ? *robot_depth : f->no_robot);
+    if (*violation) return t;
+  }
+  return 0;
 }
 
 TEST(Monitor, MoveToObjWantsTheObjectAheadWithinGraspRange) {
@@ -91,6 +129,147 @@ TEST(Monitor, ExpectationFollowsTheCameraTheArmAndTheHand) {
   f.monitor.BeginAction(1);
   EXPECT_EQ(f.monitor.Expect({}, f.no_robot, true, false).holding, kNoObject);
   EXPECT_EQ(f.monitor.Expect({}, f.no_robot, true, true).holding, 0);
+}
+
+TEST(Monitor, EndVerdictIsTheMajorityOfTheLastFrames) {
+  Fixture f;
+  const sim::Pose2 base{0.65, 0.3, 0.0};
+  const isolation::Observation seen = Seen(0, {1.2, 0.3, 0.025});
+  f.monitor.BeginAction(0);
+  EXPECT_TRUE(f.monitor.JudgeAtEnd().success) << "nothing remembered";
+  // One frame's miss among three does not fail move-to-obj; two do.
+  f.monitor.Remember(seen, base);
+  f.monitor.Remember({}, base);
+  f.monitor.Remember(seen, base);
+  EXPECT_TRUE(f.monitor.JudgeAtEnd().success);
+  f.monitor.Remember({}, base);  // the first frame drops out: miss, seen, miss
+  const Verdict v = f.monitor.JudgeAtEnd();
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.reason, "object(red_box) not perceived");
+  f.monitor.BeginAction(0);  // a new action forgets the frames
+  EXPECT_TRUE(f.monitor.JudgeAtEnd().success);
+}
+
+TEST(Monitor, DroppedObjectIsAFailureOnlyOnceItPersistsForTheDebounceWindow) {
+  Fixture f;
+  f.monitor.BeginAction(2);  // move-to-loc(dest), carrying red_box
+  const isolation::Observation empty_hand{};
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, empty_hand, Carrying(), 5, &v), MonitorParams{}.debounce_ticks);
+  EXPECT_EQ(v->check, "held");
+  EXPECT_EQ(v->detail, "holding(red_box) expected, the pads read 0.0 N");
+  // Two ticks of an empty hand, one of a good grip, two more: never three in a row.
+  f.monitor.BeginAction(2);
+  isolation::Observation holding;
+  holding.handempty = false;
+  holding.holding = 0;
+  holding.grip_force_N = 30.0;
+  const isolation::Observation* ticks[] = {&empty_hand, &empty_hand, &holding, &empty_hand, &empty_hand};
+  for (const isolation::Observation* obs : ticks) {
+    EXPECT_FALSE(f.monitor.Watch(*obs, Carrying(), {}, f.no_robot));
+  }
+}
+
+TEST(Monitor, GripForceOutsideTheCommandedBandIsAFailure) {
+  Fixture f;
+  f.monitor.BeginAction(2);
+  isolation::Observation obs;
+  obs.handempty = false;
+  obs.holding = 0;
+  obs.grip_force_N = 29.5;  // the grasp commands 2 x 15 N
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, obs, Carrying(), 5, &v), 0);
+  obs.grip_force_N = 4.0;  // a weak grip that still holds
+  EXPECT_EQ(FirstViolation(&f, obs, Carrying(), 5, &v), 3);
+  EXPECT_EQ(v->check, "grip");
+  EXPECT_EQ(v->detail, "holding(red_box): the pads read 4.0 N, the grasp commanded 30.0 N");
+}
+
+TEST(Monitor, ObjectsNotManipulatedMustStayWhereBelievedAndBeSeen) {
+  Fixture f("scenarios/blocks_tower.yaml");
+  f.monitor.BeginAction(0);  // move-to-obj(green_block): its target is watched too
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 5, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed + Eigen::Vector3d(0.0, 0.1, 0.0)), BothInView(), 5, &v), 3);
+  EXPECT_EQ(v->check, "still");
+  EXPECT_EQ(v->detail, "object(red_block) seen 0.10 m from where it is believed");
+  // Seen once in the action, then not: a failure. Never seen in it: no evidence either way
+  // (perception may never pick out a small far object).
+  f.monitor.BeginAction(0);
+  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 1, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v), 3);
+  EXPECT_EQ(v->check, "seen");
+  EXPECT_EQ(v->detail, "object(red_block) expected in view, not perceived");
+  // Not expected in view, or with any of its image behind the robot's links: not missed.
+  f.monitor.BeginAction(0);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 1, &v), 0);
+  isolation::Expectation red_hidden = BothInView();
+  red_hidden.objects[0].visible = false;
+  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), red_hidden, 5, &v), 0);
+  sim::CameraFrame arm = f.no_robot;
+  arm.depth_m.assign(arm.depth_m.size(), 0.3f);
+  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v, &arm), 0);
+  f.monitor.BeginAction(0);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 2, &v), 0);
+  isolation::Observation green_moved = BothSeen(kRed);
+  green_moved.objects[1].p_W.x() += 0.2;
+  EXPECT_EQ(FirstViolation(&f, green_moved, BothInView(), 5, &v), 3) << "the count restarts with a good tick";
+  EXPECT_EQ(v->detail, "object(green_block) seen 0.20 m from where it is believed");
+  // During pick-up the hand covers its target: neither missing nor displaced counts.
+  f.monitor.BeginAction(1);
+  EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), BothInView(), 5, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, isolation::Observation{}, BothInView(), 5, &v), 3) << "red_block is watched";
+}
+
+TEST(Monitor, ObjectFirstSeenLaterIsAnchoredWithinTheGate) {
+  Fixture f("scenarios/blocks_tower.yaml");  // the first look saw nothing: nothing is anchored yet
+  f.monitor.BeginAction(0);
+  std::optional<Violation> v;
+  // 4 cm from the task's pose (its jitter, say): anchored there, then still.
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed + Eigen::Vector3d(0.04, 0.0, 0.0)), BothInView(), 5, &v), 0);
+  Fixture g("scenarios/blocks_tower.yaml");
+  g.monitor.BeginAction(0);
+  // 20 cm from it, beyond the anchor gate: not where the task put it.
+  EXPECT_EQ(FirstViolation(&g, BothSeen(kRed + Eigen::Vector3d(0.2, 0.0, 0.0)), BothInView(), 5, &v), 3);
+  EXPECT_EQ(v->detail, "object(red_block) seen 0.20 m from where it is believed");
+}
+
+TEST(Monitor, ObjectUnderAStackedOneNeedNotBeSeen) {
+  Fixture f("scenarios/blocks_tower.yaml");  // red_block (0) at (1.2, 0), green (1), blue (2)
+  f.monitor.BeginAction(2);                   // stack(green_block, red_block)
+  f.monitor.Remember(Seen(1, {1.2, 0.0, 0.075}, /*onground=*/false), {0.65, 0.0, 0.0});
+  ASSERT_TRUE(f.monitor.JudgeAtEnd().success);
+  f.monitor.Commit();
+  f.monitor.BeginAction(3);  // move-to-obj(blue_block)
+  isolation::Expectation e;
+  e.objects = {{0, {1.2, 0.0, 0.025}, true, true}, {1, {1.2, 0.0, 0.075}, true, false}};
+  std::optional<Violation> v;
+  isolation::Observation both = Seen(0, kRed);
+  both.objects.push_back({1, {1.2, 0.0, 0.075}, 0.9, true, false, std::nullopt});
+  EXPECT_EQ(FirstViolation(&f, both, e, 1, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, Seen(1, {1.2, 0.0, 0.075}, false), e, 5, &v), 0) << "red is under green";
+  EXPECT_EQ(FirstViolation(&f, Seen(0, {1.2, 0.0, 0.025}), e, 5, &v), 3);
+  EXPECT_EQ(v->detail, "object(green_block) expected in view, not perceived");
+}
+
+TEST(Monitor, InvariantParamsAreValidated) {
+  const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  auto rejects = [&](auto set, const std::string& field) {
+    MonitorParams p;
+    set(&p);
+    try {
+      Monitor m(scenario, p);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  rejects([](MonitorParams* p) { p->debounce_ticks = 0; }, "debounce_ticks");
+  rejects([](MonitorParams* p) { p->end_vote_frames = 0; }, "end_vote_frames");
+  rejects([](MonitorParams* p) { p->moved_tolerance_m = 0.0; }, "moved_tolerance_m");
+  rejects([](MonitorParams* p) { p->min_grip_fraction = 1.0; }, "min_grip_fraction");
+  rejects([](MonitorParams* p) { p->max_grip_fraction = 1.0; }, "max_grip_fraction");
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <set>
 #include <string>
 #include <tuple>
@@ -41,11 +40,7 @@ struct Expect {
 
 struct Case {
   std::string scenario;  ///< under scenarios/
-  Expect oracle;         ///< with `control: oracle`
-  /// With perception in the loop (`control: perceived`), where it differs.
-  std::optional<Expect> perceived = std::nullopt;
-
-  const Expect& For(ControlMode mode) const { return mode == ControlMode::kPerceived && perceived ? *perceived : oracle; }
+  Expect expect;         ///< in both control modes
 };
 
 using Param = std::tuple<Case, ControlMode>;
@@ -84,11 +79,10 @@ nlohmann::json Essentials(const record::EpisodeRecord& r) {
 
 class Regression : public ::testing::TestWithParam<Param> {};
 
-// The oracle's goldens are the records from before closed-loop control (this mode must
-// reproduce them); the perceived mode's are under perceived/.
+// Each control mode has its goldens (the perceived mode's under perceived/).
 TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   const auto& [c, mode] = GetParam();
-  const Expect& expect = c.For(mode);
+  const Expect& expect = c.expect;
   Scenario scenario = LoadScenario(SourcePath("scenarios/" + c.scenario + ".yaml"));
   scenario.control = mode;
   EpisodeRunner runner(isolation::LoadParamsFile(common::DefaultParamsPath()));
@@ -109,9 +103,18 @@ TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   ASSERT_TRUE(record.detection) << "the fault went undetected";
   const std::vector<record::Candidate>& exact = record.isolation->isolators.at("exact");
   const std::string exact_text = record::ToJson(record)["isolation"]["exact"].dump(2);
+  // What the report predicts (scoring::Predict): the types at or above the threshold, or,
+  // when none is, the top candidate's (and any tied with it).
   std::set<std::string> named;
   for (const record::Candidate& m : exact) {
     if (m.probability >= record.isolation->threshold) named.insert(m.type);
+  }
+  if (named.empty()) {
+    double top = 0.0;
+    for (const record::Candidate& m : exact) top = std::max(top, m.probability);
+    for (const record::Candidate& m : exact) {
+      if (m.probability >= top - 1e-9) named.insert(m.type);  // scoring's tie tolerance
+    }
   }
   // Every injected cause is named, except a known miss. Extra candidates are pinned by the
   // golden, not forbidden here: the model whose symptoms look alike can be named too
@@ -135,20 +138,19 @@ TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
 }
 
 // Why the tempered exact mode (evidence_weight from calibration) misses these causes.
-constexpr const char* kLostFromView =
-    "the robot drives to the wrong place, the objects leave the view: ExternalEvent reads 'gone' for "
-    "the rest of the action while Localization has no reference, so external outweighs localization";
 constexpr const char* kOneReference =
     "one displaced object is all that shows: Localization reads it as a common shift, and with "
     "tempered evidence neither model clears the threshold alone";
 
-// With perception in the loop these faults go undetected (no causes): the robot servos on
-// what it sees, and no check yet notices what changed (the detection issue's static
-// references and per-tick invariants would).
-const Expect kFollowed{{}, -1, "", "the box is seen moving and followed: every action succeeds, nothing is detected"};
-const Expect kUnseenOffset{{}, -1, "",
-                           "the pick-up servos on the box in view and succeeds; move-to-loc then stops off dest, "
-                           "and nothing in view contradicts the believed pose"};
+// The monitor's per-tick invariants stop these actions within a few ticks of the onset:
+// the exact mode then weighs less than a second of tempered evidence, and its top model is
+// the wrong one (the isolation issue's evidence model is what this needs).
+constexpr const char* kShortEvidence =
+    "the invariant 'still' stops move-to-obj a few ticks after the onset; on so little tempered evidence a "
+    "displaced object reads as a common shift, and Localization leads";
+constexpr const char* kShortEvidenceVision =
+    "the invariant 'still' stops the approach a few ticks after the jump; an object displaced in view reads "
+    "as a vision fault of that object before Localization has evidence from a second reference";
 
 INSTANTIATE_TEST_SUITE_P(
     Bundled, Regression,
@@ -156,16 +158,14 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::Values(
             Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
             Case{"faults/vision_degrade_transport", {{"vision"}}},
-            Case{"faults/vision_misidentify_tower", {{"vision"}}},
+            Case{"faults/vision_misidentify_tower", {{"vision"}, -1, "vision", kShortEvidence}},
             Case{"faults/gripper_weak_transport", {{"gripper"}}},
             Case{"faults/gripper_no_close_table", {{"gripper"}}},
-            Case{"faults/localization_jump_tower", {{"localization"}, -1, "localization", kLostFromView},
-                 Expect{{"localization"}}},
-            Case{"faults/localization_bias_table", {{"localization"}}, kUnseenOffset},
-            Case{"faults/localization_jump_transport", {{"localization"}, -1, "localization", kLostFromView},
-                 kUnseenOffset},
-            Case{"faults/external_move_transport", {{"external"}, -1, "external", kOneReference}, kFollowed},
-            Case{"faults/external_knock_tower", {{"external"}, 0}},
+            Case{"faults/localization_jump_tower", {{"localization"}, -1, "localization", kShortEvidenceVision}},
+            Case{"faults/localization_bias_table", {{"localization"}}},
+            Case{"faults/localization_jump_transport", {{"localization"}}},
+            Case{"faults/external_move_transport", {{"external"}, -1, "external", kOneReference}},
+            Case{"faults/external_knock_tower", {{"external"}, -1, "external", kShortEvidence}},
             Case{"faults/external_remove_table", {{"external"}}},
             Case{"faults/two_faults_tower", {{"vision", "external"}, -1, "external", kOneReference}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),

@@ -1,5 +1,6 @@
 #include "faultline/record/episode_record.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -44,7 +45,46 @@ std::string FaultType(JsonObject& obj, const std::string& key) {
   return type;
 }
 
-FaultTruth ReadFault(JsonObject& f, int schema) {
+// The first action that ran at or after the fault's onset action and failed by the
+// ground truth, if the fault started (the rule FillConsequences documents).
+std::optional<int> FirstConsequence(const FaultTruth& fault, const std::vector<ActionOutcome>& actions) {
+  if (!fault.started) return std::nullopt;
+  for (std::size_t i = static_cast<std::size_t>(std::max(fault.onset_action, 0)); i < actions.size(); ++i) {
+    if (actions[i].ran && actions[i].truth == "failure") return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+// Schema 4's consequence fields, checked against the record's actions (read first).
+void ReadConsequence(JsonObject& f, const std::vector<ActionOutcome>& actions, FaultTruth* out) {
+  out->consequence = f.Bool("consequence");
+  f.Get("consequence_action");  // required, null without a consequence
+  if (const json* v = f.Find("consequence_action")) {
+    const int index = common::AsInt(*v, f.place(), f.Path("consequence_action"));
+    if (index < 0 || static_cast<std::size_t>(index) >= actions.size()) {
+      f.Fail("consequence_action", std::to_string(index) + " is not an action index (the record has " +
+                                       std::to_string(actions.size()) + " actions)");
+    }
+    out->consequence_action = index;
+  }
+  if (out->consequence != out->consequence_action.has_value()) {
+    f.Fail("consequence_action", out->consequence ? "null although consequence is true"
+                                                  : "set although consequence is false");
+  }
+  const std::optional<int> derived = FirstConsequence(*out, actions);
+  if (derived != out->consequence_action) {
+    const std::string why =
+        !out->started ? std::string("the fault never started, so it has none")
+                      : "the first action at or after onset action " + std::to_string(out->onset_action) +
+                            " that ran and failed by the ground truth is " +
+                            (derived ? "action " + std::to_string(*derived) : std::string("none"));
+    // Both name a consequence but not the same action: the index is wrong; else the flag is.
+    f.Fail(out->consequence && derived ? "consequence_action" : "consequence",
+           "disagrees with the record's actions: " + why);
+  }
+}
+
+FaultTruth ReadFault(JsonObject& f, int schema, const std::vector<ActionOutcome>& actions) {
   FaultTruth out;
   out.type = FaultType(f, "type");
   out.target = f.String("target");
@@ -63,6 +103,7 @@ FaultTruth ReadFault(JsonObject& f, int schema) {
     // Planned-fault details that schema-1 crashed/timeout records carried.
     for (const char* key : {"as", "direction_deg", "yaw_deg", "offset_m"}) f.Find(key);
   }
+  if (schema >= 4) ReadConsequence(f, actions, &out);  // earlier schemas: FillConsequences
   f.Finish();
   return out;
 }
@@ -165,7 +206,8 @@ json ToJson(const EpisodeRecord& r) {
     faults.push_back({{"type", f.type}, {"target", f.target}, {"mode", f.mode}, {"onset_action", f.onset_action},
                       {"onset_time_s", f.onset_time_s}, {"persistent", f.persistent}, {"duration_s", f.duration_s},
                       {"intensity", f.intensity}, {"started", f.started}, {"start_s", f.start_s},
-                      {"manifested", f.manifested}});
+                      {"manifested", f.manifested}, {"consequence", f.consequence},
+                      {"consequence_action", Nullable(f.consequence_action)}});
   }
   json actions = json::array();
   for (const ActionOutcome& a : r.actions) {
@@ -180,7 +222,7 @@ json ToJson(const EpisodeRecord& r) {
   json detection = nullptr;
   if (r.detection) {
     detection = {{"action_index", r.detection->action_index}, {"action", r.detection->action},
-                 {"time_s", r.detection->time_s}, {"reason", r.detection->reason}};
+                 {"time_s", r.detection->time_s}, {"reason", r.detection->reason}, {"check", r.detection->check}};
   }
   json isolation = nullptr;
   if (r.isolation) {
@@ -200,7 +242,7 @@ json ToJson(const EpisodeRecord& r) {
   for (const ActionFeatures& f : r.features) {
     features.push_back({{"action_index", f.action_index}, {"times", f.times_s}, {"models", f.models}});
   }
-  json j = {{"schema", r.schema},
+  json j = {{"schema", kEpisodeSchema},  // the layout written here, whatever schema r was read from
             {"version", r.version},
             {"scenario", r.scenario},
             {"source", r.source},
@@ -258,12 +300,21 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
   }
   r.invalid_reason = obj.String("invalid_reason");
   const int schema = r.schema;
-  r.faults = ReadList<FaultTruth>(obj, "faults", [schema](JsonObject& f) { return ReadFault(f, schema); });
+  // Actions first: schema 4's fault consequences are checked against them.
   r.actions = ReadList<ActionOutcome>(obj, "actions", ReadAction);
+  const std::vector<ActionOutcome>& actions = r.actions;
+  r.faults = ReadList<FaultTruth>(obj, "faults",
+                                  [schema, &actions](JsonObject& f) { return ReadFault(f, schema, actions); });
+  if (schema < 4) FillConsequences(&r);
   obj.Get("detection");
   if (obj.Has("detection")) {
     JsonObject d = obj.Object("detection");
-    r.detection = Detection{d.Int("action_index"), d.String("action"), d.Double("time_s"), d.String("reason")};
+    r.detection = Detection{d.Int("action_index"), d.String("action"), d.Double("time_s"), d.String("reason"),
+                            schema < 4 ? std::string("effect") : d.String("check")};
+    if (!(r.detection->check == "effect" || r.detection->check == "held" || r.detection->check == "grip" ||
+          r.detection->check == "still" || r.detection->check == "seen")) {
+      d.Fail("check", "expected effect, held, grip, still or seen, got '" + r.detection->check + "'");
+    }
     d.Finish();
   }
   obj.Get("isolation");
@@ -293,6 +344,13 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
   }
   obj.Finish();
   return r;
+}
+
+void FillConsequences(EpisodeRecord* record) {
+  for (FaultTruth& f : record->faults) {
+    f.consequence_action = FirstConsequence(f, record->actions);
+    f.consequence = f.consequence_action.has_value();
+  }
 }
 
 EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where) {

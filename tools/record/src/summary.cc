@@ -17,8 +17,8 @@ void PrintEpisodeSummary(const EpisodeRecord& r, std::ostream& out) {
   if (!r.detection) {
     out << "  no failure detected\n";
   } else {
-    out << fmt::format("  failure detected at {:.2f} s in {}: {}\n", r.detection->time_s, r.detection->action,
-                       r.detection->reason);
+    out << fmt::format("  failure detected at {:.2f} s in {} by the {} check: {}\n", r.detection->time_s,
+                       r.detection->action, r.detection->check, r.detection->reason);
     for (const std::string& mode : kIsolatorNames) {
       std::string line;
       int shown = 0;
@@ -33,10 +33,19 @@ void PrintEpisodeSummary(const EpisodeRecord& r, std::ostream& out) {
   }
   if (r.faults.empty()) out << "  injected: none\n";
   for (const FaultTruth& f : r.faults) {
+    // Manifested faults are consequential (an action failed by the ground truth at or
+    // after the onset) or latent (none did); see FillConsequences.
+    const std::string failed =
+        f.consequence_action
+            ? fmt::format("{} failed", r.actions.at(static_cast<std::size_t>(*f.consequence_action)).action)
+            : std::string();
+    const std::string effect = f.manifested ? (f.consequence ? ", manifested, consequential (" + failed + ")"
+                                                             : ", manifested, latent (no action failed)")
+                                            : (f.consequence ? ", not manifested (" + failed + " all the same)"
+                                                             : ", not manifested");
     out << fmt::format("  injected: {}({}) {} intensity {:g}, onset action {} + {:.2f} s{}{}\n", f.type, f.target,
                        f.mode, f.intensity, f.onset_action, f.onset_time_s,
-                       f.started ? fmt::format(", started at {:.2f} s", f.start_s) : ", never started",
-                       f.manifested ? ", manifested" : ", not manifested");
+                       f.started ? fmt::format(", started at {:.2f} s", f.start_s) : ", never started", effect);
   }
 }
 

@@ -160,6 +160,140 @@ nlohmann::json IsolatorJson(const IsolatorScore& s, const EpisodeCounts& counts)
   };
 }
 
+nlohmann::json QuantilesJson(const internal::Quantiles& q) {
+  return {{"count", q.count}, {"mean", Num(q.mean)}, {"median", Num(q.median)}, {"p90", Num(q.p90)}};
+}
+
+nlohmann::json DetectionCountJson(const internal::DetectionCount& c) {
+  return {{"count", c.count}, {"detected", c.detected}, {"rate", Num(Ratio(c.detected, c.count))}};
+}
+
+nlohmann::json FaultDetectionJson(const internal::FaultDetection& f) {
+  return {{"consequential", DetectionCountJson(f.consequential)},
+          {"latent", DetectionCountJson(f.latent)},
+          {"unmanifested", DetectionCountJson(f.unmanifested)},
+          {"time_to_detection_s", QuantilesJson(f.time_to_detection_s)}};
+}
+
+nlohmann::json IsolationCountJson(const internal::IsolationCount& c) {
+  return {{"episodes", c.episodes},
+          {"detected", c.detected},
+          {"correct", c.correct},
+          {"accuracy_given_detection", Num(Ratio(c.correct, c.detected))},
+          {"end_to_end_accuracy", Num(Ratio(c.correct, c.episodes))}};
+}
+
+// metrics.json "diagnosis" (README "Outputs" lists the keys).
+nlohmann::json DiagnosisJson(const internal::DiagnosisScore& d) {
+  nlohmann::json by_class = nlohmann::json::object();
+  for (const std::string& c : internal::kFaultClasses) by_class[c] = FaultDetectionJson(d.by_class.at(c));
+  nlohmann::json isolators = nlohmann::json::object();
+  for (const auto& [name, i] : d.isolators) {
+    nlohmann::json isolation_by_class = nlohmann::json::object();
+    for (const std::string& c : internal::kFaultClasses) isolation_by_class[c] = IsolationCountJson(i.by_class.at(c));
+    nlohmann::json sizes = nlohmann::json::object();
+    for (const auto& [size, n] : i.ambiguity.size_counts) sizes[std::to_string(size)] = n;
+    isolators[name] = {
+        {"isolation", {{"overall", IsolationCountJson(i.overall)}, {"by_class", isolation_by_class}}},
+        {"ambiguity_group", {{"episodes", i.ambiguity.episodes}, {"mean", Num(i.ambiguity.mean)}, {"sizes", sizes}}}};
+  }
+  return {{"faults", {{"overall", FaultDetectionJson(d.overall)}, {"by_class", by_class}}},
+          {"false_alarms",
+           {{"fault_free_episodes", d.fault_free},
+            {"detected", d.fault_free_detected},
+            {"rate", Num(Ratio(d.fault_free_detected, d.fault_free))},
+            {"interval_95", {{"method", "wilson"}, {"lower", Num(d.false_alarm_95.lower)},
+                             {"upper", Num(d.false_alarm_95.upper)}}},
+            {"before_fault_start", d.detected_before_fault_start}}},
+          {"time_to_isolation_s", nullptr},
+          {"wall_time_s", QuantilesJson(d.wall_time_s)},
+          {"isolators", isolators}};
+}
+
+std::string TimesCell(const internal::Quantiles& q) {
+  if (q.count == 0) return "-";
+  return fmt::format("{} / {} / {} ({})", Fixed(q.mean, 2), Fixed(q.median, 2), Fixed(q.p90, 2), q.count);
+}
+
+std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vector<IsolatorScore>& scores) {
+  std::string md = "## Diagnosis (as the DX competitions score it)\n\n";
+  md +=
+      "Fault by fault. A fault is *detected* when its episode raised a failure at or after the fault started (a "
+      "detection before that is a false alarm). A manifested fault is *consequential* when an action at or after "
+      "its onset failed by the ground truth (the record's `consequence`), else *latent*; unmanifested faults are "
+      "apart (a detection in their episode is \"detected anyway\"). Time to detect: detection time minus the "
+      "fault's start, over detected manifested faults, mean / median / p90 in seconds (count).\n\n";
+  md +=
+      "| fault class | consequential, detected | latent, detected | unmanifested, detected anyway | time to detect |\n"
+      "|---|---|---|---|---|\n";
+  const auto row = [&md](const std::string& label, const internal::FaultDetection& f) {
+    md += fmt::format("| {} | {} | {} | {} | {} |\n", label, Rate(f.consequential.detected, f.consequential.count),
+                      Rate(f.latent.detected, f.latent.count), Rate(f.unmanifested.detected, f.unmanifested.count),
+                      TimesCell(f.time_to_detection_s));
+  };
+  for (const std::string& c : internal::kFaultClasses) row(c, d.by_class.at(c));
+  row("**all**", d.overall);
+  md += "\n";
+  if (d.fault_free == 0) {
+    md += "False alarms: no fault-free episode (one without any injected fault) was scored.\n\n";
+  } else {
+    md += fmt::format(
+        "False alarms on the {} fault-free episodes (no injected fault at all; the table above counts unmanifested "
+        "faults apart): {}, 95% interval [{}, {}] (Wilson score interval).\n\n",
+        d.fault_free, Rate(d.fault_free_detected, d.fault_free), Fixed(d.false_alarm_95.lower),
+        Fixed(d.false_alarm_95.upper));
+  }
+  if (d.detected_before_fault_start > 0) {
+    md += fmt::format(
+        "A further {} episode(s) with injected faults raised their failure before any of those faults had started: "
+        "false alarms too, as the DX competitions count them, but not in the rate above.\n\n",
+        d.detected_before_fault_start);
+  }
+  md +=
+      "Time to isolate is not reported: the records hold no isolation time. The isolators run at the detecting "
+      "tick, so it would repeat the time to detect.\n\n";
+
+  const internal::IsolationCount& any = d.isolators.at(scores.front().name).overall;
+  md += fmt::format(
+      "Isolation (class level) on the {} episodes with one manifested fault: *given detection* is right / "
+      "detected, *end to end* right / all. The *ambiguity group* is the set of models at or above the isolation "
+      "threshold, over every detected episode (false alarms included); size 0 means none reached it and the "
+      "prediction fell back to the top probability.\n\n",
+      any.episodes);
+  md += "| isolator | given detection | end to end | ambiguity group, mean size | group sizes (size: episodes) |\n"
+        "|---|---|---|---|---|\n";
+  for (const IsolatorScore& s : scores) {
+    const internal::IsolatorDiagnosis& i = d.isolators.at(s.name);
+    std::vector<std::string> sizes;
+    for (const auto& [size, n] : i.ambiguity.size_counts) sizes.push_back(fmt::format("{}: {}", size, n));
+    const std::string mean = i.ambiguity.episodes > 0
+                                 ? fmt::format("{} (n={})", Fixed(i.ambiguity.mean, 2), i.ambiguity.episodes)
+                                 : std::string("n/a");
+    md += fmt::format("| `{}` | {} | {} | {} | {} |\n", s.name, Rate(i.overall.correct, i.overall.detected),
+                      Rate(i.overall.correct, i.overall.episodes), mean,
+                      sizes.empty() ? std::string("-") : fmt::format("{}", fmt::join(sizes, ", ")));
+  }
+  md += "\nPer fault class, given detection / end to end:\n\n| isolator |";
+  for (const std::string& c : internal::kFaultClasses) md += fmt::format(" {} |", c);
+  md += "\n|---|---|---|---|---|\n";
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("| `{}` |", s.name);
+    for (const std::string& c : internal::kFaultClasses) {
+      const internal::IsolationCount& n = d.isolators.at(s.name).by_class.at(c);
+      md += n.episodes == 0 ? std::string(" - |")
+                            : fmt::format(" {} / {} |", Rate(n.correct, n.detected), Rate(n.correct, n.episodes));
+    }
+    md += "\n";
+  }
+  md += fmt::format(
+      "\nWall time per scored episode: mean {} s, median {} s, p90 {} s ({} episodes). The records hold wall "
+      "time, not CPU time; an episode is single-threaded in a campaign worker (llvmpipe with LP_NUM_THREADS=1 "
+      "unless set), so its wall time bounds its CPU time from above and is close to it when no more workers run "
+      "than there are free cores.\n\n",
+      Fixed(d.wall_time_s.mean, 2), Fixed(d.wall_time_s.median, 2), Fixed(d.wall_time_s.p90, 2), d.wall_time_s.count);
+  return md;
+}
+
 // The ranking key: accuracy on single manifested faults (all scored episodes if there
 // are none), macro-F1 breaking ties; undefined values rank last.
 std::pair<double, double> RankKey(const IsolatorScore& s) {
@@ -274,7 +408,8 @@ std::string WorkerMemoryMarkdown(const std::vector<WorkerMemory>& workers) {
 std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
                            const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
                            const std::vector<std::pair<std::string, int>>& scenarios,
-                           const std::map<std::string, int>& control_counts, std::string* best_name) {
+                           const std::map<std::string, int>& control_counts,
+                           const internal::DiagnosisScore& diagnosis, std::string* best_name) {
   std::string md;
   std::error_code ignored;
   fs::path title = fs::weakly_canonical(fs::absolute(dir), ignored);
@@ -339,6 +474,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
       "Top-2 breaks ties at the second place at random (expected credit). Brier and ECE (10 equal-width bins) "
       "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes. "
       "All numbers, per-class precision/recall/F1 and the instance level are in `metrics.json`.\n\n";
+  md += DiagnosisMarkdown(diagnosis, scores);
 
   md += "## Confusion matrices (fault class; rows truth, colour = row-normalised rate)\n\n";
   for (const IsolatorScore& s : scores) {
@@ -426,11 +562,13 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
                internal::ReliabilityPng(s.calibration, fmt::format("{}: reliability of the posteriors", s.name)),
                &summary);
   }
+  const internal::DiagnosisScore diagnosis = internal::ScoreDiagnosis(parsed.scored, kReportIsolators);
+  metrics["diagnosis"] = DiagnosisJson(diagnosis);
   const std::vector<WorkerMemory> workers = WorkerMemories(records);
   metrics["workers"] = WorkerMemoryJson(workers);
-  const std::string markdown =
-      ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts, &summary.best_isolator) +
-      WorkerMemoryMarkdown(workers);
+  const std::string markdown = ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts,
+                                              diagnosis, &summary.best_isolator) +
+                               WorkerMemoryMarkdown(workers);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
   WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);

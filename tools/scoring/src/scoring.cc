@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 
@@ -38,7 +39,17 @@ ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string
     for (const std::string& name : record::kIsolatorNames) e.ranked[name] = Ranked(record.isolation->isolators.at(name));
   }
   e.onset_to_detection_s = record.onset_to_detection_s;
+  if (record.detection) e.detection_time_s = record.detection->time_s;
+  for (const record::FaultTruth& f : record.faults) {
+    e.faults.push_back({f.type, f.started, f.start_s, f.manifested, f.consequence});
+  }
+  e.wall_time_s = record.wall_time_s;
   return e;
+}
+
+// A fault counts as detected when the episode raised a failure at or after its start.
+bool FaultDetected(const ScoredEpisode& e, const ScoredFault& f) {
+  return f.started && e.detection_time_s && *e.detection_time_s >= f.start_s;
 }
 
 double Choose(int n, int k) {
@@ -328,6 +339,84 @@ std::vector<std::string> InstanceLabels(const std::vector<ScoredEpisode>& episod
   labels.insert(labels.end(), other.begin(), other.end());
   labels.push_back(kMultiple);
   return labels;
+}
+
+Interval WilsonInterval(int successes, int trials, double z) {
+  if (trials <= 0) return {kNaN, kNaN};
+  const double n = trials, p = static_cast<double>(successes) / n, z2 = z * z;
+  const double denominator = 1.0 + z2 / n;
+  const double centre = (p + z2 / (2.0 * n)) / denominator;
+  const double half = z / denominator * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  // At 0 (n) of n the lower (upper) end is exactly 0 (1): centre and half-width are equal
+  // there but for rounding, which would otherwise leave e.g. 3e-17.
+  return {successes <= 0 ? 0.0 : std::max(0.0, centre - half),
+          successes >= trials ? 1.0 : std::min(1.0, centre + half)};
+}
+
+DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const std::vector<std::string>& isolators) {
+  DiagnosisScore d;
+  std::map<std::string, std::vector<double>> times;  // by class; "" for all
+  for (const std::string& c : kFaultClasses) d.by_class[c] = {};
+  for (const std::string& name : isolators) {
+    for (const std::string& c : kFaultClasses) d.isolators[name].by_class[c] = {};
+  }
+  std::map<std::string, std::vector<int>> group_sizes;
+  std::vector<double> wall;
+  for (const ScoredEpisode& e : episodes) {
+    wall.push_back(e.wall_time_s);
+    if (e.faults.empty()) {
+      ++d.fault_free;
+      if (e.detected) ++d.fault_free_detected;
+    }
+    bool manifested_detected = false;
+    for (const ScoredFault& f : e.faults) {
+      const bool detected = FaultDetected(e, f);
+      if (f.manifested && detected) manifested_detected = true;
+      for (FaultDetection* into : {&d.overall, &d.by_class.at(f.type)}) {
+        DetectionCount& count = !f.manifested ? into->unmanifested : f.consequence ? into->consequential : into->latent;
+        ++count.count;
+        if (detected) ++count.detected;
+      }
+      if (f.manifested && detected) {
+        times[""].push_back(*e.detection_time_s - f.start_s);
+        times[f.type].push_back(*e.detection_time_s - f.start_s);
+      }
+    }
+    const bool any_fault_detected =
+        std::any_of(e.faults.begin(), e.faults.end(), [&e](const ScoredFault& f) { return FaultDetected(e, f); });
+    if (!e.faults.empty() && e.detected && !any_fault_detected) ++d.detected_before_fault_start;
+    for (const std::string& name : isolators) {
+      IsolatorDiagnosis& isolator = d.isolators.at(name);
+      const auto it = e.ranked.find(name);
+      if (e.detected && it != e.ranked.end()) {
+        group_sizes[name].push_back(static_cast<int>(
+            std::count_if(it->second.begin(), it->second.end(),
+                          [&e](const Candidate& c) { return c.probability >= e.threshold; })));
+      }
+      if (e.truth_models.size() != 1) continue;
+      const std::string truth_class = TruthLabel(e).class_label;
+      const bool correct = manifested_detected && it != e.ranked.end() &&
+                           Predict(it->second, e.threshold, true).label.class_label == truth_class;
+      for (IsolationCount* into : {&isolator.overall, &isolator.by_class.at(truth_class)}) {
+        ++into->episodes;
+        if (manifested_detected) ++into->detected;
+        if (correct) ++into->correct;
+      }
+    }
+  }
+  d.overall.time_to_detection_s = ComputeQuantiles(times[""]);
+  for (const std::string& c : kFaultClasses) d.by_class.at(c).time_to_detection_s = ComputeQuantiles(times[c]);
+  d.false_alarm_95 = WilsonInterval(d.fault_free_detected, d.fault_free);
+  d.wall_time_s = ComputeQuantiles(wall);
+  for (const std::string& name : isolators) {
+    AmbiguityGroups& a = d.isolators.at(name).ambiguity;
+    const std::vector<int>& sizes = group_sizes[name];
+    a.episodes = static_cast<int>(sizes.size());
+    a.mean = sizes.empty() ? kNaN
+                           : std::accumulate(sizes.begin(), sizes.end(), 0.0) / static_cast<double>(sizes.size());
+    for (int size : sizes) ++a.size_counts[size];
+  }
+  return d;
 }
 
 }  // namespace faultline::scoring::internal

@@ -258,8 +258,10 @@ class EpisodeLoop {
   }
   void BeginAction(int k);
   void CloseFeatures(int k);
-  // Judges action k at its end from `obs`; on a failure, isolates. True when it succeeded.
-  bool EndAction(int k, const isolation::Observation& obs);
+
+  // Ends action k with `verdict`, a failure found by `check` (record::Detection::check);
+  // on a failure, isolates. True when it succeeded.
+  bool EndAction(int k, const Verdict& verdict, const std::string& check = "effect");
   record::EpisodeRecord MakeRecord(double wall_time_s) const;
 
   EpisodeRunner::Impl& im_;
@@ -282,6 +284,7 @@ class EpisodeLoop {
   int tick_ = 0;
   std::string trace_;  // JSONL, written at the end when asked for
   std::vector<std::string> verdicts_;
+
   std::optional<record::Detection> detection_;
   std::optional<record::Isolation> isolation_;
   // Per action, the symbol each active model saw at each tick (for `calibrate`).
@@ -359,16 +362,15 @@ void EpisodeLoop::CloseFeatures(int k) {
   tick_times_.clear();
 }
 
-bool EpisodeLoop::EndAction(int k, const isolation::Observation& obs) {
+bool EpisodeLoop::EndAction(int k, const Verdict& verdict, const std::string& check) {
   const isolation::IsolatorModel& model = *per_.model;
-  const Verdict verdict = monitor_.Judge(obs, world_.base_pose());
   isolation::EndAction(model, world_.time_s(), &state_);
   Trace(isolation::ActionEndEvent{
       k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure, world_.time_s()});
   verdicts_.push_back(verdict.success ? "success" : "failure");
   if (verdict.success) return true;
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
-                                 world_.time_s(), verdict.reason};
+                                 world_.time_s(), verdict.reason, check};
   isolation_ = record::Isolation{model.params().threshold, {}};
   auto& by = isolation_->isolators;
   by["exact"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kExact), scenario_);
@@ -413,11 +415,19 @@ record::EpisodeRecord EpisodeLoop::Run() {
       symbols_[static_cast<std::size_t>(i)] +=
           static_cast<char>('0' + state_.instances()[static_cast<std::size_t>(i)].last_symbol);
     }
-    if (!ended) continue;
+    monitor_.Remember(obs, world_.base_pose());
+    if (!ended) {
+      // While it runs: the action's invariants; one that keeps failing stops it.
+      const std::optional<Violation> violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
+      if (!violation) continue;
+      CloseFeatures(k);
+      EndAction(k, Verdict{false, violation->detail}, violation->check);
+      break;
+    }
     CloseFeatures(k);
     // The controller has finished its motions: the monitor judges from the predicates.
-    if (!EndAction(k, obs)) break;
-    monitor_.Commit(obs);
+    if (!EndAction(k, monitor_.JudgeAtEnd())) break;
+    monitor_.Commit();
     if (k + 1 < static_cast<int>(scenario_.plan.size())) BeginAction(k + 1);
   }
   if (!options_.trace_path.empty()) common::WriteFileAtomic(options_.trace_path, trace_);
@@ -454,6 +464,7 @@ record::EpisodeRecord EpisodeLoop::MakeRecord(double wall_time_s) const {
     }
     r.actions.push_back(std::move(a));
   }
+  record::FillConsequences(&r);
   r.detection = detection_;
   r.isolation = isolation_;
   // Latency from the earliest started fault.

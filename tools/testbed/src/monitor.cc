@@ -1,5 +1,6 @@
 #include "faultline/testbed/monitor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -13,6 +14,14 @@ using isolation::kNoObject;
 // A task pose within this of resting on the floor or the table is on the ground [m]; above it
 // the object rests on another.
 constexpr double kRestingTolerance_m = 0.01;
+
+namespace {
+
+// The invariants of Monitor::Watch, in the order they are checked.
+enum Check { kHeld, kGrip, kStill, kSeen, kNumChecks };
+constexpr const char* kCheckNames[kNumChecks] = {"held", "grip", "still", "seen"};
+
+}  // namespace
 
 void ValidateMonitorParams(const MonitorParams& p) {
   auto positive = [](const char* name, double v) {
@@ -32,6 +41,16 @@ void ValidateMonitorParams(const MonitorParams& p) {
   if (!(std::isfinite(p.visible_margin_px) && p.visible_margin_px >= 0.0)) {
     throw std::invalid_argument(fmt::format("monitor: visible_margin_px must be finite and >= 0, got {}", p.visible_margin_px));
   }
+  positive("moved_tolerance_m", p.moved_tolerance_m);
+  for (const auto& [name, v] : {std::pair{"debounce_ticks", p.debounce_ticks}, std::pair{"end_vote_frames", p.end_vote_frames}}) {
+    if (v < 1) throw std::invalid_argument(fmt::format("monitor: {} must be >= 1, got {}", name, v));
+  }
+  if (!(p.min_grip_fraction > 0.0 && p.min_grip_fraction < 1.0)) {
+    throw std::invalid_argument(fmt::format("monitor: min_grip_fraction must be in (0, 1), got {}", p.min_grip_fraction));
+  }
+  if (!(std::isfinite(p.max_grip_fraction) && p.max_grip_fraction > 1.0)) {
+    throw std::invalid_argument(fmt::format("monitor: max_grip_fraction must be finite and > 1, got {}", p.max_grip_fraction));
+  }
   if (p.reach_min_m >= p.reach_max_m) {
     throw std::invalid_argument(fmt::format("monitor: reach_min_m ({}) must be below reach_max_m ({})", p.reach_min_m,
                                             p.reach_max_m));
@@ -50,6 +69,10 @@ Monitor::Monitor(const sim::Scenario& scenario, const MonitorParams& params)
     e.onground = true;
     map_.push_back(e);
   }
+  anchored_.assign(map_.size(), 0);
+  seen_in_action_.assign(map_.size(), 0);
+  recent_.resize(static_cast<std::size_t>(params_.end_vote_frames));
+  failing_.assign(kNumChecks * (map_.size() + 1), 0);
   // Stacked in the task: centre higher than its own half height above the floor or table.
   for (isolation::ExpectedObject& e : map_) {
     const sim::ObjectSpec& spec = scenario.world.objects[static_cast<std::size_t>(e.object)];
@@ -66,6 +89,95 @@ const isolation::ObjectPercept* Monitor::Find(const isolation::Observation& obs,
   return nullptr;
 }
 
+bool Monitor::Persists(int c, int o, bool failing) {
+  const std::size_t slots = map_.size() + 1;
+  int& n = failing_[static_cast<std::size_t>(c) * slots + static_cast<std::size_t>(o + 1)];
+  n = failing ? n + 1 : 0;
+  return n >= params_.debounce_ticks;
+}
+
+bool Monitor::Covered(int o) const {
+  const isolation::ExpectedObject& a = map_[static_cast<std::size_t>(o)];
+  for (const isolation::ExpectedObject& b : map_) {
+    if (b.object != o && !b.onground && b.p_W.z() > a.p_W.z() &&
+        (b.p_W - a.p_W).head<2>().norm() <= params_.stack_tolerance_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Monitor::WhollyInView(int o, const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) const {
+  const Eigen::Isometry3d X_CW = (sim::ToIsometry(base_believed) * X_RC_).inverse();
+  const Eigen::Vector3d p_C = X_CW * map_[static_cast<std::size_t>(o)].p_W;
+  if (p_C.z() < params_.min_depth_m) return false;
+  // The footprint's image: a disc of the object's half diagonal, at its centre's depth.
+  const Eigen::Vector3d& size = scenario_.world.objects[static_cast<std::size_t>(o)].size_m;
+  const double r = 0.5 * size.norm() * intrinsics_.fx / p_C.z();
+  const Eigen::Vector2d uv = sim::Project(intrinsics_, p_C);
+  const double m = params_.visible_margin_px + r;
+  if (uv.x() < m || uv.x() > width_ - 1 - m || uv.y() < m || uv.y() > height_ - 1 - m) return false;
+  if (robot_depth.width != width_ || robot_depth.height != height_) return true;
+  const int u0 = static_cast<int>(uv.x() - r), u1 = static_cast<int>(uv.x() + r);
+  const int v0 = static_cast<int>(uv.y() - r), v1 = static_cast<int>(uv.y() + r);
+  for (int v = v0; v <= v1; v += 2) {
+    for (int u = u0; u <= u1; u += 2) {
+      const float arm = robot_depth.depth_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(width_) +
+                                            static_cast<std::size_t>(u)];
+      if (arm > 0.0f) return false;  // the robot's links are in the way
+    }
+  }
+  return true;
+}
+
+std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
+                                        const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) {
+  std::optional<Violation> out;
+  auto report = [&](Check c, int o, bool failing, auto detail) {
+    if (Persists(c, o, failing) && !out) out = Violation{kCheckNames[c], detail()};
+  };
+  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  const int h = expect.holding;
+  const std::string held = h == kNoObject ? "" : scenario_.world.objects[static_cast<std::size_t>(h)].name;
+  report(kHeld, kNoObject, h != kNoObject && obs.handempty,
+         [&] { return fmt::format("holding({}) expected, the pads read {:.1f} N", held, obs.grip_force_N); });
+  const double commanded_N = 2.0 * scenario_.world.gripper.grip_force_N;
+  const bool grip_off = h != kNoObject && !obs.handempty &&
+                        (obs.grip_force_N < params_.min_grip_fraction * commanded_N ||
+                         obs.grip_force_N > params_.max_grip_fraction * commanded_N);
+  report(kGrip, kNoObject, grip_off, [&] {
+    return fmt::format("holding({}): the pads read {:.1f} N, the grasp commanded {:.1f} N", held, obs.grip_force_N,
+                       commanded_N);
+  });
+  for (const isolation::ExpectedObject& e : expect.objects) {
+    const int o = e.object;
+    const bool manipulated = o == h || o == grasp_ ||
+                             (call.type != sim::ActionType::kMoveToObj &&
+                              std::find(call.objects.begin(), call.objects.end(), o) != call.objects.end());
+    const bool watched = e.visible && !manipulated;
+    const isolation::ObjectPercept* d = watched ? Find(obs, o) : nullptr;
+    const std::string& name = scenario_.world.objects[static_cast<std::size_t>(o)].name;
+    isolation::ExpectedObject& m = map_[static_cast<std::size_t>(o)];
+    if (d != nullptr && !anchored_[static_cast<std::size_t>(o)]) {
+      anchored_[static_cast<std::size_t>(o)] = 1;  // first seen now: where the task put it?
+      if ((d->p_W - m.p_W).head<2>().norm() <= params_.anchor_gate_m) m.p_W = d->p_W;
+    }
+    const double off = d == nullptr ? 0.0 : (d->p_W - m.p_W).head<2>().norm();
+    // A covered object's top is hidden: its estimate comes from its sides, up to half its
+    // footprint towards the camera.
+    const Eigen::Vector3d& size = scenario_.world.objects[static_cast<std::size_t>(o)].size_m;
+    const double tolerance = params_.moved_tolerance_m + (Covered(o) ? 0.5 * std::max(size.x(), size.y()) : 0.0);
+    report(kStill, o, d != nullptr && off > tolerance,
+           [&] { return fmt::format("object({}) seen {:.2f} m from where it is believed", name, off); });
+    if (d != nullptr) seen_in_action_[static_cast<std::size_t>(o)] = 1;
+    report(kSeen, o,
+           watched && d == nullptr && seen_in_action_[static_cast<std::size_t>(o)] && !Covered(o) &&
+               WhollyInView(o, base_believed, robot_depth),
+           [&] { return fmt::format("object({}) expected in view, not perceived", name); });
+  }
+  return out;
+}
+
 void Monitor::Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
                      const sim::CameraIntrinsics& intrinsics,
                      const sim::CameraParams& camera) {
@@ -75,12 +187,17 @@ void Monitor::Anchor(const isolation::Observation& first_look, const Eigen::Isom
   height_ = camera.height;
   for (isolation::ExpectedObject& e : map_) {
     const isolation::ObjectPercept* d = Find(first_look, e.object);
-    if (d != nullptr && (d->p_W - e.p_W).head<2>().norm() <= params_.anchor_gate_m) e.p_W = d->p_W;
+    if (d == nullptr) continue;
+    anchored_[static_cast<std::size_t>(e.object)] = 1;
+    if ((d->p_W - e.p_W).head<2>().norm() <= params_.anchor_gate_m) e.p_W = d->p_W;
   }
 }
 
 void Monitor::BeginAction(int action_index) {
   action_ = action_index;
+  std::fill(failing_.begin(), failing_.end(), 0);
+  std::fill(seen_in_action_.begin(), seen_in_action_.end(), 0);
+  num_recent_ = 0;
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   if (call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) grasp_ = call.objects.at(0);
 }
@@ -195,7 +312,26 @@ Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base
   return {};
 }
 
-void Monitor::Commit(const isolation::Observation& obs) {
+void Monitor::Remember(const isolation::Observation& obs, const sim::Pose2& base_believed) {
+  if (num_recent_ == static_cast<int>(recent_.size())) {
+    std::rotate(recent_.begin(), recent_.begin() + 1, recent_.end());  // the oldest goes
+    --num_recent_;
+  }
+  recent_[static_cast<std::size_t>(num_recent_++)] = {obs, base_believed};
+}
+
+Verdict Monitor::JudgeAtEnd() const {
+  Verdict last_failure;
+  int failures = 0;
+  for (int i = 0; i < num_recent_; ++i) {
+    const auto& [obs, base] = recent_[static_cast<std::size_t>(i)];
+    Verdict v = Judge(obs, base);
+    if (!v.success) ++failures, last_failure = std::move(v);
+  }
+  return 2 * failures > num_recent_ ? last_failure : Verdict{};
+}
+
+void Monitor::Commit() {
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   const int o = call.objects.empty() ? kNoObject : call.objects[0];
   switch (call.type) {
@@ -208,7 +344,12 @@ void Monitor::Commit(const isolation::Observation& obs) {
       holding_ = kNoObject;
       grasp_ = kNoObject;
       isolation::ExpectedObject& e = map_[static_cast<std::size_t>(o)];
-      if (const isolation::ObjectPercept* d = Find(obs, o)) e.p_W = d->p_W;
+      for (int i = num_recent_ - 1; i >= 0; --i) {
+        if (const isolation::ObjectPercept* d = Find(recent_[static_cast<std::size_t>(i)].first, o)) {
+          e.p_W = d->p_W;
+          break;
+        }
+      }
       e.onground = call.type == sim::ActionType::kPutDown;
       break;
     }

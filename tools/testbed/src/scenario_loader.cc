@@ -119,6 +119,11 @@ const ParamField<MonitorParams> kMonitorFields[] = {
     {"anchor_gate_m", &MonitorParams::anchor_gate_m},
     {"visible_margin_px", &MonitorParams::visible_margin_px},
     {"min_depth_m", &MonitorParams::min_depth_m},
+    {"debounce_ticks", &MonitorParams::debounce_ticks},
+    {"end_vote_frames", &MonitorParams::end_vote_frames},
+    {"moved_tolerance_m", &MonitorParams::moved_tolerance_m},
+    {"min_grip_fraction", &MonitorParams::min_grip_fraction},
+    {"max_grip_fraction", &MonitorParams::max_grip_fraction},
 };
 
 

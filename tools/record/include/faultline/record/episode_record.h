@@ -11,14 +11,18 @@
 ///      crashed and timeout episodes carried the planned faults' `as`, `direction_deg`,
 ///      `yaw_deg`, `offset_m` and a null `start_s`. Read: the duplicate latency is dropped,
 ///      the planned-fault details are dropped, a null start_s reads as 0 (never started).
-///   2  this layout. A record of a later schema is refused with a message saying so.
+///   2  without `control`; read as "oracle" (before closed-loop control).
+///   3  `control`; faults without `consequence` and `consequence_action`, which are derived
+///      on reading (FillConsequences), as for schemas 1 and 2.
+///   4  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 2), units in the key names:
-///   schema, version (software), scenario, source (scenario file), episode, seed,
+/// Layout (schema 4), units in the key names:
+///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
 ///   faults: [{type, target (object name or "robot"), mode, onset_action, onset_time_s,
-///             persistent, duration_s, intensity, started, start_s, manifested}],
+///             persistent, duration_s, intensity, started, start_s, manifested,
+///             consequence, consequence_action (null | index into actions)}],
 ///   actions: [{action, status (the monitor's verdict), truth (ground-truth outcome),
 ///              start_s, end_s, reason}]  (an action never run has action, status, truth),
 ///   detection: null | {action_index, action, time_s, reason},
@@ -46,7 +50,9 @@ namespace faultline::record {
 /// The schema this build writes.
 /// 3: `control` (where the controllers took their targets from); records of schema 1
 /// and 2 predate closed-loop control and read as "oracle".
-inline constexpr int kEpisodeSchema = 3;
+/// 4: each fault's `consequence` and `consequence_action` (FillConsequences); records of
+/// schema 1 to 3 get them derived from their actions on reading.
+inline constexpr int kEpisodeSchema = 4;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -61,6 +67,11 @@ struct FaultTruth {
   bool started = false;
   double start_s = 0.0;  ///< simulated time the fault began (0 if never started)
   bool manifested = false;
+  /// Whether the fault had a consequence: an action that ran, at or after onset_action,
+  /// failed by the ground truth, and the fault had started (FillConsequences).
+  bool consequence = false;
+  /// The first such action (index into EpisodeRecord::actions); set iff `consequence`.
+  std::optional<int> consequence_action = std::nullopt;
 
   bool operator==(const FaultTruth&) const = default;
 };
@@ -82,7 +93,11 @@ struct Detection {
   int action_index = 0;
   std::string action;
   double time_s = 0.0;
-  std::string reason;  ///< the monitor's check that failed
+  std::string reason;  ///< what the monitor saw, for a person
+  /// Which check fired: "effect" (the action's expected effects at its end) or a per-tick
+  /// invariant of the running action, "held", "grip", "still" or "seen" (testbed::Monitor).
+  /// Records before schema 4 read as "effect".
+  std::string check = "effect";
 
   bool operator==(const Detection&) const = default;
 };
@@ -144,7 +159,7 @@ inline constexpr const char* kCrashed = "crashed";
 inline constexpr const char* kTimeout = "timeout";
 
 struct EpisodeRecord {
-  int schema = kEpisodeSchema;
+  int schema = kEpisodeSchema;  ///< the schema it was read from (ToJson writes kEpisodeSchema)
   std::string version;  ///< software version that wrote it
   std::string scenario;
   std::string source;
@@ -171,12 +186,25 @@ struct EpisodeRecord {
   bool operator==(const EpisodeRecord&) const = default;
 };
 
-/// The record as JSON, schema kEpisodeSchema.
+/// The record as JSON, schema kEpisodeSchema (also for a record read from an older
+/// schema: FromJson has filled what that schema lacked).
 nlohmann::json ToJson(const EpisodeRecord& record);
 
-/// Reads a record of schema 1, 2 or 3. Strict: unknown keys, missing keys, wrong types,
+/// Sets every fault's `consequence` and `consequence_action` from the record's actions
+/// (the one definition, DESIGN.md section 5): a fault that `started` had a consequence
+/// when some action with index >= its onset_action ran and has ground-truth outcome
+/// "failure" (it failed while or after the fault acted); consequence_action is the first
+/// such action's index. A fault that never started has none. Whether the fault
+/// manifested does not enter: a consequence without manifestation is possible (the
+/// action failed for another reason) and is for the reader to treat as it sees fit.
+void FillConsequences(EpisodeRecord* record);
+
+/// Reads a record of schema 1 to 4. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
-/// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused.
+/// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused. Schema 4:
+/// a fault's consequence_action must index an action, be set iff consequence is true,
+/// and agree with FillConsequences over the record's actions. Schemas 1 to 3: both are
+/// derived with FillConsequences.
 EpisodeRecord FromJson(const nlohmann::json& json, const std::string& where);
 
 /// Parses one JSON line and reads it (FromJson). Throws InputError naming `where`.

@@ -2,7 +2,8 @@
 /// @file
 /// The human-readable summary of one episode record (what `faultline run` prints to stderr):
 /// the action trace with the monitor's verdict beside the ground truth, the detected
-/// failure, the top candidates of every isolator and the injected faults.
+/// failure, the top candidates of every isolator and the injected faults (a manifested
+/// one is consequential or latent, FillConsequences).
 
 #include <ostream>
 

@@ -16,6 +16,12 @@
 /// probability tied across classes is therefore `multiple`: the isolator could not
 /// discriminate. Succeeded and failed episodes are scored; invalid, crashed and timeout
 /// ones are counted only.
+///
+/// metrics.json's `diagnosis` and report.md's Diagnosis section hold the DX-competition
+/// metrics of internal::ScoreDiagnosis (fault by fault: consequential, latent and
+/// unmanifested detection, false alarms on episodes without any injected fault with a
+/// Wilson interval, isolation given detection and end to end, ambiguity groups, times);
+/// the per-isolator keys above keep their meaning ("fault-free" there: no manifested fault).
 
 #include <map>
 #include <string>

@@ -2,7 +2,7 @@
 /// @file
 /// Scoring of episode records, without files or drawing (used by report.cc, tested
 /// directly). Labels, predictions, confusion matrices, per-label metrics, top-2 and
-/// calibration, as described in report.h.
+/// calibration, as described in report.h, and the diagnosis metrics (ScoreDiagnosis).
 
 #include <array>
 #include <map>
@@ -35,6 +35,15 @@ struct Candidate {
   double probability = 0.0;
 };
 
+/// One injected fault of a scored episode, as the diagnosis metrics see it.
+struct ScoredFault {
+  std::string type;  ///< vision | gripper | localization | external
+  bool started = false;
+  double start_s = 0.0;  ///< simulated time the fault began
+  bool manifested = false;
+  bool consequence = false;  ///< record::FaultTruth::consequence
+};
+
 /// One succeeded or failed episode, reduced to what scoring needs.
 struct ScoredEpisode {
   std::string origin;  ///< "episodes.jsonl:12" or "record 3", for messages
@@ -45,6 +54,9 @@ struct ScoredEpisode {
   bool detected = false;
   double threshold = 0.0;  ///< the record's isolation threshold
   std::optional<double> onset_to_detection_s;
+  std::optional<double> detection_time_s;  ///< simulated time of the detection
+  std::vector<ScoredFault> faults;         ///< every injected fault, manifested or not
+  double wall_time_s = 0.0;
   /// Per isolator, candidates by descending probability (ties in record order); empty
   /// without a detection.
   std::map<std::string, std::vector<Candidate>> ranked;
@@ -169,5 +181,81 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
 /// none, every Vision(...) model sorted, Gripper(Robot), Localization(Robot),
 /// ExternalEvent, other models sorted, multiple: every model in any truth or candidate list.
 std::vector<std::string> InstanceLabels(const std::vector<ScoredEpisode>& episodes);
+
+/// The standard normal quantile of 0.975: the z of a two-sided 95% interval.
+inline constexpr double kZ95 = 1.959963984540054;
+
+struct Interval {
+  double lower = 0.0, upper = 0.0;  ///< NaN without trials
+};
+
+/// Wilson score interval for a binomial proportion (Wilson 1927; Newcombe 1998's method
+/// 3, without continuity correction): the p with |x/n - p| <= z sqrt(p (1 - p) / n),
+/// i.e. (x/n + z^2/2n -+ z sqrt(x/n (1 - x/n) / n + z^2/4n^2)) / (1 + z^2/n). Unlike the
+/// normal approximation it stays in [0, 1] and is not empty at 0 of n.
+Interval WilsonInterval(int successes, int trials, double z = kZ95);
+
+/// How many of some faults the monitor detected.
+struct DetectionCount {
+  int count = 0;
+  int detected = 0;
+};
+
+/// Detection of the injected faults of one class (or of all), fault by fault. A fault is
+/// detected when its episode raised a failure at or after the fault started (a detection
+/// before that is a false alarm, as the DX competitions score it). Manifested faults are
+/// consequential (record::FaultTruth::consequence) or latent; unmanifested ones, with or
+/// without a consequence, are counted apart.
+struct FaultDetection {
+  DetectionCount consequential, latent, unmanifested;
+  /// Detection time - fault start, over detected manifested faults (consequential and
+  /// latent). For an episode with one started fault it equals the record's
+  /// latency.onset_to_detection_s, which is measured from the earliest started fault.
+  Quantiles time_to_detection_s;
+};
+
+/// Class-level isolation of one isolator on episodes with exactly one manifested fault
+/// (of one class, or of any).
+struct IsolationCount {
+  int episodes = 0;  ///< single manifested fault episodes
+  int detected = 0;  ///< ... whose fault was detected (FaultDetection's rule)
+  int correct = 0;   ///< ... detected, and Predict's class is the fault's class
+};
+
+/// Ambiguity group of one isolator: how many models reach the isolation threshold, over
+/// detected episodes. Size 0: none reached it (Predict then falls back to the top tie).
+struct AmbiguityGroups {
+  int episodes = 0;
+  double mean = 0.0;                ///< NaN without detected episodes
+  std::map<int, int> size_counts;  ///< group size -> episodes
+};
+
+struct IsolatorDiagnosis {
+  IsolationCount overall;
+  std::map<std::string, IsolationCount> by_class;  ///< every fault class, in kFaultClasses
+  AmbiguityGroups ambiguity;
+};
+
+/// The fault classes (kClassLabels without none and multiple).
+inline const std::vector<std::string> kFaultClasses = {"vision", "gripper", "localization", "external"};
+
+/// Diagnosis metrics as the DX competitions score them (DESIGN.md section 7).
+struct DiagnosisScore {
+  FaultDetection overall;
+  std::map<std::string, FaultDetection> by_class;  ///< every fault class, in kFaultClasses
+  int fault_free = 0;           ///< episodes with no injected fault at all
+  int fault_free_detected = 0;  ///< ... that raised a failure (false alarms)
+  Interval false_alarm_95;      ///< Wilson score interval of fault_free_detected / fault_free
+  /// Episodes with injected faults whose failure was raised before any of them started
+  /// (or none ever did): false alarms too, as the DX competitions count them, though not
+  /// in the rate above.
+  int detected_before_fault_start = 0;
+  Quantiles wall_time_s;  ///< per scored episode
+  std::map<std::string, IsolatorDiagnosis> isolators;  ///< keyed by isolator name
+};
+
+/// Scores the diagnosis metrics of `episodes` for `isolators` (the keys of each
+/// episode's `ranked`).
+DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const std::vector<std::string>& isolators);
 
 }  // namespace faultline::scoring::internal

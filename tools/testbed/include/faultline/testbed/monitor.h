@@ -13,8 +13,26 @@
 ///  - put-down(o): handempty, object(o) onground within place_tolerance of the spot
 ///    in front of the base where it was set down (sim::ManipulationParams::reach_m ahead);
 ///  - stack(o, b): handempty, object(o) not onground, above where b is believed.
+/// The verdict at an action's end is the majority over its last end_vote_frames frames.
+///
+/// Invariants, checked every perception tick while an action runs (Watch); one that holds
+/// false for debounce_ticks ticks in a row is a failure of the running action:
+///  - held: the object the executor believes in its hand is in it (the pads press);
+///  - grip: while holding, the pads' summed force is within [min, max]_grip_fraction of
+///    what the grasp commanded (both fingers at sim::GripperParams::grip_force_N);
+///  - still: an object the action does not manipulate (the target of move-to-obj included),
+///    expected in view, is seen within moved_tolerance_m of where it is believed (plus half
+///    its footprint when another object is believed on it, as its top is then hidden);
+///  - seen: such an object, with nothing believed on it, detected earlier in the action, is
+///    detected still, while its whole footprint is in the image and clear of the robot's
+///    own links (an object perception never picked out, e.g. small and far, is no evidence
+///    either way; one cut by the border or the arm loses its template match).
+/// An object first seen after the first look is anchored where it is seen when that is
+/// within anchor_gate_m of the task's pose (else "still" fails for it).
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -44,10 +62,34 @@ struct MonitorParams {
   /// the image [px] and lies beyond min_depth_m in front of the camera.
   double visible_margin_px = 24.0;
   double min_depth_m = 0.25;
+
+  /// An invariant must fail this many perception ticks in a row to be a detection: one
+  /// frame's miss of a detector is not a failure. Costs (debounce_ticks - 1) ticks of
+  /// latency (0.2 s at 10 Hz). [ticks, >= 1]
+  int debounce_ticks = 3;
+  /// The end-of-action verdict is the majority of the verdicts on the action's last this
+  /// many frames (a tie succeeds; 1 judges the last frame alone). [frames, >= 1]
+  int end_vote_frames = 3;
+  /// "still": an object is where believed when seen within this [m]. Above perception's
+  /// error (about 1 cm, up to half a block's width for a block covered by another) and
+  /// the task's pose jitter of objects not yet anchored is not an issue (they are
+  /// anchored on sight); below the smallest displacement worth a detection.
+  double moved_tolerance_m = 0.05;
+  /// "grip": the summed pad force while holding within these fractions of the commanded
+  /// one (fault-free it stays within 2% of it while carrying a 0.1 kg block). [-]
+  double min_grip_fraction = 0.5;
+  double max_grip_fraction = 1.5;
+};
+
+/// A per-tick invariant that failed (Monitor::Watch).
+struct Violation {
+  std::string check;   ///< held | grip | still | seen
+  std::string detail;  ///< what was seen, for a person
 };
 
 /// Throws std::invalid_argument naming the field: every distance and angle finite and > 0
-/// (the visibility margin >= 0), reach_min_m < reach_max_m.
+/// (the visibility margin >= 0), reach_min_m < reach_max_m, tick counts >= 1,
+/// 0 < min_grip_fraction < 1 < max_grip_fraction.
 void ValidateMonitorParams(const MonitorParams& params);
 
 struct Verdict {
@@ -75,16 +117,39 @@ class Monitor {
   /// while the action runs: moving it is the action's effect, judged at the end.
   isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
                                 bool close_commanded, bool grasp_closed) const;
-  /// The running action's expected effects against `obs` (at the action's end).
+  /// The running action's expected effects against `obs` (one frame).
   Verdict Judge(const isolation::Observation& obs, const sim::Pose2& base_believed) const;
-  /// After a success: the world model takes the action's effects.
-  void Commit(const isolation::Observation& obs);
+  /// Keeps one tick's predicates and believed base pose among the running action's last
+  /// end_vote_frames frames.
+  void Remember(const isolation::Observation& obs, const sim::Pose2& base_believed);
+  /// The verdict at the action's end: Judge on each remembered frame, the majority wins (a
+  /// tie succeeds); a failure carries the reason of the last failing frame. Success when
+  /// nothing was remembered.
+  Verdict JudgeAtEnd() const;
+  /// One tick of the running action: the invariants above against `obs` and this tick's
+  /// expectation (from Expect); the first that has now failed debounce_ticks ticks in a
+  /// row, if any. Also anchors objects seen for the first time. The counts restart with
+  /// each action.
+  /// `base_believed` and `robot_depth` as for Expect.
+  std::optional<Violation> Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
+                                 const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth);
+  /// After a success: the world model takes the action's effects (an object put down or
+  /// stacked is where the latest remembered frame that saw it put it).
+  void Commit();
 
   /// The object the last grasp was commanded on (for the pressure pads), or kNoObject.
   int grasp_object() const { return grasp_; }
 
  private:
   const isolation::ObjectPercept* Find(const isolation::Observation& obs, int object) const;
+  /// Counts one tick of check `c` on object `o` (kNoObject for the hand's) failing or not;
+  /// true once it has failed debounce_ticks ticks in a row.
+  bool Persists(int c, int o, bool failing);
+  /// Whether the map believes another object rests on object `o`.
+  bool Covered(int o) const;
+  /// Whether object `o`, where the map has it, projects wholly into the image with the
+  /// visibility margin, no pixel of its footprint's image covered by the robot's links.
+  bool WhollyInView(int o, const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) const;
 
   const sim::Scenario& scenario_;
   MonitorParams params_;
@@ -92,6 +157,12 @@ class Monitor {
   int holding_ = isolation::kNoObject;  // committed: held after the last success
   int grasp_ = isolation::kNoObject;    // target of the last grasp command
   int action_ = -1;
+  std::vector<char> anchored_;  // per object: seen once and anchored (or checked) since
+  std::vector<char> seen_in_action_;  // per object: detected at some tick of the running action
+  std::vector<int> failing_;    // per check and object (+1 for the hand): ticks failed in a row
+  // The running action's last frames, oldest first (end_vote_frames slots, reused).
+  std::vector<std::pair<isolation::Observation, sim::Pose2>> recent_;
+  int num_recent_ = 0;
   Eigen::Isometry3d X_RC_ = Eigen::Isometry3d::Identity();
   sim::CameraIntrinsics intrinsics_;
   int width_ = 0;
