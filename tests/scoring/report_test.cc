@@ -768,6 +768,7 @@ TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
   r["schema"] = 3;
   r["faults"][0].erase("consequence");
   r["faults"][0].erase("consequence_action");
+  r["detection"].erase("check");  // nor a detection check (read as "effect")
   WriteReport(dir_, {r});
   EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 1);
 }
