@@ -57,8 +57,16 @@ bool SomethingElseNear(const Observation& obs, int object, const Eigen::Vector3d
   return false;
 }
 
-// Planar displacements of the detected in-view objects. A localization error
-// moves every perceived position by (about) one planar offset.
+const MarkerPercept* FindMarker(const Observation& obs, int marker) noexcept {
+  for (const MarkerPercept& m : obs.markers) {
+    if (m.marker == marker) return &m;
+  }
+  return nullptr;
+}
+
+// Planar displacements of the detected references: the in-view objects and the map's markers
+// expected in view and seen. A localization error moves every perceived position by (about)
+// one planar offset; an external event moves one object and no marker.
 struct ShiftStats {
   int detected = 0;    // in-view objects with a detection
   int displaced = 0;   // of those, farther than the tolerance (planar)
@@ -80,17 +88,30 @@ ShiftStats ComputeShift(const Observation& obs, const Expectation& expect,
       sum += offset;
     }
   }
+  for (const ExpectedMarker& e : expect.markers) {
+    const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
+    if (d == nullptr) continue;
+    ++stats.detected;
+    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
+    if (offset.norm() > params.position_tolerance_m) {
+      ++stats.displaced;
+      sum += offset;
+    }
+  }
   if (stats.displaced < 2) return stats;
   const Eigen::Vector2d mean = sum / stats.displaced;
-  for (const ExpectedObject& e : expect.objects) {
-    if (!InView(e, expect)) continue;
-    const ObjectPercept* d = FindDetection(obs, e.object);
-    if (d == nullptr) continue;
-    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
-    if (offset.norm() > params.position_tolerance_m &&
-        (offset - mean).norm() > params.shift_agreement_m) {
+  auto check = [&](const Eigen::Vector2d& offset) {
+    if (offset.norm() > params.position_tolerance_m && (offset - mean).norm() > params.shift_agreement_m) {
       stats.agree = false;
     }
+  };
+  for (const ExpectedObject& e : expect.objects) {
+    if (!InView(e, expect)) continue;
+    if (const ObjectPercept* d = FindDetection(obs, e.object)) check((d->p_W - e.p_W).head<2>());
+  }
+  for (const ExpectedMarker& e : expect.markers) {
+    const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
+    if (d != nullptr) check((d->p_W - e.p_W).head<2>());
   }
   return stats;
 }

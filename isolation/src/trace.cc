@@ -23,6 +23,10 @@ class Replayer {
   void operator()(const PlanStartEvent&) { BeginPlan(model_, &state_); }
 
   void operator()(const ActionStartEvent& e) {
+    if (failed_ && e.action != kObserveAction) {
+      done_ = true;  // the robot stopped at the failure: what follows is no evidence
+      return;
+    }
     if (open_) {
       throw std::invalid_argument("action " + std::to_string(e.index) + " starts while action " +
                                   std::to_string(result_.actions.back().index) + " is running");
@@ -54,26 +58,41 @@ class Replayer {
     rec.status = e.status;
     rec.end_time_s = e.time_s;
     open_ = false;
-    if (e.status == ActionStatus::kFailure) {
+    if (failed_) {  // the end of the look
+      result_.looked = true;
+      result_.paper_at_detection = std::move(result_.paper);
+      result_.exact_at_detection = std::move(result_.exact);
+      result_.flat_at_detection = std::move(result_.flat);
+      result_.relation_only_at_detection = std::move(result_.relation_only);
+      IsolateAll();
+      done_ = true;
+    } else if (e.status == ActionStatus::kFailure) {
       result_.failure_detected = true;
       result_.failed_action = e.index;
       result_.detection_time_s = e.time_s;
-      result_.paper = Isolate(model_, state_, VerticalMode::kPaper);
-      result_.exact = Isolate(model_, state_, VerticalMode::kExact);
-      result_.flat = IsolateFlat(model_, state_);
-      result_.relation_only = IsolateRelationOnly(model_, state_);
+      IsolateAll();
+      failed_ = true;
     }
   }
 
-  bool done() const { return result_.failure_detected; }
+  bool done() const { return done_; }
   ReplayResult Take() { return std::move(result_); }
 
  private:
   const IsolatorModel& model_;
   IsolatorState state_;
+  void IsolateAll() {
+    result_.paper = Isolate(model_, state_, VerticalMode::kPaper);
+    result_.exact = Isolate(model_, state_, VerticalMode::kExact);
+    result_.flat = IsolateFlat(model_, state_);
+    result_.relation_only = IsolateRelationOnly(model_, state_);
+  }
+
   ReplayResult result_;
   std::vector<int> args_;
   bool open_ = false;
+  bool failed_ = false;  // the first failed action has ended
+  bool done_ = false;
 };
 
 }  // namespace

@@ -222,6 +222,9 @@ void PerceptionParams::Validate() const {
   CheckPositive("yaw_size_tolerance_m", yaw_size_tolerance_m);
   CheckParam(yaw_min_contrast >= 1.0 && std::isfinite(yaw_min_contrast), "yaw_min_contrast",
              ">= 1 and finite", yaw_min_contrast);
+  CheckPositive("marker_chroma_tolerance", marker_chroma_tolerance);
+  CheckPositive("marker_size_tolerance_m", marker_size_tolerance_m);
+  CheckPositive("marker_cluster_m", marker_cluster_m);
   CheckNonNegative("stack_contact_m", stack_contact_m);
   CheckNonNegative("contact_force_N", contact_force_N);
 }
@@ -253,8 +256,30 @@ ObjectTemplate TemplateFromFrame(const RgbdFrame& frame) {
   return t;
 }
 
-Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& params)
-    : models_(std::move(models)), params_(params), templates_(std::make_unique<Templates>()) {
+namespace {
+
+// Mean chromaticity (Chroma) of a template's masked pixels.
+Eigen::Vector2f TemplateChroma(const ObjectTemplate& t) {
+  Eigen::Vector2f sum = Eigen::Vector2f::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < t.mask.size(); ++i) {
+    if (t.mask[i] == 0) continue;
+    Point p;
+    p.r = t.rgb8[3 * i], p.g = t.rgb8[3 * i + 1], p.b = t.rgb8[3 * i + 2];
+    sum += Chroma(p);
+    ++n;
+  }
+  return sum / static_cast<float>(std::max(n, 1));
+}
+
+}  // namespace
+
+Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& params,
+                       std::vector<MarkerModel> markers)
+    : models_(std::move(models)),
+      markers_(std::move(markers)),
+      params_(params),
+      templates_(std::make_unique<Templates>()) {
   // A RANSAC search that finds no second support plane (no table in view) is an
   // ordinary outcome here, not a warning for the console of a thousand-episode campaign.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
@@ -271,6 +296,22 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
         cv::Mat(t.height, t.width, CV_8UC3, const_cast<std::uint8_t*>(t.rgb8.data())).clone());
     templates_->mask.push_back(
         cv::Mat(t.height, t.width, CV_8UC1, const_cast<std::uint8_t*>(t.mask.data())).clone());
+  }
+  const float min_separation = 2.0f * static_cast<float>(params_.marker_chroma_tolerance);
+  for (const MarkerModel& m : markers_) {
+    const std::string what = "perception: marker '" + m.name + "'";
+    Check(m.center_xy_m.allFinite(), what + ": center_xy_m must be finite");
+    Check(std::isfinite(m.diameter_m) && m.diameter_m > 0.0,
+          what + ": diameter_m must be finite and positive, got " + Str(m.diameter_m));
+    ValidateTemplate(m.appearance, m.name);
+    const Eigen::Vector2f chroma = TemplateChroma(m.appearance);
+    Check((chroma - Eigen::Vector2f::Constant(1.f / 3.f)).norm() >= min_separation,
+          what + ": its colour is too close to grey to tell it from the floor");
+    for (const ObjectModel& o : models_) {
+      Check((chroma - TemplateChroma(o.appearance)).norm() >= min_separation,
+            what + ": its colour is too close to object '" + o.name + "'s");
+    }
+    marker_chroma_.push_back(chroma);
   }
   // OpenCV's parallel_for would spread resize and matchTemplate over all cores; campaign
   // workers own one core each, and serial runs are reproducible.
@@ -430,6 +471,89 @@ std::vector<double> RemoveSupports(const WorldCloud& cloud, const PerceptionPara
   RemoveSupportBodies(cloud, planes, p, &scratch->footprint, removed);
   std::sort(planes.heights_m.begin(), planes.heights_m.end());
   return std::move(planes.heights_m);
+}
+
+// Stage 2c: reference markers among the support points (PerceptionParams, "Reference
+// markers"). Each cluster of points of one marker colour, as wide as the marker both ways,
+// is the marker of that colour nearest to it in the map; its centre is the midpoint of its
+// robust extents (an object standing on it hides its middle, not its rim).
+std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, const std::vector<char>& removed,
+                                                    const std::vector<MarkerModel>& markers,
+                                                    const std::vector<Eigen::Vector2f>& marker_chroma,
+                                                    const PerceptionParams& p,
+                                                    const std::shared_ptr<pcl::Indices>& indices,
+                                                    std::vector<float>* values) {
+  std::vector<isolation::MarkerPercept> out;
+  if (markers.empty()) return out;
+  const Cloud& points = *cloud.points;
+  const float tol = static_cast<float>(p.marker_chroma_tolerance);
+  auto colour_of = [&](const Point& q) {
+    const Eigen::Vector2f c = Chroma(q);
+    for (std::size_t m = 0; m < markers.size(); ++m) {
+      if ((c - marker_chroma[m]).norm() < tol) return static_cast<int>(m);
+    }
+    return -1;
+  };
+  indices->clear();
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (removed[i] && colour_of(points[i]) >= 0) indices->push_back(i);
+  }
+  if (indices->empty()) return out;
+  pcl::ConditionalEuclideanClustering<Point> clustering;
+  clustering.setInputCloud(cloud.points);
+  clustering.setIndices(indices);
+  clustering.setClusterTolerance(static_cast<float>(p.marker_cluster_m));
+  clustering.setMinClusterSize(p.min_segment_points);
+  clustering.setMaxClusterSize(static_cast<int>(indices->size()));
+  clustering.setConditionFunction([tol](const Point& a, const Point& b, float) {
+    return (Chroma(a) - Chroma(b)).norm() < tol;
+  });
+  pcl::IndicesClusters clusters;
+  clustering.segment(clusters);
+  std::vector<double> best_distance(markers.size(), std::numeric_limits<double>::infinity());
+  std::vector<int> slot(markers.size(), -1);
+  for (const auto& c : clusters) {
+    // Robust extents along x and y, as FitBoxYaw's.
+    Eigen::Vector2d lo, hi;
+    for (int axis = 0; axis < 2; ++axis) {
+      values->clear();
+      for (const int i : c.indices) values->push_back(axis == 0 ? points[i].x : points[i].y);
+      const double last = static_cast<double>(values->size() - 1);
+      const auto k_lo = static_cast<std::ptrdiff_t>(p.yaw_extent_quantile * last);
+      const auto k_hi = static_cast<std::ptrdiff_t>((1.0 - p.yaw_extent_quantile) * last);
+      std::nth_element(values->begin(), values->begin() + k_lo, values->end());
+      lo[axis] = (*values)[static_cast<std::size_t>(k_lo)];
+      std::nth_element(values->begin(), values->begin() + k_hi, values->end());
+      hi[axis] = (*values)[static_cast<std::size_t>(k_hi)];
+    }
+    const Eigen::Vector2d centre = 0.5 * (lo + hi);
+    const Eigen::Vector2f colour = Chroma(points[c.indices.front()]);
+    int nearest = -1;
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < markers.size(); ++m) {
+      if ((colour - marker_chroma[m]).norm() >= tol) continue;
+      const double d = (centre - markers[m].center_xy_m).norm();
+      if (d < nearest_distance) nearest = static_cast<int>(m), nearest_distance = d;
+    }
+    if (nearest < 0) continue;
+    const double diameter = markers[static_cast<std::size_t>(nearest)].diameter_m;
+    const Eigen::Vector2d extent = hi - lo;
+    if ((extent.array() - diameter).abs().maxCoeff() > p.marker_size_tolerance_m) continue;
+    // Two clusters on one marker: the nearer to the map's marker is it.
+    if (nearest_distance >= best_distance[static_cast<std::size_t>(nearest)]) continue;
+    best_distance[static_cast<std::size_t>(nearest)] = nearest_distance;
+    double z = 0.0;
+    for (const int i : c.indices) z += points[i].z;
+    const isolation::MarkerPercept seen{nearest, Eigen::Vector3d(centre.x(), centre.y(), z / static_cast<double>(c.indices.size()))};
+    if (slot[static_cast<std::size_t>(nearest)] >= 0) {
+      out[static_cast<std::size_t>(slot[static_cast<std::size_t>(nearest)])] = seen;
+    } else {
+      slot[static_cast<std::size_t>(nearest)] = static_cast<int>(out.size());
+      out.push_back(seen);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.marker < b.marker; });
+  return out;
 }
 
 // Stage 3: colour-aware Euclidean clustering of the points no support took.
@@ -740,6 +864,8 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   BuildWorldCloud(frame, X_WR_believed, params_, &ws.cloud);
   const std::vector<double> plane_heights_m =
       RemoveSupports(ws.cloud, params_, seed, &ws.planes, &ws.removed);
+  std::vector<isolation::MarkerPercept> markers = DetectMarkers(
+      ws.cloud, ws.removed, markers_, marker_chroma_, params_, ws.object_indices, &ws.zs);
   std::vector<Segment> segments =
       ClusterSegments(ws.cloud, ws.removed, params_, ws.object_indices);
   for (Segment& seg : segments) MeasureSegment(ws.cloud, plane_heights_m, params_, &ws.zs, &seg);
@@ -751,6 +877,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   std::vector<int> label_of_segment;
   isolation::Observation obs =
       MakeObservation(frame.time_s, segments, models_, pads, params_, &label_of_segment);
+  obs.markers = std::move(markers);
   if (debug != nullptr) {
     FillDebug(ws.cloud, ws.removed, segments, label_of_segment, plane_heights_m, debug);
   }

@@ -10,6 +10,11 @@ objects:
      pose: [1.0, 0.6, 0.025, 0.0]}
   - {name: blue_block, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1, color: [0.1, 0.2, 0.9],
      pose: [1.0, -0.6, 0.025, 0.0]}
+# Reference markers of the robot's map: flat discs on the floor, seen against the map to
+# check the believed pose (placed so one is in view wherever the plan takes the robot).
+markers:
+  - {name: north, position: [2.2, 0.8], diameter: 0.25, color: [0.8, 0.1, 0.8]}
+  - {name: south, position: [2.2, -0.8], diameter: 0.25, color: [0.1, 0.75, 0.8]}
 plan:
   - move-to-obj(green_block)
   - pick-up(green_block)

@@ -48,6 +48,8 @@ relations:
   put-down: [gripper, vision(arg1)]
   stack: [gripper, vision(arg1), vision(arg2), external, localization]
   unstack: [gripper, vision(arg1), vision(arg2), external, localization]
+  # the diagnostic look after a detection: observe(o), o the failed action's object
+  observe: [vision(arg1), external, localization, gripper]
 
 models:
   vision:

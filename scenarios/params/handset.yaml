@@ -33,6 +33,8 @@ relations:
   put-down:    [gripper, vision(arg1)]   # deviation: put-down is verified by seeing o at its spot
   stack:       [gripper, vision(arg1), vision(arg2), external, localization]
   unstack:     [gripper, vision(arg1), vision(arg2), external, localization]
+  # the diagnostic look after a detection: observe(o), o the failed action's object
+  observe:     [vision(arg1), external, localization, gripper]
 
 models:
   vision:                 # Vision(o): one instance per object

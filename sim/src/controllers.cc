@@ -14,6 +14,11 @@ constexpr double kPi = std::numbers::pi;
 // fingers close along the base's +y.
 constexpr double kArmClosingYaw_rad = kPi / 2.0;
 
+// The arm is out of the camera's view, for the diagnostic look, with every joint this near
+// its home position or the hand this near the carry pose: a few degrees, a few centimetres.
+constexpr double kArmClearTolerance_rad = 0.05;
+constexpr double kArmClearTolerance_m = 0.03;
+
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
 double ObjectHeight(const ObjectSpec& spec) { return spec.size_m.z(); }
@@ -60,6 +65,41 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
     case ActionType::kStack: PlanStack(o, b); break;
   }
   deadline_s_ = world_->time_s() + limit_s;
+  q_command_ = world_->arm_q();
+}
+
+ActionController::ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s)
+    : world_(world),
+      scenario_(scenario),
+      beliefs_(nullptr),
+      navigation_(scenario.navigation),
+      manipulation_(scenario.manipulation),
+      checks_(scenario.success_checks) {
+  phases_.push_back(Stop());
+  const Eigen::VectorXd& q = world_->arm_q();
+  const Eigen::Map<const Eigen::VectorXd> home(world_->config().robot.home_arm_q.data(), q.size());
+  const bool arm_clear = (q - home).cwiseAbs().maxCoeff() < kArmClearTolerance_rad ||
+                         ((X_WB() * world_->arm().Forward(q)).translation() - CarryPose().translation()).norm() <
+                             kArmClearTolerance_m;
+  if (!arm_clear) {
+    phases_.push_back(MoveHand("lift", [this] {
+      Eigen::Isometry3d X = X_WB() * world_->arm().Forward(world_->arm_q());
+      const double z = X.translation().z();
+      X.translation().z() = std::max(z, std::min(z + manipulation_.approach_height_m, CarryPose().translation().z()));
+      return X;
+    }));
+    phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
+  }
+  phases_.push_back(Navigate(
+      [this, yaw_rad] {
+        Pose2 p = world_->base_pose();
+        p.yaw_rad = yaw_rad;
+        return p;
+      },
+      false, true));
+  phases_.push_back(Wait(dwell_s));
+  success_check_ = [] { return std::string(); };
+  deadline_s_ = world_->time_s() + scenario.time_limits.manipulate_s + scenario.time_limits.move_s;
   q_command_ = world_->arm_q();
 }
 
@@ -170,14 +210,14 @@ ActionStatus ActionController::Tick() {
   return reason_.empty() ? ActionStatus::kSuccess : ActionStatus::kFailure;
 }
 
-ActionController::Phase ActionController::Navigate(std::function<Pose2()> target, bool track) {
+ActionController::Phase ActionController::Navigate(std::function<Pose2()> target, bool track, bool coarse) {
   Phase p;
   p.name = "navigate";
   p.start = [this, target] {
     nav_target_ = target();
     nav_velocity_ = world_->base_velocity();
   };
-  p.tick = [this, target, track] {
+  p.tick = [this, target, track, coarse] {
     if (track && beliefs_ != nullptr) {
       // Re-aim at the object as perception now places it.
       const Pose2 now = target();
@@ -198,7 +238,8 @@ ActionController::Phase ActionController::Navigate(std::function<Pose2()> target
     const double dv_max = n.max_accel_mps2 * world_->dt_s();
     nav_velocity_ += (desired - nav_velocity_).cwiseMax(-dv_max).cwiseMin(dv_max);
     world_->CommandBaseVelocity(nav_velocity_);
-    const bool arrived = e.norm() < n.arrive_position_m && std::abs(e_yaw) < n.arrive_yaw_rad &&
+    const bool arrived = e.norm() < (coarse ? checks_.position_tolerance_m : n.arrive_position_m) &&
+                         std::abs(e_yaw) < (coarse ? checks_.heading_tolerance_rad : n.arrive_yaw_rad) &&
                          world_->base_velocity().norm() < n.arrive_speed_mps;
     if (arrived) {
       nav_velocity_.setZero();
@@ -316,6 +357,20 @@ ActionController::Phase ActionController::Wait(double duration_s) {
   p.start = [] {};
   p.tick = [this, duration_s] {
     return world_->time_s() - phase_start_s_ >= duration_s ? PhaseResult::kDone : PhaseResult::kRunning;
+  };
+  return p;
+}
+
+ActionController::Phase ActionController::Stop() {
+  Phase p;
+  p.name = "stop";
+  p.start = [this] { nav_velocity_ = world_->base_velocity(); };
+  p.tick = [this] {
+    const double dv_max = navigation_.max_accel_mps2 * world_->dt_s();
+    nav_velocity_ -= nav_velocity_.cwiseMax(-dv_max).cwiseMin(dv_max);
+    world_->CommandBaseVelocity(nav_velocity_);
+    const bool at_rest = nav_velocity_.isZero() && world_->base_velocity().norm() < navigation_.arrive_speed_mps;
+    return at_rest ? PhaseResult::kDone : PhaseResult::kRunning;
   };
   return p;
 }

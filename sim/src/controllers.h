@@ -31,6 +31,12 @@ class ActionController {
   /// `scenario` (whose params Episode validated) and `beliefs` must outlive the
   /// controller; null `beliefs` is the oracle.
   ActionController(World* world, const Scenario& scenario, const ActionCall& call, const ObjectBeliefs* beliefs);
+  /// The diagnostic look (Episode::StartLook): the base brought to rest; unless the arm is
+  /// at its home or the hand at the carry pose (both out of the camera's view), the hand up
+  /// by the approach height (no higher than the carry pose) and to the carry pose; the base
+  /// turned in place to the believed heading `yaw_rad` (coarsely); then still for `dwell_s`. It has no success check; it
+  /// fails only as any phase can (the time limit of a move, an unreachable hand pose).
+  ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s);
   /// Runs the controller for the coming physics step; returns the action's status.
   ActionStatus Tick();
   const std::string& reason() const { return reason_; }
@@ -51,10 +57,14 @@ class ActionController {
   void PlanStack(int held, int base);
 
   /// `track`: re-aim while driving when the target's belief moves (with beliefs only).
-  Phase Navigate(std::function<Pose2()> target, bool track);
+  /// `coarse`: arrive within the success checks' position and heading tolerances instead of
+  /// the navigation's own (a look needs the camera pointed, not the base parked).
+  Phase Navigate(std::function<Pose2()> target, bool track, bool coarse = false);
   Phase MoveHand(std::string name, std::function<Eigen::Isometry3d()> X_WG_target);
   Phase Grip(bool close);
   Phase Wait(double duration_s);
+  /// The base's commanded velocity down to rest at the acceleration bound.
+  Phase Stop();
   /// put-down and stack after the pre-place pose: place, release, retreat, carry.
   void AppendPlaceAndRetreat();
 

@@ -1,5 +1,7 @@
 #include "faultline/sim/episode.h"
 
+#include <stdexcept>
+
 #include "controllers.h"
 #include "faultline/sim/random.h"
 
@@ -99,8 +101,32 @@ void Episode::StartNextAction() {
   result_.actions.push_back(record);
 }
 
+void Episode::StartLook(double yaw_rad, double dwell_s) {
+  if (looking_ || result_.status == EpisodeStatus::kInvalid || result_.actions.empty()) {
+    throw std::logic_error("Episode::StartLook: no action has run, the physics is invalid, or already looking");
+  }
+  // The plan's last action may have ended it: the look runs on.
+  result_.status = EpisodeStatus::kRunning;
+  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, yaw_rad, dwell_s);
+  looking_ = true;
+}
+
 ActionStatus Episode::Step() {
   if (done()) return ActionStatus::kFailure;
+  if (looking_) {
+    // Faults see the last action that started: the robot started no other.
+    faults_.BeforeStep(world_.get(), static_cast<int>(result_.actions.size()) - 1, result_.actions.back().start_s);
+    const ActionStatus status = controller_->Tick();
+    world_->Step();
+    faults_.AfterStep(*world_);
+    if (!world_->health().valid) {
+      result_.invalid_reason = world_->health().reason;
+      Finish(EpisodeStatus::kInvalid);
+    } else if (status != ActionStatus::kInExecution) {
+      Finish(EpisodeStatus::kFailed);
+    }
+    return status;
+  }
   if (!controller_) StartNextAction();
   ActionRecord& record = result_.actions.back();
   // Faults act before the controller reads its sensors, so a fault present from an

@@ -674,6 +674,16 @@ RenderPrimitive ObjectPrimitive(const ObjectSpec& spec, const Eigen::Isometry3d&
   return p;
 }
 
+RenderPrimitive MarkerPrimitive(const MarkerSpec& spec) {
+  RenderPrimitive p;
+  p.shape = PrimitiveShape::kCylinder;
+  p.X_WG = Eigen::Translation3d(spec.center_xy_m.x(), spec.center_xy_m.y(), kMarkerThickness_m / 2.0);
+  p.size_m = Eigen::Vector3d(spec.diameter_m / 2.0, spec.diameter_m / 2.0, kMarkerThickness_m);
+  p.rgb = spec.rgb;
+  p.name = "marker " + spec.name;
+  return p;
+}
+
 void World::FillRenderScene(RenderScene* scene) const {
   scene->primitives.clear();
   RenderPrimitive ground;
@@ -692,6 +702,7 @@ void World::FillRenderScene(RenderScene* scene) const {
     table.name = "table";
     scene->primitives.push_back(table);
   }
+  for (const MarkerSpec& m : impl_->config.markers) scene->primitives.push_back(MarkerPrimitive(m));
   const auto& links = impl_->robot.links;
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (links[i].visuals.empty()) continue;
@@ -711,6 +722,7 @@ void World::FillRenderScene(RenderScene* scene) const {
       p.size_m = g.size_m;
       p.rgb = g.rgb;
       p.name = links[i].name;
+      p.robot_link = true;
       scene->primitives.push_back(std::move(p));
     }
   }

@@ -101,6 +101,30 @@ TEST(ExternalFeature, EverySymbol) {
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalNoReference);
 }
 
+// The map's markers are references beside the objects: a marker where the map has it says
+// the pose is right even when an object moved (external), and with no object in view.
+TEST(LocalizationFeature, MarkersAreReferences) {
+  Expectation e = TwoObjects();
+  e.markers = {{0, Eigen::Vector3d(2.0, 1.0, 0.0), true}, {1, Eigen::Vector3d(2.0, -1.0, 0.0), false}};
+  Observation o;
+  o.markers = {{0, Eigen::Vector3d(2.01, 1.0, 0.001)}};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationConsistent) << "only a marker seen";
+  o.objects = {Seen(0, 1.2, 0.0), Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationPartialShift) << "one object moved, the marker not";
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalDisplaced);
+  o.objects = {Seen(0, 1.2, 0.0)};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationPartialShift)
+      << "without the marker this would be a common shift of the one object seen";
+  o.objects = {Seen(0, 1.2, 0.0), Seen(1, 1.2, 0.5)};
+  o.markers = {{0, Eigen::Vector3d(2.2, 1.0, 0.001)}};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAllShifted);
+  // A marker seen but not expected in view (marker 1 is not) is no reference.
+  o.objects.clear();
+  o.markers = {{1, Eigen::Vector3d(2.5, -1.0, 0.001)}};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationNoReference);
+}
+
 TEST(FeatureNames, RoundTripForEveryTypeAndSymbol) {
   for (FailureType t : kAllFailureTypes) {
     EXPECT_EQ(ParseFailureType(FailureTypeKey(t)), t);

@@ -36,6 +36,9 @@ EpisodeRecord FullRecord() {
   for (const std::string& name : kIsolatorNames) {
     iso.isolators[name] = {{"Vision(red_box)", "vision", "red_box", 0.75, 1},
                            {"Gripper(Robot)", "gripper", "robot", 0.125, std::nullopt}};
+    // Before the diagnostic look the order was the other way round.
+    iso.at_detection[name] = {{"Gripper(Robot)", "gripper", "robot", 0.5, 1},
+                              {"Vision(red_box)", "vision", "red_box", 0.25, std::nullopt}};
   }
   r.isolation = iso;
   r.onset_to_detection_s = 2.75;
@@ -68,10 +71,11 @@ TEST(EpisodeRecord, SyntheticRecordWithoutDetectionRoundTrips) {
 }
 
 // The record as a schema-3 writer wrote it: no consequence fields on the faults, no check
-// on the detection.
+// on the detection, no isolation at detection (no diagnostic look).
 nlohmann::json SchemaThree(const EpisodeRecord& r) {
   nlohmann::json j = ToJson(r);
   j["schema"] = 3;
+  j["isolation"].erase("at_detection");
   j["detection"].erase("check");
   for (nlohmann::json& f : j["faults"]) {
     f.erase("consequence");
@@ -107,8 +111,19 @@ TEST(EpisodeRecord, DerivesTheConsequencesOfSchemaThreeRecords) {
   // failure found by the only check there was).
   EpisodeRecord current = FullRecord();
   current.detection->check = "effect";
+  current.isolation->at_detection.clear();
   EXPECT_EQ(ToJson(r), ToJson(current));
   EXPECT_EQ(FromJson(ToJson(r), "again").faults, r.faults);
+}
+
+// Schema 4 predates the diagnostic look: its isolation has no at_detection.
+TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
+  nlohmann::json j = ToJson(FullRecord());
+  j["schema"] = 4;
+  j["isolation"].erase("at_detection");
+  const EpisodeRecord r = FromJson(j, "old.jsonl:4");
+  EXPECT_TRUE(r.isolation->at_detection.empty());
+  EXPECT_EQ(r.isolation->isolators, FullRecord().isolation->isolators);
 }
 
 TEST(EpisodeRecord, RefusesConsequenceKeysInSchemaThreeRecords) {
@@ -209,8 +224,10 @@ TEST(EpisodeRecord, NamesTheKeyOfAMalformedRecord) {
       {"symbols vs ticks", [](nlohmann::json* j) { (*j)["features"][0]["models"]["ExternalEvent"] = "22"; },
        "2 symbols for 3 ticks"},
       {"unknown check", [](nlohmann::json* j) { (*j)["detection"]["check"] = "hunch"; },
-       "detection.check: expected effect, held, grip, still or seen, got 'hunch'"},
+       "detection.check: expected effect, held, grip, still, seen or pose, got 'hunch'"},
       {"no check", [](nlohmann::json* j) { (*j)["detection"].erase("check"); }, "missing required key 'check'"},
+      {"no at_detection", [](nlohmann::json* j) { (*j)["isolation"].erase("at_detection"); },
+       "missing required key 'at_detection'"},
       {"consequence missing", [](nlohmann::json* j) { (*j)["faults"][0].erase("consequence"); },
        "faults[0]: missing required key 'consequence'"},
       {"consequence_action missing", [](nlohmann::json* j) { (*j)["faults"][0].erase("consequence_action"); },

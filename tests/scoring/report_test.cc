@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -25,6 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Sums of at most 16 products of one-decimal numbers: rounding stays below 1e-15 each;
 // 1e-12 is far above that and far below any digit a report prints.
@@ -89,6 +92,7 @@ json Record(int episode, const std::vector<json>& faults, const json& candidates
       const auto it = per_isolator.find(name);
       isolation[name] = it == per_isolator.end() ? candidates : it->second;
     }
+    isolation["at_detection"] = nullptr;  // no diagnostic look
     r["isolation"] = isolation;
   }
   r["latency"] = {{"onset_to_detection_s", onset_to_detection_s}};
@@ -692,6 +696,28 @@ TEST_F(ReportTest, IsolationGivenDetectionAndEndToEndMatchHandCount) {
   EXPECT_EQ(by["external"]["episodes"], 0);
 }
 
+// The diagnostic look: D1 and D3 had one. Before it, D1 was wrong (gripper) and D3 right;
+// after it, D1 right and D3 wrong (the records' own candidates). D4 had none: not counted.
+TEST_F(ReportTest, DiagnosticLookIsScoredAtDetectionAndAfter) {
+  std::vector<json> records = TenEpisodes();
+  json at_detection_d1 = json::object(), at_detection_d3 = json::object();
+  for (const std::string& name : kReportIsolators) {
+    at_detection_d1[name] = Candidates(0.2, 0.7, 0.1, 0.0);
+    at_detection_d3[name] = Candidates(0.1, 0.8, 0.1, 0.0);
+  }
+  records[0]["isolation"]["at_detection"] = at_detection_d1;
+  records[2]["isolation"]["at_detection"] = at_detection_d3;
+  WriteReport(dir_, records);
+  const json i = ReadJson(Path("metrics.json"))["diagnosis"]["isolators"];
+  EXPECT_EQ(i["exact"]["diagnostic_look"],
+            json({{"episodes", 2}, {"correct_at_detection", 1}, {"correct_after_look", 1}}));
+  EXPECT_EQ(i["flat"]["diagnostic_look"]["episodes"], 2);
+  EXPECT_THAT(ReadText(Path("report.md")), HasSubstr("| `exact` | 0.500 (1/2) | 0.500 (1/2) |"));
+  WriteReport(dir_, TenEpisodes());
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["isolators"]["exact"]["diagnostic_look"]["episodes"], 0);
+  EXPECT_THAT(ReadText(Path("report.md")), Not(HasSubstr("diagnostic look")));
+}
+
 TEST_F(ReportTest, AmbiguityGroupCountsModelsAtOrAboveTheThreshold) {
   WriteReport(dir_, TenEpisodes());
   const json i = ReadJson(Path("metrics.json"))["diagnosis"]["isolators"];
@@ -766,6 +792,7 @@ TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
   // so old campaigns score the same way.
   json r = DxRecord(1, {Fault("vision", "red_box", true, 1, 1.0)}, true, Candidates(0.7, 0.2, 0.1, 0.0), 3.0);
   r["schema"] = 3;
+  r["isolation"].erase("at_detection");
   r["faults"][0].erase("consequence");
   r["faults"][0].erase("consequence_action");
   r["detection"].erase("check");  // nor a detection check (read as "effect")

@@ -97,7 +97,8 @@ TEST(EpisodeLoop, FramesWritesImagesCloudsAndPredicatesPerTick) {
 }
 
 // The isolator sees only predicates: the trace of its inputs, replayed by `isolate`
-// without any fault ground truth, gives exactly the in-loop candidates.
+// without any fault ground truth, gives exactly the in-loop candidates, after the diagnostic
+// look (whose ticks the trace holds as the step `observe`) and at detection.
 TEST(EpisodeLoop, InLoopIsolationEqualsReplayOfPredicatesAlone) {
   const std::string dir = MakeTempDir("trace");
   const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
@@ -113,8 +114,8 @@ TEST(EpisodeLoop, InLoopIsolationEqualsReplayOfPredicatesAlone) {
   const isolation::ReplayResult replay = isolation::Replay(model, file.trace);
   ASSERT_TRUE(replay.failure_detected);
   EXPECT_EQ(replay.failed_action, r["detection"]["action_index"].get<int>());
-  auto expect_same = [&](const isolation::IsolationResult& res, const char* mode) {
-    const auto& listed = r["isolation"][mode];
+  auto expect_same = [&](const isolation::IsolationResult& res, const char* mode, bool at_detection = false) {
+    const auto& listed = at_detection ? r["isolation"]["at_detection"][mode] : r["isolation"][mode];
     for (const isolation::ModelBelief& b : res.beliefs) {
       bool found = false;
       for (const auto& c : listed) {
@@ -132,6 +133,29 @@ TEST(EpisodeLoop, InLoopIsolationEqualsReplayOfPredicatesAlone) {
   expect_same(replay.paper, "paper");
   expect_same(replay.flat, "flat");
   expect_same(replay.relation_only, "relation_only");
+  ASSERT_TRUE(replay.looked);
+  ASSERT_FALSE(r["isolation"]["at_detection"].is_null());
+  EXPECT_EQ(replay.actions.back().action, isolation::kObserveAction);
+  EXPECT_GT(replay.actions.back().num_ticks, 5) << "a look of a second at 10 Hz";
+  expect_same(replay.exact_at_detection, "exact", true);
+  expect_same(replay.paper_at_detection, "paper", true);
+  expect_same(replay.flat_at_detection, "flat", true);
+  expect_same(replay.relation_only_at_detection, "relation_only", true);
+}
+
+// Without the look (monitor.look off, as a campaign's diagnostic_look: false) the episode
+// stops at the detection and isolates there.
+TEST(EpisodeLoop, WithoutTheLookIsolationIsAtDetection) {
+  Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  EpisodeRunner runner(DefaultParams());
+  const record::EpisodeRecord looked = runner.Run(scenario, scenario.seed, 0, {});
+  scenario.monitor.look = false;
+  const record::EpisodeRecord direct = runner.Run(scenario, scenario.seed, 0, {});
+  ASSERT_TRUE(direct.detection && looked.detection);
+  EXPECT_EQ(direct.detection, looked.detection);
+  EXPECT_TRUE(direct.isolation->at_detection.empty());
+  EXPECT_EQ(direct.isolation->isolators, looked.isolation->at_detection);
+  EXPECT_LT(direct.sim_time_s, looked.sim_time_s);
 }
 
 }  // namespace

@@ -253,6 +253,48 @@ TEST(Monitor, ObjectUnderAStackedOneNeedNotBeSeen) {
   EXPECT_EQ(v->detail, "object(green_block) expected in view, not perceived");
 }
 
+// transport's markers: north at (2.0, 1.0), east at (3.2, -0.1).
+isolation::Observation MarkersSeen(const Eigen::Vector2d& shift, bool both = true) {
+  isolation::Observation obs;
+  obs.markers.push_back({0, Eigen::Vector3d(2.0 + shift.x(), 1.0 + shift.y(), 0.001)});
+  if (both) obs.markers.push_back({1, Eigen::Vector3d(3.2 + shift.x(), -0.1 + shift.y(), 0.001)});
+  return obs;
+}
+
+// The pose check: every marker seen off its map place by more than pose_tolerance_m, for the
+// debounce window, stops the action; one marker where the map has it, or none in view, is no
+// failure. The check is part of the end verdict too, and names itself there.
+TEST(Monitor, MarkersOffTheMapAreAPoseFailure) {
+  Fixture f;
+  ASSERT_EQ(f.scenario.world.markers.size(), 2u);
+  f.monitor.BeginAction(0);
+  const isolation::Expectation nothing;
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, MarkersSeen({0.02, -0.02}), nothing, 5, &v), 0) << "within the tolerance";
+  EXPECT_EQ(FirstViolation(&f, isolation::Observation{}, nothing, 5, &v), 0) << "no marker in view";
+  isolation::Observation one_off = MarkersSeen({0.2, 0.0});
+  one_off.markers[1].p_W = Eigen::Vector3d(3.2, -0.1, 0.001);
+  EXPECT_EQ(FirstViolation(&f, one_off, nothing, 5, &v), 0) << "one marker agrees with the map";
+  EXPECT_EQ(FirstViolation(&f, MarkersSeen({0.2, 0.0}), nothing, 5, &v), MonitorParams{}.debounce_ticks);
+  EXPECT_EQ(v->check, "pose");
+  EXPECT_EQ(v->detail, "every reference marker in view is at least 0.20 m from its place in the map");
+  f.monitor.BeginAction(0);
+  EXPECT_EQ(FirstViolation(&f, MarkersSeen({0.0, 0.08}, false), nothing, 5, &v), MonitorParams{}.debounce_ticks)
+      << "one marker in view, off";
+  // At the end of move-to-loc(dest), at dest: the markers contradict it, so the effect's own
+  // check (the believed base at dest) does not decide.
+  f.monitor.BeginAction(2);
+  const sim::Pose2 dest{2.0, -0.5, 0.0};
+  isolation::Observation at_dest = MarkersSeen({-0.15, 0.1});
+  at_dest.handempty = false;
+  at_dest.holding = 0;
+  const Verdict end = f.monitor.Judge(at_dest, dest);
+  EXPECT_FALSE(end.success);
+  EXPECT_EQ(end.check, "pose");
+  at_dest.markers = MarkersSeen({0.01, 0.0}).markers;
+  EXPECT_TRUE(f.monitor.Judge(at_dest, dest).success);
+}
+
 TEST(Monitor, InvariantParamsAreValidated) {
   const sim::Scenario scenario = LoadScenario(SourcePath("scenarios/transport.yaml"));
   auto rejects = [&](auto set, const std::string& field) {
@@ -270,6 +312,7 @@ TEST(Monitor, InvariantParamsAreValidated) {
   rejects([](MonitorParams* p) { p->moved_tolerance_m = 0.0; }, "moved_tolerance_m");
   rejects([](MonitorParams* p) { p->min_grip_fraction = 1.0; }, "min_grip_fraction");
   rejects([](MonitorParams* p) { p->max_grip_fraction = 1.0; }, "max_grip_fraction");
+  rejects([](MonitorParams* p) { p->pose_tolerance_m = -0.1; }, "pose_tolerance_m");
 }
 
 }  // namespace

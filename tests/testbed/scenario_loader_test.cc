@@ -31,6 +31,10 @@ TEST(ScenarioLoader, BundledScenariosLoad) {
   const sim::Scenario b = LoadScenario(SourcePath("scenarios/blocks_tower.yaml"));
   EXPECT_EQ(sim::ActionText(b, b.plan[2]), "stack(green_block, red_block)");
   EXPECT_TRUE(LoadScenario(SourcePath("scenarios/table.yaml")).world.table.has_value());
+  ASSERT_EQ(t.world.markers.size(), 2u);
+  EXPECT_EQ(t.world.markers[1].name, "east");
+  EXPECT_EQ(t.world.markers[1].center_xy_m, Eigen::Vector2d(3.2, -0.1));
+  EXPECT_DOUBLE_EQ(t.world.markers[1].diameter_m, 0.25);
 }
 
 
@@ -95,6 +99,13 @@ INSTANTIATE_TEST_SUITE_P(
                     "6:", "objects[1].pose: object 'b' overlaps object 'a'"},
         BadScenario{"ObjectBelowFloor", 5, kObjA + "0.1, pose: [1.0, 0.0, 0.0, 0.0]}", "5:",
                     "object 'a' is below the floor"},
+        BadScenario{"MarkerWithoutPosition", 7, "markers: [{name: m, diameter: 0.2}]", "7:",
+                    "markers[0]: missing required key 'position'"},
+        BadScenario{"TinyMarker", 7, "markers: [{name: m, position: [1.0, 1.0], diameter: 0.01}]", "7:",
+                    "markers[0].diameter"},
+        BadScenario{"DuplicateMarker", 7,
+                    "markers: [{name: m, position: [1.0, 1.0]}, {name: m, position: [2.0, 1.0]}]", "7:",
+                    "markers[1].name: duplicate marker name 'm'"},
         BadScenario{"UnknownControlMode", 2, "control: telepathic", "2:", "control: unknown control mode 'telepathic'"},
         BadScenario{"UnknownAction", 8, "plan: [fly-to(a)]", "8:", "plan[0]: unknown action 'fly-to'"},
         BadScenario{"UnknownObjectInPlan", 8, "plan: [pick-up(c)]", "8:", "plan[0]: unknown object 'c'"},

@@ -218,6 +218,11 @@ Campaign Read(const YAML::Node& root, const std::string& file, const std::string
   } else {
     r.OptionalNode("control");
   }
+  if (r.Has("diagnostic_look")) {
+    c.diagnostic_look = r.Bool("diagnostic_look", true);
+  } else {
+    r.OptionalNode("diagnostic_look");
+  }
 
   const YAML::Node list = r.Node("scenarios");
   if (!list.IsSequence() || list.size() == 0) r.FailAt(list, "scenarios", "expected a non-empty list");
@@ -404,6 +409,7 @@ testbed::Scenario EpisodeScenario(const Campaign& c, const EpisodeSpec& spec) {
   s.jitter = spec.jitter;
   s.faults = spec.faults;
   if (c.control) s.control = *c.control;
+  if (c.diagnostic_look) s.monitor.look = *c.diagnostic_look;
   return s;
 }
 
@@ -442,7 +448,8 @@ nlohmann::json ResolvedJson(const Campaign& c) {
                          {"name", s.scenario.name},
                          {"weight", s.weight},
                          {"hash", s.content_hash},
-                         {"control", testbed::ControlModeName(c.control.value_or(s.scenario.control))}});
+                         {"control", testbed::ControlModeName(c.control.value_or(s.scenario.control))},
+                         {"diagnostic_look", c.diagnostic_look.value_or(s.scenario.monitor.look)}});
   }
   nlohmann::json classes = {{"none", {{"weight", c.none_weight}}}};
   for (const FaultClassConfig& f : c.classes) {

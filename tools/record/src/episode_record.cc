@@ -123,15 +123,28 @@ Candidate ReadCandidate(JsonObject& c) {
   return out;
 }
 
-Isolation ReadIsolation(JsonObject& iso) {
+// Every isolator's list of `obj` into `out`.
+void ReadIsolators(JsonObject& obj, std::map<std::string, std::vector<Candidate>>* out) {
+  for (const std::string& name : kIsolatorNames) {
+    const json& list = obj.Array(name);
+    std::vector<Candidate>& candidates = (*out)[name];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      JsonObject c(list[i], obj.place(), obj.Path(Item(name, i)));
+      candidates.push_back(ReadCandidate(c));
+    }
+  }
+}
+
+Isolation ReadIsolation(JsonObject& iso, int schema) {
   Isolation out;
   out.threshold = iso.Double("threshold");
-  for (const std::string& name : kIsolatorNames) {
-    const json& list = iso.Array(name);
-    std::vector<Candidate>& candidates = out.isolators[name];
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      JsonObject c(list[i], iso.place(), iso.Path(Item(name, i)));
-      candidates.push_back(ReadCandidate(c));
+  ReadIsolators(iso, &out.isolators);
+  if (schema >= 5) {
+    iso.Get("at_detection");  // required, null without a look
+    if (iso.Has("at_detection")) {
+      JsonObject at = iso.Object("at_detection");
+      ReadIsolators(at, &out.at_detection);
+      at.Finish();
     }
   }
   iso.Finish();
@@ -226,15 +239,21 @@ json ToJson(const EpisodeRecord& r) {
   }
   json isolation = nullptr;
   if (r.isolation) {
-    isolation = {{"threshold", r.isolation->threshold}};
-    for (const auto& [name, candidates] : r.isolation->isolators) {
-      json list = json::array();
-      for (const Candidate& c : candidates) {
-        list.push_back({{"model", c.model}, {"type", c.type}, {"target", c.target}, {"probability", c.probability},
-                        {"onset_action", Nullable(c.onset_action)}});
+    auto lists = [](const std::map<std::string, std::vector<Candidate>>& isolators, json* out) {
+      for (const auto& [name, candidates] : isolators) {
+        json list = json::array();
+        for (const Candidate& c : candidates) {
+          list.push_back({{"model", c.model}, {"type", c.type}, {"target", c.target}, {"probability", c.probability},
+                          {"onset_action", Nullable(c.onset_action)}});
+        }
+        (*out)[name] = std::move(list);
       }
-      isolation[name] = std::move(list);
-    }
+    };
+    isolation = {{"threshold", r.isolation->threshold}};
+    lists(r.isolation->isolators, &isolation);
+    json at_detection = nullptr;
+    if (!r.isolation->at_detection.empty()) lists(r.isolation->at_detection, &at_detection);
+    isolation["at_detection"] = std::move(at_detection);
   }
   json objects = json::array();
   for (const ObjectPose& o : r.objects) objects.push_back({{"name", o.name}, {"p_W", o.p_W}, {"q_WO", o.q_WO}});
@@ -312,15 +331,15 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
     r.detection = Detection{d.Int("action_index"), d.String("action"), d.Double("time_s"), d.String("reason"),
                             schema < 4 ? std::string("effect") : d.String("check")};
     if (!(r.detection->check == "effect" || r.detection->check == "held" || r.detection->check == "grip" ||
-          r.detection->check == "still" || r.detection->check == "seen")) {
-      d.Fail("check", "expected effect, held, grip, still or seen, got '" + r.detection->check + "'");
+          r.detection->check == "still" || r.detection->check == "seen" || r.detection->check == "pose")) {
+      d.Fail("check", "expected effect, held, grip, still, seen or pose, got '" + r.detection->check + "'");
     }
     d.Finish();
   }
   obj.Get("isolation");
   if (obj.Has("isolation")) {
     JsonObject iso = obj.Object("isolation");
-    r.isolation = ReadIsolation(iso);
+    r.isolation = ReadIsolation(iso, schema);
   }
   if (r.detection && !r.isolation) obj.Fail("isolation", "missing or null although a failure was detected");
   obj.Get("latency");

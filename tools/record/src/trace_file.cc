@@ -16,6 +16,8 @@ using isolation::kNoObject;
 
 constexpr std::size_t kMaxTraceBytes = std::size_t{256} << 20;
 constexpr int kMaxRepeat = 100000;
+// Marker ids index a map of at most this many markers (a bound on what a file can ask for).
+constexpr int kMaxMarkerId = 9999;
 
 class TraceParser {
  public:
@@ -105,6 +107,13 @@ class TraceParser {
     obj.Fail(key, "unknown object '" + name + "' (not in the episode's objects)");
   }
 
+  // A marker's "id": an index into the map's markers.
+  int MarkerId(JsonObject& obj) {
+    const int id = obj.Int("id");
+    if (id < 0 || id > kMaxMarkerId) obj.Fail("id", "must be in [0, " + std::to_string(kMaxMarkerId) + "]");
+    return id;
+  }
+
   Eigen::Vector3d Point(JsonObject& obj, const std::string& key) {
     const std::vector<double> p = obj.Doubles(key, 3);
     return {p[0], p[1], p[2]};
@@ -128,6 +137,18 @@ class TraceParser {
       x.onground = e.Bool("onground", true);
       e.Finish();
       tick.expectation.objects.push_back(x);
+    }
+    if (const nlohmann::json* list = expect.Find("markers")) {
+      if (!list->is_array()) expect.Fail("markers", "expected a list of markers");
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        JsonObject m((*list)[i], obj.place(), "expect.markers[" + std::to_string(i) + "]");
+        isolation::ExpectedMarker x;
+        x.marker = MarkerId(m);
+        x.p_W = Point(m, "p");
+        x.visible = m.Bool("visible", true);
+        m.Finish();
+        tick.expectation.markers.push_back(x);
+      }
     }
     tick.expectation.holding = Object(expect, "holding", true);
     expect.Finish();
@@ -156,6 +177,17 @@ class TraceParser {
         x.num_points = s.Int("points", 0);
         s.Finish();
         tick.observation.segments.push_back(x);
+      }
+    }
+    if (const nlohmann::json* list = observe.Find("markers")) {
+      if (!list->is_array()) observe.Fail("markers", "expected a list of markers");
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        JsonObject m((*list)[i], obj.place(), "observe.markers[" + std::to_string(i) + "]");
+        isolation::MarkerPercept x;
+        x.marker = MarkerId(m);
+        x.p_W = Point(m, "p");
+        m.Finish();
+        tick.observation.markers.push_back(x);
       }
     }
     tick.observation.handempty = observe.Bool("handempty", true);
@@ -210,12 +242,21 @@ struct EventJson {
     for (const isolation::SegmentPercept& s : t.observation.segments) {
       segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points}});
     }
+    nlohmann::json expected_markers = nlohmann::json::array();
+    for (const isolation::ExpectedMarker& m : t.expectation.markers) {
+      expected_markers.push_back({{"id", m.marker}, {"p", Vec(m.p_W)}, {"visible", m.visible}});
+    }
+    nlohmann::json markers = nlohmann::json::array();
+    for (const isolation::MarkerPercept& m : t.observation.markers) {
+      markers.push_back({{"id", m.marker}, {"p", Vec(m.p_W)}});
+    }
     return {{"event", "tick"},
             {"time_s", t.observation.time_s},
-            {"expect", {{"objects", expected}, {"holding", Name(t.expectation.holding)}}},
+            {"expect", {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}}},
             {"observe",
              {{"objects", seen},
               {"segments", segments},
+              {"markers", markers},
               {"handempty", t.observation.handempty},
               {"holding", Name(t.observation.holding)},
               {"grip_force_N", t.observation.grip_force_N}}}};

@@ -195,6 +195,10 @@ nlohmann::json DiagnosisJson(const internal::DiagnosisScore& d) {
     for (const auto& [size, n] : i.ambiguity.size_counts) sizes[std::to_string(size)] = n;
     isolators[name] = {
         {"isolation", {{"overall", IsolationCountJson(i.overall)}, {"by_class", isolation_by_class}}},
+        {"diagnostic_look",
+         {{"episodes", i.look.episodes},
+          {"correct_at_detection", i.look.correct_at_detection},
+          {"correct_after_look", i.look.correct_after_look}}},
         {"ambiguity_group", {{"episodes", i.ambiguity.episodes}, {"mean", Num(i.ambiguity.mean)}, {"sizes", sizes}}}};
   }
   return {{"faults", {{"overall", FaultDetectionJson(d.overall)}, {"by_class", by_class}}},
@@ -284,6 +288,18 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
                             : fmt::format(" {} / {} |", Rate(n.correct, n.detected), Rate(n.correct, n.episodes));
     }
     md += "\n";
+  }
+  if (d.isolators.at(scores.front().name).look.episodes > 0) {
+    md += fmt::format(
+        "\nThe diagnostic look (after a detection, before isolating: the hand out of view, the gaze on the failed "
+        "action's object, {} episodes of one detected manifested fault had one): isolation given detection at the "
+        "detection and after the look.\n\n| isolator | at detection | after the look |\n|---|---|---|\n",
+        d.isolators.at(scores.front().name).look.episodes);
+    for (const IsolatorScore& s : scores) {
+      const internal::LookComparison& l = d.isolators.at(s.name).look;
+      md += fmt::format("| `{}` | {} | {} |\n", s.name, Rate(l.correct_at_detection, l.episodes),
+                        Rate(l.correct_after_look, l.episodes));
+    }
   }
   md += fmt::format(
       "\nWall time per scored episode: mean {} s, median {} s, p90 {} s ({} episodes). The records hold wall "

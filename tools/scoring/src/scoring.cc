@@ -37,6 +37,7 @@ ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string
   if (e.detected) {
     e.threshold = record.isolation->threshold;
     for (const std::string& name : record::kIsolatorNames) e.ranked[name] = Ranked(record.isolation->isolators.at(name));
+    for (const auto& [name, candidates] : record.isolation->at_detection) e.ranked_at_detection[name] = Ranked(candidates);
   }
   e.onset_to_detection_s = record.onset_to_detection_s;
   if (record.detection) e.detection_time_s = record.detection->time_s;
@@ -401,6 +402,14 @@ DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const 
         ++into->episodes;
         if (manifested_detected) ++into->detected;
         if (correct) ++into->correct;
+      }
+      const auto before = e.ranked_at_detection.find(name);
+      if (manifested_detected && before != e.ranked_at_detection.end()) {
+        ++isolator.look.episodes;
+        if (Predict(before->second, e.threshold, true).label.class_label == truth_class) {
+          ++isolator.look.correct_at_detection;
+        }
+        if (correct) ++isolator.look.correct_after_look;
       }
     }
   }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "faultline/common/files.h"
+#include "faultline/common/input_error.h"
 #include "faultline/isolation/isolator.h"
 #include "faultline/perception/perception.h"
 #include "faultline/robots/robot_model.h"
@@ -22,6 +23,7 @@
 #include "faultline/sim/random.h"
 #include "faultline/testbed/monitor.h"
 #include "faultline/testbed/object_tracker.h"
+#include "faultline/testbed/reference_scenes.h"
 #include "faultline/testbed/senses.h"
 #include "faultline/version.h"
 
@@ -65,8 +67,12 @@ std::vector<perception::ObjectModel> ObjectModels(const sim::Scenario& scenario,
   return models;
 }
 
-bool IsRobotPrimitive(const sim::RenderPrimitive& p) {
-  return p.object < 0 && p.name != "ground" && p.name != "table";
+// The map's reference markers, their appearance rendered as the object templates are.
+std::vector<perception::MarkerModel> MarkerModels(const sim::Scenario& scenario, sim::Camera* camera,
+                                                  const Eigen::Isometry3d& X_RC) {
+  std::vector<perception::MarkerModel> models;
+  for (const sim::MarkerSpec& spec : scenario.world.markers) models.push_back(MapMarkerModel(spec, camera, X_RC));
+  return models;
 }
 
 // Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
@@ -76,7 +82,7 @@ void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, doubl
                        sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
   robot_only->primitives.clear();
   for (const sim::RenderPrimitive& p : scene.primitives) {
-    if (!IsRobotPrimitive(p)) continue;
+    if (!p.robot_link) continue;
     sim::RenderPrimitive q = p;
     switch (q.shape) {
       case sim::PrimitiveShape::kBox: q.size_m.array() += 2.0 * padding_m; break;
@@ -118,9 +124,15 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
                         {"extent_m", {s.extent_m.x(), s.extent_m.y(), s.extent_m.z()}},
                         {"num_points", s.num_points}});
   }
+  nlohmann::json markers = nlohmann::json::array();
+  for (const isolation::MarkerPercept& m : obs.markers) {
+    markers.push_back({{"marker", scenario.world.markers.at(static_cast<std::size_t>(m.marker)).name},
+                       {"p_W", {m.p_W.x(), m.p_W.y(), m.p_W.z()}}});
+  }
   return {{"time_s", obs.time_s},
           {"objects", objects},
           {"segments", segments},
+          {"markers", markers},
           {"handempty", obs.handempty},
           {"holding", obs.holding == kNoObject
                           ? nlohmann::json(nullptr)
@@ -259,9 +271,14 @@ class EpisodeLoop {
   void BeginAction(int k);
   void CloseFeatures(int k);
 
-  // Ends action k with `verdict`, a failure found by `check` (record::Detection::check);
-  // on a failure, isolates. True when it succeeded.
-  bool EndAction(int k, const Verdict& verdict, const std::string& check = "effect");
+  // Ends action k with `verdict` (a failure found by verdict.check); on a failure,
+  // isolates. True when it succeeded.
+  bool EndAction(int k, const Verdict& verdict);
+  // Every isolator's candidates now.
+  std::map<std::string, std::vector<record::Candidate>> Isolate() const;
+  // After a detection: the diagnostic look (MonitorParams::look) as the isolator's step
+  // `observe`, then isolation again; the candidates at detection move to at_detection.
+  void Look();
   record::EpisodeRecord MakeRecord(double wall_time_s) const;
 
   EpisodeRunner::Impl& im_;
@@ -296,7 +313,13 @@ class EpisodeLoop {
 const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
   EpisodeRunner::Impl::PerScenario& per = im_.scenarios[scenario_.source + "#" + scenario_.name];
   if (!per.perception) {
-    per.perception = std::make_unique<perception::Perception>(ObjectModels(scenario_, &camera_, X_RC_), scenario_.perception);
+    if (scenario_.monitor.look && im_.params.relations.count(isolation::kObserveAction) == 0) {
+      throw InputError(fmt::format(
+          "scenario '{}': the diagnostic look (monitor.look) needs an '{}' row in the parameters' relation table",
+          scenario_.name, isolation::kObserveAction));
+    }
+    per.perception = std::make_unique<perception::Perception>(
+        ObjectModels(scenario_, &camera_, X_RC_), scenario_.perception, MarkerModels(scenario_, &camera_, X_RC_));
     per.model = std::make_unique<isolation::IsolatorModel>(im_.params, object_names_);
   }
   return per;
@@ -362,7 +385,7 @@ void EpisodeLoop::CloseFeatures(int k) {
   tick_times_.clear();
 }
 
-bool EpisodeLoop::EndAction(int k, const Verdict& verdict, const std::string& check) {
+bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
   const isolation::IsolatorModel& model = *per_.model;
   isolation::EndAction(model, world_.time_s(), &state_);
   Trace(isolation::ActionEndEvent{
@@ -370,14 +393,49 @@ bool EpisodeLoop::EndAction(int k, const Verdict& verdict, const std::string& ch
   verdicts_.push_back(verdict.success ? "success" : "failure");
   if (verdict.success) return true;
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
-                                 world_.time_s(), verdict.reason, check};
-  isolation_ = record::Isolation{model.params().threshold, {}};
-  auto& by = isolation_->isolators;
+                                 world_.time_s(), verdict.reason, verdict.check};
+  isolation_ = record::Isolation{model.params().threshold, Isolate(), {}};
+  return false;
+}
+
+std::map<std::string, std::vector<record::Candidate>> EpisodeLoop::Isolate() const {
+  const isolation::IsolatorModel& model = *per_.model;
+  std::map<std::string, std::vector<record::Candidate>> by;
   by["exact"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kExact), scenario_);
   by["paper"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kPaper), scenario_);
   by["flat"] = Candidates(model, isolation::IsolateFlat(model, state_), scenario_);
   by["relation_only"] = Candidates(model, isolation::IsolateRelationOnly(model, state_), scenario_);
-  return false;
+  return by;
+}
+
+void EpisodeLoop::Look() {
+  if (!scenario_.monitor.look || !world_.health().valid) return;
+  const std::optional<Monitor::Look> look = monitor_.PlanLook(world_.base_pose());
+  if (!look) return;
+  const isolation::IsolatorModel& model = *per_.model;
+  const int index = static_cast<int>(scenario_.plan.size());
+  const std::vector<int> args = {look->object};
+  isolation::BeginAction(model, index, isolation::kObserveAction, args, world_.time_s(), &state_);
+  Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
+                                    world_.time_s()});
+  monitor_.BeginLook();
+  episode_.StartLook(look->yaw_rad, scenario_.monitor.look_dwell_s);
+  int steps = 0;
+  while (!episode_.done()) {
+    episode_.Step();
+    ++steps;
+    if (!world_.health().valid) return;
+    if (!episode_.done() && steps % steps_per_tick_ != 0) continue;
+    const isolation::Observation obs = Sense();
+    const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false);
+    Track(obs, expect.holding);
+    isolation::Update(model, obs, expect, &state_);
+    if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+  }
+  isolation::EndAction(model, world_.time_s(), &state_);
+  Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s()});
+  isolation_->at_detection = std::move(isolation_->isolators);
+  isolation_->isolators = Isolate();
 }
 
 record::EpisodeRecord EpisodeLoop::Run() {
@@ -421,12 +479,16 @@ record::EpisodeRecord EpisodeLoop::Run() {
       const std::optional<Violation> violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
       if (!violation) continue;
       CloseFeatures(k);
-      EndAction(k, Verdict{false, violation->detail}, violation->check);
+      EndAction(k, Verdict{false, violation->detail, violation->check});
+      Look();
       break;
     }
     CloseFeatures(k);
     // The controller has finished its motions: the monitor judges from the predicates.
-    if (!EndAction(k, monitor_.JudgeAtEnd())) break;
+    if (!EndAction(k, monitor_.JudgeAtEnd())) {
+      Look();
+      break;
+    }
     monitor_.Commit();
     if (k + 1 < static_cast<int>(scenario_.plan.size())) BeginAction(k + 1);
   }

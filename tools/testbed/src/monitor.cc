@@ -18,8 +18,8 @@ constexpr double kRestingTolerance_m = 0.01;
 namespace {
 
 // The invariants of Monitor::Watch, in the order they are checked.
-enum Check { kHeld, kGrip, kStill, kSeen, kNumChecks };
-constexpr const char* kCheckNames[kNumChecks] = {"held", "grip", "still", "seen"};
+enum Check { kHeld, kGrip, kStill, kSeen, kPose, kNumChecks };
+constexpr const char* kCheckNames[kNumChecks] = {"held", "grip", "still", "seen", "pose"};
 
 }  // namespace
 
@@ -42,6 +42,8 @@ void ValidateMonitorParams(const MonitorParams& p) {
     throw std::invalid_argument(fmt::format("monitor: visible_margin_px must be finite and >= 0, got {}", p.visible_margin_px));
   }
   positive("moved_tolerance_m", p.moved_tolerance_m);
+  positive("pose_tolerance_m", p.pose_tolerance_m);
+  positive("look_dwell_s", p.look_dwell_s);
   for (const auto& [name, v] : {std::pair{"debounce_ticks", p.debounce_ticks}, std::pair{"end_vote_frames", p.end_vote_frames}}) {
     if (v < 1) throw std::invalid_argument(fmt::format("monitor: {} must be >= 1, got {}", name, v));
   }
@@ -87,6 +89,16 @@ const isolation::ObjectPercept* Monitor::Find(const isolation::Observation& obs,
     if (p.object == object) return &p;
   }
   return nullptr;
+}
+
+std::optional<double> Monitor::MarkerOffset(const isolation::Observation& obs) const {
+  std::optional<double> nearest;
+  for (const isolation::MarkerPercept& m : obs.markers) {
+    const sim::MarkerSpec& spec = scenario_.world.markers.at(static_cast<std::size_t>(m.marker));
+    const double d = (m.p_W.head<2>() - spec.center_xy_m).norm();
+    nearest = std::min(nearest.value_or(d), d);
+  }
+  return nearest;
 }
 
 bool Monitor::Persists(int c, int o, bool failing) {
@@ -149,6 +161,10 @@ std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const
     return fmt::format("holding({}): the pads read {:.1f} N, the grasp commanded {:.1f} N", held, obs.grip_force_N,
                        commanded_N);
   });
+  const std::optional<double> pose_off = MarkerOffset(obs);
+  report(kPose, kNoObject, pose_off && *pose_off > params_.pose_tolerance_m, [&] {
+    return fmt::format("every reference marker in view is at least {:.2f} m from its place in the map", *pose_off);
+  });
   for (const isolation::ExpectedObject& e : expect.objects) {
     const int o = e.object;
     const bool manipulated = o == h || o == grasp_ ||
@@ -207,7 +223,7 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
   isolation::Expectation out;
   out.holding = holding_;
   int manipulated = kNoObject;
-  if (action_ >= 0) {
+  if (action_ >= 0 && !looking_) {
     const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
     switch (call.type) {
       case sim::ActionType::kPickUp:
@@ -248,6 +264,24 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
       if (arm > 0.0f && arm < p_C.z()) e.visible = false;  // the robot's own links are in front
     }
   }
+  // The map's markers: in view when the whole disc projects inside the image with the margin
+  // and its centre is not behind the robot's links.
+  for (int m = 0; m < static_cast<int>(scenario_.world.markers.size()); ++m) {
+    const sim::MarkerSpec& spec = scenario_.world.markers[static_cast<std::size_t>(m)];
+    isolation::ExpectedMarker e{m, Eigen::Vector3d(spec.center_xy_m.x(), spec.center_xy_m.y(), 0.0), false};
+    const Eigen::Vector3d p_C = X_CW * e.p_W;
+    if (p_C.z() >= params_.min_depth_m) {
+      const Eigen::Vector2d uv = sim::Project(intrinsics_, p_C);
+      const double margin = params_.visible_margin_px + 0.5 * spec.diameter_m * intrinsics_.fx / p_C.z();
+      e.visible = uv.x() >= margin && uv.x() <= width_ - 1 - margin && uv.y() >= margin && uv.y() <= height_ - 1 - margin;
+      if (e.visible && robot_depth.width == width_ && robot_depth.height == height_) {
+        const auto i = static_cast<std::size_t>(std::lround(uv.y())) * static_cast<std::size_t>(width_) +
+                       static_cast<std::size_t>(std::lround(uv.x()));
+        if (robot_depth.depth_m[i] > 0.0f) e.visible = false;
+      }
+    }
+    out.markers.push_back(e);
+  }
   return out;
 }
 
@@ -256,6 +290,11 @@ Verdict Monitor::Judge(const isolation::Observation& obs, const sim::Pose2& base
   const int o = call.objects.empty() ? kNoObject : call.objects[0];
   const std::string name = o == kNoObject ? "" : scenario_.world.objects[static_cast<std::size_t>(o)].name;
   auto fail = [](std::string why) { return Verdict{false, std::move(why)}; };
+  if (const std::optional<double> off = MarkerOffset(obs); off && *off > params_.pose_tolerance_m) {
+    return Verdict{false,
+                   fmt::format("every reference marker in view is at least {:.2f} m from its place in the map", *off),
+                   "pose"};
+  }
   switch (call.type) {
     case sim::ActionType::kMoveToObj: {
       const isolation::ObjectPercept* d = Find(obs, o);
@@ -329,6 +368,21 @@ Verdict Monitor::JudgeAtEnd() const {
     if (!v.success) ++failures, last_failure = std::move(v);
   }
   return 2 * failures > num_recent_ ? last_failure : Verdict{};
+}
+
+std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed) const {
+  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  Look look;
+  look.object = call.objects.empty() ? holding_ : call.objects[0];
+  if (look.object == kNoObject) return std::nullopt;
+  look.yaw_rad = base_believed.yaw_rad;
+  for (const int o : call.objects) {
+    if (o == holding_) continue;
+    const Eigen::Vector3d& p = map_[static_cast<std::size_t>(o)].p_W;
+    look.yaw_rad = std::atan2(p.y() - base_believed.y_m, p.x() - base_believed.x_m);
+    break;
+  }
+  return look;
 }
 
 void Monitor::Commit() {

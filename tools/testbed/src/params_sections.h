@@ -13,7 +13,7 @@ namespace faultline::testbed::internal {
 template <typename P>
 struct ParamField {
   const char* key;
-  std::variant<double P::*, int P::*> member;
+  std::variant<double P::*, int P::*, bool P::*> member;
 };
 
 // Reads the optional section `key` of `r` into `params`: every key must be a field of
@@ -30,9 +30,11 @@ void ReadParamsSection(yaml::MapReader& r, const std::string& key, const ParamFi
   for (const ParamField<P>& f : fields) {
     if (const auto* d = std::get_if<double P::*>(&f.member)) {
       params->*(*d) = section.Double(f.key, params->*(*d));
+    } else if (const auto* i = std::get_if<int P::*>(&f.member)) {
+      params->*(*i) = section.Int(f.key, params->*(*i));
     } else {
-      const auto i = std::get<int P::*>(f.member);
-      params->*i = section.Int(f.key, params->*i);
+      const auto b = std::get<bool P::*>(f.member);
+      params->*b = section.Bool(f.key, params->*b);
     }
   }
   section.Finish();

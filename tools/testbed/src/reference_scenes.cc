@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "faultline/sim/world.h"
 #include "faultline/sim/world_config.h"
 
 namespace faultline::testbed {
@@ -122,6 +123,20 @@ std::vector<perception::ObjectModel> BundledObjectModels(sim::Camera* camera) {
     models.push_back(m);
   }
   return models;
+}
+
+perception::MarkerModel MapMarkerModel(const sim::MarkerSpec& spec, sim::Camera* camera,
+                                       const Eigen::Isometry3d& X_RC) {
+  sim::MarkerSpec at_template = spec;
+  at_template.center_xy_m = Eigen::Vector2d(0.9, 0.0);
+  sim::RenderScene alone;
+  alone.primitives.push_back(sim::MarkerPrimitive(at_template));
+  perception::MarkerModel m;
+  m.name = spec.name;
+  m.center_xy_m = spec.center_xy_m;
+  m.diameter_m = spec.diameter_m;
+  m.appearance = perception::TemplateFromFrame(ToPerceptionFrame(camera->Render(alone, X_RC), Eigen::Isometry3d::Identity()));
+  return m;
 }
 
 }  // namespace faultline::testbed

@@ -104,6 +104,9 @@ const ParamField<perception::PerceptionParams> kPerceptionFields[] = {
     {"yaw_extent_quantile", &perception::PerceptionParams::yaw_extent_quantile},
     {"yaw_size_tolerance_m", &perception::PerceptionParams::yaw_size_tolerance_m},
     {"yaw_min_contrast", &perception::PerceptionParams::yaw_min_contrast},
+    {"marker_chroma_tolerance", &perception::PerceptionParams::marker_chroma_tolerance},
+    {"marker_size_tolerance_m", &perception::PerceptionParams::marker_size_tolerance_m},
+    {"marker_cluster_m", &perception::PerceptionParams::marker_cluster_m},
     {"stack_contact_m", &perception::PerceptionParams::stack_contact_m},
     {"contact_force_N", &perception::PerceptionParams::contact_force_N},
 };
@@ -124,6 +127,9 @@ const ParamField<MonitorParams> kMonitorFields[] = {
     {"moved_tolerance_m", &MonitorParams::moved_tolerance_m},
     {"min_grip_fraction", &MonitorParams::min_grip_fraction},
     {"max_grip_fraction", &MonitorParams::max_grip_fraction},
+    {"pose_tolerance_m", &MonitorParams::pose_tolerance_m},
+    {"look", &MonitorParams::look},
+    {"look_dwell_s", &MonitorParams::look_dwell_s},
 };
 
 
@@ -452,6 +458,30 @@ YAML::Node ReadObjects(MapReader& r, const std::string& file, sim::Scenario* s) 
   return objects;
 }
 
+// The map's reference markers: `markers: [{name, position: [x, y], diameter, color}]`.
+void ReadMarkers(MapReader& r, const std::string& file, sim::Scenario* s) {
+  const std::optional<YAML::Node> markers = r.OptionalNode("markers");
+  if (!markers) return;
+  if (!markers->IsSequence()) r.FailAt(*markers, "markers", "expected a list of markers");
+  for (std::size_t i = 0; i < markers->size(); ++i) {
+    const std::string key = "markers[" + std::to_string(i) + "]";
+    MapReader m((*markers)[i], file, key);
+    sim::MarkerSpec spec;
+    spec.name = m.String("name");
+    if (spec.name.empty()) m.Fail("name", "marker name is empty");
+    for (const sim::MarkerSpec& other : s->world.markers) {
+      if (other.name == spec.name) m.Fail("name", "duplicate marker name '" + spec.name + "'");
+    }
+    const std::vector<double> c = m.Doubles("position", 2);
+    if (std::abs(c[0]) > 100.0 || std::abs(c[1]) > 100.0) m.Fail("position", "position beyond 100 m");
+    spec.center_xy_m = Eigen::Vector2d(c[0], c[1]);
+    spec.diameter_m = m.DoubleIn("diameter", 0.05, 2.0, spec.diameter_m);
+    spec.rgb = Color(m, "color", spec.rgb);
+    m.Finish();
+    s->world.markers.push_back(spec);
+  }
+}
+
 sim::TableSpec ReadTable(MapReader& t) {
   sim::TableSpec table;
   const std::vector<double> c = t.Doubles("center", 2);
@@ -518,6 +548,7 @@ Scenario Read(const YAML::Node& root, const std::string& file, const std::string
   OptionalSection(r, "camera", [&](MapReader& c) { ReadCamera(c, &s.world.camera); });
   const YAML::Node objects = ReadObjects(r, file, &s);
   OptionalSection(r, "table", [&](MapReader& t) { s.world.table = ReadTable(t); });
+  ReadMarkers(r, file, &s);
   OptionalSection(r, "locations", [&](MapReader& l) {
     for (const std::string& key : l.Keys()) {
       const std::vector<double> p = l.Doubles(key, 3);

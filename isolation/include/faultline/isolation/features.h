@@ -48,11 +48,12 @@ enum GripperSymbol : int {
   kNumGripperSymbols
 };
 
-/// Localization(Robot): do the detected objects agree with the believed pose?
+/// Localization(Robot): do the references seen (the detected objects expected in view and
+/// the map's markers expected in view and seen) agree with the believed pose?
 enum LocalizationSymbol : int {
-  kLocalizationNoReference = 0,  ///< no expected-visible object detected: no evidence
-  kLocalizationConsistent,       ///< every detected object is where it should be
-  kLocalizationCommonShift,      ///< every detected object is displaced by one common offset
+  kLocalizationNoReference = 0,  ///< no reference seen: no evidence
+  kLocalizationConsistent,       ///< every reference seen is where it should be
+  kLocalizationCommonShift,      ///< every reference seen is displaced by one common offset
   kLocalizationPartialShift,     ///< some displaced, some not, or offsets disagree
   kNumLocalizationSymbols
 };
@@ -63,7 +64,8 @@ enum ExternalSymbol : int {
   kExternalAsExpected,       ///< every expected object is (at least as a segment) in place
   kExternalDisplaced,        ///< an object moved or toppled while others stayed in place
   kExternalGone,             ///< nothing at all where an expected object should be
-  kExternalAllShifted,       ///< every object displaced by one offset (points to localization)
+  kExternalAllShifted,       ///< every reference seen (two at least, objects and markers)
+                             ///< displaced by one offset (points to localization)
   kNumExternalSymbols
 };
 

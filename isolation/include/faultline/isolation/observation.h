@@ -35,11 +35,21 @@ struct SegmentPercept {
   int num_points = 0;
 };
 
+/// A reference marker of the robot's map seen whole on the floor: which one and where its
+/// centre is in the believed world frame. Against the map's position it says where the robot
+/// is (no predicate of the paper's: the isolator's localization and external-event symbols
+/// take markers as references beside the objects).
+struct MarkerPercept {
+  int marker = -1;  ///< index into the map's markers
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< centre, believed world frame [m]
+};
+
 /// One tick of predicates.
 struct Observation {
   double time_s = 0.0;
   std::vector<ObjectPercept> objects;
   std::vector<SegmentPercept> segments;
+  std::vector<MarkerPercept> markers;
   bool handempty = true;
   int holding = kNoObject;    ///< holding(o), from the gripper pressure pads
   double grip_force_N = 0.0;  ///< summed normal force on both finger pads [N]
@@ -53,9 +63,17 @@ struct ExpectedObject {
   bool onground = true;  ///< expected to rest on the ground (false: on another object or held)
 };
 
+/// A reference marker of the robot's map where the executor expects to see it.
+struct ExpectedMarker {
+  int marker = -1;  ///< index into the map's markers (MarkerPercept::marker)
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< its place in the map [m]
+  bool visible = true;  ///< wholly inside the camera frustum and not behind the robot's links
+};
+
 /// The executor's world model at a tick.
 struct Expectation {
   std::vector<ExpectedObject> objects;
+  std::vector<ExpectedMarker> markers;  ///< every marker of the map
   int holding = kNoObject;  ///< object that should be in the gripper, or kNoObject
 };
 

@@ -60,10 +60,21 @@ struct ReplayResult {
   IsolationResult exact;  ///< isolation in exact mode (empty without a failure)
   IsolationResult flat;           ///< flat-HMM baseline
   IsolationResult relation_only;  ///< relation-table baseline
+  /// A diagnostic look followed the failure: an action `observe` right after the failed one,
+  /// whose ticks the four results above include. Then these are the four at detection.
+  bool looked = false;
+  IsolationResult paper_at_detection;
+  IsolationResult exact_at_detection;
+  IsolationResult flat_at_detection;
+  IsolationResult relation_only_at_detection;
 };
 
+/// The action name of the diagnostic look's step.
+inline constexpr const char* kObserveAction = "observe";
+
 /// Replays `trace` until the first failed action (the episode stops there, as in
-/// Algorithm 1) and isolates in both modes and with both baselines. The model's object list must equal the
+/// Algorithm 1), and through the diagnostic look (an `observe` action) when one follows
+/// it, and isolates in both modes and with both baselines. The model's object list must equal the
 /// trace's. Throws std::invalid_argument for an inconsistent trace (an action end
 /// without a start, mismatched indices, an unknown action).
 ReplayResult Replay(const IsolatorModel& model, const Trace& trace);

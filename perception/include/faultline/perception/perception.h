@@ -5,7 +5,8 @@
 /// runs on a real camera's frames.
 ///
 /// Pipeline per tick: depth -> point cloud in the robot's believed world frame; removal of
-/// the horizontal support planes (ground, table) by RANSAC; colour-aware Euclidean
+/// the horizontal support planes (ground, table) by RANSAC, among whose points the map's
+/// reference markers are found by colour and size; colour-aware Euclidean
 /// clustering of what remains into segments; template matching of each segment's image
 /// region against the object templates (scored together with the segment's height against
 /// the object model) -> object(o) detections; unmatched segments stay segment(s); then
@@ -72,6 +73,17 @@ struct ObjectModel {
   /// side lengths; kCylinder: (diameter, diameter, height); kSphere: (diameter, diameter,
   /// diameter). Perception reads the height, z. [m]
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  ObjectTemplate appearance;
+};
+
+/// A reference marker of the robot's map: a flat disc of one colour on the floor (a
+/// fiducial taped to a lab floor), known to the robot with its map position.
+struct MarkerModel {
+  std::string name;
+  Eigen::Vector2d center_xy_m = Eigen::Vector2d::Zero();  ///< in the map (world frame) [m]
+  double diameter_m = 0.0;
+  /// The marker as the camera renders it (as ObjectModel::appearance): perception takes its
+  /// colour from the mask's pixels.
   ObjectTemplate appearance;
 };
 
@@ -155,6 +167,20 @@ struct PerceptionParams {
   /// best (sqrt(2) for a noise-free rectangle, 1 for a circle): the fit is decisive. [-]
   double yaw_min_contrast = 1.15;
 
+  // Reference markers (MarkerModel): the floor plane's points of a marker's colour,
+  // clustered; a cluster as wide as the marker both ways is the whole marker.
+  /// A floor point is of a marker's colour within this chromaticity distance of the
+  /// marker's (PerceptionParams::chroma_tolerance's measure). [-]
+  double marker_chroma_tolerance = 0.05;
+  /// A cluster is the whole marker when its robust extents along x and y (from
+  /// yaw_extent_quantile to 1 minus it) are both within this of the diameter: a marker cut
+  /// by the image border or the robot's links is narrower. Wide enough for the floor's
+  /// point spacing far away (about 3 cm at 2.5 m with pixel_stride 2). [m]
+  double marker_size_tolerance_m = 0.04;
+  /// Neighbour distance within one marker's cluster: above the floor's point spacing at
+  /// the far end of the range. [m]
+  double marker_cluster_m = 0.05;
+
   // Predicates.
   /// clear(o) fails when another segment, reaching higher than o, has its bottom at most
   /// this far below o's top (and its centre within o's footprint). [m]
@@ -223,11 +249,19 @@ class PerceptionWorkspace {
 /// The perception pipeline for one scenario's objects (immutable once built).
 class Perception {
  public:
-  /// Validates the models (finite positive sizes, non-empty well-formed templates) and the
-  /// params (PerceptionParams::Validate); throws std::invalid_argument naming the bad object
-  /// or field. Switches OpenCV to single-threaded operation (a process-wide setting):
-  /// perception stays deterministic and takes one core per worker.
-  Perception(std::vector<ObjectModel> models, const PerceptionParams& params = {});
+  /// Validates the models (finite positive sizes, non-empty well-formed templates), the
+  /// markers (finite positions, positive diameters, a colour at least twice
+  /// marker_chroma_tolerance from grey and from every object's, which would otherwise leak
+  /// into it where the object meets the floor) and the params (PerceptionParams::Validate);
+  /// throws std::invalid_argument naming the bad object, marker or field. Switches OpenCV
+  /// to single-threaded operation (a process-wide setting): perception stays deterministic
+  /// and takes one core per worker.
+  ///
+  /// Markers of one colour are told apart by the map: a marker seen is the one of its
+  /// colour nearest to where the robot believes it sees it, so a pose error up to half the
+  /// spacing of same-coloured markers is measured correctly.
+  Perception(std::vector<ObjectModel> models, const PerceptionParams& params = {},
+             std::vector<MarkerModel> markers = {});
   ~Perception();
   Perception(const Perception&) = delete;
   Perception& operator=(const Perception&) = delete;
@@ -244,11 +278,14 @@ class Perception {
                                   PerceptionDebug* debug = nullptr) const;
 
   const std::vector<ObjectModel>& models() const { return models_; }
+  const std::vector<MarkerModel>& markers() const { return markers_; }
   const PerceptionParams& params() const { return params_; }
 
  private:
   struct Templates;  // OpenCV images of the models, prepared once
   std::vector<ObjectModel> models_;
+  std::vector<MarkerModel> markers_;
+  std::vector<Eigen::Vector2f> marker_chroma_;  // each marker's colour, from its appearance
   PerceptionParams params_;
   std::unique_ptr<Templates> templates_;
 };

@@ -26,7 +26,8 @@ struct RenderPrimitive {
   Eigen::Vector3f rgb = Eigen::Vector3f(0.7f, 0.7f, 0.7f);  ///< linear colour in [0, 1]
   /// kMesh only: triangle soup in G (3 vertices per triangle) [m, before scale].
   std::vector<Eigen::Vector3f> mesh_vertices;
-  int object = -1;      ///< scenario object index, or -1 for robot, ground, table
+  int object = -1;      ///< scenario object index, or -1 for robot, ground, table, markers
+  bool robot_link = false;  ///< part of the robot (the self filter renders these alone)
   std::string name;     ///< link or object name, for debugging output
 };
 

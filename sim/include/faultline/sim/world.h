@@ -41,6 +41,10 @@ struct PhysicsHealth {
 /// colour at pose X_WO, tagged with its scenario index.
 RenderPrimitive ObjectPrimitive(const ObjectSpec& spec, const Eigen::Isometry3d& X_WO, int index);
 
+/// How a reference marker is drawn: a disc kMarkerThickness_m thick lying on the floor at its
+/// map position.
+RenderPrimitive MarkerPrimitive(const MarkerSpec& spec);
+
 class World {
  public:
   /// Builds the world. `robot` must outlive the World. Throws std::invalid_argument

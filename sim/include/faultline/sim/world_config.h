@@ -55,6 +55,21 @@ struct TableSpec {
   double friction = 1.0;
 };
 
+/// A reference marker of the robot's map: a flat coloured disc on the floor, as a fiducial
+/// taped to a lab floor. Drawn by the camera, not part of the physics (a robot drives over
+/// it, an object can stand on it). Where the robot sees one against where its map has it
+/// says whether it is where it believes (testbed::Monitor's "pose" check).
+struct MarkerSpec {
+  std::string name;
+  Eigen::Vector2d center_xy_m = Eigen::Vector2d::Zero();
+  double diameter_m = 0.2;
+  Eigen::Vector3f rgb = Eigen::Vector3f(0.8f, 0.1f, 0.8f);
+};
+
+/// Thickness of a marker's disc: it rises this far above the floor [m], far less than the
+/// support-plane band of perception, so the floor plane keeps it.
+inline constexpr double kMarkerThickness_m = 0.002;
+
 struct PhysicsParams {
   double dt_s = 1.0 / 240.0;
   int solver_iterations = 50;     ///< PyBullet's robotics default at 240 Hz
@@ -115,6 +130,7 @@ struct WorldConfig {
   RobotParams robot;
   std::vector<ObjectSpec> objects;  ///< added to Bullet in this order
   std::optional<TableSpec> table;
+  std::vector<MarkerSpec> markers;  ///< the map's reference markers
   PhysicsParams physics;
   GripperParams gripper;
   JointServoParams servo;

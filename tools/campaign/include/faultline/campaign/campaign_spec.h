@@ -12,6 +12,8 @@
 ///   params: ../params/default.yaml      # required: isolator parameter file
 ///   control: perceived                  # optional: replaces every scenario's `control`
 ///                                       #   (perceived | oracle; `--control` overrides)
+///   diagnostic_look: false              # optional: replaces every scenario's monitor.look
+///                                       #   (the look after a detection; on by default)
 ///   scenarios:                          # required, at least one with weight > 0
 ///     - {path: ../transport.yaml, weight: 2}   # weight >= 0, default 1
 ///     - ../table.yaml                          # same as {path: ..., weight: 1}
@@ -123,6 +125,7 @@ struct Campaign {
   std::vector<CampaignScenario> scenarios;
   std::optional<sim::JitterParams> jitter;  ///< replaces every scenario's jitter
   std::optional<testbed::ControlMode> control;  ///< replaces every scenario's control mode
+  std::optional<bool> diagnostic_look;  ///< replaces every scenario's monitor.look
   double none_weight = 0.0;
   /// Always four entries, in FaultType order (vision, gripper, localization, external).
   std::vector<FaultClassConfig> classes;

@@ -14,9 +14,10 @@
 ///   2  without `control`; read as "oracle" (before closed-loop control).
 ///   3  `control`; faults without `consequence` and `consequence_action`, which are derived
 ///      on reading (FillConsequences), as for schemas 1 and 2.
-///   4  this layout. A record of a later schema is refused with a message saying so.
+///   4  without `isolation.at_detection`; read as no diagnostic look.
+///   5  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 4), units in the key names:
+/// Layout (schema 5), units in the key names:
 ///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
@@ -25,10 +26,13 @@
 ///             consequence, consequence_action (null | index into actions)}],
 ///   actions: [{action, status (the monitor's verdict), truth (ground-truth outcome),
 ///              start_s, end_s, reason}]  (an action never run has action, status, truth),
-///   detection: null | {action_index, action, time_s, reason},
+///   detection: null | {action_index, action, time_s, reason, check},
 ///   isolation: null | {threshold, exact: [...], paper: [...], flat: [...],
-///                      relation_only: [...]}, each every model {model, type, target,
-///              probability, onset_action (null if none)}, ranked by probability,
+///                      relation_only: [...], at_detection: null | {exact: [...], ...}},
+///              each list every model {model, type, target, probability, onset_action
+///              (null if none)}, ranked by probability; at_detection holds the isolators'
+///              lists at detection when a diagnostic look followed (the lists above are
+///              after it),
 ///   latency: {onset_to_detection_s: null | s},
 ///   objects: final ground-truth poses [{name, p_W, q_WO (w, x, y, z)}],
 ///   features: [{action_index, times: [tick times], models: {model name: one digit per
@@ -52,7 +56,8 @@ namespace faultline::record {
 /// and 2 predate closed-loop control and read as "oracle".
 /// 4: each fault's `consequence` and `consequence_action` (FillConsequences); records of
 /// schema 1 to 3 get them derived from their actions on reading.
-inline constexpr int kEpisodeSchema = 4;
+/// 5: `isolation.at_detection` (the diagnostic look); earlier records read without it.
+inline constexpr int kEpisodeSchema = 5;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -94,8 +99,10 @@ struct Detection {
   std::string action;
   double time_s = 0.0;
   std::string reason;  ///< what the monitor saw, for a person
-  /// Which check fired: "effect" (the action's expected effects at its end) or a per-tick
-  /// invariant of the running action, "held", "grip", "still" or "seen" (testbed::Monitor).
+  /// Which check fired: "effect" (the action's expected effects at its end), "pose" (the
+  /// reference markers against the believed pose, at the end or while running) or a
+  /// per-tick invariant of the running action, "held", "grip", "still" or "seen"
+  /// (testbed::Monitor).
   /// Records before schema 4 read as "effect".
   std::string check = "effect";
 
@@ -118,8 +125,11 @@ inline const std::vector<std::string> kIsolatorNames = {"exact", "paper", "flat"
 
 struct Isolation {
   double threshold = 0.0;
-  /// Per isolator (exact, paper, flat, relation_only), every model ranked by probability.
+  /// Per isolator (exact, paper, flat, relation_only), every model ranked by probability;
+  /// after the diagnostic look when there was one.
   std::map<std::string, std::vector<Candidate>> isolators;
+  /// With a diagnostic look: the same at detection, before the look's evidence; else empty.
+  std::map<std::string, std::vector<Candidate>> at_detection;
 
   bool operator==(const Isolation&) const = default;
 };

@@ -60,6 +60,8 @@ struct ScoredEpisode {
   /// Per isolator, candidates by descending probability (ties in record order); empty
   /// without a detection.
   std::map<std::string, std::vector<Candidate>> ranked;
+  /// The same at detection, before the diagnostic look; empty without a look.
+  std::map<std::string, std::vector<Candidate>> ranked_at_detection;
 };
 
 /// All records, split.
@@ -230,10 +232,19 @@ struct AmbiguityGroups {
   std::map<int, int> size_counts;  ///< group size -> episodes
 };
 
+/// The diagnostic look's worth to one isolator, on the single-fault episodes whose fault was
+/// detected and a look followed: right at detection, and right after the look.
+struct LookComparison {
+  int episodes = 0;
+  int correct_at_detection = 0;
+  int correct_after_look = 0;
+};
+
 struct IsolatorDiagnosis {
   IsolationCount overall;
   std::map<std::string, IsolationCount> by_class;  ///< every fault class, in kFaultClasses
   AmbiguityGroups ambiguity;
+  LookComparison look;
 };
 
 /// The fault classes (kClassLabels without none and multiple).

@@ -27,6 +27,10 @@
 ///    detected still, while its whole footprint is in the image and clear of the robot's
 ///    own links (an object perception never picked out, e.g. small and far, is no evidence
 ///    either way; one cut by the border or the arm loses its template match).
+///  - pose: the reference markers seen (isolation::Observation::markers), each against its
+///    place in the map: all of them more than pose_tolerance_m off says the robot is not where
+///    it believes. No marker in view is no evidence either way.
+/// The pose check is part of every action's verdict at its end as well.
 /// An object first seen after the first look is anchored where it is seen when that is
 /// within anchor_gate_m of the task's pose (else "still" fails for it).
 
@@ -79,11 +83,26 @@ struct MonitorParams {
   /// one (fault-free it stays within 2% of it while carrying a 0.1 kg block). [-]
   double min_grip_fraction = 0.5;
   double max_grip_fraction = 1.5;
+  /// "pose": the nearest of the markers seen to its map position further than this says
+  /// the base is not where believed [m]. A marker's centre is measured within about 1 cm
+  /// (perception's extents on a noisy floor, up to 2.5 m away); the smallest localization
+  /// error worth a detection is half a block's reach margin.
+  double pose_tolerance_m = 0.05;
+
+  /// The diagnostic look after a detection, before isolating (testbed::EpisodeRunner): the
+  /// hand out of the camera's view, the base turned toward the failed action's object (or,
+  /// when that is in the hand or the action has none, the nearest reference marker), and
+  /// look_dwell_s of perceiving still. Its ticks reach the isolator as one more step,
+  /// observe(o). A campaign can turn it off (diagnostic_look: false).
+  bool look = true;
+  /// Ten perception ticks at 10 Hz: as many as the debounce window and the end vote take
+  /// three times over, so the look's evidence is not a single frame's. [s]
+  double look_dwell_s = 1.0;
 };
 
 /// A per-tick invariant that failed (Monitor::Watch).
 struct Violation {
-  std::string check;   ///< held | grip | still | seen
+  std::string check;   ///< held | grip | still | seen | pose
   std::string detail;  ///< what was seen, for a person
 };
 
@@ -95,6 +114,9 @@ void ValidateMonitorParams(const MonitorParams& params);
 struct Verdict {
   bool success = true;
   std::string reason;  ///< why not (empty on success)
+  /// Which check failed (record::Detection::check): effect, or pose when the markers
+  /// contradict the believed pose; a Violation's check when the action was stopped.
+  std::string check = "effect";
 };
 
 class Monitor {
@@ -137,11 +159,30 @@ class Monitor {
   /// stacked is where the latest remembered frame that saw it put it).
   void Commit();
 
+  /// What the diagnostic look after the failed running action looks at.
+  struct Look {
+    /// The observe step's argument: the action's first object, or for an action without
+    /// one the object believed in the hand.
+    int object = isolation::kNoObject;
+    /// The believed heading to turn to: toward the first of the action's objects not
+    /// believed in the hand, else the current one. [rad]
+    double yaw_rad = 0.0;
+  };
+  /// The look after the running action failed, or nullopt when nothing is related to it
+  /// (no object argument, nothing held).
+  std::optional<Look> PlanLook(const sim::Pose2& base_believed) const;
+  /// From now on the running action is over and the look runs: Expect has the world model
+  /// as committed, without the action's own expectations.
+  void BeginLook() { looking_ = true; }
+
   /// The object the last grasp was commanded on (for the pressure pads), or kNoObject.
   int grasp_object() const { return grasp_; }
 
  private:
   const isolation::ObjectPercept* Find(const isolation::Observation& obs, int object) const;
+  /// The planar distance of the marker seen nearest to its map position, or nullopt when
+  /// no marker is seen.
+  std::optional<double> MarkerOffset(const isolation::Observation& obs) const;
   /// Counts one tick of check `c` on object `o` (kNoObject for the hand's) failing or not;
   /// true once it has failed debounce_ticks ticks in a row.
   bool Persists(int c, int o, bool failing);
@@ -157,6 +198,7 @@ class Monitor {
   int holding_ = isolation::kNoObject;  // committed: held after the last success
   int grasp_ = isolation::kNoObject;    // target of the last grasp command
   int action_ = -1;
+  bool looking_ = false;
   std::vector<char> anchored_;  // per object: seen once and anchored (or checked) since
   std::vector<char> seen_in_action_;  // per object: detected at some tick of the running action
   std::vector<int> failing_;    // per check and object (+1 for the hand): ticks failed in a row

@@ -14,6 +14,7 @@
 #include "faultline/perception/perception.h"
 #include "faultline/sim/camera.h"
 #include "faultline/sim/render_scene.h"
+#include "faultline/sim/world_config.h"
 #include "faultline/testbed/senses.h"
 
 namespace faultline::testbed {
@@ -66,5 +67,11 @@ std::vector<Placement> RandomLayout(std::mt19937_64* rng);
 /// Object models of the bundled set with templates rendered by `camera` from the robot's
 /// viewpoint (object alone at 0.9 m in front, yaw 0).
 std::vector<perception::ObjectModel> BundledObjectModels(sim::Camera* camera);
+
+/// A reference marker as the robot's map holds it: its map position and diameter, and its
+/// appearance rendered by `camera` from the camera mount X_RC with the disc alone on
+/// nothing, 0.9 m in front of the base (as the object templates).
+perception::MarkerModel MapMarkerModel(const sim::MarkerSpec& spec, sim::Camera* camera,
+                                       const Eigen::Isometry3d& X_RC);
 
 }  // namespace faultline::testbed
