@@ -12,8 +12,10 @@ function(faultline_test name)
     DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Shared test support: data paths, golden files, and a main that fails on warnings.
-add_library(faultline_test_support STATIC support/test_main.cc support/test_paths.cc support/golden.cc)
+# Shared test support: data paths, golden files, running the built programs, and a main
+# that fails on warnings.
+add_library(faultline_test_support STATIC support/test_main.cc support/test_paths.cc support/golden.cc
+  support/program.cc)
 target_include_directories(faultline_test_support PUBLIC support)
 target_compile_definitions(faultline_test_support PRIVATE
   FAULTLINE_SOURCE_DIR="${FAULTLINE_SOURCE_DIR}"
@@ -25,6 +27,7 @@ faultline_warnings(faultline_test_support)
 add_subdirectory(isolation)
 add_subdirectory(isolation_yaml)
 if(FAULTLINE_BUILD_TOOLS)
+  add_subdirectory(common)
   add_subdirectory(record)
   add_subdirectory(scoring)
   add_subdirectory(cli)

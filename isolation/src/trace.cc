@@ -20,7 +20,13 @@ class Replayer {
  public:
   explicit Replayer(const IsolatorModel& model) : model_(model), state_(model) {}
 
-  void operator()(const PlanStartEvent&) { BeginPlan(model_, &state_); }
+  void operator()(const PlanStartEvent&) {
+    if (open_) {
+      throw std::invalid_argument("a plan starts while action " + std::to_string(result_.actions.back().index) +
+                                  " is running");
+    }
+    BeginPlan(model_, &state_);
+  }
 
   void operator()(const ActionStartEvent& e) {
     if (open_) {
@@ -83,8 +89,13 @@ ReplayResult Replay(const IsolatorModel& model, const Trace& trace) {
     throw std::invalid_argument("the trace's object list differs from the model's");
   }
   Replayer replayer(model);
-  for (const TraceEvent& event : trace.events) {
-    std::visit(replayer, event);
+  for (std::size_t i = 0; i < trace.events.size(); ++i) {
+    try {
+      std::visit(replayer, trace.events[i]);
+    } catch (const std::logic_error& e) {
+      // The isolator's own refusals (std::invalid_argument, std::length_error) included.
+      throw ReplayError(i, e.what());
+    }
     if (replayer.done()) break;
   }
   return replayer.Take();

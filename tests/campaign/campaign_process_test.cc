@@ -3,10 +3,8 @@
 // first). Records must not depend on --jobs or sharding; crashed and hung workers are
 // recorded and the rest finish; kill -9 then --resume gives every episode exactly
 // once; merge finds missing and duplicated episodes.
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -23,6 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "program.h"
 #include "test_paths.h"
 
 namespace faultline::tools {
@@ -35,34 +34,21 @@ using faultline::testing::SourcePath;
 
 constexpr int kEpisodes = 6;  // a handful: each episode of the smoke campaign takes ~1-2 s
 
-struct Proc {
-  pid_t pid = -1;
-  std::string err_path;
-};
+using Proc = faultline::testing::Process;
+using Result = faultline::testing::ProgramResult;
 
 // Starts `faultline args...` with extra environment entries; stdout and stderr go to
 // files in `dir`.
 Proc Start(const std::vector<std::string>& args, const std::string& dir, const std::string& tag,
            const std::map<std::string, std::string>& env = {}) {
-  Proc p;
-  p.err_path = dir + "/" + tag + ".stderr";
-  const std::string out_path = dir + "/" + tag + ".stdout";
-  const std::string exe = BinaryPath("tools/faultline");
-  p.pid = ::fork();
-  if (p.pid == 0) {
-    const int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(p.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(out, 1);
-    ::dup2(err, 2);
-    for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(exe.c_str()));
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return p;
+  return faultline::testing::StartProgram(BinaryPath("tools/faultline"), args, dir, tag, env);
+}
+
+Result Wait(const Proc& p) { return faultline::testing::WaitProgram(p); }
+
+Result RunFaultline(const std::vector<std::string>& args, const std::string& dir, const std::string& tag,
+           const std::map<std::string, std::string>& env = {}) {
+  return Wait(Start(args, dir, tag, env));
 }
 
 std::string ReadText(const std::string& path) {
@@ -70,24 +56,6 @@ std::string ReadText(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-struct Result {
-  int status = 0;  // waitpid status
-  std::string err;
-  int exit_code() const { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-};
-
-Result Wait(const Proc& p) {
-  Result r;
-  ::waitpid(p.pid, &r.status, 0);
-  r.err = ReadText(p.err_path);
-  return r;
-}
-
-Result RunFaultline(const std::vector<std::string>& args, const std::string& dir, const std::string& tag,
-           const std::map<std::string, std::string>& env = {}) {
-  return Wait(Start(args, dir, tag, env));
 }
 
 std::vector<std::string> Lines(const std::string& path) {

@@ -204,6 +204,7 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CampaignFileError,
     ::testing::Values(
         ErrorRow{"UnknownTopLevelKey", "", "colour: red\n", "t\\.yaml:14:1: ", "unknown key 'colour'"},
+        ErrorRow{"SecondEpisodes", "", "episodes: 3\n", "t\\.yaml:14:1: episodes", "duplicate key 'episodes' (first at line 3)"},
         ErrorRow{"UnknownControl", "", "control: magic\n", "t\\.yaml:14:[0-9]+: control", "unknown control mode 'magic'"},
         ErrorRow{"ZeroEpisodes", "episodes: 10", "episodes: 0", "t\\.yaml:[0-9]+:[0-9]+: episodes", "[1, 10000000]"},
         ErrorRow{"EpisodesNotANumber", "episodes: 10", "episodes: ten", "t\\.yaml:3:11: episodes", "integer"},

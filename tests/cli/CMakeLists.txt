@@ -1,3 +1,11 @@
 # The faultline program's commands in-process: argument errors, exit codes, golden
 # isolation results of the bundled example traces.
 faultline_test(cli_test SOURCES cli_test.cc LIBS faultline_cli faultline::common)
+
+# The corpus of malformed inputs (tests/data/malformed) through the real program: exit 1 or
+# 2 with the place named, nothing written.
+faultline_test(cli_malformed_input_test SOURCES malformed_input_test.cc)
+add_dependencies(cli_malformed_input_test faultline)
+if(FAULTLINE_BUILD_SIM)
+  target_compile_definitions(cli_malformed_input_test PRIVATE FAULTLINE_WITH_SIM)
+endif()

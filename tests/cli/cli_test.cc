@@ -108,7 +108,11 @@ INSTANTIATE_TEST_SUITE_P(
                    "start[0] = 1.5 is not a probability"},
         BadHmmCase{"Impossible", R"({"start":[1,0],"transition":[[1,0],[0,1]],"emission":[[1,0],[0,1]],"observations":[1]})",
                    "probability 0"},
-        BadHmmCase{"Syntax", R"({"start":[1,)", "invalid JSON"}),
+        BadHmmCase{"Syntax", R"({"start":[1,)", "invalid JSON"},
+        BadHmmCase{"DuplicateKey", R"({"start":[1],"transition":[[1]],"emission":[[1]],"observations":[0],"start":[0]})",
+                   "start: duplicate key 'start'"},
+        BadHmmCase{"NumberBeyondDouble", R"({"start":[1e400],"transition":[[1]],"emission":[[1]],"observations":[0]})",
+                   "start: number out of range"}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(Cli, BadArgumentsExitTwoWithOneLine) {
@@ -120,6 +124,14 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
     EXPECT_EQ(r.code, kExitUsage) << ::testing::PrintToString(args);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+TEST(Cli, UnknownCommandIsNamed) {
+  const RunResult r = RunCli({"nonsense", "x"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_THAT(r.err, HasSubstr("unknown command 'nonsense'"));
+  EXPECT_THAT(r.err, HasSubstr("isolate"));
+  EXPECT_THAT(RunCli({"--frobnicate"}).err, HasSubstr("unknown option '--frobnicate'"));
 }
 
 TEST(Cli, HelpExitsZeroOnEveryCommand) {
@@ -270,11 +282,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadTraceCase{"UnknownAction",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"action_start","index":0,"action":"fly","args":["a"],"time_s":0})",
-                     "action 'fly' is not in the relation table"},
+                     "bad.jsonl:2: action 'fly' is not in the relation table"},
         BadTraceCase{"EndWithoutStart",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"action_end","index":0,"status":"failure","time_s":0})",
-                     "action_end for action 0 that is not running"},
+                     "bad.jsonl:2: action_end for action 0 that is not running"},
+        BadTraceCase{"PlanInsideAction",
+                     "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
+                     R"({"event":"action_start","index":0,"action":"move-to-obj","args":["a"],"time_s":0})"
+                     "\n{\"event\":\"plan\"}",
+                     "bad.jsonl:3: a plan starts while action 0 is running"},
+        BadTraceCase{"DuplicateKey", "{\"event\":\"episode\",\"objects\":[\"a\"],\"objects\":[\"b\"]}",
+                     "bad.jsonl:1: objects: duplicate key 'objects'"},
+        BadTraceCase{"NumberBeyondDouble",
+                     "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
+                     R"({"event":"tick","time_s":1e400,"expect":{"objects":[]},"observe":{"objects":[]}})",
+                     "bad.jsonl:2: time_s: number out of range"},
         BadTraceCase{"BadStatus",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"action_end","index":0,"status":"meh","time_s":0})",

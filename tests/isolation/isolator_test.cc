@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -367,6 +368,27 @@ TEST(Replay, InconsistentTracesAreRejected) {
   EXPECT_THROW(Replay(model, unknown_action), std::invalid_argument);
   Trace other_objects{{"cup", "box"}, {}};
   EXPECT_THROW(Replay(model, other_objects), std::invalid_argument);
+}
+
+// Each refusal names the event it met, so a reader of a trace file can name its line.
+TEST(Replay, RefusalsNameTheirEvent) {
+  const IsolatorModel model(TableParams(), {"box", "cup"}, /*max_nodes=*/1);
+  const auto event_of = [&](const Trace& trace) -> std::optional<std::size_t> {
+    try {
+      Replay(model, trace);
+    } catch (const ReplayError& e) {
+      return e.event();
+    }
+    return std::nullopt;
+  };
+  const Trace plan_in_action{{"box", "cup"}, {PlanStartEvent{}, ActionStartEvent{0, "place", {}, 0.0}, PlanStartEvent{}}};
+  EXPECT_EQ(event_of(plan_in_action), 2u);
+  const Trace unknown_action{{"box", "cup"}, {PlanStartEvent{}, ActionStartEvent{0, "fly", {}, 0.0}}};
+  EXPECT_EQ(event_of(unknown_action), 1u);
+  const Trace beyond_max_nodes{{"box", "cup"},
+                               {ActionStartEvent{0, "place", {}, 0.0}, ActionEndEvent{0, ActionStatus::kSuccess, 1.0},
+                                ActionStartEvent{1, "place", {}, 1.0}}};
+  EXPECT_EQ(event_of(beyond_max_nodes), 2u);
 }
 
 }  // namespace

@@ -64,5 +64,45 @@ TEST(StrictYaml, NonFiniteNumbersAreRejected) {
   EXPECT_THROW(r.Double("x"), YamlError);
 }
 
+TEST(StrictYaml, NumberBeyondDoubleIsAnInputError) {
+  const YAML::Node root = LoadString("threshold: 1e400\n", "f.yaml");
+  MapReader r(root, "f.yaml");
+  EXPECT_THAT([&] { r.Double("threshold"); },
+              ::testing::ThrowsMessage<YamlError>(HasSubstr("f.yaml:1:12: threshold: expected a number, got '1e400'")));
+}
+
+// yaml-cpp alone keeps the first of two equal keys; the second is refused where it stands.
+TEST(StrictYaml, DuplicateKeyNamesBothLines) {
+  EXPECT_THAT([] { LoadString("plan: [a]\nname: x\nplan: [b]\n", "f.yaml"); },
+              ::testing::ThrowsMessage<YamlError>(HasSubstr("f.yaml:3:1: plan: duplicate key 'plan' (first at line 1)")));
+}
+
+TEST(StrictYaml, DuplicateKeyInANestedFlowMappingNamesItsPath) {
+  EXPECT_THAT([] { LoadString("models:\n  - {name: a, cpt: {x: 1, x: 2}}\n", "f.yaml"); },
+              ::testing::ThrowsMessage<YamlError>(HasSubstr("f.yaml:2:27: models[0].cpt.x: duplicate key 'x'")));
+}
+
+TEST(StrictYaml, EqualKeysInSiblingMappingsAreFine) {
+  const YAML::Node root = LoadString("a: {x: 1}\nb: {x: 2}\nc: [{x: 3}, {x: 4}]\n", "f.yaml");
+  EXPECT_EQ(root["c"][1]["x"].as<int>(), 4);
+}
+
+TEST(StrictYaml, KeyThatIsNotAScalarIsAnInputError) {
+  for (const char* text : {"? [a, b]\n: 1\n", "? {a: 1}\n: 1\n", "base: &k x\n*k : 1\n", ": 1\n"}) {
+    EXPECT_THAT([&] { LoadString(text, "f.yaml"); },
+                ::testing::ThrowsMessage<YamlError>(HasSubstr("a mapping key must be a name (a scalar)")))
+        << text;
+  }
+}
+
+TEST(StrictYaml, AliasesOfValuesStillLoad) {
+  const YAML::Node root = LoadString("a: &v [1, 2]\nb: *v\n", "f.yaml");
+  EXPECT_EQ(root["b"][1].as<int>(), 2);
+}
+
+TEST(StrictYaml, DirectoryIsNamedAsADirectory) {
+  EXPECT_THAT([] { LoadFile("/"); }, ::testing::ThrowsMessage<YamlError>(HasSubstr("/: is a directory, not a file")));
+}
+
 }  // namespace
 }  // namespace faultline::yaml

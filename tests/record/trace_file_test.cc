@@ -1,9 +1,12 @@
 // The trace format: what the episode loop writes (TraceEventLine) reads back
 // (LoadTraceFile) to the same events.
+#include <filesystem>
 #include <fstream>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "faultline/common/input_error.h"
 #include "faultline/record/trace_file.h"
 #include "test_paths.h"
 
@@ -56,6 +59,49 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   const auto& end = std::get<isolation::ActionEndEvent>(file.trace.events[3]);
   EXPECT_EQ(end.status, isolation::ActionStatus::kFailure);
   EXPECT_EQ(end.time_s, 0.5);
+}
+
+std::string WriteTrace(const std::string& text) {
+  const std::string path = faultline::testing::MakeTempDir("trace") + "/t.jsonl";
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kHeader = "{\"event\":\"episode\",\"objects\":[\"a\"]}\n";
+
+std::string ActionLines(int index) {
+  const std::string i = std::to_string(index);
+  return R"({"event":"action_start","index":)" + i + R"(,"action":"move-to-loc","args":["x"],"time_s":0})" + "\n" +
+         R"({"event":"action_end","index":)" + i + R"(,"status":"success","time_s":0})" + "\n";
+}
+
+TEST(TraceFile, EveryEventKnowsItsLine) {
+  const std::string path = WriteTrace(std::string(kHeader) + "\n" + ActionLines(0) +
+                                      R"({"event":"tick","time_s":0,"repeat":3,"expect":{"objects":[]},"observe":{"objects":[]}})");
+  const TraceFile file = LoadTraceFile(path);
+  ASSERT_EQ(file.trace.events.size(), 5u);
+  EXPECT_EQ(file.lines, (std::vector<int>{3, 4, 5, 5, 5}));  // the blank line 2 holds no event
+}
+
+// The isolator holds at most kDefaultMaxNodes nodes per instance and plan; a longer plan is
+// refused where it is read, at the first action too many.
+TEST(TraceFile, PlanLongerThanTheIsolatorsLimitIsRefusedAtItsLine) {
+  std::string text = kHeader;
+  for (int k = 0; k < isolation::kDefaultMaxNodes; ++k) text += ActionLines(k);
+  EXPECT_EQ(LoadTraceFile(WriteTrace(text + "{\"event\":\"plan\"}\n" + ActionLines(0))).trace.events.size(),
+            2u * isolation::kDefaultMaxNodes + 3u)
+      << "a new plan starts a new count";
+  const int line = 2 + 2 * isolation::kDefaultMaxNodes;
+  EXPECT_THAT([&] { LoadTraceFile(WriteTrace(text + ActionLines(isolation::kDefaultMaxNodes))); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "t.jsonl:" + std::to_string(line) + ": event: the plan has more than 256 actions")));
+}
+
+TEST(TraceFile, DirectoryIsNamedAsADirectory) {
+  const std::string dir = faultline::testing::MakeTempDir("trace-dir");
+  EXPECT_THAT([&] { LoadTraceFile(dir); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(dir + ": is a directory, not a file")));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

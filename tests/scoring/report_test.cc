@@ -469,6 +469,19 @@ TEST_F(ReportTest, ReportDirectoryReadsEpisodesJsonl) {
   EXPECT_TRUE(fs::exists(Path("report.md")));
 }
 
+TEST_F(ReportTest, DuplicatedEpisodeIsRefusedNotScoredTwice) {
+  const std::vector<json> six = SixEpisodes();
+  WriteLines(Path("episodes.jsonl"), {six[0].dump(), six[1].dump(), "", six[0].dump()});
+  try {
+    ReportDirectory(dir_);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string want = "episodes.jsonl:4: episode " + six[0]["episode"].dump() + " is recorded twice (first at line 1)";
+    EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(Path("report.md")));
+}
+
 TEST_F(ReportTest, SyntaxErrorNamesFileAndLine) {
   WriteLines(Path("episodes.jsonl"), {SixEpisodes()[0].dump(), "", "{\"status\": "});
   try {

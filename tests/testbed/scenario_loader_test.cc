@@ -81,6 +81,13 @@ TEST_P(ScenarioErrors, NameFileLineAndKey) {
 }
 
 const std::string kObjA = "  - {name: a, shape: box, size: [0.05, 0.05, 0.05], mass: ";
+
+// A plan of `n` actions.
+std::string PlanOf(int n) {
+  std::string plan = "plan: [move-to-loc(dest)";
+  for (int i = 1; i < n; ++i) plan += ", move-to-loc(dest)";
+  return plan + "]";
+}
 INSTANTIATE_TEST_SUITE_P(
     Table, ScenarioErrors,
     ::testing::Values(
@@ -176,6 +183,12 @@ INSTANTIATE_TEST_SUITE_P(
                     "{type: gripper, mode: slip, onset: {action: 1}}]",
                     "2:", "faults[1].mode: unknown gripper mode 'slip'"},
         BadScenario{"MissingPlan", 8, "", "1:1:", "missing required key 'plan'"},
+        BadScenario{"SecondPlan", 2, "plan: [pick-up(a)]", "8:1: plan", "duplicate key 'plan' (first at line 2)"},
+        BadScenario{"KeyThatIsAList", 2, "? [a, b]\n: 1", "2:3:", "a mapping key must be a name (a scalar)"},
+        BadScenario{"PlanBeyondTheIsolatorsLimit", 8, PlanOf(257), "8:7: plan",
+                    "257 actions, more than the limit of 256 (the isolator's max_nodes)"},
+        BadScenario{"UrdfIsADirectory", 3, "robot: {urdf: ../robots/urdf, pose: [0.0, 0.0, 0.0]}", "3:",
+                    "is a directory, not a URDF file"},
         BadScenario{"ImpossibleReach", 2, "manipulation: {lift_m: 0.1, reach_m: -0.5}", "2:29: manipulation.reach_m",
                     "reach_m must be finite and > 0, got -0.5"},
         BadScenario{"UnknownPerceptionKey", 2, "perception: {min_match: 0.5}", "2:14: perception.min_match",
@@ -255,6 +268,16 @@ TEST(ScenarioLoader, EveryFaultKeyIsRead) {
   EXPECT_EQ(e.offset_m, Eigen::Vector2d(0.1, -0.4));
   EXPECT_EQ(s.faults[3].type, sim::FaultType::kGripper);
   EXPECT_EQ(s.faults[3].mode, "weak") << "the default gripper mode";
+}
+
+TEST(ScenarioLoader, PlanAtTheIsolatorsLimitLoads) {
+  const std::string text = std::string(kValid).replace(std::string(kValid).find("plan:"), std::string::npos, PlanOf(256));
+  EXPECT_EQ(LoadScenarioFromString(text + "\n", "p.yaml", SourcePath("scenarios")).plan.size(), 256u);
+}
+
+TEST(ScenarioLoader, DirectoryIsNamedAsADirectory) {
+  EXPECT_THAT([] { LoadScenario(SourcePath("scenarios")); },
+              ::testing::ThrowsMessage<yaml::YamlError>(HasSubstr("scenarios: is a directory, not a file")));
 }
 
 TEST(ScenarioLoader, MissingFileNamesTheFile) {

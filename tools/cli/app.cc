@@ -1,5 +1,7 @@
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "faultline/common/input_error.h"
@@ -32,6 +34,15 @@ int RunMain(int argc, const char* const* argv) {
     } catch (const CLI::ParseError& e) {
       // --help and --version are "errors" with exit code 0 in CLI11.
       if (e.get_exit_code() == 0) return app.exit(e);
+      // CLI11 reports a word that names no command as a missing command: name the word.
+      const std::vector<std::string> extra = app.remaining();
+      if (app.get_subcommands().empty() && !extra.empty()) {
+        std::string commands;
+        for (const CLI::App* c : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + c->get_name();
+        std::cerr << "faultline: unknown " << (extra.front().rfind('-', 0) == 0 ? "option" : "command") << " '"
+                  << extra.front() << "' (commands: " << commands << "; see --help)\n";
+        return kExitUsage;
+      }
       std::cerr << "faultline: " << e.what() << " (see --help)\n";
       return kExitUsage;
     }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "faultline/common/data_paths.h"
 #include "faultline/common/files.h"
 #include "faultline/isolation/params_yaml.h"
@@ -24,7 +25,9 @@ void AddCalibrateCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Estimate isolator CPTs and rates from labelled episode records");
   cmd->add_option("episodes", opt->inputs, "Campaign folders (episodes*.jsonl) or JSONL files")->required();
-  cmd->add_option("--out", opt->out_path, "Parameter file to write (YAML)")->required();
+  cmd->add_option("--out", opt->out_path, "Parameter file to write (YAML; - for stdout)")
+      ->required()
+      ->check(OutputFile());
   cmd->add_option("--base", opt->base_path, "Parameters to start from (default: the bundled ones)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);

@@ -11,7 +11,9 @@
 
 #include "commands.h"
 #include "control_option.h"
+#include "output_paths.h"
 #include "faultline/campaign/campaign_runner.h"
+#include "faultline/results/results_file.h"
 
 namespace faultline::cli {
 namespace {
@@ -33,9 +35,11 @@ void AddCampaignCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "campaign", "Run a fault-injection campaign in worker processes (append-only, resumable, shardable)");
   c->add_option("campaign", options->campaign_path, "Campaign YAML file")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", options->out_dir, "Output directory (campaign.json, episodes*.jsonl, report)")->required();
+  c->add_option("--out", options->out_dir, "Output directory (campaign.json, episodes*.jsonl, report)")
+      ->required()
+      ->check(OutputDirectory());
   c->add_option("--episodes", options->episodes, "Override the campaign's episode count")
-      ->check(CLI::Range(1, 10'000'000));
+      ->check(CLI::Range(1, results::kMaxEpisodes));
   AddControlOption(c, &options->control, "the campaign's `control`, else each scenario's");
   c->add_option("--jobs,-j", options->jobs, "Worker processes (default 1)")->check(CLI::Range(1, 1024));
   c->add_flag("--resume", options->resume, "Continue: keep the recorded episodes, run only the missing ones");

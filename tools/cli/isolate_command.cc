@@ -54,6 +54,8 @@ void RunIsolate(const IsolateOptions& opt) {
   try {
     const isolation::IsolatorModel model(params, file.trace.objects);
     result = isolation::Replay(model, file.trace);
+  } catch (const isolation::ReplayError& e) {
+    throw InputError(opt.trace_path + ":" + std::to_string(file.lines.at(e.event())) + ": " + e.what());
   } catch (const std::invalid_argument& e) {
     throw InputError(opt.trace_path + ": " + e.what());
   }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "faultline/results/merge.h"
 
 namespace faultline::cli {
@@ -13,7 +14,9 @@ void AddMergeCommand(CLI::App& app) {
   m->add_option("dirs", merge->dirs, "Campaign output directories holding the shards")
       ->required()
       ->check(CLI::ExistingDirectory);
-  m->add_option("--out", merge->out_dir, "Output directory for episodes.jsonl and the report")->required();
+  m->add_option("--out", merge->out_dir, "Output directory for episodes.jsonl and the report")
+      ->required()
+      ->check(OutputDirectory());
   m->callback([merge] { results::Merge(*merge, std::cerr); });
 }
 

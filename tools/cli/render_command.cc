@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "faultline/testbed/scenario_runs.h"
 
 namespace faultline::cli {
@@ -14,7 +15,7 @@ void AddRenderCommand(CLI::App& app) {
   CLI::App* render =
       app.add_subcommand("render", "Render a scenario's initial scene from the robot's camera (RGB and depth PNG)");
   render->add_option("scenario", *scenario_path, "Scenario YAML file")->required();
-  render->add_option("--out", *out_dir, "Output directory")->required();
+  render->add_option("--out", *out_dir, "Output directory")->required()->check(OutputDirectory());
   render->callback([scenario_path, out_dir] {
     testbed::RenderInitialScene(*scenario_path, *out_dir);
     std::cerr << "rendered " << *scenario_path << " into " << *out_dir << "\n";

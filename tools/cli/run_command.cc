@@ -2,31 +2,58 @@
 // [--frames DIR] [--trace FILE]`: one headless episode with perception, the monitor and the isolator in
 // the loop (testbed/scenario_runs.h). The record (one JSON line) goes to FILE or stdout; a
 // summary for people to stderr (record/summary.h).
+#include <charconv>
+#include <cstdint>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <system_error>
 
 #include "commands.h"
 #include "control_option.h"
+#include "output_paths.h"
 #include "faultline/common/files.h"
 #include "faultline/record/summary.h"
 #include "faultline/testbed/scenario_runs.h"
 
 namespace faultline::cli {
+namespace {
+
+// A seed is a decimal integer in [0, 2^64 - 1]: CLI11 alone would wrap -1 to 2^64 - 1 and
+// saturate longer numbers.
+CLI::Validator SeedValidator() {
+  return CLI::Validator(
+      [](std::string& text) {
+        std::uint64_t seed = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, seed);
+        if (text.empty() || error != std::errc() || stop != end) {
+          return "expected a decimal integer from 0 to 18446744073709551615, got '" + text + "'";
+        }
+        return std::string();
+      },
+      "SEED");
+}
+
+}  // namespace
 
 void AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<testbed::ScenarioRunOptions>();
   auto out_path = std::make_shared<std::string>();
   CLI::App* run = app.add_subcommand("run", "Run one episode of a scenario headless and print its JSON record");
   run->add_option("scenario", options->scenario_path, "Scenario YAML file")->required();
-  run->add_option("--seed", options->seed, "Episode seed (default: the scenario's seed)");
+  run->add_option("--seed", options->seed, "Episode seed, 0 to 2^64-1 (default: the scenario's seed)")
+      ->check(SeedValidator());
   run->add_option("--params", options->params_path, "Isolator parameter file (default: the bundled one)")
       ->check(CLI::ExistingFile);
   AddControlOption(run, &options->control, "the scenario's `control`");
-  run->add_option("--out", *out_path, "Write the JSON line to this file instead of stdout");
+  run->add_option("--out", *out_path, "Write the JSON line to this file (- or none: stdout)")->check(OutputFile());
   run->add_option("--frames", options->episode.frames_dir,
-                  "Write per tick RGB PNG, depth PNG (mm), segmented PCD and predicates JSON here");
+                  "Write per tick RGB PNG, depth PNG (mm), segmented PCD and predicates JSON here")
+      ->check(OutputDirectory());
   run->add_option("--trace", options->episode.trace_path,
-                  "Write the isolator's inputs as a plan trace (replay it with `faultline isolate`)");
+                  "Write the isolator's inputs as a plan trace (replay it with `faultline isolate`)")
+      ->check(OutputFile());
   run->callback([options, out_path] {
     const record::EpisodeRecord record = testbed::RunScenarioFile(*options);
     record::PrintEpisodeSummary(record, std::cerr);

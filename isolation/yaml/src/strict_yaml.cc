@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <system_error>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace faultline::yaml {
 namespace {
@@ -96,6 +102,81 @@ std::string JoinKeys(const std::set<std::string>& keys) {
   return out;
 }
 
+// "file:line:col: key: " (line and column 1-based; without them when yaml-cpp has none).
+std::string WhereMark(const std::string& file, const YAML::Mark& mark, const std::string& key) {
+  // A stream, not chained operator+: g++ 12 at -O3 raises a false -Wrestrict on
+  // the temporaries of "a" + std::to_string(...) (GCC bug 105329).
+  std::ostringstream out;
+  out << file;
+  if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
+  out << ": ";
+  if (!key.empty()) out << key << ": ";
+  return out.str();
+}
+
+// Checks the keys of every mapping from the parser's events, before any node is built:
+// yaml-cpp keeps the first of two equal keys without a word (`node[key]` finds it), and
+// a key that is not a scalar (`? [a, b]`) has no name to look up or report. Events, not
+// nodes: an alias is not walked again, however often it is used.
+class KeyChecker : public YAML::EventHandler {
+ public:
+  explicit KeyChecker(std::string file) : file_(std::move(file)) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    Node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    frames_.push_back({false, Node(mark, nullptr), {}, {}, true, -1});
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    frames_.push_back({true, Node(mark, nullptr), {}, {}, true, -1});
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map = true;
+    std::string path;                 // dotted key path of this collection
+    std::map<std::string, int> keys;  // maps: key -> its line (1-based)
+    std::string key;                  // maps: the key whose value comes next
+    bool at_key = true;               // maps: the next node is a key
+    int index = -1;                   // sequences: the item being read
+  };
+
+  // A node begins at `mark` (`scalar`: its text, for a scalar); returns its key path.
+  // Throws YamlError for a mapping key that is not a scalar, or one already there.
+  std::string Node(const YAML::Mark& mark, const std::string* scalar) {
+    if (frames_.empty()) return "";
+    Frame& f = frames_.back();
+    if (!f.map) return f.path + "[" + std::to_string(++f.index) + "]";
+    if (f.at_key) {
+      if (scalar == nullptr) {
+        throw YamlError(WhereMark(file_, mark, f.path) +
+                        "a mapping key must be a name (a scalar), not a list, a mapping, an alias or empty");
+      }
+      const std::string path = f.path.empty() ? *scalar : f.path + "." + *scalar;
+      const auto [first, inserted] = f.keys.emplace(*scalar, mark.line + 1);
+      if (!inserted) {
+        throw YamlError(WhereMark(file_, mark, path) + "duplicate key '" + *scalar + "' (first at line " +
+                        std::to_string(first->second) + ")");
+      }
+      f.key = *scalar;
+      f.at_key = false;
+      return path;
+    }
+    f.at_key = true;
+    return f.path.empty() ? f.key : f.path + "." + f.key;
+  }
+
+  std::string file_;
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 YAML::Node LoadString(const std::string& text, const std::string& source_name,
@@ -106,6 +187,11 @@ YAML::Node LoadString(const std::string& text, const std::string& source_name,
   }
   CheckNesting(text, source_name, limits.max_depth);
   try {
+    // The keys of the first document (the one YAML::Load reads), then the nodes.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    KeyChecker keys(source_name);
+    parser.HandleNextDocument(keys);
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw YamlError(source_name + ":" + std::to_string(e.mark.line + 1) + ":" +
@@ -114,6 +200,12 @@ YAML::Node LoadString(const std::string& text, const std::string& source_name,
 }
 
 YAML::Node LoadFile(const std::string& path, const LoadLimits& limits) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) throw YamlError(path + ": is a directory, not a file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw YamlError(path + ": not a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw YamlError(path + ": cannot open file");
   in.seekg(0, std::ios::end);
@@ -129,15 +221,7 @@ YAML::Node LoadFile(const std::string& path, const LoadLimits& limits) {
 }
 
 std::string Where(const std::string& file, const YAML::Node& node, const std::string& key) {
-  // A stream, not chained operator+: g++ 12 at -O3 raises a false -Wrestrict on
-  // the temporaries of "a" + std::to_string(...) (GCC bug 105329).
-  std::ostringstream out;
-  out << file;
-  const YAML::Mark mark = node.Mark();
-  if (mark.line >= 0) out << ':' << mark.line + 1 << ':' << mark.column + 1;
-  out << ": ";
-  if (!key.empty()) out << key << ": ";
-  return out.str();
+  return WhereMark(file, node.Mark(), key);
 }
 
 double AsDouble(const YAML::Node& node, const std::string& file, const std::string& key) {

@@ -389,20 +389,15 @@ record::EpisodeRecord SyntheticRecord(const Campaign& campaign, const EpisodeSpe
 
 namespace {
 
-// campaign.json: the identity of every results file in `dir`. An existing one of another
-// campaign is an error; else it is (re)written.
-void WriteCampaignIdentity(const Campaign& campaign, const std::filesystem::path& dir) {
-  const nlohmann::json file_json = CampaignFileJson(campaign);
-  const std::string path = (dir / "campaign.json").string();
-  if (std::filesystem::exists(path)) {
-    const nlohmann::json old = nlohmann::json::parse(common::ReadTextFile(path, std::size_t{64} << 20), nullptr, false);
-    if (old.is_discarded() || !old.is_object() || !old.contains("hash")) throw InputError(path + ": not a campaign.json");
-    if (old["hash"] != file_json["hash"]) {
-      throw InputError(fmt::format("{}: written by another campaign (hash {}, this campaign {}); use another --out",
-                                   path, old["hash"].dump(), file_json["hash"].dump()));
-    }
+// campaign.json (`identity`, CampaignFileJson) names the campaign of every results file
+// beside it: an existing one of another campaign is an error.
+void CheckCampaignIdentity(const nlohmann::json& identity, const std::string& path) {
+  if (!std::filesystem::exists(path)) return;
+  const std::string old_hash = results::ReadCampaignIdentity(path).hash;
+  if (old_hash != identity["hash"].get<std::string>()) {
+    throw InputError(fmt::format("{}: written by another campaign (hash \"{}\", this campaign {}); use another --out",
+                                 path, old_hash, identity["hash"].dump()));
   }
-  common::WriteFileAtomic(path, file_json.dump(2) + "\n");
 }
 
 // The campaign's run: the shard's pending episodes handed to the worker pool, records
@@ -464,6 +459,15 @@ std::deque<int> Scheduler::ResumeExisting(const std::vector<int>& shard) {
     }
     if (!done.insert(k).second) {
       throw InputError(fmt::format("{}:{}: episode {} is recorded twice", outcome_.results_path, i + 1, k));
+    }
+    // Another campaign's record with a matching index would be kept and scored as this one's.
+    const EpisodeSpec spec = DeriveEpisode(campaign_, k);
+    const std::string& scenario = campaign_.scenarios.at(static_cast<std::size_t>(spec.scenario)).scenario.name;
+    if (existing.records[i].scenario != scenario || existing.records[i].seed != spec.seed) {
+      throw InputError(fmt::format(
+          "{}:{}: episode {} is not this campaign's: recorded scenario '{}' seed {}, the campaign derives scenario "
+          "'{}' seed {}",
+          outcome_.results_path, i + 1, k, existing.records[i].scenario, existing.records[i].seed, scenario, spec.seed));
     }
     ++outcome_.by_status[existing.records[i].status];
     records_.push_back(std::move(existing.records[i]));
@@ -633,7 +637,9 @@ CampaignOutcome RunCampaign(const CampaignOptions& options, std::ostream& log) {
   if (ec) throw InputError(options.out_dir + ": cannot create the output directory: " + ec.message());
   const std::filesystem::path dir(options.out_dir);
 
-  WriteCampaignIdentity(campaign, dir);
+  const nlohmann::json identity = CampaignFileJson(campaign);
+  const std::string identity_path = (dir / "campaign.json").string();
+  CheckCampaignIdentity(identity, identity_path);
 
   CampaignOutcome outcome;
   outcome.results_path = (dir / ResultsFileName(options.shard_index, options.shard_count)).string();
@@ -643,6 +649,8 @@ CampaignOutcome RunCampaign(const CampaignOptions& options, std::ostream& log) {
 
   Scheduler scheduler(campaign, options, &outcome, log);
   std::deque<int> pending = scheduler.ResumeExisting(shard);
+  // Written once the results on disk are known to be this campaign's, before any episode.
+  common::WriteFileAtomic(identity_path, identity.dump(2) + "\n");
   log << fmt::format("campaign {}: {} episodes{}, {} to run ({} already done), {} worker(s); results in {}\n",
                      campaign.name, outcome.shard_episodes,
                      options.shard_count > 1 ? fmt::format(" in shard {}/{}", options.shard_index, options.shard_count)

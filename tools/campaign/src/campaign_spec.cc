@@ -12,6 +12,7 @@
 
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/isolation/strict_yaml.h"
+#include "faultline/results/results_file.h"
 #include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::campaign {
@@ -201,7 +202,9 @@ Campaign Read(const YAML::Node& root, const std::string& file, const std::string
   if (c.name.empty()) r.Fail("name", "campaign name is empty");
   c.master_seed = AsUint64(r.Node("master_seed"), file, "master_seed");
   c.episodes = r.Int("episodes");
-  if (c.episodes < 1 || c.episodes > 10'000'000) r.Fail("episodes", "episodes must be in [1, 10000000]");
+  if (c.episodes < 1 || c.episodes > results::kMaxEpisodes) {
+    r.Fail("episodes", "episodes must be in [1, " + std::to_string(results::kMaxEpisodes) + "]");
+  }
   c.timeout_s = r.Double("timeout_s");
   if (!(c.timeout_s > 0.0 && c.timeout_s <= 86400.0)) r.Fail("timeout_s", "timeout_s must be in (0, 86400] s");
 

@@ -49,12 +49,64 @@ void FsyncDirectory(const std::string& dir) {
   ::close(fd);
 }
 
-void WriteFileAtomic(const std::string& path, const std::string& text) {
+void CheckOutputFile(const std::string& path) {
+  if (path == "-") return;
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
-    if (!S_ISREG(st.st_mode)) return WriteDirectly(path, text);
+    if (!S_ISREG(st.st_mode)) {
+      if (::access(path.c_str(), W_OK) != 0) throw InputError(Errno(path + ": cannot write"));
+      return;
+    }
+  } else if (errno != ENOENT && errno != ENOTDIR) {
+    throw InputError(Errno(path + ": cannot check the output file"));
   }
+  // A new or replaced regular file: its temporary goes into the same folder.
+  const std::string parent = std::filesystem::path(path).parent_path().string();
+  const std::string folder = parent.empty() ? "." : parent;
+  struct stat dir {};
+  if (::stat(folder.c_str(), &dir) != 0) {
+    if (errno == ENOENT) throw InputError(path + ": its folder " + folder + " does not exist");
+    if (errno == ENOTDIR) throw InputError(path + ": " + folder + " is under a file, not a directory");
+    throw InputError(Errno(path + ": cannot check its folder " + folder));
+  }
+  if (!S_ISDIR(dir.st_mode)) throw InputError(path + ": " + folder + " is a file, not a directory");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) throw InputError(Errno(path + ": cannot write into " + folder));
+}
+
+void CheckOutputDirectory(const std::string& dir) {
+  // The nearest existing path at or above `dir` must be a writable directory; the rest is
+  // created by the command.
+  for (std::filesystem::path p = dir; !p.empty(); p = p.parent_path()) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT || errno == ENOTDIR) continue;
+      throw InputError(Errno(dir + ": cannot check the output directory"));
+    }
+    if (!S_ISDIR(st.st_mode)) {
+      throw InputError(p.string() == dir ? dir + ": is a file, not a directory"
+                                         : dir + ": " + p.string() + " is a file, not a directory");
+    }
+    if (::access(p.c_str(), W_OK | X_OK) != 0) throw InputError(Errno(dir + ": cannot write into " + p.string()));
+    return;
+  }
+}
+
+void CheckInputFile(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) throw InputError(path + ": no such file");
+    throw InputError(Errno(path + ": cannot read"));
+  }
+  if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a file");
+  if (!S_ISREG(st.st_mode)) throw InputError(path + ": not a regular file");
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& text) {
+  if (path == "-") return WriteAll(STDOUT_FILENO, text, "standard output");
+  CheckOutputFile(path);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return WriteDirectly(path, text);
   const std::filesystem::path p(path);
   const std::string dir = p.parent_path().string();
   std::string tmp = (p.parent_path() / std::string(".").append(p.filename().string()).append(".XXXXXX")).string();
@@ -78,12 +130,10 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
 }
 
 std::string ReadTextFile(const std::string& path, std::size_t max_bytes) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw InputError(path + ": no such file");
-  if (!std::filesystem::is_regular_file(status)) throw InputError(path + ": not a regular file");
+  CheckInputFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
+  std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot read its size");
   if (size > max_bytes) {

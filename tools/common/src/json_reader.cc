@@ -1,8 +1,9 @@
 #include "faultline/common/json_reader.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <functional>
+#include <set>
+#include <vector>
 
 namespace faultline::common {
 
@@ -14,12 +15,90 @@ std::string JsonPlace::Describe(const std::string& key) const {
   return out;
 }
 
+namespace {
+
+// Where the parser is, for messages: one frame per open object or array. nlohmann keeps
+// the last of two equal keys without a word, so the keys of every open object are kept
+// to refuse a second one.
+class KeyTracker {
+ public:
+  // nlohmann::json::parser_callback_t: called for every event; never filters.
+  bool operator()(int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        BeginValue();
+        frames_.push_back({event == Event::object_start, {}, {}, -1});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        frames_.pop_back();
+        break;
+      case Event::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) throw Duplicate{Path(true), f.key};
+        break;
+      }
+      case Event::value:
+        BeginValue();
+        break;
+    }
+    return true;
+  }
+
+  // The key path of the latest value: "observe.objects[0].p". An array's index counts
+  // the elements begun; `innermost_index` false leaves out the innermost array's (a number
+  // that fails to parse is not counted yet).
+  std::string Path(bool innermost_index) const {
+    std::string out;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.object && !f.key.empty()) {
+        if (!out.empty()) out += ".";
+        out += f.key;
+      } else if (!f.object && f.index >= 0 && (innermost_index || i + 1 < frames_.size())) {
+        out.append("[").append(std::to_string(f.index)).append("]");
+      }
+    }
+    return out;
+  }
+
+  struct Duplicate {
+    std::string path;
+    std::string key;
+  };
+
+ private:
+  struct Frame {
+    bool object = true;
+    std::set<std::string> keys;  // objects: the keys seen so far
+    std::string key;             // objects: the key being read
+    int index = -1;              // arrays: the element being read
+  };
+
+  void BeginValue() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
 nlohmann::json ParseJson(const std::string& text, const JsonPlace& place) {
+  KeyTracker tracker;
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, std::ref(tracker));
+  } catch (const KeyTracker::Duplicate& d) {
+    throw InputError(place.Describe(d.path) + "duplicate key '" + d.key + "'");
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(place.Describe("") + "invalid JSON at byte " + std::to_string(e.byte) +
                      ": " + e.what());
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the range of double (1e400).
+    throw InputError(place.Describe(tracker.Path(false)) + "number out of range: " + e.what());
   }
 }
 
@@ -36,7 +115,7 @@ int AsInt(const nlohmann::json& v, const JsonPlace& place, const std::string& ke
   }
   const auto i = v.get<long long>();
   if (i < -2147483647LL || i > 2147483647LL) {
-    throw InputError(place.Describe(key) + "integer out of range");
+    throw InputError(place.Describe(key) + "integer " + v.dump() + " is out of range");
   }
   return static_cast<int>(i);
 }

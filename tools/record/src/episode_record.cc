@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
 #include "faultline/common/json_reader.h"
 
@@ -357,7 +358,8 @@ EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where)
   return FromJson(common::ParseJson(line, JsonPlace{where, 0}), where);
 }
 
-std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path) {
+std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path, std::vector<int>* lines) {
+  common::CheckInputFile(path);
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the episode records");
   std::vector<EpisodeRecord> out;
@@ -367,6 +369,7 @@ std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path) {
     ++line_no;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     out.push_back(ParseRecordLine(line, path + ":" + std::to_string(line_no)));
+    if (lines != nullptr) lines->push_back(line_no);
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <variant>
 
+#include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
 #include "faultline/common/json_reader.h"
 
@@ -22,6 +23,7 @@ class TraceParser {
   explicit TraceParser(std::string path) : path_(std::move(path)) {}
 
   TraceFile Parse() {
+    common::CheckInputFile(path_);
     std::ifstream in(path_);
     if (!in) throw InputError(path_ + ": cannot open file");
     std::string line;
@@ -36,6 +38,7 @@ class TraceParser {
       const nlohmann::json doc = ParseJson(line, place);
       JsonObject obj(doc, place);
       ParseEvent(obj);
+      out_.lines.resize(out_.trace.events.size(), number);
     }
     if (!have_header_) throw InputError(path_ + ": empty trace (no episode line)");
     return std::move(out_);
@@ -52,7 +55,12 @@ class TraceParser {
       ParseHeader(obj);
     } else if (event == "plan") {
       out_.trace.events.push_back(isolation::PlanStartEvent{});
+      plan_actions_ = 0;
     } else if (event == "action_start") {
+      if (++plan_actions_ > isolation::kDefaultMaxNodes) {
+        obj.Fail("event", "the plan has more than " + std::to_string(isolation::kDefaultMaxNodes) +
+                              " actions (the isolator's limit, max_nodes)");
+      }
       isolation::ActionStartEvent e;
       e.index = obj.Int("index");
       e.action = obj.String("action");
@@ -171,6 +179,7 @@ class TraceParser {
   std::string path_;
   TraceFile out_;
   bool have_header_ = false;
+  int plan_actions_ = 0;  // action_start events since the last plan event
 };
 
 }  // namespace

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <regex>
-#include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
@@ -15,41 +13,23 @@
 #include "faultline/results/results_file.h"
 
 namespace faultline::results {
-namespace {
-
-nlohmann::json ReadCampaignJson(const std::string& dir, std::string* text) {
-  const std::string path = (std::filesystem::path(dir) / "campaign.json").string();
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": missing (is " + dir + " a campaign output directory?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  *text = s.str();
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object() || !j.contains("hash") || !j["hash"].is_string() ||
-      !j.contains("campaign") || !j["campaign"].contains("episodes")) {
-    throw InputError(path + ": not a campaign.json (needs hash and campaign.episodes)");
-  }
-  return j;
-}
-
-}  // namespace
-
 MergeOutcome Merge(const MergeOptions& options, std::ostream& log) {
   if (options.dirs.empty()) throw InputError("merge: no input directories");
-  std::string first_text;
-  nlohmann::json first;
+  std::optional<CampaignIdentity> first;
   std::string first_dir;
   std::vector<std::string> files;
   for (const std::string& dir : options.dirs) {
-    std::string text;
-    const nlohmann::json j = ReadCampaignJson(dir, &text);
-    if (first.is_null()) {
-      first = j;
-      first_text = text;
+    const std::filesystem::path path = std::filesystem::path(dir) / "campaign.json";
+    if (!std::filesystem::exists(path)) {
+      throw InputError(path.string() + ": missing (is " + dir + " a campaign output directory?)");
+    }
+    CampaignIdentity id = ReadCampaignIdentity(path.string());
+    if (!first) {
+      first = std::move(id);
       first_dir = dir;
-    } else if (j["hash"] != first["hash"]) {
+    } else if (id.hash != first->hash) {
       throw InputError(fmt::format("merge: {} and {} come from different campaigns (campaign.json hash {} vs {})",
-                                   first_dir, dir, first["hash"].get<std::string>(), j["hash"].get<std::string>()));
+                                   first_dir, dir, first->hash, id.hash));
     }
     static const std::regex kName(R"(episodes(\.shard-[0-9]+-of-[0-9]+)?\.jsonl)");
     std::vector<std::string> here;
@@ -62,7 +42,7 @@ MergeOutcome Merge(const MergeOptions& options, std::ostream& log) {
     if (here.empty()) log << "merge: warning: " << dir << " holds no results file\n";
     files.insert(files.end(), here.begin(), here.end());
   }
-  const int episodes = first["campaign"]["episodes"].get<int>();
+  const int episodes = first->episodes;
 
   struct Found {
     record::EpisodeRecord record;
@@ -93,7 +73,7 @@ MergeOutcome Merge(const MergeOptions& options, std::ostream& log) {
   }
   if (!missing.empty() || !duplicated.empty()) {
     std::string msg = fmt::format("merge: campaign '{}' ({} episodes, {} results file(s)) is incomplete:",
-                                  first["campaign"].value("name", "?"), episodes, files.size());
+                                  first->name, episodes, files.size());
     if (!missing.empty()) {
       msg += fmt::format(" missing episodes {} ({} of {});", FormatRanges(missing), missing.size(), episodes);
     }
@@ -119,7 +99,7 @@ MergeOutcome Merge(const MergeOptions& options, std::ostream& log) {
     text += v.front().line + "\n";
     records.push_back(std::move(v.front().record));
   }
-  common::WriteFileAtomic((out / "campaign.json").string(), first_text);
+  common::WriteFileAtomic((out / "campaign.json").string(), first->text);
   common::WriteFileAtomic((out / "episodes.jsonl").string(), text);
   std::string statuses;
   for (const auto& [s, n] : outcome.by_status) statuses += fmt::format(" {} {}", s, n);

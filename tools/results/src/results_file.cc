@@ -14,21 +14,39 @@
 
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
+#include "faultline/common/json_reader.h"
 
 namespace faultline::results {
 namespace {
 
 std::string Errno(const std::string& what) { return what + ": " + std::strerror(errno); }
 
+constexpr std::size_t kMaxCampaignJsonBytes = std::size_t{64} << 20;
+
 }  // namespace
+
+CampaignIdentity ReadCampaignIdentity(const std::string& path) {
+  CampaignIdentity id;
+  id.text = common::ReadTextFile(path, kMaxCampaignJsonBytes);
+  const common::JsonPlace place{path, 0};
+  const nlohmann::json doc = common::ParseJson(id.text, place);
+  common::JsonObject file(doc, place);
+  id.hash = file.String("hash");
+  common::JsonObject campaign = file.Object("campaign");
+  id.name = campaign.String("name");
+  id.episodes = campaign.Int("episodes");
+  if (id.episodes < 1 || id.episodes > kMaxEpisodes) {
+    campaign.Fail("episodes", std::to_string(id.episodes) + " is outside [1, " + std::to_string(kMaxEpisodes) + "]");
+  }
+  return id;
+}
 
 ResultsContents ReadResults(const std::string& path) {
   ResultsContents out;
+  if (!std::filesystem::exists(path)) return out;
+  common::CheckInputFile(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (std::filesystem::exists(path)) throw InputError(path + ": cannot read the results file");
-    return out;
-  }
+  if (!in) throw InputError(path + ": cannot read the results file");
   std::ostringstream s;
   s << in.rdbuf();
   const std::string text = s.str();

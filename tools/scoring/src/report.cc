@@ -580,10 +580,20 @@ ReportSummary ReportDirectory(const std::string& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
   const std::string path = (fs::path(dir) / kEpisodesFile).string();
   if (!fs::exists(path)) throw InputError(dir + ": no " + kEpisodesFile + " (is this a campaign directory?)");
-  const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(path);
+  std::vector<int> lines;
+  const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(path, &lines);
   if (records.empty()) throw InputError(path + ": no episode records");
+  // A campaign records every episode once; a repeated index would be scored twice.
+  std::map<int, int> line_of_episode;
   std::vector<std::string> origins;
-  for (const record::EpisodeRecord& r : records) origins.push_back(path + ": episode " + std::to_string(r.episode));
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto [first, inserted] = line_of_episode.emplace(records[i].episode, lines[i]);
+    if (!inserted) {
+      throw InputError(fmt::format("{}:{}: episode {} is recorded twice (first at line {})", path, lines[i],
+                                   records[i].episode, first->second));
+    }
+    origins.push_back(fmt::format("{}:{}", path, lines[i]));
+  }
   return WriteReport(dir, records, origins);
 }
 

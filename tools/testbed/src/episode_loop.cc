@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "faultline/common/files.h"
+#include "faultline/common/input_error.h"
 #include "faultline/isolation/isolator.h"
 #include "faultline/perception/perception.h"
 #include "faultline/robots/robot_model.h"
@@ -236,7 +237,9 @@ class EpisodeLoop {
     steps_per_tick_ = std::max(1, static_cast<int>(std::lround(1.0 / (scenario.world.camera.rate_hz * world_.dt_s()))));
     if (!options.frames_dir.empty()) {
       frames_dir_ = options.frames_dir;
-      std::filesystem::create_directories(*frames_dir_);
+      std::error_code error;
+      std::filesystem::create_directories(*frames_dir_, error);
+      if (error) throw InputError(options.frames_dir + ": cannot create the frames directory: " + error.message());
     }
   }
 

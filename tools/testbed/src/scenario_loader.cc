@@ -6,6 +6,7 @@
 #include <numbers>
 #include <regex>
 
+#include "faultline/isolation/isolator.h"
 #include "faultline/isolation/strict_yaml.h"
 #include "params_sections.h"
 
@@ -418,6 +419,9 @@ void ReadRobot(MapReader& r, const std::string& base_dir, sim::Scenario* s) {
   s->world.robot.urdf_path = std::filesystem::path(urdf).is_absolute()
                                  ? urdf
                                  : (std::filesystem::path(base_dir) / urdf).lexically_normal().string();
+  if (std::filesystem::is_directory(s->world.robot.urdf_path)) {
+    robot.Fail("urdf", "'" + s->world.robot.urdf_path + "' is a directory, not a URDF file");
+  }
   if (!std::filesystem::is_regular_file(s->world.robot.urdf_path)) {
     robot.Fail("urdf", "URDF file '" + s->world.robot.urdf_path + "' does not exist");
   }
@@ -474,6 +478,11 @@ sim::TableSpec ReadTable(MapReader& t) {
 void ReadPlan(MapReader& r, sim::Scenario* s) {
   const YAML::Node plan = r.Node("plan");
   if (!plan.IsSequence() || plan.size() == 0) r.FailAt(plan, "plan", "expected a non-empty list of actions");
+  if (plan.size() > static_cast<std::size_t>(isolation::kDefaultMaxNodes)) {
+    r.FailAt(plan, "plan",
+             std::to_string(plan.size()) + " actions, more than the limit of " +
+                 std::to_string(isolation::kDefaultMaxNodes) + " (the isolator's max_nodes)");
+  }
   for (std::size_t i = 0; i < plan.size(); ++i) {
     s->plan.push_back(ParsePlanStep(r, plan[i], "plan[" + std::to_string(i) + "]", *s));
   }

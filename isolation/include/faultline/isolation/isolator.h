@@ -53,6 +53,11 @@ struct ModelInstance {
   std::string name;        ///< "Vision(red_box)", "Gripper(Robot)", ...
 };
 
+/// Upper nodes an instance holds in one plan unless the model is told otherwise. An
+/// action adds at most one node to an instance, so a plan of at most this many actions
+/// always fits; the scenario and trace loaders refuse longer plans.
+inline constexpr int kDefaultMaxNodes = 256;
+
 /// The immutable, validated model: parameters, object names, instances, and the
 /// log-space tables the per-tick update reads.
 class IsolatorModel {
@@ -60,7 +65,7 @@ class IsolatorModel {
   /// Throws std::invalid_argument for invalid parameters (ValidateParams), an
   /// empty or duplicated object name, or max_nodes < 1.
   IsolatorModel(IsolatorParams params, std::vector<std::string> object_names,
-                int max_nodes = 256);
+                int max_nodes = kDefaultMaxNodes);
 
   const IsolatorParams& params() const { return params_; }
   const std::vector<std::string>& object_names() const { return object_names_; }

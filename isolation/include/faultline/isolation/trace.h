@@ -4,6 +4,8 @@
 /// monitor verdicts) and its replay through the isolator. A real robot records
 /// the same events live; the JSONL reader lives in tools/.
 
+#include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -62,10 +64,23 @@ struct ReplayResult {
   IsolationResult relation_only;  ///< relation-table baseline
 };
 
+/// An inconsistent trace, at one of its events.
+class ReplayError : public std::invalid_argument {
+ public:
+  ReplayError(std::size_t event, const std::string& message)
+      : std::invalid_argument(message), event_(event) {}
+  /// Index into Trace::events of the event that could not be replayed.
+  std::size_t event() const { return event_; }
+
+ private:
+  std::size_t event_;
+};
+
 /// Replays `trace` until the first failed action (the episode stops there, as in
 /// Algorithm 1) and isolates in both modes and with both baselines. The model's object list must equal the
-/// trace's. Throws std::invalid_argument for an inconsistent trace (an action end
-/// without a start, mismatched indices, an unknown action).
+/// trace's (else std::invalid_argument). Throws ReplayError for an inconsistent trace (an
+/// action end without a start, mismatched indices, a plan or an action starting while
+/// an action runs, an unknown action, more related actions than the model's max_nodes).
 ReplayResult Replay(const IsolatorModel& model, const Trace& trace);
 
 }  // namespace faultline::isolation

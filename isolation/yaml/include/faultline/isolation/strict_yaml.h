@@ -5,7 +5,9 @@
 /// YamlError whose message names the file, line, column and dotted key path:
 ///   "params.yaml:12:5: models.vision.cpt.success: probabilities sum to 0.9, not 1"
 /// Input size and nesting depth are bounded before yaml-cpp sees the text, since
-/// yaml-cpp recurses once per nesting level and deep input overflows the stack.
+/// yaml-cpp recurses once per nesting level and deep input overflows the stack. Every
+/// mapping's keys must be distinct scalars: yaml-cpp alone keeps the first of two equal
+/// keys and cannot name a key `? [a, b]`.
 
 #include <cstddef>
 #include <optional>
@@ -28,8 +30,9 @@ struct LoadLimits {
   int max_depth = 64;                             ///< nested maps/sequences
 };
 
-/// Reads and parses `path`. Throws YamlError naming the file on I/O errors, limit
-/// violations and syntax errors (with yaml-cpp's line and column).
+/// Reads and parses `path`. Throws YamlError naming the file when it is missing, a
+/// directory or not a regular file, on I/O errors and limit violations, and naming the
+/// line and column too for syntax errors, duplicate keys and keys that are not scalars.
 YAML::Node LoadFile(const std::string& path, const LoadLimits& limits = {});
 
 /// Parses text that came from `source_name` (used in messages); same checks.

@@ -31,7 +31,9 @@
 ///                   finished episode in completion order, appended by the parent
 ///                   with one write() per line and fsync. Without --resume the file
 ///                   must not hold records yet; with --resume a truncated last line is
-///                   cut off and only the missing indices run. Every index exactly once.
+///                   cut off and only the missing indices run; a kept record must be the
+///                   campaign's episode (its scenario and seed those DeriveEpisode gives
+///                   its index). Every index exactly once.
 ///   the report (scoring/report.h) after a complete unsharded campaign.
 /// Sharding: --shard I/N runs exactly the indices k in [0, episodes) with k % N == I.
 ///

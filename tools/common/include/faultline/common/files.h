@@ -12,9 +12,22 @@ namespace faultline::common {
 /// replaced atomically: temporary file beside it, write, fsync, rename over `path`, fsync
 /// of the directory; readers see the old or the new contents, never a part. Anything else
 /// that already exists at `path` (a device such as /dev/null, a FIFO) is written directly,
-/// never renamed over. Throws InputError naming `path` when it is a directory, its folder
-/// does not exist or is not writable, or a write fails.
+/// never renamed over, and `-` is the standard output. Throws InputError naming `path` when
+/// it is a directory, its folder does not exist or is not writable, or a write fails.
 void WriteFileAtomic(const std::string& path, const std::string& text);
+
+/// Checks, before any work, that WriteFileAtomic can write `path`: `-`, an existing file
+/// that is not a directory (a regular file, a device, a FIFO), or a new name in an existing,
+/// writable directory. Throws InputError naming `path` and what is in the way otherwise.
+void CheckOutputFile(const std::string& path);
+
+/// Checks, before any work, that `dir` is a directory or can be created: nothing but
+/// directories at `dir` and above it. Throws InputError naming `dir` and the file in the way.
+void CheckOutputDirectory(const std::string& dir);
+
+/// Throws InputError naming `path` unless it is an existing regular file ("no such file",
+/// "is a directory, not a file", "not a regular file").
+void CheckInputFile(const std::string& path);
 
 /// Writes all of `text` to the open descriptor `fd` (retrying short writes and EINTR).
 /// Throws InputError naming `path` on failure (ENOSPC included).
@@ -25,8 +38,8 @@ void WriteAll(int fd, const std::string& text, const std::string& path);
 /// descriptors are ignored.
 void FsyncDirectory(const std::string& dir);
 
-/// Reads a whole regular file. Throws InputError naming `path` if it is missing, not a
-/// regular file (a directory, say), unreadable, or larger than `max_bytes`.
+/// Reads a whole regular file. Throws InputError naming `path` if it is not one
+/// (CheckInputFile), is unreadable, or is larger than `max_bytes`.
 std::string ReadTextFile(const std::string& path, std::size_t max_bytes);
 
 }  // namespace faultline::common

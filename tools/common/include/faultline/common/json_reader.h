@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// Strict reading of JSON objects for the tools' input files (HMM files, traces):
-/// unknown keys, missing keys and wrong types throw InputError naming the file,
-/// line and key path.
+/// Strict reading of JSON objects for the tools' input files (HMM files, traces, episode
+/// records, campaign.json): duplicate keys, unknown keys, missing keys and wrong types
+/// throw InputError naming the file, line and key path.
 
 #include <set>
 #include <string>
@@ -21,8 +21,9 @@ struct JsonPlace {
   std::string Describe(const std::string& key) const;
 };
 
-/// Parses `text` (one document); throws InputError with the file, line and
-/// byte offset of a syntax error.
+/// Parses `text` (one document); throws InputError with the file and line and the byte
+/// offset of a syntax error, or the key path of a duplicated key (which nlohmann alone
+/// would let the last one win) or of a number beyond the range of double (1e400).
 nlohmann::json ParseJson(const std::string& text, const JsonPlace& place);
 
 class JsonObject {

@@ -210,9 +210,10 @@ EpisodeRecord FromJson(const nlohmann::json& json, const std::string& where);
 /// Parses one JSON line and reads it (FromJson). Throws InputError naming `where`.
 EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where);
 
-/// Reads a JSON Lines file of records (blank lines skipped). Throws InputError naming
-/// path:line, or when the file is missing.
-std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path);
+/// Reads a JSON Lines file of records (blank lines skipped); `lines`, when given, receives
+/// each record's line number. Throws InputError naming path:line, or when the file is
+/// missing or not a regular file.
+std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path, std::vector<int>* lines = nullptr);
 
 /// Model name of an injected fault: Vision(<target>), Gripper(Robot),
 /// Localization(Robot), ExternalEvent. Throws std::invalid_argument for an unknown type.

@@ -25,10 +25,14 @@ struct TraceFile {
   std::string name;
   isolation::Trace trace;
   std::vector<TraceTruth> truth;
+  /// The line of each event of trace.events (a tick's `repeat` copies share one), so that
+  /// a replay error (isolation::ReplayError::event) can name its line.
+  std::vector<int> lines;
 };
 
 /// Reads a JSONL trace. Throws InputError naming the file, line and key for a
-/// malformed line, an unknown key or event, or an unknown object name.
+/// malformed line, an unknown key or event, an unknown object name, or a plan of more
+/// than isolation::kDefaultMaxNodes actions.
 TraceFile LoadTraceFile(const std::string& path);
 
 /// The header line (`"event": "episode"`) of a trace over `objects` (no truth: a trace

@@ -14,6 +14,23 @@
 
 namespace faultline::results {
 
+/// The most episodes a campaign may have (campaign files, `--episodes`, campaign.json).
+inline constexpr int kMaxEpisodes = 10'000'000;
+
+/// What campaign.json says about the results beside it (the campaign runner writes it;
+/// resume and merge read it).
+struct CampaignIdentity {
+  std::string hash;  ///< of the resolved campaign and the build version
+  std::string name;
+  int episodes = 0;  ///< in [1, kMaxEpisodes]
+  std::string text;  ///< the file as read
+};
+
+/// Reads `path` (a campaign.json). Throws InputError naming the file and the key when it is
+/// missing, not JSON (duplicate keys included), or lacks a string `hash`, a string
+/// `campaign.name` or an integer `campaign.episodes` in [1, kMaxEpisodes].
+CampaignIdentity ReadCampaignIdentity(const std::string& path);
+
 struct ResultsContents {
   std::vector<record::EpisodeRecord> records;  ///< the complete lines, in file order
   std::vector<std::string> lines;              ///< each record's line as written (no '\n')

@@ -71,8 +71,9 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
                           const std::vector<std::string>& origins = {});
 
 /// What `faultline report DIR` does: reads DIR/episodes.jsonl and writes the report into
-/// DIR. Throws InputError if DIR or the file is missing, the file holds no records, or a
-/// record is malformed (messages name DIR/episodes.jsonl:line).
+/// DIR. Throws InputError if DIR or the file is missing, the file holds no records, a
+/// record is malformed or an episode index appears twice (messages name
+/// DIR/episodes.jsonl:line).
 ReportSummary ReportDirectory(const std::string& dir);
 
 /// The headline numbers of a report on a few lines: records, per isolator accuracy,

@@ -17,7 +17,8 @@
 ///   table: {center: [x, y], yaw, size: [sx, sy, height], color, friction}  # optional
 ///   locations: {dest: [x, y, yaw]}       # robot base poses for move-to-loc
 ///   plan: [move-to-obj(o), pick-up(o), move-to-loc(l), put-down(o),
-///          "stack(o, b)", "unstack(o, b)"]   # quote multi-argument actions in [..]
+///          "stack(o, b)", "unstack(o, b)"]   # quote multi-argument actions in [..];
+///                                        # at most isolation::kDefaultMaxNodes (256) actions
 ///   jitter: {position_m, yaw_deg}        # optional per-episode pose jitter
 ///   control: perceived | oracle          # default perceived: the controllers aim at what
 ///                                        # perception and the world model believe; oracle:
