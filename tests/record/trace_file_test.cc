@@ -24,6 +24,8 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   tick.observation.grip_force_N = 11.5;
   tick.expectation.objects.push_back({0, Eigen::Vector3d(1.25, 0.0, 0.025), false, true});
   tick.expectation.holding = 0;
+  tick.observation.markers.push_back({1, Eigen::Vector3d(2.0, 1.0, 0.001)});
+  tick.expectation.markers = {{0, Eigen::Vector3d(3.0, 0.0, 0.0), false}, {1, Eigen::Vector3d(2.0, 1.0, 0.0), true}};
   const std::vector<isolation::TraceEvent> events = {
       isolation::PlanStartEvent{}, isolation::ActionStartEvent{0, "move-to-loc", {"dest"}, 0.0}, tick,
       isolation::ActionEndEvent{0, isolation::ActionStatus::kFailure, 0.5}};
@@ -56,6 +58,12 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   ASSERT_EQ(t.expectation.objects.size(), 1u);
   EXPECT_FALSE(t.expectation.objects[0].visible);
   EXPECT_EQ(t.expectation.holding, 0);
+  ASSERT_EQ(t.observation.markers.size(), 1u);
+  EXPECT_EQ(t.observation.markers[0].marker, 1);
+  EXPECT_EQ(t.observation.markers[0].p_W, Eigen::Vector3d(2.0, 1.0, 0.001));
+  ASSERT_EQ(t.expectation.markers.size(), 2u);
+  EXPECT_FALSE(t.expectation.markers[0].visible);
+  EXPECT_EQ(t.expectation.markers[1].p_W, Eigen::Vector3d(2.0, 1.0, 0.0));
   const auto& end = std::get<isolation::ActionEndEvent>(file.trace.events[3]);
   EXPECT_EQ(end.status, isolation::ActionStatus::kFailure);
   EXPECT_EQ(end.time_s, 0.5);

@@ -148,9 +148,6 @@ constexpr const char* kOneReference =
 constexpr const char* kShortEvidence =
     "the invariant 'still' stops move-to-obj a few ticks after the onset; on so little tempered evidence a "
     "displaced object reads as a common shift, and Localization leads";
-constexpr const char* kShortEvidenceVision =
-    "the invariant 'still' stops the approach a few ticks after the jump; an object displaced in view reads "
-    "as a vision fault of that object before Localization has evidence from a second reference";
 
 INSTANTIATE_TEST_SUITE_P(
     Bundled, Regression,
@@ -158,16 +155,16 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::Values(
             Case{"transport", {}}, Case{"blocks_tower", {}}, Case{"table", {}},
             Case{"faults/vision_degrade_transport", {{"vision"}}},
-            Case{"faults/vision_misidentify_tower", {{"vision"}, -1, "vision", kShortEvidence}},
+            Case{"faults/vision_misidentify_tower", {{"vision"}}},
             Case{"faults/gripper_weak_transport", {{"gripper"}}},
             Case{"faults/gripper_no_close_table", {{"gripper"}}},
-            Case{"faults/localization_jump_tower", {{"localization"}, -1, "localization", kShortEvidenceVision}},
+            Case{"faults/localization_jump_tower", {{"localization"}}},
             Case{"faults/localization_bias_table", {{"localization"}}},
             Case{"faults/localization_jump_transport", {{"localization"}}},
             Case{"faults/external_move_transport", {{"external"}, -1, "external", kOneReference}},
             Case{"faults/external_knock_tower", {{"external"}, -1, "external", kShortEvidence}},
             Case{"faults/external_remove_table", {{"external"}}},
-            Case{"faults/two_faults_tower", {{"vision", "external"}, -1, "external", kOneReference}}),
+            Case{"faults/two_faults_tower", {{"vision", "external"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
     [](const ::testing::TestParamInfo<Param>& param) {
       std::string name = std::get<0>(param.param).scenario;

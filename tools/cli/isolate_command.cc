@@ -84,6 +84,11 @@ void RunIsolate(const IsolateOptions& opt) {
     fmt::print("no failure detected: nothing to isolate\n");
   } else {
     fmt::print("failure detected: action {} at {:.1f} s\n", result.failed_action, result.detection_time_s);
+    if (result.looked) {
+      PrintIsolation(params.mode == isolation::VerticalMode::kExact ? result.exact_at_detection
+                                                                    : result.paper_at_detection,
+                     "primary mode at detection, before the diagnostic look");
+    }
     const bool exact_primary = params.mode == isolation::VerticalMode::kExact;
     PrintIsolation(exact_primary ? result.exact : result.paper,
                    exact_primary ? "HHMM, exact mode (primary)" : "HHMM, paper mode (primary)");

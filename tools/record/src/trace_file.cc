@@ -328,6 +328,13 @@ nlohmann::json ToJson(const isolation::ReplayResult& r) {
                       {"exact", ToJson(r.exact)},
                       {"flat", ToJson(r.flat)},
                       {"relation_only", ToJson(r.relation_only)}};
+    j["isolation_at_detection"] = nullptr;
+    if (r.looked) {
+      j["isolation_at_detection"] = {{"paper", ToJson(r.paper_at_detection)},
+                                     {"exact", ToJson(r.exact_at_detection)},
+                                     {"flat", ToJson(r.flat_at_detection)},
+                                     {"relation_only", ToJson(r.relation_only_at_detection)}};
+    }
   }
   return j;
 }
