@@ -271,6 +271,15 @@ class EpisodeLoop {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
   void BeginAction(int k);
+  // Appends this tick's symbol of each active model to the running step's features.
+  void RecordSymbols(double time_s) {
+    tick_times_.push_back(time_s);
+    for (int i : state_.active()) {
+      symbols_[static_cast<std::size_t>(i)] +=
+          static_cast<char>('0' + state_.instances()[static_cast<std::size_t>(i)].last_symbol);
+    }
+  }
+  // The running step's features, k its index (the plan's size for the diagnostic look).
   void CloseFeatures(int k);
 
   // Ends action k with `verdict` (a failure found by verdict.check); on a failure,
@@ -433,7 +442,9 @@ void EpisodeLoop::Look() {
     Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+    RecordSymbols(obs.time_s);
   }
+  CloseFeatures(index);
   isolation::EndAction(model, world_.time_s(), &state_);
   Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s()});
   isolation_->at_detection = std::move(isolation_->isolators);
@@ -470,11 +481,7 @@ record::EpisodeRecord EpisodeLoop::Run() {
     Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
-    tick_times_.push_back(obs.time_s);
-    for (int i : state_.active()) {
-      symbols_[static_cast<std::size_t>(i)] +=
-          static_cast<char>('0' + state_.instances()[static_cast<std::size_t>(i)].last_symbol);
-    }
+    RecordSymbols(obs.time_s);
     monitor_.Remember(obs, world_.base_pose());
     if (!ended) {
       // While it runs: the action's invariants; one that keeps failing stops it.

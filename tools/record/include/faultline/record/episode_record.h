@@ -36,7 +36,8 @@
 ///   latency: {onset_to_detection_s: null | s},
 ///   objects: final ground-truth poses [{name, p_W, q_WO (w, x, y, z)}],
 ///   features: [{action_index, times: [tick times], models: {model name: one digit per
-///             tick, the model's feature symbol}}],
+///             tick, the model's feature symbol}}] (the diagnostic look's step has
+///             action_index = the number of plan actions),
 ///   sim_time_s, wall_time_s, ticks,
 ///   worker (campaigns only): {pid, episode_in_worker, rss_kb}.
 
