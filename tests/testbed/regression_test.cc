@@ -137,18 +137,6 @@ TEST_P(Regression, RecordMatchesGoldenAndNamesTheInjectedCause) {
   }
 }
 
-// Why the tempered exact mode (evidence_weight from calibration) misses these causes.
-constexpr const char* kOneReference =
-    "one displaced object is all that shows: Localization reads it as a common shift, and with "
-    "tempered evidence neither model clears the threshold alone";
-
-// The monitor's per-tick invariants stop these actions within a few ticks of the onset:
-// the exact mode then weighs less than a second of tempered evidence, and its top model is
-// the wrong one (the isolation issue's evidence model is what this needs).
-constexpr const char* kShortEvidence =
-    "the invariant 'still' stops move-to-obj a few ticks after the onset; on so little tempered evidence a "
-    "displaced object reads as a common shift, and Localization leads";
-
 INSTANTIATE_TEST_SUITE_P(
     Bundled, Regression,
     ::testing::Combine(
@@ -161,8 +149,8 @@ INSTANTIATE_TEST_SUITE_P(
             Case{"faults/localization_jump_tower", {{"localization"}}},
             Case{"faults/localization_bias_table", {{"localization"}}},
             Case{"faults/localization_jump_transport", {{"localization"}}},
-            Case{"faults/external_move_transport", {{"external"}, -1, "external", kOneReference}},
-            Case{"faults/external_knock_tower", {{"external"}, -1, "external", kShortEvidence}},
+            Case{"faults/external_move_transport", {{"external"}}},
+            Case{"faults/external_knock_tower", {{"external"}}},
             Case{"faults/external_remove_table", {{"external"}}},
             Case{"faults/two_faults_tower", {{"vision", "external"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
