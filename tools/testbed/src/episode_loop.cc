@@ -271,11 +271,6 @@ class EpisodeLoop {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
   void BeginAction(int k);
-  // Both finger encoders show the fingers at rest (on an object, or shut on nothing).
-  bool FingersAtRest() const {
-    return std::abs(world_.finger_qd_mps(sim::Finger::kLeft)) < kFingerAtRest_mps &&
-           std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
-  }
   // Appends this tick's symbol of each active model to the running step's features.
   void RecordSymbols(double time_s) {
     tick_times_.push_back(time_s);
@@ -434,7 +429,7 @@ void EpisodeLoop::Look() {
   isolation::BeginAction(model, index, isolation::kObserveAction, args, world_.time_s(), &state_);
   Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
                                     world_.time_s()});
-  monitor_.BeginLook(world_.gripper_closing() && FingersAtRest());
+  monitor_.BeginLook();
   episode_.StartLook(look->yaw_rad, scenario_.monitor.look_dwell_s);
   int steps = 0;
   while (!episode_.done()) {
@@ -479,8 +474,10 @@ record::EpisodeRecord EpisodeLoop::Run() {
     const bool ended = status != sim::ActionStatus::kInExecution;
     if (!ended && steps % steps_per_tick_ != 0) continue;
     const isolation::Observation obs = Sense();
+    const bool fingers_at_rest = std::abs(world_.finger_qd_mps(sim::Finger::kLeft)) < kFingerAtRest_mps &&
+                                 std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
     const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
-                                                          world_.gripper_closing() && FingersAtRest());
+                                                          world_.gripper_closing() && fingers_at_rest);
     Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});

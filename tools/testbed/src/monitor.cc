@@ -218,19 +218,10 @@ void Monitor::BeginAction(int action_index) {
   if (call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) grasp_ = call.objects.at(0);
 }
 
-void Monitor::BeginLook(bool grasp_closed) {
-  looking_ = true;
-  look_holding_ = holding_;
-  const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
-  if ((call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) && grasp_closed) {
-    look_holding_ = call.objects.at(0);
-  }
-}
-
 isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
                                        bool close_commanded, bool grasp_closed) const {
   isolation::Expectation out;
-  out.holding = looking_ ? look_holding_ : holding_;
+  out.holding = holding_;
   int manipulated = kNoObject;
   if (action_ >= 0 && !looking_) {
     const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));

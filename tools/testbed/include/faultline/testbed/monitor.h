@@ -172,10 +172,8 @@ class Monitor {
   /// (no object argument, nothing held).
   std::optional<Look> PlanLook(const sim::Pose2& base_believed) const;
   /// From now on the running action is over and the look runs: Expect has the world model
-  /// as committed, without the action's own expectations, except that after a pick-up or
-  /// unstack whose fingers had closed (`grasp_closed`, as for Expect) its object is expected
-  /// in the hand (the grasp was made; whether it holds is what the pads now say).
-  void BeginLook(bool grasp_closed);
+  /// as committed, without the action's own expectations.
+  void BeginLook() { looking_ = true; }
 
   /// The object the last grasp was commanded on (for the pressure pads), or kNoObject.
   int grasp_object() const { return grasp_; }
@@ -201,7 +199,6 @@ class Monitor {
   int grasp_ = isolation::kNoObject;    // target of the last grasp command
   int action_ = -1;
   bool looking_ = false;
-  int look_holding_ = isolation::kNoObject;  // what the look expects in the hand
   std::vector<char> anchored_;  // per object: seen once and anchored (or checked) since
   std::vector<char> seen_in_action_;  // per object: detected at some tick of the running action
   std::vector<int> failing_;    // per check and object (+1 for the hand): ticks failed in a row
