@@ -47,7 +47,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/faultline/version.h
 #   robots     -> urdfdom, KDL, assimp
 #   sim        -> robots, Bullet, OSMesa
 #   perception -> isolation (types), PCL, OpenCV
-#   tools      -> common < record < scoring < results      (no simulator)
+#   tools      -> common < record < learned < scoring < results   (no simulator)
 #                 testbed (sim, perception) < campaign      (simulator)
 #                 cli: the faultline program over all of them
 add_subdirectory(isolation)

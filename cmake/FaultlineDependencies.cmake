@@ -5,6 +5,7 @@
 #                 yaml-cpp                               (isolation_yaml)
 #   tools         nlohmann_json, CLI11, fmt              (common, record, scoring, results, cli)
 #                 OpenCV core/imgproc/imgcodecs          (scoring's figures; perception)
+#                 OpenCV ml                              (learned: the forest baseline)
 #   sim           Bullet (double precision), OSMesa,     (robots, sim)
 #                 urdfdom, orocos-kdl, kdl_parser,
 #                 tinyxml/tinyxml2, assimp
@@ -27,7 +28,7 @@ if(FAULTLINE_BUILD_TOOLS)
 endif()
 
 if(FAULTLINE_BUILD_TOOLS OR FAULTLINE_BUILD_SIM)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs ml)
 endif()
 
 if(FAULTLINE_BUILD_SIM)

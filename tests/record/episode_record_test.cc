@@ -117,6 +117,28 @@ TEST(EpisodeRecord, DerivesTheConsequencesOfSchemaThreeRecords) {
 }
 
 // Schema 4 predates the diagnostic look: its isolation has no at_detection.
+TEST(EpisodeRecord, ForestListsRoundTripAndAreOptional) {
+  EpisodeRecord r = FullRecord();
+  r.isolation->isolators[kForestIsolator] = {{"Gripper(Robot)", "gripper", "robot", 0.6, 1},
+                                             {"Vision(red_box)", "vision", "red_box", 0.0, std::nullopt}};
+  r.isolation->at_detection[kForestIsolator] = {{"Vision(red_box)", "vision", "red_box", 0.7, 1}};
+  const nlohmann::json j = ToJson(r);
+  EXPECT_TRUE(j["isolation"].contains("forest"));
+  EXPECT_EQ(FromJson(j, "test"), r);
+  // Without a forest (params without a forest file) the record has no such key.
+  EXPECT_FALSE(ToJson(FullRecord())["isolation"].contains("forest"));
+}
+
+TEST(EpisodeRecord, RefusesForestListsInSchemaFiveRecords) {
+  EpisodeRecord r = FullRecord();
+  r.isolation->isolators[kForestIsolator] = {};
+  nlohmann::json j = ToJson(r);
+  j["schema"] = 5;
+  EXPECT_THROW(FromJson(j, "old"), InputError);
+  j["isolation"].erase("forest");
+  EXPECT_FALSE(FromJson(j, "old").isolation->isolators.count(kForestIsolator));
+}
+
 TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
   nlohmann::json j = ToJson(FullRecord());
   j["schema"] = 4;

@@ -10,6 +10,7 @@
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/isolation/trace.h"
 #include "faultline/common/data_paths.h"
+#include "faultline/learned/forest.h"
 #include "faultline/testbed/scenario_runs.h"
 #include "faultline/testbed/scenario_loader.h"
 #include "test_paths.h"
@@ -67,6 +68,28 @@ TEST_P(PerceivedScenario, FaultFreeMonitorAgreesWithTruthOnJitteredSeeds) {
   EXPECT_TRUE(missed.empty()) << "real failures the monitor did not see:" << missed;
   EXPECT_LE(false_alarms, 1) << "false alarms:" << alarms;
   EXPECT_GE(truth_succeeded, 11);
+}
+
+// The learned baseline in the loop: with the bundled forest beside the bundled params the
+// record holds `forest` lists at detection and after the look, and they equal the ones
+// recomputed offline from the record's features (what `faultline report --forest` does).
+TEST(EpisodeLoop, ForestInTheLoopEqualsTheForestOnTheRecord) {
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  std::optional<learned::Forest> forest = learned::LoadForestBeside(common::DefaultParamsPath());
+  ASSERT_TRUE(forest.has_value()) << "no " << learned::ForestPathFor(common::DefaultParamsPath());
+  const learned::Forest offline = learned::Forest::Load(learned::ForestPathFor(common::DefaultParamsPath()));
+  EpisodeRunner runner(DefaultParams(), std::move(forest));
+  const record::EpisodeRecord r = runner.Run(scenario, scenario.seed, 0);
+  ASSERT_TRUE(r.detection.has_value());
+  ASSERT_TRUE(r.isolation->isolators.count(record::kForestIsolator));
+  record::EpisodeRecord again = r;
+  learned::AddForestIsolation(offline, &again);
+  EXPECT_EQ(again.isolation, r.isolation);
+  // Read back through JSON, the lists survive.
+  EXPECT_EQ(record::FromJson(record::ToJson(r), "loop").isolation, r.isolation);
+  // Without a forest, no lists.
+  EpisodeRunner plain(DefaultParams());
+  EXPECT_FALSE(plain.Run(scenario, scenario.seed, 0).isolation->isolators.count(record::kForestIsolator));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));

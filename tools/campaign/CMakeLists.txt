@@ -7,5 +7,5 @@ faultline_module(campaign
     src/campaign_spec.cc
     src/campaign_runner.cc
   PUBLIC_DEPS ${SUBSYS_DEPS}
-  PRIVATE_DEPS faultline::results faultline::common faultline::robots faultline::isolation_yaml
+  PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::robots faultline::isolation_yaml
                faultline::version fmt::fmt)

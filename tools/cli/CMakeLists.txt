@@ -10,7 +10,7 @@ add_library(faultline_cli STATIC
 target_include_directories(faultline_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(faultline_cli
   PUBLIC CLI11::CLI11
-  PRIVATE faultline::common faultline::record faultline::scoring faultline::results faultline::isolation
+  PRIVATE faultline::common faultline::record faultline::learned faultline::scoring faultline::results faultline::isolation
           faultline::isolation_yaml faultline::version nlohmann_json::nlohmann_json fmt::fmt)
 faultline_warnings(faultline_cli)
 if(FAULTLINE_BUILD_SIM)

@@ -1,6 +1,9 @@
-// `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]`:
-// the isolator's parameters estimated from labelled episode records
-// (scoring/calibration_records.h), written with the support of every estimate.
+// `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]
+// [--no-forest]`: the isolator's parameters estimated from labelled episode records
+// (scoring/calibration_records.h), written with the support of every estimate, and the
+// learned baseline trained on the same records (learned/forest.h), written beside them as
+// learned::ForestPathFor(out) ("params.forest.yml") with its samples per class.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +14,8 @@
 #include "faultline/common/data_paths.h"
 #include "faultline/common/files.h"
 #include "faultline/isolation/params_yaml.h"
+#include "faultline/learned/forest.h"
+#include "faultline/record/episode_record.h"
 #include "faultline/scoring/calibration_records.h"
 
 namespace faultline::cli {
@@ -21,6 +26,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string out_path;
     std::string base_path;
     double pseudocount = 1.0;
+    bool no_forest = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Estimate isolator CPTs and rates from labelled episode records");
@@ -31,6 +37,8 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--base", opt->base_path, "Parameters to start from (default: the bundled ones)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-forest", opt->no_forest,
+                "Do not train the learned baseline (removes a forest file left beside --out)");
   cmd->callback([opt] {
     const std::string base_path = opt->base_path.empty() ? common::DefaultParamsPath() : opt->base_path;
     const isolation::IsolatorParams base = isolation::LoadParamsFile(base_path);
@@ -38,6 +46,31 @@ void AddCalibrateCommand(CLI::App& app) {
     common::WriteFileAtomic(opt->out_path, isolation::WriteParams(run.result.params, run.header));
     std::cerr << run.header
               << fmt::format("calibrate: {} episodes, base {} -> {}\n", run.episodes, base_path, opt->out_path);
+    if (opt->out_path == "-") {
+      std::cerr << "calibrate: parameters on stdout: no forest file written\n";
+      return;
+    }
+    // The forest belongs to the parameter file it sits beside: never leave a stale one.
+    const std::string forest_path = learned::ForestPathFor(opt->out_path);
+    const auto drop_stale = [&forest_path](const std::string& why) {
+      std::error_code ignored;
+      const bool removed = std::filesystem::remove(forest_path, ignored);
+      std::cerr << "calibrate: no forest (" << why << ")" << (removed ? "; removed the old " + forest_path : "")
+                << "\n";
+    };
+    if (opt->no_forest) return drop_stale("--no-forest");
+    std::vector<record::EpisodeRecord> records;
+    for (const std::string& file : record::RecordInputFiles(opt->inputs)) {
+      std::vector<record::EpisodeRecord> some = record::ReadRecordsFile(file);
+      records.insert(records.end(), std::make_move_iterator(some.begin()), std::make_move_iterator(some.end()));
+    }
+    std::vector<std::string> actions;
+    for (const auto& [action, relations] : run.result.params.relations) actions.push_back(action);
+    const learned::TrainingRun forest = learned::TrainFromRecords(records, learned::LayoutForActions(actions));
+    std::cerr << forest.header;
+    if (!forest.forest) return drop_stale("fewer than two fault classes among the examples");
+    forest.forest->Save(forest_path, forest.header);
+    std::cerr << "calibrate: forest -> " << forest_path << "\n";
   });
 }
 

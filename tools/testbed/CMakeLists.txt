@@ -1,7 +1,7 @@
 # testbed: the simulator in the loop: scenario files, the sim -> perception sensor bridge,
 # the observer-based monitor, the episode loop producing typed records, and the reference
 # scenes the senses' tests and benchmarks render.
-set(SUBSYS_DEPS faultline::sim faultline::perception faultline::isolation faultline::record)
+set(SUBSYS_DEPS faultline::sim faultline::perception faultline::isolation faultline::record faultline::learned)
 faultline_module(testbed
   SOURCES
     src/scenario_loader.cc

@@ -22,6 +22,7 @@
 
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
+#include "faultline/learned/forest.h"
 #include "faultline/results/campaign_report.h"
 #include "faultline/results/results_file.h"
 #include "faultline/robots/robot_model.h"
@@ -127,7 +128,7 @@ long ResidentKb() {
 [[noreturn]] void WorkerMain(int task_fd, int result_fd, const Campaign& campaign, const TestHooks& hooks) {
   int code = 0;
   try {
-    testbed::EpisodeRunner runner(campaign.params);
+    testbed::EpisodeRunner runner(campaign.params, learned::LoadForestBeside(campaign.params_resolved_path));
     WriteLineToFd(result_fd, R"({"ready":true})");
     int episodes_run = 0;
     std::string buffer;

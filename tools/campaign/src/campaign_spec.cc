@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "faultline/isolation/params_yaml.h"
+#include "faultline/learned/forest.h"
 #include "faultline/isolation/strict_yaml.h"
 #include "faultline/results/results_file.h"
 #include "faultline/testbed/scenario_loader.h"
@@ -211,8 +212,15 @@ Campaign Read(const YAML::Node& root, const std::string& file, const std::string
   const std::filesystem::path base(base_dir);
   c.params_path = r.String("params");
   c.params_resolved_path = std::filesystem::absolute(base / c.params_path).lexically_normal().string();
-  c.params_hash = Fnv1a64Hex(ReadBytes(c.params_resolved_path));
   c.params = isolation::LoadParamsFile(c.params_resolved_path);
+  // The learned baseline beside the params (learned::ForestPathFor) is part of them: it is
+  // read here so that a bad file fails the campaign before any worker starts, and its bytes
+  // enter the hash so that a resume with another forest is refused.
+  std::string params_bytes = ReadBytes(c.params_resolved_path);
+  if (learned::LoadForestBeside(c.params_resolved_path)) {
+    params_bytes += ReadBytes(learned::ForestPathFor(c.params_resolved_path));
+  }
+  c.params_hash = Fnv1a64Hex(params_bytes);
 
   if (r.Has("control")) {
     const std::string control = r.String("control");

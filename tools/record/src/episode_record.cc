@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <stdexcept>
@@ -125,8 +126,10 @@ Candidate ReadCandidate(JsonObject& c) {
 }
 
 // Every isolator's list of `obj` into `out`.
-void ReadIsolators(JsonObject& obj, std::map<std::string, std::vector<Candidate>>* out) {
-  for (const std::string& name : kIsolatorNames) {
+void ReadIsolators(JsonObject& obj, int schema, std::map<std::string, std::vector<Candidate>>* out) {
+  std::vector<std::string> names = kIsolatorNames;
+  if (schema >= 6 && obj.Has(kForestIsolator)) names.push_back(kForestIsolator);  // optional
+  for (const std::string& name : names) {
     const json& list = obj.Array(name);
     std::vector<Candidate>& candidates = (*out)[name];
     for (std::size_t i = 0; i < list.size(); ++i) {
@@ -139,12 +142,12 @@ void ReadIsolators(JsonObject& obj, std::map<std::string, std::vector<Candidate>
 Isolation ReadIsolation(JsonObject& iso, int schema) {
   Isolation out;
   out.threshold = iso.Double("threshold");
-  ReadIsolators(iso, &out.isolators);
+  ReadIsolators(iso, schema, &out.isolators);
   if (schema >= 5) {
     iso.Get("at_detection");  // required, null without a look
     if (iso.Has("at_detection")) {
       JsonObject at = iso.Object("at_detection");
-      ReadIsolators(at, &out.at_detection);
+      ReadIsolators(at, schema, &out.at_detection);
       at.Finish();
     }
   }
@@ -391,6 +394,29 @@ std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path, std::vector<
     if (lines != nullptr) lines->push_back(line_no);
   }
   return out;
+}
+
+std::vector<std::string> RecordInputFiles(const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const std::string& in : inputs) {
+    const fs::path p(in);
+    if (fs::is_directory(p)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(p)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("episodes", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path().string());
+      }
+      if (found.empty()) throw InputError(in + ": no episodes*.jsonl in this folder");
+      std::sort(found.begin(), found.end());
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (fs::is_regular_file(p)) {
+      files.push_back(in);
+    } else {
+      throw InputError(in + ": no such file or folder");
+    }
+  }
+  return files;
 }
 
 std::string FaultModelName(const std::string& type, const std::string& target) {

@@ -365,6 +365,61 @@ std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::v
   return text;
 }
 
+// The isolators a report scores: the four every record holds, then the learned baseline
+// `forest` when some scored record holds its lists.
+std::vector<std::string> ReportedIsolators(const std::vector<ScoredEpisode>& episodes) {
+  std::vector<std::string> names = kReportIsolators;
+  if (std::any_of(episodes.begin(), episodes.end(),
+                  [](const ScoredEpisode& e) { return e.ranked.count(record::kForestIsolator) > 0; })) {
+    names.push_back(record::kForestIsolator);
+  }
+  return names;
+}
+
+// Whether the best generative isolator (exact, paper, flat: the HHMM and its flat
+// variant; relation_only is the table alone) clears the learned baseline, said plainly.
+std::string ForestParagraph(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
+                            const EpisodeCounts& counts) {
+  const auto forest = std::find_if(scores.begin(), scores.end(),
+                                   [](const IsolatorScore& s) { return s.name == record::kForestIsolator; });
+  if (forest == scores.end()) {
+    return "The learned baseline `forest` is absent: these records were made with parameters that had no forest "
+           "file beside them (`faultline calibrate` writes one; `faultline report --forest FILE` re-scores stored "
+           "records with one).\n";
+  }
+  const IsolatorScore* best = nullptr;
+  for (const IsolatorScore& s : scores) {
+    if (s.name != "exact" && s.name != "paper" && s.name != "flat") continue;
+    if (best == nullptr || RankKey(s) > RankKey(*best)) best = &s;
+  }
+  if (best == nullptr || episodes.empty()) return "";
+  const bool single = counts.single_fault > 0;
+  const auto correct = [&](const IsolatorScore& s) {
+    return single ? s.single_fault_correct_class
+                  : static_cast<int>(std::count(s.class_correct.begin(), s.class_correct.end(), true));
+  };
+  const int n = single ? counts.single_fault : static_cast<int>(episodes.size());
+  int only_generative = 0, only_forest = 0, missing = 0;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (episodes[i].detected && episodes[i].ranked.count(record::kForestIsolator) == 0) ++missing;
+    if (single && episodes[i].truth_models.size() != 1) continue;
+    if (best->class_correct[i] && !forest->class_correct[i]) ++only_generative;
+    if (!best->class_correct[i] && forest->class_correct[i]) ++only_forest;
+  }
+  const bool clears = RankKey(*best) > RankKey(*forest);
+  std::string text = fmt::format(
+      "{}The best generative isolator, `{}`, {} the learned baseline `forest`{}: {} against {}", clears ? "" : "**",
+      best->name, clears ? "clears" : "does not clear", clears ? "" : "**", Rate(correct(*best), n),
+      Rate(correct(*forest), n));
+  text += fmt::format(" ({}; `{}` alone right {} times, `forest` alone {} times, exact McNemar p = {:.3g}).",
+                      single ? "class accuracy on single manifested faults" : "class accuracy", best->name,
+                      only_generative, only_forest, internal::McNemarExactP(only_generative, only_forest));
+  text += " The forest is trained on a calibration campaign's records: scored on the records it was trained on, "
+          "its figure is optimistic.";
+  if (missing > 0) text += fmt::format(" {} detected episodes have no forest lists and score `none` for it.", missing);
+  return text + "\n";
+}
+
 // Resident size of each campaign worker over the episodes it ran, from the records'
 // optional `worker` field {pid, episode_in_worker, rss_kb} (absent in `faultline run`
 // records): after its first episode, after its 100th (if it ran that many) and after its
@@ -481,6 +536,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
                       Fixed(s.calibration.ece), s.tied_predictions);
   }
   md += fmt::format("\n{}\n", BestParagraph(scores, parsed.scored, counts, best_name));
+  md += fmt::format("{}\n", ForestParagraph(scores, parsed.scored, counts));
   md +=
       "How predictions are scored: no detection is `none`; otherwise the candidates with probability at or above "
       "the record's threshold, or, if none passes, every model tied with the top probability. Candidates of more "
@@ -526,8 +582,9 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   summary.unmanifested = counts.unmanifested;
   summary.fault_free = counts.fault_free;
 
+  const std::vector<std::string> isolators = ReportedIsolators(parsed.scored);
   std::vector<IsolatorScore> scores;
-  for (const std::string& name : kReportIsolators) {
+  for (const std::string& name : isolators) {
     scores.push_back(internal::ScoreIsolator(name, parsed.scored, instance_labels));
   }
   std::map<std::string, int> scenario_counts;
@@ -578,7 +635,7 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
                internal::ReliabilityPng(s.calibration, fmt::format("{}: reliability of the posteriors", s.name)),
                &summary);
   }
-  const internal::DiagnosisScore diagnosis = internal::ScoreDiagnosis(parsed.scored, kReportIsolators);
+  const internal::DiagnosisScore diagnosis = internal::ScoreDiagnosis(parsed.scored, isolators);
   metrics["diagnosis"] = DiagnosisJson(diagnosis);
   const std::vector<WorkerMemory> workers = WorkerMemories(records);
   metrics["workers"] = WorkerMemoryJson(workers);
@@ -592,13 +649,16 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   return summary;
 }
 
-ReportSummary ReportDirectory(const std::string& dir) {
+ReportSummary ReportDirectory(const std::string& dir, const std::function<void(record::EpisodeRecord*)>& amend) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
   const std::string path = (fs::path(dir) / kEpisodesFile).string();
   if (!fs::exists(path)) throw InputError(dir + ": no " + kEpisodesFile + " (is this a campaign directory?)");
   std::vector<int> lines;
-  const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(path, &lines);
+  std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(path, &lines);
   if (records.empty()) throw InputError(path + ": no episode records");
+  if (amend) {
+    for (record::EpisodeRecord& r : records) amend(&r);
+  }
   // A campaign records every episode once; a repeated index would be scored twice.
   std::map<int, int> line_of_episode;
   std::vector<std::string> origins;
@@ -618,7 +678,9 @@ void PrintReportSummary(const ReportSummary& s, std::ostream& out) {
                      "unmanifested faults only\n",
                      s.records, s.scored, s.excluded, s.fault_free, s.unmanifested);
   auto percent = [](double rate) { return std::isfinite(rate) ? fmt::format("{:.1f}%", 100.0 * rate) : "n/a"; };
-  for (const std::string& name : kReportIsolators) {
+  std::vector<std::string> names = kReportIsolators;
+  if (s.isolators.count(record::kForestIsolator) > 0) names.push_back(record::kForestIsolator);
+  for (const std::string& name : names) {
     const IsolatorSummary& i = s.isolators.at(name);
     out << fmt::format("  {:<14} single-fault accuracy {:>6}  macro-F1 {}  top-2 {:>6}  Brier {}  ECE {}\n", name,
                        percent(i.single_fault_accuracy), Fixed(i.macro_f1), percent(i.top2_accuracy), Fixed(i.brier),

@@ -37,6 +37,8 @@ ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string
   if (e.detected) {
     e.threshold = record.isolation->threshold;
     for (const std::string& name : record::kIsolatorNames) e.ranked[name] = Ranked(record.isolation->isolators.at(name));
+    const auto forest = record.isolation->isolators.find(record::kForestIsolator);
+    if (forest != record.isolation->isolators.end()) e.ranked[forest->first] = Ranked(forest->second);
     for (const auto& [name, candidates] : record.isolation->at_detection) e.ranked_at_detection[name] = Ranked(candidates);
   }
   e.onset_to_detection_s = record.onset_to_detection_s;

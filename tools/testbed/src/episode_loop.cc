@@ -189,6 +189,7 @@ std::vector<std::string> ObjectNames(const sim::Scenario& scenario) {
 
 struct EpisodeRunner::Impl {
   isolation::IsolatorParams params;
+  std::optional<learned::Forest> forest;  // the learned baseline, when the params have one
   std::map<std::string, std::unique_ptr<robots::RobotModel>> robots;
   std::unique_ptr<sim::Camera> camera;
   sim::CameraParams camera_params;  // what `camera` was built from
@@ -416,6 +417,11 @@ std::map<std::string, std::vector<record::Candidate>> EpisodeLoop::Isolate() con
   by["paper"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kPaper), scenario_);
   by["flat"] = Candidates(model, isolation::IsolateFlat(model, state_), scenario_);
   by["relation_only"] = Candidates(model, isolation::IsolateRelationOnly(model, state_), scenario_);
+  if (im_.forest && detection_) {
+    std::vector<std::string> plan;
+    for (const sim::ActionCall& call : scenario_.plan) plan.push_back(sim::ActionText(scenario_, call));
+    by[record::kForestIsolator] = im_.forest->Isolate(features_, plan, *detection_);
+  }
   return by;
 }
 
@@ -554,8 +560,10 @@ record::EpisodeRecord EpisodeLoop::MakeRecord(double wall_time_s) const {
 
 }  // namespace
 
-EpisodeRunner::EpisodeRunner(isolation::IsolatorParams params) : impl_(std::make_unique<Impl>()) {
+EpisodeRunner::EpisodeRunner(isolation::IsolatorParams params, std::optional<learned::Forest> forest)
+    : impl_(std::make_unique<Impl>()) {
   impl_->params = std::move(params);
+  impl_->forest = std::move(forest);
 }
 EpisodeRunner::~EpisodeRunner() = default;
 

@@ -21,8 +21,8 @@ namespace faultline::testbed {
 record::EpisodeRecord RunScenarioFile(const ScenarioRunOptions& options) {
   Scenario scenario = LoadScenario(options.scenario_path);
   if (options.control) scenario.control = *options.control;
-  EpisodeRunner runner(isolation::LoadParamsFile(options.params_path.empty() ? common::DefaultParamsPath()
-                                                                             : options.params_path));
+  const std::string params_path = options.params_path.empty() ? common::DefaultParamsPath() : options.params_path;
+  EpisodeRunner runner(isolation::LoadParamsFile(params_path), learned::LoadForestBeside(params_path));
   return runner.Run(scenario, options.seed.value_or(scenario.seed), 0, options.episode);
 }
 

@@ -120,7 +120,7 @@ struct Campaign {
   double timeout_s = 0.0;
   std::string params_path;  ///< as written
   std::string params_resolved_path;
-  std::string params_hash;
+  std::string params_hash;  ///< of the params file and, when there is one, its forest file
   isolation::IsolatorParams params;
   std::vector<CampaignScenario> scenarios;
   std::optional<sim::JitterParams> jitter;  ///< replaces every scenario's jitter

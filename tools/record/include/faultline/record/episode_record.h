@@ -15,9 +15,10 @@
 ///   3  `control`; faults without `consequence` and `consequence_action`, which are derived
 ///      on reading (FillConsequences), as for schemas 1 and 2.
 ///   4  without `isolation.at_detection`; read as no diagnostic look.
-///   5  this layout. A record of a later schema is refused with a message saying so.
+///   5  without the optional `forest` lists; read as without the learned baseline.
+///   6  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 5), units in the key names:
+/// Layout (schema 6), units in the key names:
 ///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
@@ -28,11 +29,13 @@
 ///              start_s, end_s, reason}]  (an action never run has action, status, truth),
 ///   detection: null | {action_index, action, time_s, reason, check},
 ///   isolation: null | {threshold, exact: [...], paper: [...], flat: [...],
-///                      relation_only: [...], at_detection: null | {exact: [...], ...}},
+///                      relation_only: [...], forest (optional): [...],
+///                      at_detection: null | {exact: [...], ..., forest (optional)}},
 ///              each list every model {model, type, target, probability, onset_action
 ///              (null if none)}, ranked by probability; at_detection holds the isolators'
 ///              lists at detection when a diagnostic look followed (the lists above are
-///              after it),
+///              after it); `forest` (learned::Forest) is there iff the parameters had a
+///              forest file,
 ///   latency: {onset_to_detection_s: null | s},
 ///   objects: final ground-truth poses [{name, p_W, q_WO (w, x, y, z)}],
 ///   features: [{action_index, times: [tick times], models: {model name: one digit per
@@ -58,7 +61,9 @@ namespace faultline::record {
 /// 4: each fault's `consequence` and `consequence_action` (FillConsequences); records of
 /// schema 1 to 3 get them derived from their actions on reading.
 /// 5: `isolation.at_detection` (the diagnostic look); earlier records read without it.
-inline constexpr int kEpisodeSchema = 5;
+/// 6: the optional `forest` lists (the learned baseline, issue 13); earlier records read
+/// without them.
+inline constexpr int kEpisodeSchema = 6;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -123,10 +128,14 @@ struct Candidate {
 
 /// The isolators every record holds, in report order.
 inline const std::vector<std::string> kIsolatorNames = {"exact", "paper", "flat", "relation_only"};
+/// The learned baseline (learned::Forest): in a record's isolation lists only when the
+/// parameters came with a forest file (schema 6 on).
+inline constexpr const char* kForestIsolator = "forest";
 
 struct Isolation {
   double threshold = 0.0;
-  /// Per isolator (exact, paper, flat, relation_only), every model ranked by probability;
+  /// Per isolator (exact, paper, flat, relation_only, and forest when there is one), every
+  /// model ranked by probability;
   /// after the diagnostic look when there was one.
   std::map<std::string, std::vector<Candidate>> isolators;
   /// With a diagnostic look: the same at detection, before the look's evidence; else empty.
@@ -210,7 +219,7 @@ nlohmann::json ToJson(const EpisodeRecord& record);
 /// action failed for another reason) and is for the reader to treat as it sees fit.
 void FillConsequences(EpisodeRecord* record);
 
-/// Reads a record of schema 1 to 4. Strict: unknown keys, missing keys, wrong types,
+/// Reads a record of schema 1 to 6. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
 /// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused. Schema 4:
 /// a fault's consequence_action must index an action, be set iff consequence is true,
@@ -225,6 +234,10 @@ EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where)
 /// each record's line number. Throws InputError naming path:line, or when the file is
 /// missing or not a regular file.
 std::vector<EpisodeRecord> ReadRecordsFile(const std::string& path, std::vector<int>* lines = nullptr);
+
+/// The record files of `inputs`: a folder stands for its episodes*.jsonl files (sorted;
+/// none is an error), a file for itself. Throws InputError for a missing input.
+std::vector<std::string> RecordInputFiles(const std::vector<std::string>& inputs);
 
 /// Model name of an injected fault: Vision(<target>), Gripper(Robot),
 /// Localization(Robot), ExternalEvent. Throws std::invalid_argument for an unknown type.

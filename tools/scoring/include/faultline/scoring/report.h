@@ -5,7 +5,9 @@
 /// (common::WriteFileAtomic: temporary file, fsync, rename), into DIR:
 ///   confusion_<isolator>_<class|instance>.csv and .png  (rows truth, columns prediction)
 ///   reliability_<isolator>.png, metrics.json, report.md
-/// for the isolators exact, paper, flat and relation_only.
+/// for the isolators exact, paper, flat and relation_only, and the learned baseline forest
+/// when the records hold its lists (report.md then says whether the best generative
+/// isolator clears it; without them it says the forest is absent).
 ///
 /// Truth of an episode: its manifested injected faults (unmanifested ones count as none).
 /// Prediction: none without a detection; else the candidates at or above the record's
@@ -23,6 +25,7 @@
 /// Wilson interval, isolation given detection and end to end, ambiguity groups, times);
 /// the per-isolator keys above keep their meaning ("fault-free" there: no manifested fault).
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -57,7 +60,7 @@ struct ReportSummary {
   std::map<std::string, int> excluded_by_status;
   int unmanifested = 0;  ///< scored episodes whose injected faults all stayed unmanifested
   int fault_free = 0;    ///< scored episodes without a manifested fault (unmanifested included)
-  std::map<std::string, IsolatorSummary> isolators;  ///< keyed by kReportIsolators
+  std::map<std::string, IsolatorSummary> isolators;  ///< keyed by kReportIsolators (+ forest)
   /// Highest single_fault_accuracy (accuracy without single-fault episodes), macro-F1
   /// breaking ties, then report order; empty if nothing was scored.
   std::string best_isolator;
@@ -74,7 +77,10 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
 /// DIR. Throws InputError if DIR or the file is missing, the file holds no records, a
 /// record is malformed or an episode index appears twice (messages name
 /// DIR/episodes.jsonl:line).
-ReportSummary ReportDirectory(const std::string& dir);
+/// `amend`, when given, is applied to every record before scoring (e.g. learned::
+/// AddForestIsolation for `faultline report --forest`).
+ReportSummary ReportDirectory(const std::string& dir,
+                              const std::function<void(record::EpisodeRecord*)>& amend = nullptr);
 
 /// The headline numbers of a report on a few lines: records, per isolator accuracy,
 /// macro-F1, top-2, Brier and ECE, detection and false-alarm rates, the best isolator and

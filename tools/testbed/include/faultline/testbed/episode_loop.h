@@ -12,9 +12,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "faultline/isolation/params.h"
+#include "faultline/learned/forest.h"
 #include "faultline/record/episode_record.h"
 #include "faultline/testbed/scenario_loader.h"
 
@@ -36,7 +38,9 @@ struct EpisodeOptions {
 /// simulation state between episodes (each gets a fresh World).
 class EpisodeRunner {
  public:
-  explicit EpisodeRunner(isolation::IsolatorParams params);
+  /// `forest`, when given, runs beside the HHMM isolators at detection and after the look
+  /// (the records' `forest` lists); without it the records have none.
+  explicit EpisodeRunner(isolation::IsolatorParams params, std::optional<learned::Forest> forest = std::nullopt);
   ~EpisodeRunner();
   EpisodeRunner(const EpisodeRunner&) = delete;
   EpisodeRunner& operator=(const EpisodeRunner&) = delete;
