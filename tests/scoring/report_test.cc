@@ -813,5 +813,214 @@ TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
   EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 1);
 }
 
+
+// Two or more manifested faults, threshold 0.5, detection at 3 s (faults start at 0.5 s):
+//   M1 V+G, lists V .6 G .5 L .1       -> group {V, G}: every class and instance named
+//      (relation_only: thirds over V G L, nobody passes -> group {}, nothing named)
+//   M2 V+G, lists V .7 G .2 L .1       -> group {V}: one of two
+//   M3 G+L, lists V .6 G .2 L .1 X .1  -> group {V}: neither
+//   M4 V+G, no detection               -> counted, not detected
+//   M5 Vision(red_box)+Vision(blue_box), lists V(red_box) .8 -> the class named, one of
+//      the two instances
+//   M6 one fault                       -> not counted
+//   M7 V+G starting at 5 s, detected at 3 s: a false alarm, not a detection of them
+std::vector<json> MultiFaultEpisodes() {
+  const double third = 1.0 / 3.0;
+  return {Record(1, {Fault("vision", "red_box", true), Fault("gripper", "robot", true)}, Candidates(0.6, 0.5, 0.1, 0.0),
+                 1.0, {{"relation_only", Candidates(third, third, third, 0.0)}}),
+          Record(2, {Fault("vision", "red_box", true), Fault("gripper", "robot", true)}, Candidates(0.7, 0.2, 0.1, 0.0)),
+          Record(3, {Fault("gripper", "robot", true), Fault("localization", "robot", true)},
+                 Candidates(0.6, 0.2, 0.1, 0.1)),
+          Record(4, {Fault("vision", "red_box", true), Fault("gripper", "robot", true)}, nullptr),
+          Record(5, {Fault("vision", "red_box", true), Fault("vision", "blue_box", true)},
+                 Candidates(0.8, 0.1, 0.1, 0.0)),
+          Record(6, {Fault("vision", "red_box", true)}, Candidates(0.8, 0.1, 0.1, 0.0)),
+          Record(7, {Fault("vision", "red_box", true, nullptr, 5.0), Fault("gripper", "robot", true, nullptr, 5.0)},
+                 Candidates(0.6, 0.5, 0.1, 0.0))};
+}
+
+TEST_F(ReportTest, MultiFaultNamingMatchesHandCount) {
+  WriteReport(dir_, MultiFaultEpisodes());
+  const json m = ReadJson(Path("metrics.json"))["multi_fault"];
+  EXPECT_EQ(m["episodes"], 6);  // M1-M5, M7
+  EXPECT_EQ(m["detected"], 4);  // M1 M2 M3 M5
+  const json& exact = m["isolators"]["exact"]["overall"];
+  EXPECT_EQ(exact["all_classes_named"]["count"], 2);   // M1 M5
+  EXPECT_EQ(exact["any_class_named"]["count"], 3);     // M1 M2 M5
+  EXPECT_EQ(exact["all_instances_named"]["count"], 1);  // M1
+  EXPECT_EQ(exact["any_instance_named"]["count"], 3);   // M1 M2 M5
+  EXPECT_NEAR(exact["all_classes_named"]["rate"].get<double>(), 0.5, kTol);
+  const internal::Interval w = internal::WilsonInterval(2, 4);
+  EXPECT_NEAR(exact["all_classes_named"]["interval_95"]["lower"].get<double>(), w.lower, kTol);
+  // Groups 2 1 1 1: mean 5/4.
+  EXPECT_EQ(m["isolators"]["exact"]["ambiguity_group"],
+            json({{"episodes", 4}, {"mean", 1.25}, {"sizes", {{"1", 3}, {"2", 1}}}}));
+  const json& pairs = m["isolators"]["exact"]["by_classes"];
+  EXPECT_EQ(pairs["gripper+vision"]["episodes"], 4);  // M1 M2 M4 M7
+  EXPECT_EQ(pairs["gripper+vision"]["detected"], 2);
+  EXPECT_EQ(pairs["gripper+vision"]["all_classes_named"]["count"], 1);
+  EXPECT_EQ(pairs["gripper+localization"]["any_class_named"]["count"], 0);
+  EXPECT_EQ(pairs["vision"]["all_classes_named"]["count"], 1);
+  // relation_only names nothing in M1: M5 only, and M2 M5 for at least one; groups 0 1 1 1.
+  const json& relation = m["isolators"]["relation_only"];
+  EXPECT_EQ(relation["overall"]["all_classes_named"]["count"], 1);
+  EXPECT_EQ(relation["overall"]["any_class_named"]["count"], 2);
+  EXPECT_NEAR(relation["ambiguity_group"]["mean"].get<double>(), 0.75, kTol);
+}
+
+TEST_F(ReportTest, MultiFaultSectionOnlyWithSuchEpisodes) {
+  WriteReport(dir_, MultiFaultEpisodes());
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_THAT(md, HasSubstr("## Two or more manifested faults"));
+  EXPECT_THAT(md, HasSubstr("6 scored episodes had two or more manifested faults"));
+  EXPECT_THAT(md, HasSubstr("| `exact` | 0.500 (2/4) [0.150, 0.850] | 0.750 (3/4) | 0.250 (1/4) [0.046, 0.699] | "
+                            "0.750 (3/4) | 1.25 |"));
+  WriteReport(dir_, SixEpisodes());
+  EXPECT_THAT(ReadText(Path("report.md")), Not(HasSubstr("## Two or more manifested faults")));
+  EXPECT_EQ(ReadJson(Path("metrics.json"))["multi_fault"]["episodes"], 0);
+}
+
+TEST(ReportCompare, NewcombeDifferenceMatchesPublishedIntervals) {
+  // Newcombe (1998), Stat. Med. 17:873, Table II, method 10 (hybrid score, no continuity
+  // correction), printed to 4 decimals: hence half a unit in the 4th.
+  const struct {
+    int xa, na, xb, nb;
+    double lower, upper;
+  } cases[] = {{56, 70, 48, 80, 0.0524, 0.3339}, {9, 10, 3, 10, 0.1705, 0.8090}, {6, 7, 2, 7, 0.0582, 0.8062},
+               {5, 56, 0, 29, -0.0381, 0.1926}, {0, 10, 0, 20, -0.1611, 0.2775}, {10, 10, 0, 20, 0.6791, 1.0}};
+  for (const auto& c : cases) {
+    const internal::ProportionGap g = internal::CompareProportions(c.xa, c.na, c.xb, c.nb);
+    EXPECT_NEAR(g.difference_95.lower, c.lower, 5e-5) << c.xa << "/" << c.na << " - " << c.xb << "/" << c.nb;
+    EXPECT_NEAR(g.difference_95.upper, c.upper, 5e-5) << c.xa << "/" << c.na << " - " << c.xb << "/" << c.nb;
+  }
+  EXPECT_FALSE(internal::CompareProportions(56, 70, 48, 80).within_noise);  // [0.05, 0.33] excludes 0
+  EXPECT_TRUE(internal::CompareProportions(5, 56, 0, 29).within_noise);     // [-0.04, 0.19] holds it
+}
+
+TEST(ReportCompare, NoTrialsIsUndefinedNotNoise) {
+  const internal::ProportionGap g = internal::CompareProportions(3, 4, 0, 0);
+  EXPECT_TRUE(std::isnan(g.difference));
+  EXPECT_TRUE(std::isnan(g.difference_95.lower));
+  EXPECT_FALSE(g.within_noise);
+  EXPECT_NEAR(g.rate_a, 0.75, kTol);
+}
+
+class CompareTest : public ReportTest {
+ protected:
+  void SetUp() override {
+    ReportTest::SetUp();
+    run_ = Path("run");
+    other_ = Path("other");
+    fs::create_directories(run_);
+    fs::create_directories(other_);
+    WriteRun(run_, SixEpisodes());
+  }
+  static void WriteRun(const std::string& dir, const std::vector<json>& records) {
+    std::vector<std::string> lines;
+    for (const json& r : records) lines.push_back(r.dump());
+    WriteLines((fs::path(dir) / "episodes.jsonl").string(), lines);
+  }
+  // Twenty single vision faults, all detected and right; no fault-free episode.
+  static std::vector<json> TwentyRight() {
+    std::vector<json> records;
+    for (int k = 0; k < 20; ++k) {
+      records.push_back(Record(k, {Fault("vision", "red_box", true)}, Candidates(0.9, 0.05, 0.05, 0.0)));
+    }
+    return records;
+  }
+  // Calls ReportDirectory(run_, other) and returns the InputError's message ("" if none).
+  std::string CompareError(const std::string& other) {
+    try {
+      ReportDirectory(run_, other);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::string run_, other_;
+};
+
+TEST_F(CompareTest, GapsMatchHandCount) {
+  WriteRun(other_, TwentyRight());
+  const ReportSummary s = ReportDirectory(run_, other_);
+  const json c = ReadJson((fs::path(run_) / "metrics.json").string())["comparison"];
+  EXPECT_EQ(c["other"], other_);
+  EXPECT_EQ(c["other_scored"], 20);
+  // SixEpisodes: manifested faults E1 E2 E3 E6, detected E1 E2 E3; the other run 20 of 20.
+  EXPECT_EQ(c["detection"]["this"]["successes"], 3);
+  EXPECT_EQ(c["detection"]["this"]["trials"], 4);
+  EXPECT_EQ(c["detection"]["other"]["trials"], 20);
+  EXPECT_NEAR(c["detection"]["difference"].get<double>(), -0.25, kTol);
+  // False alarms: E5 of E4 E5 here; the other run has no fault-free episode: undefined.
+  EXPECT_EQ(c["false_alarms"]["this"]["successes"], 1);
+  EXPECT_TRUE(c["false_alarms"]["difference"].is_null());
+  EXPECT_TRUE(c["false_alarms"]["within_noise"].is_null());
+  // exact: right on E1 E2 of detected E1 E2 E3 and of single faults E1 E2 E3 E6.
+  const json& e2e = c["isolators"]["exact"]["end_to_end"];
+  EXPECT_EQ(e2e["this"]["successes"], 2);
+  EXPECT_EQ(e2e["this"]["trials"], 4);
+  EXPECT_EQ(c["isolators"]["exact"]["given_detection"]["this"]["trials"], 3);
+  const internal::ProportionGap want = internal::CompareProportions(2, 4, 20, 20);
+  EXPECT_NEAR(e2e["difference_95"]["lower"].get<double>(), want.difference_95.lower, kTol);
+  EXPECT_NEAR(e2e["difference_95"]["upper"].get<double>(), want.difference_95.upper, kTol);
+  // 0.5 - 1 with Wilson [0.150, 0.850] and [0.839, 1]: upper -0.5 + hypot(0.350, 0.161)
+  // = -0.115 < 0, beyond noise. Detection 0.75 - 1: upper -0.25 + hypot(0.204, 0.161)
+  // = +0.010, within noise.
+  EXPECT_FALSE(e2e["within_noise"].get<bool>());
+  EXPECT_TRUE(c["detection"]["within_noise"].get<bool>());
+  EXPECT_EQ(s.compared_with, other_);
+  EXPECT_EQ(s.compared_figures, 9);  // detection + 4 isolators x 2; false alarms undefined
+  const std::string md = ReadText((fs::path(run_) / "report.md").string());
+  EXPECT_THAT(md, HasSubstr("## Comparison with `other`"));
+  EXPECT_THAT(md, HasSubstr("| class isolation end to end | `exact` | 0.500 (2/4) [0.150, 0.850] | 1.000 (20/20) "
+                            "[0.839, 1.000] | -0.500 ["));
+  EXPECT_THAT(md, HasSubstr("defined gaps are beyond sampling noise"));
+  // OTHER is only read.
+  EXPECT_FALSE(fs::exists(fs::path(other_) / "report.md"));
+}
+
+TEST_F(CompareTest, EqualRunsHaveNoGap) {
+  WriteRun(other_, SixEpisodes());
+  const ReportSummary s = ReportDirectory(run_, other_);
+  EXPECT_EQ(s.gaps_beyond_noise, 0);
+  const json c = ReadJson((fs::path(run_) / "metrics.json").string())["comparison"];
+  EXPECT_EQ(c["isolators"]["paper"]["given_detection"]["difference"], 0.0);
+  EXPECT_TRUE(c["isolators"]["paper"]["given_detection"]["within_noise"].get<bool>());
+  EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), HasSubstr("defined gaps are within sampling noise"));
+}
+
+TEST_F(CompareTest, WithoutCompareThereIsNoComparison) {
+  ReportDirectory(run_);
+  EXPECT_TRUE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"].is_null());
+  EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), Not(HasSubstr("## Comparison")));
+}
+
+TEST_F(CompareTest, MissingOrUnreadableOtherIsRefusedNamingIt) {
+  const std::string missing = Path("nowhere");
+  std::string what = CompareError(missing);
+  EXPECT_THAT(what, HasSubstr("comparison run: " + missing + ": not a directory"));
+  what = CompareError(other_);  // a directory without episodes.jsonl
+  EXPECT_THAT(what, HasSubstr("comparison run: " + other_ + ": no episodes.jsonl"));
+  WriteLines((fs::path(other_) / "episodes.jsonl").string(), {"{\"status\": "});
+  what = CompareError(other_);
+  EXPECT_THAT(what, HasSubstr("comparison run: " + (fs::path(other_) / "episodes.jsonl").string() + ":1:"));
+  EXPECT_FALSE(fs::exists(fs::path(run_) / "report.md"));  // nothing written
+}
+
+TEST_F(CompareTest, TheRunItselfIsRefused) {
+  EXPECT_THAT(CompareError(run_ + "/."), HasSubstr("is the run being reported"));
+  EXPECT_FALSE(fs::exists(fs::path(run_) / "report.md"));
+}
+
+TEST_F(CompareTest, OtherScenariosAreRefused) {
+  std::vector<json> records = SixEpisodes();
+  records[0]["scenario"] = "blocks-tower";
+  WriteRun(other_, records);
+  const std::string what = CompareError(other_);
+  EXPECT_THAT(what, HasSubstr("its episodes are of scenarios {blocks-tower, pick_red}, this run's"));
+  EXPECT_THAT(what, HasSubstr("not a hold-out gap"));
+  EXPECT_FALSE(fs::exists(fs::path(run_) / "report.md"));
+}
+
 }  // namespace
 }  // namespace faultline::scoring

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <set>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -310,6 +311,185 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
   return md;
 }
 
+nlohmann::json IntervalJson(const internal::Interval& i) {
+  return {{"method", "wilson"}, {"lower", Num(i.lower)}, {"upper", Num(i.upper)}};
+}
+
+// "0.750 (3/4) [0.301, 0.954]": rate, counts and Wilson 95% interval; "n/a" without trials.
+std::string RateInterval(int numerator, int denominator) {
+  if (denominator == 0) return "n/a";
+  const internal::Interval i = internal::WilsonInterval(numerator, denominator);
+  return fmt::format("{} [{}, {}]", Rate(numerator, denominator), Fixed(i.lower), Fixed(i.upper));
+}
+
+std::string PairKeyList(const std::map<std::string, internal::MultiFaultCounts>& by_classes) {
+  std::vector<std::string> parts;
+  for (const auto& [classes, c] : by_classes) parts.push_back(fmt::format("{} {}", classes, c.episodes));
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+nlohmann::json MultiFaultCountsJson(const internal::MultiFaultCounts& c) {
+  const auto share = [&c](int n) {
+    return nlohmann::json{{"count", n}, {"rate", Num(Ratio(n, c.detected))},
+                          {"interval_95", IntervalJson(internal::WilsonInterval(n, c.detected))}};
+  };
+  return {{"episodes", c.episodes},
+          {"detected", c.detected},
+          {"all_classes_named", share(c.all_classes)},
+          {"any_class_named", share(c.any_class)},
+          {"all_instances_named", share(c.all_instances)},
+          {"any_instance_named", share(c.any_instance)}};
+}
+
+// metrics.json "multi_fault".
+nlohmann::json MultiFaultJson(const std::map<std::string, internal::MultiFaultIsolation>& multi) {
+  nlohmann::json isolators = nlohmann::json::object();
+  for (const auto& [name, m] : multi) {
+    nlohmann::json by = nlohmann::json::object();
+    for (const auto& [classes, c] : m.by_classes) by[classes] = MultiFaultCountsJson(c);
+    nlohmann::json sizes = nlohmann::json::object();
+    for (const auto& [size, n] : m.ambiguity.size_counts) sizes[std::to_string(size)] = n;
+    isolators[name] = {{"overall", MultiFaultCountsJson(m.overall)},
+                       {"by_classes", by},
+                       {"ambiguity_group", {{"episodes", m.ambiguity.episodes}, {"mean", Num(m.ambiguity.mean)},
+                                            {"sizes", sizes}}}};
+  }
+  const internal::MultiFaultCounts any = multi.empty() ? internal::MultiFaultCounts{} : multi.begin()->second.overall;
+  return {{"episodes", any.episodes}, {"detected", any.detected}, {"isolators", isolators}};
+}
+
+std::string MultiFaultMarkdown(const std::map<std::string, internal::MultiFaultIsolation>& multi,
+                               const std::vector<IsolatorScore>& scores) {
+  const internal::MultiFaultIsolation& any = multi.at(scores.front().name);
+  if (any.overall.episodes == 0) return "";
+  std::string md = "## Two or more manifested faults\n\n";
+  md += fmt::format(
+      "{} scored episodes had two or more manifested faults (by their classes: {}); {} were detected (a failure "
+      "raised at or after one of them started). The matrices above score them as truth `multiple`, where naming "
+      "only one cause is simply wrong. Here each isolator's *group*, the models at or above the record's "
+      "threshold (no fallback to the top probability: a cause counts only if it passes), is checked against "
+      "every manifested fault, over the {} detected episodes; 95% Wilson intervals in brackets.\n\n",
+      any.overall.episodes, PairKeyList(any.by_classes), any.overall.detected, any.overall.detected);
+  md +=
+      "| isolator | every class named | at least one class | every instance named | at least one instance | "
+      "group size, mean |\n|---|---|---|---|---|---|\n";
+  for (const IsolatorScore& s : scores) {
+    const internal::MultiFaultIsolation& m = multi.at(s.name);
+    const internal::MultiFaultCounts& c = m.overall;
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", s.name, RateInterval(c.all_classes, c.detected),
+                      Rate(c.any_class, c.detected), RateInterval(c.all_instances, c.detected),
+                      Rate(c.any_instance, c.detected), Fixed(m.ambiguity.mean, 2));
+  }
+  md += "\nEvery class named, by the classes of the manifested faults (detected episodes):\n\n| isolator |";
+  for (const auto& [classes, c] : any.by_classes) md += fmt::format(" {} |", classes);
+  md += "\n|---|";
+  for (std::size_t i = 0; i < any.by_classes.size(); ++i) md += "---|";
+  md += "\n";
+  for (const IsolatorScore& s : scores) {
+    md += fmt::format("| `{}` |", s.name);
+    for (const auto& [classes, c] : multi.at(s.name).by_classes) md += fmt::format(" {} |", Rate(c.all_classes, c.detected));
+    md += "\n";
+  }
+  return md + "\n";
+}
+
+nlohmann::json GapJson(const internal::ProportionGap& g) {
+  const auto side = [](int x, int n, double rate, const internal::Interval& i) {
+    return nlohmann::json{{"successes", x}, {"trials", n}, {"rate", Num(rate)}, {"interval_95", IntervalJson(i)}};
+  };
+  return {{"this", side(g.successes_a, g.trials_a, g.rate_a, g.interval_a)},
+          {"other", side(g.successes_b, g.trials_b, g.rate_b, g.interval_b)},
+          {"difference", Num(g.difference)},
+          {"difference_95",
+           {{"method", "newcombe_hybrid_score"}, {"lower", Num(g.difference_95.lower)},
+            {"upper", Num(g.difference_95.upper)}}},
+          {"within_noise", std::isfinite(g.difference) ? nlohmann::json(g.within_noise) : nlohmann::json(nullptr)}};
+}
+
+std::string RunName(const std::string& dir) {
+  std::error_code ignored;
+  fs::path p = fs::weakly_canonical(fs::absolute(dir), ignored);
+  if (p.filename().empty()) p = p.parent_path();  // "DIR/"
+  return p.filename().string();
+}
+
+std::string Versions(const std::vector<record::EpisodeRecord>& records) {
+  std::set<std::string> versions;
+  for (const record::EpisodeRecord& r : records) versions.insert(r.version);
+  return fmt::format("{}", fmt::join(versions, ", "));
+}
+
+// One comparison: its label, the isolator ("all" for the shared ones) and the gap.
+struct GapRow {
+  std::string figure, isolator;
+  internal::ProportionGap gap;
+};
+
+std::vector<GapRow> GapRows(const internal::RunComparison& c, const std::vector<IsolatorScore>& scores) {
+  std::vector<GapRow> rows = {{"detection rate (manifested faults)", "all (shared)", c.detection},
+                              {"false alarms (fault-free episodes)", "all (shared)", c.false_alarms}};
+  for (const char* figure : {"given detection", "end to end"}) {
+    for (const IsolatorScore& s : scores) {
+      const auto it = c.isolators.find(s.name);
+      if (it == c.isolators.end()) continue;
+      rows.push_back({std::string("class isolation ") + figure, fmt::format("`{}`", s.name),
+                      std::string(figure) == "given detection" ? it->second.given_detection : it->second.end_to_end});
+    }
+  }
+  return rows;
+}
+
+std::string ComparisonMarkdown(const std::string& dir, const ComparedRun& other,
+                               const std::vector<record::EpisodeRecord>& records, int scored, int other_scored,
+                               const std::vector<GapRow>& rows) {
+  const std::string a = RunName(dir), b = RunName(other.dir);
+  std::string md = fmt::format("## Comparison with `{}`\n\n", b);
+  md += fmt::format(
+      "This run, `{}` ({} scored episodes), against `{}` ({} scored episodes, read from {}), both scored by this "
+      "code: the other run's episodes are re-scored, not its metrics.json. Isolation is class level on the "
+      "episodes of one manifested fault, as in the Diagnosis section. Each run's rate carries its Wilson 95% "
+      "interval; the difference (this minus the other) carries Newcombe's hybrid score 95% interval (1998, method "
+      "10, built from the two Wilson intervals; the runs are independent samples of episodes). A gap is *within "
+      "sampling noise* when that interval contains 0.\n\n",
+      a, scored, b, other_scored, (fs::path(other.dir) / kEpisodesFile).string());
+  const std::string va = Versions(records), vb = Versions(other.records);
+  if (va == vb) {
+    md += fmt::format("Both runs were recorded by software version {}.\n\n", va);
+  } else {
+    md += fmt::format(
+        "The runs were recorded by different software versions ({}: {}; {}: {}): the gap mixes a change of code "
+        "with the change of episodes.\n\n",
+        a, va, b, vb);
+  }
+  md += fmt::format("| figure | isolator | `{}` | `{}` | difference [95%] | within noise |\n|---|---|---|---|---|---|\n",
+                    a, b);
+  std::vector<std::string> beyond;
+  for (const GapRow& r : rows) {
+    const internal::ProportionGap& g = r.gap;
+    const bool defined = std::isfinite(g.difference);
+    const std::string difference =
+        defined ? fmt::format("{:+.3f} [{:+.3f}, {:+.3f}]", g.difference, g.difference_95.lower, g.difference_95.upper)
+                : std::string("n/a");
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.figure, r.isolator,
+                      RateInterval(g.successes_a, g.trials_a), RateInterval(g.successes_b, g.trials_b), difference,
+                      !defined ? "n/a" : g.within_noise ? "yes" : "**no**");
+    if (defined && !g.within_noise) beyond.push_back(fmt::format("{} of {} ({})", r.figure, r.isolator, difference));
+  }
+  const int defined = static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const GapRow& r) { return std::isfinite(r.gap.difference); }));
+  md += "\n";
+  if (beyond.empty()) {
+    md += fmt::format("All {} defined gaps are within sampling noise: at this number of episodes the two runs cannot "
+                      "be told apart on these figures.\n\n",
+                      defined);
+  } else {
+    md += fmt::format("{} of {} defined gaps are beyond sampling noise (95%, each on its own, no correction for "
+                      "testing {} at once): {}. The rest are within it.\n\n",
+                      beyond.size(), defined, defined, fmt::join(beyond, "; "));
+  }
+  return md;
+}
+
 // The ranking key: accuracy on single manifested faults (all scored episodes if there
 // are none), macro-F1 breaking ties; undefined values rank last.
 std::pair<double, double> RankKey(const IsolatorScore& s) {
@@ -425,12 +605,10 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
                            const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
                            const std::vector<std::pair<std::string, int>>& scenarios,
                            const std::map<std::string, int>& control_counts,
-                           const internal::DiagnosisScore& diagnosis, std::string* best_name) {
+                           const internal::DiagnosisScore& diagnosis, const std::string& extra_sections,
+                           std::string* best_name) {
   std::string md;
-  std::error_code ignored;
-  fs::path title = fs::weakly_canonical(fs::absolute(dir), ignored);
-  if (title.filename().empty()) title = title.parent_path();  // "DIR/"
-  md += fmt::format("# Failure isolation report: {}\n\n", title.filename().string());
+  md += fmt::format("# Failure isolation report: {}\n\n", RunName(dir));
   md += fmt::format("{} episode records: **{} scored**, {} excluded", records, parsed.scored.size(), parsed.excluded);
   if (parsed.excluded > 0) {
     std::vector<std::string> parts;
@@ -491,6 +669,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
       "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes. "
       "All numbers, per-class precision/recall/F1 and the instance level are in `metrics.json`.\n\n";
   md += DiagnosisMarkdown(diagnosis, scores);
+  md += extra_sections;
 
   md += "## Confusion matrices (fault class; rows truth, colour = row-normalised rate)\n\n";
   for (const IsolatorScore& s : scores) {
@@ -508,12 +687,37 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
   return md;
 }
 
+std::set<std::string> ScenarioNames(const std::vector<record::EpisodeRecord>& records) {
+  std::set<std::string> names;
+  for (const record::EpisodeRecord& r : records) names.insert(r.scenario);
+  return names;
+}
+
+// The refusals of WriteReport's comparison, before anything is written.
+void CheckComparable(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
+                     const ComparedRun& other) {
+  if (other.records.empty()) throw InputError("comparison run " + other.dir + ": no episode records to score");
+  std::error_code error;
+  if (fs::equivalent(dir, other.dir, error)) {
+    throw InputError("comparison run " + other.dir + " is the run being reported (" + dir +
+                     "): compare with another campaign, e.g. the hold-out one");
+  }
+  const std::set<std::string> mine = ScenarioNames(records), theirs = ScenarioNames(other.records);
+  if (mine != theirs) {
+    throw InputError(fmt::format(
+        "comparison run {}: its episodes are of scenarios {{{}}}, this run's ({}) of {{{}}}; a gap between "
+        "different scenario sets is not a hold-out gap",
+        other.dir, fmt::join(theirs, ", "), dir, fmt::join(mine, ", ")));
+  }
+}
+
 }  // namespace
 
 ReportSummary WriteReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
-                          const std::vector<std::string>& origins) {
+                          const std::vector<std::string>& origins, const ComparedRun* compare) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
   if (records.empty()) throw InputError(dir + ": no episode records to score");
+  if (compare != nullptr) CheckComparable(dir, records, *compare);
   const internal::ParsedRecords parsed = internal::ParseRecords(records, origins);
   const EpisodeCounts counts = CountEpisodes(parsed.scored);
   const std::vector<std::string> instance_labels = internal::InstanceLabels(parsed.scored);
@@ -580,10 +784,39 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   }
   const internal::DiagnosisScore diagnosis = internal::ScoreDiagnosis(parsed.scored, kReportIsolators);
   metrics["diagnosis"] = DiagnosisJson(diagnosis);
+  const std::map<std::string, internal::MultiFaultIsolation> multi =
+      internal::ScoreMultiFault(parsed.scored, kReportIsolators);
+  metrics["multi_fault"] = MultiFaultJson(multi);
+  std::string extra_sections = MultiFaultMarkdown(multi, scores);
+  metrics["comparison"] = nullptr;
+  if (compare != nullptr) {
+    const internal::ParsedRecords other = internal::ParseRecords(compare->records, {});
+    const internal::RunComparison comparison =
+        internal::CompareRuns(diagnosis, internal::ScoreDiagnosis(other.scored, kReportIsolators));
+    const std::vector<GapRow> rows = GapRows(comparison, scores);
+    nlohmann::json isolators = nlohmann::json::object();
+    for (const auto& [name, gap] : comparison.isolators) {
+      isolators[name] = {{"given_detection", GapJson(gap.given_detection)}, {"end_to_end", GapJson(gap.end_to_end)}};
+    }
+    metrics["comparison"] = {{"other", compare->dir},
+                             {"other_scored", other.scored.size()},
+                             {"versions", {{"this", Versions(records)}, {"other", Versions(compare->records)}}},
+                             {"detection", GapJson(comparison.detection)},
+                             {"false_alarms", GapJson(comparison.false_alarms)},
+                             {"isolators", isolators}};
+    extra_sections += ComparisonMarkdown(dir, *compare, records, summary.scored,
+                                         static_cast<int>(other.scored.size()), rows);
+    summary.compared_with = compare->dir;
+    for (const GapRow& r : rows) {
+      if (!std::isfinite(r.gap.difference)) continue;
+      ++summary.compared_figures;
+      if (!r.gap.within_noise) ++summary.gaps_beyond_noise;
+    }
+  }
   const std::vector<WorkerMemory> workers = WorkerMemories(records);
   metrics["workers"] = WorkerMemoryJson(workers);
   const std::string markdown = ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts,
-                                              diagnosis, &summary.best_isolator) +
+                                              diagnosis, extra_sections, &summary.best_isolator) +
                                WorkerMemoryMarkdown(workers);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
@@ -592,7 +825,7 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   return summary;
 }
 
-ReportSummary ReportDirectory(const std::string& dir) {
+std::vector<record::EpisodeRecord> ReadCampaignRecords(const std::string& dir, std::vector<std::string>* origins) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
   const std::string path = (fs::path(dir) / kEpisodesFile).string();
   if (!fs::exists(path)) throw InputError(dir + ": no " + kEpisodesFile + " (is this a campaign directory?)");
@@ -601,16 +834,30 @@ ReportSummary ReportDirectory(const std::string& dir) {
   if (records.empty()) throw InputError(path + ": no episode records");
   // A campaign records every episode once; a repeated index would be scored twice.
   std::map<int, int> line_of_episode;
-  std::vector<std::string> origins;
+  origins->clear();
   for (std::size_t i = 0; i < records.size(); ++i) {
     const auto [first, inserted] = line_of_episode.emplace(records[i].episode, lines[i]);
     if (!inserted) {
       throw InputError(fmt::format("{}:{}: episode {} is recorded twice (first at line {})", path, lines[i],
                                    records[i].episode, first->second));
     }
-    origins.push_back(fmt::format("{}:{}", path, lines[i]));
+    origins->push_back(fmt::format("{}:{}", path, lines[i]));
   }
-  return WriteReport(dir, records, origins);
+  return records;
+}
+
+ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir) {
+  std::vector<std::string> origins;
+  const std::vector<record::EpisodeRecord> records = ReadCampaignRecords(dir, &origins);
+  if (compare_dir.empty()) return WriteReport(dir, records, origins);
+  ComparedRun other{compare_dir, {}};
+  try {
+    std::vector<std::string> other_origins;
+    other.records = ReadCampaignRecords(compare_dir, &other_origins);
+  } catch (const InputError& e) {
+    throw InputError(std::string("comparison run: ") + e.what());
+  }
+  return WriteReport(dir, records, origins, &other);
 }
 
 void PrintReportSummary(const ReportSummary& s, std::ostream& out) {
@@ -629,6 +876,10 @@ void PrintReportSummary(const ReportSummary& s, std::ostream& out) {
     out << fmt::format("  detection rate {}, false alarms on {} of fault-free episodes; best: {}\n",
                        percent(any.detection_rate), percent(any.false_alarm_rate),
                        s.best_isolator.empty() ? "-" : s.best_isolator);
+  }
+  if (!s.compared_with.empty()) {
+    out << fmt::format("  compared with {}: {} of {} headline gaps beyond sampling noise (report.md, Comparison)\n",
+                       s.compared_with, s.gaps_beyond_noise, s.compared_figures);
   }
   out << "report: " << (s.files.empty() ? std::string("(nothing written)") : s.files.back()) << "\n";
 }

@@ -70,6 +70,23 @@ std::string InstanceOf(const std::set<std::string>& models) {
   return models.size() == 1 ? *models.begin() : kMultiple;
 }
 
+AmbiguityGroups GroupsOf(const std::vector<int>& sizes) {
+  AmbiguityGroups a;
+  a.episodes = static_cast<int>(sizes.size());
+  a.mean = sizes.empty() ? kNaN : std::accumulate(sizes.begin(), sizes.end(), 0.0) / static_cast<double>(sizes.size());
+  for (int size : sizes) ++a.size_counts[size];
+  return a;
+}
+
+// The models at or above the record's threshold (the ambiguity group).
+std::vector<const Candidate*> Group(const std::vector<Candidate>& ranked, double threshold) {
+  std::vector<const Candidate*> group;
+  for (const Candidate& c : ranked) {
+    if (c.probability >= threshold) group.push_back(&c);
+  }
+  return group;
+}
+
 }  // namespace
 
 ParsedRecords ParseRecords(const std::vector<record::EpisodeRecord>& records, const std::vector<std::string>& origins) {
@@ -390,9 +407,7 @@ DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const 
       IsolatorDiagnosis& isolator = d.isolators.at(name);
       const auto it = e.ranked.find(name);
       if (e.detected && it != e.ranked.end()) {
-        group_sizes[name].push_back(static_cast<int>(
-            std::count_if(it->second.begin(), it->second.end(),
-                          [&e](const Candidate& c) { return c.probability >= e.threshold; })));
+        group_sizes[name].push_back(static_cast<int>(Group(it->second, e.threshold).size()));
       }
       if (e.truth_models.size() != 1) continue;
       const std::string truth_class = TruthLabel(e).class_label;
@@ -417,15 +432,92 @@ DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const 
   for (const std::string& c : kFaultClasses) d.by_class.at(c).time_to_detection_s = ComputeQuantiles(times[c]);
   d.false_alarm_95 = WilsonInterval(d.fault_free_detected, d.fault_free);
   d.wall_time_s = ComputeQuantiles(wall);
-  for (const std::string& name : isolators) {
-    AmbiguityGroups& a = d.isolators.at(name).ambiguity;
-    const std::vector<int>& sizes = group_sizes[name];
-    a.episodes = static_cast<int>(sizes.size());
-    a.mean = sizes.empty() ? kNaN
-                           : std::accumulate(sizes.begin(), sizes.end(), 0.0) / static_cast<double>(sizes.size());
-    for (int size : sizes) ++a.size_counts[size];
-  }
+  for (const std::string& name : isolators) d.isolators.at(name).ambiguity = GroupsOf(group_sizes[name]);
   return d;
+}
+
+std::map<std::string, MultiFaultIsolation> ScoreMultiFault(const std::vector<ScoredEpisode>& episodes,
+                                                           const std::vector<std::string>& isolators) {
+  std::map<std::string, MultiFaultIsolation> out;
+  std::map<std::string, std::vector<int>> group_sizes;
+  for (const std::string& name : isolators) out[name] = {};
+  for (const ScoredEpisode& e : episodes) {
+    if (e.truth_models.size() < 2) continue;
+    std::set<std::string> truth_types;
+    for (const auto& [model, type] : e.truth_model_types) truth_types.insert(type);
+    std::string pair;
+    for (const std::string& type : truth_types) pair += (pair.empty() ? "" : "+") + type;
+    const bool detected = std::any_of(e.faults.begin(), e.faults.end(),
+                                      [&e](const ScoredFault& f) { return f.manifested && FaultDetected(e, f); });
+    for (const std::string& name : isolators) {
+      MultiFaultIsolation& isolator = out.at(name);
+      std::vector<MultiFaultCounts*> into = {&isolator.overall, &isolator.by_classes[pair]};
+      for (MultiFaultCounts* c : into) ++c->episodes;
+      const auto it = e.ranked.find(name);
+      if (!detected || it == e.ranked.end()) continue;
+      std::set<std::string> group_models, group_types;
+      for (const Candidate* c : Group(it->second, e.threshold)) {
+        group_models.insert(c->model);
+        group_types.insert(c->type);
+      }
+      group_sizes[name].push_back(static_cast<int>(group_models.size()));
+      const auto named = [](const std::set<std::string>& truth, const std::set<std::string>& group, bool all) {
+        const auto in_group = [&group](const std::string& t) { return group.count(t) > 0; };
+        return all ? std::all_of(truth.begin(), truth.end(), in_group)
+                   : std::any_of(truth.begin(), truth.end(), in_group);
+      };
+      for (MultiFaultCounts* c : into) {
+        ++c->detected;
+        if (named(truth_types, group_types, true)) ++c->all_classes;
+        if (named(truth_types, group_types, false)) ++c->any_class;
+        if (named(e.truth_models, group_models, true)) ++c->all_instances;
+        if (named(e.truth_models, group_models, false)) ++c->any_instance;
+      }
+    }
+  }
+  for (const std::string& name : isolators) out.at(name).ambiguity = GroupsOf(group_sizes[name]);
+  return out;
+}
+
+ProportionGap CompareProportions(int successes_a, int trials_a, int successes_b, int trials_b) {
+  ProportionGap g;
+  g.successes_a = successes_a;
+  g.trials_a = trials_a;
+  g.successes_b = successes_b;
+  g.trials_b = trials_b;
+  g.rate_a = trials_a > 0 ? static_cast<double>(successes_a) / trials_a : kNaN;
+  g.rate_b = trials_b > 0 ? static_cast<double>(successes_b) / trials_b : kNaN;
+  g.interval_a = WilsonInterval(successes_a, trials_a);
+  g.interval_b = WilsonInterval(successes_b, trials_b);
+  if (trials_a <= 0 || trials_b <= 0) {
+    g.difference = kNaN;
+    g.difference_95 = {kNaN, kNaN};
+    return g;
+  }
+  g.difference = g.rate_a - g.rate_b;
+  const double below_a = g.rate_a - g.interval_a.lower, above_a = g.interval_a.upper - g.rate_a;
+  const double below_b = g.rate_b - g.interval_b.lower, above_b = g.interval_b.upper - g.rate_b;
+  g.difference_95 = {g.difference - std::hypot(below_a, above_b), g.difference + std::hypot(above_a, below_b)};
+  g.within_noise = g.difference_95.lower <= 0.0 && 0.0 <= g.difference_95.upper;
+  return g;
+}
+
+RunComparison CompareRuns(const DiagnosisScore& a, const DiagnosisScore& b) {
+  RunComparison r;
+  const auto manifested = [](const FaultDetection& f, bool detected) {
+    return detected ? f.consequential.detected + f.latent.detected : f.consequential.count + f.latent.count;
+  };
+  r.detection = CompareProportions(manifested(a.overall, true), manifested(a.overall, false),
+                                   manifested(b.overall, true), manifested(b.overall, false));
+  r.false_alarms = CompareProportions(a.fault_free_detected, a.fault_free, b.fault_free_detected, b.fault_free);
+  for (const auto& [name, ia] : a.isolators) {
+    const auto ib = b.isolators.find(name);
+    if (ib == b.isolators.end()) continue;
+    const IsolationCount &x = ia.overall, &y = ib->second.overall;
+    r.isolators[name] = {CompareProportions(x.correct, x.detected, y.correct, y.detected),
+                         CompareProportions(x.correct, x.episodes, y.correct, y.episodes)};
+  }
+  return r;
 }
 
 }  // namespace faultline::scoring::internal

@@ -22,6 +22,18 @@
 /// unmanifested detection, false alarms on episodes without any injected fault with a
 /// Wilson interval, isolation given detection and end to end, ambiguity groups, times);
 /// the per-isolator keys above keep their meaning ("fault-free" there: no manifested fault).
+///
+/// metrics.json's `multi_fault` and report.md's "Two or more manifested faults" section
+/// (only when there are such episodes) hold internal::ScoreMultiFault: whether each
+/// isolator names every (at least one) manifested fault's class and instance at or above
+/// the threshold, with the ambiguity group size.
+///
+/// With a run to compare with (`faultline report DIR --compare OTHER`, the hold-out gap of
+/// issue 13), OTHER's episodes.jsonl is re-scored by this code (its metrics.json is not
+/// read: it may be from older code) and metrics.json's `comparison` and report.md's
+/// "Comparison" section give, for both runs and their difference, detection and false
+/// alarms, and per isolator the class isolation given detection and end to end, with 95%
+/// intervals (internal::CompareProportions). Nothing is written into OTHER.
 
 #include <map>
 #include <string>
@@ -62,23 +74,43 @@ struct ReportSummary {
   /// breaking ties, then report order; empty if nothing was scored.
   std::string best_isolator;
   std::vector<std::string> files;  ///< paths written, report.md last
+  /// With a comparison: the other run's directory, how many headline gaps were compared
+  /// and how many of them are beyond sampling noise.
+  std::string compared_with;
+  int compared_figures = 0;
+  int gaps_beyond_noise = 0;
+};
+
+/// Another run to compare with: its directory (as given, for the report and to refuse the
+/// run itself) and its records.
+struct ComparedRun {
+  std::string dir;
+  std::vector<record::EpisodeRecord> records;
 };
 
 /// Scores `records` and writes the outputs listed in the file comment into `dir` (which
-/// must exist); origins[i] names record i (e.g. "episodes.jsonl:12"). Throws InputError if
-/// there are no records.
+/// must exist); origins[i] names record i (e.g. "episodes.jsonl:12"). With `compare`, adds
+/// the comparison with that run. Throws InputError, before writing anything, if there are
+/// no records, `compare` has none, is the same directory as `dir`, or its runs cover other
+/// scenarios (a hold-out gap is only one between campaigns of the same scenarios).
 ReportSummary WriteReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
-                          const std::vector<std::string>& origins = {});
+                          const std::vector<std::string>& origins = {}, const ComparedRun* compare = nullptr);
 
-/// What `faultline report DIR` does: reads DIR/episodes.jsonl and writes the report into
-/// DIR. Throws InputError if DIR or the file is missing, the file holds no records, a
-/// record is malformed or an episode index appears twice (messages name
-/// DIR/episodes.jsonl:line).
-ReportSummary ReportDirectory(const std::string& dir);
+/// Reads DIR/episodes.jsonl; origins[i] receives "DIR/episodes.jsonl:<line>" of record i.
+/// Throws InputError if DIR or the file is missing, the file holds no records, a record
+/// is malformed or an episode index appears twice (messages name DIR/episodes.jsonl:line).
+std::vector<record::EpisodeRecord> ReadCampaignRecords(const std::string& dir, std::vector<std::string>* origins);
+
+/// What `faultline report DIR [--compare OTHER]` does: reads DIR/episodes.jsonl (and
+/// OTHER/episodes.jsonl when `compare_dir` is not empty) and writes the report into DIR.
+/// Throws ReadCampaignRecords' errors (for OTHER prefixed "comparison run: ") and
+/// WriteReport's.
+ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir = "");
 
 /// The headline numbers of a report on a few lines: records, per isolator accuracy,
 /// macro-F1, top-2, Brier and ECE, detection and false-alarm rates, the best isolator and
-/// the report's path. Rates without episodes print as n/a.
+/// the report's path, and with a comparison how many gaps are beyond sampling noise.
+/// Rates without episodes print as n/a.
 void PrintReportSummary(const ReportSummary& summary, std::ostream& out);
 
 }  // namespace faultline::scoring

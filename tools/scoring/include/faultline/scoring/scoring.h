@@ -269,4 +269,70 @@ struct DiagnosisScore {
 /// episode's `ranked`).
 DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const std::vector<std::string>& isolators);
 
+/// Isolation of one isolator on the episodes with two or more manifested faults (truth
+/// class or instance `multiple` in the confusion matrices, where any partial answer is
+/// simply wrong). Over the *detected* ones (a failure raised at or after one of the
+/// manifested faults started, FaultDetection's rule), with the *group* the models at or
+/// above the record's threshold (no top-tie fallback: a cause is named only if it passes):
+struct MultiFaultCounts {
+  int episodes = 0;       ///< two or more manifested faults
+  int detected = 0;       ///< ... detected
+  int all_classes = 0;    ///< ... every manifested fault's class has a model in the group
+  int any_class = 0;      ///< ... at least one has
+  int all_instances = 0;  ///< ... every manifested fault's model is in the group
+  int any_instance = 0;   ///< ... at least one is
+};
+
+struct MultiFaultIsolation {
+  MultiFaultCounts overall;
+  /// By the manifested faults' classes, sorted and joined by '+' ("gripper+vision").
+  std::map<std::string, MultiFaultCounts> by_classes;
+  AmbiguityGroups ambiguity;  ///< group sizes over the detected episodes
+};
+
+/// Scores the episodes of two or more manifested faults for `isolators`.
+std::map<std::string, MultiFaultIsolation> ScoreMultiFault(const std::vector<ScoredEpisode>& episodes,
+                                                           const std::vector<std::string>& isolators);
+
+/// A proportion of one run against the same proportion of another, independent run (other
+/// episodes: unpaired, so McNemar does not apply).
+struct ProportionGap {
+  int successes_a = 0, trials_a = 0, successes_b = 0, trials_b = 0;
+  double rate_a = 0.0, rate_b = 0.0;  ///< NaN without trials
+  Interval interval_a, interval_b;    ///< Wilson 95%
+  double difference = 0.0;            ///< rate_a - rate_b; NaN if either is undefined
+  Interval difference_95;             ///< Newcombe's hybrid score interval; NaN if undefined
+  /// The difference interval contains 0: the gap is within sampling noise at the 5% level.
+  /// False when undefined.
+  bool within_noise = false;
+};
+
+/// rate_a - rate_b with a 95% interval by Newcombe (1998)'s method 10, the hybrid score
+/// interval built from the two Wilson intervals [l, u]:
+///   d - sqrt((p_a - l_a)^2 + (u_b - p_b)^2),  d + sqrt((u_a - p_a)^2 + (p_b - l_b)^2).
+/// Why this test rather than "do the two Wilson intervals overlap": non-overlap of two 95%
+/// intervals is a test at about the 0.5% level, so overlap would call many real gaps noise;
+/// and why not the pooled two-proportion z test: its normal approximation misbehaves near 0
+/// and 1, where detection and accuracy rates live, and it gives no interval for the gap.
+/// Newcombe's interval keeps close to 95% coverage there (his simulations) and agrees with
+/// the Wilson intervals printed beside it.
+ProportionGap CompareProportions(int successes_a, int trials_a, int successes_b, int trials_b);
+
+/// One isolator's headline gap between two runs: class isolation of single manifested
+/// faults, given detection and end to end (IsolatorDiagnosis::overall).
+struct IsolatorGap {
+  ProportionGap given_detection, end_to_end;
+};
+
+/// Run a against run b, both scored by ScoreDiagnosis with the same code.
+struct RunComparison {
+  /// Manifested faults (consequential and latent) detected, fault by fault; shared by
+  /// the isolators (one monitor detects for all of them).
+  ProportionGap detection;
+  ProportionGap false_alarms;  ///< episodes without any injected fault that raised a failure
+  std::map<std::string, IsolatorGap> isolators;  ///< the isolators present in both
+};
+
+RunComparison CompareRuns(const DiagnosisScore& a, const DiagnosisScore& b);
+
 }  // namespace faultline::scoring::internal
