@@ -29,23 +29,51 @@ bool Smooth(const std::vector<double>& counts, double pseudocount, std::vector<d
   return true;
 }
 
+// Each type's no-evidence symbol (index 0) gets the pooled probability p0 in both rows; the
+// other symbols of each row are rescaled to fill the rest.
+void TieNoEvidence(double p0, std::vector<double>* row_s, std::vector<double>* row_f) {
+  for (std::vector<double>* row : {row_s, row_f}) {
+    const double rest = 1.0 - (*row)[0];
+    for (std::size_t y = 1; y < row->size(); ++y) (*row)[y] *= rest > 0.0 ? (1.0 - p0) / rest : 0.0;
+    (*row)[0] = p0;
+  }
+}
+
+// The pooled smoothed probability of symbol 0 over both latents' counts.
+double PooledNoEvidence(const std::vector<double>& s, const std::vector<double>& f, double pseudocount) {
+  const double k = static_cast<double>(s.size());
+  const double n = std::accumulate(s.begin(), s.end(), 0.0) + std::accumulate(f.begin(), f.end(), 0.0);
+  return (s[0] + f[0] + 2.0 * pseudocount) / (n + 2.0 * k * pseudocount);
+}
+
 }  // namespace
 
 CalibrationCounts::CalibrationCounts() {
   for (FailureType t : kAllFailureTypes) {
-    for (auto& row : At(counts_, t).emissions) row.assign(static_cast<std::size_t>(NumSymbols(t)), 0.0);
+    const auto n = static_cast<std::size_t>(NumSymbols(t));
+    TypeCounts& c = At(counts_, t);
+    for (auto& row : c.emissions) row.assign(n, 0.0);
+    for (auto& table : c.next) table.assign(n, std::vector<double>(n, 0.0));
   }
 }
 
-void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, bool new_run) {
+void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int previous_symbol) {
   CheckLatent(latent);
-  if (symbol < 0 || symbol >= NumSymbols(type)) {
-    throw std::invalid_argument("symbol " + std::to_string(symbol) + " is outside the " +
-                                std::string(FailureTypeKey(type)) + " alphabet");
-  }
+  const auto check = [type](int y, int lowest) {
+    if (y < lowest || y >= NumSymbols(type)) {
+      throw std::invalid_argument("symbol " + std::to_string(y) + " is outside the " +
+                                  std::string(FailureTypeKey(type)) + " alphabet");
+    }
+  };
+  check(symbol, 0);
+  check(previous_symbol, -1);  // -1: the action's first tick
   TypeCounts& c = At(counts_, type);
-  c.emissions[static_cast<std::size_t>(latent)][static_cast<std::size_t>(symbol)] += 1.0;
-  if (new_run) c.runs += 1.0;
+  const auto z = static_cast<std::size_t>(latent);
+  c.emissions[z][static_cast<std::size_t>(symbol)] += 1.0;
+  if (previous_symbol >= 0) {
+    c.next[z][static_cast<std::size_t>(previous_symbol)][static_cast<std::size_t>(symbol)] += 1.0;
+  }
+  if (previous_symbol != symbol) c.runs += 1.0;
 }
 
 void CalibrationCounts::AddFirstNode(FailureType type, int latent) {
@@ -68,7 +96,10 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
     TypeCounts& a = At(counts_, t);
     const TypeCounts& b = other.counts(t);
     for (std::size_t z = 0; z < 2; ++z) {
-      for (std::size_t y = 0; y < a.emissions[z].size(); ++y) a.emissions[z][y] += b.emissions[z][y];
+      for (std::size_t y = 0; y < a.emissions[z].size(); ++y) {
+        a.emissions[z][y] += b.emissions[z][y];
+        for (std::size_t x = 0; x < a.next[z][y].size(); ++x) a.next[z][y][x] += b.next[z][y][x];
+      }
       a.first[z] += b.first[z];
       for (std::size_t k = 0; k < 2; ++k) a.transitions[z][k] += b.transitions[z][k];
     }
@@ -99,17 +130,33 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
     if (Smooth(c.emissions[1], pseudocount, &p)) m.cpt_failure = p;
     report("cpt.failure", c.emissions[1]);
     if (tie_no_evidence) {
-      const double k = static_cast<double>(c.emissions[0].size());
-      const double p0 = (c.emissions[0][0] + c.emissions[1][0] + 2.0 * pseudocount) / (n_s + n_f + 2.0 * k * pseudocount);
-      for (std::vector<double>* row : {&m.cpt_success, &m.cpt_failure}) {
-        const double rest = 1.0 - (*row)[0];
-        for (std::size_t y = 1; y < row->size(); ++y) (*row)[y] *= rest > 0.0 ? (1.0 - p0) / rest : 0.0;
-        (*row)[0] = p0;
-      }
+      TieNoEvidence(PooledNoEvidence(c.emissions[0], c.emissions[1], pseudocount), &m.cpt_success, &m.cpt_failure);
     }
-    // Runs are pooled over both latents, as a run may span a fault's onset.
-    if (n_s + n_f > 0.0) m.evidence_weight = c.runs / (n_s + n_f);
-    result.support.push_back({field + ".evidence_weight", n_s + n_f});
+    if (base.emissions == EmissionModel::kAutoregressive) {
+      const std::size_t k = c.emissions[0].size();
+      m.next_success.assign(k, m.cpt_success);
+      m.next_failure.assign(k, m.cpt_failure);
+      std::array<std::vector<double>, 2> samples{std::vector<double>(k, 0.0), std::vector<double>(k, 0.0)};
+      for (std::size_t prev = 0; prev < k; ++prev) {
+        for (std::size_t z = 0; z < 2; ++z) {
+          std::vector<double>& row = (z == 0 ? m.next_success : m.next_failure)[prev];
+          std::vector<double> p_row;
+          if (Smooth(c.next[z][prev], pseudocount, &p_row)) row = p_row;
+          samples[z][prev] = std::accumulate(c.next[z][prev].begin(), c.next[z][prev].end(), 0.0);
+        }
+        if (tie_no_evidence) {
+          TieNoEvidence(PooledNoEvidence(c.next[0][prev], c.next[1][prev], pseudocount), &m.next_success[prev],
+                        &m.next_failure[prev]);
+        }
+      }
+      report("next.success", samples[0]);
+      report("next.failure", samples[1]);
+      m.evidence_weight = 1.0;
+    } else {
+      // Runs are pooled over both latents, as a run may span a fault's onset.
+      if (n_s + n_f > 0.0) m.evidence_weight = c.runs / (n_s + n_f);
+      result.support.push_back({field + ".evidence_weight", n_s + n_f});
+    }
     const std::vector<double> first{c.first[0], c.first[1]};
     if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
     report("prior", first);

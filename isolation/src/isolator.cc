@@ -57,8 +57,20 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     Tables& tab = tables_[static_cast<std::size_t>(t)];
     tab.log_cpt_s = LogVector(m.cpt_success);
     tab.log_cpt_f = LogVector(m.cpt_failure);
-    tab.log_cpt_s_tempered = Tempered(tab.log_cpt_s, m.evidence_weight);
-    tab.log_cpt_f_tempered = Tempered(tab.log_cpt_f, m.evidence_weight);
+    tab.num_symbols = NumSymbols(t);
+    tab.log_first_s = Tempered(tab.log_cpt_s, m.evidence_weight);
+    tab.log_first_f = Tempered(tab.log_cpt_f, m.evidence_weight);
+    // Independent emissions: every row of the next-symbol table is the CPT itself.
+    const bool autoregressive = params_.emissions == EmissionModel::kAutoregressive;
+    for (int prev = 0; prev < tab.num_symbols; ++prev) {
+      const auto p = static_cast<std::size_t>(prev);
+      const std::vector<double> row_s = autoregressive ? LogVector(m.next_success[p]) : tab.log_cpt_s;
+      const std::vector<double> row_f = autoregressive ? LogVector(m.next_failure[p]) : tab.log_cpt_f;
+      const std::vector<double> ts = Tempered(row_s, m.evidence_weight);
+      const std::vector<double> tf = Tempered(row_f, m.evidence_weight);
+      tab.log_next_s.insert(tab.log_next_s.end(), ts.begin(), ts.end());
+      tab.log_next_f.insert(tab.log_next_f.end(), tf.begin(), tf.end());
+    }
     tab.tick_onset = m.tick_onset;
     tab.log_stay = SafeLog(1.0 - m.tick_onset);
     tab.log_start = SafeLog(m.tick_onset);
@@ -219,59 +231,90 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
   state->in_action_ = true;
 }
 
+namespace {
+
+// One tick of one active instance: symbol y at time_s.
+void StepInstance(const IsolatorModel::Tables& tab, int y, double time_s, InstanceState* state) noexcept {
+  InstanceState& s = *state;
+  const auto sym = static_cast<std::size_t>(y);
+  UpperNode& node = s.nodes.back();
+  // The emission model's log-factors drive the exact chain and the flat baseline; paper
+  // mode's minima take the raw CPTs.
+  const bool first = node.num_ticks == 0;
+  const std::size_t at = first ? sym : static_cast<std::size_t>(s.last_symbol * tab.num_symbols + y);
+  const double ls = first ? tab.log_first_s[sym] : tab.log_next_s[at];
+  const double lf = first ? tab.log_first_f[sym] : tab.log_next_f[at];
+  if (first) {
+    s.sum_log_s = ls;
+    s.sum_log_f = lf;
+    s.fwd_s = tab.log_stay + ls;
+    s.fwd_f = tab.log_start + lf;
+    s.min_log_s = tab.log_cpt_s[sym];
+    s.min_log_f = tab.log_cpt_f[sym];
+    s.vit_s = tab.log_stay + ls;
+    s.vit_f = tab.log_start + lf;
+    s.vit_onset_s = time_s;
+  } else {
+    s.sum_log_s += ls;
+    s.sum_log_f += lf;
+    // Forward step of the fresh-onset child: F is absorbing.
+    s.fwd_f = LogAdd(s.fwd_s + tab.log_start, s.fwd_f) + lf;
+    s.fwd_s = s.fwd_s + tab.log_stay + ls;
+    s.min_log_s = std::min(s.min_log_s, tab.log_cpt_s[sym]);
+    s.min_log_f = std::min(s.min_log_f, tab.log_cpt_f[sym]);
+    // Viterbi step: v_t(s) = max_k v_t-1(k) a(k, s) b_s(y_t).
+    const double from_s = s.vit_s + tab.log_start;
+    if (from_s > s.vit_f) {
+      s.vit_f = from_s + lf;
+      s.vit_onset_s = time_s;
+    } else {
+      s.vit_f += lf;
+    }
+    s.vit_s = s.vit_s + tab.log_stay + ls;
+  }
+  s.last_symbol = y;
+  ++node.num_ticks;
+  if (s.flat_ticks == 0) {
+    s.flat_alpha = {tab.log_flat_start[0] + ls, tab.log_flat_start[1] + lf};
+  } else {
+    const std::array<double, 2> a = s.flat_alpha;
+    s.flat_alpha[0] = LogAdd(a[0] + tab.log_flat[0][0], a[1] + tab.log_flat[1][0]) + ls;
+    s.flat_alpha[1] = LogAdd(a[0] + tab.log_flat[0][1], a[1] + tab.log_flat[1][1]) + lf;
+  }
+  ++s.flat_ticks;
+}
+
+}  // namespace
+
 void Update(const IsolatorModel& model, const Observation& obs, const Expectation& expect,
             IsolatorState* state) noexcept {
   if (!state->in_action_) return;
   const FeatureParams& fp = model.params().features;
   for (int i : state->active_) {
     const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
-    InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
-    const IsolatorModel::Tables& tab = model.tables(inst.type);
-    const int y = ComputeFeature(inst.type, inst.object, obs, expect, fp);
-    const auto sym = static_cast<std::size_t>(y);
-    // Tempered log-emissions drive the exact chain and the flat baseline; paper
-    // mode's minima take the raw ones.
-    const double ls = tab.log_cpt_s_tempered[sym];
-    const double lf = tab.log_cpt_f_tempered[sym];
-    UpperNode& node = s.nodes.back();
-    if (node.num_ticks == 0) {
-      s.sum_log_s = ls;
-      s.sum_log_f = lf;
-      s.fwd_s = tab.log_stay + ls;
-      s.fwd_f = tab.log_start + lf;
-      s.min_log_s = tab.log_cpt_s[sym];
-      s.min_log_f = tab.log_cpt_f[sym];
-      s.vit_s = tab.log_stay + ls;
-      s.vit_f = tab.log_start + lf;
-      s.vit_onset_s = obs.time_s;
-    } else {
-      s.sum_log_s += ls;
-      s.sum_log_f += lf;
-      // Forward step of the fresh-onset child: F is absorbing.
-      s.fwd_f = LogAdd(s.fwd_s + tab.log_start, s.fwd_f) + lf;
-      s.fwd_s = s.fwd_s + tab.log_stay + ls;
-      s.min_log_s = std::min(s.min_log_s, tab.log_cpt_s[sym]);
-      s.min_log_f = std::min(s.min_log_f, tab.log_cpt_f[sym]);
-      // Viterbi step: v_t(s) = max_k v_t-1(k) a(k, s) b_s(y_t).
-      const double from_s = s.vit_s + tab.log_start;
-      if (from_s > s.vit_f) {
-        s.vit_f = from_s + lf;
-        s.vit_onset_s = obs.time_s;
-      } else {
-        s.vit_f += lf;
-      }
-      s.vit_s = s.vit_s + tab.log_stay + ls;
+    StepInstance(model.tables(inst.type), ComputeFeature(inst.type, inst.object, obs, expect, fp), obs.time_s,
+                 &state->instances_[static_cast<std::size_t>(i)]);
+  }
+}
+
+void UpdateSymbols(const IsolatorModel& model, std::span<const int> symbols, double time_s,
+                   IsolatorState* state) {
+  if (!state->in_action_) throw std::logic_error("UpdateSymbols outside an action");
+  if (symbols.size() != state->active_.size()) {
+    throw std::invalid_argument("UpdateSymbols: " + std::to_string(symbols.size()) + " symbols for " +
+                                std::to_string(state->active_.size()) + " active models");
+  }
+  for (std::size_t k = 0; k < symbols.size(); ++k) {
+    const ModelInstance& inst = model.instances()[static_cast<std::size_t>(state->active_[k])];
+    if (symbols[k] < 0 || symbols[k] >= NumSymbols(inst.type)) {
+      throw std::invalid_argument("UpdateSymbols: symbol " + std::to_string(symbols[k]) + " is outside the " +
+                                  std::string(FailureTypeKey(inst.type)) + " alphabet (" + inst.name + ")");
     }
-    s.last_symbol = y;
-    ++node.num_ticks;
-    if (s.flat_ticks == 0) {
-      s.flat_alpha = {tab.log_flat_start[0] + ls, tab.log_flat_start[1] + lf};
-    } else {
-      const std::array<double, 2> a = s.flat_alpha;
-      s.flat_alpha[0] = LogAdd(a[0] + tab.log_flat[0][0], a[1] + tab.log_flat[1][0]) + ls;
-      s.flat_alpha[1] = LogAdd(a[0] + tab.log_flat[0][1], a[1] + tab.log_flat[1][1]) + lf;
-    }
-    ++s.flat_ticks;
+  }
+  for (std::size_t k = 0; k < symbols.size(); ++k) {
+    const int i = state->active_[k];
+    StepInstance(model.tables(model.instances()[static_cast<std::size_t>(i)].type), symbols[k], time_s,
+                 &state->instances_[static_cast<std::size_t>(i)]);
   }
 }
 

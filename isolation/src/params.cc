@@ -44,6 +44,10 @@ std::string_view VerticalModeKey(VerticalMode mode) {
   return mode == VerticalMode::kPaper ? "paper" : "exact";
 }
 
+std::string_view EmissionModelKey(EmissionModel model) {
+  return model == EmissionModel::kAutoregressive ? "autoregressive" : "independent";
+}
+
 void ValidateParams(const IsolatorParams& params) {
   if (params.version != 1) {
     Reject("version", std::to_string(params.version) + " is not a supported version (1)");
@@ -99,6 +103,21 @@ void ValidateParams(const IsolatorParams& params) {
     }
     CheckCpt(field + ".cpt.success", m.cpt_success, t);
     CheckCpt(field + ".cpt.failure", m.cpt_failure, t);
+    const bool autoregressive = params.emissions == EmissionModel::kAutoregressive;
+    for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
+      const std::string next = field + ".next." + name;
+      if (!autoregressive) {
+        if (!table->empty()) Reject(next, "is given, but the emissions are independent");
+        continue;
+      }
+      if (static_cast<int>(table->size()) != NumSymbols(t)) {
+        Reject(next, "has " + std::to_string(table->size()) + " rows, autoregressive emissions need one per " +
+                         std::string(FailureTypeKey(t)) + " symbol (" + std::to_string(NumSymbols(t)) + ")");
+      }
+      for (std::size_t p = 0; p < table->size(); ++p) {
+        CheckCpt(next + "." + std::string(SymbolName(t, static_cast<int>(p))), (*table)[p], t);
+      }
+    }
   }
 }
 

@@ -126,6 +126,62 @@ TEST(FlatBaseline, TemperedEmissionsEqualEnumerationOverPaths) {
   }
 }
 
+TEST(FlatBaseline, AutoregressiveEmissionsEqualEnumerationOverPaths) {
+  // Autoregressive emissions: a tick's factor is P(y_t | y_t-1, x_t)^w when the previous
+  // tick belongs to the same action, P(y_t | x_t)^w at an action's first tick. Checked
+  // against the sum over all 2^T latent paths of the flat chain, over three actions.
+  std::mt19937_64 rng(2026);
+  for (int trial = 0; trial < 100; ++trial) {
+    IsolatorParams p = GripperOnly(rng);
+    p.emissions = EmissionModel::kAutoregressive;
+    for (FailureModelParams& mt : p.models) {
+      const int n = static_cast<int>(mt.cpt_success.size());
+      for (auto* table : {&mt.next_success, &mt.next_failure}) {
+        table->clear();
+        for (int r = 0; r < n; ++r) table->push_back(testing::RandomDistribution(rng, n, 0.0));
+      }
+    }
+    auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    m.evidence_weight = 1.0 - testing::Uniform01(rng);  // (0, 1]
+    const IsolatorModel model(p, {"box"});
+    IsolatorState state(model);
+    std::vector<int> symbols, previous;  // every tick; its action's previous symbol or -1
+    for (int a = 0; a < 3; ++a) {
+      BeginAction(model, a, "grip", {}, a, &state);
+      for (int t = 0, ticks = 1 + testing::UniformInt(rng, 4); t < ticks; ++t) {
+        const int y = testing::UniformInt(rng, kNumGripperSymbols);
+        Observation obs;
+        Expectation expect;
+        testing::GripperTick(y, p.features, a + 0.1 * t, &obs, &expect);
+        Update(model, obs, expect, &state);
+        previous.push_back(t == 0 ? -1 : symbols.back());
+        symbols.push_back(y);
+      }
+      EndAction(model, a + 1.0, &state);
+    }
+    const auto [trans, emit] = FlatChain(p);  // emit: the first ticks' factors
+    auto factor = [&](int x, std::size_t t) {
+      const auto y = static_cast<std::size_t>(symbols[t]);
+      if (previous[t] < 0) return emit(x, symbols[t]);
+      const auto& row = (x == kFailure ? m.next_failure : m.next_success)[static_cast<std::size_t>(previous[t])];
+      return std::pow(row[y], m.evidence_weight);
+    };
+    double total = 0.0, end_f = 0.0;
+    testing::ForEachPath(2, static_cast<int>(symbols.size()), [&](const std::vector<int>& x) {
+      double q = (x[0] == kFailure ? m.prior_failure : 1 - m.prior_failure) * factor(x[0], 0);
+      for (std::size_t t = 1; t < x.size(); ++t) q *= trans(x[t - 1], x[t]) * factor(x[t], t);
+      total += q;
+      if (x.back() == kFailure) end_f += q;
+    });
+    const IsolationResult r = IsolateFlat(model, state);
+    ASSERT_EQ(r.beliefs.size(), 1u);
+    // <= 2^12 linear-space products of <= 24 factors, as above.
+    EXPECT_NEAR(r.beliefs[0].probability, end_f / total, 1e-11) << "trial " << trial;
+    EXPECT_NEAR(r.beliefs[0].log_evidence, std::log(total), 1e-11 * std::max(1.0, -std::log(total)))
+        << "trial " << trial;
+  }
+}
+
 TEST(RelationOnlyBaseline, NamesEveryModelOfTheLastEndedActionUniformly) {
   std::mt19937_64 rng(5);
   const IsolatorModel model(GripperOnly(rng), {"box"});

@@ -143,14 +143,21 @@ struct ChainParams {
   double recovery = 0.0;
   double tick_onset = 0.0;  ///< h
   std::vector<double> cpt_s, cpt_f;
-  double evidence_weight = 1.0;  ///< w: exact-mode emissions are P(y | x)^w
+  /// Autoregressive emissions when not empty: next_s[p][y] = P(y_t = y | y_t-1 = p, S).
+  std::vector<std::vector<double>> next_s, next_f;
+  double evidence_weight = 1.0;  ///< w: exact-mode emission factors are P(.)^w
 };
 
-/// The exact-mode emission factor of one tick, P(y | x)^w: a tempered likelihood,
-/// not normalised over y for w < 1.
-inline double TemperedEmission(const ChainParams& c, int x, int y) {
+/// The exact-mode emission factor of one tick with symbol y after `previous` (-1 for an
+/// action's first tick): P(y | x)^w, or P(y | previous, x)^w under autoregressive
+/// emissions past the first tick. A tempered likelihood, not normalised over y for w < 1.
+inline double Emission(const ChainParams& c, int x, int previous, int y) {
   const auto k = static_cast<std::size_t>(y);
-  return std::pow(x == kFailure ? c.cpt_f[k] : c.cpt_s[k], c.evidence_weight);
+  if (c.next_s.empty() || previous < 0) {
+    return std::pow(x == kFailure ? c.cpt_f[k] : c.cpt_s[k], c.evidence_weight);
+  }
+  const auto p = static_cast<std::size_t>(previous);
+  return std::pow(x == kFailure ? c.next_f[p][k] : c.next_s[p][k], c.evidence_weight);
 }
 
 /// Upper transition A(k, z).
@@ -197,7 +204,7 @@ inline double ChildPathProb(const ChainParams& c, int z_prev, int z, const std::
 /// Upper joint weights W[zmask] = P(z_0..z_K, y) summed over every lower path,
 /// zmask bit 0 = z_0, bit n = z_n. q0 = P(z_0). first_via_prior: node 1 is drawn
 /// from [1-prior, prior] (fresh plan) instead of A(z_0, .). Exact vertical mode,
-/// tick emissions P(y | x)^w.
+/// tick emission factors Emission(c, x_t, y_t-1, y_t).
 ///
 /// Enumerates every (z, x_1..x_K) jointly: no factorisation over nodes, so this
 /// is the literal sum over all joint assignments.
@@ -237,7 +244,7 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
         xn.resize(y.size());
         for (std::size_t t = 0; t < y.size(); ++t) xn[t] = static_cast<int>((xmask >> bit++) & 1u);
         p *= ChildPathProb(c, zbit(n - 1), zbit(n), xn, p_end_f[static_cast<std::size_t>(n - 1)]);
-        for (std::size_t t = 0; t < y.size(); ++t) p *= TemperedEmission(c, xn[t], y[t]);
+        for (std::size_t t = 0; t < y.size(); ++t) p *= Emission(c, xn[t], t == 0 ? -1 : y[t - 1], y[t]);
       }
       sum += p;
     }

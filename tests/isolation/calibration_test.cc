@@ -2,6 +2,7 @@
 // large samples drawn from known parameters.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,12 @@ IsolatorParams Base() {
   return p;
 }
 
+// Elementwise within 1e-15 (a few ulps of these hand-computed fractions).
+void ExpectNear(const std::vector<double>& actual, const std::vector<double>& expected) {
+  ASSERT_EQ(actual.size(), expected.size());
+  for (std::size_t k = 0; k < actual.size(); ++k) EXPECT_NEAR(actual[k], expected[k], 1e-15) << "entry " << k;
+}
+
 const FailureModelParams& Model(const CalibrationResult& r, FailureType t) {
   return r.params.models[static_cast<std::size_t>(t)];
 }
@@ -28,8 +35,8 @@ const FailureModelParams& Model(const CalibrationResult& r, FailureType t) {
 TEST(Calibrate, SmoothedCountsOnHandCountedData) {
   CalibrationCounts c;
   // Gripper, success: holding x3, weak x1 (alphabet idle, holding, weak, empty).
-  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0);
-  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, true);
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0 ? -1 : kGripperHolding);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding);
   c.AddFirstNode(FailureType::kGripper, kSuccess);
   c.AddFirstNode(FailureType::kGripper, kFailure);
   c.AddNodeTransition(FailureType::kGripper, kSuccess, kSuccess);
@@ -70,8 +77,8 @@ TEST(Calibrate, RecoversKnownCptsFromLargeSamples) {
   constexpr int kN = 50000;
   CalibrationCounts c;
   for (int i = 0; i < kN; ++i) {
-    c.AddTick(FailureType::kVision, kSuccess, ds(rng), /*new_run=*/true);
-    c.AddTick(FailureType::kVision, kFailure, df(rng), /*new_run=*/true);
+    c.AddTick(FailureType::kVision, kSuccess, ds(rng), /*previous_symbol=*/-1);
+    c.AddTick(FailureType::kVision, kFailure, df(rng), /*previous_symbol=*/-1);
   }
   const CalibrationResult r = Calibrate(c, Base(), 1.0);
   const FailureModelParams& v = Model(r, FailureType::kVision);
@@ -87,17 +94,80 @@ TEST(Calibrate, RecoversKnownCptsFromLargeSamples) {
 
 TEST(Calibrate, MergeEqualsCountingTogether) {
   CalibrationCounts a, b, both;
-  a.AddTick(FailureType::kExternal, kFailure, kExternalGone, true);
-  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, true);
-  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, false);
-  both.AddTick(FailureType::kExternal, kFailure, kExternalGone, true);
-  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, true);
-  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, false);
+  a.AddTick(FailureType::kExternal, kFailure, kExternalGone, -1);
+  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, -1);
+  b.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, kExternalDisplaced);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalGone, -1);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, -1);
+  both.AddTick(FailureType::kExternal, kFailure, kExternalDisplaced, kExternalDisplaced);
   a.Merge(b);
   EXPECT_EQ(a.counts(FailureType::kExternal).emissions[kFailure],
             both.counts(FailureType::kExternal).emissions[kFailure]);
   EXPECT_EQ(a.counts(FailureType::kExternal).runs, 2.0);
   EXPECT_EQ(a.counts(FailureType::kExternal).runs, both.counts(FailureType::kExternal).runs);
+}
+
+TEST(Calibrate, AutoregressiveTablesAreSmoothedCountsPerPreviousSymbolAndTheWeightIsOne) {
+  // Gripper ticks of one action (h = holding, w = weak, e = empty):
+  //   success: h h h w     -> next[S][h] = {h: 2, w: 1}
+  //   failure: e e h       -> next[F][e] = {e: 1, h: 1}; next[F][h] has no sample
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, -1);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperEmpty);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperHolding, kGripperEmpty);
+  IsolatorParams base = Base();
+  base.emissions = EmissionModel::kAutoregressive;
+  for (auto& m : base.models) {
+    m.next_success.assign(m.cpt_success.size(), m.cpt_success);
+    m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
+    m.evidence_weight = 0.25;
+  }
+  const CalibrationResult r = Calibrate(c, base, 1.0);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  // (count + 1) / (3 + 4) over idle, holding, weak, empty.
+  ExpectNear(g.next_success[kGripperHolding], {1.0 / 7, 3.0 / 7, 2.0 / 7, 1.0 / 7});
+  // (count + 1) / (2 + 4).
+  ExpectNear(g.next_failure[kGripperEmpty], {1.0 / 6, 2.0 / 6, 1.0 / 6, 2.0 / 6});
+  // No sample: the smoothed CPT, (count + 1) / (3 + 4) over the failure ticks.
+  ExpectNear(g.next_failure[kGripperHolding], {1.0 / 7, 2.0 / 7, 1.0 / 7, 3.0 / 7});
+  EXPECT_EQ(g.evidence_weight, 1.0);
+  bool reported = false;
+  for (const EstimateSupport& e : r.support) {
+    if (e.field == "models.gripper.next.success") {
+      EXPECT_EQ(e.samples, 3.0);
+      reported = true;
+    }
+    EXPECT_NE(e.field, "models.gripper.evidence_weight");
+  }
+  EXPECT_TRUE(reported);
+}
+
+TEST(Calibrate, TiedNoEvidenceHoldsInEveryNextSymbolRow) {
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperHolding);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperHolding);
+  IsolatorParams base = Base();
+  base.emissions = EmissionModel::kAutoregressive;
+  for (auto& m : base.models) {
+    m.next_success.assign(m.cpt_success.size(), m.cpt_success);
+    m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
+  }
+  const CalibrationResult r = Calibrate(c, base, 1.0, /*tie_no_evidence=*/true);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  for (std::size_t p = 0; p < g.next_success.size(); ++p) {
+    EXPECT_NEAR(g.next_success[p][kGripperIdle], g.next_failure[p][kGripperIdle], 1e-15) << p;
+    double sum = 0.0;
+    for (double v : g.next_failure[p]) sum += v;
+    EXPECT_NEAR(sum, 1.0, 1e-12) << p;
+  }
+  // Pooled over both latents of the row "after holding": (1 + 0 + 2) / (4 + 8).
+  EXPECT_NEAR(g.next_success[kGripperHolding][kGripperIdle], 3.0 / 12, 1e-15);
 }
 
 TEST(Calibrate, EvidenceWeightIsRunsPerTickPooledOverLatents) {
@@ -107,16 +177,14 @@ TEST(Calibrate, EvidenceWeightIsRunsPerTickPooledOverLatents) {
   // 4 runs over 8 ticks (5 failure ticks, 3 success): w = 1/2. The first tick of
   // an action starts a run even when it repeats the previous action's last symbol.
   struct Tick {
-    int latent, symbol;
-    bool new_run;
+    int latent, symbol, previous;
   };
-  const Tick ticks[] = {
-      {kSuccess, kLocalizationConsistent, true},   {kSuccess, kLocalizationConsistent, false},
-      {kSuccess, kLocalizationConsistent, false},  {kFailure, kLocalizationCommonShift, true},
-      {kFailure, kLocalizationCommonShift, false}, {kFailure, kLocalizationCommonShift, true},
-      {kFailure, kLocalizationCommonShift, false}, {kFailure, kLocalizationConsistent, true}};
+  constexpr int c_ = kLocalizationConsistent;
+  constexpr int s_ = kLocalizationCommonShift;
+  const Tick ticks[] = {{kSuccess, c_, -1}, {kSuccess, c_, c_}, {kSuccess, c_, c_}, {kFailure, s_, c_},
+                        {kFailure, s_, s_}, {kFailure, s_, -1}, {kFailure, s_, s_}, {kFailure, c_, s_}};
   CalibrationCounts c;
-  for (const Tick& t : ticks) c.AddTick(FailureType::kLocalization, t.latent, t.symbol, t.new_run);
+  for (const Tick& t : ticks) c.AddTick(FailureType::kLocalization, t.latent, t.symbol, t.previous);
   EXPECT_EQ(c.counts(FailureType::kLocalization).runs, 4.0);
   IsolatorParams base = Base();
   for (auto& m : base.models) m.evidence_weight = 0.25;
@@ -141,10 +209,10 @@ TEST(Calibrate, EvidenceWeightIsRunsPerTickPooledOverLatents) {
 TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
   CalibrationCounts c;
   // Gripper, success: idle x6, holding x2; failure: idle x1, empty x3.
-  for (int i = 0; i < 6; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0);
-  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0);
-  c.AddTick(FailureType::kGripper, kFailure, kGripperIdle, true);
-  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, i == 0);
+  for (int i = 0; i < 6; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0 ? -1 : kGripperIdle);
+  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0 ? -1 : kGripperHolding);
+  c.AddTick(FailureType::kGripper, kFailure, kGripperIdle, -1);
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, i == 0 ? -1 : kGripperEmpty);
   const FailureModelParams untied = Model(Calibrate(c, Base(), 1.0), FailureType::kGripper);
   const FailureModelParams g = Model(Calibrate(c, Base(), 1.0, /*tie_no_evidence=*/true), FailureType::kGripper);
   // Pooled idle: (6 + 1 + 2 * 1) / (8 + 4 + 2 * 4 * 1) = 9 / 20.
@@ -164,8 +232,8 @@ TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
 
 TEST(Calibrate, RejectsBadInput) {
   CalibrationCounts c;
-  EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0, true), std::invalid_argument);
-  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kNumGripperSymbols, true), std::invalid_argument);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0, -1), std::invalid_argument);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kNumGripperSymbols, -1), std::invalid_argument);
   EXPECT_THROW(Calibrate(c, Base(), -1.0), std::invalid_argument);
 }
 

@@ -1,6 +1,6 @@
 // The isolator's HHMM (isolator.h) against brute-force enumeration of every joint
 // upper/lower latent assignment of small random models (random evidence weights
-// too: emissions P(y | x)^w), and paper mode and the evidence weight against
+// too: emissions P(y | x)^w, independent or autoregressive), and paper mode and the evidence weight against
 // hand-computed examples.
 #include <algorithm>
 #include <array>
@@ -50,7 +50,26 @@ IsolatorParams MakeParams(const ChainParams& c, bool carry_belief) {
   g.cpt_success = c.cpt_s;
   g.cpt_failure = c.cpt_f;
   g.evidence_weight = c.evidence_weight;
+  if (!c.next_s.empty()) {
+    p.emissions = EmissionModel::kAutoregressive;
+    for (FailureType t : kAllFailureTypes) {
+      FailureModelParams& m = p.models[static_cast<std::size_t>(t)];
+      m.next_success.assign(m.cpt_success.size(), m.cpt_success);
+      m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
+    }
+    g.next_success = c.next_s;
+    g.next_failure = c.next_f;
+  }
   return p;
+}
+
+// Random next-symbol tables (autoregressive emissions) for half of the chains.
+void MaybeAutoregressive(std::mt19937_64& rng, ChainParams* c) {
+  if (UniformInt(rng, 2) == 0) return;
+  for (auto* table : {&c->next_s, &c->next_f}) {
+    table->clear();
+    for (int p = 0; p < kNumGripperSymbols; ++p) table->push_back(testing::RandomDistribution(rng, kNumGripperSymbols, 0.0));
+  }
 }
 
 ChainParams RandomChain(std::mt19937_64& rng) {
@@ -62,6 +81,7 @@ ChainParams RandomChain(std::mt19937_64& rng) {
   c.cpt_s = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
   c.cpt_f = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
   c.evidence_weight = 1.0 - testing::Uniform01(rng);  // (0, 1]
+  MaybeAutoregressive(rng, &c);
   return c;
 }
 
@@ -174,9 +194,10 @@ constexpr std::array<double, 2> kFreshQ0{1.0, 0.0};
 
 TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
   std::mt19937_64 rng(4001);
-  int failure_labels = 0, success_labels = 0;
+  int failure_labels = 0, success_labels = 0, autoregressive = 0;
   for (int k = 0; k < 1000; ++k) {
     const ChainParams c = RandomChain(rng);
+    autoregressive += c.next_s.empty() ? 0 : 1;
     const IsolatorModel model(MakeParams(c, true), {"box"});
     IsolatorState state(model);
     const Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
@@ -190,9 +211,11 @@ TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
                        "case " + std::to_string(k));
     for (int l : r.labels) (l == kFailure ? failure_labels : success_labels)++;
   }
-  // Both labels occur, so the label check is not vacuous.
+  // Both labels and both emission models occur, so the checks are not vacuous.
   EXPECT_GT(failure_labels, 250);
   EXPECT_GT(success_labels, 250);
+  EXPECT_GT(autoregressive, 400);
+  EXPECT_LT(autoregressive, 600);
 }
 
 TEST(HhmmExactBruteForce, UnrelatedInstancesGetNoNodes) {
@@ -228,7 +251,7 @@ TEST(HhmmExactBruteForce, LowerViterbiOnsetIsTheMapOnsetTick) {
       testing::ForEachPath(2, static_cast<int>(y.size()), [&](const std::vector<int>& x) {
         if (x.back() != kFailure) return;
         double p = testing::FreshChainProb(c.tick_onset, x);
-        for (std::size_t t = 0; t < y.size(); ++t) p *= testing::TemperedEmission(c, x[t], y[t]);
+        for (std::size_t t = 0; t < y.size(); ++t) p *= testing::Emission(c, x[t], t == 0 ? -1 : y[t - 1], y[t]);
         if (p > best) {  // random parameters: exact ties have probability 0
           best = p;
           onset = static_cast<int>(std::find(x.begin(), x.end(), kFailure) - x.begin());
@@ -487,6 +510,8 @@ TEST(HhmmEvidenceWeight, OneIsTheIndependentTickModelBitForBit) {
   for (int k = 0; k < 50; ++k) {
     ChainParams c = RandomChain(rng);
     c.evidence_weight = 1.0;
+    c.next_s.clear();  // independent emissions
+    c.next_f.clear();
     const IsolatorModel model(MakeParams(c, true), {"box"});
     IsolatorState state(model);
     const Plan plan = RandomPlan(rng, 3, 5);

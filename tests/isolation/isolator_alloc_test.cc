@@ -1,6 +1,7 @@
 // The per-tick Update allocates nothing. This executable replaces the global
 // operator new/delete with counting versions, so it is kept apart from the other
 // suites.
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -87,8 +88,9 @@ static_assert(noexcept(Update(std::declval<const IsolatorModel&>(), std::declval
 
 constexpr int kNumObjects = 17;  // 17 Vision(o) + Gripper + Localization + External = 20
 
-IsolatorParams ScanParams() {
+IsolatorParams ScanParams(EmissionModel emissions) {
   IsolatorParams p;
+  p.emissions = emissions;
   std::vector<Relation>& scan = p.relations["scan"];
   for (int o = 0; o < kNumObjects; ++o) scan.push_back({FailureType::kVision, o});
   scan.push_back({FailureType::kGripper, -1});
@@ -105,6 +107,13 @@ IsolatorParams ScanParams() {
     const double sum = n * (n + 1) / 2.0;  // both are permutations of 1..n
     for (double& v : m.cpt_success) v /= sum;
     for (double& v : m.cpt_failure) v /= sum;
+    if (emissions == EmissionModel::kAutoregressive) {
+      // Rows of the next-symbol tables: the CPTs, swapped for every other previous symbol.
+      for (int k = 0; k < n; ++k) {
+        m.next_success.push_back(k % 2 == 0 ? m.cpt_success : m.cpt_failure);
+        m.next_failure.push_back(k % 2 == 0 ? m.cpt_failure : m.cpt_success);
+      }
+    }
   }
   return p;
 }
@@ -141,7 +150,7 @@ std::pair<Observation, Expectation> Tick(bool disturbed, double time_s) {
   return {obs, expect};
 }
 
-TEST(IsolatorAllocation, CounterSeesAllocations) {
+TEST(IsolatorAllocationCounter, CounterSeesAllocations) {
   // The counter itself works (explicit operator calls cannot be elided).
   g_allocations = 0;
   g_counting = true;
@@ -152,10 +161,12 @@ TEST(IsolatorAllocation, CounterSeesAllocations) {
   EXPECT_GE(g_allocations.load(), 2);
 }
 
-TEST(IsolatorAllocation, UpdateAllocatesNothingWithTwentyParallelInstances) {
+class IsolatorAllocation : public ::testing::TestWithParam<EmissionModel> {};
+
+TEST_P(IsolatorAllocation, UpdateAllocatesNothingWithTwentyParallelInstances) {
   std::vector<std::string> names;
   for (int o = 0; o < kNumObjects; ++o) names.push_back("object_" + std::to_string(o));
-  const IsolatorModel model(ScanParams(), names);
+  const IsolatorModel model(ScanParams(GetParam()), names);
   ASSERT_EQ(model.num_instances(), 20);
   IsolatorState state(model);
   std::vector<int> args;
@@ -183,8 +194,24 @@ TEST(IsolatorAllocation, UpdateAllocatesNothingWithTwentyParallelInstances) {
     ASSERT_EQ(s.nodes.size(), 1u);
     EXPECT_EQ(s.nodes.back().num_ticks, kTicks);
   }
+
+  // The same from precomputed symbols.
+  std::array<int, 20> symbols{};
+  g_allocations = 0;
+  g_counting = true;
+  for (int t = 0; t < kTicks; ++t) {
+    for (std::size_t k = 0; k < symbols.size(); ++k) symbols[k] = (t / 7 + static_cast<int>(k)) % 2 + 1;
+    UpdateSymbols(model, symbols, 0.0, &state);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(state.instances().front().nodes.back().num_ticks, 2 * kTicks);
   EndAction(model, 1.0, &state);
 }
+
+INSTANTIATE_TEST_SUITE_P(Emissions, IsolatorAllocation,
+                         ::testing::Values(EmissionModel::kIndependent, EmissionModel::kAutoregressive),
+                         [](const auto& param) { return std::string(EmissionModelKey(param.param)); });
 
 }  // namespace
 }  // namespace faultline::isolation

@@ -257,6 +257,57 @@ TEST(IsolateModels, DeterministicForIdenticalInputs) {
   ExpectIdentical(Isolate(model, state, VerticalMode::kPaper), Isolate(model, state, VerticalMode::kPaper));
 }
 
+TEST(UpdateSymbols, EqualsUpdateWithTheSymbolsTheFeaturesCompute) {
+  const IsolatorModel model(TableParams(), {"box", "cup"});
+  IsolatorState by_tick(model), by_symbol(model);
+  for (IsolatorState* state : {&by_tick, &by_symbol}) {
+    for (const TraceEvent& e : ScenarioEvents({false, false, 4})) {
+      if (std::holds_alternative<PlanStartEvent>(e)) {
+        BeginPlan(model, state);
+      } else if (const auto* s = std::get_if<ActionStartEvent>(&e)) {
+        BeginAction(model, s->index, s->action, std::vector<int>{model.ObjectIndex(s->args.at(0))}, s->time_s, state);
+      } else if (const auto* t = std::get_if<TickEvent>(&e)) {
+        if (state == &by_tick) {
+          Update(model, t->observation, t->expectation, state);
+          continue;
+        }
+        std::vector<int> symbols;
+        for (int i : state->active()) {
+          const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
+          symbols.push_back(ComputeFeature(inst.type, inst.object, t->observation, t->expectation, model.params().features));
+        }
+        UpdateSymbols(model, symbols, t->observation.time_s, state);
+      } else {
+        EndAction(model, std::get<ActionEndEvent>(e).time_s, state);
+      }
+    }
+  }
+  const IsolationResult a = Isolate(model, by_tick, VerticalMode::kExact);
+  const IsolationResult b = Isolate(model, by_symbol, VerticalMode::kExact);
+  ASSERT_EQ(Names(a.beliefs), Names(b.beliefs));
+  for (std::size_t k = 0; k < a.beliefs.size(); ++k) {
+    EXPECT_EQ(a.beliefs[k].probability, b.beliefs[k].probability);  // the same arithmetic
+    EXPECT_EQ(a.beliefs[k].onset_time_s, b.beliefs[k].onset_time_s);
+  }
+}
+
+TEST(UpdateSymbols, RefusesAWrongCountASymbolOutsideItsAlphabetAndTicksOutsideAnAction) {
+  const IsolatorModel model(TableParams(), {"box"});
+  IsolatorState state(model);
+  EXPECT_THROW(UpdateSymbols(model, std::vector<int>{1, 1}, 0.0, &state), std::logic_error);
+  BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &state);  // Vision(box), Gripper
+  ASSERT_EQ(state.active().size(), 2u);
+  EXPECT_THROW(UpdateSymbols(model, std::vector<int>{1}, 0.1, &state), std::invalid_argument);
+  try {
+    UpdateSymbols(model, std::vector<int>{1, kNumGripperSymbols}, 0.1, &state);
+    FAIL() << "accepted a gripper symbol outside the alphabet";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("Gripper(Robot)"));
+  }
+  // Nothing was counted by the refused calls.
+  for (int i : state.active()) EXPECT_EQ(state.instances()[static_cast<std::size_t>(i)].nodes.back().num_ticks, 0);
+}
+
 TEST(IsolatorRelations, RepeatedObjectArgumentMakesOneNodePerAction) {
   // isolator.h: "one node n = 1..K per plan step related to i". An action whose
   // two object arguments name the same object (stack(box, box), or a relation

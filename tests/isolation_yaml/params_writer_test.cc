@@ -1,4 +1,7 @@
 // WriteParams writes what ParseParams reads back.
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "faultline/isolation/params_yaml.h"
@@ -9,6 +12,7 @@ namespace {
 
 void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
   EXPECT_EQ(a.mode, b.mode);
+  EXPECT_EQ(a.emissions, b.emissions);
   EXPECT_DOUBLE_EQ(a.threshold, b.threshold);
   EXPECT_EQ(a.carry_belief, b.carry_belief);
   EXPECT_DOUBLE_EQ(a.features.position_tolerance_m, b.features.position_tolerance_m);
@@ -34,6 +38,14 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
       EXPECT_NEAR(x.cpt_success[k], y.cpt_success[k], 1e-12);
       EXPECT_NEAR(x.cpt_failure[k], y.cpt_failure[k], 1e-12);
     }
+    ASSERT_EQ(x.next_success.size(), y.next_success.size());
+    ASSERT_EQ(x.next_failure.size(), y.next_failure.size());
+    for (std::size_t p = 0; p < x.next_success.size(); ++p) {
+      for (std::size_t k = 0; k < x.next_success[p].size(); ++k) {
+        EXPECT_NEAR(x.next_success[p][k], y.next_success[p][k], 1e-12);
+        EXPECT_NEAR(x.next_failure[p][k], y.next_failure[p][k], 1e-12);
+      }
+    }
   }
 }
 
@@ -51,6 +63,24 @@ TEST(WriteParams, UnroundedProbabilitiesStillSumToOne) {
   v.cpt_success[4] = 1.0 - (1.0 / 3 + 1.0 / 7 + 1.0 / 11 + 1.0 / 13);
   v.prior_failure = 1.0 / 3;
   ExpectEqual(p, ParseParams(WriteParams(p, ""), "written.yaml"));
+}
+
+TEST(WriteParams, AutoregressiveTablesRoundTrip) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  p.emissions = EmissionModel::kAutoregressive;
+  for (FailureModelParams& m : p.models) {
+    // Row p: the CPT rotated by p places, so every row differs.
+    for (std::size_t r = 0; r < m.cpt_success.size(); ++r) {
+      std::vector<double> s = m.cpt_success, f = m.cpt_failure;
+      std::rotate(s.begin(), s.begin() + static_cast<long>(r), s.end());
+      std::rotate(f.begin(), f.begin() + static_cast<long>(r), f.end());
+      m.next_success.push_back(s);
+      m.next_failure.push_back(f);
+    }
+  }
+  const std::string text = WriteParams(p, "");
+  EXPECT_NE(text.find("emissions: autoregressive"), std::string::npos);
+  ExpectEqual(p, ParseParams(text, "written.yaml"));
 }
 
 TEST(WriteParams, EvidenceWeightsRoundTrip) {

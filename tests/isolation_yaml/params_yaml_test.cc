@@ -128,6 +128,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "    tick_onset: 0.2\n    evidence_weight: 0 # B",
                 "models.vision.evidence_weight: must be > 0", 1},
         BadCase{"Version", "version: 1", "version: 7", "version: unsupported version 7"},
+        BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
+                "emissions: unknown emission model 'markov'"},
+        BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
+                "models.vision: missing required key 'next'", 28},  // models.vision's first key
+        BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

@@ -29,6 +29,7 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   out << "version: " << p.version << "\n"
       << "mode: " << VerticalModeKey(p.mode) << "\n"
+      << "emissions: " << EmissionModelKey(p.emissions) << "\n"
       << "threshold: " << p.threshold << "\n"
       << "carry_belief: " << (p.carry_belief ? "true" : "false") << "\n\n"
       << "features:\n"
@@ -57,6 +58,16 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
     out << "\n      failure: ";
     WriteCpt(out, t, m.cpt_failure);
     out << "\n";
+    if (p.emissions != EmissionModel::kAutoregressive) continue;
+    out << "    next:  # P(symbol | previous symbol, latent)\n";
+    for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
+      out << "      " << name << ":\n";
+      for (int prev = 0; prev < NumSymbols(t); ++prev) {
+        out << "        " << SymbolName(t, prev) << ": ";
+        WriteCpt(out, t, (*table)[static_cast<std::size_t>(prev)]);
+        out << "\n";
+      }
+    }
   }
   return out.str();
 }

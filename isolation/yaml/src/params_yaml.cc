@@ -78,7 +78,21 @@ std::vector<double> ParseCpt(MapReader cpt, FailureType type) {
   return p;
 }
 
-FailureModelParams ParseModel(MapReader m, FailureType type) {
+// next: {success: {previous symbol: {symbol: p, ...}, ...}, failure: {...}}: one
+// distribution per previous symbol, every symbol of the alphabet named.
+std::vector<std::vector<double>> ParseNextTable(MapReader table, FailureType type) {
+  std::vector<std::vector<double>> rows;
+  for (const std::string& key : table.Keys()) {
+    if (!ParseSymbol(type, key)) {
+      table.Fail(key, "unknown previous " + std::string(FailureTypeKey(type)) + " symbol '" + key + "'");
+    }
+  }
+  for (int s = 0; s < NumSymbols(type); ++s) rows.push_back(ParseCpt(table.Map(std::string(SymbolName(type, s))), type));
+  table.Finish();
+  return rows;
+}
+
+FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions) {
   FailureModelParams out;
   out.prior_failure = m.DoubleIn("prior", 0.0, 1.0);
   out.onset = m.DoubleIn("onset", 0.0, 1.0);
@@ -91,6 +105,14 @@ FailureModelParams ParseModel(MapReader m, FailureType type) {
   out.cpt_success = ParseCpt(cpt.Map("success"), type);
   out.cpt_failure = ParseCpt(cpt.Map("failure"), type);
   cpt.Finish();
+  if (emissions == EmissionModel::kAutoregressive) {
+    MapReader next = m.Map("next");
+    out.next_success = ParseNextTable(next.Map("success"), type);
+    out.next_failure = ParseNextTable(next.Map("failure"), type);
+    next.Finish();
+  } else if (m.Has("next")) {
+    m.Fail("next", "next-symbol tables need `emissions: autoregressive` (the emissions are independent)");
+  }
   m.Finish();
   return out;
 }
@@ -107,6 +129,12 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.mode = VerticalMode::kPaper;
   } else {
     r.Fail("mode", "unknown mode '" + mode + "' (expected paper or exact)");
+  }
+  const std::string emissions = r.String("emissions", "independent");
+  if (emissions == "autoregressive") {
+    p.emissions = EmissionModel::kAutoregressive;
+  } else if (emissions != "independent") {
+    r.Fail("emissions", "unknown emission model '" + emissions + "' (expected independent or autoregressive)");
   }
   p.threshold = r.DoubleIn("threshold", 0.0, 1.0);
   if (p.threshold <= 0.0) r.Fail("threshold", "must be > 0");
@@ -146,7 +174,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     }
   }
   for (FailureType t : kAllFailureTypes) {
-    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t);
+    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions);
   }
   models.Finish();
   r.Finish();

@@ -101,7 +101,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
           throw InputError(fmt::format("{}: model '{}' has symbol '{}' outside its alphabet", where, name, symbols[i]));
         }
         const bool f = active_at(times[i]);
-        counts->AddTick(type, f ? 1 : 0, y, /*new_run=*/i == 0 || symbols[i] != symbols[i - 1]);
+        counts->AddTick(type, f ? 1 : 0, y, /*previous_symbol=*/i == 0 ? -1 : symbols[i - 1] - '0');
         if (!f) seen_success = true;
         if (f && !node_failed && seen_success) started_here = true;
         node_failed = node_failed || f;

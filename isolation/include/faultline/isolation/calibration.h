@@ -18,6 +18,9 @@ namespace faultline::isolation {
 struct TypeCounts {
   /// emissions[z][y]: ticks with latent z (0 = success, 1 = failure) and symbol y.
   std::array<std::vector<double>, 2> emissions;
+  /// next[z][p][y]: ticks after an action's first with latent z, symbol y and previous
+  /// symbol p (the autoregressive emissions).
+  std::array<std::vector<std::vector<double>>, 2> next;
   /// Ticks that start a run of identical symbols (pooled over both latents):
   /// ticks / runs is the mean run length, its inverse the evidence weight.
   double runs = 0.0;
@@ -41,10 +44,10 @@ class CalibrationCounts {
  public:
   CalibrationCounts();
 
-  /// One perception tick of a related action: the model's symbol and its true latent.
-  /// `new_run`: the tick starts a run of identical symbols (the first tick of the
-  /// action, or a symbol different from the previous tick's).
-  void AddTick(FailureType type, int latent, int symbol, bool new_run);
+  /// One perception tick of a related action: the model's symbol, its true latent and the
+  /// symbol of the action's previous tick (-1 for the action's first tick). A tick starts
+  /// a run of identical symbols when it is the first or its symbol differs from the previous.
+  void AddTick(FailureType type, int latent, int symbol, int previous_symbol);
   /// The latent of the first related action of a plan.
   void AddFirstNode(FailureType type, int latent);
   /// Latents of two consecutive related actions.
@@ -68,10 +71,13 @@ struct CalibrationResult {
 };
 
 /// Replaces `base`'s priors, transitions, tick hazards and CPTs by smoothed
-/// estimates (count + pseudocount) / (total + k * pseudocount), and each evidence
-/// weight by runs / ticks (1 / mean run length, unsmoothed; its support is the
-/// ticks). An estimate with no samples at all keeps `base`'s value (and reports 0
-/// samples). The relation table, mode, threshold and feature tolerances are kept. Throws
+/// estimates (count + pseudocount) / (total + k * pseudocount). The emission model is
+/// `base`'s: under independent emissions each evidence weight becomes runs / ticks
+/// (1 / mean run length, unsmoothed; its support is the ticks); under autoregressive
+/// ones the next-symbol tables are estimated the same way per previous symbol (a row
+/// without samples takes the smoothed CPT) and every evidence weight is 1, as the
+/// tables model the persistence the weight stood in for. An estimate with no samples
+/// at all keeps `base`'s value (and reports 0 samples). The relation table, mode, threshold and feature tolerances are kept. Throws
 /// std::invalid_argument for a negative or non-finite pseudocount.
 ///
 /// With `tie_no_evidence`, each type's "no evidence" symbol (index 0 of every alphabet:
@@ -80,6 +86,8 @@ struct CalibrationResult {
 /// likelihood ratio is 1. How often a model has nothing to look at depends on how an
 /// episode unfolds (which action ran, where the robot stood), not on the sensor; left
 /// free, a per-tick ratio of that symbol compounds over hundreds of ticks into belief.
+/// Under autoregressive emissions the same holds for each next-symbol row's entry of
+/// that symbol (entering "no evidence" from any previous symbol).
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
                             double pseudocount = 1.0, bool tie_no_evidence = false);
 

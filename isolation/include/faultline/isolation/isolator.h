@@ -11,11 +11,14 @@
 ///    previous plan (or "success" in a fresh plan, with P(z_1 = F) = prior).
 ///    P(z_n | z_n-1) = A with A(S,F) = onset, A(F,S) = recovery.
 ///  - Lower level: one tick t = 1..T_n while the related action runs, latent x_t,
-///    symbol y_t = features_i(Observation, Expectation), P(y | x) from the CPTs.
-///    Each tick's evidence is tempered: b_x(y) = P(y | x)^w with w = evidence_weight
-///    (a composite likelihood; a symbol persists for many ticks, and w = 1 / mean
-///    run length counts each run of identical symbols about once; w = 1 treats the
-///    ticks as independent).
+///    symbol y_t = features_i(Observation, Expectation). Emissions (params.emissions):
+///      independent:    b_x(y_t) = P(y_t | x_t)^w from the CPTs;
+///      autoregressive: b_x(y_1) = P(y_1 | x_1)^w, b_x(y_t) = P(y_t | y_t-1, x_t)^w for
+///                      t > 1 (the previous symbol of the same action is observed, so
+///                      the chain stays a two-state HMM with tick-dependent emissions).
+///    w = evidence_weight tempers the evidence (a composite likelihood: under
+///    independent emissions w = 1 / mean run length counts each run of identical
+///    symbols about once; autoregressive emissions model the persistence, w = 1).
 ///    Child HMM entered from the parent transition (z_n-1 -> z_n):
 ///      z_n = S             : x_t = S for every tick;
 ///      z_n-1 = F, z_n = F  : x_t = F for every tick (an active fault stays active);
@@ -93,8 +96,13 @@ class IsolatorModel {
   /// Log-space tables of one type, precomputed from FailureModelParams.
   struct Tables {
     std::vector<double> log_cpt_s, log_cpt_f;  ///< log P(y | x): paper mode
-    /// w * log P(y | x), w = evidence_weight: the exact lower chain and the flat baseline.
-    std::vector<double> log_cpt_s_tempered, log_cpt_f_tempered;
+    int num_symbols = 0;
+    /// The emission model's log-factors (exact lower chain and flat baseline), tempered by
+    /// w = evidence_weight: w * log P(y_1 | x) for an action's first tick, and
+    /// log_next_*[p * num_symbols + y] = w * log P(y_t = y | y_t-1 = p, x) for the others
+    /// (each row the CPT itself under independent emissions).
+    std::vector<double> log_first_s, log_first_f;
+    std::vector<double> log_next_s, log_next_f;
     double log_stay = 0.0;     ///< log(1 - tick_onset)
     double log_start = 0.0;    ///< log(tick_onset)
     double tick_onset = 0.0;
@@ -172,6 +180,7 @@ class IsolatorState {
                           double, IsolatorState*);
   friend void Update(const IsolatorModel&, const Observation&, const Expectation&,
                      IsolatorState*) noexcept;
+  friend void UpdateSymbols(const IsolatorModel&, std::span<const int>, double, IsolatorState*);
   friend void EndAction(const IsolatorModel&, double, IsolatorState*);
 
   std::vector<InstanceState> instances_;
@@ -199,6 +208,13 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
 /// every active instance. Allocates nothing. Ticks outside an action are ignored.
 void Update(const IsolatorModel& model, const Observation& obs, const Expectation& expect,
             IsolatorState* state) noexcept;
+
+/// The same tick from symbols computed elsewhere (a record's features, a robot that
+/// computes them itself): symbols[k] is the symbol of instance active()[k]. Throws
+/// std::logic_error outside an action and std::invalid_argument for a wrong count or a
+/// symbol outside its model's alphabet (the state is unchanged then). Allocates nothing.
+void UpdateSymbols(const IsolatorModel& model, std::span<const int> symbols, double time_s,
+                   IsolatorState* state);
 
 /// Vertical transition: closes the open nodes with their evidence in both modes.
 void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
@@ -241,8 +257,8 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
 
 /// Baseline: a flat two-state HMM per model over all its related ticks, with no
 /// action hierarchy: start P(x_1 = F) = prior, per-tick onset and recovery =
-/// the per-action rates / flat_ticks_per_action, the same tempered emissions
-/// P(y | x)^evidence_weight. A model is isolated when its filtered
+/// the per-action rates / flat_ticks_per_action, the same emissions as the exact
+/// lower chain (params.emissions, tempered by evidence_weight). A model is isolated when its filtered
 /// P(x_T = F | y_1..T) reaches the threshold.
 IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state);
 

@@ -30,6 +30,21 @@ enum class VerticalMode {
 /// "paper" or "exact".
 std::string_view VerticalModeKey(VerticalMode mode);
 
+/// How the lower level scores a tick's symbol y_t given its latent x_t.
+enum class EmissionModel {
+  /// Independent ticks: b_x(y_t) = P(y_t | x_t)^w (w = evidence_weight, a tempered
+  /// composite likelihood).
+  kIndependent,
+  /// First-order autoregressive: b_x(y_t) = P(y_t | y_t-1, x_t)^w from the second tick of
+  /// an action on, P(y_1 | x_1)^w for its first. A run of one symbol is cheap under both
+  /// latents; how runs start, end and alternate carries the evidence. Perception symbols
+  /// persist for dozens of ticks, which the independent model can only temper away.
+  kAutoregressive,
+};
+
+/// "independent" or "autoregressive".
+std::string_view EmissionModelKey(EmissionModel model);
+
 /// One related model of an action: a type and, for per-object types, which of the
 /// action's arguments (0-based) names the object.
 struct Relation {
@@ -60,11 +75,19 @@ struct FailureModelParams {
   /// P(symbol | failure). Each sums to 1.
   std::vector<double> cpt_success;
   std::vector<double> cpt_failure;
+  /// Autoregressive emissions only (empty otherwise): next_success[p][y] =
+  /// P(y_t = y | y_t-1 = p, x_t = success), one distribution per previous symbol p, and
+  /// next_failure the same under failure. The first tick of an action uses the CPTs above.
+  std::vector<std::vector<double>> next_success;
+  std::vector<std::vector<double>> next_failure;
 };
 
 struct IsolatorParams {
   int version = 1;
   VerticalMode mode = VerticalMode::kExact;
+  /// The lower level's emission model (exact mode and the flat baseline; paper mode's
+  /// minimum observation probability always reads the CPTs).
+  EmissionModel emissions = EmissionModel::kIndependent;
   /// isolateModels returns a model when a failure-labelled node has at least this
   /// posterior probability.
   double threshold = 0.5;
@@ -83,8 +106,9 @@ struct IsolatorParams {
 /// Throws std::invalid_argument naming the offending field (e.g.
 /// "models.vision.cpt_failure sums to 0.9, not 1") when a probability is outside
 /// [0, 1] or not finite, a CPT has the wrong size or does not sum to 1, a
-/// relation's argument is out of range, or the threshold or an evidence weight is
-/// outside (0, 1].
+/// relation's argument is out of range, the threshold or an evidence weight is
+/// outside (0, 1], or the next-symbol tables are missing or malformed under
+/// autoregressive emissions (or present under independent ones).
 void ValidateParams(const IsolatorParams& params);
 
 /// Tolerance on CPT sums: values written with 12 significant digits pass.
