@@ -1,5 +1,6 @@
 #include "faultline/isolation/calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -91,6 +92,11 @@ void CalibrationCounts::AddOnsetTick(FailureType type, bool started) {
   (started ? At(counts_, type).onset_start : At(counts_, type).onset_stay) += 1.0;
 }
 
+void CalibrationCounts::AddDetection(FailureType type, int latent, const std::string& check) {
+  CheckLatent(latent);
+  At(counts_, type).detection[static_cast<std::size_t>(latent)][check] += 1.0;
+}
+
 void CalibrationCounts::Merge(const CalibrationCounts& other) {
   for (FailureType t : kAllFailureTypes) {
     TypeCounts& a = At(counts_, t);
@@ -102,6 +108,9 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
       }
       a.first[z] += b.first[z];
       for (std::size_t k = 0; k < 2; ++k) a.transitions[z][k] += b.transitions[z][k];
+    }
+    for (std::size_t z = 0; z < 2; ++z) {
+      for (const auto& [check, n] : b.detection[z]) a.detection[z][check] += n;
     }
     a.runs += b.runs;
     a.onset_stay += b.onset_stay;
@@ -166,6 +175,20 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
     const std::vector<double> from_f{c.transitions[1][0], c.transitions[1][1]};
     if (Smooth(from_f, pseudocount, &p)) m.recovery = p[0];
     report("recovery", from_f);
+    if (!base.detection_checks.empty()) {
+      for (std::size_t z = 0; z < 2; ++z) {
+        std::vector<double> n(base.detection_checks.size(), 0.0);
+        for (const auto& [check, count] : c.detection[z]) {
+          const auto it = std::find(base.detection_checks.begin(), base.detection_checks.end(), check);
+          if (it == base.detection_checks.end()) {
+            throw std::invalid_argument("detection check '" + check + "' of the records is not in the base's detection_checks");
+          }
+          n[static_cast<std::size_t>(it - base.detection_checks.begin())] = count;
+        }
+        if (Smooth(n, pseudocount, &p)) (z == 0 ? m.check_success : m.check_failure) = p;
+        report(z == 0 ? "detection.success" : "detection.failure", n);
+      }
+    }
     const std::vector<double> hazard{c.onset_stay, c.onset_start};
     if (Smooth(hazard, pseudocount, &p)) m.tick_onset = p[1];
     report("tick_onset", hazard);

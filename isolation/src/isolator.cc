@@ -71,6 +71,8 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
       tab.log_next_s.insert(tab.log_next_s.end(), ts.begin(), ts.end());
       tab.log_next_f.insert(tab.log_next_f.end(), tf.begin(), tf.end());
     }
+    tab.log_check_s = LogVector(m.check_success);
+    tab.log_check_f = LogVector(m.check_failure);
     tab.tick_onset = m.tick_onset;
     tab.log_stay = SafeLog(1.0 - m.tick_onset);
     tab.log_start = SafeLog(m.tick_onset);
@@ -347,6 +349,29 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
   state->last_related_ = state->active_;  // within reserved capacity
   state->active_.clear();
   state->in_action_ = false;
+}
+
+void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state) {
+  if (state->in_action_) throw std::logic_error("ObserveDetection while an action is open");
+  const std::vector<std::string>& checks = model.params().detection_checks;
+  if (checks.empty()) return;
+  const auto it = std::find(checks.begin(), checks.end(), check);
+  if (it == checks.end()) {
+    throw std::invalid_argument("detection check '" + std::string(check) + "' is not in the parameters' detection_checks");
+  }
+  const auto c = static_cast<std::size_t>(it - checks.begin());
+  for (int i : state->last_related_) {
+    const IsolatorModel::Tables& tab = model.tables(model.instances()[static_cast<std::size_t>(i)].type);
+    InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
+    for (auto& row : s.nodes.back().log_evidence_exact) {
+      row[kSuccess] += tab.log_check_s[c];
+      row[kFailure] += tab.log_check_f[c];
+    }
+    if (s.flat_ticks > 0) {
+      s.flat_alpha[kSuccess] += tab.log_check_s[c];
+      s.flat_alpha[kFailure] += tab.log_check_f[c];
+    }
+  }
 }
 
 UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState& state,

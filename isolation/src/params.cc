@@ -86,9 +86,34 @@ void ValidateParams(const IsolatorParams& params) {
       }
     }
   }
+  for (std::size_t c = 0; c < params.detection_checks.size(); ++c) {
+    const std::string& check = params.detection_checks[c];
+    if (check.empty()) Reject("detection_checks", "a check name is empty");
+    for (std::size_t d = 0; d < c; ++d) {
+      if (params.detection_checks[d] == check) Reject("detection_checks", "'" + check + "' is listed twice");
+    }
+  }
   for (FailureType t : kAllFailureTypes) {
     const FailureModelParams& m = params.models[static_cast<std::size_t>(t)];
     const std::string field = "models." + std::string(FailureTypeKey(t));
+    for (const auto& [name, table] : {std::pair{"success", &m.check_success}, std::pair{"failure", &m.check_failure}}) {
+      const std::string where = field + ".detection." + name;
+      if (table->size() != params.detection_checks.size()) {
+        Reject(where, "has " + std::to_string(table->size()) + " entries for " +
+                          std::to_string(params.detection_checks.size()) + " detection_checks");
+      }
+      double sum = 0.0;
+      for (std::size_t c = 0; c < table->size(); ++c) {
+        CheckProbability(where + "." + params.detection_checks[c], (*table)[c]);
+        sum += (*table)[c];
+      }
+      if (!table->empty() && std::abs(sum - 1.0) > kProbabilitySumTolerance) {
+        std::ostringstream msg;
+        msg.precision(12);
+        msg << "sums to " << sum << ", not 1";
+        Reject(where, msg.str());
+      }
+    }
     CheckProbability(field + ".prior", m.prior_failure);
     CheckProbability(field + ".onset", m.onset);
     CheckProbability(field + ".recovery", m.recovery);

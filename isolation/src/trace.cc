@@ -73,6 +73,7 @@ class Replayer {
       IsolateAll();
       done_ = true;
     } else if (e.status == ActionStatus::kFailure) {
+      if (!e.check.empty()) ObserveDetection(model_, e.check, &state_);
       result_.failure_detected = true;
       result_.failed_action = e.index;
       result_.detection_time_s = e.time_s;

@@ -14,6 +14,9 @@ version: 1
 mode: exact            # vertical transition: exact (child-HMM likelihood) or paper (minimum)
 threshold: 0.5         # isolateModels: P(failure) a failure-labelled node must reach
 carry_belief: true     # carry each model's end-of-plan belief into the next plan
+# The monitor's checks (tools/testbed monitor.h): which one found a failure is observed at the
+# failed action's node. Hand-set: the same under success and failure, no evidence until calibrated.
+detection_checks: [effect, pose, held, grip, still, seen]
 
 features:
   position_tolerance_m: 0.05   # 5x the 1 cm segmentation accuracy
@@ -45,6 +48,9 @@ models:
     cpt:
       success: {unobserved: 0.30, detected: 0.60, displaced: 0.04, unrecognised: 0.03, missing: 0.03}
       failure: {unobserved: 0.30, detected: 0.05, displaced: 0.03, unrecognised: 0.59, missing: 0.03}
+    detection:
+      success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
+      failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
   gripper:                # Gripper(Robot): actuator/effector limitation, persistent
     prior: 0.05
     onset: 0.05
@@ -53,6 +59,9 @@ models:
     cpt:
       success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.02}
       failure: {idle: 0.50, holding: 0.05, weak: 0.20, empty: 0.25}
+    detection:
+      success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
+      failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
   localization:           # Localization(Robot): believed pose off
     prior: 0.05
     onset: 0.05
@@ -61,6 +70,9 @@ models:
     cpt:
       success: {no_reference: 0.30, consistent: 0.62, common_shift: 0.03, partial_shift: 0.05}
       failure: {no_reference: 0.30, consistent: 0.08, common_shift: 0.58, partial_shift: 0.04}
+    detection:
+      success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
+      failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
   external:               # ExternalEvent: another agent changed the world
     prior: 0.05
     onset: 0.05
@@ -69,3 +81,6 @@ models:
     cpt:
       success: {no_reference: 0.30, as_expected: 0.64, displaced: 0.02, gone: 0.02, all_shifted: 0.02}
       failure: {no_reference: 0.30, as_expected: 0.08, displaced: 0.30, gone: 0.30, all_shifted: 0.02}
+    detection:
+      success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
+      failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}

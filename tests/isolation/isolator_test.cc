@@ -79,12 +79,12 @@ std::vector<TraceEvent> ScenarioEvents(const Scenario& sc) {
   ev.push_back(PlanStartEvent{});
   ev.push_back(ActionStartEvent{0, "pick", {"box"}, 0.0});
   for (int t = 0; t < 5; ++t) ev.push_back(MakeTick(true, true, 0.1 * (t + 1)));
-  ev.push_back(ActionEndEvent{0, ActionStatus::kSuccess, 1.0});
+  ev.push_back(ActionEndEvent{0, ActionStatus::kSuccess, 1.0, {}});
   ev.push_back(ActionStartEvent{1, "pick", {"box"}, 1.0});
   for (int t = 0; t < sc.failed_ticks; ++t) {
     ev.push_back(MakeTick(sc.hand_ok_in_failed_action, sc.box_ok_in_failed_action, 1.0 + 0.1 * (t + 1)));
   }
-  ev.push_back(ActionEndEvent{1, ActionStatus::kFailure, 2.0});
+  ev.push_back(ActionEndEvent{1, ActionStatus::kFailure, 2.0, {}});
   return ev;
 }
 
@@ -367,7 +367,7 @@ TEST(Replay, StopsAtTheFirstFailureAndIsolatesInBothModes) {
   // After the failure: another action and a second failure, never replayed.
   trace.events.push_back(ActionStartEvent{2, "place", {}, 2.0});
   trace.events.push_back(MakeTick(false, false, 2.1));
-  trace.events.push_back(ActionEndEvent{2, ActionStatus::kFailure, 3.0});
+  trace.events.push_back(ActionEndEvent{2, ActionStatus::kFailure, 3.0, {}});
 
   const ReplayResult r = Replay(model, trace);
   EXPECT_TRUE(r.failure_detected);
@@ -398,7 +398,7 @@ TEST(Replay, TraceWithoutFailureHasNoIsolation) {
   Trace trace;
   trace.objects = {"box", "cup"};
   trace.events = {PlanStartEvent{}, ActionStartEvent{0, "place", {}, 0.0}, MakeTick(true, true, 0.1),
-                  ActionEndEvent{0, ActionStatus::kSuccess, 1.0}};
+                  ActionEndEvent{0, ActionStatus::kSuccess, 1.0, {}}};
   const ReplayResult r = Replay(model, trace);
   EXPECT_FALSE(r.failure_detected);
   EXPECT_EQ(r.failed_action, -1);
@@ -410,10 +410,10 @@ TEST(Replay, TraceWithoutFailureHasNoIsolation) {
 
 TEST(Replay, InconsistentTracesAreRejected) {
   const IsolatorModel model(TableParams(), {"box", "cup"});
-  Trace end_without_start{{"box", "cup"}, {ActionEndEvent{0, ActionStatus::kSuccess, 1.0}}};
+  Trace end_without_start{{"box", "cup"}, {ActionEndEvent{0, ActionStatus::kSuccess, 1.0, {}}}};
   EXPECT_THROW(Replay(model, end_without_start), std::invalid_argument);
   Trace mismatched{{"box", "cup"},
-                   {ActionStartEvent{0, "place", {}, 0.0}, ActionEndEvent{1, ActionStatus::kSuccess, 1.0}}};
+                   {ActionStartEvent{0, "place", {}, 0.0}, ActionEndEvent{1, ActionStatus::kSuccess, 1.0, {}}}};
   EXPECT_THROW(Replay(model, mismatched), std::invalid_argument);
   Trace unknown_action{{"box", "cup"}, {ActionStartEvent{0, "fly", {}, 0.0}}};
   EXPECT_THROW(Replay(model, unknown_action), std::invalid_argument);
@@ -437,7 +437,7 @@ TEST(Replay, RefusalsNameTheirEvent) {
   const Trace unknown_action{{"box", "cup"}, {PlanStartEvent{}, ActionStartEvent{0, "fly", {}, 0.0}}};
   EXPECT_EQ(event_of(unknown_action), 1u);
   const Trace beyond_max_nodes{{"box", "cup"},
-                               {ActionStartEvent{0, "place", {}, 0.0}, ActionEndEvent{0, ActionStatus::kSuccess, 1.0},
+                               {ActionStartEvent{0, "place", {}, 0.0}, ActionEndEvent{0, ActionStatus::kSuccess, 1.0, {}},
                                 ActionStartEvent{1, "place", {}, 1.0}}};
   EXPECT_EQ(event_of(beyond_max_nodes), 2u);
 }

@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 28},  // models.vision's first key
+                "models.vision: missing required key 'next'", 31},  // models.vision's first key
         BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),

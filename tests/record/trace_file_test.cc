@@ -28,7 +28,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   tick.expectation.markers = {{0, Eigen::Vector3d(3.0, 0.0, 0.0), false}, {1, Eigen::Vector3d(2.0, 1.0, 0.0), true}};
   const std::vector<isolation::TraceEvent> events = {
       isolation::PlanStartEvent{}, isolation::ActionStartEvent{0, "move-to-loc", {"dest"}, 0.0}, tick,
-      isolation::ActionEndEvent{0, isolation::ActionStatus::kFailure, 0.5}};
+      isolation::ActionEndEvent{0, isolation::ActionStatus::kFailure, 0.5, {}}};
   const std::string path = faultline::testing::MakeTempDir("trace") + "/t.jsonl";
   {
     std::ofstream out(path);

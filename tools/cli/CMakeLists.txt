@@ -6,6 +6,7 @@ add_library(faultline_cli STATIC
   isolate_command.cc
   report_command.cc
   calibrate_command.cc
+  reisolate_command.cc
   merge_command.cc)
 target_include_directories(faultline_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(faultline_cli

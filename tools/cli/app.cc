@@ -17,6 +17,7 @@ void AddAllCommands(CLI::App& app) {
   AddIsolateCommand(app);
   AddReportCommand(app);
   AddCalibrateCommand(app);
+  AddReisolateCommand(app);
   AddMergeCommand(app);
 #ifdef FAULTLINE_WITH_SIM
   AddRunCommand(app);

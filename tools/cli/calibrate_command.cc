@@ -1,4 +1,5 @@
-// `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]`:
+// `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]
+// [--emissions independent|autoregressive]`:
 // the isolator's parameters estimated from labelled episode records
 // (scoring/calibration_records.h), written with the support of every estimate.
 #include <iostream>
@@ -21,6 +22,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string out_path;
     std::string base_path;
     double pseudocount = 1.0;
+    std::string emissions;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Estimate isolator CPTs and rates from labelled episode records");
@@ -31,9 +33,23 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--base", opt->base_path, "Parameters to start from (default: the bundled ones)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--emissions", opt->emissions, "Emission model to estimate (default: the base's)")
+      ->check(CLI::IsMember({"independent", "autoregressive"}));
   cmd->callback([opt] {
     const std::string base_path = opt->base_path.empty() ? common::DefaultParamsPath() : opt->base_path;
-    const isolation::IsolatorParams base = isolation::LoadParamsFile(base_path);
+    isolation::IsolatorParams base = isolation::LoadParamsFile(base_path);
+    if (!opt->emissions.empty()) {
+      base.emissions = opt->emissions == "autoregressive" ? isolation::EmissionModel::kAutoregressive
+                                                          : isolation::EmissionModel::kIndependent;
+      // Calibrate fills the next-symbol tables autoregressive emissions need; independent
+      // ones have none.
+      if (base.emissions == isolation::EmissionModel::kIndependent) {
+        for (isolation::FailureModelParams& m : base.models) {
+          m.next_success.clear();
+          m.next_failure.clear();
+        }
+      }
+    }
     const scoring::CalibrationRun run = scoring::CalibrateFromRecords(opt->inputs, base, opt->pseudocount);
     common::WriteFileAtomic(opt->out_path, isolation::WriteParams(run.result.params, run.header));
     std::cerr << run.header

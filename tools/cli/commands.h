@@ -21,6 +21,7 @@ void AddHmmCommand(CLI::App& app);
 void AddIsolateCommand(CLI::App& app);
 void AddReportCommand(CLI::App& app);
 void AddCalibrateCommand(CLI::App& app);
+void AddReisolateCommand(CLI::App& app);
 void AddMergeCommand(CLI::App& app);
 // Commands that run the simulator.
 void AddRunCommand(CLI::App& app);

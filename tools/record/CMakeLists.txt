@@ -6,5 +6,6 @@ faultline_module(record
     src/episode_record.cc
     src/trace_file.cc
     src/summary.cc
+    src/isolation_lists.cc
   PUBLIC_DEPS ${SUBSYS_DEPS}
   PRIVATE_DEPS fmt::fmt)

@@ -9,5 +9,6 @@ faultline_module(scoring
     src/report.cc
     src/plots.cc
     src/calibration_records.cc
+    src/reisolation.cc
   PUBLIC_DEPS ${SUBSYS_DEPS}
   PRIVATE_DEPS faultline::common fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)

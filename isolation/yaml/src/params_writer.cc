@@ -31,7 +31,13 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "mode: " << VerticalModeKey(p.mode) << "\n"
       << "emissions: " << EmissionModelKey(p.emissions) << "\n"
       << "threshold: " << p.threshold << "\n"
-      << "carry_belief: " << (p.carry_belief ? "true" : "false") << "\n\n"
+      << "carry_belief: " << (p.carry_belief ? "true" : "false") << "\n";
+  if (!p.detection_checks.empty()) {
+    out << "detection_checks: [";
+    for (std::size_t c = 0; c < p.detection_checks.size(); ++c) out << (c ? ", " : "") << p.detection_checks[c];
+    out << "]\n";
+  }
+  out << "\n"
       << "features:\n"
       << "  position_tolerance_m: " << p.features.position_tolerance_m << "\n"
       << "  shift_agreement_m: " << p.features.shift_agreement_m << "\n"
@@ -58,6 +64,16 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
     out << "\n      failure: ";
     WriteCpt(out, t, m.cpt_failure);
     out << "\n";
+    if (!p.detection_checks.empty()) {
+      out << "    detection:  # P(the check that found the failure | latent at the failed action)\n";
+      for (const auto& [name, table] : {std::pair{"success", &m.check_success}, std::pair{"failure", &m.check_failure}}) {
+        out << "      " << name << ": {";
+        for (std::size_t c = 0; c < table->size(); ++c) {
+          out << (c ? ", " : "") << p.detection_checks[c] << ": " << (*table)[c];
+        }
+        out << "}\n";
+      }
+    }
     if (p.emissions != EmissionModel::kAutoregressive) continue;
     out << "    next:  # P(symbol | previous symbol, latent)\n";
     for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {

@@ -1,5 +1,6 @@
 #include "faultline/isolation/params_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -92,7 +93,31 @@ std::vector<std::vector<double>> ParseNextTable(MapReader table, FailureType typ
   return rows;
 }
 
-FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions) {
+// detection: {success: {check: p, ...}, failure: {...}}, every check named.
+std::vector<double> ParseCheckTable(MapReader table, const std::vector<std::string>& checks) {
+  for (const std::string& key : table.Keys()) {
+    if (std::find(checks.begin(), checks.end(), key) == checks.end()) {
+      table.Fail(key, "'" + key + "' is not one of the detection_checks");
+    }
+  }
+  std::vector<double> p;
+  double sum = 0.0;
+  for (const std::string& check : checks) {
+    p.push_back(table.DoubleIn(check, 0.0, 1.0));
+    sum += p.back();
+  }
+  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "probabilities sum to " << sum << ", not 1";
+    throw YamlError(faultline::yaml::Where(table.file(), table.node(), table.Path("")) + msg.str());
+  }
+  table.Finish();
+  return p;
+}
+
+FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions,
+                              const std::vector<std::string>& checks) {
   FailureModelParams out;
   out.prior_failure = m.DoubleIn("prior", 0.0, 1.0);
   out.onset = m.DoubleIn("onset", 0.0, 1.0);
@@ -112,6 +137,14 @@ FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emiss
     next.Finish();
   } else if (m.Has("next")) {
     m.Fail("next", "next-symbol tables need `emissions: autoregressive` (the emissions are independent)");
+  }
+  if (!checks.empty()) {
+    MapReader detection = m.Map("detection");
+    out.check_success = ParseCheckTable(detection.Map("success"), checks);
+    out.check_failure = ParseCheckTable(detection.Map("failure"), checks);
+    detection.Finish();
+  } else if (m.Has("detection")) {
+    m.Fail("detection", "detection tables need the top-level `detection_checks` list");
   }
   m.Finish();
   return out;
@@ -139,6 +172,19 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
   p.threshold = r.DoubleIn("threshold", 0.0, 1.0);
   if (p.threshold <= 0.0) r.Fail("threshold", "must be > 0");
   p.carry_belief = r.Bool("carry_belief", true);
+  if (auto checks = r.OptionalNode("detection_checks")) {
+    if (!checks->IsSequence() || checks->size() == 0) {
+      r.Fail("detection_checks", "expected a non-empty list of the monitor's check names");
+    }
+    for (std::size_t i = 0; i < checks->size(); ++i) {
+      const std::string key = "detection_checks[" + std::to_string(i) + "]";
+      const std::string check = faultline::yaml::AsString((*checks)[i], file, key);
+      if (check.empty() || std::find(p.detection_checks.begin(), p.detection_checks.end(), check) != p.detection_checks.end()) {
+        r.FailAt((*checks)[i], key, check.empty() ? "empty check name" : "'" + check + "' is listed twice");
+      }
+      p.detection_checks.push_back(check);
+    }
+  }
   if (auto f = r.OptionalNode("features")) {
     MapReader fr(*f, file, "features");
     p.features.position_tolerance_m = fr.DoubleIn("position_tolerance_m", 1e-4, 10.0, p.features.position_tolerance_m);
@@ -174,7 +220,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     }
   }
   for (FailureType t : kAllFailureTypes) {
-    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions);
+    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions, p.detection_checks);
   }
   models.Finish();
   r.Finish();

@@ -83,6 +83,10 @@ class TraceParser {
         obj.Fail("status", "expected success or failure, got '" + status + "'");
       }
       e.time_s = obj.Double("time_s");
+      e.check = obj.String("check", "");
+      if (!e.check.empty() && e.status != isolation::ActionStatus::kFailure) {
+        obj.Fail("check", "a check names what found a failure; this action succeeded");
+      }
       out_.trace.events.push_back(e);
     } else {
       obj.Fail("event", "unknown event '" + event +
@@ -234,8 +238,12 @@ struct EventJson {
             {"time_s", e.time_s}};
   }
   nlohmann::json operator()(const isolation::ActionEndEvent& e) const {
-    return {{"event", "action_end"}, {"index", e.index}, {"status", std::string(isolation::ActionStatusKey(e.status))},
-            {"time_s", e.time_s}};
+    nlohmann::json j = {{"event", "action_end"},
+                        {"index", e.index},
+                        {"status", std::string(isolation::ActionStatusKey(e.status))},
+                        {"time_s", e.time_s}};
+    if (!e.check.empty()) j["check"] = e.check;
+    return j;
   }
   nlohmann::json operator()(const isolation::TickEvent& t) const {
     nlohmann::json expected = nlohmann::json::array();

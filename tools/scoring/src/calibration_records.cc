@@ -114,6 +114,9 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
           if (f) break;
         }
       }
+      if (record.detection && action.action_index == record.detection->action_index) {
+        counts->AddDetection(type, node_failed ? 1 : 0, record.detection->check);
+      }
       Chain& chain = chains.try_emplace(name, Chain{type, {}}).first->second;
       chain.node_latents.push_back(node_failed ? 1 : 0);
     }
@@ -139,7 +142,11 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
     }
   }
   if (run.episodes == 0) throw InputError("no usable episode records in the inputs");
-  run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true);
+  try {
+    run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("calibrate: ") + e.what());
+  }
   run.header = fmt::format(
       "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; the no-evidence symbols\n"
       "unobserved, idle and no_reference tied across latents). Samples per estimate:\n",

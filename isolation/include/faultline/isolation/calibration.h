@@ -7,6 +7,7 @@
 /// additive (Laplace) smoothing. Every estimate reports how many samples it rests on.
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct TypeCounts {
   /// (no onset yet) and ticks at which the fault starts (B's hazard).
   double onset_stay = 0.0;
   double onset_start = 0.0;
+  /// detection[z][check]: detected failures whose failed action had latent z for this
+  /// model, by the monitor's check that found them.
+  std::array<std::map<std::string, double>, 2> detection;
 };
 
 /// How many samples one estimated distribution rests on.
@@ -55,6 +59,8 @@ class CalibrationCounts {
   /// One tick of an action whose fault starts within it: `started` is true at the
   /// onset tick, false for the success ticks before it (ticks after it are not counted).
   void AddOnsetTick(FailureType type, bool started);
+  /// A detected failure: the model's latent at the failed action and the check that found it.
+  void AddDetection(FailureType type, int latent, const std::string& check);
 
   void Merge(const CalibrationCounts& other);
   const TypeCounts& counts(FailureType type) const {
@@ -77,7 +83,9 @@ struct CalibrationResult {
 /// ones the next-symbol tables are estimated the same way per previous symbol (a row
 /// without samples takes the smoothed CPT) and every evidence weight is 1, as the
 /// tables model the persistence the weight stood in for. An estimate with no samples
-/// at all keeps `base`'s value (and reports 0 samples). The relation table, mode, threshold and feature tolerances are kept. Throws
+/// at all keeps `base`'s value (and reports 0 samples). With base.detection_checks, the
+/// check tables are estimated the same way over those checks (a counted check not in the
+/// list throws std::invalid_argument: the base's alphabet must cover the monitor's). The relation table, mode, threshold and feature tolerances are kept. Throws
 /// std::invalid_argument for a negative or non-finite pseudocount.
 ///
 /// With `tie_no_evidence`, each type's "no evidence" symbol (index 0 of every alphabet:

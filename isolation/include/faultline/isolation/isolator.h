@@ -30,6 +30,8 @@
 ///             child HMM (forward algorithm);
 ///      paper: min_t P(y_t | z_n), the paper's minimum observation probability
 ///             (untempered, as the paper defines it).
+///  - The detection: the check c that found the failure is observed at the failed
+///    action's node, P(c | z_n) (params.detection_checks; exact mode and flat baseline).
 ///  - On a failure: forward-backward over the upper chain gives P(z_n = F | y)
 ///    (exact posteriors of the tempered model in exact mode), Viterbi labels the
 ///    nodes (the MAP of z_1..z_K with z_0 summed out), and a model is a candidate
@@ -103,6 +105,8 @@ class IsolatorModel {
     /// (each row the CPT itself under independent emissions).
     std::vector<double> log_first_s, log_first_f;
     std::vector<double> log_next_s, log_next_f;
+    /// log P(check | x) of the monitor's detection checks (empty without them).
+    std::vector<double> log_check_s, log_check_f;
     double log_stay = 0.0;     ///< log(1 - tick_onset)
     double log_start = 0.0;    ///< log(tick_onset)
     double tick_onset = 0.0;
@@ -182,6 +186,7 @@ class IsolatorState {
                      IsolatorState*) noexcept;
   friend void UpdateSymbols(const IsolatorModel&, std::span<const int>, double, IsolatorState*);
   friend void EndAction(const IsolatorModel&, double, IsolatorState*);
+  friend void ObserveDetection(const IsolatorModel&, std::string_view, IsolatorState*);
 
   std::vector<InstanceState> instances_;
   std::vector<int> active_;  // capacity num_instances, reserved once
@@ -218,6 +223,15 @@ void UpdateSymbols(const IsolatorModel& model, std::span<const int> symbols, dou
 
 /// Vertical transition: closes the open nodes with their evidence in both modes.
 void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
+
+/// The monitor found the just-ended action failed with `check` (one of
+/// params.detection_checks): one more observation of that action's node of every related
+/// instance, P(check | z) multiplied into its exact evidence e(., z), and into the flat
+/// baseline's P(check | x_T) at its last tick. Paper mode's evidence is the paper's and
+/// stays as it was. Call once, after EndAction of the failed action and before any
+/// Isolate. A model without detection_checks ignores it; throws std::invalid_argument for
+/// a check not in the list, std::logic_error while an action is open.
+void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state);
 
 /// What the upper level concluded about one node.
 struct NodeBelief {

@@ -80,6 +80,11 @@ struct FailureModelParams {
   /// next_failure the same under failure. The first tick of an action uses the CPTs above.
   std::vector<std::vector<double>> next_success;
   std::vector<std::vector<double>> next_failure;
+  /// The monitor's detection as evidence (empty without IsolatorParams::detection_checks):
+  /// check_success[c] = P(check c found the failure | this model did not fail at the failed
+  /// action), check_failure[c] the same given it did, over detection_checks.
+  std::vector<double> check_success;
+  std::vector<double> check_failure;
 };
 
 struct IsolatorParams {
@@ -93,6 +98,11 @@ struct IsolatorParams {
   double threshold = 0.5;
   /// Carry each model's end-of-plan belief into the next plan (persistent faults).
   bool carry_belief = true;
+  /// The monitor's checks that can find a failure (its alphabet, e.g. effect, pose, held,
+  /// grip, still, seen). Which one found it is one more observation of the failed action's
+  /// node of every related model (ObserveDetection), with the models' check_* tables. Empty:
+  /// the detection carries no evidence.
+  std::vector<std::string> detection_checks;
   FeatureParams features;
   /// action name -> related models (Table 1).
   std::map<std::string, std::vector<Relation>> relations;
@@ -108,7 +118,8 @@ struct IsolatorParams {
 /// [0, 1] or not finite, a CPT has the wrong size or does not sum to 1, a
 /// relation's argument is out of range, the threshold or an evidence weight is
 /// outside (0, 1], or the next-symbol tables are missing or malformed under
-/// autoregressive emissions (or present under independent ones).
+/// autoregressive emissions (or present under independent ones), a detection check is
+/// empty or listed twice, or a model's check tables do not match detection_checks.
 void ValidateParams(const IsolatorParams& params);
 
 /// Tolerance on CPT sums: values written with 12 significant digits pass.

@@ -33,6 +33,9 @@ struct ActionEndEvent {
   int index = 0;
   ActionStatus status = ActionStatus::kSuccess;
   double time_s = 0.0;
+  /// A failure: the monitor's check that found it (ObserveDetection); empty when the
+  /// trace does not say.
+  std::string check;
 };
 using TraceEvent = std::variant<PlanStartEvent, ActionStartEvent, TickEvent, ActionEndEvent>;
 
