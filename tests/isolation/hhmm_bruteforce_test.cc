@@ -218,6 +218,55 @@ TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
   EXPECT_LT(autoregressive, 600);
 }
 
+TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
+  // ObserveDetection after the failed (last) action: the enumeration's joint weights
+  // times P(check | z_K), and the flat chain's end times P(check | x_T).
+  std::mt19937_64 rng(4010);
+  for (int k = 0; k < 300; ++k) {
+    const ChainParams c = RandomChain(rng);
+    IsolatorParams p = MakeParams(c, true);
+    p.detection_checks = {"effect", "held", "pose"};
+    for (FailureModelParams& m : p.models) {
+      m.check_success = testing::RandomDistribution(rng, 3, 0.0);
+      m.check_failure = testing::RandomDistribution(rng, 3, 0.0);
+    }
+    const IsolatorModel model(p, {"box"});
+    IsolatorState state(model);
+    Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
+    if (!plan.back().related) plan.push_back({true, {kGripperEmpty}});  // the failed action relates the gripper
+    RunPlan(model, plan, &state);
+    const int check = UniformInt(rng, 3);
+    const IsolationResult flat_before = IsolateFlat(model, state);
+    ObserveDetection(model, p.detection_checks[static_cast<std::size_t>(check)], &state);
+    const auto nodes = RelatedNodes(plan);
+    const int K = static_cast<int>(nodes.size());
+    std::vector<double> W = EnumerateHhmmExact(c, kFreshQ0, true, nodes);
+    const FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    for (std::size_t zmask = 0; zmask < W.size(); ++zmask) {
+      W[zmask] *= ((zmask >> K) & 1u) ? g.check_failure[static_cast<std::size_t>(check)]
+                                       : g.check_success[static_cast<std::size_t>(check)];
+    }
+    const UpperChainResult r = SolveUpperChain(model, state, Gripper(model), VerticalMode::kExact);
+    ExpectChainMatches(r, W, K, kPosteriorTol, "case " + std::to_string(k));
+    // Flat: the filtered end belief reweighted by the check's likelihood ratio.
+    const IsolationResult flat = IsolateFlat(model, state);
+    if (flat_before.beliefs.empty()) continue;
+    const double q = flat_before.beliefs[0].probability;
+    const double fs = (1 - q) * g.check_success[static_cast<std::size_t>(check)];
+    const double ff = q * g.check_failure[static_cast<std::size_t>(check)];
+    EXPECT_NEAR(flat.beliefs[0].probability, ff / (fs + ff), 1e-12) << "case " << k;
+  }
+  // Paper mode's evidence is left as it was; an unknown check is refused.
+  const ChainParams c = RandomChain(rng);
+  IsolatorParams p = MakeParams(c, true);
+  p.detection_checks = {"effect"};
+  for (FailureModelParams& m : p.models) m.check_success = m.check_failure = {1.0};
+  const IsolatorModel model(p, {"box"});
+  IsolatorState state(model);
+  RunPlan(model, RandomPlan(rng, 2, 3), &state);
+  EXPECT_THROW(ObserveDetection(model, "teleport", &state), std::invalid_argument);
+}
+
 TEST(HhmmExactBruteForce, UnrelatedInstancesGetNoNodes) {
   std::mt19937_64 rng(4002);
   const ChainParams c = RandomChain(rng);

@@ -1,10 +1,12 @@
 // `faultline reisolate RUN --params P.yaml --out DIR`: RUN's episode records with their
-// isolation recomputed from their features under P (scoring/reisolation.h), written to
+// isolation recomputed from their features under P (scoring/reisolation.h; the forest
+// beside P too, learned::LoadForestBeside, when there is one), written to
 // DIR/episodes.jsonl and scored there (scoring/report.h). No simulation: an A/B of
 // isolator parameters on the same episodes in seconds.
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -13,6 +15,7 @@
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/params_yaml.h"
+#include "faultline/learned/forest.h"
 #include "faultline/scoring/reisolation.h"
 #include "faultline/scoring/report.h"
 
@@ -38,6 +41,7 @@ void AddReisolateCommand(CLI::App& app) {
       throw InputError(opt->out_dir + ": is RUN itself; re-isolated records go to another directory");
     }
     const isolation::IsolatorParams params = isolation::LoadParamsFile(opt->params_path);
+    const std::optional<learned::Forest> forest = learned::LoadForestBeside(opt->params_path);
     const std::string in = (fs::path(opt->run) / "episodes.jsonl").string();
     std::vector<int> lines;
     const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(in, &lines);
@@ -47,6 +51,7 @@ void AddReisolateCommand(CLI::App& app) {
       record::EpisodeRecord r = records[i];
       if (r.scored()) {
         r.isolation = scoring::Reisolate(r, params, fmt::format("{}:{}", in, lines[i]));
+        if (forest) learned::AddForestIsolation(*forest, &r);
         changed += r.isolation != records[i].isolation ? 1 : 0;
       }
       text += record::ToJson(r).dump() + "\n";

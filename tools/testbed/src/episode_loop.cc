@@ -19,6 +19,7 @@
 #include "faultline/sim/depth_noise.h"
 #include "faultline/sim/episode.h"
 #include "faultline/sim/faults.h"
+#include "faultline/record/isolation_lists.h"
 #include "faultline/record/trace_file.h"
 #include "faultline/sim/random.h"
 #include "faultline/testbed/monitor.h"
@@ -144,24 +145,6 @@ std::string TargetName(const sim::Scenario& scenario, int object) {
   return object < 0 ? std::string("robot") : scenario.world.objects.at(static_cast<std::size_t>(object)).name;
 }
 
-
-std::vector<record::Candidate> Candidates(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
-                                          const sim::Scenario& scenario) {
-  // Every model appears: those never related to an action carry probability 0.
-  std::vector<bool> listed(static_cast<std::size_t>(model.num_instances()), false);
-  std::vector<record::Candidate> out;
-  auto add = [&](int instance, double probability, int onset_action) {
-    const isolation::ModelInstance& m = model.instances().at(static_cast<std::size_t>(instance));
-    out.push_back({m.name, std::string(isolation::FailureTypeKey(m.type)), TargetName(scenario, m.object), probability,
-                   onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
-    listed[static_cast<std::size_t>(instance)] = true;
-  };
-  for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability, b.onset_action);
-  for (int i = 0; i < model.num_instances(); ++i) {
-    if (!listed[static_cast<std::size_t>(i)]) add(i, 0.0, -1);
-  }
-  return out;
-}
 
 std::vector<record::FaultTruth> Faults(const std::vector<sim::FaultRecord>& records, const sim::Scenario& scenario) {
   std::vector<record::FaultTruth> out;
@@ -325,6 +308,12 @@ class EpisodeLoop {
 const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
   EpisodeRunner::Impl::PerScenario& per = im_.scenarios[scenario_.source + "#" + scenario_.name];
   if (!per.perception) {
+    const std::vector<std::string>& checks = im_.params.detection_checks;
+    for (const char* check : kVerdictChecks) {
+      if (!checks.empty() && std::find(checks.begin(), checks.end(), check) == checks.end()) {
+        throw InputError(fmt::format("the parameters' detection_checks lack '{}', a check of the monitor", check));
+      }
+    }
     if (scenario_.monitor.look && im_.params.relations.count(isolation::kObserveAction) == 0) {
       throw InputError(fmt::format(
           "scenario '{}': the diagnostic look (monitor.look) needs an '{}' row in the parameters' relation table",
@@ -400,10 +389,11 @@ void EpisodeLoop::CloseFeatures(int k) {
 bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
   const isolation::IsolatorModel& model = *per_.model;
   isolation::EndAction(model, world_.time_s(), &state_);
-  Trace(isolation::ActionEndEvent{
-      k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure, world_.time_s()});
+  Trace(isolation::ActionEndEvent{k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure,
+                                  world_.time_s(), verdict.success ? std::string() : verdict.check});
   verdicts_.push_back(verdict.success ? "success" : "failure");
   if (verdict.success) return true;
+  isolation::ObserveDetection(model, verdict.check, &state_);
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
                                  world_.time_s(), verdict.reason, verdict.check};
   isolation_ = record::Isolation{model.params().threshold, Isolate(), {}};
@@ -411,12 +401,7 @@ bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
 }
 
 std::map<std::string, std::vector<record::Candidate>> EpisodeLoop::Isolate() const {
-  const isolation::IsolatorModel& model = *per_.model;
-  std::map<std::string, std::vector<record::Candidate>> by;
-  by["exact"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kExact), scenario_);
-  by["paper"] = Candidates(model, isolation::Isolate(model, state_, isolation::VerticalMode::kPaper), scenario_);
-  by["flat"] = Candidates(model, isolation::IsolateFlat(model, state_), scenario_);
-  by["relation_only"] = Candidates(model, isolation::IsolateRelationOnly(model, state_), scenario_);
+  std::map<std::string, std::vector<record::Candidate>> by = record::IsolateAll(*per_.model, state_);
   if (im_.forest && detection_) {
     std::vector<std::string> plan;
     for (const sim::ActionCall& call : scenario_.plan) plan.push_back(sim::ActionText(scenario_, call));
@@ -452,7 +437,7 @@ void EpisodeLoop::Look() {
   }
   CloseFeatures(index);
   isolation::EndAction(model, world_.time_s(), &state_);
-  Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s()});
+  Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s(), {}});
   isolation_->at_detection = std::move(isolation_->isolators);
   isolation_->isolators = Isolate();
 }

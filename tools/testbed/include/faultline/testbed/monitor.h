@@ -34,6 +34,7 @@
 /// An object first seen after the first look is anchored where it is seen when that is
 /// within anchor_gate_m of the task's pose (else "still" fails for it).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -110,6 +111,10 @@ struct Violation {
 /// (the visibility margin >= 0), reach_min_m < reach_max_m, tick counts >= 1,
 /// 0 < min_grip_fraction < 1 < max_grip_fraction.
 void ValidateMonitorParams(const MonitorParams& params);
+
+/// Every check a Verdict can name: the end-of-action effects, then the per-tick invariants
+/// (Violation::check). A parameter file's detection_checks must list them all.
+inline constexpr std::array<const char*, 6> kVerdictChecks = {"effect", "held", "grip", "still", "seen", "pose"};
 
 struct Verdict {
   bool success = true;
