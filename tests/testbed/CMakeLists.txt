@@ -6,7 +6,7 @@ faultline_test(testbed_episode_test SOURCES episode_test.cc LIBS faultline::test
 faultline_test(testbed_faults_test SOURCES faults_test.cc LIBS faultline::testbed faultline::robots)
 faultline_test(testbed_monitor_test SOURCES monitor_test.cc LIBS faultline::testbed)
 faultline_test(testbed_episode_loop_test SOURCES episode_loop_test.cc
-  LIBS faultline::testbed faultline::learned faultline::isolation_yaml faultline::common)
+  LIBS faultline::testbed faultline::learned faultline::scoring faultline::isolation_yaml faultline::common)
 faultline_test(testbed_regression_test SOURCES regression_test.cc
   LIBS faultline::testbed faultline::isolation_yaml faultline::common)
 faultline_test(testbed_object_tracker_test SOURCES object_tracker_test.cc LIBS faultline::testbed)

@@ -11,6 +11,7 @@
 #include "faultline/isolation/trace.h"
 #include "faultline/common/data_paths.h"
 #include "faultline/learned/forest.h"
+#include "faultline/scoring/reisolation.h"
 #include "faultline/testbed/scenario_runs.h"
 #include "faultline/testbed/scenario_loader.h"
 #include "test_paths.h"
@@ -72,7 +73,7 @@ TEST_P(PerceivedScenario, FaultFreeMonitorAgreesWithTruthOnJitteredSeeds) {
 
 // The learned baseline in the loop: with the bundled forest beside the bundled params the
 // record holds `forest` lists at detection and after the look, and they equal the ones
-// recomputed offline from the record's features (what `faultline report --forest` does).
+// recomputed offline from the record's features (what `faultline reisolate` does).
 TEST(EpisodeLoop, ForestInTheLoopEqualsTheForestOnTheRecord) {
   const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
   std::optional<learned::Forest> forest = learned::LoadForestBeside(common::DefaultParamsPath());
@@ -90,6 +91,23 @@ TEST(EpisodeLoop, ForestInTheLoopEqualsTheForestOnTheRecord) {
   // Without a forest, no lists.
   EpisodeRunner plain(DefaultParams());
   EXPECT_FALSE(plain.Run(scenario, scenario.seed, 0).isolation->isolators.count(record::kForestIsolator));
+}
+
+// Isolation never steers the robot, so re-isolating a record from its features under the
+// parameters it ran with reproduces its isolation exactly (`faultline reisolate`): at
+// detection (the detection's check included) and after the diagnostic look, one fault of
+// each class.
+TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
+  const isolation::IsolatorParams params = DefaultParams();
+  EpisodeRunner runner(params);
+  for (const char* name : {"gripper_weak_transport", "vision_misidentify_tower", "localization_bias_table",
+                           "external_remove_table"}) {
+    const Scenario scenario = LoadScenario(SourcePath(std::string("scenarios/faults/") + name + ".yaml"));
+    const record::EpisodeRecord r = runner.Run(scenario, scenario.seed, 0);
+    ASSERT_TRUE(r.detection.has_value()) << name;
+    ASSERT_FALSE(r.isolation->at_detection.empty()) << name << ": no diagnostic look";
+    EXPECT_EQ(scoring::Reisolate(r, params, name), r.isolation) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));

@@ -500,6 +500,38 @@ std::pair<double, double> RankKey(const IsolatorScore& s) {
   return {defined(accuracy), defined(s.class_metrics.macro_f1)};
 }
 
+// McNemar's b and c: episodes (single-fault ones when `single`) where `a` is right and `b`
+// wrong, and the reverse.
+std::pair<int, int> Discordant(const IsolatorScore& a, const IsolatorScore& b, const std::vector<ScoredEpisode>& episodes,
+                               bool single) {
+  int only_a = 0, only_b = 0;
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (single && episodes[i].truth_models.size() != 1) continue;
+    if (a.class_correct[i] && !b.class_correct[i]) ++only_a;
+    if (!a.class_correct[i] && b.class_correct[i]) ++only_b;
+  }
+  return {only_a, only_b};
+}
+
+// The HHMM's exact mode against every other isolator on the same episodes.
+std::string PairedTable(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
+                        const EpisodeCounts& counts) {
+  const auto exact = std::find_if(scores.begin(), scores.end(), [](const IsolatorScore& s) { return s.name == "exact"; });
+  if (exact == scores.end() || episodes.empty()) return "";
+  const bool single = counts.single_fault > 0;
+  std::string md = fmt::format(
+      "`exact` against each other isolator on the same {} episodes ({}): *b* = only `exact` right, *c* = only the "
+      "other right, two-sided exact McNemar p.\n\n| `exact` vs | b | c | p |\n|---|---|---|---|\n",
+      single ? counts.single_fault : static_cast<int>(episodes.size()),
+      single ? "single manifested faults, class level" : "class level");
+  for (const IsolatorScore& other : scores) {
+    if (other.name == "exact") continue;
+    const auto [b, c] = Discordant(*exact, other, episodes, single);
+    md += fmt::format("| `{}` | {} | {} | {:.3g} |\n", other.name, b, c, internal::McNemarExactP(b, c));
+  }
+  return md;
+}
+
 std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
                           const EpisodeCounts& counts, std::string* best_name) {
   std::vector<const IsolatorScore*> order;
@@ -520,13 +552,7 @@ std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::v
                   : static_cast<int>(std::count(s.class_correct.begin(), s.class_correct.end(), true));
   };
   const int n = single ? counts.single_fault : static_cast<int>(episodes.size());
-  // Discordant episodes: right for one, wrong for the other (McNemar's b and c).
-  int only_best = 0, only_second = 0;
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    if (single && episodes[i].truth_models.size() != 1) continue;
-    if (best.class_correct[i] && !second.class_correct[i]) ++only_best;
-    if (!best.class_correct[i] && second.class_correct[i]) ++only_second;
-  }
+  const auto [only_best, only_second] = Discordant(best, second, episodes, single);
   const double margin = 100.0 * (correct(best) - correct(second)) / std::max(n, 1);
   std::string text;
   if (RankKey(best) == RankKey(second)) {
@@ -564,8 +590,8 @@ std::string ForestParagraph(const std::vector<IsolatorScore>& scores, const std:
                                    [](const IsolatorScore& s) { return s.name == record::kForestIsolator; });
   if (forest == scores.end()) {
     return "The learned baseline `forest` is absent: these records were made with parameters that had no forest "
-           "file beside them (`faultline calibrate` writes one; `faultline report --forest FILE` re-scores stored "
-           "records with one).\n";
+           "file beside them (`faultline calibrate` writes one; `faultline reisolate RUN --params P.yaml` re-isolates "
+           "stored records with the one beside P.yaml).\n";
   }
   const IsolatorScore* best = nullptr;
   for (const IsolatorScore& s : scores) {
@@ -579,13 +605,10 @@ std::string ForestParagraph(const std::vector<IsolatorScore>& scores, const std:
                   : static_cast<int>(std::count(s.class_correct.begin(), s.class_correct.end(), true));
   };
   const int n = single ? counts.single_fault : static_cast<int>(episodes.size());
-  int only_generative = 0, only_forest = 0, missing = 0;
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    if (episodes[i].detected && episodes[i].ranked.count(record::kForestIsolator) == 0) ++missing;
-    if (single && episodes[i].truth_models.size() != 1) continue;
-    if (best->class_correct[i] && !forest->class_correct[i]) ++only_generative;
-    if (!best->class_correct[i] && forest->class_correct[i]) ++only_forest;
-  }
+  const auto [only_generative, only_forest] = Discordant(*best, *forest, episodes, single);
+  const auto missing = std::count_if(episodes.begin(), episodes.end(), [](const ScoredEpisode& e) {
+    return e.detected && e.ranked.count(record::kForestIsolator) == 0;
+  });
   const bool clears = RankKey(*best) > RankKey(*forest);
   std::string text = fmt::format(
       "{}The best generative isolator, `{}`, {} the learned baseline `forest`{}: {} against {}", clears ? "" : "**",
@@ -594,8 +617,8 @@ std::string ForestParagraph(const std::vector<IsolatorScore>& scores, const std:
   text += fmt::format(" ({}; `{}` alone right {} times, `forest` alone {} times, exact McNemar p = {:.3g}).",
                       single ? "class accuracy on single manifested faults" : "class accuracy", best->name,
                       only_generative, only_forest, internal::McNemarExactP(only_generative, only_forest));
-  text += " The forest is trained on a calibration campaign's records: scored on the records it was trained on, "
-          "its figure is optimistic.";
+  text += " The forest is trained by `calibrate` on a calibration campaign's records; scored on those very "
+          "records its figure would be optimistic.";
   if (missing > 0) text += fmt::format(" {} detected episodes have no forest lists and score `none` for it.", missing);
   return text + "\n";
 }
@@ -715,6 +738,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
   }
   md += fmt::format("\n{}\n", BestParagraph(scores, parsed.scored, counts, best_name));
   md += fmt::format("{}\n", ForestParagraph(scores, parsed.scored, counts));
+  md += fmt::format("{}\n", PairedTable(scores, parsed.scored, counts));
   md +=
       "How predictions are scored: no detection is `none`; otherwise the candidates with probability at or above "
       "the record's threshold, or, if none passes, every model tied with the top probability. Candidates of more "
@@ -849,18 +873,18 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   if (compare != nullptr) {
     const internal::ParsedRecords other = internal::ParseRecords(compare->records, {});
     const internal::RunComparison comparison =
-        internal::CompareRuns(diagnosis, internal::ScoreDiagnosis(other.scored, kReportIsolators));
+        internal::CompareRuns(diagnosis, internal::ScoreDiagnosis(other.scored, ReportedIsolators(other.scored)));
     const std::vector<GapRow> rows = GapRows(comparison, scores);
-    nlohmann::json isolators = nlohmann::json::object();
+    nlohmann::json gaps = nlohmann::json::object();
     for (const auto& [name, gap] : comparison.isolators) {
-      isolators[name] = {{"given_detection", GapJson(gap.given_detection)}, {"end_to_end", GapJson(gap.end_to_end)}};
+      gaps[name] = {{"given_detection", GapJson(gap.given_detection)}, {"end_to_end", GapJson(gap.end_to_end)}};
     }
     metrics["comparison"] = {{"other", compare->dir},
                              {"other_scored", other.scored.size()},
                              {"versions", {{"this", Versions(records)}, {"other", Versions(compare->records)}}},
                              {"detection", GapJson(comparison.detection)},
                              {"false_alarms", GapJson(comparison.false_alarms)},
-                             {"isolators", isolators}};
+                             {"isolators", gaps}};
     extra_sections += ComparisonMarkdown(dir, *compare, records, summary.scored,
                                          static_cast<int>(other.scored.size()), rows);
     summary.compared_with = compare->dir;

@@ -5,7 +5,7 @@
 /// episode record's models saw to the class of the fault that caused the detected failure.
 /// It is the bar a generative isolator must clear. `faultline calibrate` trains it beside
 /// the HHMM parameters; the episode loop runs it at detection and after the diagnostic
-/// look; `faultline report --forest` re-scores stored records with it.
+/// look; `faultline reisolate` re-isolates stored records with it.
 ///
 /// Feature vector (FeatureVector; every entry in [0, 1], FeatureNames names them). For
 /// each failure type t in FailureType order (vision, gripper, localization, external),

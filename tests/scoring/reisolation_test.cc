@@ -1,0 +1,112 @@
+// Re-isolating a record from its features (scoring/reisolation.h): what the loop would have
+// isolated, and clear errors for features that do not fit the parameters. That it equals the
+// loop on simulated episodes is tested in tests/testbed/episode_loop_test.cc.
+#include "faultline/scoring/reisolation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "faultline/common/input_error.h"
+#include "faultline/isolation/params_yaml.h"
+#include "test_paths.h"
+
+namespace faultline::scoring {
+namespace {
+
+using ::testing::HasSubstr;
+
+isolation::IsolatorParams Handset() {
+  return isolation::LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
+}
+
+// pick-up(box) detected by `held` after two ticks: the hand empty while the box should be held.
+record::EpisodeRecord PickUpRecord() {
+  record::EpisodeRecord r;
+  r.status = record::kFailed;
+  r.objects = {{"box", {}, {}}};
+  r.actions = {{"pick-up(box)", "failure", "failure", true, 0.0, 0.3, ""}};
+  r.detection = record::Detection{0, "pick-up(box)", 0.3, "hand empty", "held"};
+  record::ActionFeatures f;
+  f.action_index = 0;
+  f.times_s = {0.1, 0.2, 0.3};
+  f.models = {{"Vision(box)", "000"}, {"Gripper(Robot)", "133"}, {"ExternalEvent", "111"},
+              {"Localization(Robot)", "111"}};
+  r.features = {f};
+  return r;
+}
+
+std::string ExpectRefused(const record::EpisodeRecord& r, const isolation::IsolatorParams& p) {
+  try {
+    Reisolate(r, p, "runs/x/episodes.jsonl:3");
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("runs/x/episodes.jsonl:3"));
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+
+TEST(Reisolate, NamesTheGripperForAnEmptyHandAndListsEveryIsolator) {
+  const std::optional<record::Isolation> iso = Reisolate(PickUpRecord(), Handset(), "test");
+  ASSERT_TRUE(iso.has_value());
+  for (const char* name : {"exact", "paper", "flat", "relation_only"}) ASSERT_EQ(iso->isolators.count(name), 1u) << name;
+  EXPECT_EQ(iso->isolators.at("exact").front().model, "Gripper(Robot)");
+  EXPECT_EQ(iso->isolators.at("exact").size(), 4u);  // every model of the one-object episode
+  EXPECT_TRUE(iso->at_detection.empty());             // no diagnostic look in the features
+  EXPECT_EQ(iso->threshold, Handset().threshold);
+}
+
+TEST(Reisolate, TheLookBecomesTheListsAfterItAndTheDetectionsMoveToAtDetection) {
+  record::EpisodeRecord r = PickUpRecord();
+  record::ActionFeatures look;
+  look.action_index = 1;  // the plan's size
+  look.times_s = {0.5, 0.6};
+  look.models = {{"Vision(box)", "11"}, {"Gripper(Robot)", "00"}, {"ExternalEvent", "11"},
+                 {"Localization(Robot)", "11"}};
+  r.features.push_back(look);
+  const std::optional<record::Isolation> with_look = Reisolate(r, Handset(), "test");
+  const std::optional<record::Isolation> without = Reisolate(PickUpRecord(), Handset(), "test");
+  ASSERT_TRUE(with_look && without);
+  EXPECT_EQ(with_look->at_detection, without->isolators);
+  EXPECT_NE(with_look->isolators, without->isolators);  // the look's ticks moved the beliefs
+}
+
+TEST(Reisolate, ARecordWithoutDetectionHasNoIsolation) {
+  record::EpisodeRecord r = PickUpRecord();
+  r.detection.reset();
+  EXPECT_FALSE(Reisolate(r, Handset(), "test").has_value());
+}
+
+TEST(Reisolate, FeaturesThatDoNotFitTheParametersAreRefusedByName) {
+  record::EpisodeRecord missing = PickUpRecord();
+  missing.features[0].models.erase("ExternalEvent");
+  EXPECT_THAT(ExpectRefused(missing, Handset()), HasSubstr("3 models recorded, the relation table relates 4"));
+
+  record::EpisodeRecord renamed = PickUpRecord();
+  renamed.features[0].models.erase("ExternalEvent");
+  renamed.features[0].models["Vision(cup)"] = "000";
+  EXPECT_THAT(ExpectRefused(renamed, Handset()), HasSubstr("no symbols of ExternalEvent"));
+
+  record::EpisodeRecord outside = PickUpRecord();
+  outside.features[0].models["Gripper(Robot)"] = "139";
+  EXPECT_THAT(ExpectRefused(outside, Handset()), HasSubstr("tick 2"));
+
+  record::EpisodeRecord short_column = PickUpRecord();
+  short_column.features[0].models["Gripper(Robot)"] = "13";
+  EXPECT_THAT(ExpectRefused(short_column, Handset()), HasSubstr("Gripper(Robot) has 2 symbols for 3 ticks"));
+
+  record::EpisodeRecord unknown_check = PickUpRecord();
+  unknown_check.detection->check = "teleport";
+  EXPECT_THAT(ExpectRefused(unknown_check, Handset()), HasSubstr("'teleport'"));
+
+  record::EpisodeRecord no_step = PickUpRecord();
+  no_step.features.clear();
+  EXPECT_THAT(ExpectRefused(no_step, Handset()), HasSubstr("no features of the detecting action 0"));
+
+  isolation::IsolatorParams no_pick = Handset();
+  no_pick.relations.erase("pick-up");
+  EXPECT_THAT(ExpectRefused(PickUpRecord(), no_pick), HasSubstr("pick-up"));
+}
+
+}  // namespace
+}  // namespace faultline::scoring
