@@ -92,6 +92,10 @@ json Record(int episode, const std::vector<json>& faults, const json& candidates
       const auto it = per_isolator.find(name);
       isolation[name] = it == per_isolator.end() ? candidates : it->second;
     }
+    // The learned baseline's list only when given (records made without a forest have none).
+    if (const auto it = per_isolator.find(record::kForestIsolator); it != per_isolator.end()) {
+      isolation[record::kForestIsolator] = it->second;
+    }
     isolation["at_detection"] = nullptr;  // no diagnostic look
     r["isolation"] = isolation;
   }
@@ -878,6 +882,20 @@ TEST_F(ReportTest, MultiFaultSectionOnlyWithSuchEpisodes) {
   WriteReport(dir_, SixEpisodes());
   EXPECT_THAT(ReadText(Path("report.md")), Not(HasSubstr("## Two or more manifested faults")));
   EXPECT_EQ(ReadJson(Path("metrics.json"))["multi_fault"]["episodes"], 0);
+}
+
+TEST_F(ReportTest, MultiFaultSectionScoresTheForestWhenRecordsHoldIt) {
+  std::vector<json> episodes = MultiFaultEpisodes();
+  // M1's forest names both of its causes.
+  episodes[0] = Record(1, {Fault("vision", "red_box", true), Fault("gripper", "robot", true)},
+                       Candidates(0.6, 0.5, 0.1, 0.0), 1.0,
+                       {{"relation_only", Candidates(1.0 / 3, 1.0 / 3, 1.0 / 3, 0.0)},
+                        {"forest", Candidates(0.7, 0.6, 0.0, 0.0)}});
+  WriteReport(dir_, episodes);
+  const json m = ReadJson(Path("metrics.json"))["multi_fault"]["isolators"];
+  ASSERT_TRUE(m.contains("forest")) << m.dump(2);
+  EXPECT_EQ(m["forest"]["overall"]["all_classes_named"]["count"], 1);  // M1; the others hold no forest list
+  EXPECT_THAT(ReadText(Path("report.md")), HasSubstr("| `forest` |"));
 }
 
 TEST(ReportCompare, NewcombeDifferenceMatchesPublishedIntervals) {

@@ -866,7 +866,7 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   const internal::DiagnosisScore diagnosis = internal::ScoreDiagnosis(parsed.scored, isolators);
   metrics["diagnosis"] = DiagnosisJson(diagnosis);
   const std::map<std::string, internal::MultiFaultIsolation> multi =
-      internal::ScoreMultiFault(parsed.scored, kReportIsolators);
+      internal::ScoreMultiFault(parsed.scored, isolators);
   metrics["multi_fault"] = MultiFaultJson(multi);
   std::string extra_sections = MultiFaultMarkdown(multi, scores);
   metrics["comparison"] = nullptr;
