@@ -10,6 +10,12 @@ option(FAULTLINE_BUILD_TOOLS "Build the tools libraries and the faultline progra
 option(FAULTLINE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FAULTLINE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FAULTLINE_WERROR "Treat compiler warnings as errors (CI)" OFF)
+# Sanitizers for every target (the `asan` and `fuzz` presets): a -fsanitize= list such as
+# "address,undefined". Any report aborts (-fno-sanitize-recover), so a test fails on it.
+set(FAULTLINE_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (empty: none)")
+# libFuzzer programs for the strict readers (tests/fuzz); clang only. Every library is
+# instrumented for coverage (fuzzer-no-link); only the fuzz programs link libFuzzer.
+option(FAULTLINE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,6 +24,17 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(FAULTLINE_SANITIZERS)
+  add_compile_options(-fsanitize=${FAULTLINE_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FAULTLINE_SANITIZERS})
+endif()
+if(FAULTLINE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FAULTLINE_FUZZ needs clang (libFuzzer); use the `fuzz` preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

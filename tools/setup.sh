@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package faultline needs, and nothing when all are present.
 # Idempotent and non-interactive: `apt-get update` runs once, only if something is missing.
-# Usage: tools/setup.sh [--isolation-only]
+# Usage: tools/setup.sh [--isolation-only] [--fuzz]
+#   --fuzz adds clang-14 with its sanitizer and libFuzzer runtimes (the `fuzz` preset).
 set -euo pipefail
 
 # Without the simulator: the isolator, records, scoring (OpenCV draws its figures) and the
@@ -13,11 +14,22 @@ core=(build-essential cmake ninja-build pkg-config git
 full=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
       libassimp-dev libosmesa6-dev libpcl-dev
       slurmctld slurmd slurm-client munge jq)
+# The fuzz preset: clang-14, whose libclang-rt-14-dev holds the ASan, UBSan and libFuzzer
+# runtimes (libclang_rt.fuzzer); libfuzzer-14-dev only for linking -lFuzzer by hand.
+fuzz=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
 
+with_sim=1
+with_fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --isolation-only) with_sim=0 ;;
+    --fuzz) with_fuzz=1 ;;
+    *) echo "setup: unknown option '$arg' (expected --isolation-only, --fuzz)" >&2; exit 2 ;;
+  esac
+done
 packages=("${core[@]}")
-if [[ "${1:-}" != "--isolation-only" ]]; then
-  packages+=("${full[@]}")
-fi
+((with_sim)) && packages+=("${full[@]}")
+((with_fuzz)) && packages+=("${fuzz[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -105,6 +105,18 @@ TEST(TraceFile, PlanLongerThanTheIsolatorsLimitIsRefusedAtItsLine) {
                   "t.jsonl:" + std::to_string(line) + ": event: the plan has more than 256 actions")));
 }
 
+// ParseTrace is the same reader over text (the fuzz target's entry), naming its source.
+TEST(TraceFile, TextReadsAsTheFileWithTheSourceNamedInErrors) {
+  const std::string text = std::string(kHeader) + "\n" + ActionLines(0);
+  const TraceFile from_text = ParseTrace(text, "mem.jsonl");
+  const TraceFile from_file = LoadTraceFile(WriteTrace(text));
+  EXPECT_EQ(from_text.trace.objects, from_file.trace.objects);
+  EXPECT_EQ(from_text.trace.events.size(), from_file.trace.events.size());
+  EXPECT_EQ(from_text.lines, from_file.lines);
+  EXPECT_THAT([&] { ParseTrace(text + "{\"event\":\"nope\"}\n", "mem.jsonl"); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("mem.jsonl:5: event")));
+}
+
 TEST(TraceFile, DirectoryIsNamedAsADirectory) {
   const std::string dir = faultline::testing::MakeTempDir("trace-dir");
   EXPECT_THAT([&] { LoadTraceFile(dir); },

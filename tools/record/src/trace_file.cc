@@ -1,6 +1,7 @@
 #include "faultline/record/trace_file.h"
 
 #include <fstream>
+#include <sstream>
 #include <variant>
 
 #include "faultline/common/files.h"
@@ -24,10 +25,7 @@ class TraceParser {
  public:
   explicit TraceParser(std::string path) : path_(std::move(path)) {}
 
-  TraceFile Parse() {
-    common::CheckInputFile(path_);
-    std::ifstream in(path_);
-    if (!in) throw InputError(path_ + ": cannot open file");
+  TraceFile Parse(std::istream& in) {
     std::string line;
     int number = 0;
     std::size_t bytes = 0;
@@ -220,7 +218,17 @@ class TraceParser {
 
 }  // namespace
 
-TraceFile LoadTraceFile(const std::string& path) { return TraceParser(path).Parse(); }
+TraceFile LoadTraceFile(const std::string& path) {
+  common::CheckInputFile(path);
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open file");
+  return TraceParser(path).Parse(in);
+}
+
+TraceFile ParseTrace(const std::string& text, const std::string& source_name) {
+  std::istringstream in(text);
+  return TraceParser(source_name).Parse(in);
+}
 
 namespace {
 

@@ -34,6 +34,8 @@ struct TraceFile {
 /// malformed line, an unknown key or event, an unknown object name, or a plan of more
 /// than isolation::kDefaultMaxNodes actions.
 TraceFile LoadTraceFile(const std::string& path);
+/// The same reader over `text` that came from `source_name` (used in messages).
+TraceFile ParseTrace(const std::string& text, const std::string& source_name);
 
 /// The header line (`"event": "episode"`) of a trace over `objects` (no truth: a trace
 /// written in the loop never carries ground truth).
