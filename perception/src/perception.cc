@@ -473,6 +473,23 @@ std::vector<double> RemoveSupports(const WorldCloud& cloud, const PerceptionPara
   return std::move(planes.heights_m);
 }
 
+// Colour-aware Euclidean clustering of `indices`: neighbours within `tolerance_m` whose
+// chromaticities differ by less than `chroma_tolerance` join one cluster (stages 2c and 3).
+pcl::IndicesClusters ChromaClusters(const WorldCloud& cloud, const std::shared_ptr<pcl::Indices>& indices,
+                                    double tolerance_m, double chroma_tolerance, int min_size, int max_size) {
+  pcl::ConditionalEuclideanClustering<Point> clustering;
+  clustering.setInputCloud(cloud.points);
+  clustering.setIndices(indices);
+  clustering.setClusterTolerance(static_cast<float>(tolerance_m));
+  clustering.setMinClusterSize(min_size);
+  clustering.setMaxClusterSize(max_size);
+  const float tol = static_cast<float>(chroma_tolerance);
+  clustering.setConditionFunction([tol](const Point& a, const Point& b, float) { return (Chroma(a) - Chroma(b)).norm() < tol; });
+  pcl::IndicesClusters clusters;
+  clustering.segment(clusters);
+  return clusters;
+}
+
 // Stage 2c: reference markers among the support points (PerceptionParams, "Reference
 // markers"). Each cluster of points of one marker colour, as wide as the marker both ways,
 // is the marker of that colour nearest to it in the map; its centre is the midpoint of its
@@ -499,19 +516,11 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
     if (removed[i] && colour_of(points[i]) >= 0) indices->push_back(i);
   }
   if (indices->empty()) return out;
-  pcl::ConditionalEuclideanClustering<Point> clustering;
-  clustering.setInputCloud(cloud.points);
-  clustering.setIndices(indices);
-  clustering.setClusterTolerance(static_cast<float>(p.marker_cluster_m));
-  clustering.setMinClusterSize(p.min_segment_points);
-  clustering.setMaxClusterSize(static_cast<int>(indices->size()));
-  clustering.setConditionFunction([tol](const Point& a, const Point& b, float) {
-    return (Chroma(a) - Chroma(b)).norm() < tol;
-  });
-  pcl::IndicesClusters clusters;
-  clustering.segment(clusters);
-  std::vector<double> best_distance(markers.size(), std::numeric_limits<double>::infinity());
-  std::vector<int> slot(markers.size(), -1);
+  const pcl::IndicesClusters clusters = ChromaClusters(cloud, indices, p.marker_cluster_m, p.marker_chroma_tolerance,
+                                                       p.min_segment_points, static_cast<int>(indices->size()));
+  // Per marker, the cluster nearest to its map position so far (two clusters on one marker:
+  // the nearer is it) and that distance.
+  std::vector<std::optional<std::pair<double, isolation::MarkerPercept>>> best(markers.size());
   for (const auto& c : clusters) {
     // Robust extents along x and y, as FitBoxYaw's.
     Eigen::Vector2d lo, hi;
@@ -539,20 +548,16 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
     const double diameter = markers[static_cast<std::size_t>(nearest)].diameter_m;
     const Eigen::Vector2d extent = hi - lo;
     if ((extent.array() - diameter).abs().maxCoeff() > p.marker_size_tolerance_m) continue;
-    // Two clusters on one marker: the nearer to the map's marker is it.
-    if (nearest_distance >= best_distance[static_cast<std::size_t>(nearest)]) continue;
-    best_distance[static_cast<std::size_t>(nearest)] = nearest_distance;
+    auto& kept = best[static_cast<std::size_t>(nearest)];
+    if (kept && nearest_distance >= kept->first) continue;
     double z = 0.0;
     for (const int i : c.indices) z += points[i].z;
-    const isolation::MarkerPercept seen{nearest, Eigen::Vector3d(centre.x(), centre.y(), z / static_cast<double>(c.indices.size()))};
-    if (slot[static_cast<std::size_t>(nearest)] >= 0) {
-      out[static_cast<std::size_t>(slot[static_cast<std::size_t>(nearest)])] = seen;
-    } else {
-      slot[static_cast<std::size_t>(nearest)] = static_cast<int>(out.size());
-      out.push_back(seen);
-    }
+    kept.emplace(nearest_distance, isolation::MarkerPercept{
+        nearest, Eigen::Vector3d(centre.x(), centre.y(), z / static_cast<double>(c.indices.size()))});
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.marker < b.marker; });
+  for (const auto& kept : best) {
+    if (kept) out.push_back(kept->second);  // marker order
+  }
   return out;
 }
 
@@ -567,18 +572,8 @@ std::vector<Segment> ClusterSegments(const WorldCloud& cloud, const std::vector<
   }
   std::vector<Segment> segments;
   if (object_indices->empty()) return segments;
-  pcl::ConditionalEuclideanClustering<Point> clustering;
-  clustering.setInputCloud(cloud.points);
-  clustering.setIndices(object_indices);
-  clustering.setClusterTolerance(static_cast<float>(p.cluster_tolerance_m));
-  clustering.setMinClusterSize(p.min_segment_points);
-  clustering.setMaxClusterSize(std::min(n_points, p.max_segment_points));
-  const float chroma_tol = static_cast<float>(p.chroma_tolerance);
-  clustering.setConditionFunction([chroma_tol](const Point& a, const Point& b, float) {
-    return (Chroma(a) - Chroma(b)).norm() < chroma_tol;
-  });
-  pcl::IndicesClusters clusters;
-  clustering.segment(clusters);
+  const pcl::IndicesClusters clusters = ChromaClusters(cloud, object_indices, p.cluster_tolerance_m, p.chroma_tolerance,
+                                                       p.min_segment_points, std::min(n_points, p.max_segment_points));
   for (const auto& c : clusters) {
     Segment seg;
     seg.points.assign(c.indices.begin(), c.indices.end());
