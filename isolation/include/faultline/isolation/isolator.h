@@ -193,7 +193,6 @@ class IsolatorState {
   std::vector<int> last_related_;
   bool in_action_ = false;
   int num_plans_ = 0;
-  double tick_time_s_ = 0.0;
 };
 
 /// Starts a plan. With params.carry_belief, each instance's filtered belief at the
