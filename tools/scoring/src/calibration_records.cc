@@ -1,7 +1,5 @@
 #include "faultline/scoring/calibration_records.h"
 
-#include <algorithm>
-#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -12,8 +10,6 @@
 
 namespace faultline::scoring {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct ActiveWindow {
   isolation::FailureType type;
@@ -45,28 +41,6 @@ std::optional<std::pair<isolation::FailureType, std::string>> ParseModelName(con
     }
   }
   return std::nullopt;
-}
-
-std::vector<fs::path> RecordFiles(const std::vector<std::string>& inputs) {
-  std::vector<fs::path> files;
-  for (const std::string& in : inputs) {
-    const fs::path p(in);
-    if (fs::is_directory(p)) {
-      std::vector<fs::path> found;
-      for (const auto& e : fs::directory_iterator(p)) {
-        const std::string name = e.path().filename().string();
-        if (name.rfind("episodes", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path());
-      }
-      if (found.empty()) throw InputError(in + ": no episodes*.jsonl in this folder");
-      std::sort(found.begin(), found.end());
-      files.insert(files.end(), found.begin(), found.end());
-    } else if (fs::is_regular_file(p)) {
-      files.push_back(p);
-    } else {
-      throw InputError(in + ": no such file or folder");
-    }
-  }
-  return files;
 }
 
 }  // namespace
@@ -133,11 +107,11 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
                                     double pseudocount) {
   isolation::CalibrationCounts counts;
   CalibrationRun run;
-  for (const fs::path& file : RecordFiles(inputs)) {
-    const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(file.string());
+  for (const std::string& file : record::RecordInputFiles(inputs)) {
+    const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(file);
     for (const record::EpisodeRecord& r : records) {
       if (!r.scored()) continue;
-      CountEpisode(r, fmt::format("{}: episode {}", file.string(), r.episode), &counts);
+      CountEpisode(r, fmt::format("{}: episode {}", file, r.episode), &counts);
       ++run.episodes;
     }
   }
