@@ -22,6 +22,17 @@ IsolatorParams Base() {
   return p;
 }
 
+// Base() under autoregressive emissions, every next-symbol row the uniform CPT.
+IsolatorParams AutoregressiveBase() {
+  IsolatorParams p = Base();
+  p.emissions = EmissionModel::kAutoregressive;
+  for (auto& m : p.models) {
+    m.next_success.assign(m.cpt_success.size(), m.cpt_success);
+    m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
+  }
+  return p;
+}
+
 // Elementwise within 1e-15 (a few ulps of these hand-computed fractions).
 void ExpectNear(const std::vector<double>& actual, const std::vector<double>& expected) {
   ASSERT_EQ(actual.size(), expected.size());
@@ -119,13 +130,8 @@ TEST(Calibrate, AutoregressiveTablesAreSmoothedCountsPerPreviousSymbolAndTheWeig
   c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, -1);
   c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperEmpty);
   c.AddTick(FailureType::kGripper, kFailure, kGripperHolding, kGripperEmpty);
-  IsolatorParams base = Base();
-  base.emissions = EmissionModel::kAutoregressive;
-  for (auto& m : base.models) {
-    m.next_success.assign(m.cpt_success.size(), m.cpt_success);
-    m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
-    m.evidence_weight = 0.25;
-  }
+  IsolatorParams base = AutoregressiveBase();
+  for (auto& m : base.models) m.evidence_weight = 0.25;
   const CalibrationResult r = Calibrate(c, base, 1.0);
   const FailureModelParams& g = Model(r, FailureType::kGripper);
   // (count + 1) / (3 + 4) over idle, holding, weak, empty.
@@ -152,13 +158,7 @@ TEST(Calibrate, TiedNoEvidenceHoldsInEveryNextSymbolRow) {
   c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding);
   c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperHolding);
   c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, kGripperHolding);
-  IsolatorParams base = Base();
-  base.emissions = EmissionModel::kAutoregressive;
-  for (auto& m : base.models) {
-    m.next_success.assign(m.cpt_success.size(), m.cpt_success);
-    m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
-  }
-  const CalibrationResult r = Calibrate(c, base, 1.0, /*tie_no_evidence=*/true);
+  const CalibrationResult r = Calibrate(c, AutoregressiveBase(), 1.0, /*tie_no_evidence=*/true);
   const FailureModelParams& g = Model(r, FailureType::kGripper);
   for (std::size_t p = 0; p < g.next_success.size(); ++p) {
     EXPECT_NEAR(g.next_success[p][kGripperIdle], g.next_failure[p][kGripperIdle], 1e-15) << p;

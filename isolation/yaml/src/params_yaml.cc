@@ -50,6 +50,15 @@ Relation ParseRelation(const YAML::Node& node, const MapReader& parent, const st
   return {*type, argument};
 }
 
+// A distribution's entries (already read from `map`) must sum to 1; the error is at the map.
+void RequireSumOfOne(const MapReader& map, double sum) {
+  if (std::abs(sum - 1.0) <= kProbabilitySumTolerance) return;
+  std::ostringstream msg;
+  msg.precision(12);
+  msg << "probabilities sum to " << sum << ", not 1";
+  throw YamlError(faultline::yaml::Where(map.file(), map.node(), map.Path("")) + msg.str());
+}
+
 std::vector<double> ParseCpt(MapReader cpt, FailureType type) {
   std::vector<double> p(static_cast<std::size_t>(NumSymbols(type)), 0.0);
   for (const std::string& key : cpt.Keys()) {
@@ -69,12 +78,7 @@ std::vector<double> ParseCpt(MapReader cpt, FailureType type) {
     p[static_cast<std::size_t>(s)] = cpt.DoubleIn(name, 0.0, 1.0);
     sum += p[static_cast<std::size_t>(s)];
   }
-  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
-    std::ostringstream msg;
-    msg.precision(12);
-    msg << "probabilities sum to " << sum << ", not 1";
-    throw YamlError(faultline::yaml::Where(cpt.file(), cpt.node(), cpt.Path("")) + msg.str());
-  }
+  RequireSumOfOne(cpt, sum);
   cpt.Finish();
   return p;
 }
@@ -106,12 +110,7 @@ std::vector<double> ParseCheckTable(MapReader table, const std::vector<std::stri
     p.push_back(table.DoubleIn(check, 0.0, 1.0));
     sum += p.back();
   }
-  if (std::abs(sum - 1.0) > kProbabilitySumTolerance) {
-    std::ostringstream msg;
-    msg.precision(12);
-    msg << "probabilities sum to " << sum << ", not 1";
-    throw YamlError(faultline::yaml::Where(table.file(), table.node(), table.Path("")) + msg.str());
-  }
+  RequireSumOfOne(table, sum);
   table.Finish();
   return p;
 }
