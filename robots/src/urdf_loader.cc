@@ -289,6 +289,30 @@ Link ConvertLink(const Context& ctx, const urdf::Link& l, const XmlFacts& facts,
   return out;
 }
 
+// A joint moves its child link and everything fixed to it: that body needs a positive mass
+// (a massless body has no dynamics, and Bullet divides by it); so does the robot as a
+// whole. Links fixed to the root, such as sensor frames, may be massless.
+void CheckMovedBodiesHaveMass(const RobotModel& model) {
+  // Mass of each link with its fixed-joint descendants; children come after their parents.
+  std::vector<double> body(model.links.size(), 0.0);
+  for (std::size_t i = model.links.size(); i-- > 0;) {
+    body[i] += model.links[i].mass_kg;
+    const int j = model.links[i].parent_joint;
+    if (j >= 0 && model.joints[static_cast<std::size_t>(j)].type == JointType::kFixed) {
+      body[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(j)].parent_link)] += body[i];
+    }
+  }
+  double total = 0.0;
+  for (const Link& l : model.links) total += l.mass_kg;
+  if (!(total > 0.0)) throw UrdfError(model.source + ": no link has a mass (every <inertial> is zero or missing)");
+  for (const Joint& j : model.joints) {
+    if (j.type == JointType::kFixed || body[static_cast<std::size_t>(j.child_link)] > 0.0) continue;
+    throw UrdfError(model.source + ": joint '" + j.name + "' moves link '" +
+                    model.links[static_cast<std::size_t>(j.child_link)].name +
+                    "', which has no mass (nor anything fixed to it): give it an <inertial> with a positive mass");
+  }
+}
+
 }  // namespace
 
 int RobotModel::LinkIndex(const std::string& link_name) const {
@@ -395,6 +419,7 @@ RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::stri
     model.links.back().parent_joint = static_cast<int>(model.joints.size());
     model.joints.push_back(out);
   }
+  CheckMovedBodiesHaveMass(model);
   return model;
 }
 

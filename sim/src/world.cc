@@ -48,8 +48,8 @@ constexpr double kFellThroughZ_m = -0.5;
 // A pad touches an object when one of their contact points is closer than this.
 constexpr double kPadTouchDistance_m = 1e-3;
 
-// The ground as drawn: a grey square, 40 m across.
-constexpr double kGroundHalfSize_m = 20.0;
+// The ground as drawn: the floor, a grey square.
+constexpr double kGroundHalfSize_m = kFloorHalfSize_m;
 constexpr float kGroundGrey = 0.6f;
 
 // Radius of the point-sized collider that keeps a link without collision geometry in

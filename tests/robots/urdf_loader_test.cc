@@ -123,6 +123,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadUrdf{"UnphysicalInertia",
                 Robot("<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"5\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"),
                 "link 'a': inertia tensor is not physical"},
+        BadUrdf{"MovedLinkWithoutMass",
+                Robot("<link name=\"a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"
+                      "<link name=\"b\"/>\n" +
+                      JointAB("<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>")),
+                "joint 'j' moves link 'b', which has no mass"},
+        BadUrdf{"NoMassAnywhere", Robot("<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"),
+                "no link has a mass"},
         BadUrdf{"DuplicateLink", Robot("<link name=\"a\"/>\n<link name=\"a\"/>\n"), "bad.urdf:4: link 'a' is defined twice"}),
     [](const ::testing::TestParamInfo<BadUrdf>& param_info) { return std::string(param_info.param.name); });
 

@@ -6,8 +6,11 @@
 #include <numbers>
 #include <regex>
 
+#include <fmt/format.h>
+
 #include "faultline/isolation/isolator.h"
 #include "faultline/isolation/strict_yaml.h"
+#include "faultline/robots/robot_model.h"
 #include "params_sections.h"
 
 namespace faultline::testbed {
@@ -151,6 +154,12 @@ Eigen::Vector3f Color(MapReader& r, const std::string& key, const Eigen::Vector3
   return Eigen::Vector3f(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
 }
 
+// Positions on the floor (sim::kFloorHalfSize_m): beyond it there is nothing to stand on.
+bool OnTheFloor(double x, double y) {
+  return std::abs(x) <= sim::kFloorHalfSize_m && std::abs(y) <= sim::kFloorHalfSize_m;
+}
+const std::string kOffTheFloor = fmt::format("position off the floor (|x| and |y| at most {} m)", sim::kFloorHalfSize_m);
+
 sim::ObjectSpec ReadObject(MapReader r) {
   sim::ObjectSpec o;
   o.name = r.String("name");
@@ -177,9 +186,8 @@ sim::ObjectSpec ReadObject(MapReader r) {
   o.rgb = Color(r, "color", o.rgb);
   o.friction = r.DoubleIn("friction", 0.0, 10.0, o.friction);
   const std::vector<double> pose = r.Doubles("pose", 4);
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(pose[static_cast<std::size_t>(k)]) > 100.0) r.Fail("pose", "position beyond 100 m");
-  }
+  if (!OnTheFloor(pose[0], pose[1])) r.Fail("pose", kOffTheFloor);
+  if (pose[2] > 10.0) r.Fail("pose", "height above 10 m");
   o.p_WO = Eigen::Vector3d(pose[0], pose[1], pose[2]);
   o.yaw_rad = pose[3];
   r.Finish();
@@ -406,6 +414,41 @@ void CheckPlacement(const MapReader& r, const YAML::Node& objects, const sim::Sc
   }
 }
 
+// No object may start inside the robot's base: the base link's (RobotParams::arm_root_link)
+// collision boxes, upright, at the robot's start pose. Physics would eject such an object at
+// the first step and the episode would blame a fault for it. The URDF is loaded here for
+// its geometry (a bad URDF is reported now, before any episode).
+void CheckRobotClear(const MapReader& r, const YAML::Node& objects, const sim::Scenario& s) {
+  constexpr double kTolerance_m = 1e-3;  // as CheckPlacement's
+  const robots::RobotModel robot = robots::LoadRobotModel(s.world.robot.urdf_path);
+  const int base = [&] {
+    try {
+      return robot.LinkIndex(s.world.robot.arm_root_link);
+    } catch (const std::out_of_range& e) {
+      r.Fail("robot", std::string("urdf: ") + e.what());
+    }
+  }();
+  const sim::Pose2& pose = s.world.robot.initial_pose;
+  const Eigen::Rotation2Dd R_WB(pose.yaw_rad);
+  for (const robots::Geometry& g : robot.links[static_cast<std::size_t>(base)].collisions) {
+    if (g.shape != robots::GeometryShape::kBox) continue;
+    const Eigen::Vector3d c = g.X_LG.translation();
+    const double yaw = pose.yaw_rad + std::atan2(g.X_LG.linear()(1, 0), g.X_LG.linear()(0, 0));
+    const auto fb = Footprint(Eigen::Vector2d(pose.x_m, pose.y_m) + R_WB * c.head<2>(), g.size_m.head<2>(), yaw);
+    const double lo_b = c.z() - g.size_m.z() / 2.0, hi_b = c.z() + g.size_m.z() / 2.0;
+    for (std::size_t i = 0; i < s.world.objects.size(); ++i) {
+      const sim::ObjectSpec& o = s.world.objects[i];
+      const double lo = o.p_WO.z() - o.size_m.z() / 2.0, hi = o.p_WO.z() + o.size_m.z() / 2.0;
+      if (hi - kTolerance_m <= lo_b || hi_b - kTolerance_m <= lo) continue;
+      const auto fo = Footprint(o.p_WO.head<2>(), o.size_m.head<2>(), o.yaw_rad);
+      if (FootprintsOverlap(fo, o.yaw_rad, fb, yaw, kTolerance_m)) {
+        r.FailAt(objects[i]["pose"], "objects[" + std::to_string(i) + "].pose",
+                 "object '" + o.name + "' starts inside the robot's base (robot.pose)");
+      }
+    }
+  }
+}
+
 // Reads the optional section `key` of `r` with `read(MapReader&)`, then rejects unknown
 // keys in it; an absent section keeps the defaults.
 template <typename Read>
@@ -432,6 +475,7 @@ void ReadRobot(MapReader& r, const std::string& base_dir, sim::Scenario* s) {
     robot.Fail("urdf", "URDF file '" + s->world.robot.urdf_path + "' does not exist");
   }
   const std::vector<double> pose = robot.Doubles("pose", 3);
+  if (!OnTheFloor(pose[0], pose[1])) robot.Fail("pose", kOffTheFloor);
   s->world.robot.initial_pose = {pose[0], pose[1], pose[2]};
   robot.Finish();
 }
@@ -477,7 +521,7 @@ void ReadMarkers(MapReader& r, const std::string& file, sim::Scenario* s) {
       if (other.name == spec.name) m.Fail("name", "duplicate marker name '" + spec.name + "'");
     }
     const std::vector<double> c = m.Doubles("position", 2);
-    if (std::abs(c[0]) > 100.0 || std::abs(c[1]) > 100.0) m.Fail("position", "position beyond 100 m");
+    if (!OnTheFloor(c[0], c[1])) m.Fail("position", kOffTheFloor);
     spec.center_xy_m = Eigen::Vector2d(c[0], c[1]);
     spec.diameter_m = m.DoubleIn("diameter", 0.05, 2.0, spec.diameter_m);
     spec.rgb = Color(m, "color", spec.rgb);
@@ -489,6 +533,7 @@ void ReadMarkers(MapReader& r, const std::string& file, sim::Scenario* s) {
 sim::TableSpec ReadTable(MapReader& t) {
   sim::TableSpec table;
   const std::vector<double> c = t.Doubles("center", 2);
+  if (!OnTheFloor(c[0], c[1])) t.Fail("center", kOffTheFloor);
   table.center_xy_m = Eigen::Vector2d(c[0], c[1]);
   table.yaw_rad = t.Double("yaw", 0.0);
   if (t.Has("size")) {
@@ -561,6 +606,7 @@ Scenario Read(const YAML::Node& root, const std::string& file, const std::string
   OptionalSection(r, "locations", [&](MapReader& l) {
     for (const std::string& key : l.Keys()) {
       const std::vector<double> p = l.Doubles(key, 3);
+      if (!OnTheFloor(p[0], p[1])) l.Fail(key, kOffTheFloor);
       s.locations[key] = {p[0], p[1], p[2]};
     }
   });
@@ -590,6 +636,7 @@ Scenario Read(const YAML::Node& root, const std::string& file, const std::string
   ReadParamsSection(r, "monitor", kMonitorFields, ValidateMonitorParams, &s.monitor);
   r.Finish();
   CheckPlacement(r, objects, s);
+  CheckRobotClear(r, objects, s);
   return s;
 }
 

@@ -104,6 +104,10 @@ struct JointServoParams {
 /// field and value.
 void ValidateJointServoParams(const JointServoParams& params);
 
+/// Half the side of the square floor the world stands on, centred at the origin of W [m]:
+/// the robot, objects, table, markers and locations of a scenario lie within it.
+inline constexpr double kFloorHalfSize_m = 20.0;
+
 /// Names of the robot's parts in its URDF (defaults: robots/urdf/faultline_mm.urdf).
 struct RobotParams {
   /// The URDF the caller loads the robots::RobotModel from (World takes the model).
