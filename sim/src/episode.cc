@@ -115,10 +115,20 @@ ActionStatus Episode::Step() {
   if (done()) return ActionStatus::kFailure;
   if (looking_) {
     // Faults see the last action that started: the robot started no other.
-    faults_.BeforeStep(world_.get(), static_cast<int>(result_.actions.size()) - 1, result_.actions.back().start_s);
-    const ActionStatus status = controller_->Tick();
-    world_->Step();
-    faults_.AfterStep(*world_);
+    ActionStatus status;
+    {
+      ScopedStageTime physics(physics_time_);
+      faults_.BeforeStep(world_.get(), static_cast<int>(result_.actions.size()) - 1, result_.actions.back().start_s);
+    }
+    {
+      ScopedStageTime controllers(controller_time_);
+      status = controller_->Tick();
+    }
+    {
+      ScopedStageTime physics(physics_time_);
+      world_->Step();
+      faults_.AfterStep(*world_);
+    }
     if (!world_->health().valid) {
       result_.invalid_reason = world_->health().reason;
       Finish(EpisodeStatus::kInvalid);
@@ -131,11 +141,21 @@ ActionStatus Episode::Step() {
   ActionRecord& record = result_.actions.back();
   // Faults act before the controller reads its sensors, so a fault present from an
   // action's start is in place when the action computes its targets.
-  faults_.BeforeStep(world_.get(), action_, record.start_s);
-  ActionStatus status = controller_->Tick();
-  // A finished action still lets this step run, so every Step() advances time.
-  world_->Step();
-  faults_.AfterStep(*world_);
+  {
+    ScopedStageTime physics(physics_time_);
+    faults_.BeforeStep(world_.get(), action_, record.start_s);
+  }
+  ActionStatus status;
+  {
+    ScopedStageTime controllers(controller_time_);
+    status = controller_->Tick();
+  }
+  {
+    // A finished action still lets this step run, so every Step() advances time.
+    ScopedStageTime physics(physics_time_);
+    world_->Step();
+    faults_.AfterStep(*world_);
+  }
   record.status = status;
   record.end_s = world_->time_s();
   if (!world_->health().valid) {
@@ -173,6 +193,10 @@ void Episode::Finish(EpisodeStatus status) {
 
 void Episode::ContinueAfterFailure() { continue_after_failure_ = true; }
 void Episode::SetObjectBeliefs(const ObjectBeliefs* beliefs) { beliefs_ = beliefs; }
+void Episode::SetStepTimes(StageTime* controllers, StageTime* physics) {
+  controller_time_ = controllers;
+  physics_time_ = physics;
+}
 
 bool Episode::done() const { return result_.status != EpisodeStatus::kRunning; }
 int Episode::current_action() const { return action_; }

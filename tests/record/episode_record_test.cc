@@ -139,6 +139,20 @@ TEST(EpisodeRecord, RefusesForestListsInSchemaFiveRecords) {
   EXPECT_FALSE(FromJson(j, "old").isolation->isolators.count(kForestIsolator));
 }
 
+TEST(EpisodeRecord, ProfileRoundTripsIsOptionalAndIsChecked) {
+  EpisodeRecord r = FullRecord();
+  r.profile = EpisodeProfile{2.5, 2.25, {{"render", 0.75, 0.5, 61}, {"perception", 1.0, 1.0, 61}}};
+  nlohmann::json j = ToJson(r);
+  EXPECT_EQ(FromJson(j, "test"), r);
+  EXPECT_FALSE(ToJson(FullRecord()).contains("profile"));
+  j["profile"]["stages"][0]["wall_s"] = -1.0;
+  EXPECT_THAT([&] { FromJson(j, "p.jsonl:3"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("profile.stages[0].wall_s")));
+  j["profile"]["stages"][0]["wall_s"] = 0.75;
+  j["schema"] = 6;  // schema 6 has no profile
+  EXPECT_THROW(FromJson(j, "old"), InputError);
+}
+
 TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
   nlohmann::json j = ToJson(FullRecord());
   j["schema"] = 4;

@@ -73,3 +73,26 @@ TEST(EpisodeSummary, UnmanifestedFaultIsNeitherButAFailureIsNamed) {
 
 }  // namespace
 }  // namespace faultline::record
+
+namespace faultline::record {
+namespace {
+
+// Two episodes' profiles add stage by stage; the table gives per-episode and per-tick
+// figures, shares of the episode's wall time and the time no stage covers as "other".
+TEST(ProfileTable, AddsStagesAndShowsSharesPerEpisodeAndTick) {
+  EpisodeProfile total;
+  AddProfile(EpisodeProfile{1.0, 0.8, {{"render", 0.25, 0.2, 10}, {"perception", 0.5, 0.5, 10}}}, &total);
+  AddProfile(EpisodeProfile{3.0, 2.0, {{"render", 0.75, 0.6, 30}, {"physics", 1.0, 1.0, 300}}}, &total);
+  ASSERT_EQ(total.stages.size(), 3u);
+  EXPECT_EQ(total.stages[0], (ProfileStage{"render", 1.0, 0.8, 40}));
+  EXPECT_EQ(total.stages[2].stage, "physics");
+  const std::string table = ProfileTable(total, 2, 40);
+  // render: 1.0 s over 2 episodes = 500 ms/episode, over 40 ticks = 25 ms/tick, 25% of 4 s.
+  EXPECT_NE(table.find("| render | 500.0 | 25.00 | 25.0% | 400.0 | 20 |"), std::string::npos) << table;
+  // other: 4.0 - (1.0 + 0.5 + 1.0) = 1.5 s, 750 ms/episode, 37.5%.
+  EXPECT_NE(table.find("| other (the loop's bookkeeping) | 750.0 | 37.50 | 37.5% |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| **episode** | 2000.0 | 100.00 | 100.0% | 1400.0 |"), std::string::npos) << table;
+}
+
+}  // namespace
+}  // namespace faultline::record

@@ -284,3 +284,52 @@ TEST(Camera, ThousandsOfFramesDoNotGrowMemory) {
 
 }  // namespace
 }  // namespace faultline::sim
+
+namespace faultline::sim {
+namespace {
+
+// RenderDepth draws only the rectangle its triangles project into: its image must equal the
+// depth of a full colour render of the same scene, pixel for pixel, whether the scene is
+// small in the view, partly outside it, crosses the near plane (the whole image is drawn)
+// or is not in view at all.
+TEST(Camera, DepthOnlyRenderEqualsTheFullRendersDepth) {
+  Camera camera(SmallParams(160, 120));
+  const Eigen::Vector3f grey(0.5f, 0.5f, 0.5f);
+  struct Case {
+    const char* name;
+    Eigen::Vector3d p_WG;
+    Eigen::Vector3d size_m;
+  };
+  const Case cases[] = {
+      {"small, centred", {0.0, 0.0, 1.5}, {0.1, 0.2, 0.1}},
+      {"partly left of the view", {-0.9, 0.1, 1.2}, {0.5, 0.3, 0.3}},
+      {"partly below the view", {0.1, 0.7, 1.0}, {0.3, 0.4, 0.2}},
+      {"crossing the near plane", {0.0, 0.0, 0.2}, {0.3, 0.3, 0.6}},
+      {"behind the camera", {0.0, 0.0, -1.0}, {0.3, 0.3, 0.3}},
+      {"out of view to the right", {5.0, 0.0, 1.0}, {0.3, 0.3, 0.3}},
+  };
+  for (const Case& c : cases) {
+    RenderScene scene;
+    const Eigen::Isometry3d X_WG =
+        Eigen::Translation3d(c.p_WG) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized());
+    scene.primitives.push_back(Box(X_WG, c.size_m, grey));
+    RenderPrimitive cylinder = Box(X_WG * Eigen::Translation3d(0.0, 0.0, c.size_m.z()), c.size_m, grey);
+    cylinder.shape = PrimitiveShape::kCylinder;
+    cylinder.size_m = Eigen::Vector3d(0.05, 0.05, 0.2);
+    scene.primitives.push_back(cylinder);
+    const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    const CameraFrame full = camera.Render(scene, X_WC);
+    std::vector<float> depth_only;
+    camera.RenderDepth(scene, X_WC, &depth_only);
+    ASSERT_EQ(depth_only.size(), full.depth_m.size()) << c.name;
+    int differ = 0, returns = 0;
+    for (std::size_t i = 0; i < depth_only.size(); ++i) {
+      differ += depth_only[i] != full.depth_m[i];
+      returns += full.depth_m[i] > 0.f;
+    }
+    EXPECT_EQ(differ, 0) << c.name << ": " << returns << " pixels return";
+  }
+}
+
+}  // namespace
+}  // namespace faultline::sim

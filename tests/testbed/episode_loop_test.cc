@@ -1,4 +1,5 @@
 // The episode loop: perception drives the monitor, the isolator sees predicates only.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -111,6 +112,40 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
+
+// --profile times the stages and changes nothing else: the record equals the unprofiled
+// one's once profile and wall time are set aside, every stage ran, the per-tick stages ran
+// once per tick, and no stage took longer than the episode (the stages do not overlap, so
+// their sum cannot exceed it either).
+TEST(EpisodeLoop, ProfileTimesEveryStageAndChangesNothingElse) {
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  EpisodeRunner runner(DefaultParams());
+  EpisodeOptions profiled;
+  profiled.profile = true;
+  record::EpisodeRecord with = runner.Run(scenario, scenario.seed, 0, profiled);
+  record::EpisodeRecord without = runner.Run(scenario, scenario.seed, 0);
+  ASSERT_TRUE(with.profile.has_value());
+  EXPECT_FALSE(without.profile.has_value());
+  const record::EpisodeProfile profile = *with.profile;
+  with.profile.reset();
+  with.wall_time_s = without.wall_time_s = 0.0;
+  EXPECT_EQ(with, without);
+  ASSERT_EQ(profile.stages.size(), 10u);
+  double wall = 0.0;
+  for (const record::ProfileStage& s : profile.stages) {
+    EXPECT_GT(s.calls, 0) << s.stage;
+    EXPECT_GE(s.wall_s, 0.0) << s.stage;
+    EXPECT_LE(s.wall_s, profile.wall_s) << s.stage;
+    wall += s.wall_s;
+  }
+  EXPECT_LE(wall, profile.wall_s * (1.0 + 1e-9));
+  for (const char* per_tick : {"render", "self filter", "depth noise", "perception"}) {
+    const auto it = std::find_if(profile.stages.begin(), profile.stages.end(),
+                                 [per_tick](const record::ProfileStage& s) { return s.stage == per_tick; });
+    ASSERT_NE(it, profile.stages.end()) << per_tick;
+    EXPECT_EQ(it->calls, with.ticks) << per_tick;
+  }
+}
 
 TEST(EpisodeLoop, FramesWritesImagesCloudsAndPredicatesPerTick) {
   const std::string dir = MakeTempDir("frames");

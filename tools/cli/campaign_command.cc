@@ -42,6 +42,8 @@ void AddCampaignCommand(CLI::App& app) {
       ->check(CLI::Range(1, results::kMaxEpisodes));
   AddControlOption(c, &options->control, "the campaign's `control`, else each scenario's");
   c->add_option("--jobs,-j", options->jobs, "Worker processes (default 1)")->check(CLI::Range(1, 1024));
+  c->add_flag("--profile", options->profile,
+              "Time each stage of every episode's loop: the records get a `profile`, the report its table");
   c->add_flag("--resume", options->resume, "Continue: keep the recorded episodes, run only the missing ones");
   c->add_option("--shard", *shard, "Run only the episodes k with k % N == I, into episodes.shard-I-of-N.jsonl")
       ->type_name("I/N")

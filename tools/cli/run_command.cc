@@ -1,5 +1,5 @@
 // `faultline run SCENARIO.yaml [--seed N] [--params P.yaml] [--control MODE] [--out FILE]
-// [--frames DIR] [--trace FILE]`: one headless episode with perception, the monitor and the isolator in
+// [--frames DIR] [--trace FILE] [--profile]`: one headless episode with perception, the monitor and the isolator in
 // the loop (testbed/scenario_runs.h). The record (one JSON line) goes to FILE or stdout; a
 // summary for people to stderr (record/summary.h).
 #include <charconv>
@@ -54,9 +54,12 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--trace", options->episode.trace_path,
                   "Write the isolator's inputs as a plan trace (replay it with `faultline isolate`)")
       ->check(OutputFile());
+  run->add_flag("--profile", options->episode.profile,
+                "Time each stage of the loop; the record gets a `profile` and stderr its table");
   run->callback([options, out_path] {
     const record::EpisodeRecord record = testbed::RunScenarioFile(*options);
     record::PrintEpisodeSummary(record, std::cerr);
+    if (record.profile) std::cerr << "\n" << record::ProfileTable(*record.profile, 1, record.ticks);
     const std::string line = record::ToJson(record).dump() + "\n";
     if (out_path->empty()) {
       std::cout << line << std::flush;

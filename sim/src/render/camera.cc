@@ -6,6 +6,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -286,7 +287,7 @@ CameraFrame Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_
   return frame;
 }
 
-void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) {
+Camera::PixelRect Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour) {
   // The mesh's buffers keep their capacity: no allocation once warmed up.
   Mesh& mesh = *mesh_;
   Tessellate(scene, &mesh);
@@ -296,6 +297,8 @@ void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool 
   const double n = params_.near_m;
   const double f = params_.far_m;
   const auto& k = intrinsics_;
+  const PixelRect rect = colour ? PixelRect{0, 0, w, h} : CoverRect(mesh, X_WC);
+  if (rect.x1 <= rect.x0 || rect.y1 <= rect.y0) return rect;  // nothing in view
   {
     std::lock_guard<std::mutex> lock(context_->mutex());
     if (OSMesaMakeCurrent(context_->handle(), rgba_buffer_.data(), GL_UNSIGNED_BYTE, w, h) ==
@@ -304,6 +307,12 @@ void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool 
                                std::to_string(h) + " buffer");
     }
     glViewport(0, 0, w, h);
+    // GL's rows start at the bottom: image rows [y0, y1) are GL rows [h - y1, h - y0).
+    const int gl_y0 = h - rect.y1;
+    const int rect_w = rect.x1 - rect.x0;
+    const int rect_h = rect.y1 - rect.y0;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x0, gl_y0, rect_w, rect_h);
     glClearColor(0.f, 0.f, 0.f, 1.f);
     glClearDepth(1.0);
     const GLboolean write_colour = colour ? GL_TRUE : GL_FALSE;
@@ -360,30 +369,64 @@ void Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool 
     // Depth as the raw integers (24 significant bits scaled to 32): reading GL_FLOAT would
     // round d to a float whose spacing near 1 is as coarse as the buffer itself.
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth_buffer_.data());
+    glPixelStorei(GL_PACK_ROW_LENGTH, w);  // the rectangle lands where it is in the image
+    glReadPixels(rect.x0, gl_y0, rect_w, rect_h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
+                 depth_buffer_.data() + static_cast<std::size_t>(gl_y0) * w + rect.x0);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
     glFinish();
     const GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
       throw std::runtime_error("GL error " + std::to_string(error) + " while rendering");
     }
   }
-
+  return rect;
 }
 
-void Camera::LinearDepth(std::vector<float>* depth_m) const {
+Camera::PixelRect Camera::CoverRect(const internal::Mesh& mesh, const Eigen::Isometry3d& X_WC) const {
+  const int w = params_.width;
+  const int h = params_.height;
+  const auto& k = intrinsics_;
+  const Eigen::Isometry3d X_CW = X_WC.inverse();
+  double u_min = std::numeric_limits<double>::infinity(), u_max = -u_min;
+  double v_min = u_min, v_max = -u_min;
+  for (std::size_t i = 0; i + 2 < mesh.positions.size(); i += 3) {
+    const Eigen::Vector3d p_C =
+        X_CW * Eigen::Vector3d(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]);
+    // Clipping at the near plane would add vertices outside the projections' hull.
+    if (!(p_C.z() > params_.near_m)) return PixelRect{0, 0, w, h};
+    const Eigen::Vector2d uv = Project(k, p_C);
+    u_min = std::min(u_min, uv.x());
+    u_max = std::max(u_max, uv.x());
+    v_min = std::min(v_min, uv.y());
+    v_max = std::max(v_max, uv.y());
+  }
+  if (!(u_min <= u_max)) return PixelRect{};  // no triangles
+  // A triangle whose vertices are all in front of the camera projects inside the hull of
+  // its vertices' projections (so does its far-plane clipping): every pixel whose centre it
+  // covers lies in [u_min, u_max] x [v_min, v_max]; a pixel of margin absorbs the
+  // rasteriser's rounding.
+  auto clamp = [](double x, int hi) { return static_cast<int>(std::clamp(x, 0.0, static_cast<double>(hi))); };
+  return PixelRect{clamp(std::floor(u_min) - 1.0, w), clamp(std::floor(v_min) - 1.0, h),
+                   clamp(std::ceil(u_max) + 2.0, w), clamp(std::ceil(v_max) + 2.0, h)};
+}
+
+void Camera::LinearDepth(const PixelRect& rect, std::vector<float>* depth_m) const {
   const int w = params_.width;
   const int h = params_.height;
   const double n = params_.near_m;
   const double f = params_.far_m;
   depth_m->resize(static_cast<std::size_t>(w) * h);
+  if (rect.x0 != 0 || rect.y0 != 0 || rect.x1 != w || rect.y1 != h) {
+    std::fill(depth_m->begin(), depth_m->end(), 0.f);  // no return outside the rectangle
+  }
   // Window depth d = f/(f-n) * (1 - n/z) for camera Z z, so z = n f / (f - d (f - n)).
   // d = 1 is the cleared background: nothing before the far plane, no return.
   constexpr double kDepthScale = 1.0 / std::numeric_limits<std::uint32_t>::max();
-  for (int row = 0; row < h; ++row) {
+  for (int row = rect.y0; row < rect.y1; ++row) {
     const int gl_row = h - 1 - row;  // GL's rows start at the bottom
     const std::uint32_t* src = depth_buffer_.data() + static_cast<std::size_t>(gl_row) * w;
     float* dst = depth_m->data() + static_cast<std::size_t>(row) * w;
-    for (int col = 0; col < w; ++col) {
+    for (int col = rect.x0; col < rect.x1; ++col) {
       const std::uint32_t raw = src[col];
       dst[col] = raw == std::numeric_limits<std::uint32_t>::max()
                      ? 0.f
@@ -393,7 +436,7 @@ void Camera::LinearDepth(std::vector<float>* depth_m) const {
 }
 
 void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame) {
-  Draw(scene, X_WC, /*colour=*/true);
+  const PixelRect rect = Draw(scene, X_WC, /*colour=*/true);
   const int w = params_.width;
   const int h = params_.height;
   frame->width = w;
@@ -408,13 +451,12 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, Cam
       for (int c = 0; c < 3; ++c) dst[3 * col + c] = src[4 * col + c];
     }
   }
-  LinearDepth(&frame->depth_m);
+  LinearDepth(rect, &frame->depth_m);
 }
 
 void Camera::RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
                          std::vector<float>* depth_m) {
-  Draw(scene, X_WC, /*colour=*/false);
-  LinearDepth(depth_m);
+  LinearDepth(Draw(scene, X_WC, /*colour=*/false), depth_m);
 }
 
 }  // namespace faultline::sim

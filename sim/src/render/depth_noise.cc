@@ -21,9 +21,12 @@ namespace {
 // the Gaussian draw from an inverse-CDF table.
 constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
 
-inline std::uint64_t PixelBits(std::uint64_t key, std::uint64_t pixel) {
-  return SplitMix64(key + pixel * kGoldenGamma);
-}
+// Pixel p's bits are SplitMix64(key + p * kGoldenGamma) (unsigned arithmetic wraps, so
+// the row's part of the product may be taken out: key + r w G + c G).
+
+// Disparity step counts below this read their depth from a table: at VGA (fb_step about
+// 250) that covers every depth beyond 6 cm, so in practice every pixel.
+constexpr int kStepTableSize = 4096;
 
 // Standard normal quantiles at the midpoints of 2^16 equal-probability cells: a draw is one
 // table read. The discrete distribution has the normal's symmetry, variance 1 - 2.0e-5 and
@@ -119,6 +122,16 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
   ideal = frame->depth_m;
   // Disparity in quantisation steps: k = fb / (z * step); depth comes back as fb / (k step).
   const double fb_step = frame->intrinsics.fx * params.baseline_m / params.disparity_step_px;
+  // The depth of k steps, float(fb_step / k), read from a table for k below its size (the
+  // same division, done once per k instead of once per pixel: bit for bit the same depth).
+  std::vector<float>& depth_of_steps = workspace->depth_of_steps;
+  if (workspace->step_depth_key != fb_step || depth_of_steps.empty()) {
+    depth_of_steps.resize(kStepTableSize);
+    depth_of_steps[0] = 0.f;  // never read: k >= 1
+    for (int k = 1; k < kStepTableSize; ++k) depth_of_steps[static_cast<std::size_t>(k)] = static_cast<float>(fb_step / k);
+    workspace->step_depth_key = fb_step;
+  }
+  const float* step_depth = depth_of_steps.data();
   const auto edge_jump = static_cast<float>(params.edge_jump_m);
   // A neighbour with no return counts as an edge: it is a silhouette against the void.
   auto jumps = [edge_jump](float z, float zn) { return zn <= 0.f || std::abs(zn - z) > edge_jump; };
@@ -127,12 +140,14 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
     const float* up = r > 0 ? row - w : nullptr;
     const float* down = r + 1 < h ? row + w : nullptr;
     float* out = frame->depth_m.data() + static_cast<std::size_t>(r) * w;
+    const std::uint64_t row_key = key + static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(w) * kGoldenGamma;
     for (int c = 0; c < w; ++c) {
       const float z = row[c];
       if (z <= 0.f) continue;  // no return stays no return; draws nothing
       const bool edge = (up != nullptr && jumps(z, up[c])) || (down != nullptr && jumps(z, down[c])) ||
                         (c > 0 && jumps(z, row[c - 1])) || (c + 1 < w && jumps(z, row[c + 1]));
-      const std::uint64_t bits = PixelBits(key, static_cast<std::uint64_t>(r) * w + c);
+      // Pixel r * w + c's bits, the row's part of the product hoisted.
+      const std::uint64_t bits = SplitMix64(row_key + static_cast<std::uint64_t>(c) * kGoldenGamma);
       if (static_cast<double>(bits >> 40) < (edge ? edge_dropout_threshold : dropout_threshold)) {
         out[c] = 0.f;
         continue;
@@ -143,7 +158,7 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
       // ratio is positive); guard against a draw that lands at or behind the camera (only
       // possible with absurd sigmas).
       const double steps = std::max(1.0, std::floor(fb_step / std::max(noisy, 1e-3) + 0.5));
-      out[c] = static_cast<float>(fb_step / steps);
+      out[c] = steps < kStepTableSize ? step_depth[static_cast<int>(steps)] : static_cast<float>(fb_step / steps);
     }
   }
 }

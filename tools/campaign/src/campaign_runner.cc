@@ -125,7 +125,8 @@ long ResidentKb() {
   return resident_pages * (::sysconf(_SC_PAGESIZE) / 1024);
 }
 
-[[noreturn]] void WorkerMain(int task_fd, int result_fd, const Campaign& campaign, const TestHooks& hooks) {
+[[noreturn]] void WorkerMain(int task_fd, int result_fd, const Campaign& campaign, const TestHooks& hooks,
+                             bool profile) {
   int code = 0;
   try {
     testbed::EpisodeRunner runner(campaign.params, learned::LoadForestBeside(campaign.params_resolved_path));
@@ -155,7 +156,9 @@ long ResidentKb() {
       record::EpisodeRecord record;
       const auto start = Clock::now();
       try {
-        record = runner.Run(scenario, spec.seed, k);
+        testbed::EpisodeOptions episode_options;
+        episode_options.profile = profile;
+        record = runner.Run(scenario, spec.seed, k, episode_options);
       } catch (const std::exception& e) {
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         record = SyntheticRecord(campaign, spec, "crashed", std::string("exception: ") + e.what(), wall);
@@ -242,8 +245,8 @@ class Progress {
 
 class Pool {
  public:
-  Pool(const Campaign& campaign, const TestHooks& hooks, std::vector<int> parent_fds)
-      : campaign_(campaign), hooks_(hooks), parent_fds_(std::move(parent_fds)) {}
+  Pool(const Campaign& campaign, const TestHooks& hooks, bool profile, std::vector<int> parent_fds)
+      : campaign_(campaign), hooks_(hooks), profile_(profile), parent_fds_(std::move(parent_fds)) {}
   ~Pool() { KillAll(); }
   Pool(const Pool&) = delete;
   Pool& operator=(const Pool&) = delete;
@@ -276,7 +279,7 @@ class Pool {
       ::close(task[1]);
       ::close(result[0]);
       ::setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
-      WorkerMain(task[0], result[1], campaign_, hooks_);
+      WorkerMain(task[0], result[1], campaign_, hooks_, profile_);
     }
     ::close(task[0]);
     ::close(result[1]);
@@ -315,6 +318,7 @@ class Pool {
 
   const Campaign& campaign_;
   const TestHooks& hooks_;
+  const bool profile_;  // the workers time their episodes' stages
   std::vector<int> parent_fds_;
   std::vector<Worker> workers_;
 };
@@ -580,7 +584,7 @@ void Scheduler::Watchdog(Pool* pool) {
 void Scheduler::Run(std::deque<int> pending) {
   const int to_run = static_cast<int>(pending.size());
   SignalGuard signals;
-  Pool pool(campaign_, options_.hooks, {results_.fd(), signals.read_fd(), signals.write_fd()});
+  Pool pool(campaign_, options_.hooks, options_.profile, {results_.fd(), signals.read_fd(), signals.write_fd()});
   const int jobs = std::min(options_.jobs, std::max(1, to_run));
   pool.workers().resize(static_cast<std::size_t>(jobs));
   progress_ = std::make_unique<Progress>(log_, options_.progress_is_terminal, campaign_.name, to_run);

@@ -203,6 +203,20 @@ ActionFeatures ReadFeatures(JsonObject& f) {
   return out;
 }
 
+// A required number >= 0 (a time).
+double NonNegative(JsonObject& obj, const std::string& key) {
+  const double v = obj.Double(key);
+  if (!(v >= 0.0)) obj.Fail(key, "must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+ProfileStage ReadProfileStage(JsonObject& s) {
+  ProfileStage out{s.String("stage"), NonNegative(s, "wall_s"), NonNegative(s, "cpu_s"), Long(s, "calls")};
+  if (out.calls < 0) s.Fail("calls", "must be >= 0");
+  s.Finish();
+  return out;
+}
+
 template <typename T, typename Read>
 std::vector<T> ReadList(JsonObject& obj, const std::string& key, Read read) {
   const json& list = obj.Array(key);
@@ -288,6 +302,13 @@ json ToJson(const EpisodeRecord& r) {
     j["worker"] = {{"pid", r.worker->pid}, {"episode_in_worker", r.worker->episode_in_worker},
                    {"rss_kb", r.worker->rss_kb}};
   }
+  if (r.profile) {
+    json stages = json::array();
+    for (const ProfileStage& s : r.profile->stages) {
+      stages.push_back({{"stage", s.stage}, {"wall_s", s.wall_s}, {"cpu_s", s.cpu_s}, {"calls", s.calls}});
+    }
+    j["profile"] = {{"wall_s", r.profile->wall_s}, {"cpu_s", r.profile->cpu_s}, {"stages", std::move(stages)}};
+  }
   return j;
 }
 
@@ -364,6 +385,14 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
     w.Finish();
   } else {
     obj.Find("worker");
+  }
+  if (schema >= 7 && obj.Has("profile")) {
+    JsonObject p = obj.Object("profile");
+    r.profile = EpisodeProfile{NonNegative(p, "wall_s"), NonNegative(p, "cpu_s"),
+                               ReadList<ProfileStage>(p, "stages", ReadProfileStage)};
+    p.Finish();
+  } else if (schema >= 7) {
+    obj.Find("profile");
   }
   obj.Finish();
   return r;

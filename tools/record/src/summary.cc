@@ -1,5 +1,7 @@
 #include "faultline/record/summary.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace faultline::record {
@@ -47,6 +49,50 @@ void PrintEpisodeSummary(const EpisodeRecord& r, std::ostream& out) {
                        f.mode, f.intensity, f.onset_action, f.onset_time_s,
                        f.started ? fmt::format(", started at {:.2f} s", f.start_s) : ", never started", effect);
   }
+}
+
+}  // namespace faultline::record
+
+namespace faultline::record {
+
+void AddProfile(const EpisodeProfile& profile, EpisodeProfile* total) {
+  total->wall_s += profile.wall_s;
+  total->cpu_s += profile.cpu_s;
+  for (const ProfileStage& s : profile.stages) {
+    auto it = std::find_if(total->stages.begin(), total->stages.end(),
+                           [&s](const ProfileStage& t) { return t.stage == s.stage; });
+    if (it == total->stages.end()) {
+      total->stages.push_back(s);
+    } else {
+      it->wall_s += s.wall_s;
+      it->cpu_s += s.cpu_s;
+      it->calls += s.calls;
+    }
+  }
+}
+
+std::string ProfileTable(const EpisodeProfile& total, int episodes, long ticks) {
+  const double per_episode_ms = episodes > 0 ? 1e3 / episodes : 0.0;
+  const double per_tick_ms = ticks > 0 ? 1e3 / static_cast<double>(ticks) : 0.0;
+  auto row = [&](const std::string& name, double wall_s, double cpu_s, const std::string& calls) {
+    const std::string share = total.wall_s > 0.0 ? fmt::format("{:.1f}%", 100.0 * wall_s / total.wall_s) : "n/a";
+    return fmt::format("| {} | {:.1f} | {:.2f} | {} | {:.1f} | {} |\n", name, wall_s * per_episode_ms,
+                       wall_s * per_tick_ms, share, cpu_s * per_episode_ms, calls);
+  };
+  std::string out = fmt::format(
+      "{} episode(s), {:.1f} perception ticks per episode\n\n"
+      "| stage | wall ms/episode | wall ms/tick | share of wall | CPU ms/episode | calls/episode |\n"
+      "|---|---|---|---|---|---|\n",
+      episodes, episodes > 0 ? static_cast<double>(ticks) / episodes : 0.0);
+  double wall = 0.0, cpu = 0.0;
+  for (const ProfileStage& s : total.stages) {
+    out += row(s.stage, s.wall_s, s.cpu_s, fmt::format("{:.0f}", episodes > 0 ? static_cast<double>(s.calls) / episodes : 0.0));
+    wall += s.wall_s;
+    cpu += s.cpu_s;
+  }
+  out += row("other (the loop's bookkeeping)", std::max(0.0, total.wall_s - wall), std::max(0.0, total.cpu_s - cpu), "");
+  out += row("**episode**", total.wall_s, total.cpu_s, "");
+  return out;
 }
 
 }  // namespace faultline::record

@@ -15,6 +15,7 @@
 
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
+#include "faultline/record/summary.h"
 #include "faultline/scoring/plots.h"
 #include "faultline/scoring/scoring.h"
 
@@ -679,6 +680,23 @@ std::string WorkerMemoryMarkdown(const std::vector<WorkerMemory>& workers) {
   return md + "\n";
 }
 
+// Where the profiled episodes' time went (records of `--profile` runs; none: no section).
+std::string ProfileMarkdown(const std::vector<record::EpisodeRecord>& records) {
+  record::EpisodeProfile total;
+  int episodes = 0;
+  long ticks = 0;
+  for (const record::EpisodeRecord& r : records) {
+    if (!r.profile) continue;
+    record::AddProfile(*r.profile, &total);
+    ++episodes;
+    ticks += r.ticks;
+  }
+  if (episodes == 0) return "";
+  return "## Profile\n\nWhere the profiled episodes' time went (`--profile`), stage by stage of the episode loop; "
+         "CPU is the worker process's, all threads. Times depend on the machine and on what else ran on it.\n\n" +
+         record::ProfileTable(total, episodes, ticks) + "\n";
+}
+
 std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords& parsed, int records,
                            const EpisodeCounts& counts, const std::vector<IsolatorScore>& scores,
                            const std::vector<std::pair<std::string, int>>& scenarios,
@@ -898,7 +916,7 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   metrics["workers"] = WorkerMemoryJson(workers);
   const std::string markdown = ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts,
                                               diagnosis, extra_sections, &summary.best_isolator) +
-                               WorkerMemoryMarkdown(workers);
+                               WorkerMemoryMarkdown(workers) + ProfileMarkdown(records);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
   WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);

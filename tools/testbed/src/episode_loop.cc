@@ -1,6 +1,7 @@
 #include "faultline/testbed/episode_loop.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "faultline/record/isolation_lists.h"
 #include "faultline/record/trace_file.h"
 #include "faultline/sim/random.h"
+#include "faultline/sim/stage_time.h"
 #include "faultline/testbed/monitor.h"
 #include "faultline/testbed/object_tracker.h"
 #include "faultline/testbed/reference_scenes.h"
@@ -47,6 +49,12 @@ constexpr double kSelfFilterPadding_m = 0.01;
 
 // Salt of the per-tick noise streams ("tick" in ASCII), mixed with the episode seed.
 constexpr std::uint64_t kTickStreamSalt = 0x7469636bULL;
+
+// The stages of the episode profile (EpisodeOptions::profile), in loop order.
+enum Stage { kSetup, kPhysics, kControllers, kRender, kSelfFilter, kDepthNoise, kPerception, kMonitor, kIsolator, kRecord, kStages };
+constexpr std::array<const char*, kStages> kStageNames = {
+    "setup (world, templates)", "physics (world step, fault hooks)", "controllers (targets, IK)", "render",
+    "self filter", "depth noise", "perception", "monitor (expect, watch, track)", "isolator", "record (trace, frames, record)"};
 
 // Templates rendered from the object models at startup, as a robot's object database
 // would be built: each object alone on nothing, kTemplateDistance_m in front of the base, seen from the
@@ -228,6 +236,7 @@ class EpisodeLoop {
         tracker_(scenario),
         symbols_(static_cast<std::size_t>(per_.model->num_instances())) {
     episode_.ContinueAfterFailure();
+    if (options.profile) episode_.SetStepTimes(&times_[kControllers], &times_[kPhysics]);
     if (scenario.control == ControlMode::kPerceived) episode_.SetObjectBeliefs(&tracker_);
     steps_per_tick_ = std::max(1, static_cast<int>(std::lround(1.0 / (scenario.world.camera.rate_hz * world_.dt_s()))));
     if (!options.frames_dir.empty()) {
@@ -238,9 +247,18 @@ class EpisodeLoop {
     }
   }
 
-  record::EpisodeRecord Run();
+  /// The episode; `setup` is the time its construction took (profiled runs).
+  record::EpisodeRecord Run(const sim::StageTime& setup);
 
  private:
+  // Where stage `s`'s time goes: null (nothing timed) unless profiling.
+  sim::StageTime* Time(Stage s) { return options_.profile ? &times_[static_cast<std::size_t>(s)] : nullptr; }
+  // f(), its time added to stage `s`.
+  template <typename F>
+  auto Timed(Stage s, F&& f) {
+    sim::ScopedStageTime time(Time(s));
+    return f();
+  }
   const EpisodeRunner::Impl::PerScenario& PerScenario();
   isolation::Observation Sense();
   /// What the controllers aim at from now on (perceived control): `obs` placed through the
@@ -275,6 +293,7 @@ class EpisodeLoop {
   // `observe`, then isolation again; the candidates at detection move to at_detection.
   void Look();
   record::EpisodeRecord MakeRecord(double wall_time_s) const;
+  record::EpisodeProfile Profile(double wall_s, double cpu_s) const;
 
   EpisodeRunner::Impl& im_;
   const Scenario& scenario_;
@@ -293,6 +312,7 @@ class EpisodeLoop {
   int steps_per_tick_ = 1;
   std::optional<std::filesystem::path> frames_dir_;
 
+  std::array<sim::StageTime, kStages> times_{};
   int tick_ = 0;
   std::string trace_;  // JSONL, written at the end when asked for
   std::vector<std::string> verdicts_;
@@ -329,23 +349,42 @@ const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
 // One perception tick: render (with vision faults), self-filter, depth noise, perceive
 // through the believed base pose, with the pressure pads.
 isolation::Observation EpisodeLoop::Sense() {
-  world_.FillRenderScene(&im_.scene);
-  episode_.faults().PerturbScene(world_, &im_.scene);
-  camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
-  RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
+  {
+    sim::ScopedStageTime time(Time(kRender));
+    world_.FillRenderScene(&im_.scene);
+    episode_.faults().PerturbScene(world_, &im_.scene);
+    camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
+  }
+  {
+    sim::ScopedStageTime time(Time(kSelfFilter));
+    RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
+  }
   const std::uint64_t tick_seed =
       sim::SplitMix64(sim::SplitMix64(seed_) ^ (kTickStreamSalt + static_cast<std::uint64_t>(tick_)));
-  sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise);
+  {
+    sim::ScopedStageTime time(Time(kDepthNoise));
+    sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise);
+  }
+  std::optional<sim::ScopedStageTime> perceiving(std::in_place, Time(kPerception));
   perception::PadForces pads;
   pads.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
   pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
   pads.grasp_object = monitor_.grasp_object();
   const Eigen::Isometry3d X_WR_believed = sim::ToIsometry(world_.base_pose());
-  perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, sim::ToIsometry(world_.true_base_pose()), world_.time_s());
+  // The frame's buffers go over to perception and come back for the next render: no copy
+  // and no allocation per tick.
+  perception::RgbdFrame rgbd =
+      ToPerceptionFrame(std::move(im_.frame), sim::ToIsometry(world_.true_base_pose()), world_.time_s());
   perception::PerceptionDebug debug;
   isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
                                                         &im_.perception_workspace, frames_dir_ ? &debug : nullptr);
-  if (frames_dir_) WriteFrames(rgbd, debug, obs);
+  perceiving.reset();
+  if (frames_dir_) {
+    sim::ScopedStageTime time(Time(kRecord));
+    WriteFrames(rgbd, debug, obs);
+  }
+  im_.frame.rgb8 = std::move(rgbd.rgb8);
+  im_.frame.depth_m = std::move(rgbd.depth_m);
   ++tick_;
   return obs;
 }
@@ -429,32 +468,44 @@ void EpisodeLoop::Look() {
     if (!world_.health().valid) return;
     if (!episode_.done() && steps % steps_per_tick_ != 0) continue;
     const isolation::Observation obs = Sense();
-    const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false);
-    Track(obs, expect.holding);
-    isolation::Update(model, obs, expect, &state_);
-    if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
-    RecordSymbols(obs.time_s);
+    const isolation::Expectation expect = Timed(kMonitor, [&] {
+      const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false);
+      Track(obs, e.holding);
+      return e;
+    });
+    Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
+    Timed(kRecord, [&] {
+      if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+      RecordSymbols(obs.time_s);
+    });
   }
-  CloseFeatures(index);
-  isolation::EndAction(model, world_.time_s(), &state_);
-  Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s(), {}});
-  isolation_->at_detection = std::move(isolation_->isolators);
-  isolation_->isolators = Isolate();
+  Timed(kRecord, [&] {
+    CloseFeatures(index);
+    Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s(), {}});
+  });
+  Timed(kIsolator, [&] {
+    isolation::EndAction(model, world_.time_s(), &state_);
+    isolation_->at_detection = std::move(isolation_->isolators);
+    isolation_->isolators = Isolate();
+  });
 }
 
-record::EpisodeRecord EpisodeLoop::Run() {
+record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = options_.profile ? sim::ProcessCpuSeconds() : 0.0;
   const isolation::IsolatorModel& model = *per_.model;
   isolation::BeginPlan(model, &state_);
   // The executor's world model starts from the task's object poses, re-anchored by a
   // first look (the robot has not moved yet).
   const isolation::Observation first_look = Sense();
-  monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
-  Track(first_look, kNoObject);
+  Timed(kMonitor, [&] {
+    monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
+    Track(first_look, kNoObject);
+  });
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
-  if (!scenario_.plan.empty()) BeginAction(0);
+  if (!scenario_.plan.empty()) Timed(kIsolator, [&] { BeginAction(0); });
 
   int steps = 0;
   while (!episode_.done()) {
@@ -467,33 +518,54 @@ record::EpisodeRecord EpisodeLoop::Run() {
     const isolation::Observation obs = Sense();
     const bool fingers_at_rest = std::abs(world_.finger_qd_mps(sim::Finger::kLeft)) < kFingerAtRest_mps &&
                                  std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
-    const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
-                                                          world_.gripper_closing() && fingers_at_rest);
-    Track(obs, expect.holding);
-    isolation::Update(model, obs, expect, &state_);
-    if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
-    RecordSymbols(obs.time_s);
-    monitor_.Remember(obs, world_.base_pose());
-    if (!ended) {
+    const isolation::Expectation expect = Timed(kMonitor, [&] {
+      const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
+                                                       world_.gripper_closing() && fingers_at_rest);
+      Track(obs, e.holding);
+      return e;
+    });
+    Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
+    Timed(kRecord, [&] {
+      if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+      RecordSymbols(obs.time_s);
+    });
+    std::optional<Violation> violation;
+    Timed(kMonitor, [&] {
+      monitor_.Remember(obs, world_.base_pose());
       // While it runs: the action's invariants; one that keeps failing stops it.
-      const std::optional<Violation> violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
-      if (!violation) continue;
-      CloseFeatures(k);
-      EndAction(k, Verdict{false, violation->detail, violation->check});
+      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
+    });
+    if (!ended && !violation) continue;
+    Timed(kRecord, [&] { CloseFeatures(k); });
+    // A violation stopped the action; else the controller has finished its motions and the
+    // monitor judges from the predicates.
+    const Verdict verdict =
+        violation ? Verdict{false, violation->detail, violation->check} : Timed(kMonitor, [&] { return monitor_.JudgeAtEnd(); });
+    if (!Timed(kIsolator, [&] { return EndAction(k, verdict); })) {
       Look();
       break;
     }
-    CloseFeatures(k);
-    // The controller has finished its motions: the monitor judges from the predicates.
-    if (!EndAction(k, monitor_.JudgeAtEnd())) {
-      Look();
-      break;
-    }
-    monitor_.Commit();
-    if (k + 1 < static_cast<int>(scenario_.plan.size())) BeginAction(k + 1);
+    Timed(kMonitor, [&] { monitor_.Commit(); });
+    if (k + 1 < static_cast<int>(scenario_.plan.size())) Timed(kIsolator, [&] { BeginAction(k + 1); });
   }
-  if (!options_.trace_path.empty()) common::WriteFileAtomic(options_.trace_path, trace_);
-  return MakeRecord(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  record::EpisodeRecord r = Timed(kRecord, [&] {
+    if (!options_.trace_path.empty()) common::WriteFileAtomic(options_.trace_path, trace_);
+    return MakeRecord(std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  });
+  if (options_.profile) {
+    times_[kSetup] = setup;
+    r.profile = Profile(setup.wall_s + r.wall_time_s, setup.cpu_s + sim::ProcessCpuSeconds() - cpu_start);
+  }
+  return r;
+}
+
+record::EpisodeProfile EpisodeLoop::Profile(double wall_s, double cpu_s) const {
+  record::EpisodeProfile p{wall_s, cpu_s, {}};
+  for (int s = 0; s < kStages; ++s) {
+    const sim::StageTime& t = times_[static_cast<std::size_t>(s)];
+    p.stages.push_back({kStageNames[static_cast<std::size_t>(s)], t.wall_s, t.cpu_s, static_cast<long>(t.calls)});
+  }
+  return p;
 }
 
 record::EpisodeRecord EpisodeLoop::MakeRecord(double wall_time_s) const {
@@ -554,7 +626,14 @@ EpisodeRunner::~EpisodeRunner() = default;
 
 record::EpisodeRecord EpisodeRunner::Run(const Scenario& scenario, std::uint64_t seed, int episode_index,
                                          const EpisodeOptions& options) {
-  return EpisodeLoop(impl_.get(), scenario, seed, episode_index, options).Run();
+  // The loop's construction builds the world (and, first in a process, the templates).
+  sim::StageTime setup;
+  std::optional<EpisodeLoop> loop;
+  {
+    sim::ScopedStageTime time(options.profile ? &setup : nullptr);
+    loop.emplace(impl_.get(), scenario, seed, episode_index, options);
+  }
+  return loop->Run(setup);
 }
 
 }  // namespace faultline::testbed

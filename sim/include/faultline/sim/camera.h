@@ -84,7 +84,10 @@ class Camera {
   void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame);
 
   /// Depth only (no shading, no colour written), as Render()'s depth_m: for masks such as a
-  /// robot self filter, where the colour would be thrown away.
+  /// robot self filter, where the colour would be thrown away. Draws, clears and reads back
+  /// only the pixel rectangle the scene's triangles project into (the whole image when one
+  /// of them reaches behind the near plane); every pixel outside it has no return, as it
+  /// would in a full render, so the image is the same, at the cost of the rectangle.
   void RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
                    std::vector<float>* depth_m);
 
@@ -98,11 +101,20 @@ class Camera {
   static std::string RendererName();
 
  private:
+  // Pixel rectangle [x0, x1) x [y0, y1), image rows (top row 0).
+  struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
   // Tessellates `scene` into mesh_, draws it and reads the depth buffer into depth_buffer_
-  // (and the colour into rgba_buffer_ when `colour`).
-  void Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour);
-  // Converts depth_buffer_ to metric camera Z, top row first.
-  void LinearDepth(std::vector<float>* depth_m) const;
+  // (and the colour into rgba_buffer_ when `colour`, always over the whole image); a
+  // depth-only draw covers only the rectangle its triangles project into. Returns the
+  // rectangle read back.
+  PixelRect Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour);
+  // The pixels `mesh`'s triangles can cover seen from X_WC (see Draw); empty for no mesh.
+  PixelRect CoverRect(const internal::Mesh& mesh, const Eigen::Isometry3d& X_WC) const;
+  // Converts depth_buffer_ within `rect` to metric camera Z, top row first; no return
+  // outside it.
+  void LinearDepth(const PixelRect& rect, std::vector<float>* depth_m) const;
   CameraParams params_;
   CameraIntrinsics intrinsics_;
   internal::GlContext* context_;  // process-wide, never owned by a Camera

@@ -38,11 +38,15 @@ struct DepthNoiseParams {
 void ValidateDepthNoiseParams(const DepthNoiseParams& params);
 
 /// Scratch memory of ApplyDepthNoise: a copy of the clean depth image, on which edges are
-/// judged. Keep one next to the frames it noises and pass it to every call: once it has
-/// held a frame of the size, no call allocates (a fresh megabyte per frame would come
-/// from mmap and fault in every page). It carries nothing from one call to the next.
+/// judged, and the depth of each disparity step count (a pure function of fx, the baseline
+/// and the step, rebuilt when they change). Keep one next to the frames it noises and pass
+/// it to every call: once it has held a frame of the size, no call allocates (a fresh
+/// megabyte per frame would come from mmap and fault in every page). What it carries from
+/// one call to the next depends on the parameters alone, never on a frame.
 struct DepthNoiseWorkspace {
   std::vector<float> ideal_depth_m;
+  double step_depth_key = 0.0;        ///< the fx * baseline / step the table below is for
+  std::vector<float> depth_of_steps;  ///< [k] = float(fx * baseline / (k * step))
 };
 
 /// Perturbs `frame->depth_m` in place with the noise model, drawing from a stream seeded

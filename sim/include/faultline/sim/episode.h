@@ -16,6 +16,7 @@
 #include "faultline/robots/robot_model.h"
 #include "faultline/sim/faults.h"
 #include "faultline/sim/object_beliefs.h"
+#include "faultline/sim/stage_time.h"
 #include "faultline/sim/world.h"
 #include "faultline/sim/world_config.h"
 
@@ -92,6 +93,10 @@ class Episode {
   /// (the default) is the oracle, World::BelievedX_WO, with targets fixed when a phase
   /// starts.
   void SetObjectBeliefs(const ObjectBeliefs* beliefs);
+  /// From now on each Step() adds the time of the action's controller (targets, inverse
+  /// kinematics, drive commands) to `controllers` and that of the fault hooks and the world
+  /// step to `physics` (both must outlive the episode; null, the default, times nothing).
+  void SetStepTimes(StageTime* controllers, StageTime* physics);
   /// The diagnostic look, after the robot's own monitor stopped the running action: that
   /// action ends where it is (its record keeps the status of its last step, kInExecution
   /// when it was still running), and the look runs instead (the hand lifted clear and to
@@ -126,6 +131,8 @@ class Episode {
   bool continue_after_failure_ = false;
   bool any_failed_ = false;
   bool looking_ = false;
+  StageTime* controller_time_ = nullptr;
+  StageTime* physics_time_ = nullptr;
   EpisodeResult result_;
 };
 

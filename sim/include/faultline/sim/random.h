@@ -21,7 +21,13 @@ enum class StreamId : std::uint64_t {
 };
 
 /// The SplitMix64 finaliser (Steele, Lea and Flood 2014): a bijective mix of 64 bits.
-std::uint64_t SplitMix64(std::uint64_t x);
+/// Inline: the depth noise calls it once per pixel.
+inline std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
 
 class RandomStream {
  public:

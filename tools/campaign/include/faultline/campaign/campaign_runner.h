@@ -80,6 +80,7 @@ struct CampaignOptions {
   int shard_index = 0;
   int shard_count = 1;
   bool progress_is_terminal = false;
+  bool profile = false;  ///< every record gets its episode's profile (EpisodeOptions::profile)
   TestHooks hooks;
 };
 

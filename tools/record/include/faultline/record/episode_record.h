@@ -16,9 +16,10 @@
 ///      on reading (FillConsequences), as for schemas 1 and 2.
 ///   4  without `isolation.at_detection`; read as no diagnostic look.
 ///   5  without the optional `forest` lists; read as without the learned baseline.
-///   6  this layout. A record of a later schema is refused with a message saying so.
+///   6  without the optional `profile`; read as unprofiled.
+///   7  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 6), units in the key names:
+/// Layout (schema 7), units in the key names:
 ///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
@@ -42,7 +43,9 @@
 ///             tick, the model's feature symbol}}] (the diagnostic look's step has
 ///             action_index = the number of plan actions),
 ///   sim_time_s, wall_time_s, ticks,
-///   worker (campaigns only): {pid, episode_in_worker, rss_kb}.
+///   worker (campaigns only): {pid, episode_in_worker, rss_kb},
+///   profile (optional, `--profile` only): {wall_s, cpu_s, stages: [{stage, wall_s, cpu_s,
+///            calls}]} (EpisodeProfile).
 
 #include <array>
 #include <cstdint>
@@ -63,7 +66,8 @@ namespace faultline::record {
 /// 5: `isolation.at_detection` (the diagnostic look); earlier records read without it.
 /// 6: the optional `forest` lists (the learned baseline, issue 13); earlier records read
 /// without them.
-inline constexpr int kEpisodeSchema = 6;
+/// 7: the optional `profile` (where the episode's time went, issue 14).
+inline constexpr int kEpisodeSchema = 7;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -171,6 +175,26 @@ struct WorkerInfo {
   bool operator==(const WorkerInfo&) const = default;
 };
 
+/// Time spent in one stage of the episode loop (`--profile`), summed over its calls.
+struct ProfileStage {
+  std::string stage;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< CPU time of the process running the episode (all its threads)
+  long calls = 0;
+
+  bool operator==(const ProfileStage&) const = default;
+};
+
+/// Where an episode's time went: the stages in loop order, and the whole episode (which
+/// also holds what no stage covers). Depends on the machine, like wall_time_s.
+struct EpisodeProfile {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  std::vector<ProfileStage> stages;
+
+  bool operator==(const EpisodeProfile&) const = default;
+};
+
 /// Episode statuses: scored ones and the ones only counted.
 inline constexpr const char* kSucceeded = "succeeded";
 inline constexpr const char* kFailed = "failed";
@@ -199,6 +223,7 @@ struct EpisodeRecord {
   double wall_time_s = 0.0;
   int ticks = 0;
   std::optional<WorkerInfo> worker;
+  std::optional<EpisodeProfile> profile;
 
   /// Succeeded or failed: the episodes that are scored.
   bool scored() const { return status == kSucceeded || status == kFailed; }

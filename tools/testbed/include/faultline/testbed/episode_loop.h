@@ -30,6 +30,10 @@ struct EpisodeOptions {
   /// verdicts, each tick's predicates and expectation) as a plan trace in the format of
   /// `faultline isolate`, so the in-loop isolation can be replayed from predicates alone.
   std::string trace_path;
+  /// Time every stage of the loop (setup, physics, controllers, render, self filter, depth
+  /// noise, perception, monitor, isolator, record) into the record's `profile`. Off, no
+  /// clock is read.
+  bool profile = false;
 };
 
 /// Runs episodes in one process. Holds what is expensive to build and safe to reuse
