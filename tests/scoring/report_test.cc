@@ -460,8 +460,8 @@ TEST_F(ReportTest, WritesReportMarkdownWithImagesAndNoTemporaryFiles) {
   EXPECT_NE(md.find("| `relation_only` |"), std::string::npos);
   EXPECT_NE(md.find("could not discriminate"), std::string::npos);
   EXPECT_EQ(s.files.back(), Path("report.md"));
-  // 4 isolators x (2 CSV + 2 heatmaps + 1 reliability) + metrics.json + report.md.
-  EXPECT_EQ(s.files.size(), 22u);
+  // 4 isolators x (2 CSV + 2 heatmaps + 1 reliability) + metrics.json + report.html + report.md.
+  EXPECT_EQ(s.files.size(), 23u);
   for (const auto& entry : fs::directory_iterator(dir_)) {
     EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
   }

@@ -60,7 +60,7 @@ void AddReisolateCommand(CLI::App& app) {
     common::WriteFileAtomic((fs::path(opt->out_dir) / "episodes.jsonl").string(), text);
     std::cerr << fmt::format("reisolate: {} records of {} under {}; the isolation of {} changed\n", records.size(), in,
                              opt->params_path, changed);
-    scoring::PrintReportSummary(scoring::ReportDirectory(opt->out_dir), std::cout);
+    scoring::PrintReportSummary(scoring::ReportDirectory(opt->out_dir, "", opt->params_path), std::cout);
   });
 }
 

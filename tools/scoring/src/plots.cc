@@ -6,8 +6,9 @@
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "drawing.h"
 
 namespace faultline::scoring::internal {
 namespace {
@@ -16,7 +17,6 @@ constexpr int kTitlePx = 40;   // title band
 constexpr int kAxisPx = 30;    // "truth" / "prediction" band
 constexpr int kLabelPx = 170;  // row and column label bands
 constexpr int kRightPx = 20;
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kWhite(255, 255, 255);
@@ -28,50 +28,10 @@ const cv::Scalar kGap(40, 39, 214);      // BGR of tab:red
 
 int CellPx(int labels) { return labels <= 8 ? 90 : 60; }
 
-int TextWidth(const std::string& text, double scale, int thickness) {
-  int baseline = 0;
-  return cv::getTextSize(text, kFont, scale, thickness, &baseline).width;
-}
-
-// `text`, shortened with ".." until it fits in max_px.
-std::string Fit(const std::string& text, double scale, int thickness, int max_px) {
-  if (TextWidth(text, scale, thickness) <= max_px) return text;
-  std::string cut = text;
-  while (!cut.empty() && TextWidth(cut + "..", scale, thickness) > max_px) cut.pop_back();
-  return cut + "..";
-}
-
-// Text centred horizontally on x, with its baseline at y.
-void PutCentred(cv::Mat* image, const std::string& text, int x, int y, double scale, const cv::Scalar& colour,
-                int thickness = 1) {
-  cv::putText(*image, text, cv::Point(x - TextWidth(text, scale, thickness) / 2, y), kFont, scale, colour, thickness,
-              cv::LINE_AA);
-}
-
-// Draws `text` reading bottom to top into the rectangle `box` of `image`; `right_align`
-// puts the text's end at the top of the box, else the text is centred.
-void PutVertical(cv::Mat* image, const std::string& text, const cv::Rect& box, double scale, bool right_align) {
-  cv::Mat strip(box.width, box.height, CV_8UC3, kWhite);  // rows = box width before rotation
-  const std::string fitted = Fit(text, scale, 1, box.height - 8);
-  const int w = TextWidth(fitted, scale, 1);
-  const int x = right_align ? box.height - 6 - w : (box.height - w) / 2;
-  const int y = box.width / 2 + static_cast<int>(std::lround(8.0 * scale / 0.5 / 2.0));
-  cv::putText(strip, fitted, cv::Point(x, y), kFont, scale, kBlack, 1, cv::LINE_AA);
-  cv::Mat rotated;
-  cv::rotate(strip, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
-  rotated.copyTo((*image)(box));
-}
-
 cv::Scalar Blend(double rate) {
   const double r = std::clamp(rate, 0.0, 1.0);
   return cv::Scalar(255.0 + r * (kDarkBlue[0] - 255.0), 255.0 + r * (kDarkBlue[1] - 255.0),
                     255.0 + r * (kDarkBlue[2] - 255.0));
-}
-
-std::vector<unsigned char> EncodePng(const cv::Mat& image) {
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png)) throw std::runtime_error("OpenCV could not encode a PNG");
-  return png;
 }
 
 }  // namespace

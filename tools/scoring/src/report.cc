@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -15,14 +16,18 @@
 
 #include "faultline/common/files.h"
 #include "faultline/common/input_error.h"
+#include "faultline/isolation/params_yaml.h"
 #include "faultline/scoring/plots.h"
 #include "faultline/scoring/scoring.h"
+#include "report_html.h"
 
 namespace faultline::scoring {
 namespace {
 
 namespace fs = std::filesystem;
+using internal::Fixed;
 using internal::IsolatorScore;
+using internal::Rate;
 using internal::ScoredEpisode;
 
 constexpr const char* kEpisodesFile = "episodes.jsonl";
@@ -69,13 +74,6 @@ double Ratio(double numerator, int denominator) {
   return denominator > 0 ? numerator / denominator : std::numeric_limits<double>::quiet_NaN();
 }
 
-// "0.750 (3/4)", or "n/a" for an empty denominator.
-std::string Rate(int numerator, int denominator) {
-  if (denominator == 0) return "n/a";
-  return fmt::format("{:.3f} ({}/{})", static_cast<double>(numerator) / denominator, numerator, denominator);
-}
-
-std::string Fixed(double v, int digits = 3) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
 
 nlohmann::json MetricsJson(const internal::ConfusionMetrics& m, const internal::Confusion& c) {
   nlohmann::json per_label = nlohmann::json::object();
@@ -545,6 +543,16 @@ std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::v
     best_name->clear();
     return "No episode was scored, so no isolator can be ranked.\n";
   }
+  if (counts.with_fault == 0) {
+    // Without a fault to isolate every isolator is right exactly where the monitor stayed
+    // quiet (the same episodes for all), and wrong on every false alarm whatever it names:
+    // a ranking would be decided by how wrong answers spread over labels (macro-F1).
+    best_name->clear();
+    return "**No best isolator**: no scored episode had a manifested fault, so there was nothing to isolate. Every "
+           "isolator is right exactly on the episodes without a detection and wrong on every false alarm, whatever "
+           "it names there; the differences in macro-F1 above only say how those wrong answers spread over the "
+           "labels. The false alarms are counted in the Diagnosis section.\n";
+  }
   const bool single = counts.single_fault > 0;
   const std::string what = single ? "class accuracy on single manifested faults" : "class accuracy";
   const auto correct = [&](const IsolatorScore& s) {
@@ -599,6 +607,10 @@ std::string ForestParagraph(const std::vector<IsolatorScore>& scores, const std:
     if (best == nullptr || RankKey(s) > RankKey(*best)) best = &s;
   }
   if (best == nullptr || episodes.empty()) return "";
+  if (counts.with_fault == 0) {
+    return "The learned baseline `forest` is not ranked against the generative isolators: no scored episode had a "
+           "manifested fault (see above).\n";
+  }
   const bool single = counts.single_fault > 0;
   const auto correct = [&](const IsolatorScore& s) {
     return single ? s.single_fault_correct_class
@@ -684,7 +696,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
                            const std::vector<std::pair<std::string, int>>& scenarios,
                            const std::map<std::string, int>& control_counts,
                            const internal::DiagnosisScore& diagnosis, const std::string& extra_sections,
-                           std::string* best_name) {
+                           const std::string& best_paragraph, const std::string& forest_paragraph) {
   std::string md;
   md += fmt::format("# Failure isolation report: {}\n\n", RunName(dir));
   md += fmt::format("{} episode records: **{} scored**, {} excluded", records, parsed.scored.size(), parsed.excluded);
@@ -736,8 +748,8 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
                       Fixed(Ratio(s.top2_credit, s.single_fault_episodes)), Fixed(s.calibration.brier),
                       Fixed(s.calibration.ece), s.tied_predictions);
   }
-  md += fmt::format("\n{}\n", BestParagraph(scores, parsed.scored, counts, best_name));
-  md += fmt::format("{}\n", ForestParagraph(scores, parsed.scored, counts));
+  md += fmt::format("\n{}\n", best_paragraph);
+  md += fmt::format("{}\n", forest_paragraph);
   md += fmt::format("{}\n", PairedTable(scores, parsed.scored, counts));
   md +=
       "How predictions are scored: no detection is `none`; otherwise the candidates with probability at or above "
@@ -794,7 +806,8 @@ void CheckComparable(const std::string& dir, const std::vector<record::EpisodeRe
 }  // namespace
 
 ReportSummary WriteReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
-                          const std::vector<std::string>& origins, const ComparedRun* compare) {
+                          const std::vector<std::string>& origins, const ComparedRun* compare,
+                          const isolation::IsolatorParams* params) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a directory");
   if (records.empty()) throw InputError(dir + ": no episode records to score");
   if (compare != nullptr) CheckComparable(dir, records, *compare);
@@ -896,12 +909,33 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
   }
   const std::vector<WorkerMemory> workers = WorkerMemories(records);
   metrics["workers"] = WorkerMemoryJson(workers);
+  const std::string best = BestParagraph(scores, parsed.scored, counts, &summary.best_isolator);
+  const std::string forest = ForestParagraph(scores, parsed.scored, counts);
   const std::string markdown = ReportMarkdown(dir, parsed, summary.records, counts, scores, scenarios, control_counts,
-                                              diagnosis, extra_sections, &summary.best_isolator) +
+                                              diagnosis, extra_sections, best, forest) +
                                WorkerMemoryMarkdown(workers);
   metrics["best_isolator"] =
       summary.best_isolator.empty() ? nlohmann::json(nullptr) : nlohmann::json(summary.best_isolator);
+
+  internal::HtmlReportInput page;
+  page.run_name = RunName(dir);
+  std::error_code ignored;
+  page.campaign_dir = fs::weakly_canonical(fs::absolute(dir), ignored).string();
+  page.summary = &summary;
+  page.scores = &scores;
+  page.episodes = &parsed.scored;
+  for (const record::EpisodeRecord& r : records) {
+    if (r.scored()) page.records.push_back(&r);  // ParseRecords keeps the scored ones in order
+  }
+  page.verdict = {best, forest};
+  page.params = params;
+  std::vector<internal::HtmlFigure> figures;
+  const std::string html = internal::ReportHtml(page, &figures);
+  if (!figures.empty()) fs::create_directories(out / "timelines");
+  for (const internal::HtmlFigure& f : figures) WriteBytes(out / f.path, f.png, &summary);
+
   WriteText(out / "metrics.json", metrics.dump(2) + "\n", &summary);
+  WriteText(out / "report.html", html, &summary);
   WriteText(out / "report.md", markdown, &summary);
   return summary;
 }
@@ -927,10 +961,14 @@ std::vector<record::EpisodeRecord> ReadCampaignRecords(const std::string& dir, s
   return records;
 }
 
-ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir) {
+ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir,
+                              const std::string& params_path) {
   std::vector<std::string> origins;
   const std::vector<record::EpisodeRecord> records = ReadCampaignRecords(dir, &origins);
-  if (compare_dir.empty()) return WriteReport(dir, records, origins);
+  std::optional<isolation::IsolatorParams> params;
+  if (!params_path.empty()) params = isolation::LoadParamsFile(params_path);
+  const isolation::IsolatorParams* timeline_params = params ? &*params : nullptr;
+  if (compare_dir.empty()) return WriteReport(dir, records, origins, nullptr, timeline_params);
   ComparedRun other{compare_dir, {}};
   try {
     std::vector<std::string> other_origins;
@@ -938,7 +976,7 @@ ReportSummary ReportDirectory(const std::string& dir, const std::string& compare
   } catch (const InputError& e) {
     throw InputError(std::string("comparison run: ") + e.what());
   }
-  return WriteReport(dir, records, origins, &other);
+  return WriteReport(dir, records, origins, &other, timeline_params);
 }
 
 void PrintReportSummary(const ReportSummary& s, std::ostream& out) {

@@ -320,6 +320,7 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
     s.class_confusion.Add(truth.class_label, prediction.label.class_label);
     s.instance_confusion.Add(truth.instance_label, prediction.label.instance_label);
     s.class_correct.push_back(truth.class_label == prediction.label.class_label);
+    s.predicted.push_back(prediction.label);
     if (prediction.from_tie) ++s.tied_predictions;
     if (e.truth_models.size() == 1) {
       ++s.single_fault_episodes;

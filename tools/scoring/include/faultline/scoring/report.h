@@ -4,7 +4,8 @@
 /// DIR/episodes.jsonl (record::EpisodeRecord) and writes, each atomically
 /// (common::WriteFileAtomic: temporary file, fsync, rename), into DIR:
 ///   confusion_<isolator>_<class|instance>.csv and .png  (rows truth, columns prediction)
-///   reliability_<isolator>.png, metrics.json, report.md
+///   reliability_<isolator>.png, metrics.json, report.html, report.md
+///   timelines/episode_<K>.png  (with parameters; see report.html below)
 /// for the isolators exact, paper, flat and relation_only, and the learned baseline forest
 /// when the records hold its lists (report.md then says whether the best generative
 /// isolator clears it; without them it says the forest is absent).
@@ -36,6 +37,21 @@
 /// "Comparison" section give, for both runs and their difference, detection and false
 /// alarms, and per isolator the class isolation given detection and end to end, with 95%
 /// intervals (internal::CompareProportions). Nothing is written into OTHER.
+///
+/// report.html is one self-contained page (inline CSS, no script, no network reference)
+/// showing what report.md scored: the headline numbers and verdict, every confusion matrix
+/// (class and instance level, per isolator) as a table whose non-empty cells link to the
+/// list of their episodes, and every scored episode: scenario, seed, injected truth,
+/// detection, each isolator's candidates and the command that replays it with a video
+/// (`faultline replay DIR --episode K --video episode_K.mp4`). Its images are the PNG
+/// files beside it. Given the isolator parameters the campaign ran with, each misclassified
+/// episode (detected, and `exact` names another class than the truth), the first
+/// internal::kMaxTimelines of them by record order, gets its belief timeline
+/// (scoring/timeline.h) as timelines/episode_<K>.png; one whose features the parameters
+/// do not reproduce (not the ones it ran with) gets a sentence saying so instead.
+///
+/// A verdict needs something to judge: on a campaign without a manifested fault the report
+/// names no best isolator (ReportSummary::best_isolator empty, metrics.json null).
 
 #include <map>
 #include <string>
@@ -43,6 +59,7 @@
 
 #include <ostream>
 
+#include "faultline/isolation/params.h"
 #include "faultline/record/episode_record.h"
 
 namespace faultline::scoring {
@@ -92,22 +109,26 @@ struct ComparedRun {
 
 /// Scores `records` and writes the outputs listed in the file comment into `dir` (which
 /// must exist); origins[i] names record i (e.g. "episodes.jsonl:12"). With `compare`, adds
-/// the comparison with that run. Throws InputError, before writing anything, if there are
+/// the comparison with that run; with `params` (those the episodes ran with), the belief
+/// timelines of report.html. Throws InputError, before writing anything, if there are
 /// no records, `compare` has none, is the same directory as `dir`, or its runs cover other
 /// scenarios (a hold-out gap is only one between campaigns of the same scenarios).
 ReportSummary WriteReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records,
-                          const std::vector<std::string>& origins = {}, const ComparedRun* compare = nullptr);
+                          const std::vector<std::string>& origins = {}, const ComparedRun* compare = nullptr,
+                          const isolation::IsolatorParams* params = nullptr);
 
 /// Reads DIR/episodes.jsonl; origins[i] receives "DIR/episodes.jsonl:<line>" of record i.
 /// Throws InputError if DIR or the file is missing, the file holds no records, a record
 /// is malformed or an episode index appears twice (messages name DIR/episodes.jsonl:line).
 std::vector<record::EpisodeRecord> ReadCampaignRecords(const std::string& dir, std::vector<std::string>* origins);
 
-/// What `faultline report DIR [--compare OTHER]` does: reads DIR/episodes.jsonl (and
-/// OTHER/episodes.jsonl when `compare_dir` is not empty) and writes the report into DIR.
-/// Throws ReadCampaignRecords' errors (for OTHER prefixed "comparison run: ") and
-/// WriteReport's.
-ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir = "");
+/// What `faultline report DIR [--compare OTHER] [--params P.yaml]` does: reads
+/// DIR/episodes.jsonl (and OTHER/episodes.jsonl when `compare_dir` is not empty), loads the
+/// isolator parameters from `params_path` when it is not empty, and writes the report into
+/// DIR. Throws ReadCampaignRecords' errors (for OTHER prefixed "comparison run: "), the
+/// params loader's (naming the file and key) and WriteReport's.
+ReportSummary ReportDirectory(const std::string& dir, const std::string& compare_dir = "",
+                              const std::string& params_path = "");
 
 /// The headline numbers of a report on a few lines: records, per isolator accuracy,
 /// macro-F1, top-2, Brier and ECE, detection and false-alarm rates, the best isolator and

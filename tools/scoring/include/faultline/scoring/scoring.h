@@ -174,6 +174,9 @@ struct IsolatorScore {
   Calibration calibration;
   /// Per scored episode (in order): class prediction correct?
   std::vector<bool> class_correct;
+  /// Per scored episode (in order): the predicted labels, the matrices' columns (the HTML
+  /// report lists each cell's episodes from them).
+  std::vector<Label> predicted;
 };
 
 /// Scores one isolator on all scored episodes. `instance_labels` is the matrix order.
