@@ -10,6 +10,7 @@
 #                 urdfdom, orocos-kdl, kdl_parser,
 #                 tinyxml/tinyxml2, assimp
 #                 PCL common..io                         (perception)
+#                 OpenCV videoio (FFmpeg backend)        (video: the episode video)
 #   tests         GTest/GMock
 #   benchmarks    Google Benchmark
 #
@@ -50,6 +51,7 @@ if(FAULTLINE_BUILD_SIM)
   find_library(TINYXML_LIBRARY tinyxml REQUIRED)  # kdl_parser.hpp includes the old tinyxml too
   # Only the PCL components used: the full package drags in VTK and its include paths.
   find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree sample_consensus segmentation io)
+  find_package(OpenCV 4 REQUIRED COMPONENTS videoio)
 endif()
 
 if(FAULTLINE_BUILD_TESTS)

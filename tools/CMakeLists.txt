@@ -5,7 +5,8 @@
 #   scoring  metrics, confusion matrices, report and figures, calibration from records
 #   results  results files, resume, merge                       (the five above: no simulator)
 #   testbed  scenarios, sensor bridge, monitor, episode loop    (simulator)
-#   campaign campaign files, episode derivation, worker pool    (simulator)
+#   campaign campaign files, episode derivation, worker pool, replay  (simulator)
+#   video    the episode video: an EpisodeObserver writing MP4  (simulator)
 #   cli      main and one file per command
 add_subdirectory(common)
 add_subdirectory(record)
@@ -15,6 +16,7 @@ add_subdirectory(results)
 if(FAULTLINE_BUILD_SIM)
   add_subdirectory(testbed)
   add_subdirectory(campaign)
+  add_subdirectory(video)
 endif()
 add_subdirectory(cli)
 if(FAULTLINE_BUILD_BENCHMARKS)

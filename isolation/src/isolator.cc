@@ -158,14 +158,30 @@ void IsolatorState::Reset() {
 
 namespace {
 
-// Filtered belief over the last node's latent value, normalised, in log space.
+// Exact-mode evidence e(z_prev, z) of the open node from its lower-level accumulators
+// after `T` ticks: the vertical transition as if the action ended now.
+Pair OpenNodeExactEvidence(const IsolatorModel::Tables& tab, const InstanceState& s, int T) {
+  if (T == 0) return {{{0.0, 0.0}, {0.0, 0.0}}};  // no observation: evidence 1 everywhere
+  // P(x_T = F) of the fresh child = 1 - (1 - h)^T, computed stably.
+  const double log_p_end_f = std::log(-std::expm1(static_cast<double>(T) * std::log1p(-tab.tick_onset)));
+  Pair e;
+  e[kSuccess][kSuccess] = s.sum_log_s;
+  e[kFailure][kSuccess] = s.sum_log_s;
+  e[kSuccess][kFailure] = s.fwd_f - log_p_end_f;
+  e[kFailure][kFailure] = s.sum_log_f;
+  return e;
+}
+
+// Filtered belief over the last node's latent value, normalised, in log space; an open
+// last node counts with its evidence so far.
 std::array<double, 2> FilteredLastBelief(const IsolatorModel& model, const InstanceState& s,
                                          FailureType type) {
   const IsolatorModel::Tables& tab = model.tables(type);
   std::array<double, 2> alpha = s.log_q0;
   for (std::size_t n = 0; n < s.nodes.size(); ++n) {
     const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a;
-    const Pair& e = s.nodes[n].log_evidence_exact;
+    const bool open = s.open && n + 1 == s.nodes.size();
+    const Pair e = open ? OpenNodeExactEvidence(tab, s, s.nodes[n].num_ticks) : s.nodes[n].log_evidence_exact;
     std::array<double, 2> next{kLogZero, kLogZero};
     for (int z = 0; z < 2; ++z) {
       for (int k = 0; k < 2; ++k) next[z] = LogAdd(next[z], alpha[k] + trans[k][z] + e[k][z]);
@@ -329,18 +345,11 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
     UpperNode& node = s.nodes.back();
     node.end_time_s = time_s;
     const int T = node.num_ticks;
+    node.log_evidence_exact = OpenNodeExactEvidence(tab, s, T);
     if (T == 0) {
       // No observation during the action: evidence 1 for every configuration.
-      node.log_evidence_exact = {{{0.0, 0.0}, {0.0, 0.0}}};
       node.log_evidence_paper = node.log_evidence_exact;
     } else {
-      // P(x_T = F) of the fresh child = 1 - (1 - h)^T, computed stably.
-      const double log_p_end_f =
-          std::log(-std::expm1(static_cast<double>(T) * std::log1p(-tab.tick_onset)));
-      node.log_evidence_exact[kSuccess][kSuccess] = s.sum_log_s;
-      node.log_evidence_exact[kFailure][kSuccess] = s.sum_log_s;
-      node.log_evidence_exact[kSuccess][kFailure] = s.fwd_f - log_p_end_f;
-      node.log_evidence_exact[kFailure][kFailure] = s.sum_log_f;
       node.log_evidence_paper = {{{s.min_log_s, s.min_log_f}, {s.min_log_s, s.min_log_f}}};
       node.onset_time_s = s.vit_onset_s;
     }
@@ -372,6 +381,14 @@ void ObserveDetection(const IsolatorModel& model, std::string_view check, Isolat
       s.flat_alpha[kFailure] += tab.log_check_f[c];
     }
   }
+}
+
+double RunningFailureProbability(const IsolatorModel& model, const IsolatorState& state, int instance) {
+  const InstanceState& s = state.instances().at(static_cast<std::size_t>(instance));
+  if (s.nodes.empty()) return std::exp(s.log_q0[kFailure]);
+  const std::array<double, 2> belief =
+      FilteredLastBelief(model, s, model.instances()[static_cast<std::size_t>(instance)].type);
+  return std::exp(belief[kFailure]);
 }
 
 UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState& state,

@@ -74,6 +74,24 @@ TEST(WriteFileAtomic, RegularFileIsReplacedWithoutATemporaryLeft) {
   fs::remove_all(dir);
 }
 
+// The video's path to durability: a temporary with the output's extension beside it,
+// invisible under the output's name until committed.
+TEST(CommitTemporary, TheOutputAppearsOnlyWhenCommitted) {
+  const std::string dir = MakeTempDir("files-tmp");
+  const std::string path = dir + "/episode.mp4";
+  const std::string tmp = CreateTemporaryBeside(path);
+  EXPECT_EQ(fs::path(tmp).parent_path(), fs::path(dir));
+  EXPECT_EQ(fs::path(tmp).extension(), ".mp4");
+  std::ofstream(tmp) << "frames";
+  EXPECT_FALSE(fs::exists(path));
+  CommitTemporary(tmp, path);
+  EXPECT_EQ(ReadTextFile(path, 100), "frames");
+  EXPECT_EQ(Entries(dir), 1u);
+  EXPECT_THAT([&] { CreateTemporaryBeside(dir + "/missing/episode.mp4"); },
+              ThrowsMessage<InputError>(HasSubstr("missing/episode.mp4: cannot create a temporary")));
+  fs::remove_all(dir);
+}
+
 TEST(WriteFileAtomic, DirectoryIsRefusedAndNoTemporaryIsLeft) {
   const std::string dir = MakeTempDir("files-dir");
   const std::string target = dir + "/out";

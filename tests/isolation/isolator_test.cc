@@ -291,6 +291,37 @@ TEST(UpdateSymbols, EqualsUpdateWithTheSymbolsTheFeaturesCompute) {
   }
 }
 
+// The running belief of an open node is the vertical transition taken now: at the action's
+// last tick it equals Isolate's posterior of that node after EndAction (the last node's
+// filtered belief is its smoothed one). Same arithmetic in another order: 1e-12.
+TEST(RunningFailureProbability, AtTheLastTickEqualsTheEndedNodesPosterior) {
+  const IsolatorModel model(TableParams(), {"box", "cup"});
+  IsolatorState state(model);
+  std::vector<double> running;  // Gripper(Robot)'s, at the last tick of each action
+  const int gripper = model.InstanceIndex(FailureType::kGripper);
+  for (const TraceEvent& e : ScenarioEvents({false, true, 4})) {
+    if (std::holds_alternative<PlanStartEvent>(e)) {
+      BeginPlan(model, &state);
+    } else if (const auto* s = std::get_if<ActionStartEvent>(&e)) {
+      BeginAction(model, s->index, s->action, std::vector<int>{model.ObjectIndex(s->args.at(0))}, s->time_s, &state);
+    } else if (const auto* t = std::get_if<TickEvent>(&e)) {
+      Update(model, t->observation, t->expectation, &state);
+    } else {
+      running.push_back(RunningFailureProbability(model, state, gripper));
+      EndAction(model, std::get<ActionEndEvent>(e).time_s, &state);
+      const IsolationResult r = Isolate(model, state, VerticalMode::kExact);
+      const auto it = std::find_if(r.beliefs.begin(), r.beliefs.end(),
+                                   [&](const ModelBelief& b) { return b.instance == gripper; });
+      ASSERT_NE(it, r.beliefs.end());
+      EXPECT_NEAR(running.back(), it->nodes.back().p_failure, 1e-12);
+      EXPECT_NEAR(RunningFailureProbability(model, state, gripper), it->nodes.back().p_failure, 1e-12);
+    }
+  }
+  ASSERT_EQ(running.size(), 2u);
+  EXPECT_LT(running[0], 0.5);  // the successful pick
+  EXPECT_GT(running[1], 0.5);  // the hand empty throughout the failed one
+}
+
 TEST(UpdateSymbols, RefusesAWrongCountASymbolOutsideItsAlphabetAndTicksOutsideAnAction) {
   const IsolatorModel model(TableParams(), {"box"});
   IsolatorState state(model);

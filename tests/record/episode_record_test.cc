@@ -6,6 +6,7 @@
 
 #include "faultline/common/input_error.h"
 #include "faultline/record/episode_record.h"
+#include "faultline/record/record_diff.h"
 
 namespace faultline::record {
 namespace {
@@ -49,6 +50,23 @@ EpisodeRecord FullRecord() {
   r.ticks = 61;
   r.worker = WorkerInfo{4242, 3, 110000};
   return r;
+}
+
+// `faultline replay`'s comparison: the machine's fields are not compared, the first other
+// differing field is named with both values (nested lists by index), and a record read
+// back from its line equals itself exactly.
+TEST(FirstDifference, IgnoresTheMachinesFieldsAndNamesTheFirstOther) {
+  const EpisodeRecord stored = FullRecord();
+  EpisodeRecord replayed = ParseRecordLine(ToJson(stored).dump(), "test");
+  EXPECT_EQ(FirstDifference(stored, replayed), std::nullopt);
+  replayed.wall_time_s = 99.0;
+  replayed.worker = std::nullopt;
+  EXPECT_EQ(FirstDifference(stored, replayed), std::nullopt);
+  replayed.isolation->isolators["exact"][1].probability = 0.25;
+  replayed.ticks = 62;
+  EXPECT_EQ(FirstDifference(stored, replayed), "isolation.exact[1].probability: stored 0.125, replayed 0.25");
+  replayed.features.clear();
+  EXPECT_EQ(FirstDifference(stored, replayed), "features: stored 1 entries, replayed 0");
 }
 
 TEST(EpisodeRecord, RoundTripsThroughJson) {

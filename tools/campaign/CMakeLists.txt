@@ -6,6 +6,7 @@ faultline_module(campaign
   SOURCES
     src/campaign_spec.cc
     src/campaign_runner.cc
+    src/replay.cc
   PUBLIC_DEPS ${SUBSYS_DEPS}
   PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::robots faultline::isolation_yaml
                faultline::version fmt::fmt)

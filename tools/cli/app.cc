@@ -23,6 +23,7 @@ void AddAllCommands(CLI::App& app) {
   AddRunCommand(app);
   AddRenderCommand(app);
   AddCampaignCommand(app);
+  AddReplayCommand(app);
 #endif
 }
 
@@ -48,6 +49,8 @@ int RunMain(int argc, const char* const* argv) {
       return kExitUsage;
     }
     return kExitOk;
+  } catch (const ExitWith& e) {
+    return e.code;
   } catch (const InputError& e) {
     std::cerr << "faultline: " << e.what() << "\n";
     return kExitInputError;

@@ -14,6 +14,15 @@ enum ExitCode : int {
   kExitInputError = 1,  ///< a file (trace, parameters, scenario, URDF, record) is malformed or missing
   kExitUsage = 2,       ///< bad command-line arguments
   kExitInternal = 3,    ///< a bug: an unexpected exception
+  /// `replay`: the episode ran, and its record differs from the stored one (the first
+  /// differing field is printed): the build, the campaign's files or determinism changed.
+  kExitReplayDiffers = 4,
+};
+
+/// Thrown by a command's callback, once it has printed its result, to end the program
+/// with `code`: an outcome that is not an error but must show in the exit status.
+struct ExitWith {
+  ExitCode code;
 };
 
 // Commands that need no simulator (also in the isolation-only build).
@@ -27,6 +36,7 @@ void AddMergeCommand(CLI::App& app);
 void AddRunCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCampaignCommand(CLI::App& app);
+void AddReplayCommand(CLI::App& app);
 
 /// Builds the whole program's CLI (the commands this build has); used by main() and the
 /// CLI tests.

@@ -1,20 +1,23 @@
 // `faultline run SCENARIO.yaml [--seed N] [--params P.yaml] [--control MODE] [--out FILE]
-// [--frames DIR] [--trace FILE]`: one headless episode with perception, the monitor and the isolator in
+// [--frames DIR] [--trace FILE] [--video FILE.mp4]`: one headless episode with perception, the monitor and the isolator in
 // the loop (testbed/scenario_runs.h). The record (one JSON line) goes to FILE or stdout; a
 // summary for people to stderr (record/summary.h).
 #include <charconv>
 #include <cstdint>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 
 #include "commands.h"
 #include "control_option.h"
 #include "output_paths.h"
+#include "video_option.h"
 #include "faultline/common/files.h"
 #include "faultline/record/summary.h"
 #include "faultline/testbed/scenario_runs.h"
+#include "faultline/video/episode_video.h"
 
 namespace faultline::cli {
 namespace {
@@ -40,6 +43,7 @@ CLI::Validator SeedValidator() {
 void AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<testbed::ScenarioRunOptions>();
   auto out_path = std::make_shared<std::string>();
+  auto video_path = std::make_shared<std::string>();
   CLI::App* run = app.add_subcommand("run", "Run one episode of a scenario headless and print its JSON record");
   run->add_option("scenario", options->scenario_path, "Scenario YAML file")->required();
   run->add_option("--seed", options->seed, "Episode seed, 0 to 2^64-1 (default: the scenario's seed)")
@@ -54,8 +58,12 @@ void AddRunCommand(CLI::App& app) {
   run->add_option("--trace", options->episode.trace_path,
                   "Write the isolator's inputs as a plan trace (replay it with `faultline isolate`)")
       ->check(OutputFile());
-  run->callback([options, out_path] {
+  AddVideoOption(run, video_path.get());
+  run->callback([options, out_path, video_path] {
+    std::optional<video::EpisodeVideo> video;
+    if (!video_path->empty()) options->episode.observer = &video.emplace(*video_path);
     const record::EpisodeRecord record = testbed::RunScenarioFile(*options);
+    if (video) video->Finish(record);
     record::PrintEpisodeSummary(record, std::cerr);
     const std::string line = record::ToJson(record).dump() + "\n";
     if (out_path->empty()) {

@@ -5,6 +5,7 @@ faultline_module(common
   SOURCES
     src/files.cc
     src/json_reader.cc
+    src/json_diff.cc
     src/data_paths.cc
   PUBLIC_DEPS ${SUBSYS_DEPS})
 target_compile_definitions(faultline_common PRIVATE

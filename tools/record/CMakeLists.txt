@@ -7,5 +7,6 @@ faultline_module(record
     src/trace_file.cc
     src/summary.cc
     src/isolation_lists.cc
+    src/record_diff.cc
   PUBLIC_DEPS ${SUBSYS_DEPS}
   PRIVATE_DEPS fmt::fmt)

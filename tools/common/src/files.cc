@@ -102,23 +102,30 @@ void CheckInputFile(const std::string& path) {
   if (!S_ISREG(st.st_mode)) throw InputError(path + ": not a regular file");
 }
 
-void WriteFileAtomic(const std::string& path, const std::string& text) {
-  if (path == "-") return WriteAll(STDOUT_FILENO, text, "standard output");
-  CheckOutputFile(path);
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return WriteDirectly(path, text);
+std::string CreateTemporaryBeside(const std::string& path) {
   const std::filesystem::path p(path);
-  const std::string dir = p.parent_path().string();
-  std::string tmp = (p.parent_path() / std::string(".").append(p.filename().string()).append(".XXXXXX")).string();
-  const int fd = ::mkstemp(tmp.data());
+  const std::string extension = p.extension().string();
+  std::string tmp =
+      (p.parent_path() / std::string(".").append(p.filename().string()).append(".XXXXXX").append(extension)).string();
+  const int fd = ::mkstemps(tmp.data(), static_cast<int>(extension.size()));
   if (fd < 0) throw InputError(Errno(path + ": cannot create a temporary file beside it"));
-  try {
-    WriteAll(fd, text, tmp);
-    if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) throw InputError(Errno(tmp + ": fsync failed"));
-  } catch (...) {
-    ::close(fd);
+  const bool ok = ::fchmod(fd, 0644) == 0;
+  ::close(fd);
+  if (!ok) {
+    const std::string m = Errno(tmp + ": cannot set its mode");
     ::unlink(tmp.c_str());
-    throw;
+    throw InputError(m);
+  }
+  return tmp;
+}
+
+void CommitTemporary(const std::string& tmp, const std::string& path) {
+  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string m = Errno(tmp + ": fsync failed");
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp.c_str());
+    throw InputError(m);
   }
   ::close(fd);
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
@@ -126,7 +133,30 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
     ::unlink(tmp.c_str());
     throw InputError(m);
   }
-  FsyncDirectory(dir);
+  FsyncDirectory(std::filesystem::path(path).parent_path().string());
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& text) {
+  if (path == "-") return WriteAll(STDOUT_FILENO, text, "standard output");
+  CheckOutputFile(path);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return WriteDirectly(path, text);
+  const std::string tmp = CreateTemporaryBeside(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) {
+    const std::string m = Errno(tmp + ": cannot open for writing");
+    ::unlink(tmp.c_str());
+    throw InputError(m);
+  }
+  try {
+    WriteAll(fd, text, tmp);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  ::close(fd);
+  CommitTemporary(tmp, path);
 }
 
 std::string ReadTextFile(const std::string& path, std::size_t max_bytes) {

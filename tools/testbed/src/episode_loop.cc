@@ -251,6 +251,8 @@ class EpisodeLoop {
   }
   void WriteFrames(const perception::RgbdFrame& rgbd, const perception::PerceptionDebug& debug,
                    const isolation::Observation& obs) const;
+  // Shows the tick just sensed (rgbd_, debug_) to the observer, if there is one.
+  void Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect) const;
   void Trace(const isolation::TraceEvent& event) {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
@@ -292,6 +294,10 @@ class EpisodeLoop {
   ObjectTracker tracker_;
   int steps_per_tick_ = 1;
   std::optional<std::filesystem::path> frames_dir_;
+  // The latest tick's frame and, for --frames or an observer, perception's debug output.
+  perception::RgbdFrame rgbd_;
+  perception::PerceptionDebug debug_;
+  int look_object_ = kNoObject;  // the diagnostic look's object, once it runs
 
   int tick_ = 0;
   std::string trace_;  // JSONL, written at the end when asked for
@@ -341,11 +347,11 @@ isolation::Observation EpisodeLoop::Sense() {
   pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
   pads.grasp_object = monitor_.grasp_object();
   const Eigen::Isometry3d X_WR_believed = sim::ToIsometry(world_.base_pose());
-  perception::RgbdFrame rgbd = ToPerceptionFrame(im_.frame, sim::ToIsometry(world_.true_base_pose()), world_.time_s());
-  perception::PerceptionDebug debug;
-  isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
-                                                        &im_.perception_workspace, frames_dir_ ? &debug : nullptr);
-  if (frames_dir_) WriteFrames(rgbd, debug, obs);
+  rgbd_ = ToPerceptionFrame(im_.frame, sim::ToIsometry(world_.true_base_pose()), world_.time_s());
+  const bool debug = frames_dir_ || options_.observer;
+  isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, pads, sim::SplitMix64(tick_seed),
+                                                        &im_.perception_workspace, debug ? &debug_ : nullptr);
+  if (frames_dir_) WriteFrames(rgbd_, debug_, obs);
   ++tick_;
   return obs;
 }
@@ -360,6 +366,18 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
   j["tick"] = tick_;
   j["action_index"] = episode_.current_action();
   common::WriteFileAtomic(stem + "_predicates.json", j.dump(2) + "\n");
+}
+
+void EpisodeLoop::Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect) const {
+  if (!options_.observer) return;
+  std::string action;
+  if (k >= 0 && k < static_cast<int>(scenario_.plan.size())) {
+    action = sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]);
+  } else if (k >= 0) {
+    action = fmt::format("{}({})", isolation::kObserveAction, object_names_.at(static_cast<std::size_t>(look_object_)));
+  }
+  options_.observer->OnTick(TickView{tick_ - 1, k, std::move(action), scenario_, rgbd_, debug_, obs, expect, world_,
+                                     episode_.faults().records(), *per_.model, state_});
 }
 
 void EpisodeLoop::BeginAction(int k) {
@@ -392,6 +410,7 @@ bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
   Trace(isolation::ActionEndEvent{k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure,
                                   world_.time_s(), verdict.success ? std::string() : verdict.check});
   verdicts_.push_back(verdict.success ? "success" : "failure");
+  if (options_.observer) options_.observer->OnActionEnd(k, verdict, world_.time_s());
   if (verdict.success) return true;
   isolation::ObserveDetection(model, verdict.check, &state_);
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
@@ -417,6 +436,7 @@ void EpisodeLoop::Look() {
   const isolation::IsolatorModel& model = *per_.model;
   const int index = static_cast<int>(scenario_.plan.size());
   const std::vector<int> args = {look->object};
+  look_object_ = look->object;
   isolation::BeginAction(model, index, isolation::kObserveAction, args, world_.time_s(), &state_);
   Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
                                     world_.time_s()});
@@ -432,11 +452,13 @@ void EpisodeLoop::Look() {
     const isolation::Expectation expect = monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false);
     Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
+    Notify(index, obs, expect);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
     RecordSymbols(obs.time_s);
   }
   CloseFeatures(index);
   isolation::EndAction(model, world_.time_s(), &state_);
+  if (options_.observer) options_.observer->OnActionEnd(index, Verdict{}, world_.time_s());
   Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s(), {}});
   isolation_->at_detection = std::move(isolation_->isolators);
   isolation_->isolators = Isolate();
@@ -451,6 +473,7 @@ record::EpisodeRecord EpisodeLoop::Run() {
   const isolation::Observation first_look = Sense();
   monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
   Track(first_look, kNoObject);
+  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false));
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
@@ -471,6 +494,7 @@ record::EpisodeRecord EpisodeLoop::Run() {
                                                           world_.gripper_closing() && fingers_at_rest);
     Track(obs, expect.holding);
     isolation::Update(model, obs, expect, &state_);
+    Notify(k, obs, expect);
     if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
     RecordSymbols(obs.time_s);
     monitor_.Remember(obs, world_.base_pose());

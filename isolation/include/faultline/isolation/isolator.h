@@ -279,6 +279,14 @@ IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& sta
 /// action is a candidate with probability 1 / (number of related models).
 IsolationResult IsolateRelationOnly(const IsolatorModel& model, const IsolatorState& state);
 
+/// P(z_n = F | evidence so far) of `instance`'s latest node n in exact mode: the filtered
+/// belief of a live display (the episode video's timeline). While the node's action runs,
+/// its evidence is that of the ticks so far, as if the action ended now, so at an action's
+/// last tick the value equals the belief EndAction then gives the node (and, on a failed
+/// last action, Isolate's P(z_n = F) before ObserveDetection). Without nodes: P(z_0 = F).
+/// Allocates nothing; throws std::out_of_range for an instance outside the model.
+double RunningFailureProbability(const IsolatorModel& model, const IsolatorState& state, int instance);
+
 /// Posteriors of one instance's upper chain: marginals P(z_n = F | evidence) and
 /// Viterbi labels (exposed for tests and debugging).
 struct UpperChainResult {

@@ -16,6 +16,17 @@ namespace faultline::common {
 /// it is a directory, its folder does not exist or is not writable, or a write fails.
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
+/// For outputs a library writes by file name (a video): creates an empty temporary file
+/// beside `path`, ".<name>.XXXXXX<extension of path>" (the extension kept for writers that
+/// choose a format by it), and returns its name; finish with CommitTemporary, or unlink it
+/// on failure. Throws InputError naming `path` when it cannot be created.
+std::string CreateTemporaryBeside(const std::string& path);
+
+/// Makes the finished temporary `tmp` (CreateTemporaryBeside) the file `path`, as
+/// WriteFileAtomic does: fsync, rename over `path`, fsync of the directory. On failure
+/// removes `tmp` and throws InputError naming the file.
+void CommitTemporary(const std::string& tmp, const std::string& path);
+
 /// Checks, before any work, that WriteFileAtomic can write `path`: `-`, an existing file
 /// that is not a directory (a regular file, a device, a FIFO), or a new name in an existing,
 /// writable directory. Throws InputError naming `path` and what is in the way otherwise.

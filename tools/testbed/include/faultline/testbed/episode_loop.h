@@ -18,6 +18,7 @@
 #include "faultline/isolation/params.h"
 #include "faultline/learned/forest.h"
 #include "faultline/record/episode_record.h"
+#include "faultline/testbed/episode_observer.h"
 #include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::testbed {
@@ -30,6 +31,9 @@ struct EpisodeOptions {
   /// verdicts, each tick's predicates and expectation) as a plan trace in the format of
   /// `faultline isolate`, so the in-loop isolation can be replayed from predicates alone.
   std::string trace_path;
+  /// If not null: called once per perception tick and at each action's end (the episode
+  /// video). Not owned; must outlive Run().
+  EpisodeObserver* observer = nullptr;
 };
 
 /// Runs episodes in one process. Holds what is expensive to build and safe to reuse
