@@ -114,7 +114,8 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
 
 // --profile times the stages and changes nothing else: the record equals the unprofiled
-// one's once profile and wall time are set aside, every stage ran, the per-tick stages ran
+// one's once profile and wall time are set aside, every stage ran (but the observer's: there
+// is none), the per-tick stages ran
 // once per tick, and no stage took longer than the episode (the stages do not overlap, so
 // their sum cannot exceed it either).
 TEST(EpisodeLoop, ProfileTimesEveryStageAndChangesNothingElse) {
@@ -130,10 +131,12 @@ TEST(EpisodeLoop, ProfileTimesEveryStageAndChangesNothingElse) {
   with.profile.reset();
   with.wall_time_s = without.wall_time_s = 0.0;
   EXPECT_EQ(with, without);
-  ASSERT_EQ(profile.stages.size(), 10u);
+  ASSERT_EQ(profile.stages.size(), 11u);
+  EXPECT_EQ(profile.stages.back().stage, "observer (video)");
+  EXPECT_EQ(profile.stages.back().calls, 0);  // no observer
   double wall = 0.0;
   for (const record::ProfileStage& s : profile.stages) {
-    EXPECT_GT(s.calls, 0) << s.stage;
+    if (&s != &profile.stages.back()) EXPECT_GT(s.calls, 0) << s.stage;
     EXPECT_GE(s.wall_s, 0.0) << s.stage;
     EXPECT_LE(s.wall_s, profile.wall_s) << s.stage;
     wall += s.wall_s;

@@ -51,10 +51,15 @@ constexpr double kSelfFilterPadding_m = 0.01;
 constexpr std::uint64_t kTickStreamSalt = 0x7469636bULL;
 
 // The stages of the episode profile (EpisodeOptions::profile), in loop order.
-enum Stage { kSetup, kPhysics, kControllers, kRender, kSelfFilter, kDepthNoise, kPerception, kMonitor, kIsolator, kRecord, kStages };
+// kObserver runs only with an observer (EpisodeOptions::observer, the episode video).
+enum Stage {
+  kSetup, kPhysics, kControllers, kRender, kSelfFilter, kDepthNoise, kPerception, kMonitor, kIsolator, kRecord,
+  kObserver, kStages
+};
 constexpr std::array<const char*, kStages> kStageNames = {
     "setup (world, templates)", "physics (world step, fault hooks)", "controllers (targets, IK)", "render",
-    "self filter", "depth noise", "perception", "monitor (expect, watch, track)", "isolator", "record (trace, frames, record)"};
+    "self filter", "depth noise", "perception", "monitor (expect, watch, track)", "isolator",
+    "record (trace, frames, record)", "observer (video)"};
 
 // Templates rendered from the object models at startup, as a robot's object database
 // would be built: each object alone on nothing, kTemplateDistance_m in front of the base, seen from the
@@ -269,6 +274,8 @@ class EpisodeLoop {
   }
   void WriteFrames(const perception::RgbdFrame& rgbd, const perception::PerceptionDebug& debug,
                    const isolation::Observation& obs) const;
+  // Shows the tick just sensed (rgbd_, debug_) to the observer, if there is one.
+  void Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect);
   void Trace(const isolation::TraceEvent& event) {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
@@ -311,6 +318,10 @@ class EpisodeLoop {
   ObjectTracker tracker_;
   int steps_per_tick_ = 1;
   std::optional<std::filesystem::path> frames_dir_;
+  // The latest tick's frame and, for --frames or an observer, perception's debug output.
+  perception::RgbdFrame rgbd_;
+  perception::PerceptionDebug debug_;
+  int look_object_ = kNoObject;  // the diagnostic look's object, once it runs
 
   std::array<sim::StageTime, kStages> times_{};
   int tick_ = 0;
@@ -371,20 +382,22 @@ isolation::Observation EpisodeLoop::Sense() {
   pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
   pads.grasp_object = monitor_.grasp_object();
   const Eigen::Isometry3d X_WR_believed = sim::ToIsometry(world_.base_pose());
-  // The frame's buffers go over to perception and come back for the next render: no copy
-  // and no allocation per tick.
-  perception::RgbdFrame rgbd =
-      ToPerceptionFrame(std::move(im_.frame), sim::ToIsometry(world_.true_base_pose()), world_.time_s());
-  perception::PerceptionDebug debug;
-  isolation::Observation obs = per_.perception->Perceive(rgbd, X_WR_believed, pads, sim::SplitMix64(tick_seed),
-                                                        &im_.perception_workspace, frames_dir_ ? &debug : nullptr);
+  // This tick's image moves into rgbd_ (which keeps it for the observer) and rgbd_'s buffers,
+  // the last tick's, go back to the camera for the next render: no copy and no allocation
+  // per tick.
+  std::vector<std::uint8_t> spare_rgb = std::move(rgbd_.rgb8);
+  std::vector<float> spare_depth = std::move(rgbd_.depth_m);
+  rgbd_ = ToPerceptionFrame(std::move(im_.frame), sim::ToIsometry(world_.true_base_pose()), world_.time_s());
+  im_.frame.rgb8 = std::move(spare_rgb);
+  im_.frame.depth_m = std::move(spare_depth);
+  const bool debug = frames_dir_ || options_.observer;
+  isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, pads, sim::SplitMix64(tick_seed),
+                                                        &im_.perception_workspace, debug ? &debug_ : nullptr);
   perceiving.reset();
   if (frames_dir_) {
     sim::ScopedStageTime time(Time(kRecord));
-    WriteFrames(rgbd, debug, obs);
+    WriteFrames(rgbd_, debug_, obs);
   }
-  im_.frame.rgb8 = std::move(rgbd.rgb8);
-  im_.frame.depth_m = std::move(rgbd.depth_m);
   ++tick_;
   return obs;
 }
@@ -399,6 +412,19 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
   j["tick"] = tick_;
   j["action_index"] = episode_.current_action();
   common::WriteFileAtomic(stem + "_predicates.json", j.dump(2) + "\n");
+}
+
+void EpisodeLoop::Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect) {
+  if (!options_.observer) return;
+  sim::ScopedStageTime time(Time(kObserver));
+  std::string action;
+  if (k >= 0 && k < static_cast<int>(scenario_.plan.size())) {
+    action = sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]);
+  } else if (k >= 0) {
+    action = fmt::format("{}({})", isolation::kObserveAction, object_names_.at(static_cast<std::size_t>(look_object_)));
+  }
+  options_.observer->OnTick(TickView{tick_ - 1, k, std::move(action), scenario_, rgbd_, debug_, obs, expect, world_,
+                                     episode_.faults().records(), *per_.model, state_});
 }
 
 void EpisodeLoop::BeginAction(int k) {
@@ -431,6 +457,7 @@ bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
   Trace(isolation::ActionEndEvent{k, verdict.success ? isolation::ActionStatus::kSuccess : isolation::ActionStatus::kFailure,
                                   world_.time_s(), verdict.success ? std::string() : verdict.check});
   verdicts_.push_back(verdict.success ? "success" : "failure");
+  if (options_.observer) options_.observer->OnActionEnd(k, verdict, world_.time_s());
   if (verdict.success) return true;
   isolation::ObserveDetection(model, verdict.check, &state_);
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
@@ -456,6 +483,7 @@ void EpisodeLoop::Look() {
   const isolation::IsolatorModel& model = *per_.model;
   const int index = static_cast<int>(scenario_.plan.size());
   const std::vector<int> args = {look->object};
+  look_object_ = look->object;
   isolation::BeginAction(model, index, isolation::kObserveAction, args, world_.time_s(), &state_);
   Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
                                     world_.time_s()});
@@ -474,17 +502,19 @@ void EpisodeLoop::Look() {
       return e;
     });
     Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
+    Notify(index, obs, expect);
     Timed(kRecord, [&] {
       if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
       RecordSymbols(obs.time_s);
     });
   }
+  Timed(kRecord, [&] { CloseFeatures(index); });
+  Timed(kIsolator, [&] { isolation::EndAction(model, world_.time_s(), &state_); });
+  if (options_.observer) options_.observer->OnActionEnd(index, Verdict{}, world_.time_s());
   Timed(kRecord, [&] {
-    CloseFeatures(index);
     Trace(isolation::ActionEndEvent{index, isolation::ActionStatus::kSuccess, world_.time_s(), {}});
   });
   Timed(kIsolator, [&] {
-    isolation::EndAction(model, world_.time_s(), &state_);
     isolation_->at_detection = std::move(isolation_->isolators);
     isolation_->isolators = Isolate();
   });
@@ -502,6 +532,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
     Track(first_look, kNoObject);
   });
+  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false));
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
@@ -525,6 +556,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
       return e;
     });
     Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
+    Notify(k, obs, expect);
     Timed(kRecord, [&] {
       if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
       RecordSymbols(obs.time_s);

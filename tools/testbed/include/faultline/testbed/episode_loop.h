@@ -18,6 +18,7 @@
 #include "faultline/isolation/params.h"
 #include "faultline/learned/forest.h"
 #include "faultline/record/episode_record.h"
+#include "faultline/testbed/episode_observer.h"
 #include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::testbed {
@@ -31,9 +32,12 @@ struct EpisodeOptions {
   /// `faultline isolate`, so the in-loop isolation can be replayed from predicates alone.
   std::string trace_path;
   /// Time every stage of the loop (setup, physics, controllers, render, self filter, depth
-  /// noise, perception, monitor, isolator, record) into the record's `profile`. Off, no
+  /// noise, perception, monitor, isolator, record, the observer) into the record's `profile`. Off, no
   /// clock is read.
   bool profile = false;
+  /// If not null: called once per perception tick and at each action's end (the episode
+  /// video). Not owned; must outlive Run().
+  EpisodeObserver* observer = nullptr;
 };
 
 /// Runs episodes in one process. Holds what is expensive to build and safe to reuse
