@@ -675,7 +675,7 @@ CampaignOutcome RunCampaign(const CampaignOptions& options, std::ostream& log) {
   for (const auto& [s, count] : outcome.by_status) statuses += fmt::format(" {} {}", s, count);
   log << fmt::format("campaign {}: {} of {} episodes recorded in {};{}\n", campaign.name, records.size(),
                      outcome.shard_episodes, outcome.results_path, statuses);
-  if (options.shard_count == 1) results::WriteCampaignReport(options.out_dir, records, log);
+  if (options.shard_count == 1) results::WriteCampaignReport(options.out_dir, records, log, &campaign.params);
   return outcome;
 }
 

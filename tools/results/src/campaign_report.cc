@@ -4,8 +4,9 @@
 
 namespace faultline::results {
 
-void WriteCampaignReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records, std::ostream& log) {
-  scoring::PrintReportSummary(scoring::WriteReport(dir, records), log);
+void WriteCampaignReport(const std::string& dir, const std::vector<record::EpisodeRecord>& records, std::ostream& log,
+                         const isolation::IsolatorParams* params) {
+  scoring::PrintReportSummary(scoring::WriteReport(dir, records, {}, nullptr, params), log);
 }
 
 }  // namespace faultline::results
