@@ -136,7 +136,9 @@ TEST(EpisodeLoop, ProfileTimesEveryStageAndChangesNothingElse) {
   EXPECT_EQ(profile.stages.back().calls, 0);  // no observer
   double wall = 0.0;
   for (const record::ProfileStage& s : profile.stages) {
-    if (&s != &profile.stages.back()) EXPECT_GT(s.calls, 0) << s.stage;
+    if (&s != &profile.stages.back()) {
+      EXPECT_GT(s.calls, 0) << s.stage;
+    }
     EXPECT_GE(s.wall_s, 0.0) << s.stage;
     EXPECT_LE(s.wall_s, profile.wall_s) << s.stage;
     wall += s.wall_s;
