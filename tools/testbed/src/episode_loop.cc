@@ -276,6 +276,10 @@ class EpisodeLoop {
                    const isolation::Observation& obs) const;
   // Shows the tick just sensed (rgbd_, debug_) to the observer, if there is one.
   void Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect);
+  // What every tick of step k does with its observation: the monitor's expectation (with the
+  // gripper `closing` and `closed` on its object) and the tracker, the isolator's update, the
+  // observer, the trace and the features. Returns the expectation.
+  isolation::Expectation Perceived(int k, const isolation::Observation& obs, bool closing, bool closed);
   void Trace(const isolation::TraceEvent& event) {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
@@ -414,6 +418,22 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
   common::WriteFileAtomic(stem + "_predicates.json", j.dump(2) + "\n");
 }
 
+isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observation& obs, bool closing,
+                                              bool closed) {
+  const isolation::Expectation expect = Timed(kMonitor, [&] {
+    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, closing, closed);
+    Track(obs, e.holding);
+    return e;
+  });
+  Timed(kIsolator, [&] { isolation::Update(*per_.model, obs, expect, &state_); });
+  Notify(k, obs, expect);
+  Timed(kRecord, [&] {
+    if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
+    RecordSymbols(obs.time_s);
+  });
+  return expect;
+}
+
 void EpisodeLoop::Notify(int k, const isolation::Observation& obs, const isolation::Expectation& expect) {
   if (!options_.observer) return;
   sim::ScopedStageTime time(Time(kObserver));
@@ -496,17 +516,7 @@ void EpisodeLoop::Look() {
     if (!world_.health().valid) return;
     if (!episode_.done() && steps % steps_per_tick_ != 0) continue;
     const isolation::Observation obs = Sense();
-    const isolation::Expectation expect = Timed(kMonitor, [&] {
-      const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false);
-      Track(obs, e.holding);
-      return e;
-    });
-    Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
-    Notify(index, obs, expect);
-    Timed(kRecord, [&] {
-      if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
-      RecordSymbols(obs.time_s);
-    });
+    Perceived(index, obs, false, false);
   }
   Timed(kRecord, [&] { CloseFeatures(index); });
   Timed(kIsolator, [&] { isolation::EndAction(model, world_.time_s(), &state_); });
@@ -549,18 +559,8 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     const isolation::Observation obs = Sense();
     const bool fingers_at_rest = std::abs(world_.finger_qd_mps(sim::Finger::kLeft)) < kFingerAtRest_mps &&
                                  std::abs(world_.finger_qd_mps(sim::Finger::kRight)) < kFingerAtRest_mps;
-    const isolation::Expectation expect = Timed(kMonitor, [&] {
-      const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, world_.gripper_closing(),
-                                                       world_.gripper_closing() && fingers_at_rest);
-      Track(obs, e.holding);
-      return e;
-    });
-    Timed(kIsolator, [&] { isolation::Update(model, obs, expect, &state_); });
-    Notify(k, obs, expect);
-    Timed(kRecord, [&] {
-      if (!options_.trace_path.empty()) Trace(isolation::TickEvent{obs, expect});
-      RecordSymbols(obs.time_s);
-    });
+    const isolation::Expectation expect =
+        Perceived(k, obs, world_.gripper_closing(), world_.gripper_closing() && fingers_at_rest);
     std::optional<Violation> violation;
     Timed(kMonitor, [&] {
       monitor_.Remember(obs, world_.base_pose());
