@@ -331,5 +331,71 @@ TEST(Camera, DepthOnlyRenderEqualsTheFullRendersDepth) {
   }
 }
 
+// The label buffer comes out of the colour pass (the label rides in the alpha channel, which
+// the lighting must leave alone). Checked against a second way to find whose surface a pixel
+// shows: each primitive rendered alone, depth only. A pixel shows the primitive whose lone
+// depth equals the scene's depth there (the depth-only pass is pixel-exact, as tested
+// above); its label must be that primitive's, and no return must read kLabelNothing. The
+// scene has every label kind, faces lit from every side, and occlusion between them.
+TEST(Camera, LabelsNameThePrimitiveEachPixelShows) {
+  Camera camera(SmallParams(160, 120));
+  RenderScene scene;
+  RenderPrimitive ground;
+  ground.shape = PrimitiveShape::kPlane;
+  ground.X_WG = Eigen::Translation3d(0.0, 0.4, 0.0) * Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX());
+  ground.size_m = Eigen::Vector3d(3.0, 5.0, 0.0);
+  ground.rgb = Eigen::Vector3f(0.5f, 0.5f, 0.5f);
+  scene.primitives.push_back(ground);  // static: object -1, not a link
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (int k = 0; k < 3; ++k) {
+    RenderPrimitive o = Box(Eigen::Translation3d(-0.3 + 0.3 * k, 0.1, 1.4) * tilt, Eigen::Vector3d(0.2, 0.15, 0.25),
+                            Eigen::Vector3f(0.9f, 0.2f + 0.3f * static_cast<float>(k), 0.1f));
+    o.shape = k == 1 ? PrimitiveShape::kCylinder : k == 2 ? PrimitiveShape::kSphere : PrimitiveShape::kBox;
+    if (k > 0) o.size_m = Eigen::Vector3d(0.1, 0.1, 0.3);
+    o.object = 10 * k;
+    scene.primitives.push_back(o);
+  }
+  RenderPrimitive link = Box(Eigen::Translation3d(-0.1, 0.0, 0.9) * tilt, Eigen::Vector3d(0.08, 0.3, 0.08),
+                             Eigen::Vector3f(0.2f, 0.2f, 0.2f));
+  link.robot_link = true;  // in front of the objects: occludes part of them
+  scene.primitives.push_back(link);
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  const CameraFrame full = camera.Render(scene, X_WC);
+  ASSERT_EQ(full.labels.size(), full.depth_m.size());
+  std::vector<std::vector<float>> alone(scene.primitives.size());
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+    RenderScene one;
+    one.primitives.push_back(scene.primitives[p]);
+    camera.RenderDepth(one, X_WC, &alone[p]);
+  }
+  int wrong = 0, unexplained = 0;
+  std::vector<int> seen(scene.primitives.size(), 0);
+  for (std::size_t i = 0; i < full.depth_m.size(); ++i) {
+    if (full.depth_m[i] == 0.f) {
+      wrong += full.labels[i] != kLabelNothing;
+      continue;
+    }
+    std::optional<std::size_t> shown;
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+      if (alone[p][i] == full.depth_m[i]) shown = p;
+    }
+    if (!shown) {
+      ++unexplained;
+      continue;
+    }
+    ++seen[*shown];
+    wrong += full.labels[i] != PixelLabel(scene.primitives[*shown]);
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(unexplained, 0);
+  for (std::size_t p = 0; p < seen.size(); ++p) EXPECT_GT(seen[p], 20) << scene.primitives[p].name << " " << p;
+  EXPECT_EQ(PixelLabel(scene.primitives[0]), kLabelStatic);
+  EXPECT_EQ(PixelLabel(scene.primitives[3]), kLabelFirstObject + 20);
+  EXPECT_EQ(PixelLabel(scene.primitives[4]), kLabelRobot);
+  RenderPrimitive too_many = scene.primitives[1];
+  too_many.object = kMaxLabelledObjects;
+  EXPECT_THROW(PixelLabel(too_many), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace faultline::sim

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "faultline/isolation/strict_yaml.h"
 #include "faultline/testbed/scenario_loader.h"
 #include "test_paths.h"
@@ -92,6 +94,17 @@ std::string PlanOf(int n) {
   for (int i = 1; i < n; ++i) plan += ", move-to-loc(dest)";
   return plan + "]";
 }
+// `n` objects named o0, o1, ... in a row, one per line.
+std::string ObjectsOf(int n) {
+  std::string objects;
+  for (int i = 0; i < n; ++i) {
+    if (i > 0) objects += "\n";
+    objects += fmt::format("  - {{name: o{}, shape: box, size: [0.05, 0.05, 0.05], mass: 0.1, pose: [1.0, {}, 0.025, 0.0]}}",
+                           i, 0.1 * i);
+  }
+  return objects;
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Table, ScenarioErrors,
     ::testing::Values(
@@ -207,6 +220,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"KeyThatIsAList", 2, "? [a, b]\n: 1", "2:3:", "a mapping key must be a name (a scalar)"},
         BadScenario{"PlanBeyondTheIsolatorsLimit", 8, PlanOf(257), "8:7: plan",
                     "257 actions, more than the limit of 256 (the isolator's max_nodes)"},
+        BadScenario{"ObjectsBeyondTheCamerasLabels", 6, ObjectsOf(253), "5:3: objects",
+                    "254 objects, more than the limit of 253 (the camera labels each object's pixels with one byte)"},
         BadScenario{"UrdfIsADirectory", 3, "robot: {urdf: ../robots/urdf, pose: [0.0, 0.0, 0.0]}", "3:",
                     "is a directory, not a URDF file"},
         BadScenario{"ImpossibleReach", 2, "manipulation: {lift_m: 0.1, reach_m: -0.5}", "2:29: manipulation.reach_m",

@@ -71,11 +71,15 @@ class GlContext {
   std::string renderer_;
 };
 
-// Triangle soup in world coordinates, one normal and colour per vertex.
+// Triangle soup in world coordinates, one normal and colour per vertex. A colour is RGBA:
+// the alpha carries the primitive's pixel label (PixelLabel) as label / 255, which the
+// lighting leaves alone (the lit alpha is the material's diffuse alpha), so the colour pass
+// writes the label buffer too.
 struct Mesh {
   std::vector<float> positions;
   std::vector<float> normals;
   std::vector<float> colors;
+  float label_alpha = 0.f;  // of the primitive being added
 
   void Clear() {
     positions.clear();
@@ -91,6 +95,7 @@ struct Mesh {
       normals.push_back(static_cast<float>(n_W[i]));
       colors.push_back(rgb[i]);
     }
+    colors.push_back(label_alpha);
   }
   void AddTriangle(const Eigen::Isometry3d& X_WG, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b, const Eigen::Vector3d& c,
@@ -219,6 +224,7 @@ void Tessellate(const RenderScene& scene, Mesh* mesh) {
   mesh->Clear();
   for (const RenderPrimitive& prim : scene.primitives) {
     Validate(prim);
+    mesh->label_alpha = static_cast<float>(PixelLabel(prim)) / 255.f;
     switch (prim.shape) {
       case PrimitiveShape::kBox: AddBox(prim, mesh); break;
       case PrimitiveShape::kCylinder: AddCylinder(prim, mesh); break;
@@ -261,6 +267,19 @@ CameraIntrinsics IntrinsicsFromParams(const CameraParams& params) {
 
 Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C) {
   return Eigen::Vector2d(k.fx * p_C.x() / p_C.z() + k.cx, k.fy * p_C.y() / p_C.z() + k.cy);
+}
+
+std::uint8_t ObjectLabel(int object) {
+  if (object < 0 || object >= kMaxLabelledObjects) {
+    throw std::invalid_argument("object index " + std::to_string(object) + " has no pixel label (objects 0 to " +
+                                std::to_string(kMaxLabelledObjects - 1) + ")");
+  }
+  return static_cast<std::uint8_t>(kLabelFirstObject + object);
+}
+
+std::uint8_t PixelLabel(const RenderPrimitive& prim) {
+  if (prim.robot_link) return kLabelRobot;
+  return prim.object < 0 ? kLabelStatic : ObjectLabel(prim.object);
 }
 
 Camera::Camera(const CameraParams& params)
@@ -313,7 +332,7 @@ Camera::PixelRect Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d
     const int rect_h = rect.y1 - rect.y0;
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect.x0, gl_y0, rect_w, rect_h);
-    glClearColor(0.f, 0.f, 0.f, 1.f);
+    glClearColor(0.f, 0.f, 0.f, 0.f);  // alpha 0: kLabelNothing
     glClearDepth(1.0);
     const GLboolean write_colour = colour ? GL_TRUE : GL_FALSE;
     glColorMask(write_colour, write_colour, write_colour, write_colour);
@@ -360,7 +379,7 @@ Camera::PixelRect Camera::Draw(const RenderScene& scene, const Eigen::Isometry3d
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
     glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-    glColorPointer(3, GL_FLOAT, 0, mesh.colors.data());
+    glColorPointer(4, GL_FLOAT, 0, mesh.colors.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.positions.size() / 3));
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
@@ -444,11 +463,14 @@ void Camera::Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, Cam
   frame->intrinsics = intrinsics_;
   frame->X_WC = X_WC;
   frame->rgb8.resize(3 * static_cast<std::size_t>(w) * h);
+  frame->labels.resize(static_cast<std::size_t>(w) * h);
   for (int row = 0; row < h; ++row) {
     const std::uint8_t* src = rgba_buffer_.data() + 4 * static_cast<std::size_t>(h - 1 - row) * w;
     std::uint8_t* dst = frame->rgb8.data() + 3 * static_cast<std::size_t>(row) * w;
+    std::uint8_t* label = frame->labels.data() + static_cast<std::size_t>(row) * w;
     for (int col = 0; col < w; ++col) {
       for (int c = 0; c < 3; ++c) dst[3 * col + c] = src[4 * col + c];
+      label[col] = src[4 * col + 3];
     }
   }
   LinearDepth(rect, &frame->depth_m);

@@ -11,6 +11,7 @@
 #include "faultline/isolation/isolator.h"
 #include "faultline/isolation/strict_yaml.h"
 #include "faultline/robots/robot_model.h"
+#include "faultline/sim/camera.h"
 #include "params_sections.h"
 
 namespace faultline::testbed {
@@ -495,6 +496,11 @@ void ReadCamera(MapReader& c, sim::CameraParams* cam) {
 YAML::Node ReadObjects(MapReader& r, const std::string& file, sim::Scenario* s) {
   const YAML::Node objects = r.Node("objects");
   if (!objects.IsSequence() || objects.size() == 0) r.FailAt(objects, "objects", "expected a non-empty list of objects");
+  if (objects.size() > static_cast<std::size_t>(sim::kMaxLabelledObjects)) {
+    r.FailAt(objects, "objects",
+             std::to_string(objects.size()) + " objects, more than the limit of " +
+                 std::to_string(sim::kMaxLabelledObjects) + " (the camera labels each object's pixels with one byte)");
+  }
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const std::string key = "objects[" + std::to_string(i) + "]";
     sim::ObjectSpec o = ReadObject(MapReader(objects[i], file, key));

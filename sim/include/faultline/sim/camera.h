@@ -37,6 +37,22 @@ struct CameraIntrinsics {
 /// p_C.z() > 0, which the caller checks.
 Eigen::Vector2d Project(const CameraIntrinsics& k, const Eigen::Vector3d& p_C);
 
+/// Pixel labels (CameraFrame::labels): whose surface is the nearest along a pixel's ray.
+/// Ground truth of the simulator, for scoring (a vision fault's manifestation); the robot's
+/// perception never sees them.
+inline constexpr std::uint8_t kLabelNothing = 0;  ///< no surface before the far plane
+inline constexpr std::uint8_t kLabelRobot = 1;    ///< a robot link
+inline constexpr std::uint8_t kLabelStatic = 2;   ///< ground, table, markers
+inline constexpr std::uint8_t kLabelFirstObject = 3;  ///< object k is kLabelFirstObject + k
+/// Objects a frame can label: one byte per pixel.
+inline constexpr int kMaxLabelledObjects = 256 - kLabelFirstObject;
+
+/// The label of object `object`'s pixels. Throws std::invalid_argument for an index
+/// outside [0, kMaxLabelledObjects).
+std::uint8_t ObjectLabel(int object);
+/// The label of `prim`'s pixels (ObjectLabel for an object's).
+std::uint8_t PixelLabel(const RenderPrimitive& prim);
+
 /// One rendered RGB-D image.
 struct CameraFrame {
   int width = 0;
@@ -46,6 +62,9 @@ struct CameraFrame {
   /// Camera Z of the surface seen through each pixel [m]; 0 means no return (nothing
   /// closer than the far plane, or a dropout of the noise model). width * height values.
   std::vector<float> depth_m;
+  /// Per pixel, the label of the nearest surface (kLabelNothing, ...); width * height
+  /// values. Render() writes it in the same pass as the colour; RenderDepth() does not.
+  std::vector<std::uint8_t> labels;
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera C in world W
 };
