@@ -478,7 +478,7 @@ std::string ActionController::CheckResting(int object) const {
   if (std::abs(dz) > checks_.rest_height_tolerance_m) {
     return Format("object does not rest on the surface: height error", dz, "m");
   }
-  if (X.linear().col(2).z() < std::cos(checks_.upright_tolerance_rad)) return "object is tipped over";
+  if (!StandsUpright(spec, X.linear(), checks_)) return "object is tipped over";
   if (world_->PadTouches(Finger::kLeft, object) || world_->PadTouches(Finger::kRight, object)) {
     return "object is still in the gripper";
   }
@@ -494,7 +494,7 @@ std::string ActionController::CheckOn(int top, int base) const {
       (world_->object_spec(top).size_m.z() + world_->object_spec(base).size_m.z()) / 2.0;
   const double dz = X_top.translation().z() - X_base.translation().z() - expected;
   if (std::abs(dz) > checks_.rest_height_tolerance_m) return Format("object is not on its base: height error", dz, "m");
-  if (X_top.linear().col(2).z() < std::cos(checks_.upright_tolerance_rad)) return "object is tipped over";
+  if (!StandsUpright(world_->object_spec(top), X_top.linear(), checks_)) return "object is tipped over";
   if (world_->PadTouches(Finger::kLeft, top) || world_->PadTouches(Finger::kRight, top)) {
     return "object is still in the gripper";
   }

@@ -17,6 +17,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Manifestation thresholds (faults.h).
 constexpr double kManifestOffset_m = 0.01;
 constexpr double kManifestYaw_rad = 1.0 * kDegToRad;
+// One level of an 8-bit colour channel: a smaller change of o's colour changes no pixel.
+constexpr float kOneLevel = 1.0f / 255.0f;
 // An object centred this close to the grasp frame is between the open pads (10 cm apart).
 constexpr double kBetweenPads_m = 0.05;
 
@@ -99,16 +101,6 @@ bool ObjectBetweenPads(const World& world) {
     if ((X_GW * world.X_WO(i).translation()).norm() < kBetweenPads_m) return true;
   }
   return false;
-}
-
-bool InView(const World& world, const Eigen::Vector3d& p_W) {
-  const CameraParams& params = world.config().camera;
-  const CameraIntrinsics k = IntrinsicsFromParams(params);
-  const Eigen::Vector3d p_C = world.X_WC().inverse() * p_W;
-  if (p_C.z() < params.near_m) return false;
-  // Pixel centres are integers, so the image spans [-0.5, size - 0.5].
-  const Eigen::Vector2d uv = Project(k, p_C);
-  return uv.x() >= -0.5 && uv.x() <= params.width - 0.5 && uv.y() >= -0.5 && uv.y() <= params.height - 0.5;
 }
 
 }  // namespace
@@ -344,6 +336,7 @@ void FaultInjector::AfterStep(const World& world) {
         r.manifested = (world.X_WO(r.spec.target).translation() - states_[k].p_onset_W).norm() > kManifestOffset_m;
         break;
     }
+    if (r.manifested) r.manifested_s = world.time_s();
   }
 }
 
@@ -354,8 +347,8 @@ void FaultInjector::PerturbScene(const World& world, RenderScene* scene) {
     if (p.shape == PrimitiveShape::kPlane && p.object < 0) ground_rgb = p.rgb;
   }
   for (std::size_t k = 0; k < records_.size(); ++k) {
-    FaultRecord& r = records_[k];
-    const FaultSpec& f = r.spec;
+    states_[k].changed_frame = false;
+    const FaultSpec& f = records_[k].spec;
     if (f.type != FaultType::kVision || !Active(k, t)) continue;
     // One draw per frame while active, whatever the outcome, so the sequence depends
     // on the seed and the frame times alone.
@@ -364,9 +357,32 @@ void FaultInjector::PerturbScene(const World& world, RenderScene* scene) {
     const Eigen::Vector3f toward = f.mode == "misidentify" ? world.object_spec(f.as_object).rgb : *ground_rgb;
     const float mix = f.mode == "flicker" ? 1.0f : static_cast<float>(f.intensity);
     for (RenderPrimitive& p : scene->primitives) {
-      if (p.object == f.target) p.rgb = (1.0f - mix) * p.rgb + mix * toward;
+      if (p.object != f.target) continue;
+      const Eigen::Vector3f blended = (1.0f - mix) * p.rgb + mix * toward;
+      if ((blended - p.rgb).cwiseAbs().maxCoeff() >= kOneLevel) states_[k].changed_frame = true;
+      p.rgb = blended;
     }
-    if (!r.manifested) r.manifested = InView(world, world.X_WO(f.target).translation());
+  }
+}
+
+void FaultInjector::ObserveFrame(const CameraFrame& frame, const ConsumedPixels& consumed, double time_s) {
+  for (std::size_t k = 0; k < records_.size(); ++k) {
+    FaultRecord& r = records_[k];
+    if (!states_[k].changed_frame || r.manifested) continue;
+    const std::uint8_t label = ObjectLabel(r.spec.target);
+    const auto max_range = static_cast<float>(consumed.max_range_m);
+    int shown = 0;
+    for (int v = 0; v < frame.height && shown < consumed.min_pixels; v += consumed.stride) {
+      for (int u = 0; u < frame.width; u += consumed.stride) {
+        const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+        const float z = frame.depth_m[i];
+        shown += frame.labels[i] == label && z > 0.f && z <= max_range;
+      }
+    }
+    if (shown >= consumed.min_pixels) {
+      r.manifested = true;
+      r.manifested_s = time_s;
+    }
   }
 }
 

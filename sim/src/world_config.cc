@@ -91,6 +91,18 @@ void ValidateManipulationParams(const ManipulationParams& p) {
   RequireNonNegative(kName, "gripper_close_timeout_s", p.gripper_close_timeout_s);
 }
 
+bool StandsUpright(const ObjectSpec& spec, const Eigen::Matrix3d& R_WO, const SuccessCheckParams& checks) {
+  const double cos_tolerance = std::cos(checks.upright_tolerance_rad);
+  // A cylinder stands on its z axis only; a box on any axis along which it is as tall.
+  const int axes = spec.shape == ObjectShape::kBox ? 3 : 1;
+  for (int i = 0; i < axes; ++i) {
+    const int axis = 2 - i;
+    if (std::abs(spec.size_m[axis] - spec.size_m.z()) > checks.rest_height_tolerance_m) continue;
+    if (std::abs(R_WO.col(axis).z()) >= cos_tolerance) return true;
+  }
+  return false;
+}
+
 void ValidateSuccessCheckParams(const SuccessCheckParams& p) {
   constexpr const char* kName = "success_checks";
   RequirePositive(kName, "in_hand_distance_m", p.in_hand_distance_m);

@@ -31,6 +31,7 @@ EpisodeRecord FullRecord() {
   // fault never started. Set by hand, not by FillConsequences, which the tests check.
   r.faults[0].consequence = true;
   r.faults[0].consequence_action = 1;
+  r.faults[0].manifested_s = 3.5;
   r.detection = Detection{1, "pick-up(red_box)", 6.0, "holding(red_box) expected, the pads read 0.0 N", "held"};
   Isolation iso;
   iso.threshold = 0.5;
@@ -88,11 +89,24 @@ TEST(EpisodeRecord, SyntheticRecordWithoutDetectionRoundTrips) {
   EXPECT_EQ(FromJson(ToJson(r), "test"), r);
 }
 
+// The record as a writer of schema 4 to 7 wrote it: no fault's manifested_s (schema 8).
+nlohmann::json OlderSchema(const EpisodeRecord& r, int schema) {
+  nlohmann::json j = ToJson(r);
+  j["schema"] = schema;
+  for (nlohmann::json& f : j["faults"]) f.erase("manifested_s");
+  return j;
+}
+
+// r as read from an older schema: when its faults manifested is unknown.
+EpisodeRecord WithoutManifestationTimes(EpisodeRecord r) {
+  for (FaultTruth& f : r.faults) f.manifested_s.reset();
+  return r;
+}
+
 // The record as a schema-3 writer wrote it: no consequence fields on the faults, no check
 // on the detection, no isolation at detection (no diagnostic look).
 nlohmann::json SchemaThree(const EpisodeRecord& r) {
-  nlohmann::json j = ToJson(r);
-  j["schema"] = 3;
+  nlohmann::json j = OlderSchema(r, 3);
   j["isolation"].erase("at_detection");
   j["detection"].erase("check");
   for (nlohmann::json& f : j["faults"]) {
@@ -113,7 +127,7 @@ TEST(EpisodeRecord, ReadsSchemaOneRecords) {
   EXPECT_EQ(r.schema, 1);
   EXPECT_EQ(r.control, "oracle");  // written before the controllers used perception
   EXPECT_EQ(r.onset_to_detection_s, 2.75);
-  EXPECT_EQ(r.faults, FullRecord().faults);  // consequences derived
+  EXPECT_EQ(r.faults, WithoutManifestationTimes(FullRecord()).faults);  // consequences derived
   EXPECT_EQ(r.detection->check, "effect");   // the only check there was
 }
 
@@ -127,7 +141,7 @@ TEST(EpisodeRecord, DerivesTheConsequencesOfSchemaThreeRecords) {
   EXPECT_EQ(r.faults[1].consequence_action, std::nullopt);
   // Written again, it is the current schema's record, equal to one that was never old (its
   // failure found by the only check there was).
-  EpisodeRecord current = FullRecord();
+  EpisodeRecord current = WithoutManifestationTimes(FullRecord());
   current.detection->check = "effect";
   current.isolation->at_detection.clear();
   EXPECT_EQ(ToJson(r), ToJson(current));
@@ -150,8 +164,7 @@ TEST(EpisodeRecord, ForestListsRoundTripAndAreOptional) {
 TEST(EpisodeRecord, RefusesForestListsInSchemaFiveRecords) {
   EpisodeRecord r = FullRecord();
   r.isolation->isolators[kForestIsolator] = {};
-  nlohmann::json j = ToJson(r);
-  j["schema"] = 5;
+  nlohmann::json j = OlderSchema(r, 5);
   EXPECT_THROW(FromJson(j, "old"), InputError);
   j["isolation"].erase("forest");
   EXPECT_FALSE(FromJson(j, "old").isolation->isolators.count(kForestIsolator));
@@ -171,9 +184,30 @@ TEST(EpisodeRecord, ProfileRoundTripsIsOptionalAndIsChecked) {
   EXPECT_THROW(FromJson(j, "old"), InputError);
 }
 
-TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
+// Schema 8's manifested_s: null when the fault did not manifest (or, in a record converted
+// from an older schema, unknown); never set without manifested, never before the onset;
+// unknown to older schemas.
+TEST(EpisodeRecord, ManifestationTimeIsCheckedAndNewInSchemaEight) {
   nlohmann::json j = ToJson(FullRecord());
-  j["schema"] = 4;
+  EXPECT_EQ(j["faults"][0]["manifested_s"], 3.5);
+  EXPECT_TRUE(j["faults"][1]["manifested_s"].is_null());
+  j["faults"][0]["manifested_s"] = nullptr;  // unknown
+  EXPECT_FALSE(FromJson(j, "t").faults[0].manifested_s.has_value());
+  j["faults"][1]["manifested_s"] = 1.0;
+  EXPECT_THAT([&] { FromJson(j, "m.jsonl:2"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("faults[1].manifested_s: set, but the fault did not manifest")));
+  j["faults"][1]["manifested_s"] = nullptr;
+  j["faults"][0]["manifested_s"] = 3.0;  // start_s is 3.25
+  EXPECT_THAT([&] { FromJson(j, "m.jsonl:2"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("faults[0].manifested_s: before the fault started")));
+  j["schema"] = 7;
+  EXPECT_THAT([&] { FromJson(j, "m.jsonl:2"); }, ::testing::ThrowsMessage<InputError>(HasSubstr("unknown key 'manifested_s'")));
+  for (auto& f : j["faults"]) f.erase("manifested_s");
+  EXPECT_FALSE(FromJson(j, "old").faults[0].manifested_s.has_value());
+}
+
+TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
+  nlohmann::json j = OlderSchema(FullRecord(), 4);
   j["isolation"].erase("at_detection");
   const EpisodeRecord r = FromJson(j, "old.jsonl:4");
   EXPECT_TRUE(r.isolation->at_detection.empty());

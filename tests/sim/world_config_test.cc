@@ -180,4 +180,45 @@ TEST(ValidateParams, MessageCarriesTheBadValue) {
 }
 
 }  // namespace
+// StandsUpright against the cases worked by hand: which face is down and how far off
+// vertical, for a cube, a tall box and a cylinder (10 degrees of tolerance by default).
+TEST(StandsUpright, AnyFaceAsTallAsTheBaseFaceEitherWayUp) {
+  const SuccessCheckParams checks;
+  const auto about = [](const Eigen::Vector3d& axis, double deg) {
+    return Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, axis.normalized()).toRotationMatrix();
+  };
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  ObjectSpec cube;
+  cube.size_m = Eigen::Vector3d(0.05, 0.05, 0.05);
+  ObjectSpec tall = cube;
+  tall.size_m.z() = 0.1;
+  ObjectSpec cylinder = cube;
+  cylinder.shape = ObjectShape::kCylinder;
+  struct Case {
+    const ObjectSpec* spec;
+    Eigen::Matrix3d R_WO;
+    bool upright;
+    const char* what;
+  };
+  const Case cases[] = {
+      {&cube, Eigen::Matrix3d::Identity(), true, "cube as placed"},
+      {&cube, about(x, 90.0), true, "cube on a side face"},
+      {&cube, about(y, -90.0) * about(x, 180.0), true, "cube on another side, upside down"},
+      {&cube, about(x, 9.0), true, "cube within the tolerance"},
+      {&cube, about(x, 45.0), false, "cube on an edge"},
+      {&cube, about(x, 75.0), false, "cube 15 degrees short of its side"},
+      {&tall, Eigen::Matrix3d::Identity(), true, "tall box standing"},
+      {&tall, about(x, 180.0), true, "tall box upside down"},
+      {&tall, about(x, 90.0), false, "tall box on its side"},
+      {&tall, about(y, 90.0), false, "tall box on its other side"},
+      {&cylinder, about(x, 180.0), true, "cylinder on its other end"},
+      {&cylinder, about(x, 90.0), false, "cylinder on its side (its x and y extents match its height)"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(StandsUpright(*c.spec, c.R_WO, checks), c.upright) << c.what;
+  // A box whose sides differ from its height by less than the rest-height tolerance is a cube.
+  ObjectSpec near_cube = cube;
+  near_cube.size_m.z() = 0.05 + 0.5 * checks.rest_height_tolerance_m;
+  EXPECT_TRUE(StandsUpright(near_cube, about(x, 90.0), checks));
+}
+
 }  // namespace faultline::sim

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "faultline/sim/camera.h"
 #include "faultline/sim/episode.h"
 #include "faultline/sim/faults.h"
 #include "faultline/sim/world.h"
@@ -351,6 +352,26 @@ TEST_F(WorldFault, ExternalKnockTipsTheBoxOver) {
   EXPECT_TRUE(faults.records()[0].manifested);
 }
 
+// The ground truth judges a put-down by how the object stands, not by which face is down:
+// a knocked cube lies on a side face, which stands as its base face would (every face is
+// the same); a box twice as tall lies on its side, and is tipped over.
+TEST_F(WorldFault, KnockedCubeStandsOnItsSideATallBoxIsTippedOver) {
+  for (const double height_m : {0.05, 0.1}) {
+    WorldConfig c = Config();
+    c.objects[0].size_m.z() = height_m;
+    c.objects[0].p_WO.z() = height_m / 2.0;
+    World world(c, robot_);
+    FaultSpec knock = Fault(FaultType::kExternal, "knock", 0);
+    knock.offset_m = Eigen::Vector2d(0.0, 1.0);
+    FaultInjector faults({knock}, 1);
+    Run(&world, &faults, 4.0);
+    const Eigen::Isometry3d X = world.X_WO(0);
+    EXPECT_LT(std::abs(X.linear()(2, 2)), 0.1) << height_m << " m: its z axis is horizontal";
+    EXPECT_NEAR(X.translation().z(), 0.025, 2e-3) << height_m << " m: resting on a 5 cm wide face";
+    EXPECT_EQ(StandsUpright(c.objects[0], X.linear(), SuccessCheckParams{}), height_m == 0.05) << height_m << " m";
+  }
+}
+
 TEST_F(WorldFault, ExternalKnockTopplesATower) {
   WorldConfig c = Config();
   c.objects[1].p_WO = Eigen::Vector3d(3.0, 0.0, 0.075);  // standing on the box
@@ -411,12 +432,22 @@ TEST_F(WorldFault, BelievedObjectPoseKeepsItsPoseRelativeToTheBelievedBase) {
   EXPECT_TRUE(world.BelievedX_WO(0).isApprox(world.X_WO(0), 1e-15));
 }
 
-// The colours of every primitive after PerturbScene, with the fault started.
-std::vector<Eigen::Vector3f> Perturbed(World* world, FaultInjector* faults, RenderScene* original) {
+// What the episode loop's perception consumes by default: every 2nd pixel, returns to
+// 3.5 m, and a vision fault manifests on 25 of them (PerceptionParams' defaults).
+constexpr ConsumedPixels kConsumed{2, 3.5, 25};
+
+// The colours of every primitive after PerturbScene, with the fault started; the perturbed
+// scene is rendered from the robot's camera and observed (FaultInjector::ObserveFrame) as
+// the episode loop does (it self-filters first: nothing of the robot is in front of these
+// objects, and robot pixels never count).
+std::vector<Eigen::Vector3f> Perturbed(World* world, FaultInjector* faults, RenderScene* original,
+                                       const ConsumedPixels& consumed = kConsumed) {
   faults->BeforeStep(world, 0, 0.0);
   world->FillRenderScene(original);
   RenderScene scene = *original;
   faults->PerturbScene(*world, &scene);
+  Camera camera(world->config().camera);
+  faults->ObserveFrame(camera.Render(scene, world->X_WC()), consumed, world->time_s());
   std::vector<Eigen::Vector3f> out;
   for (const RenderPrimitive& p : scene.primitives) out.push_back(p.rgb);
   return out;
@@ -469,6 +500,37 @@ TEST_F(WorldFault, VisionFaultOnAnObjectOutOfViewDoesNotManifest) {
   Perturbed(&world, &faults, &original);
   EXPECT_TRUE(faults.records()[0].started);
   EXPECT_FALSE(faults.records()[0].manifested);
+}
+
+// Manifestation is measured on the pixels perception consumes: the target must show on at
+// least min_pixels of them, within range, unoccluded, and the fault must change its colour.
+TEST_F(WorldFault, VisionFaultManifestsOnlyOnPixelsPerceptionConsumes) {
+  const auto manifests = [this](const WorldConfig& c, double intensity, const ConsumedPixels& consumed) {
+    World world(c, robot_);
+    FaultSpec degrade = Fault(FaultType::kVision, "degrade", 0);
+    degrade.intensity = intensity;
+    FaultInjector faults({degrade}, 1);
+    RenderScene original;
+    Perturbed(&world, &faults, &original, consumed);
+    EXPECT_TRUE(faults.records()[0].started);
+    return faults.records()[0].manifested;
+  };
+  WorldConfig ahead = Config();
+  ahead.objects[0].p_WO = Eigen::Vector3d(1.6, -0.2, 0.025);  // "box", 2.1 m deep in the view
+  EXPECT_TRUE(manifests(ahead, 1.0, kConsumed));
+  // There a 5 cm cube shows on tens of consumed pixels, not ten thousand.
+  EXPECT_FALSE(manifests(ahead, 1.0, {2, 3.5, 10000}));
+  EXPECT_FALSE(manifests(ahead, 1.0, {2, 1.5, 25})) << "beyond perception's range";
+  EXPECT_FALSE(manifests(ahead, 1e-4, kConsumed)) << "changes its colour by less than one 8-bit level";
+  // At 3 m it shows on fewer consumed pixels than the smallest segment perception keeps.
+  WorldConfig far = Config();
+  EXPECT_FALSE(manifests(far, 1.0, kConsumed));
+  EXPECT_TRUE(manifests(far, 1.0, {2, 3.5, 5}));
+  // Behind a wall of the other object's between it and the camera: in the image, but hidden.
+  WorldConfig hidden = ahead;
+  hidden.objects[1].p_WO = Eigen::Vector3d(1.0, -0.13, 0.3);
+  hidden.objects[1].size_m = Eigen::Vector3d(0.2, 0.4, 0.6);
+  EXPECT_FALSE(manifests(hidden, 1.0, kConsumed));
 }
 
 // Whether flicker degraded the target on each of `frames` camera frames.

@@ -101,6 +101,14 @@ FaultTruth ReadFault(JsonObject& f, int schema, const std::vector<ActionOutcome>
   out.start_s = OptionalDouble(f, "start_s").value_or(0.0);
   if (schema >= 2 && f.Find("start_s") == nullptr) f.Fail("start_s", "expected a number, got null");
   out.manifested = f.Bool("manifested");
+  if (schema >= 8) {
+    f.Get("manifested_s");  // required, null when not manifested
+    out.manifested_s = OptionalDouble(f, "manifested_s");
+    if (out.manifested_s && !out.manifested) f.Fail("manifested_s", "set, but the fault did not manifest");
+    if (out.manifested_s && *out.manifested_s < out.start_s) {
+      f.Fail("manifested_s", "before the fault started (start_s " + std::to_string(out.start_s) + ")");
+    }
+  }
   if (schema == 1) {
     // Planned-fault details that schema-1 crashed/timeout records carried.
     for (const char* key : {"as", "direction_deg", "yaw_deg", "offset_m"}) f.Find(key);
@@ -237,7 +245,8 @@ json ToJson(const EpisodeRecord& r) {
     faults.push_back({{"type", f.type}, {"target", f.target}, {"mode", f.mode}, {"onset_action", f.onset_action},
                       {"onset_time_s", f.onset_time_s}, {"persistent", f.persistent}, {"duration_s", f.duration_s},
                       {"intensity", f.intensity}, {"started", f.started}, {"start_s", f.start_s},
-                      {"manifested", f.manifested}, {"consequence", f.consequence},
+                      {"manifested", f.manifested}, {"manifested_s", Nullable(f.manifested_s)},
+                      {"consequence", f.consequence},
                       {"consequence_action", Nullable(f.consequence_action)}});
   }
   json actions = json::array();

@@ -165,6 +165,7 @@ std::vector<record::FaultTruth> Faults(const std::vector<sim::FaultRecord>& reco
     const sim::FaultSpec& f = r.spec;
     out.push_back({sim::FaultTypeName(f.type), TargetName(scenario, f.target), f.mode, f.onset.action, f.onset.time_s,
                    f.persistent, f.duration_s, f.intensity, r.started, r.start_s, r.manifested});
+    if (r.manifested) out.back().manifested_s = r.manifested_s;
   }
   return out;
 }
@@ -374,6 +375,10 @@ isolation::Observation EpisodeLoop::Sense() {
     sim::ScopedStageTime time(Time(kSelfFilter));
     RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
   }
+  // Ground truth for scoring: did a vision fault change pixels of its object that perception
+  // consumes (the frame's labels, after the self filter)?
+  const perception::PerceptionParams& p = scenario_.perception;
+  episode_.faults().ObserveFrame(im_.frame, {p.pixel_stride, p.max_range_m, p.min_segment_points}, world_.time_s());
   const std::uint64_t tick_seed =
       sim::SplitMix64(sim::SplitMix64(seed_) ^ (kTickStreamSalt + static_cast<std::uint64_t>(tick_)));
   {
@@ -391,9 +396,11 @@ isolation::Observation EpisodeLoop::Sense() {
   // per tick.
   std::vector<std::uint8_t> spare_rgb = std::move(rgbd_.rgb8);
   std::vector<float> spare_depth = std::move(rgbd_.depth_m);
+  std::vector<std::uint8_t> labels = std::move(im_.frame.labels);  // ground truth: never perception's
   rgbd_ = ToPerceptionFrame(std::move(im_.frame), sim::ToIsometry(world_.true_base_pose()), world_.time_s());
   im_.frame.rgb8 = std::move(spare_rgb);
   im_.frame.depth_m = std::move(spare_depth);
+  im_.frame.labels = std::move(labels);
   const bool debug = frames_dir_ || options_.observer;
   isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, pads, sim::SplitMix64(tick_seed),
                                                         &im_.perception_workspace, debug ? &debug_ : nullptr);

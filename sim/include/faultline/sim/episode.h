@@ -112,7 +112,8 @@ class Episode {
   int current_action() const;
   World& world();
   const World& world() const;
-  /// For the perception loop: apply faults().PerturbScene to each camera frame's scene.
+  /// For the perception loop: apply faults().PerturbScene to each camera frame's scene and
+  /// faults().ObserveFrame to the rendered frame.
   FaultInjector& faults();
   const FaultInjector& faults() const;
   /// The record so far; final objects are filled once done().

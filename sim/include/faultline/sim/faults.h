@@ -36,8 +36,10 @@
 /// nominal, vision stops, the agent lets go.
 ///
 /// A fault *manifests* when it changed what the robot sensed or did:
-///  - vision: it was active (for flicker: it fired) on a camera frame in which o's
-///    centre projected into the image in front of the camera (occlusion ignored);
+///  - vision: it changed o's colour (by at least one 8-bit level in some channel) on a
+///    camera frame perception consumed, and on that frame at least `min_pixels` of the
+///    pixels perception consumes showed o (ConsumedPixels; the frame's labels, so
+///    occlusion counts: o hidden by the hand or another object shows nothing);
 ///  - gripper: it was active while the fingers were commanded closed on an object
 ///    (one touching a pad, or centred within 5 cm of the grasp frame);
 ///  - localization: the believed pose differed from the truth by more than 1 cm or
@@ -51,6 +53,7 @@
 #include <Eigen/Geometry>
 
 #include "faultline/sim/fault_spec.h"
+#include "faultline/sim/camera.h"
 #include "faultline/sim/random.h"
 #include "faultline/sim/render_scene.h"
 
@@ -64,6 +67,17 @@ struct FaultRecord {
   bool started = false;     ///< the onset was reached
   double start_s = 0.0;     ///< simulated time of onset (when started)
   bool manifested = false;
+  double manifested_s = 0.0;  ///< simulated time it first manifested (when manifested)
+};
+
+/// The pixels of a camera frame perception consumes, for a vision fault's manifestation:
+/// every `stride`-th pixel in u and v from (0, 0), with a depth return in (0, max_range_m]
+/// (after the self filter; the depth noise, applied later, is not modelled here).
+struct ConsumedPixels {
+  int stride = 1;
+  double max_range_m = 0.0;
+  /// A vision fault manifests on a frame where at least this many consumed pixels show o.
+  int min_pixels = 1;
 };
 
 class FaultInjector {
@@ -78,9 +92,11 @@ class FaultInjector {
   /// After each physics step: updates manifestation of world-side faults.
   void AfterStep(const World& world);
   /// On each camera frame, before rendering: applies vision faults to the scene built
-  /// by World::FillRenderScene (and records their manifestation against X_WC and the
-  /// camera intrinsics).
+  /// by World::FillRenderScene.
   void PerturbScene(const World& world, RenderScene* scene);
+  /// After that frame is rendered (and self-filtered): records the manifestation of the
+  /// vision faults PerturbScene changed it by, from `frame`'s labels and depth.
+  void ObserveFrame(const CameraFrame& frame, const ConsumedPixels& consumed, double time_s);
 
   const std::vector<FaultRecord>& records() const;
 
@@ -90,6 +106,7 @@ class FaultInjector {
     bool anchored = false;  ///< the onset's reference action has been reported
     double onset_s = 0.0;   ///< absolute onset time once anchored
     bool applied = false;   ///< its effect was applied in the current step
+    bool changed_frame = false;  ///< vision: it changed o's colour in the current frame
     bool agent_done = false;  ///< external: the agent finished and let go
     Eigen::Vector3d p_onset_W = Eigen::Vector3d::Zero();  ///< o's centre at onset
     Eigen::Matrix3d R_onset_W = Eigen::Matrix3d::Identity();

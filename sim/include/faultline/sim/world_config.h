@@ -251,7 +251,11 @@ struct SuccessCheckParams {
   double rest_height_tolerance_m = 0.01;
   /// stack: horizontal offset of the top object's centre from its base's [m].
   double stack_offset_tolerance_m = 0.025;
-  /// put-down, stack: the object's z axis within this of vertical (not tipped over).
+  /// put-down, stack: not tipped over (StandsUpright): a body axis along which the object
+  /// is as tall as along its z axis (within rest_height_tolerance_m; a cylinder's z axis
+  /// only) within this of vertical, either way up. Objects are one colour all over, so a
+  /// cube on any face, or a box upside down, is the same object standing as it should:
+  /// nothing the robot senses or does next can tell it from upright.
   double upright_tolerance_rad = 10.0 * std::numbers::pi / 180.0;
   /// move-to-loc: the base's distance from the location; move-to-obj: the error of its
   /// distance to the object from ManipulationParams::reach_m [m].
@@ -269,6 +273,11 @@ struct SuccessCheckParams {
 void ValidateNavigationParams(const NavigationParams& params);
 void ValidateManipulationParams(const ManipulationParams& params);
 void ValidateSuccessCheckParams(const SuccessCheckParams& params);
+
+/// Whether an object of `spec` with attitude R_WO stands as it should for put-down and
+/// stack (SuccessCheckParams::upright_tolerance_rad): a box on a face as tall as its base
+/// face (a cube on any face), either way up; a cylinder on an end.
+bool StandsUpright(const ObjectSpec& spec, const Eigen::Matrix3d& R_WO, const SuccessCheckParams& checks);
 
 struct Scenario {
   std::string name;

@@ -17,15 +17,17 @@
 ///   4  without `isolation.at_detection`; read as no diagnostic look.
 ///   5  without the optional `forest` lists; read as without the learned baseline.
 ///   6  without the optional `profile`; read as unprofiled.
-///   7  this layout. A record of a later schema is refused with a message saying so.
+///   7  faults without `manifested_s`; read as unknown (nullopt).
+///   8  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 7), units in the key names:
+/// Layout (schema 8), units in the key names:
 ///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
 ///   faults: [{type, target (object name or "robot"), mode, onset_action, onset_time_s,
 ///             persistent, duration_s, intensity, started, start_s, manifested,
-///             consequence, consequence_action (null | index into actions)}],
+///             manifested_s (null | s: set when manifested, null if unknown), consequence,
+///             consequence_action (null | index into actions)}],
 ///   actions: [{action, status (the monitor's verdict), truth (ground-truth outcome),
 ///              start_s, end_s, reason}]  (an action never run has action, status, truth),
 ///   detection: null | {action_index, action, time_s, reason, check},
@@ -67,7 +69,9 @@ namespace faultline::record {
 /// 6: the optional `forest` lists (the learned baseline, issue 13); earlier records read
 /// without them.
 /// 7: the optional `profile` (where the episode's time went, issue 14).
-inline constexpr int kEpisodeSchema = 7;
+/// 8: each fault's `manifested_s` (when it first manifested; vision manifestation is
+/// measured on the labelled pixels perception consumes, issue 12).
+inline constexpr int kEpisodeSchema = 8;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -87,6 +91,9 @@ struct FaultTruth {
   bool consequence = false;
   /// The first such action (index into EpisodeRecord::actions); set iff `consequence`.
   std::optional<int> consequence_action = std::nullopt;
+  /// Simulated time the fault first manifested: set when `manifested` (schema 8 on; null in
+  /// records of earlier schemas and in those converted from them: unknown).
+  std::optional<double> manifested_s = std::nullopt;
 
   bool operator==(const FaultTruth&) const = default;
 };
