@@ -149,6 +149,7 @@ PerceptionWorkspace::~PerceptionWorkspace() = default;
 struct Perception::Templates {
   std::vector<cv::Mat> rgb;   // CV_8UC3 per model
   std::vector<cv::Mat> mask;  // CV_8UC1 per model
+  std::vector<Eigen::Vector2f> chroma;  // per model, its masked pixels' mean (TemplateChroma)
 };
 
 namespace {
@@ -215,6 +216,7 @@ void PerceptionParams::Validate() const {
   CheckParam(bottom_percentile <= top_percentile, "bottom_percentile",
              "<= top_percentile (" + Str(top_percentile) + ")", bottom_percentile);
   CheckPositive("height_sigma_m", height_sigma_m);
+  CheckPositive("chroma_sigma", chroma_sigma);
   CheckUnitInterval("min_template_overlap", min_template_overlap);
   CheckUnitInterval("min_match_score", min_match_score);
   CheckParam(yaw_extent_quantile >= 0.0 && yaw_extent_quantile < 0.5, "yaw_extent_quantile",
@@ -296,6 +298,7 @@ Perception::Perception(std::vector<ObjectModel> models, const PerceptionParams& 
         cv::Mat(t.height, t.width, CV_8UC3, const_cast<std::uint8_t*>(t.rgb8.data())).clone());
     templates_->mask.push_back(
         cv::Mat(t.height, t.width, CV_8UC1, const_cast<std::uint8_t*>(t.mask.data())).clone());
+    templates_->chroma.push_back(TemplateChroma(t));
   }
   const float min_separation = 2.0f * static_cast<float>(params_.marker_chroma_tolerance);
   for (const MarkerModel& m : markers_) {
@@ -674,14 +677,13 @@ std::optional<double> AppearanceScore(const cv::Mat& crop, const cv::Mat& seg_ma
   return std::clamp(static_cast<double>(result.at<float>(0, 0)), 0.0, 1.0);
 }
 
-// Stage 5: detection. Each segment is scored against each model (appearance times a
-// Gaussian agreement of the segment's height with the model's); then each object is in one
-// place and each segment is one object: best scores first.
+// Stage 5: detection. Each segment is scored against each model (appearance times
+// Gaussian agreements of the segment's height and mean chromaticity with the model's); then
+// each object is in one place and each segment is one object: best scores first.
 void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
-                   const std::vector<ObjectModel>& models,
-                   const std::vector<cv::Mat>& template_rgb,
-                   const std::vector<cv::Mat>& template_mask, const PerceptionParams& p,
-                   std::vector<Segment>* segments) {
+                   const std::vector<ObjectModel>& models, const std::vector<cv::Mat>& template_rgb,
+                   const std::vector<cv::Mat>& template_mask, const std::vector<Eigen::Vector2f>& template_chroma,
+                   const PerceptionParams& p, std::vector<Segment>* segments) {
   std::vector<Candidate> candidates;
   const cv::Mat image(frame.height, frame.width, CV_8UC3,
                       const_cast<std::uint8_t*>(frame.rgb8.data()));
@@ -691,14 +693,19 @@ void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
     const cv::Mat seg_mask =
         SegmentMask(seg, cloud, frame.width, frame.height, p.pixel_stride, &roi);
     const cv::Mat crop = image(roi);
+    Eigen::Vector2f chroma_sum = Eigen::Vector2f::Zero();
+    for (const int i : seg.points) chroma_sum += Chroma((*cloud.points)[static_cast<std::size_t>(i)]);
+    const Eigen::Vector2f chroma = chroma_sum / static_cast<float>(seg.points.size());
     for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
       const double dh = (seg.extent_m.z() - ModelHeight(models[mi])) / p.height_sigma_m;
-      const double geometry = std::exp(-0.5 * dh * dh);
-      if (geometry < p.min_match_score) continue;  // appearance <= 1 cannot lift it
+      const double dc = (chroma - template_chroma[static_cast<std::size_t>(mi)]).norm() / p.chroma_sigma;
+      const double agreement = std::exp(-0.5 * (dh * dh + dc * dc));
+      if (agreement < p.min_match_score) continue;  // appearance <= 1 cannot lift it
       const std::optional<double> appearance =
-          AppearanceScore(crop, seg_mask, template_rgb[mi], template_mask[mi], p);
+          AppearanceScore(crop, seg_mask, template_rgb[static_cast<std::size_t>(mi)],
+                          template_mask[static_cast<std::size_t>(mi)], p);
       if (!appearance) continue;
-      const double score = *appearance * geometry;
+      const double score = *appearance * agreement;
       if (score >= p.min_match_score) candidates.push_back({score, si, mi});
     }
   }
@@ -864,7 +871,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   std::vector<Segment> segments =
       ClusterSegments(ws.cloud, ws.removed, params_, ws.object_indices);
   for (Segment& seg : segments) MeasureSegment(ws.cloud, plane_heights_m, params_, &ws.zs, &seg);
-  DetectObjects(frame, ws.cloud, models_, templates_->rgb, templates_->mask, params_, &segments);
+  DetectObjects(frame, ws.cloud, models_, templates_->rgb, templates_->mask, templates_->chroma, params_, &segments);
   for (Segment& seg : segments) {
     if (seg.model == isolation::kNoObject) continue;
     seg.yaw_rad = FitBoxYaw(ws.cloud, seg, models_[seg.model], params_, &ws.xy, &ws.zs);

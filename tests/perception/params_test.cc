@@ -54,6 +54,7 @@ std::vector<BadValue> BadValues() {
        "got -0.02"},
       {"bottom_percentile", [](PerceptionParams* p) { p->bottom_percentile = 0.95; }, "got 0.95"},
       {"height_sigma_m", [](PerceptionParams* p) { p->height_sigma_m = 0.0; }, "got 0"},
+      {"chroma_sigma", [](PerceptionParams* p) { p->chroma_sigma = -0.01; }, "got -0.01"},
       {"min_template_overlap", [](PerceptionParams* p) { p->min_template_overlap = 1.5; },
        "got 1.5"},
       {"min_match_score", [](PerceptionParams* p) { p->min_match_score = -0.1; }, "got -0.1"},

@@ -20,6 +20,7 @@ namespace faultline::perception {
 namespace {
 
 using testbed::BundledObjectModels;
+using testbed::BundledObjects;
 using testbed::MakeScene;
 using testbed::Placement;
 using testbed::ToPerceptionFrame;
@@ -149,6 +150,44 @@ TEST_F(PerceptionTest, TableIsRemovedAndObjectsOnItRestOnASupport) {
     ASSERT_NE(o, nullptr);
     EXPECT_LT((o->p_W - p.Centre()).norm(), 0.01);
     EXPECT_TRUE(o->onground);
+  }
+}
+
+// The colour check: the yellow cylinder painted toward the floor's grey (a vision fault's
+// degrade) is not the yellow cylinder any more, on the floor or on the brown table; it stays
+// a segment. Without the check (chroma_sigma so wide it never bites) the template's
+// normalised cross-correlation alone lets even the fully grey one pass as yellow, which is
+// why the check is there.
+TEST_F(PerceptionTest, ObjectOfAnotherColourIsASegmentNotTheObject) {
+  constexpr int kYellow = 3;
+  const Eigen::Vector3f yellow = BundledObjects()[kYellow].rgb;
+  const Eigen::Vector3f grey(0.5f, 0.5f, 0.5f);
+  PerceptionParams wide;
+  wide.chroma_sigma = 100.0;
+  Perception colour_blind(BundledObjectModels(camera_), wide);
+  for (const bool on_table : {false, true}) {
+    const std::vector<Placement> layout = {
+        {kYellow, on_table ? testbed::kTableX - 0.1 : 0.8, 0.1, 0.3, on_table ? testbed::kTableTopZ : 0.0}};
+    for (const float blend : {0.0f, 0.5f, 1.0f}) {
+      sim::RenderScene scene = MakeScene(layout, on_table);
+      for (sim::RenderPrimitive& prim : scene.primitives) {
+        if (prim.object == kYellow) prim.rgb = (1.0f - blend) * yellow + blend * grey;
+      }
+      const RgbdFrame frame = See(scene);
+      const isolation::Observation obs = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {}, 3, workspace_);
+      const std::string what = std::string(on_table ? "on the table" : "on the floor") + ", blend " + std::to_string(blend);
+      if (blend == 0.0f) {
+        ASSERT_NE(Find(obs, kYellow), nullptr) << what;
+        EXPECT_GT(Find(obs, kYellow)->score, 0.9) << what;
+      } else {
+        EXPECT_EQ(Find(obs, kYellow), nullptr) << what << ": score " << (Find(obs, kYellow) ? Find(obs, kYellow)->score : 0.0);
+        EXPECT_EQ(obs.segments.size(), 1u) << what;
+      }
+      if (blend == 1.0f) {
+        PerceptionWorkspace ws;
+        EXPECT_NE(Find(colour_blind.Perceive(frame, Eigen::Isometry3d::Identity(), {}, 3, &ws), kYellow), nullptr) << what;
+      }
+    }
   }
 }
 

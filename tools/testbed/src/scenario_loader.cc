@@ -104,6 +104,7 @@ const ParamField<perception::PerceptionParams> kPerceptionFields[] = {
     {"top_band_sigmas", &perception::PerceptionParams::top_band_sigmas},
     {"bottom_percentile", &perception::PerceptionParams::bottom_percentile},
     {"height_sigma_m", &perception::PerceptionParams::height_sigma_m},
+    {"chroma_sigma", &perception::PerceptionParams::chroma_sigma},
     {"min_template_overlap", &perception::PerceptionParams::min_template_overlap},
     {"min_match_score", &perception::PerceptionParams::min_match_score},
     {"yaw_extent_quantile", &perception::PerceptionParams::yaw_extent_quantile},

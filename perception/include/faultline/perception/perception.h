@@ -8,8 +8,8 @@
 /// the horizontal support planes (ground, table) by RANSAC, among whose points the map's
 /// reference markers are found by colour and size; colour-aware Euclidean
 /// clustering of what remains into segments; template matching of each segment's image
-/// region against the object templates (scored together with the segment's height against
-/// the object model) -> object(o) detections; unmatched segments stay segment(s); then
+/// region against the object templates (scored together with the segment's height and
+/// colour against the object model) -> object(o) detections; unmatched segments stay segment(s); then
 /// clear(o), onground(o), handempty and holding(o).
 ///
 /// Camera frame C (OpenCV convention): +Z optical axis forward, +X right, +Y down; pixel
@@ -145,8 +145,16 @@ struct PerceptionParams {
   /// below the object).
   double bottom_percentile = 0.02;
 
-  // Detection: template score times height agreement.
+  // Detection: template score times height agreement times colour agreement.
   double height_sigma_m = 0.02;  ///< tolerance of the height check against a model [m]
+  /// Tolerance of the colour check: the distance between the segment's mean chromaticity
+  /// and the template's (Chroma's units, as chroma_tolerance). The template's normalised
+  /// cross-correlation alone hardly tells colours apart (a grey patch correlates 0.86 with
+  /// a yellow one); chromaticity does, and is the same on every face of a matte object
+  /// whatever its lighting (to 0.005 on 8-bit colours at this renderer's darkest face).
+  /// Half of chroma_tolerance: a colour step the segmentation still joins into one segment
+  /// is two sigmas off. [-]
+  double chroma_sigma = 0.04;
   /// Matching is skipped unless the resized template mask covers at least this fraction of
   /// the segment's pixels (less overlap says nothing about the object's shape). [-]
   double min_template_overlap = 0.5;
