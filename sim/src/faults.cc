@@ -94,10 +94,17 @@ Eigen::Vector3d Bounded(const Eigen::Vector3d& v, double max_norm) {
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
 }
 
-bool ObjectBetweenPads(const World& world) {
-  const Eigen::Isometry3d X_GW = world.X_WG().inverse();
+bool AnyPadTouches(const World& world) {
   for (int i = 0; i < world.num_objects(); ++i) {
     if (world.PadTouches(Finger::kLeft, i) || world.PadTouches(Finger::kRight, i)) return true;
+  }
+  return false;
+}
+
+bool ObjectBetweenPads(const World& world) {
+  const Eigen::Isometry3d X_GW = world.X_WG().inverse();
+  if (AnyPadTouches(world)) return true;
+  for (int i = 0; i < world.num_objects(); ++i) {
     if ((X_GW * world.X_WO(i).translation()).norm() < kBetweenPads_m) return true;
   }
   return false;
@@ -324,7 +331,14 @@ void FaultInjector::AfterStep(const World& world) {
     if (!states_[k].applied || r.manifested) continue;
     switch (r.spec.type) {
       case FaultType::kVision: break;  // judged on camera frames
-      case FaultType::kGripper: r.manifested = world.gripper_closing() && ObjectBetweenPads(world); break;
+      case FaultType::kGripper: {
+        // The force bound it takes from the fingers, against what the pads can resolve.
+        const GripperParams& g = world.config().gripper;
+        const double scale = r.spec.mode == "weak" ? r.spec.intensity : 0.0;
+        r.manifested = (1.0 - scale) * g.grip_force_N > g.pressure_noise_N &&
+                       (AnyPadTouches(world) || (world.gripper_closing() && ObjectBetweenPads(world)));
+        break;
+      }
       case FaultType::kLocalization: {
         const Pose2 b = world.base_pose();
         const Pose2 t = world.true_base_pose();

@@ -141,6 +141,21 @@ TEST(GripperFault, DropWithAnEmptyHandDoesNotManifest) {
   EXPECT_FALSE(t.result.faults.at(0).manifested);
 }
 
+// A gripper fault manifests when it changes the force on an object the pads touch (or
+// close on) by more than the pads resolve: a drop while the lifted box is held, not while
+// the fingers are still closing, manifests; a weak grip of 0.999 (15 mN less than 15 N,
+// under the pads' 50 mN noise) does not, though it acts on the held box all along.
+TEST(GripperFault, ManifestsWhenItChangesTheForceOnTheObjectBeyondThePadsNoise) {
+  const Trace drop = RunTransport({Fault(FaultType::kGripper, "drop", kPickUp, 5.0)});
+  ASSERT_TRUE(drop.result.faults.at(0).started);
+  EXPECT_TRUE(drop.result.faults.at(0).manifested);
+  FaultSpec weak = Fault(FaultType::kGripper, "weak", kPickUp);
+  weak.intensity = 0.999;
+  const Trace t = RunTransport({weak});
+  EXPECT_EQ(t.result.status, EpisodeStatus::kSucceeded);
+  EXPECT_FALSE(t.result.faults.at(0).manifested);
+}
+
 // A plan of one move-to-loc(dest), with a fault from its start.
 EpisodeResult RunMoveToLoc(const FaultSpec& fault, std::vector<double>* odometry_error_m = nullptr,
                            Pose2* final_true = nullptr, Pose2* final_believed = nullptr) {

@@ -40,8 +40,11 @@
 ///    camera frame perception consumed, and on that frame at least `min_pixels` of the
 ///    pixels perception consumes showed o (ConsumedPixels; the frame's labels, so
 ///    occlusion counts: o hidden by the hand or another object shows nothing);
-///  - gripper: it was active while the fingers were commanded closed on an object
-///    (one touching a pad, or centred within 5 cm of the grasp frame);
+///  - gripper: it was active while a pad touched an object, or while the fingers were
+///    commanded closed on one (centred within 5 cm of the grasp frame), and the force it
+///    takes from the fingers' bound, (1 - scale) grip_force_N (scale: a weak fault's
+///    intensity, 0 for no_close and drop), exceeds the pads' noise (pressure_noise_N):
+///    then the pad forces or the finger motion differ from the unfaulted command's;
 ///  - localization: the believed pose differed from the truth by more than 1 cm or
 ///    1 degree at some step;
 ///  - external: the agent displaced o by more than 1 cm from its onset position.
