@@ -148,6 +148,17 @@ INSTANTIATE_TEST_SUITE_P(
                   {}, 1,
                   {"{data}/campaign_duplicate_episodes.yaml:5:1: episodes: duplicate key 'episodes' (first at line 4)"},
                   true},
+        // Parameters that cannot isolate a scenario's plan: refused before any episode runs.
+        Malformed{"CampaignParamsWithoutARow", {"campaign", "{data}/campaign_params_without_a_row.yaml", "--out", "{tmp}/out"},
+                  {}, 1,
+                  {"{data}/campaign_params_without_a_row.yaml:9:", "params_without_pick_up_row.yaml do not fit scenario",
+                   "scenario 'transport', plan[1]: the parameters' relation table has no 'pick-up' row"},
+                  true},
+        Malformed{"RunParamsWithoutARow",
+                  {"run", kTransport, "--params", "{data}/params_without_pick_up_row.yaml", "--out", "{tmp}/out.json"}, {}, 1,
+                  {"{data}/params_without_pick_up_row.yaml: scenario 'transport', plan[1]: the parameters' relation table "
+                   "has no 'pick-up' row"},
+                  true},
         // Traces (JSONL): parse errors and replay errors name their line.
         Malformed{"TraceDuplicateKey", Isolate("{data}/trace_duplicate_key.jsonl"), {}, 1,
                   {"{data}/trace_duplicate_key.jsonl:1: objects: duplicate key 'objects'"}},

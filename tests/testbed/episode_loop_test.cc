@@ -11,6 +11,7 @@
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/isolation/trace.h"
 #include "faultline/common/data_paths.h"
+#include "faultline/common/input_error.h"
 #include "faultline/learned/forest.h"
 #include "faultline/scoring/reisolation.h"
 #include "faultline/testbed/scenario_runs.h"
@@ -237,6 +238,41 @@ TEST(EpisodeLoop, WithoutTheLookIsolationIsAtDetection) {
   EXPECT_TRUE(direct.isolation->at_detection.empty());
   EXPECT_EQ(direct.isolation->isolators, looked.isolation->at_detection);
   EXPECT_LT(direct.sim_time_s, looked.sim_time_s);
+}
+
+// Parameters are checked against a scenario before any episode: a missing relation row, a
+// row relating a model to an argument the action lacks, the look without its `observe` row,
+// detection_checks without one of the monitor's checks; each named.
+TEST(CheckParamsFitScenario, NamesWhatThePlanNeedsAndTheParametersLack) {
+  const Scenario transport = LoadScenario(SourcePath("scenarios/transport.yaml"));
+  const isolation::IsolatorParams good = isolation::LoadParamsFile(SourcePath("scenarios/params/handset.yaml"));
+  EXPECT_NO_THROW(CheckParamsFitScenario(good, transport));
+  const auto message = [&](const isolation::IsolatorParams& p, const Scenario& s) -> std::string {
+    try {
+      CheckParamsFitScenario(p, s);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  isolation::IsolatorParams p = good;
+  p.relations.erase("pick-up");
+  EXPECT_EQ(message(p, transport), "scenario 'transport', plan[1]: the parameters' relation table has no 'pick-up' row");
+  p = good;
+  p.relations["put-down"].push_back({isolation::FailureType::kVision, 1});
+  EXPECT_EQ(message(p, transport),
+            "scenario 'transport', plan[3]: the relation table's 'put-down' row relates vision to object argument 2, but "
+            "the action has 1");
+  p = good;
+  p.relations.erase(isolation::kObserveAction);
+  EXPECT_EQ(message(p, transport),
+            "scenario 'transport': the diagnostic look (monitor.look): the parameters' relation table has no 'observe' row");
+  Scenario without_look = transport;
+  without_look.monitor.look = false;
+  EXPECT_NO_THROW(CheckParamsFitScenario(p, without_look));
+  p = good;
+  p.detection_checks = {"effect", "held"};
+  EXPECT_EQ(message(p, transport), "the parameters' detection_checks lack 'grip', a check of the monitor");
 }
 
 }  // namespace

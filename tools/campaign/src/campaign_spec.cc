@@ -10,10 +10,12 @@
 #include <set>
 #include <sstream>
 
+#include "faultline/common/input_error.h"
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/learned/forest.h"
 #include "faultline/isolation/strict_yaml.h"
 #include "faultline/results/results_file.h"
+#include "faultline/testbed/episode_loop.h"
 #include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::campaign {
@@ -255,6 +257,16 @@ Campaign Read(const YAML::Node& root, const std::string& file, const std::string
     if (!cs.scenario.faults.empty()) {
       throw yaml::YamlError(yaml::Where(file, list[i], key) + "scenario " + cs.path +
                             " lists its own faults; a campaign draws the faults (use faults: [])");
+    }
+    // Before any worker starts: a params file that cannot isolate this scenario's episodes
+    // would otherwise crash every one of them.
+    testbed::Scenario checked = cs.scenario;
+    if (c.diagnostic_look) checked.monitor.look = *c.diagnostic_look;
+    try {
+      testbed::CheckParamsFitScenario(c.params, checked);
+    } catch (const InputError& e) {
+      throw yaml::YamlError(yaml::Where(file, list[i], key) + "params " + c.params_path + " do not fit scenario " +
+                            cs.path + ": " + e.what());
     }
     total += cs.weight;
     c.scenarios.push_back(std::move(cs));

@@ -22,7 +22,13 @@ record::EpisodeRecord RunScenarioFile(const ScenarioRunOptions& options) {
   Scenario scenario = LoadScenario(options.scenario_path);
   if (options.control) scenario.control = *options.control;
   const std::string params_path = options.params_path.empty() ? common::DefaultParamsPath() : options.params_path;
-  EpisodeRunner runner(isolation::LoadParamsFile(params_path), learned::LoadForestBeside(params_path));
+  isolation::IsolatorParams params = isolation::LoadParamsFile(params_path);
+  try {
+    CheckParamsFitScenario(params, scenario);  // before the camera and the world are built
+  } catch (const InputError& e) {
+    throw InputError(params_path + ": " + e.what());
+  }
+  EpisodeRunner runner(std::move(params), learned::LoadForestBeside(params_path));
   return runner.Run(scenario, options.seed.value_or(scenario.seed), 0, options.episode);
 }
 
