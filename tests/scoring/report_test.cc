@@ -48,6 +48,7 @@ json Fault(const std::string& type, const std::string& target, bool manifested,
           {"started", started},
           {"start_s", start_s},
           {"manifested", manifested},
+          {"manifested_s", manifested ? json(start_s) : json(nullptr)},
           {"consequence", !consequence_action.is_null()},
           {"consequence_action", consequence_action}};
 }
@@ -782,25 +783,40 @@ TEST_F(ReportTest, TimeToDetectIsMeasuredFromEachFaultsOwnStart) {
   const json f = ReadJson(Path("metrics.json"))["diagnosis"]["faults"];
   EXPECT_EQ(f["by_class"]["vision"]["time_to_detection_s"]["mean"], 4.0);
   EXPECT_EQ(f["by_class"]["gripper"]["time_to_detection_s"]["mean"], 2.0);
+  EXPECT_EQ(f["by_class"]["gripper"]["time_to_isolation_s"]["mean"], 2.0) << "no look: isolated at the detection";
   EXPECT_EQ(f["overall"]["consequential"]["detected"], 2);
   // Two manifested faults: not a single-fault episode, so no isolation counts.
   EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["isolators"]["exact"]["isolation"]["overall"]["episodes"], 0);
+}
+
+// With a diagnostic look the isolators' final answer comes at the look's last tick (the
+// step after the plan's actions in the record's features): 7 s here, detection at 5 s.
+TEST_F(ReportTest, TimeToIsolateEndsAtTheDiagnosticLook) {
+  json r = DxRecord(1, {Fault("vision", "red_box", true, 1, 1.0)}, true, Candidates(0.6, 0.2, 0.0, 0.0), 5.0);
+  r["features"] = json::array({{{"action_index", 1}, {"times", {4.9, 5.0}}, {"models", {{"Vision(red_box)", "11"}}}},
+                               {{"action_index", 2}, {"times", {5.5, 6.0, 7.0}}, {"models", {{"Vision(red_box)", "111"}}}}});
+  WriteReport(dir_, {r});
+  const json v = ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["by_class"]["vision"];
+  EXPECT_EQ(v["time_to_detection_s"]["mean"], 4.0);
+  EXPECT_EQ(v["time_to_isolation_s"]["mean"], 6.0);
 }
 
 TEST_F(ReportTest, ReportMarkdownHasTheDiagnosisSection) {
   WriteReport(dir_, TenEpisodes());
   const std::string md = ReadText(Path("report.md"));
   EXPECT_NE(md.find("## Diagnosis (as the DX competitions score it)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| **all** | 0.667 (2/3) | 0.500 (1/2) | 0.500 (1/2) | 5.00 / 4.00 / 8.00 (3) |"),
+  // Without a diagnostic look the isolators answer at the detection: the same times.
+  EXPECT_NE(md.find("| **all** | 0.667 (2/3) | 0.500 (1/2) | 0.500 (1/2) | 5.00 / 4.00 / 8.00 (3) | "
+                    "5.00 / 4.00 / 8.00 (3) |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| localization | n/a | 0.000 (0/1) | n/a | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| localization | n/a | 0.000 (0/1) | n/a | - | - |"), std::string::npos) << md;
   EXPECT_NE(md.find("0.333 (1/3), 95% interval [0.061, 0.792] (Wilson score interval)"), std::string::npos) << md;
   EXPECT_NE(md.find("| `exact` | 0.667 (2/3) | 0.400 (2/5) | 1.20 (n=5) | 1: 4, 2: 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| `relation_only` | 0.333 (1/3) | 0.200 (1/5) | 1.00 (n=5) | 0: 1, 1: 3, 2: 1 |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("Time to isolate is not reported: the records hold no isolation time."), std::string::npos) << md;
+  EXPECT_NE(md.find("Time to isolate: the same to the isolators' final answer"), std::string::npos) << md;
   EXPECT_NE(md.find("mean 5.50 s, median 5.50 s, p90 9.10 s (10 episodes)"), std::string::npos) << md;
 }
 
@@ -812,6 +828,7 @@ TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
   r["isolation"].erase("at_detection");
   r["faults"][0].erase("consequence");
   r["faults"][0].erase("consequence_action");
+  r["faults"][0].erase("manifested_s");  // schema 8's
   r["detection"].erase("check");  // nor a detection check (read as "effect")
   WriteReport(dir_, {r});
   EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 1);

@@ -172,7 +172,8 @@ nlohmann::json FaultDetectionJson(const internal::FaultDetection& f) {
   return {{"consequential", DetectionCountJson(f.consequential)},
           {"latent", DetectionCountJson(f.latent)},
           {"unmanifested", DetectionCountJson(f.unmanifested)},
-          {"time_to_detection_s", QuantilesJson(f.time_to_detection_s)}};
+          {"time_to_detection_s", QuantilesJson(f.time_to_detection_s)},
+          {"time_to_isolation_s", QuantilesJson(f.time_to_isolation_s)}};
 }
 
 nlohmann::json IsolationCountJson(const internal::IsolationCount& c) {
@@ -226,14 +227,17 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
       "detection before that is a false alarm). A manifested fault is *consequential* when an action at or after "
       "its onset failed by the ground truth (the record's `consequence`), else *latent*; unmanifested faults are "
       "apart (a detection in their episode is \"detected anyway\"). Time to detect: detection time minus the "
-      "fault's start, over detected manifested faults, mean / median / p90 in seconds (count).\n\n";
+      "fault's start, over detected manifested faults, mean / median / p90 in seconds (count). Time to isolate: the "
+      "same to the isolators' final answer, at the last tick of the look that follows a detection (at the "
+      "detection when there was none).\n\n";
   md +=
-      "| fault class | consequential, detected | latent, detected | unmanifested, detected anyway | time to detect |\n"
-      "|---|---|---|---|---|\n";
+      "| fault class | consequential, detected | latent, detected | unmanifested, detected anyway | time to detect | "
+      "time to isolate |\n"
+      "|---|---|---|---|---|---|\n";
   const auto row = [&md](const std::string& label, const internal::FaultDetection& f) {
-    md += fmt::format("| {} | {} | {} | {} | {} |\n", label, Rate(f.consequential.detected, f.consequential.count),
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", label, Rate(f.consequential.detected, f.consequential.count),
                       Rate(f.latent.detected, f.latent.count), Rate(f.unmanifested.detected, f.unmanifested.count),
-                      TimesCell(f.time_to_detection_s));
+                      TimesCell(f.time_to_detection_s), TimesCell(f.time_to_isolation_s));
   };
   for (const std::string& c : internal::kFaultClasses) row(c, d.by_class.at(c));
   row("**all**", d.overall);
@@ -253,9 +257,6 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
         "false alarms too, as the DX competitions count them, but not in the rate above.\n\n",
         d.detected_before_fault_start);
   }
-  md +=
-      "Time to isolate is not reported: the records hold no isolation time. The isolators run at the detecting "
-      "tick, so it would repeat the time to detect.\n\n";
 
   const internal::IsolationCount& any = d.isolators.at(scores.front().name).overall;
   md += fmt::format(

@@ -43,6 +43,12 @@ ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string
   }
   e.onset_to_detection_s = record.onset_to_detection_s;
   if (record.detection) e.detection_time_s = record.detection->time_s;
+  e.isolation_time_s = e.detection_time_s;
+  for (const record::ActionFeatures& f : record.features) {
+    if (e.detected && f.action_index == static_cast<int>(record.actions.size()) && !f.times_s.empty()) {
+      e.isolation_time_s = f.times_s.back();  // after the diagnostic look
+    }
+  }
   for (const record::FaultTruth& f : record.faults) {
     e.faults.push_back({f.type, f.started, f.start_s, f.manifested, f.consequence});
   }
@@ -376,7 +382,7 @@ Interval WilsonInterval(int successes, int trials, double z) {
 
 DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const std::vector<std::string>& isolators) {
   DiagnosisScore d;
-  std::map<std::string, std::vector<double>> times;  // by class; "" for all
+  std::map<std::string, std::vector<double>> times, isolation_times;  // by class; "" for all
   for (const std::string& c : kFaultClasses) d.by_class[c] = {};
   for (const std::string& name : isolators) {
     for (const std::string& c : kFaultClasses) d.isolators[name].by_class[c] = {};
@@ -401,6 +407,8 @@ DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const 
       if (f.manifested && detected) {
         times[""].push_back(*e.detection_time_s - f.start_s);
         times[f.type].push_back(*e.detection_time_s - f.start_s);
+        isolation_times[""].push_back(*e.isolation_time_s - f.start_s);
+        isolation_times[f.type].push_back(*e.isolation_time_s - f.start_s);
       }
     }
     const bool any_fault_detected =
@@ -432,7 +440,11 @@ DiagnosisScore ScoreDiagnosis(const std::vector<ScoredEpisode>& episodes, const 
     }
   }
   d.overall.time_to_detection_s = ComputeQuantiles(times[""]);
-  for (const std::string& c : kFaultClasses) d.by_class.at(c).time_to_detection_s = ComputeQuantiles(times[c]);
+  d.overall.time_to_isolation_s = ComputeQuantiles(isolation_times[""]);
+  for (const std::string& c : kFaultClasses) {
+    d.by_class.at(c).time_to_detection_s = ComputeQuantiles(times[c]);
+    d.by_class.at(c).time_to_isolation_s = ComputeQuantiles(isolation_times[c]);
+  }
   d.false_alarm_95 = WilsonInterval(d.fault_free_detected, d.fault_free);
   d.wall_time_s = ComputeQuantiles(wall);
   for (const std::string& name : isolators) d.isolators.at(name).ambiguity = GroupsOf(group_sizes[name]);

@@ -55,6 +55,10 @@ struct ScoredEpisode {
   double threshold = 0.0;  ///< the record's isolation threshold
   std::optional<double> onset_to_detection_s;
   std::optional<double> detection_time_s;  ///< simulated time of the detection
+  /// Simulated time of the isolators' final answer: the diagnostic look's last tick when the
+  /// record has a look step (features with action_index = the number of plan actions), else
+  /// the detection's.
+  std::optional<double> isolation_time_s;
   std::vector<ScoredFault> faults;         ///< every injected fault, manifested or not
   double wall_time_s = 0.0;
   /// Per isolator, candidates by descending probability (ties in record order); empty
@@ -217,6 +221,8 @@ struct FaultDetection {
   /// latent). For an episode with one started fault it equals the record's
   /// latency.onset_to_detection_s, which is measured from the earliest started fault.
   Quantiles time_to_detection_s;
+  /// ScoredEpisode::isolation_time_s - fault start, over the same faults.
+  Quantiles time_to_isolation_s;
 };
 
 /// Class-level isolation of one isolator on episodes with exactly one manifested fault
