@@ -12,4 +12,5 @@ out="${1:-runs/default}"
 tools/setup.sh
 cmake --preset default
 cmake --build --preset default -j "$(nproc)" --target faultline   # the program only, not the test suite
-build/default/tools/faultline campaign scenarios/campaigns/default.yaml --out "$out" --jobs "$(nproc)" --resume
+# --profile: the report's Profile section gives the CPU time per episode, stage by stage.
+build/default/tools/faultline campaign scenarios/campaigns/default.yaml --out "$out" --jobs "$(nproc)" --resume --profile
