@@ -48,6 +48,41 @@ TEST(DepthNoise, ReusedWorkspaceCarriesNothingBetweenFrames) {
   }
 }
 
+// Noising only a grid (the pixels perception reads) gives each grid pixel exactly its value
+// in the whole image, edges and holes included, and takes every return off the grid. Odd
+// sizes put the grid against the last row and column; the hole and the step make edges on
+// and off the grid.
+TEST(DepthNoise, GridStrideMeasuresTheGridAsTheWholeImageDoes) {
+  const DepthNoiseParams params;
+  CameraFrame clean = Walls(0.9, 0.6, 65, 49);
+  for (int r = 10; r < 17; ++r) {
+    for (int c = 5; c < 14; ++c) clean.depth_m[static_cast<std::size_t>(r) * clean.width + c] = 0.f;
+  }
+  CameraFrame whole = clean;
+  ApplyDepthNoise(params, 9, &whole);
+  for (const int stride : {2, 3, 4}) {
+    CameraFrame grid = clean;
+    DepthNoiseWorkspace workspace;
+    ApplyDepthNoise(params, 9, &grid, &workspace, stride);
+    int on_grid_returns = 0;
+    for (int r = 0; r < clean.height; ++r) {
+      for (int c = 0; c < clean.width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * clean.width + c;
+        if (r % stride == 0 && c % stride == 0) {
+          EXPECT_EQ(grid.depth_m[i], whole.depth_m[i]) << "stride " << stride << " pixel " << c << "," << r;
+          on_grid_returns += grid.depth_m[i] > 0.f;
+        } else {
+          EXPECT_EQ(grid.depth_m[i], 0.f) << "stride " << stride << " pixel " << c << "," << r;
+        }
+      }
+    }
+    EXPECT_GT(on_grid_returns, 0) << "stride " << stride;
+  }
+  CameraFrame frame = clean;
+  DepthNoiseWorkspace workspace;
+  EXPECT_THROW(ApplyDepthNoise(params, 9, &frame, &workspace, 0), std::invalid_argument);
+}
+
 // Without quantisation (a vanishing disparity step) and dropouts, the spread about the true
 // depth is sigma_0 + k z^2. Over N = 76800 draws the sample standard deviation has relative
 // standard error 1/sqrt(2N) = 0.26%; 2% is about 8 standard errors.

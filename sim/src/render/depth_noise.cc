@@ -1,5 +1,6 @@
 #include "faultline/sim/depth_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -102,8 +103,11 @@ void ValidateDepthNoiseParams(const DepthNoiseParams& p) {
 }
 
 void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame,
-                     DepthNoiseWorkspace* workspace) {
+                     DepthNoiseWorkspace* workspace, int grid_stride) {
   ValidateDepthNoiseParams(params);
+  if (grid_stride < 1) {
+    throw std::invalid_argument("depth noise: grid_stride must be >= 1, got " + std::to_string(grid_stride));
+  }
   const int w = frame->width;
   const int h = frame->height;
   if (w <= 0 || h <= 0 ||
@@ -116,10 +120,15 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
   const float* normal = NormalTable().data();
   const double dropout_threshold = params.dropout_prob * 0x1.0p24;
   const double edge_dropout_threshold = params.edge_dropout_prob * 0x1.0p24;
-  // Edges are judged on the clean image, copied into the workspace (which keeps its
-  // capacity from frame to frame).
-  std::vector<float>& ideal = workspace->ideal_depth_m;
-  ideal = frame->depth_m;
+  // Edges are judged on the clean image. On the whole image that is a copy in the workspace
+  // (which keeps its capacity from frame to frame); on a grid of stride >= 2 the frame itself
+  // is clean where they are judged, since a grid pixel's 4-neighbours are all off the grid
+  // and stay untouched until every grid pixel is done.
+  const float* ideal = frame->depth_m.data();
+  if (grid_stride == 1) {
+    workspace->ideal_depth_m = frame->depth_m;
+    ideal = workspace->ideal_depth_m.data();
+  }
   // Disparity in quantisation steps: k = fb / (z * step); depth comes back as fb / (k step).
   const double fb_step = frame->intrinsics.fx * params.baseline_m / params.disparity_step_px;
   // The depth of k steps, float(fb_step / k), read from a table for k below its size (the
@@ -135,13 +144,13 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
   const auto edge_jump = static_cast<float>(params.edge_jump_m);
   // A neighbour with no return counts as an edge: it is a silhouette against the void.
   auto jumps = [edge_jump](float z, float zn) { return zn <= 0.f || std::abs(zn - z) > edge_jump; };
-  for (int r = 0; r < h; ++r) {
-    const float* row = ideal.data() + static_cast<std::size_t>(r) * w;
+  for (int r = 0; r < h; r += grid_stride) {
+    const float* row = ideal + static_cast<std::size_t>(r) * w;
     const float* up = r > 0 ? row - w : nullptr;
     const float* down = r + 1 < h ? row + w : nullptr;
     float* out = frame->depth_m.data() + static_cast<std::size_t>(r) * w;
     const std::uint64_t row_key = key + static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(w) * kGoldenGamma;
-    for (int c = 0; c < w; ++c) {
+    for (int c = 0; c < w; c += grid_stride) {
       const float z = row[c];
       if (z <= 0.f) continue;  // no return stays no return; draws nothing
       const bool edge = (up != nullptr && jumps(z, up[c])) || (down != nullptr && jumps(z, down[c])) ||
@@ -160,6 +169,16 @@ void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraF
       const double steps = std::max(1.0, std::floor(fb_step / std::max(noisy, 1e-3) + 0.5));
       out[c] = steps < kStepTableSize ? step_depth[static_cast<int>(steps)] : static_cast<float>(fb_step / steps);
     }
+  }
+  if (grid_stride == 1) return;
+  // The pixels off the grid were never measured.
+  for (int r = 0; r < h; ++r) {
+    float* out = frame->depth_m.data() + static_cast<std::size_t>(r) * w;
+    if (r % grid_stride != 0) {
+      std::fill(out, out + w, 0.f);
+      continue;
+    }
+    for (int c = 0; c < w; c += grid_stride) std::fill(out + c + 1, out + std::min(c + grid_stride, w), 0.f);
   }
 }
 

@@ -409,9 +409,12 @@ isolation::Observation EpisodeLoop::Sense() {
   episode_.faults().ObserveFrame(im_.frame, {p.pixel_stride, p.max_range_m, p.min_segment_points}, world_.time_s());
   const std::uint64_t tick_seed =
       sim::SplitMix64(sim::SplitMix64(seed_) ^ (kTickStreamSalt + static_cast<std::uint64_t>(tick_)));
+  // A frame kept (--frames, the observer's video) is measured whole; otherwise only the
+  // pixels perception reads, which come out the same (ApplyDepthNoise's grid_stride).
+  const bool debug = frames_dir_ || options_.observer;
   {
     sim::ScopedStageTime time(Time(kDepthNoise));
-    sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise);
+    sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise, debug ? 1 : p.pixel_stride);
   }
   std::optional<sim::ScopedStageTime> perceiving(std::in_place, Time(kPerception));
   perception::PadForces pads;
@@ -429,7 +432,6 @@ isolation::Observation EpisodeLoop::Sense() {
   im_.frame.rgb8 = std::move(spare_rgb);
   im_.frame.depth_m = std::move(spare_depth);
   im_.frame.labels = std::move(labels);
-  const bool debug = frames_dir_ || options_.observer;
   isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, pads, sim::SplitMix64(tick_seed),
                                                         &im_.perception_workspace, debug ? &debug_ : nullptr);
   perceiving.reset();

@@ -51,10 +51,17 @@ struct DepthNoiseWorkspace {
 
 /// Perturbs `frame->depth_m` in place with the noise model, drawing from a stream seeded
 /// with `seed` (derive it from the episode seed and the tick), using `workspace` as
-/// scratch. Pixels without a return stay 0. Throws std::invalid_argument for bad params or
-/// a frame whose depth size does not match its width and height.
+/// scratch. Pixels without a return stay 0. Throws std::invalid_argument for bad params, a
+/// grid_stride below 1, or a frame whose depth size does not match its width and height.
+///
+/// `grid_stride` > 1 measures only the pixels (u, v) with u and v multiples of it, for a
+/// reader that looks at that grid alone (perception with the same pixel_stride): each of
+/// them comes out bit for bit as in the whole image (every pixel has its own stream, and
+/// its edge test reads the clean neighbours), and every pixel off the grid loses its
+/// return (0). The work and the memory traffic shrink by about grid_stride^2, and the
+/// workspace's copy of the clean image is not needed (the grid's neighbours are off it).
 void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame,
-                     DepthNoiseWorkspace* workspace);
+                     DepthNoiseWorkspace* workspace, int grid_stride = 1);
 
 /// Convenience form with a workspace of its own, allocated for this call.
 void ApplyDepthNoise(const DepthNoiseParams& params, std::uint64_t seed, CameraFrame* frame);
