@@ -2,8 +2,7 @@
 # isolation::Observation. Never sees the simulator. PCL and OpenCV stay private: the public
 # headers use std and Eigen only.
 set(SUBSYS_DEPS faultline::isolation)
-set(SUBSYS_PRIVATE_DEPS ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
-  ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_IO_LIBRARIES}
+set(SUBSYS_PRIVATE_DEPS ${PCL_COMMON_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_IO_LIBRARIES}
   opencv_core opencv_imgproc opencv_imgcodecs)
 faultline_module(perception
   SOURCES

@@ -1,5 +1,6 @@
 #include "faultline/perception/perception.h"
 
+#include "chroma_clusters.h"
 #include "frame_check.h"
 
 #include <algorithm>
@@ -20,7 +21,6 @@
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
-#include <pcl/segmentation/conditional_euclidean_clustering.h>
 
 namespace faultline::perception {
 
@@ -28,6 +28,7 @@ namespace {
 
 using Point = pcl::PointXYZRGB;
 using Cloud = pcl::PointCloud<Point>;
+using Clusters = std::vector<pcl::PointIndices>;
 
 // PCL's sample-consensus models seed their generator with a fixed 12345 (or the wall clock)
 // and offer no setter; the generator is protected, so a thin subclass reseeds it per tick.
@@ -106,6 +107,13 @@ struct PlaneScratch {
   std::vector<char> footprint;
 };
 
+// Buffers of the clustering stages (markers, segments).
+struct ClusterScratch {
+  pcl::Indices indices;  // the points to cluster
+  internal::GridClusterWorkspace grid;
+  Clusters clusters;
+};
+
 // Support planes in the order RANSAC found them, each with its inliers (cloud indices).
 struct SupportPlanes {
   std::vector<double> heights_m;
@@ -138,7 +146,7 @@ struct PerceptionWorkspace::Impl {
   WorldCloud cloud;
   std::vector<char> removed;  // per cloud point: 1 if it belongs to a support
   PlaneScratch planes;
-  std::shared_ptr<pcl::Indices> object_indices = std::make_shared<pcl::Indices>();
+  ClusterScratch clusters;
   std::vector<float> zs;  // one segment's z values (also the yaw fit's projections)
   std::vector<Eigen::Vector2f> xy;  // one segment's x, y for the yaw fit
 };
@@ -478,19 +486,16 @@ std::vector<double> RemoveSupports(const WorldCloud& cloud, const PerceptionPara
 
 // Colour-aware Euclidean clustering of `indices`: neighbours within `tolerance_m` whose
 // chromaticities differ by less than `chroma_tolerance` join one cluster (stages 2c and 3).
-pcl::IndicesClusters ChromaClusters(const WorldCloud& cloud, const std::shared_ptr<pcl::Indices>& indices,
-                                    double tolerance_m, double chroma_tolerance, int min_size, int max_size) {
-  pcl::ConditionalEuclideanClustering<Point> clustering;
-  clustering.setInputCloud(cloud.points);
-  clustering.setIndices(indices);
-  clustering.setClusterTolerance(static_cast<float>(tolerance_m));
-  clustering.setMinClusterSize(min_size);
-  clustering.setMaxClusterSize(max_size);
+// pcl::ConditionalEuclideanClustering's clusters exactly, found on a grid instead of a kd-tree
+// (chroma_clusters.h).
+const Clusters& ChromaClusters(const WorldCloud& cloud, const pcl::Indices& indices, double tolerance_m,
+                                           double chroma_tolerance, int min_size, int max_size, ClusterScratch* scratch) {
   const float tol = static_cast<float>(chroma_tolerance);
-  clustering.setConditionFunction([tol](const Point& a, const Point& b, float) { return (Chroma(a) - Chroma(b)).norm() < tol; });
-  pcl::IndicesClusters clusters;
-  clustering.segment(clusters);
-  return clusters;
+  internal::ChromaGridClusters(
+      *cloud.points, indices, static_cast<float>(tolerance_m), min_size, max_size,
+      [tol](const Point& a, const Point& b) { return (Chroma(a) - Chroma(b)).norm() < tol; }, &scratch->grid,
+      &scratch->clusters);
+  return scratch->clusters;
 }
 
 // Stage 2c: reference markers among the support points (PerceptionParams, "Reference
@@ -501,8 +506,7 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
                                                     const std::vector<MarkerModel>& markers,
                                                     const std::vector<Eigen::Vector2f>& marker_chroma,
                                                     const PerceptionParams& p,
-                                                    const std::shared_ptr<pcl::Indices>& indices,
-                                                    std::vector<float>* values) {
+                                                    ClusterScratch* scratch, std::vector<float>* values) {
   std::vector<isolation::MarkerPercept> out;
   if (markers.empty()) return out;
   const Cloud& points = *cloud.points;
@@ -514,13 +518,14 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
     }
     return -1;
   };
-  indices->clear();
+  pcl::Indices& indices = scratch->indices;
+  indices.clear();
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    if (removed[i] && colour_of(points[i]) >= 0) indices->push_back(i);
+    if (removed[i] && colour_of(points[i]) >= 0) indices.push_back(i);
   }
-  if (indices->empty()) return out;
-  const pcl::IndicesClusters clusters = ChromaClusters(cloud, indices, p.marker_cluster_m, p.marker_chroma_tolerance,
-                                                       p.min_segment_points, static_cast<int>(indices->size()));
+  if (indices.empty()) return out;
+  const Clusters& clusters = ChromaClusters(cloud, indices, p.marker_cluster_m, p.marker_chroma_tolerance,
+                                                        p.min_segment_points, static_cast<int>(indices.size()), scratch);
   // Per marker, the cluster nearest to its map position so far (two clusters on one marker:
   // the nearer is it) and that distance.
   std::vector<std::optional<std::pair<double, isolation::MarkerPercept>>> best(markers.size());
@@ -566,17 +571,17 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
 
 // Stage 3: colour-aware Euclidean clustering of the points no support took.
 std::vector<Segment> ClusterSegments(const WorldCloud& cloud, const std::vector<char>& removed,
-                                     const PerceptionParams& p,
-                                     const std::shared_ptr<pcl::Indices>& object_indices) {
+                                     const PerceptionParams& p, ClusterScratch* scratch) {
   const int n_points = static_cast<int>(cloud.points->size());
-  object_indices->clear();
+  pcl::Indices& object_indices = scratch->indices;
+  object_indices.clear();
   for (int i = 0; i < n_points; ++i) {
-    if (!removed[i]) object_indices->push_back(i);
+    if (!removed[i]) object_indices.push_back(i);
   }
   std::vector<Segment> segments;
-  if (object_indices->empty()) return segments;
-  const pcl::IndicesClusters clusters = ChromaClusters(cloud, object_indices, p.cluster_tolerance_m, p.chroma_tolerance,
-                                                       p.min_segment_points, std::min(n_points, p.max_segment_points));
+  if (object_indices.empty()) return segments;
+  const Clusters& clusters = ChromaClusters(cloud, object_indices, p.cluster_tolerance_m, p.chroma_tolerance,
+                                                        p.min_segment_points, std::min(n_points, p.max_segment_points), scratch);
   for (const auto& c : clusters) {
     Segment seg;
     seg.points.assign(c.indices.begin(), c.indices.end());
@@ -867,9 +872,9 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   const std::vector<double> plane_heights_m =
       RemoveSupports(ws.cloud, params_, seed, &ws.planes, &ws.removed);
   std::vector<isolation::MarkerPercept> markers = DetectMarkers(
-      ws.cloud, ws.removed, markers_, marker_chroma_, params_, ws.object_indices, &ws.zs);
+      ws.cloud, ws.removed, markers_, marker_chroma_, params_, &ws.clusters, &ws.zs);
   std::vector<Segment> segments =
-      ClusterSegments(ws.cloud, ws.removed, params_, ws.object_indices);
+      ClusterSegments(ws.cloud, ws.removed, params_, &ws.clusters);
   for (Segment& seg : segments) MeasureSegment(ws.cloud, plane_heights_m, params_, &ws.zs, &seg);
   DetectObjects(frame, ws.cloud, models_, templates_->rgb, templates_->mask, templates_->chroma, params_, &segments);
   for (Segment& seg : segments) {
