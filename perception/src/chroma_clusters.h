@@ -39,6 +39,7 @@ struct GridClusterWorkspace {
   std::vector<Cell> table;    ///< open addressing, a power of two long
   std::vector<char> processed;  ///< per position
   std::vector<std::pair<float, int>> neighbours;  ///< (squared distance, position)
+  std::vector<std::pair<float, int>> joining;     ///< the neighbours that join, as above
   std::vector<int> cluster;   ///< positions
 };
 
@@ -115,15 +116,25 @@ void ChromaGridClusters(const pcl::PointCloud<PointT>& cloud, const std::vector<
           }
         }
       }
-      std::sort(ws->neighbours.begin(), ws->neighbours.end());
+      // PCL walks the neighbours in sorted order, skipping the first (taken for the point
+      // itself), and adds each unprocessed one the condition accepts. Only what it adds
+      // changes what it checks later, and each neighbour comes once, so the same points join
+      // in the same order when the first is set aside, the rest filtered, and only the
+      // joining ones sorted (in a dense cluster most neighbours are already processed).
+      const auto first = std::min_element(ws->neighbours.begin(), ws->neighbours.end());
       const PointT& pa = cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(query)])];
-      for (std::size_t m = 1; m < ws->neighbours.size(); ++m) {  // [0] is the point itself, as in PCL
-        const int j = ws->neighbours[m].second;
-        if (ws->processed[static_cast<std::size_t>(j)]) continue;
+      ws->joining.clear();
+      for (auto it = ws->neighbours.begin(); it != ws->neighbours.end(); ++it) {
+        const int j = it->second;
+        if (it == first || ws->processed[static_cast<std::size_t>(j)]) continue;
         if (condition(pa, cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(j)])])) {
-          ws->cluster.push_back(j);
-          ws->processed[static_cast<std::size_t>(j)] = 1;
+          ws->joining.push_back(*it);
         }
+      }
+      std::sort(ws->joining.begin(), ws->joining.end());
+      for (const auto& [d2, j] : ws->joining) {
+        ws->cluster.push_back(j);
+        ws->processed[static_cast<std::size_t>(j)] = 1;
       }
     }
     const int size = static_cast<int>(ws->cluster.size());
