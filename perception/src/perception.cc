@@ -98,6 +98,7 @@ struct WorldCloud {
   std::shared_ptr<Cloud> points = std::make_shared<Cloud>();
   std::vector<int> pixel_of;    // v * w + u
   std::vector<float> sigma_of;  // expected depth noise of the point [m]
+  std::vector<float> slope_u;   // BuildWorldCloud's scratch: each grid column's (u - cx) / fx
 };
 
 // Buffers of the support-plane stage.
@@ -346,13 +347,18 @@ void BuildWorldCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_belie
   out->sigma_of.clear();
   const int s = p.pixel_stride;
   cloud.reserve(static_cast<std::size_t>(w / s + 1) * (h / s + 1));
+  // Each column's and row's ray slope, (u - cx) / fx as a float, once per image instead of
+  // once per pixel.
+  std::vector<float>& slope_u = out->slope_u;
+  slope_u.clear();
+  for (int u = 0; u < w; u += s) slope_u.push_back(static_cast<float>((u - k.cx) / k.fx));
   for (int v = 0; v < h; v += s) {
-    for (int u = 0; u < w; u += s) {
+    const auto slope_v = static_cast<float>((v - k.cy) / k.fy);
+    for (int u = 0, column = 0; u < w; u += s, ++column) {
       const int idx = v * w + u;
       const float z = frame.depth_m[idx];
       if (!(z > 0.f) || z > p.max_range_m) continue;  // also drops NaN
-      const Eigen::Vector3f p_C(static_cast<float>((u - k.cx) / k.fx) * z,
-                                static_cast<float>((v - k.cy) / k.fy) * z, z);
+      const Eigen::Vector3f p_C(slope_u[static_cast<std::size_t>(column)] * z, slope_v * z, z);
       const Eigen::Vector3f p_W = X_WC * p_C;
       Point pt;
       pt.x = p_W.x(), pt.y = p_W.y(), pt.z = p_W.z();
@@ -407,10 +413,11 @@ SupportPlanes FindSupportPlanes(const WorldCloud& cloud, const PerceptionParams&
     // construction, so its height is the mean inlier z.
     std::vector<int> inliers;
     double z_sum = 0.0;
+    const float normal_norm = coeffs.head<3>().norm();
     for (const int i : remaining) {
       const Point& q = points[i];
       const float dist = coeffs[0] * q.x + coeffs[1] * q.y + coeffs[2] * q.z + coeffs[3];
-      if (std::abs(dist / coeffs.head<3>().norm()) <
+      if (std::abs(dist / normal_norm) <
           p.plane_distance_m + p.plane_band_sigmas * cloud.sigma_of[i]) {
         inliers.push_back(i);
         z_sum += q.z;
