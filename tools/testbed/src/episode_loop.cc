@@ -43,6 +43,10 @@ constexpr double kFingerAtRest_mps = 0.0025;
 // of the arm's grasp approach, where most detections happen.
 constexpr double kTemplateDistance_m = 0.9;
 
+// The self filter inflates the robot's links by this [m]: covers the depth noise at the
+// links' range and the pixel at their silhouette.
+constexpr double kSelfFilterPadding_m = 0.01;
+
 // Salt of the per-tick noise streams ("tick" in ASCII), mixed with the episode seed.
 constexpr std::uint64_t kTickStreamSalt = 0x7469636bULL;
 
@@ -85,24 +89,36 @@ std::vector<perception::MarkerModel> MarkerModels(const sim::Scenario& scenario,
   return models;
 }
 
-// Self-filtering, as robots do with their URDF (ROS robot_self_filter): pixels where one of
-// the robot's own links is the nearest surface lose their depth return, so the arm and mast
-// never become segments. Which pixels those are comes from the render's label buffer: what
-// rendering the robot's model at its joint readings and comparing it with the depth image
-// finds, with no padding, since the model is the robot exactly (a silhouette pixel still
-// meets the depth noise's edge dropout, its neighbour having lost its return). `robot_depth`
-// keeps those pixels' depth (0 elsewhere): the robot's links as the monitor needs them, to
-// tell an object hidden behind the arm from one that is gone.
-void RemoveRobotPixels(sim::CameraFrame* frame, sim::CameraFrame* robot_depth) {
-  robot_depth->width = frame->width;
-  robot_depth->height = frame->height;
-  robot_depth->intrinsics = frame->intrinsics;
-  robot_depth->X_WC = frame->X_WC;
-  robot_depth->depth_m.resize(frame->depth_m.size());
+// Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
+// links, inflated by `padding_m`, are rendered alone; pixels where a link is the nearest
+// surface lose their depth return, so the arm and mast never become segments.
+void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, double padding_m,
+                       sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
+  robot_only->primitives.clear();
+  for (const sim::RenderPrimitive& p : scene.primitives) {
+    if (!p.robot_link) continue;
+    sim::RenderPrimitive q = p;
+    switch (q.shape) {
+      case sim::PrimitiveShape::kBox: q.size_m.array() += 2.0 * padding_m; break;
+      case sim::PrimitiveShape::kCylinder:
+      case sim::PrimitiveShape::kSphere: q.size_m.array() += padding_m; break;
+      case sim::PrimitiveShape::kMesh:
+      case sim::PrimitiveShape::kPlane: break;
+    }
+    robot_only->primitives.push_back(std::move(q));
+  }
+  // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
+  camera->RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
+  robot_frame->width = frame->width;
+  robot_frame->height = frame->height;
+  robot_frame->intrinsics = frame->intrinsics;
+  robot_frame->X_WC = frame->X_WC;
   for (std::size_t i = 0; i < frame->depth_m.size(); ++i) {
-    const bool robot = frame->labels[i] == sim::kLabelRobot;
-    robot_depth->depth_m[i] = robot ? frame->depth_m[i] : 0.0f;
-    if (robot) frame->depth_m[i] = 0.0f;
+    const float robot = robot_frame->depth_m[i];
+    // The padded robot hull is the nearest surface along this ray, or nearly so.
+    if (robot > 0.0f && (frame->depth_m[i] == 0.0f || robot <= frame->depth_m[i] + 2.0f * static_cast<float>(padding_m))) {
+      frame->depth_m[i] = 0.0f;
+    }
   }
 }
 
@@ -180,8 +196,8 @@ struct EpisodeRunner::Impl {
   };
   std::map<std::string, PerScenario> scenarios;
   // Buffers reused frame after frame.
-  sim::RenderScene scene;
-  sim::CameraFrame frame, robot_depth;  // robot_depth: RemoveRobotPixels
+  sim::RenderScene scene, robot_only;
+  sim::CameraFrame frame, robot_frame;
   sim::DepthNoiseWorkspace depth_noise;
   perception::PerceptionWorkspace perception_workspace;
 
@@ -385,7 +401,7 @@ isolation::Observation EpisodeLoop::Sense() {
   }
   {
     sim::ScopedStageTime time(Time(kSelfFilter));
-    RemoveRobotPixels(&im_.frame, &im_.robot_depth);
+    RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
   }
   // Ground truth for scoring: did a vision fault change pixels of its object that perception
   // consumes (the frame's labels, after the self filter)?
@@ -442,7 +458,7 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
 isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observation& obs, bool closing,
                                               bool closed) {
   const isolation::Expectation expect = Timed(kMonitor, [&] {
-    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_depth, closing, closed);
+    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, closing, closed);
     Track(obs, e.holding);
     return e;
   });
@@ -563,7 +579,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
     Track(first_look, kNoObject);
   });
-  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_depth, false, false));
+  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false));
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
@@ -586,7 +602,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     Timed(kMonitor, [&] {
       monitor_.Remember(obs, world_.base_pose());
       // While it runs: the action's invariants; one that keeps failing stops it.
-      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_depth);
+      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
     });
     if (!ended && !violation) continue;
     Timed(kRecord, [&] { CloseFeatures(k); });

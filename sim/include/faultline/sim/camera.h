@@ -102,8 +102,8 @@ class Camera {
   /// a kMesh whose vertex count is not a multiple of three.
   void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame);
 
-  /// Depth only (no shading, no colour written), as Render()'s depth_m: for depth masks of
-  /// a few primitives, where the colour would be thrown away. Draws, clears and reads back
+  /// Depth only (no shading, no colour written), as Render()'s depth_m: for masks such as a
+  /// robot self filter, where the colour would be thrown away. Draws, clears and reads back
   /// only the pixel rectangle the scene's triangles project into (the whole image when one
   /// of them reaches behind the near plane); every pixel outside it has no return, as it
   /// would in a full render, so the image is the same, at the cost of the rectangle.

@@ -133,10 +133,10 @@ class Monitor {
   void Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
               const sim::CameraIntrinsics& intrinsics, const sim::CameraParams& camera);
   void BeginAction(int action_index);
-  /// The expectation for the isolator at this tick. `robot_depth` holds the depth of the
-  /// pixels where the robot's own links are the nearest surface, 0 elsewhere (the self
-  /// filter's mask, known from the robot's model and joint encoders): an object behind the
-  /// arm is not expected to be seen.
+  /// The expectation for the isolator at this tick. `robot_depth` is the robot's own
+  /// links rendered alone from its camera (the self filter's image, known from the
+  /// robot's model and joint encoders): an object behind the arm is not expected to be
+  /// seen.
   /// `grasp_closed`: the executor has commanded its fingers closed and their encoders
   /// show them at rest (on an object, or shut on nothing). During pick-up the target
   /// is expected in the hand from then on; during put-down and stack until the fingers
