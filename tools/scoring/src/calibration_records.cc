@@ -58,7 +58,10 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
     for (const auto& [name, symbols] : action.models) {
       const auto parsed = ParseModelName(name);
       if (!parsed) throw InputError(fmt::format("{}: unknown model '{}' in features", where, name));
-      const auto [type, target] = *parsed;
+      // Named variables, not a structured binding: the lambda below captures them, which
+      // clang 14 refuses for bindings (P1091 came with clang 16).
+      const isolation::FailureType type = parsed->first;
+      const std::string& target = parsed->second;
       auto active_at = [&](double t) {
         for (const ActiveWindow& w : windows) {
           const bool matches = w.type == type && (!isolation::IsPerObject(type) || w.target == target);
