@@ -16,6 +16,15 @@ set(FAULTLINE_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for e
 # libFuzzer programs for the strict readers (tests/fuzz); clang only. Every library is
 # instrumented for coverage (fuzzer-no-link); only the fuzz programs link libFuzzer.
 option(FAULTLINE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+# The scenario, campaign and URDF readers need neither Bullet, OSMesa nor PCL: robots/,
+# sim's specifications (sim_base), the perception parameters (perception_params) and the
+# readers' libraries (tools' scenario and campaign_spec). They are built with the
+# simulator, and without it for their fuzz targets (the `fuzz` preset).
+if(FAULTLINE_BUILD_SIM OR (FAULTLINE_FUZZ AND FAULTLINE_BUILD_TOOLS))
+  set(FAULTLINE_BUILD_READERS ON)
+else()
+  set(FAULTLINE_BUILD_READERS OFF)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -62,16 +71,17 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/faultline/version.h
 # Dependency rule (README "Layout and the dependency rule"), bottom to top:
 #   isolation  -> Eigen, std            (isolation/yaml adds yaml-cpp)
 #   robots     -> urdfdom, KDL, assimp
-#   sim        -> robots, Bullet, OSMesa
-#   perception -> isolation (types), PCL, OpenCV
+#   sim        -> robots, Bullet, OSMesa     (sim_base: Eigen only)
+#   perception -> isolation (types), PCL, OpenCV    (perception_params: isolation only)
 #   tools      -> common < record < learned < scoring < results   (no simulator)
+#                 scenario (sim_base, perception_params, robots) < campaign_spec (readers)
 #                 testbed (sim, perception) < campaign      (simulator)
 #                 cli: the faultline program over all of them
 add_subdirectory(isolation)
-if(FAULTLINE_BUILD_SIM)
+if(FAULTLINE_BUILD_READERS)
   add_subdirectory(robots)
-  add_subdirectory(sim)
-  add_subdirectory(perception)
+  add_subdirectory(sim)         # without the simulator: sim_base only
+  add_subdirectory(perception)  # without the simulator: perception_params only
 endif()
 if(FAULTLINE_BUILD_TOOLS)
   add_subdirectory(tools)

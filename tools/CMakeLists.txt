@@ -4,8 +4,10 @@
 #   learned  the learned baseline isolator (a random forest over the records' symbols)
 #   scoring  metrics, confusion matrices, report and figures, calibration from records
 #   results  results files, resume, merge                       (the five above: no simulator)
-#   testbed  scenarios, sensor bridge, monitor, episode loop    (simulator)
-#   campaign campaign files, episode derivation, worker pool, replay  (simulator)
+#   testbed  scenario files (`scenario`: no simulator), sensor bridge, monitor, episode
+#            loop (simulator)
+#   campaign campaign files and episode derivation (`campaign_spec`: no simulator), worker
+#            pool, replay (simulator)
 #   video    the episode video: an EpisodeObserver writing MP4  (simulator)
 #   cli      main and one file per command
 add_subdirectory(common)
@@ -13,9 +15,11 @@ add_subdirectory(record)
 add_subdirectory(learned)
 add_subdirectory(scoring)
 add_subdirectory(results)
-if(FAULTLINE_BUILD_SIM)
+if(FAULTLINE_BUILD_READERS)
   add_subdirectory(testbed)
   add_subdirectory(campaign)
+endif()
+if(FAULTLINE_BUILD_SIM)
   add_subdirectory(video)
 endif()
 add_subdirectory(cli)

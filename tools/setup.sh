@@ -16,7 +16,9 @@ full=(libbullet-dev libbullet-extras-dev liburdfdom-dev liborocos-kdl-dev libkdl
       slurmctld slurmd slurm-client munge jq)
 # The fuzz preset: clang-14, whose libclang-rt-14-dev holds the ASan, UBSan and libFuzzer
 # runtimes (libclang_rt.fuzzer); libfuzzer-14-dev only for linking -lFuzzer by hand.
-fuzz=(clang-14 libclang-rt-14-dev libfuzzer-14-dev)
+# The scenario, campaign and URDF fuzz targets build the URDF loader (robots/) too.
+fuzz=(clang-14 libclang-rt-14-dev libfuzzer-14-dev
+      liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev libassimp-dev)
 
 with_sim=1
 with_fuzz=0

@@ -26,30 +26,6 @@ const char* EpisodeStatusName(EpisodeStatus status) {
   return "?";
 }
 
-const char* ActionName(ActionType type) {
-  switch (type) {
-    case ActionType::kMoveToObj: return "move-to-obj";
-    case ActionType::kPickUp: return "pick-up";
-    case ActionType::kMoveToLoc: return "move-to-loc";
-    case ActionType::kPutDown: return "put-down";
-    case ActionType::kStack: return "stack";
-    case ActionType::kUnstack: return "unstack";
-  }
-  return "?";
-}
-
-std::string ActionText(const Scenario& scenario, const ActionCall& call) {
-  std::string out = std::string(ActionName(call.type)) + "(";
-  if (call.type == ActionType::kMoveToLoc) {
-    out += call.location;
-  } else {
-    for (std::size_t i = 0; i < call.objects.size(); ++i) {
-      out += (i > 0 ? ", " : "") + scenario.world.objects.at(static_cast<std::size_t>(call.objects[i])).name;
-    }
-  }
-  return out + ")";
-}
-
 std::vector<ObjectSpec> JitteredObjects(const Scenario& scenario, std::uint64_t seed) {
   RandomStream rng(seed, StreamId::kPoseJitter);
   std::vector<ObjectSpec> objects = scenario.world.objects;

@@ -1,12 +1,22 @@
-# campaign: campaign files (scenarios, randomisation, master seed) and the derivation of
-# every episode from (master seed, index); the worker pool with its watchdog, appending
-# records to the results file.
-set(SUBSYS_DEPS faultline::testbed faultline::sim faultline::isolation faultline::record nlohmann_json::nlohmann_json)
-faultline_module(campaign
+# campaign_spec: campaign files (scenarios, randomisation, master seed) and the derivation
+# of every episode from (master seed, index). No simulator: it reads scenarios through
+# faultline::scenario, so it is built for its fuzz target without the simulator too.
+faultline_module(campaign_spec
   SOURCES
     src/campaign_spec.cc
-    src/campaign_runner.cc
-    src/replay.cc
-  PUBLIC_DEPS ${SUBSYS_DEPS}
-  PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::robots faultline::isolation_yaml
-               faultline::version fmt::fmt)
+  PUBLIC_DEPS faultline::scenario faultline::sim_base faultline::isolation nlohmann_json::nlohmann_json
+  PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::isolation_yaml)
+
+if(FAULTLINE_BUILD_SIM)
+  # campaign: the worker pool with its watchdog, appending records to the results file, and
+  # replay of one episode.
+  set(SUBSYS_DEPS faultline::campaign_spec faultline::testbed faultline::sim faultline::isolation faultline::record
+      nlohmann_json::nlohmann_json)
+  faultline_module(campaign
+    SOURCES
+      src/campaign_runner.cc
+      src/replay.cc
+    PUBLIC_DEPS ${SUBSYS_DEPS}
+    PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::robots faultline::isolation_yaml
+                 faultline::version fmt::fmt)
+endif()

@@ -15,7 +15,6 @@
 #include "faultline/learned/forest.h"
 #include "faultline/isolation/strict_yaml.h"
 #include "faultline/results/results_file.h"
-#include "faultline/testbed/episode_loop.h"
 #include "faultline/testbed/scenario_loader.h"
 
 namespace faultline::campaign {

@@ -40,13 +40,6 @@ struct EpisodeOptions {
   EpisodeObserver* observer = nullptr;
 };
 
-/// Checks, before any episode runs, that `params` can isolate every episode of `scenario`:
-/// the parameters' detection_checks (when listed) hold every check of the monitor's, every
-/// action of the plan has a row in the relation table whose object arguments the action
-/// has, and a scenario with the diagnostic look on has the `observe` row (one object
-/// argument). Throws InputError naming the scenario, the plan step and the row.
-void CheckParamsFitScenario(const isolation::IsolatorParams& params, const Scenario& scenario);
-
 /// Runs episodes in one process. Holds what is expensive to build and safe to reuse
 /// between episodes: the OSMesa camera (one rendering context per process), parsed
 /// robot models by URDF path, and object templates per scenario. Never shares

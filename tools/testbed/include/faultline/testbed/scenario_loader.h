@@ -52,6 +52,7 @@
 #include <optional>
 #include <string>
 
+#include "faultline/isolation/params.h"
 #include "faultline/perception/perception.h"
 #include "faultline/sim/depth_noise.h"
 #include "faultline/sim/world_config.h"
@@ -87,5 +88,12 @@ Scenario LoadScenario(const std::string& path);
 /// Same for YAML text; relative URDF paths resolve against `base_dir`.
 Scenario LoadScenarioFromString(const std::string& text, const std::string& source_name,
                                 const std::string& base_dir);
+
+/// Checks, before any episode runs, that `params` can isolate every episode of `scenario`:
+/// the parameters' detection_checks (when listed) hold every check of the monitor's, every
+/// action of the plan has a row in the relation table whose object arguments the action
+/// has, and a scenario with the diagnostic look on has the `observe` row (one object
+/// argument). Throws InputError naming the scenario, the plan step and the row.
+void CheckParamsFitScenario(const isolation::IsolatorParams& params, const Scenario& scenario);
 
 }  // namespace faultline::testbed
