@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the `fuzz` preset (clang-14, libFuzzer + ASan + UBSan, no simulator) and runs each
+# Builds the `fuzz` preset (clang-14, libFuzzer + ASan + UBSan; no Bullet, OSMesa or PCL:
+# the scenario, campaign and URDF readers build without them) and runs each
 # fuzz target of tests/fuzz for a bounded time on a copy of its seed corpus
 # (tests/fuzz/corpus/<target>/ plus the kept crashes, tests/fuzz/regressions/<target>/).
 # Prints each target's number of executions (libFuzzer's stat::number_of_executed_units).
@@ -15,7 +16,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-20}"
-targets=(params_yaml trace_file episode_record)  # tests/fuzz/CMakeLists.txt FUZZ_TARGETS
+# tests/fuzz/CMakeLists.txt FUZZ_TARGETS
+targets=(params_yaml trace_file episode_record scenario_yaml campaign_yaml urdf_model)
 
 tools/setup.sh --isolation-only --fuzz
 cmake --preset fuzz >/dev/null
@@ -27,6 +29,7 @@ for t in "${targets[@]}"; do
   rm -rf "$run"
   mkdir -p "$run/corpus" "$run/artifacts"
   cp tests/fuzz/corpus/"$t"/* "$run/corpus/"
+  rm -f "$run/corpus/README.md"
   if [[ -d "tests/fuzz/regressions/$t" ]]; then
     cp tests/fuzz/regressions/"$t"/* "$run/corpus/" 2>/dev/null || true
   fi

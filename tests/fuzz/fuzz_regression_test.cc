@@ -52,6 +52,11 @@ void RunAll(const std::string& target, Entry entry, bool corpus_required) {
 TEST(FuzzRegression, ParamsYamlInputsPass) { RunAll("params_yaml", &ParamsYamlInput, true); }
 TEST(FuzzRegression, TraceFileInputsPass) { RunAll("trace_file", &TraceFileInput, true); }
 TEST(FuzzRegression, EpisodeRecordInputsPass) { RunAll("episode_record", &EpisodeRecordInput, true); }
+#ifdef FAULTLINE_FUZZ_READERS
+TEST(FuzzRegression, ScenarioYamlInputsPass) { RunAll("scenario_yaml", &ScenarioYamlInput, true); }
+TEST(FuzzRegression, CampaignYamlInputsPass) { RunAll("campaign_yaml", &CampaignYamlInput, true); }
+TEST(FuzzRegression, UrdfModelInputsPass) { RunAll("urdf_model", &UrdfModelInput, true); }
+#endif
 
 }  // namespace
 }  // namespace faultline::fuzz

@@ -24,4 +24,19 @@ int TraceFileInput(const std::uint8_t* data, std::size_t size);
 /// record::ParseRecordLine; an accepted record must round-trip through ToJson/FromJson.
 int EpisodeRecordInput(const std::uint8_t* data, std::size_t size);
 
+// The readers built with FAULTLINE_BUILD_READERS (the simulator build, or the fuzz
+// preset without it): their refusals are the types each file's comment names.
+
+/// testbed::LoadScenarioFromString (YamlError, robots::UrdfError); an accepted scenario
+/// must pass every validator sim::Episode runs, name existing plan objects and locations,
+/// and fit the bundled parameters or say why (InputError).
+int ScenarioYamlInput(const std::uint8_t* data, std::size_t size);
+/// campaign::LoadCampaignFromString (YamlError, robots::UrdfError); the first episodes of
+/// an accepted campaign must derive deterministically into faults sim::ValidateFault
+/// accepts, on scenarios its parameters fit.
+int CampaignYamlInput(const std::uint8_t* data, std::size_t size);
+/// robots::LoadRobotModelFromString (UrdfError); an accepted model must be the tree
+/// robot_model.h describes and give KDL a chain from its root to its last link.
+int UrdfModelInput(const std::uint8_t* data, std::size_t size);
+
 }  // namespace faultline::fuzz
