@@ -224,6 +224,10 @@ INSTANTIATE_TEST_SUITE_P(
                     "254 objects, more than the limit of 253 (the camera labels each object's pixels with one byte)"},
         BadScenario{"UrdfIsADirectory", 3, "robot: {urdf: ../robots/urdf, pose: [0.0, 0.0, 0.0]}", "3:",
                     "is a directory, not a URDF file"},
+        // Found by the scenario_yaml fuzz target: the file system's lookup fails (a name
+        // beyond NAME_MAX, 255 bytes), which once escaped as a std::filesystem_error.
+        BadScenario{"UrdfNameTooLong", 3, "robot: {urdf: " + std::string(300, 'u') + ".urdf, pose: [0.0, 0.0, 0.0]}",
+                    "3:", "cannot be looked up: File name too long"},
         BadScenario{"ImpossibleReach", 2, "manipulation: {lift_m: 0.1, reach_m: -0.5}", "2:29: manipulation.reach_m",
                     "reach_m must be finite and > 0, got -0.5"},
         BadScenario{"UnknownPerceptionKey", 2, "perception: {min_match: 0.5}", "2:14: perception.min_match",

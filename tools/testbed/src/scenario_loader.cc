@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numbers>
 #include <regex>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -470,11 +471,17 @@ void ReadRobot(MapReader& r, const std::string& base_dir, sim::Scenario* s) {
   s->world.robot.urdf_path = std::filesystem::path(urdf).is_absolute()
                                  ? urdf
                                  : (std::filesystem::path(base_dir) / urdf).lexically_normal().string();
-  if (std::filesystem::is_directory(s->world.robot.urdf_path)) {
+  // The error_code overload: a path the system cannot look up at all (a name beyond
+  // NAME_MAX, a file used as a directory) is bad input, not a filesystem_error.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(s->world.robot.urdf_path, error);
+  if (std::filesystem::is_directory(status)) {
     robot.Fail("urdf", "'" + s->world.robot.urdf_path + "' is a directory, not a URDF file");
   }
-  if (!std::filesystem::is_regular_file(s->world.robot.urdf_path)) {
-    robot.Fail("urdf", "URDF file '" + s->world.robot.urdf_path + "' does not exist");
+  if (!std::filesystem::is_regular_file(status)) {
+    const bool missing = !error || error == std::errc::no_such_file_or_directory;
+    robot.Fail("urdf", "URDF file '" + s->world.robot.urdf_path + "' " +
+                           (missing ? "does not exist" : "cannot be looked up: " + error.message()));
   }
   const std::vector<double> pose = robot.Doubles("pose", 3);
   if (!OnTheFloor(pose[0], pose[1])) robot.Fail("pose", kOffTheFloor);
