@@ -375,13 +375,25 @@ RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::stri
   std::map<std::string, int> index;
   for (const std::string& name : facts.link_order) {
     const urdf::LinkConstSharedPtr link = parsed->getLink(name);
+    if (!link) {
+      // Our checks read the document with tinyxml2, urdfdom with TinyXML, and the two
+      // decode some names differently (an unknown entity such as "&a"): refuse the name
+      // rather than guess which link urdfdom meant.
+      throw UrdfError(source_name + ":" + std::to_string(facts.link_line.at(name)) + ": link '" + name +
+                      "': urdfdom's XML parser reads this name differently (write names without '&')");
+    }
     index[name] = static_cast<int>(model.links.size());
     model.links.push_back(ConvertLink(ctx, *link, facts, base_dir, options));
     if (!link->parent_joint) continue;
     const urdf::Joint& j = *link->parent_joint;
     Joint out;
     out.name = j.name;
-    out.parent_link = index.at(j.parent_link_name);
+    const auto parent = index.find(j.parent_link_name);
+    if (parent == index.end()) {
+      throw UrdfError(source_name + ": joint '" + j.name + "': urdfdom's XML parser reads its parent link '" +
+                      j.parent_link_name + "' differently (write names without '&')");
+    }
+    out.parent_link = parent->second;
     out.child_link = index.at(name);
     out.X_PJ = ToIsometry(j.parent_to_joint_origin_transform);
     out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);

@@ -130,7 +130,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "joint 'j' moves link 'b', which has no mass"},
         BadUrdf{"NoMassAnywhere", Robot("<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"),
                 "no link has a mass"},
-        BadUrdf{"DuplicateLink", Robot("<link name=\"a\"/>\n<link name=\"a\"/>\n"), "bad.urdf:4: link 'a' is defined twice"}),
+        BadUrdf{"DuplicateLink", Robot("<link name=\"a\"/>\n<link name=\"a\"/>\n"), "bad.urdf:4: link 'a' is defined twice"},
+        // Found by the urdf_model fuzz target: tinyxml2 (the loader's checks) keeps the
+        // unknown entity in "&a", urdfdom's TinyXML does not, and the loader once
+        // dereferenced urdfdom's missing link.
+        BadUrdf{"NameTheXmlParsersReadDifferently",
+                Robot("<link name=\"&a\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n"),
+                "bad.urdf:3: link '&a': urdfdom's XML parser reads this name differently"}),
     [](const ::testing::TestParamInfo<BadUrdf>& param_info) { return std::string(param_info.param.name); });
 
 TEST(UrdfLoader, MissingFileIsAnError) {
