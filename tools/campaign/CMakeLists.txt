@@ -5,7 +5,12 @@ faultline_module(campaign_spec
   SOURCES
     src/campaign_spec.cc
   PUBLIC_DEPS faultline::scenario faultline::sim_base faultline::isolation nlohmann_json::nlohmann_json
-  PRIVATE_DEPS faultline::learned faultline::results faultline::common faultline::isolation_yaml)
+  PRIVATE_DEPS faultline::learned faultline::common faultline::isolation_yaml)
+# From results it uses only the header constant results::kMaxEpisodes: its include
+# directory, not the library, so that the fuzz preset does not build scoring and results
+# (about 90 s of its clean build on two cores) for one constant.
+target_include_directories(faultline_campaign_spec PRIVATE
+  $<TARGET_PROPERTY:faultline_results,INTERFACE_INCLUDE_DIRECTORIES>)
 
 if(FAULTLINE_BUILD_SIM)
   # campaign: the worker pool with its watchdog, appending records to the results file, and
