@@ -7,6 +7,7 @@
 #include <GL/gl.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -445,11 +446,15 @@ void Camera::LinearDepth(const PixelRect& rect, std::vector<float>* depth_m) con
     const int gl_row = h - 1 - row;  // GL's rows start at the bottom
     const std::uint32_t* src = depth_buffer_.data() + static_cast<std::size_t>(gl_row) * w;
     float* dst = depth_m->data() + static_cast<std::size_t>(row) * w;
+    // Written so that the loop vectorises with the same arithmetic per pixel: raw becomes a
+    // double by way of a signed 32-bit value (the conversion the vector unit has; exact), and
+    // the background is masked to +0 instead of branched around (its z, about f, is finite).
     for (int col = rect.x0; col < rect.x1; ++col) {
       const std::uint32_t raw = src[col];
-      dst[col] = raw == std::numeric_limits<std::uint32_t>::max()
-                     ? 0.f
-                     : static_cast<float>(n * f / (f - raw * kDepthScale * (f - n)));
+      const double d = static_cast<double>(static_cast<std::int32_t>(raw ^ 0x80000000u)) + 2147483648.0;
+      const auto z = static_cast<float>(n * f / (f - d * kDepthScale * (f - n)));
+      const std::uint32_t keep = raw == std::numeric_limits<std::uint32_t>::max() ? 0u : ~0u;
+      dst[col] = std::bit_cast<float>(std::bit_cast<std::uint32_t>(z) & keep);
     }
   }
 }

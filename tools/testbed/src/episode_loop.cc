@@ -113,12 +113,16 @@ void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, doubl
   robot_frame->height = frame->height;
   robot_frame->intrinsics = frame->intrinsics;
   robot_frame->X_WC = frame->X_WC;
+  const float margin = 2.0f * static_cast<float>(padding_m);
+  float* depth = frame->depth_m.data();
+  const float* hull = robot_frame->depth_m.data();
   for (std::size_t i = 0; i < frame->depth_m.size(); ++i) {
-    const float robot = robot_frame->depth_m[i];
-    // The padded robot hull is the nearest surface along this ray, or nearly so.
-    if (robot > 0.0f && (frame->depth_m[i] == 0.0f || robot <= frame->depth_m[i] + 2.0f * static_cast<float>(padding_m))) {
-      frame->depth_m[i] = 0.0f;
-    }
+    const float z = depth[i];
+    const float robot = hull[i];
+    // The padded robot hull is the nearest surface along this ray, or nearly so. (Bitwise
+    // operators and a select, no branch: the loop vectorises.)
+    const bool drop = (robot > 0.0f) & ((z == 0.0f) | (robot <= z + margin));
+    depth[i] = drop ? 0.0f : z;
   }
 }
 
