@@ -183,6 +183,19 @@ TEST(ForestFile, ParamsWithoutForestHaveNone) {
   EXPECT_TRUE(LoadForestBeside(dir + "/p.yaml").has_value());
 }
 
+// A parameter file whose forest name the system refuses: an InputError naming it, not the
+// filesystem_error that once surfaced as an internal error. A 251-byte stem fits a name
+// ("p.yaml" style) but not its forest's (".forest.yml" adds 11 bytes, past NAME_MAX 255).
+TEST(ForestFile, ForestNameTheSystemRefusesIsAnInputError) {
+  const std::string params = testing::MakeTempDir("forest_beside_refused") + "/" + std::string(251, 'p') + ".yaml";
+  try {
+    LoadForestBeside(params);
+    ADD_FAILURE() << "no error for " << params;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(ForestPathFor(params)), std::string::npos) << e.what();
+  }
+}
+
 TEST(ForestIsolate, RelatedModelsRankedVisionToTheLeastDetectedObject) {
   const Forest forest = Forest::Train(Layout(), Synthetic(30, 1), SmallForest());
   const std::vector<record::ActionFeatures> steps = Steps(/*with_second_vision=*/true);

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
@@ -354,7 +355,12 @@ std::string ForestPathFor(const std::string& params_path) {
 
 std::optional<Forest> LoadForestBeside(const std::string& params_path) {
   const std::string path = ForestPathFor(params_path);
-  if (!std::filesystem::exists(path)) return std::nullopt;
+  // The non-throwing lookup: a name the system refuses (longer than NAME_MAX) is the user's
+  // input, not an internal error.
+  std::error_code error;
+  const bool exists = std::filesystem::exists(path, error);
+  if (error) throw InputError(path + ": cannot look up the forest beside the parameters: " + error.message());
+  if (!exists) return std::nullopt;
   return Forest::Load(path);
 }
 

@@ -145,7 +145,8 @@ class Forest {
 std::string ForestPathFor(const std::string& params_path);
 
 /// The forest beside `params_path` (ForestPathFor), or nullopt when there is no such file.
-/// Throws InputError when the file exists but cannot be read as a forest.
+/// Throws InputError when the file exists but cannot be read as a forest, or when its name
+/// cannot be looked up (longer than the system allows).
 std::optional<Forest> LoadForestBeside(const std::string& params_path);
 
 /// What TrainFromRecords made.
