@@ -47,6 +47,46 @@ double PooledNoEvidence(const std::vector<double>& s, const std::vector<double>&
   return (s[0] + f[0] + 2.0 * pseudocount) / (n + 2.0 * k * pseudocount);
 }
 
+// Within one action: (n_a(x, y) + s P(y | x)) / (n_a(x) + s), P the type's estimate.
+std::vector<double> TowardsPooled(const std::vector<double>& counts, const std::vector<double>& pooled, double s) {
+  const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
+  std::vector<double> out(counts.size());
+  for (std::size_t y = 0; y < counts.size(); ++y) out[y] = (counts[y] + s * pooled[y]) / (total + s);
+  return out;
+}
+
+// The per-action tables of Calibrate's `by_action`, from the type's estimates in `m`.
+void EstimateActionTables(const TypeCounts& c, FailureType t, const IsolatorParams& base, double pseudocount,
+                          bool tie_no_evidence, const std::string& field, FailureModelParams* m,
+                          std::vector<EstimateSupport>* support) {
+  const double k = static_cast<double>(NumSymbols(t));
+  const double s = k * pseudocount / m->evidence_weight;
+  for (const auto& [action, a] : c.by_action) {
+    const auto rel = base.relations.find(action);
+    if (rel == base.relations.end() ||
+        std::none_of(rel->second.begin(), rel->second.end(), [t](const Relation& r) { return r.type == t; })) {
+      continue;  // counted, but this base does not relate the type to the action
+    }
+    const double n_s = std::accumulate(a.emissions[0].begin(), a.emissions[0].end(), 0.0);
+    const double n_f = std::accumulate(a.emissions[1].begin(), a.emissions[1].end(), 0.0);
+    if (n_s + n_f <= 0.0) continue;
+    ActionEmissions e;
+    e.evidence_weight = a.runs / (n_s + n_f);
+    e.cpt_success = TowardsPooled(a.emissions[0], m->cpt_success, s);
+    e.cpt_failure = TowardsPooled(a.emissions[1], m->cpt_failure, s);
+    if (tie_no_evidence) {
+      // The action's pooled share of "no evidence", under the same prior.
+      const double p0 = (a.emissions[0][0] + a.emissions[1][0] + s * (m->cpt_success[0] + m->cpt_failure[0])) /
+                        (n_s + n_f + 2.0 * s);
+      TieNoEvidence(p0, &e.cpt_success, &e.cpt_failure);
+    }
+    const std::string where = field + ".by_action." + action;
+    support->push_back({where + ".cpt.success", n_s});
+    support->push_back({where + ".cpt.failure", n_f});
+    m->by_action[action] = std::move(e);
+  }
+}
+
 }  // namespace
 
 CalibrationCounts::CalibrationCounts() {
@@ -58,7 +98,8 @@ CalibrationCounts::CalibrationCounts() {
   }
 }
 
-void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int previous_symbol) {
+void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int previous_symbol,
+                                const std::string& action) {
   CheckLatent(latent);
   const auto check = [type](int y, int lowest) {
     if (y < lowest || y >= NumSymbols(type)) {
@@ -75,6 +116,14 @@ void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int pr
     c.next[z][static_cast<std::size_t>(previous_symbol)][static_cast<std::size_t>(symbol)] += 1.0;
   }
   if (previous_symbol != symbol) c.runs += 1.0;
+  if (action.empty()) return;
+  auto [it, fresh] = c.by_action.try_emplace(action);
+  ActionTickCounts& a = it->second;
+  if (fresh) {
+    for (auto& row : a.emissions) row.assign(c.emissions[0].size(), 0.0);
+  }
+  a.emissions[z][static_cast<std::size_t>(symbol)] += 1.0;
+  if (previous_symbol != symbol) a.runs += 1.0;
 }
 
 void CalibrationCounts::AddFirstNode(FailureType type, int latent) {
@@ -113,15 +162,27 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
       for (const auto& [check, n] : b.detection[z]) a.detection[z][check] += n;
     }
     a.runs += b.runs;
+    for (const auto& [action, tb] : b.by_action) {
+      auto [it, fresh] = a.by_action.try_emplace(action);
+      ActionTickCounts& ta = it->second;
+      for (std::size_t z = 0; z < 2; ++z) {
+        if (fresh) ta.emissions[z].assign(tb.emissions[z].size(), 0.0);
+        for (std::size_t y = 0; y < tb.emissions[z].size(); ++y) ta.emissions[z][y] += tb.emissions[z][y];
+      }
+      ta.runs += tb.runs;
+    }
     a.onset_stay += b.onset_stay;
     a.onset_start += b.onset_start;
   }
 }
 
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
-                            double pseudocount, bool tie_no_evidence) {
+                            double pseudocount, bool tie_no_evidence, bool by_action) {
   if (!std::isfinite(pseudocount) || pseudocount < 0.0) {
     throw std::invalid_argument("pseudocount must be finite and >= 0");
+  }
+  if (by_action && base.emissions != EmissionModel::kIndependent) {
+    throw std::invalid_argument("per-action tables need independent emissions");
   }
   CalibrationResult result{base, {}};
   for (FailureType t : kAllFailureTypes) {
@@ -166,6 +227,8 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
       if (n_s + n_f > 0.0) m.evidence_weight = c.runs / (n_s + n_f);
       result.support.push_back({field + ".evidence_weight", n_s + n_f});
     }
+    m.by_action.clear();
+    if (by_action) EstimateActionTables(c, t, base, pseudocount, tie_no_evidence, field, &m, &result.support);
     const std::vector<double> first{c.first[0], c.first[1]};
     if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
     report("prior", first);

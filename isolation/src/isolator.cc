@@ -37,6 +37,7 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     : params_(std::move(params)), object_names_(std::move(object_names)), max_nodes_(max_nodes) {
   ValidateParams(params_);
   if (max_nodes_ < 1) throw std::invalid_argument("max_nodes must be at least 1");
+  for (const auto& entry : params_.relations) action_names_.push_back(entry.first);
   std::set<std::string> seen;
   for (const std::string& name : object_names_) {
     if (name.empty()) throw std::invalid_argument("objects: an object name is empty");
@@ -58,18 +59,28 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     tab.log_cpt_s = LogVector(m.cpt_success);
     tab.log_cpt_f = LogVector(m.cpt_failure);
     tab.num_symbols = NumSymbols(t);
-    tab.log_first_s = Tempered(tab.log_cpt_s, m.evidence_weight);
-    tab.log_first_f = Tempered(tab.log_cpt_f, m.evidence_weight);
-    // Independent emissions: every row of the next-symbol table is the CPT itself.
     const bool autoregressive = params_.emissions == EmissionModel::kAutoregressive;
-    for (int prev = 0; prev < tab.num_symbols; ++prev) {
-      const auto p = static_cast<std::size_t>(prev);
-      const std::vector<double> row_s = autoregressive ? LogVector(m.next_success[p]) : tab.log_cpt_s;
-      const std::vector<double> row_f = autoregressive ? LogVector(m.next_failure[p]) : tab.log_cpt_f;
-      const std::vector<double> ts = Tempered(row_s, m.evidence_weight);
-      const std::vector<double> tf = Tempered(row_f, m.evidence_weight);
-      tab.log_next_s.insert(tab.log_next_s.end(), ts.begin(), ts.end());
-      tab.log_next_f.insert(tab.log_next_f.end(), tf.begin(), tf.end());
+    auto emissions = [&](const std::vector<double>& cpt_s, const std::vector<double>& cpt_f, double w) {
+      const std::vector<double> log_s = LogVector(cpt_s);
+      const std::vector<double> log_f = LogVector(cpt_f);
+      Emissions e{Tempered(log_s, w), Tempered(log_f, w), {}, {}};
+      // Independent emissions: every row of the next-symbol table is the CPT itself.
+      for (int prev = 0; prev < tab.num_symbols; ++prev) {
+        const auto p = static_cast<std::size_t>(prev);
+        const std::vector<double> ts = Tempered(autoregressive ? LogVector(m.next_success[p]) : log_s, w);
+        const std::vector<double> tf = Tempered(autoregressive ? LogVector(m.next_failure[p]) : log_f, w);
+        e.log_next_s.insert(e.log_next_s.end(), ts.begin(), ts.end());
+        e.log_next_f.insert(e.log_next_f.end(), tf.begin(), tf.end());
+      }
+      return e;
+    };
+    const Emissions pooled = emissions(m.cpt_success, m.cpt_failure, m.evidence_weight);
+    for (const std::string& action : action_names_) {
+      const auto own = m.by_action.find(action);
+      tab.emissions.push_back(own == m.by_action.end()
+                                  ? pooled
+                                  : emissions(own->second.cpt_success, own->second.cpt_failure,
+                                              own->second.evidence_weight));
     }
     tab.log_check_s = LogVector(m.check_success);
     tab.log_check_f = LogVector(m.check_failure);
@@ -86,6 +97,11 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     tab.log_flat = {{{SafeLog(1.0 - flat_onset), SafeLog(flat_onset)},
                      {SafeLog(flat_recovery), SafeLog(1.0 - flat_recovery)}}};
   }
+}
+
+int IsolatorModel::action_id(std::string_view action) const {
+  const auto it = std::find(action_names_.begin(), action_names_.end(), action);
+  return it == action_names_.end() ? -1 : static_cast<int>(it - action_names_.begin());
 }
 
 int IsolatorModel::ObjectIndex(std::string_view name) const {
@@ -231,6 +247,7 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
     state->active_.clear();
     throw;
   }
+  state->action_id_ = model.action_id(action);  // in the table: RelatedInstances checked it
   for (int i : state->active_) {
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
     UpperNode node;
@@ -252,16 +269,18 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
 namespace {
 
 // One tick of one active instance: symbol y at time_s.
-void StepInstance(const IsolatorModel::Tables& tab, int y, double time_s, InstanceState* state) noexcept {
+void StepInstance(const IsolatorModel::Tables& tab, int action_id, int y, double time_s,
+                  InstanceState* state) noexcept {
   InstanceState& s = *state;
   const auto sym = static_cast<std::size_t>(y);
   UpperNode& node = s.nodes.back();
-  // The emission model's log-factors drive the exact chain and the flat baseline; paper
-  // mode's minima take the raw CPTs.
+  // The action's emission log-factors drive the exact chain and the flat baseline; paper
+  // mode's minima take the type's raw CPTs.
+  const IsolatorModel::Emissions& em = tab.emissions[static_cast<std::size_t>(action_id)];
   const bool first = node.num_ticks == 0;
   const std::size_t at = first ? sym : static_cast<std::size_t>(s.last_symbol * tab.num_symbols + y);
-  const double ls = first ? tab.log_first_s[sym] : tab.log_next_s[at];
-  const double lf = first ? tab.log_first_f[sym] : tab.log_next_f[at];
+  const double ls = first ? em.log_first_s[sym] : em.log_next_s[at];
+  const double lf = first ? em.log_first_f[sym] : em.log_next_f[at];
   if (first) {
     s.sum_log_s = ls;
     s.sum_log_f = lf;
@@ -310,8 +329,8 @@ void Update(const IsolatorModel& model, const Observation& obs, const Expectatio
   const FeatureParams& fp = model.params().features;
   for (int i : state->active_) {
     const ModelInstance& inst = model.instances()[static_cast<std::size_t>(i)];
-    StepInstance(model.tables(inst.type), ComputeFeature(inst.type, inst.object, obs, expect, fp), obs.time_s,
-                 &state->instances_[static_cast<std::size_t>(i)]);
+    StepInstance(model.tables(inst.type), state->action_id_, ComputeFeature(inst.type, inst.object, obs, expect, fp),
+                 obs.time_s, &state->instances_[static_cast<std::size_t>(i)]);
   }
 }
 
@@ -331,8 +350,8 @@ void UpdateSymbols(const IsolatorModel& model, std::span<const int> symbols, dou
   }
   for (std::size_t k = 0; k < symbols.size(); ++k) {
     const int i = state->active_[k];
-    StepInstance(model.tables(model.instances()[static_cast<std::size_t>(i)].type), symbols[k], time_s,
-                 &state->instances_[static_cast<std::size_t>(i)]);
+    StepInstance(model.tables(model.instances()[static_cast<std::size_t>(i)].type), state->action_id_, symbols[k],
+                 time_s, &state->instances_[static_cast<std::size_t>(i)]);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "faultline/isolation/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -34,6 +35,14 @@ void CheckCpt(const std::string& field, const std::vector<double>& cpt, FailureT
     std::ostringstream msg;
     msg.precision(12);
     msg << "sums to " << sum << ", not 1";
+    Reject(field, msg.str());
+  }
+}
+
+void CheckEvidenceWeight(const std::string& field, double w) {
+  if (!std::isfinite(w) || w <= 0.0 || w > 1.0) {
+    std::ostringstream msg;
+    msg << w << " is not in (0, 1]";
     Reject(field, msg.str());
   }
 }
@@ -121,14 +130,21 @@ void ValidateParams(const IsolatorParams& params) {
     if (m.tick_onset <= 0.0) {
       Reject(field + ".tick_onset", "must be > 0: a fault must be able to start within an action");
     }
-    if (!std::isfinite(m.evidence_weight) || m.evidence_weight <= 0.0 || m.evidence_weight > 1.0) {
-      std::ostringstream msg;
-      msg << m.evidence_weight << " is not in (0, 1]";
-      Reject(field + ".evidence_weight", msg.str());
-    }
+    CheckEvidenceWeight(field + ".evidence_weight", m.evidence_weight);
     CheckCpt(field + ".cpt.success", m.cpt_success, t);
     CheckCpt(field + ".cpt.failure", m.cpt_failure, t);
     const bool autoregressive = params.emissions == EmissionModel::kAutoregressive;
+    for (const auto& [action, e] : m.by_action) {
+      const std::string where = field + ".by_action." + action;
+      if (autoregressive) Reject(where, "per-action tables need independent emissions");
+      const auto rel = params.relations.find(action);
+      const bool related = rel != params.relations.end() &&
+                           std::any_of(rel->second.begin(), rel->second.end(), [t](const Relation& r) { return r.type == t; });
+      if (!related) Reject(where, "the relation table does not relate " + std::string(FailureTypeKey(t)) + " to '" + action + "'");
+      CheckEvidenceWeight(where + ".evidence_weight", e.evidence_weight);
+      CheckCpt(where + ".cpt.success", e.cpt_success, t);
+      CheckCpt(where + ".cpt.failure", e.cpt_failure, t);
+    }
     for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
       const std::string next = field + ".next." + name;
       if (!autoregressive) {

@@ -208,9 +208,14 @@ inline double ChildPathProb(const ChainParams& c, int z_prev, int z, const std::
 ///
 /// Enumerates every (z, x_1..x_K) jointly: no factorisation over nodes, so this
 /// is the literal sum over all joint assignments.
+///
+/// `node_emissions` (per-action emissions): when not empty, node n's ticks are scored
+/// with node_emissions[n-1]'s CPTs and weight (the rest of the chain is c's).
 inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::array<double, 2>& q0,
                                               bool first_via_prior,
-                                              const std::vector<std::vector<int>>& nodes) {
+                                              const std::vector<std::vector<int>>& nodes,
+                                              const std::vector<ChainParams>& node_emissions = {}) {
+  assert(node_emissions.empty() || node_emissions.size() == nodes.size());
   const int K = static_cast<int>(nodes.size());
   int total_ticks = 0;
   std::vector<double> p_end_f(nodes.size(), 1.0);
@@ -244,7 +249,8 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
         xn.resize(y.size());
         for (std::size_t t = 0; t < y.size(); ++t) xn[t] = static_cast<int>((xmask >> bit++) & 1u);
         p *= ChildPathProb(c, zbit(n - 1), zbit(n), xn, p_end_f[static_cast<std::size_t>(n - 1)]);
-        for (std::size_t t = 0; t < y.size(); ++t) p *= Emission(c, xn[t], t == 0 ? -1 : y[t - 1], y[t]);
+        const ChainParams& em = node_emissions.empty() ? c : node_emissions[static_cast<std::size_t>(n - 1)];
+        for (std::size_t t = 0; t < y.size(); ++t) p *= Emission(em, xn[t], t == 0 ? -1 : y[t - 1], y[t]);
       }
       sum += p;
     }

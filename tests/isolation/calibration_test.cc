@@ -230,6 +230,53 @@ TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
   }
 }
 
+TEST(Calibrate, PerActionTablesAreSmoothedTowardsTheTypesOnHandCountedData) {
+  IsolatorParams base = Base();
+  base.relations["pick-up"] = {Relation{FailureType::kGripper, -1}};
+  base.relations["move-to-loc"] = {Relation{FailureType::kLocalization, -1}};
+  CalibrationCounts c;
+  // Gripper in pick-up: success holding x3 then weak (2 runs), failure empty x2 (1 run).
+  for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0 ? -1 : kGripperHolding, "pick-up");
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding, "pick-up");
+  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, i == 0 ? -1 : kGripperEmpty, "pick-up");
+  // Idle x4 with no action, and x2 in an action the base does not relate the gripper to.
+  for (int i = 0; i < 4; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0 ? -1 : kGripperIdle);
+  for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0 ? -1 : kGripperIdle, "move-to-loc");
+  const CalibrationResult r = Calibrate(c, base, 1.0, /*tie_no_evidence=*/false, /*by_action=*/true);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  // Pooled over all 12 ticks: success (6, 3, 1, 0) -> (7, 4, 2, 1) / 14, failure (0, 0, 0, 2)
+  // -> (1, 1, 1, 3) / 6; 5 runs, w = 5 / 12. Prior strength s = 4 * 1 / w = 9.6 ticks.
+  ExpectNear(g.cpt_success, {7.0 / 14, 4.0 / 14, 2.0 / 14, 1.0 / 14});
+  EXPECT_NEAR(g.evidence_weight, 5.0 / 12, 1e-15);
+  ASSERT_EQ(g.by_action.size(), 1u);  // move-to-loc does not relate the gripper
+  const ActionEmissions& pick = g.by_action.at("pick-up");
+  EXPECT_NEAR(pick.evidence_weight, 3.0 / 6, 1e-15);
+  const double s = 9.6;
+  ExpectNear(pick.cpt_success, {(0 + s * 7 / 14) / (4 + s), (3 + s * 4 / 14) / (4 + s), (1 + s * 2 / 14) / (4 + s),
+                                (0 + s * 1 / 14) / (4 + s)});
+  ExpectNear(pick.cpt_failure, {(s / 6) / (2 + s), (s / 6) / (2 + s), (s / 6) / (2 + s), (2 + s * 3 / 6) / (2 + s)});
+  int found = 0;
+  for (const EstimateSupport& e : r.support) {
+    if (e.field == "models.gripper.by_action.pick-up.cpt.success") found += e.samples == 4.0 ? 1 : 100;
+    if (e.field == "models.gripper.by_action.pick-up.cpt.failure") found += e.samples == 2.0 ? 1 : 100;
+  }
+  EXPECT_EQ(found, 2);
+  // Tied: the action's idle has one probability under both latents, and rows still sum to 1.
+  const FailureModelParams tied = Model(Calibrate(c, base, 1.0, true, true), FailureType::kGripper);
+  const ActionEmissions& t = tied.by_action.at("pick-up");
+  EXPECT_DOUBLE_EQ(t.cpt_success[kGripperIdle], t.cpt_failure[kGripperIdle]);
+  for (const auto* row : {&t.cpt_success, &t.cpt_failure}) {
+    double sum = 0.0;
+    for (double v : *row) sum += v;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+  // Without by_action no table is estimated, and none is kept from the base.
+  IsolatorParams with_table = base;
+  with_table.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["pick-up"] = pick;
+  EXPECT_TRUE(Model(Calibrate(c, with_table, 1.0), FailureType::kGripper).by_action.empty());
+  EXPECT_THROW(Calibrate(c, AutoregressiveBase(), 1.0, false, true), std::invalid_argument);
+}
+
 TEST(Calibrate, RejectsBadInput) {
   CalibrationCounts c;
   EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0, -1), std::invalid_argument);

@@ -36,6 +36,7 @@ IsolatorParams MakeParams(const ChainParams& c, bool carry_belief) {
   p.carry_belief = carry_belief;
   p.relations["a"] = {Relation{FailureType::kGripper, -1}};
   p.relations["b"] = {};
+  p.relations["c"] = {Relation{FailureType::kGripper, -1}};
   for (FailureType t : kAllFailureTypes) {
     FailureModelParams& m = p.models[static_cast<std::size_t>(t)];
     const auto n = static_cast<std::size_t>(NumSymbols(t));
@@ -88,6 +89,7 @@ ChainParams RandomChain(std::mt19937_64& rng) {
 struct ActionSpec {
   bool related = true;       // "a" (a gripper node) or "b" (no node)
   std::vector<int> symbols;  // one gripper symbol per tick
+  bool own = false;          // a related action "c" instead of "a" (own emission tables, when given)
 };
 using Plan = std::vector<ActionSpec>;
 
@@ -129,7 +131,7 @@ void RunPlan(const IsolatorModel& model, const Plan& plan, IsolatorState* state,
     const double t0 = 10.0 * static_cast<double>(i);
     testing::GripperTick(kGripperEmpty, fp, t0, &obs, &expect);
     Update(model, obs, expect, state);  // outside an action: ignored
-    BeginAction(model, static_cast<int>(i), plan[i].related ? "a" : "b", {}, t0, state);
+    BeginAction(model, static_cast<int>(i), !plan[i].related ? "b" : plan[i].own ? "c" : "a", {}, t0, state);
     for (std::size_t t = 0; t < plan[i].symbols.size(); ++t) {
       const int y = plan[i].symbols[t];
       testing::GripperTick(y, fp, t0 + 1.0 + static_cast<double>(t), &obs, &expect);
@@ -216,6 +218,47 @@ TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
   EXPECT_GT(success_labels, 250);
   EXPECT_GT(autoregressive, 400);
   EXPECT_LT(autoregressive, 600);
+}
+
+TEST(HhmmExactBruteForce, PerActionEmissionsEqualEnumerationWithEachNodesTables) {
+  // Action "c" scores its ticks with its own CPTs and weight (by_action), "a" with the
+  // type's: the enumeration gives each node the tables of its action.
+  std::mt19937_64 rng(4003);
+  int own_nodes = 0, pooled_nodes = 0;
+  for (int k = 0; k < 500; ++k) {
+    ChainParams c = RandomChain(rng);
+    c.next_s.clear();  // per-action tables are for independent emissions
+    c.next_f.clear();
+    ChainParams own = c;
+    own.cpt_s = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
+    own.cpt_f = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
+    own.evidence_weight = 1.0 - testing::Uniform01(rng);
+    IsolatorParams params = MakeParams(c, true);
+    params.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["c"] = {own.evidence_weight, own.cpt_s,
+                                                                                     own.cpt_f};
+    const IsolatorModel model(params, {"box"});
+    IsolatorState state(model);
+    Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
+    std::vector<ChainParams> node_emissions;
+    for (ActionSpec& a : plan) {
+      if (!a.related) continue;
+      a.own = UniformInt(rng, 2) == 1;
+      node_emissions.push_back(a.own ? own : c);
+      (a.own ? own_nodes : pooled_nodes)++;
+    }
+    RunPlan(model, plan, &state);
+    const auto nodes = RelatedNodes(plan);
+    const UpperChainResult r = SolveUpperChain(model, state, Gripper(model), VerticalMode::kExact);
+    ExpectChainMatches(r, EnumerateHhmmExact(c, kFreshQ0, true, nodes, node_emissions), static_cast<int>(nodes.size()),
+                       kPosteriorTol, "case " + std::to_string(k));
+    // Paper mode keeps the type's one table (the paper's): the action's tables do not enter.
+    const UpperChainResult paper = SolveUpperChain(model, state, Gripper(model), VerticalMode::kPaper);
+    const std::vector<double> W = EnumerateHhmmPaper(c, kFreshQ0, true, nodes);
+    const testing::UpperSummary truth = Summarise(W, static_cast<int>(nodes.size()));
+    for (std::size_t n = 0; n < nodes.size(); ++n) EXPECT_NEAR(paper.p_failure[n], truth.p_failure[n], kPosteriorTol);
+  }
+  EXPECT_GT(own_nodes, 400);
+  EXPECT_GT(pooled_nodes, 400);
 }
 
 TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {

@@ -38,6 +38,17 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
       EXPECT_NEAR(x.cpt_success[k], y.cpt_success[k], 1e-12);
       EXPECT_NEAR(x.cpt_failure[k], y.cpt_failure[k], 1e-12);
     }
+    ASSERT_EQ(x.by_action.size(), y.by_action.size());
+    for (const auto& [action, e] : x.by_action) {
+      ASSERT_EQ(y.by_action.count(action), 1u) << action;
+      const ActionEmissions& f = y.by_action.at(action);
+      EXPECT_NEAR(e.evidence_weight, f.evidence_weight, 1e-12) << action;
+      ASSERT_EQ(e.cpt_success.size(), f.cpt_success.size()) << action;
+      for (std::size_t k = 0; k < e.cpt_success.size(); ++k) {
+        EXPECT_NEAR(e.cpt_success[k], f.cpt_success[k], 1e-12) << action;
+        EXPECT_NEAR(e.cpt_failure[k], f.cpt_failure[k], 1e-12) << action;
+      }
+    }
     ASSERT_EQ(x.next_success.size(), y.next_success.size());
     ASSERT_EQ(x.next_failure.size(), y.next_failure.size());
     for (std::size_t p = 0; p < x.next_success.size(); ++p) {
@@ -69,6 +80,7 @@ TEST(WriteParams, AutoregressiveTablesRoundTrip) {
   IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
   p.emissions = EmissionModel::kAutoregressive;
   for (FailureModelParams& m : p.models) {
+    m.by_action.clear();  // per-action tables are for independent emissions
     // Row p: the CPT rotated by p places, so every row differs.
     for (std::size_t r = 0; r < m.cpt_success.size(); ++r) {
       std::vector<double> s = m.cpt_success, f = m.cpt_failure;
@@ -80,6 +92,16 @@ TEST(WriteParams, AutoregressiveTablesRoundTrip) {
   }
   const std::string text = WriteParams(p, "");
   EXPECT_NE(text.find("emissions: autoregressive"), std::string::npos);
+  ExpectEqual(p, ParseParams(text, "written.yaml"));
+}
+
+TEST(WriteParams, PerActionTablesRoundTrip) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
+  FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+  g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7}, {0.5, 0.1, 0.1, 0.3}};
+  g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure};
+  const std::string text = WriteParams(p, "");
+  EXPECT_NE(text.find("    by_action:"), std::string::npos);
   ExpectEqual(p, ParseParams(text, "written.yaml"));
 }
 

@@ -134,6 +134,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "models.vision: missing required key 'next'", 31},  // models.vision's first key
         BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
+        BadCase{"ByActionUnrelated", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    by_action: {move-to-loc: {evidence_weight: 0.5}} # B",
+                "models.vision.by_action.move-to-loc: the relation table does not relate vision to 'move-to-loc'", 1},
+        BadCase{"ByActionCptSum", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    by_action: {pick-up: {evidence_weight: 0.5, cpt: {success: {unobserved: 0.5, "
+                "detected: 0.5, displaced: 0, unrecognised: 0, missing: 0}, failure: {unobserved: 0.5, detected: 0.6, "
+                "displaced: 0, unrecognised: 0, missing: 0}}}} # B",
+                "models.vision.by_action.pick-up.cpt.failure: probabilities sum to 1.1, not 1", 1},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

@@ -22,6 +22,9 @@ record::EpisodeRecord Record() {
   f.persistent = true;
   f.duration_s = 1.0;
   r.faults = {f};
+  r.actions.resize(2);
+  r.actions[0].action = "move-to-obj(red_box)";
+  r.actions[1].action = "pick-up(red_box)";
   r.features = {{0, {0.1, 0.2, 0.3, 0.4}, {{"Vision(red_box)", "1133"}, {"Vision(blue_box)", "1111"}, {"ExternalEvent", "1111"}}},
                 {1, {0.5, 0.6}, {{"Vision(red_box)", "33"}}}};
   return r;
@@ -45,6 +48,22 @@ TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
   EXPECT_EQ(v.onset_start, 1.0);
   // ExternalEvent saw its ticks as success: the vision fault is not its failure.
   EXPECT_EQ(counts.counts(FailureType::kExternal).emissions[0][1], 4.0);
+  // The same ticks by action name, for per-action tables.
+  ASSERT_EQ(v.by_action.size(), 2u);
+  EXPECT_EQ(v.by_action.at("move-to-obj").emissions[0][1], 6.0);
+  EXPECT_EQ(v.by_action.at("move-to-obj").emissions[1][3], 2.0);
+  EXPECT_EQ(v.by_action.at("pick-up").emissions[1][3], 2.0);
+  EXPECT_EQ(v.by_action.at("pick-up").runs, 1.0);
+}
+
+TEST(CalibrateCounts, TheStepAfterThePlanIsTheDiagnosticLook) {
+  record::EpisodeRecord r = Record();
+  r.features.push_back({2, {0.7}, {{"Vision(red_box)", "2"}}});
+  isolation::CalibrationCounts counts;
+  CountEpisode(r, "test", &counts);
+  EXPECT_EQ(counts.counts(FailureType::kVision).by_action.at("observe").emissions[1][2], 1.0);
+  r.features.back().action_index = 3;
+  EXPECT_THROW(CountEpisode(r, "test", &counts), InputError);
 }
 
 TEST(CalibrateCounts, RunsStartAtEachActionAndAtEachSymbolChange) {

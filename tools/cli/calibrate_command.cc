@@ -1,5 +1,5 @@
 // `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]
-// [--emissions independent|autoregressive] [--no-forest]`: the isolator's parameters
+// [--emissions independent|autoregressive] [--by-action] [--no-forest]`: the isolator's parameters
 // estimated from labelled episode records (scoring/calibration_records.h), written with the
 // support of every estimate, and the learned baseline trained on the same records
 // (learned/forest.h), written beside them as learned::ForestPathFor(out)
@@ -28,6 +28,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string base_path;
     double pseudocount = 1.0;
     std::string emissions;
+    bool by_action = false;
     bool no_forest = false;
   };
   auto opt = std::make_shared<Options>();
@@ -41,6 +42,8 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);
   cmd->add_option("--emissions", opt->emissions, "Emission model to estimate (default: the base's)")
       ->check(CLI::IsMember({"independent", "autoregressive"}));
+  cmd->add_flag("--by-action", opt->by_action,
+                "Estimate each action's own emission tables too (independent emissions)");
   cmd->add_flag("--no-forest", opt->no_forest,
                 "Do not train the learned baseline (removes a forest file left beside --out)");
   cmd->callback([opt] {
@@ -58,7 +61,7 @@ void AddCalibrateCommand(CLI::App& app) {
         }
       }
     }
-    const scoring::CalibrationRun run = scoring::CalibrateFromRecords(opt->inputs, base, opt->pseudocount);
+    const scoring::CalibrationRun run = scoring::CalibrateFromRecords(opt->inputs, base, opt->pseudocount, opt->by_action);
     common::WriteFileAtomic(opt->out_path, isolation::WriteParams(run.result.params, run.header));
     std::cerr << run.header
               << fmt::format("calibrate: {} episodes, base {} -> {}\n", run.episodes, base_path, opt->out_path);

@@ -74,6 +74,16 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
         out << "}\n";
       }
     }
+    if (!m.by_action.empty()) out << "    by_action:  # the emissions within these actions\n";
+    for (const auto& [action, e] : m.by_action) {
+      out << "      " << action << ":\n"
+          << "        evidence_weight: " << e.evidence_weight << "\n"
+          << "        cpt:\n          success: ";
+      WriteCpt(out, t, e.cpt_success);
+      out << "\n          failure: ";
+      WriteCpt(out, t, e.cpt_failure);
+      out << "\n";
+    }
     if (p.emissions != EmissionModel::kAutoregressive) continue;
     out << "    next:  # P(symbol | previous symbol, latent)\n";
     for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {

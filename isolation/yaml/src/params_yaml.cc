@@ -116,7 +116,8 @@ std::vector<double> ParseCheckTable(MapReader table, const std::vector<std::stri
 }
 
 FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions,
-                              const std::vector<std::string>& checks) {
+                              const std::vector<std::string>& checks,
+                              const std::map<std::string, std::vector<Relation>>& relations) {
   FailureModelParams out;
   out.prior_failure = m.DoubleIn("prior", 0.0, 1.0);
   out.onset = m.DoubleIn("onset", 0.0, 1.0);
@@ -136,6 +137,31 @@ FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emiss
     next.Finish();
   } else if (m.Has("next")) {
     m.Fail("next", "next-symbol tables need `emissions: autoregressive` (the emissions are independent)");
+  }
+  if (m.Has("by_action")) {
+    if (emissions == EmissionModel::kAutoregressive) {
+      m.Fail("by_action", "per-action tables need independent emissions (the emissions are autoregressive)");
+    }
+    MapReader by_action = m.Map("by_action");
+    for (const std::string& action : by_action.Keys()) {
+      const auto rel = relations.find(action);
+      if (rel == relations.end() ||
+          std::none_of(rel->second.begin(), rel->second.end(), [type](const Relation& r) { return r.type == type; })) {
+        by_action.Fail(action, "the relation table does not relate " + std::string(FailureTypeKey(type)) + " to '" +
+                                   action + "'");
+      }
+      MapReader a = by_action.Map(action);
+      ActionEmissions e;
+      e.evidence_weight = a.DoubleIn("evidence_weight", 0.0, 1.0);
+      if (e.evidence_weight <= 0.0) a.Fail("evidence_weight", "must be > 0: every tick carries some evidence");
+      MapReader action_cpt = a.Map("cpt");
+      e.cpt_success = ParseCpt(action_cpt.Map("success"), type);
+      e.cpt_failure = ParseCpt(action_cpt.Map("failure"), type);
+      action_cpt.Finish();
+      a.Finish();
+      out.by_action[action] = std::move(e);
+    }
+    by_action.Finish();
   }
   if (!checks.empty()) {
     MapReader detection = m.Map("detection");
@@ -219,7 +245,8 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     }
   }
   for (FailureType t : kAllFailureTypes) {
-    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions, p.detection_checks);
+    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions, p.detection_checks,
+                                                   p.relations);
   }
   models.Finish();
   r.Finish();

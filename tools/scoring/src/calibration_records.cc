@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "faultline/common/input_error.h"
+#include "faultline/isolation/trace.h"
 
 namespace faultline::scoring {
 namespace {
@@ -43,6 +44,18 @@ std::optional<std::pair<isolation::FailureType, std::string>> ParseModelName(con
   return std::nullopt;
 }
 
+// The name of plan step `index` ("pick-up" of "pick-up(red_box)"), or the diagnostic
+// look's ("observe") for the step after the plan.
+std::string ActionName(const record::EpisodeRecord& record, int index, const std::string& where) {
+  if (index == static_cast<int>(record.actions.size())) return isolation::kObserveAction;
+  if (index < 0 || index > static_cast<int>(record.actions.size())) {
+    throw InputError(fmt::format("{}: features of step {}, but the plan has {} actions", where, index,
+                                 record.actions.size()));
+  }
+  const std::string& text = record.actions[static_cast<std::size_t>(index)].action;
+  return text.substr(0, text.find('('));
+}
+
 }  // namespace
 
 void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
@@ -55,6 +68,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
   std::map<std::string, Chain> chains;  // per model instance, its related actions in order
   for (const record::ActionFeatures& action : record.features) {
     const std::vector<double>& times = action.times_s;
+    const std::string action_name = ActionName(record, action.action_index, where);
     for (const auto& [name, symbols] : action.models) {
       const auto parsed = ParseModelName(name);
       if (!parsed) throw InputError(fmt::format("{}: unknown model '{}' in features", where, name));
@@ -78,7 +92,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
           throw InputError(fmt::format("{}: model '{}' has symbol '{}' outside its alphabet", where, name, symbols[i]));
         }
         const bool f = active_at(times[i]);
-        counts->AddTick(type, f ? 1 : 0, y, /*previous_symbol=*/i == 0 ? -1 : symbols[i - 1] - '0');
+        counts->AddTick(type, f ? 1 : 0, y, /*previous_symbol=*/i == 0 ? -1 : symbols[i - 1] - '0', action_name);
         if (!f) seen_success = true;
         if (f && !node_failed && seen_success) started_here = true;
         node_failed = node_failed || f;
@@ -107,7 +121,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
 }
 
 CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
-                                    double pseudocount) {
+                                    double pseudocount, bool by_action) {
   isolation::CalibrationCounts counts;
   CalibrationRun run;
   for (const std::string& file : record::RecordInputFiles(inputs)) {
@@ -120,14 +134,14 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
   }
   if (run.episodes == 0) throw InputError("no usable episode records in the inputs");
   try {
-    run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true);
+    run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true, by_action);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("calibrate: ") + e.what());
   }
   run.header = fmt::format(
       "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; the no-evidence symbols\n"
-      "unobserved, idle and no_reference tied across latents). Samples per estimate:\n",
-      run.episodes, pseudocount);
+      "unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
+      run.episodes, pseudocount, by_action ? ";\nper-action emission tables smoothed towards each type's" : "");
   for (const isolation::EstimateSupport& e : run.result.support) run.header += fmt::format("  {}: {:g}\n", e.field, e.samples);
   return run;
 }

@@ -15,6 +15,12 @@
 
 namespace faultline::isolation {
 
+/// Ticks of one model type within one action.
+struct ActionTickCounts {
+  std::array<std::vector<double>, 2> emissions;  ///< [z][y], as TypeCounts::emissions
+  double runs = 0.0;                              ///< as TypeCounts::runs
+};
+
 /// Sufficient statistics for one model type.
 struct TypeCounts {
   /// emissions[z][y]: ticks with latent z (0 = success, 1 = failure) and symbol y.
@@ -25,6 +31,8 @@ struct TypeCounts {
   /// Ticks that start a run of identical symbols (pooled over both latents):
   /// ticks / runs is the mean run length, its inverse the evidence weight.
   double runs = 0.0;
+  /// The same ticks by the action they fell in (AddTick with an action name).
+  std::map<std::string, ActionTickCounts> by_action;
   /// first[z]: first related action of a plan with latent z (the prior).
   std::array<double, 2> first{};
   /// transitions[a][b]: consecutive related actions with latents a -> b (A).
@@ -51,7 +59,8 @@ class CalibrationCounts {
   /// One perception tick of a related action: the model's symbol, its true latent and the
   /// symbol of the action's previous tick (-1 for the action's first tick). A tick starts
   /// a run of identical symbols when it is the first or its symbol differs from the previous.
-  void AddTick(FailureType type, int latent, int symbol, int previous_symbol);
+  /// A non-empty `action` (the action's name, "pick-up") also counts it for that action.
+  void AddTick(FailureType type, int latent, int symbol, int previous_symbol, const std::string& action = "");
   /// The latent of the first related action of a plan.
   void AddFirstNode(FailureType type, int latent);
   /// Latents of two consecutive related actions.
@@ -96,7 +105,16 @@ struct CalibrationResult {
 /// free, a per-tick ratio of that symbol compounds over hundreds of ticks into belief.
 /// Under autoregressive emissions the same holds for each next-symbol row's entry of
 /// that symbol (entering "no evidence" from any previous symbol).
+///
+/// With `by_action` (independent emissions only, else std::invalid_argument), every
+/// action the relation table relates to a type and whose ticks were counted gets its own
+/// tables (FailureModelParams::by_action): evidence weight runs / ticks of that action, and
+/// CPTs smoothed towards the type's pooled ones, (n_a(x, y) + s P(y | x)) / (n_a(x) + s)
+/// with s = k * pseudocount / w: the k * pseudocount observations of the Laplace estimate,
+/// counted in runs (1 / w ticks each, w the type's evidence weight), so an action with few
+/// runs keeps close to the pooled table. The no-evidence symbol is tied within each
+/// action's pair as above. Without it the result has no per-action tables.
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
-                            double pseudocount = 1.0, bool tie_no_evidence = false);
+                            double pseudocount = 1.0, bool tie_no_evidence = false, bool by_action = false);
 
 }  // namespace faultline::isolation

@@ -19,6 +19,9 @@
 ///    w = evidence_weight tempers the evidence (a composite likelihood: under
 ///    independent emissions w = 1 / mean run length counts each run of identical
 ///    symbols about once; autoregressive emissions model the persistence, w = 1).
+///    The CPTs and w are the action's own when the model lists it under by_action
+///    (independent emissions): each upper node's child HMM then emits as its action
+///    does, P_a(y_t | x_t)^w_a.
 ///    Child HMM entered from the parent transition (z_n-1 -> z_n):
 ///      z_n = S             : x_t = S for every tick;
 ///      z_n-1 = F, z_n = F  : x_t = F for every tick (an active fault stays active);
@@ -95,16 +98,21 @@ class IsolatorModel {
   double log_emission_success(FailureType t, int y) const { return tables(t).log_cpt_s[y]; }
   double log_emission_failure(FailureType t, int y) const { return tables(t).log_cpt_f[y]; }
 
+  /// The emission model's log-factors in one action (exact lower chain and flat baseline),
+  /// tempered by w = evidence_weight: w * log P(y_1 | x) for an action's first tick, and
+  /// log_next_*[p * num_symbols + y] = w * log P(y_t = y | y_t-1 = p, x) for the others
+  /// (each row the CPT itself under independent emissions).
+  struct Emissions {
+    std::vector<double> log_first_s, log_first_f;
+    std::vector<double> log_next_s, log_next_f;
+  };
+
   /// Log-space tables of one type, precomputed from FailureModelParams.
   struct Tables {
     std::vector<double> log_cpt_s, log_cpt_f;  ///< log P(y | x): paper mode
     int num_symbols = 0;
-    /// The emission model's log-factors (exact lower chain and flat baseline), tempered by
-    /// w = evidence_weight: w * log P(y_1 | x) for an action's first tick, and
-    /// log_next_*[p * num_symbols + y] = w * log P(y_t = y | y_t-1 = p, x) for the others
-    /// (each row the CPT itself under independent emissions).
-    std::vector<double> log_first_s, log_first_f;
-    std::vector<double> log_next_s, log_next_f;
+    /// Indexed by action_id(): the action's own tables (by_action) or the type's.
+    std::vector<Emissions> emissions;
     /// log P(check | x) of the monitor's detection checks (empty without them).
     std::vector<double> log_check_s, log_check_f;
     double log_stay = 0.0;     ///< log(1 - tick_onset)
@@ -116,9 +124,12 @@ class IsolatorModel {
     std::array<std::array<double, 2>, 2> log_flat{};    ///< flat baseline: per tick
   };
   const Tables& tables(FailureType t) const { return tables_[static_cast<std::size_t>(t)]; }
+  /// Index of `action` among the relation table's actions (in key order), or -1.
+  int action_id(std::string_view action) const;
 
  private:
   IsolatorParams params_;
+  std::vector<std::string> action_names_;  // the relation table's keys, in order
   std::vector<std::string> object_names_;
   std::vector<ModelInstance> instances_;
   int max_nodes_;
@@ -191,6 +202,7 @@ class IsolatorState {
   std::vector<InstanceState> instances_;
   std::vector<int> active_;  // capacity num_instances, reserved once
   std::vector<int> last_related_;
+  int action_id_ = -1;  // of the open action
   bool in_action_ = false;
   int num_plans_ = 0;
 };
@@ -271,7 +283,8 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
 /// Baseline: a flat two-state HMM per model over all its related ticks, with no
 /// action hierarchy: start P(x_1 = F) = prior, per-tick onset and recovery =
 /// the per-action rates / flat_ticks_per_action, the same emissions as the exact
-/// lower chain (params.emissions, tempered by evidence_weight). A model is isolated when its filtered
+/// lower chain (params.emissions, tempered by evidence_weight; an action's own tables
+/// under by_action). A model is isolated when its filtered
 /// P(x_T = F | y_1..T) reaches the threshold.
 IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state);
 

@@ -52,6 +52,17 @@ struct Relation {
   int argument = -1;  ///< -1 for robot- and world-level models
 };
 
+/// The emissions of one model type within one action (the child HMM of that action's
+/// upper nodes): its own CPTs and evidence weight, under independent emissions. What a
+/// symbol means depends on what the robot does: during the diagnostic look (`observe`) the
+/// robot stands still and looks where the objects should be, during a stack it moves one
+/// of them on purpose.
+struct ActionEmissions {
+  double evidence_weight = 1.0;
+  std::vector<double> cpt_success;
+  std::vector<double> cpt_failure;
+};
+
 /// Parameters of one failure model type (shared by all its instances).
 struct FailureModelParams {
   /// P(z = failure) at the first related action of a plan.
@@ -85,6 +96,11 @@ struct FailureModelParams {
   /// action), check_failure[c] the same given it did, over detection_checks.
   std::vector<double> check_success;
   std::vector<double> check_failure;
+  /// Per-action emissions (independent emissions only): an action listed here scores
+  /// its ticks with its own tables; every other related action with cpt_* and
+  /// evidence_weight above. Paper mode's minimum observation probability always reads
+  /// cpt_* (the paper has one table per model).
+  std::map<std::string, ActionEmissions> by_action;
 };
 
 struct IsolatorParams {
@@ -119,7 +135,9 @@ struct IsolatorParams {
 /// relation's argument is out of range, the threshold or an evidence weight is
 /// outside (0, 1], or the next-symbol tables are missing or malformed under
 /// autoregressive emissions (or present under independent ones), a detection check is
-/// empty or listed twice, or a model's check tables do not match detection_checks.
+/// empty or listed twice, a model's check tables do not match detection_checks, or a
+/// per-action table names an action the relation table does not relate to the model,
+/// is malformed, or comes with autoregressive emissions.
 void ValidateParams(const IsolatorParams& params);
 
 /// Tolerance on CPT sums: values written with 12 significant digits pass.

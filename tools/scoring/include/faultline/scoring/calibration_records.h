@@ -33,8 +33,9 @@ struct CalibrationRun {
 
 /// Reads every record of `inputs` (campaign folders holding episodes*.jsonl, or JSONL
 /// files), counts them and calibrates from `base`. Throws InputError for a missing input,
-/// a malformed record, or no usable record.
+/// a malformed record, or no usable record. `by_action`: per-action emission tables
+/// (isolation::Calibrate).
 CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
-                                    double pseudocount);
+                                    double pseudocount, bool by_action = false);
 
 }  // namespace faultline::scoring
