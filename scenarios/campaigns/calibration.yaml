@@ -1,7 +1,7 @@
 # Labelled episodes for `faultline calibrate` (same randomisation as default.yaml, another
 # master seed, so the default campaign is never scored on the episodes it was fitted to).
 #   faultline campaign scenarios/campaigns/calibration.yaml --out runs/calibration --jobs 2
-#   faultline calibrate runs/calibration --base scenarios/params/handset.yaml \
+#   faultline calibrate runs/calibration --base scenarios/params/handset.yaml --by-action \
 #       --out scenarios/params/default.yaml
 # Format: tools/src/campaign/campaign_spec.h. Paths are relative to this file.
 # Episode k is a pure function of (master_seed, k): changing anything here changes

@@ -1,8 +1,19 @@
 # Calibrated by `faultline calibrate` from 240 episodes (pseudocount 1; the no-evidence symbols
-# unobserved, idle and no_reference tied across latents). Samples per estimate:
+# unobserved, idle and no_reference tied across latents;
+# per-action emission tables smoothed towards each type's). Samples per estimate:
 #   models.vision.cpt.success: 45725
 #   models.vision.cpt.failure: 2479
 #   models.vision.evidence_weight: 48204
+#   models.vision.by_action.move-to-obj.cpt.success: 10149
+#   models.vision.by_action.move-to-obj.cpt.failure: 88
+#   models.vision.by_action.observe.cpt.success: 4648
+#   models.vision.by_action.observe.cpt.failure: 600
+#   models.vision.by_action.pick-up.cpt.success: 12907
+#   models.vision.by_action.pick-up.cpt.failure: 711
+#   models.vision.by_action.put-down.cpt.success: 2984
+#   models.vision.by_action.put-down.cpt.failure: 729
+#   models.vision.by_action.stack.cpt.success: 15037
+#   models.vision.by_action.stack.cpt.failure: 351
 #   models.vision.prior: 336
 #   models.vision.onset: 514
 #   models.vision.recovery: 47
@@ -12,6 +23,16 @@
 #   models.gripper.cpt.success: 31744
 #   models.gripper.cpt.failure: 2341
 #   models.gripper.evidence_weight: 34085
+#   models.gripper.by_action.move-to-loc.cpt.success: 3759
+#   models.gripper.by_action.move-to-loc.cpt.failure: 53
+#   models.gripper.by_action.observe.cpt.success: 3683
+#   models.gripper.by_action.observe.cpt.failure: 1565
+#   models.gripper.by_action.pick-up.cpt.success: 12911
+#   models.gripper.by_action.pick-up.cpt.failure: 707
+#   models.gripper.by_action.put-down.cpt.success: 3713
+#   models.gripper.by_action.put-down.cpt.failure: 0
+#   models.gripper.by_action.stack.cpt.success: 7678
+#   models.gripper.by_action.stack.cpt.failure: 16
 #   models.gripper.prior: 240
 #   models.gripper.onset: 341
 #   models.gripper.recovery: 44
@@ -21,6 +42,16 @@
 #   models.localization.cpt.success: 38357
 #   models.localization.cpt.failure: 2252
 #   models.localization.evidence_weight: 40609
+#   models.localization.by_action.move-to-loc.cpt.success: 3723
+#   models.localization.by_action.move-to-loc.cpt.failure: 89
+#   models.localization.by_action.move-to-obj.cpt.success: 10133
+#   models.localization.by_action.move-to-obj.cpt.failure: 104
+#   models.localization.by_action.observe.cpt.success: 3189
+#   models.localization.by_action.observe.cpt.failure: 2059
+#   models.localization.by_action.pick-up.cpt.success: 13618
+#   models.localization.by_action.pick-up.cpt.failure: 0
+#   models.localization.by_action.stack.cpt.success: 7694
+#   models.localization.by_action.stack.cpt.failure: 0
 #   models.localization.prior: 240
 #   models.localization.onset: 556
 #   models.localization.recovery: 58
@@ -30,6 +61,14 @@
 #   models.external.cpt.success: 33709
 #   models.external.cpt.failure: 3088
 #   models.external.evidence_weight: 36797
+#   models.external.by_action.move-to-obj.cpt.success: 9865
+#   models.external.by_action.move-to-obj.cpt.failure: 372
+#   models.external.by_action.observe.cpt.success: 4345
+#   models.external.by_action.observe.cpt.failure: 903
+#   models.external.by_action.pick-up.cpt.success: 12297
+#   models.external.by_action.pick-up.cpt.failure: 1321
+#   models.external.by_action.stack.cpt.success: 7202
+#   models.external.by_action.stack.cpt.failure: 492
 #   models.external.prior: 240
 #   models.external.onset: 477
 #   models.external.recovery: 40
@@ -73,6 +112,32 @@ models:
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.115044247788, pose: 0.300884955752, held: 0.309734513274, grip: 0.115044247788, still: 0.0530973451327, seen: 0.106194690265}
       failure: {effect: 0.325, pose: 0.025, held: 0.025, grip: 0.025, still: 0.075, seen: 0.525}
+    by_action:  # the emissions within these actions
+      move-to-obj:
+        evidence_weight: 0.0469864218033
+        cpt:
+          success: {unobserved: 0.0103528896737, detected: 0.960658509833, displaced: 0.0185142284651, unrecognised: 0.00283310239543, missing: 0.00764126963233}
+          failure: {unobserved: 0.0103528896737, detected: 0.109016866077, displaced: 0.000408338124611, unrecognised: 0.868136038955, missing: 0.0120858671691}
+      observe:
+        evidence_weight: 0.0626905487805
+        cpt:
+          success: {unobserved: 0.413265987795, detected: 0.142095107698, displaced: 0.309840119085, unrecognised: 0.000914623199685, missing: 0.133884162222}
+          failure: {unobserved: 0.413265987795, detected: 0.070179979389, displaced: 6.05173916354e-05, unrecognised: 0.515827824116, missing: 0.00066569130799}
+      pick-up:
+        evidence_weight: 0.043471875459
+        cpt:
+          success: {unobserved: 0.746124672214, detected: 0.240143791228, displaced: 0.00470999407195, unrecognised: 0.00543381530003, missing: 0.00358772718546}
+          failure: {unobserved: 0.746124672214, detected: 0.0311455014493, displaced: 0.000102394260274, unrecognised: 0.221501095213, missing: 0.00112633686302}
+      put-down:
+        evidence_weight: 0.015082143819
+        cpt:
+          success: {unobserved: 0.978296421647, detected: 0.0179355316729, displaced: 0.0018186666169, unrecognised: 0.000593871328777, missing: 0.00135550873483}
+          failure: {unobserved: 0.978296421647, detected: 0.00223378633625, displaced: 2.75776090895e-05, unrecognised: 0.0191388607081, missing: 0.000303353699984}
+      stack:
+        evidence_weight: 0.0731739017416
+        cpt:
+          success: {unobserved: 0.666402251325, detected: 0.254957314645, displaced: 0.00786479341519, unrecognised: 0.0315237898439, missing: 0.0392518507704}
+          failure: {unobserved: 0.666402251325, detected: 0.00868377889534, displaced: 0.000107207146856, unrecognised: 0.305683231882, missing: 0.0191235307505}
   gripper:
     prior: 0.0826446280992
     onset: 0.0758017492711
@@ -85,6 +150,32 @@ models:
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.261538461538, pose: 0.384615384615, held: 0.246153846154, grip: 0.0153846153846, still: 0.0461538461538, seen: 0.0461538461538}
       failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
+    by_action:  # the emissions within these actions
+      move-to-loc:
+        evidence_weight: 0.0291185729276
+        cpt:
+          success: {idle: 0.0300405732603, holding: 0.969448288132, weak: 9.67547356084e-07, empty: 0.000510171060789}
+          failure: {idle: 0.0300405732603, holding: 0.261178250828, weak: 0.0472859225135, empty: 0.661495253399}
+      observe:
+        evidence_weight: 0.0352515243902
+        cpt:
+          success: {idle: 0.672806517131, holding: 0.266187175725, weak: 1.14010439166e-06, empty: 0.0610051670399}
+          failure: {idle: 0.672806517131, holding: 0.0814445614025, weak: 0.019823497471, empty: 0.225925423996}
+      pick-up:
+        evidence_weight: 0.0380378910266
+        cpt:
+          success: {idle: 0.595973671488, holding: 0.399819890595, weak: 2.81294912528e-07, empty: 0.00420615662243}
+          failure: {idle: 0.595973671488, holding: 0.10977506544, weak: 0.0117317365302, empty: 0.282519526542}
+      put-down:
+        evidence_weight: 0.0312415836251
+        cpt:
+          success: {idle: 0.580352506483, holding: 0.418856533761, weak: 1.00049862323e-06, empty: 0.000789959257985}
+          failure: {idle: 0.580352506483, holding: 0.108156570494, weak: 0.0243352283612, empty: 0.287155694662}
+      stack:
+        evidence_weight: 0.0218351962568
+        cpt:
+          success: {idle: 0.373941949329, holding: 0.625672402571, weak: 4.87812924914e-07, empty: 0.000385160286336}
+          failure: {idle: 0.373941949329, holding: 0.184096254224, weak: 0.0526882761428, empty: 0.389273520304}
   localization:
     prior: 0.119834710744
     onset: 0.0555555555556
@@ -97,6 +188,32 @@ models:
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0841121495327, pose: 0.00934579439252, held: 0.420560747664, grip: 0.140186915888, still: 0.0654205607477, seen: 0.280373831776}
       failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
+    by_action:  # the emissions within these actions
+      move-to-loc:
+        evidence_weight: 0.0346274921301
+        cpt:
+          success: {no_reference: 0.00163625469106, consistent: 0.997904452648, common_shift: 4.04663137784e-06, partial_shift: 0.000455246030007}
+          failure: {no_reference: 0.00163625469106, consistent: 0.0142767525629, common_shift: 0.696287178766, partial_shift: 0.287799813981}
+      move-to-obj:
+        evidence_weight: 0.0317475822995
+        cpt:
+          success: {no_reference: 0.000638588516123, consistent: 0.99782716851, common_shift: 1.52452053494e-06, partial_shift: 0.00153271845321}
+          failure: {no_reference: 0.000638588516123, consistent: 0.00948227641376, common_shift: 0.619926729029, partial_shift: 0.369952406041}
+      observe:
+        evidence_weight: 0.0455411585366
+        cpt:
+          success: {no_reference: 0.0129275963577, consistent: 0.900791986416, common_shift: 0.00091047108276, partial_shift: 0.0853699461431}
+          failure: {no_reference: 0.0129275963577, consistent: 0.00017656579316, common_shift: 0.665636434046, partial_shift: 0.321259403803}
+      pick-up:
+        evidence_weight: 0.0181377588486
+        cpt:
+          success: {no_reference: 0.0292221355443, consistent: 0.967815446843, common_shift: 1.13904036425e-06, partial_shift: 0.00296127857221}
+          failure: {no_reference: 0.0292221355443, consistent: 0.00258300096973, common_shift: 0.651346744533, partial_shift: 0.316848118953}
+      stack:
+        evidence_weight: 0.0179360540681
+        cpt:
+          success: {no_reference: 0.00359360064801, consistent: 0.98152165758, common_shift: 1.99852870869e-06, partial_shift: 0.0148827432429}
+          failure: {no_reference: 0.00359360064801, consistent: 0.0026511921934, common_shift: 0.668542298102, partial_shift: 0.325212909057}
   external:
     prior: 0.0619834710744
     onset: 0.0521920668058
@@ -109,3 +226,24 @@ models:
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0531914893617, pose: 0.36170212766, held: 0.191489361702, grip: 0.106382978723, still: 0.0425531914894, seen: 0.244680851064}
       failure: {effect: 0.138888888889, pose: 0.0277777777778, held: 0.444444444444, grip: 0.0277777777778, still: 0.138888888889, seen: 0.222222222222}
+    by_action:  # the emissions within these actions
+      move-to-obj:
+        evidence_weight: 0.0573410178763
+        cpt:
+          success: {no_reference: 0.00427324272963, as_expected: 0.965609971936, displaced: 0.00438350044754, gone: 0.0202652140027, all_shifted: 0.00546807088414}
+          failure: {no_reference: 0.00427324272963, as_expected: 0.632587445529, displaced: 0.262517638981, gone: 0.100547519721, all_shifted: 7.41530396569e-05}
+      observe:
+        evidence_weight: 0.0571646341463
+        cpt:
+          success: {no_reference: 0.335085176497, as_expected: 0.306297556891, displaced: 0.155716984153, gone: 0.0572046935688, all_shifted: 0.145695588891}
+          failure: {no_reference: 0.335085176497, as_expected: 0.0474704647692, displaced: 0.191925723528, gone: 0.425491975901, all_shifted: 2.66593041561e-05}
+      pick-up:
+        evidence_weight: 0.0309883977089
+        cpt:
+          success: {no_reference: 0.558279155102, as_expected: 0.438648267575, displaced: 0.00227863454047, gone: 0.000681111288809, all_shifted: 0.000112831493254}
+          failure: {no_reference: 0.558279155102, as_expected: 0.292236290505, displaced: 0.0695591588288, gone: 0.0798831779619, all_shifted: 4.22176021225e-05}
+      stack:
+        evidence_weight: 0.144918118014
+        cpt:
+          success: {no_reference: 0.178234644786, as_expected: 0.701415416883, displaced: 0.00427231289763, gone: 0.115879434496, all_shifted: 0.000198190937388}
+          failure: {no_reference: 0.178234644786, as_expected: 0.249846260746, displaced: 0.258562655636, gone: 0.313283402951, all_shifted: 7.30358802998e-05}
