@@ -1024,6 +1024,31 @@ TEST_F(CompareTest, EqualRunsHaveNoGap) {
   EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), HasSubstr("defined gaps are within sampling noise"));
 }
 
+TEST_F(CompareTest, TheSameEpisodesUnderOtherParametersArePaired) {
+  // The same six episodes with other isolation (a reisolation): exact now names the gripper
+  // in E3 (right there) and the gripper in E1 (wrong there); paper as before.
+  std::vector<json> other = SixEpisodes();
+  other[0] = Record(1, {Fault("vision", "red_box", true)}, Candidates(0.7, 0.2, 0.1, 0.0), 2.0,
+                    {{"exact", Candidates(0.2, 0.7, 0.1, 0.0)}});
+  other[2] = Record(3, {Fault("gripper", "robot", true)}, Candidates(0.8, 0.1, 0.1, 0.0), 9.0,
+                    {{"exact", Candidates(0.1, 0.8, 0.1, 0.0)}});
+  WriteRun(other_, other);
+  ReportDirectory(run_, other_);
+  const json p = ReadJson((fs::path(run_) / "metrics.json").string())["comparison"]["paired"];
+  // exact: E1 right here only, E3 right there only; E2 right in both, E6 undetected in both.
+  EXPECT_EQ(p["exact"]["only_this"], 1);
+  EXPECT_EQ(p["exact"]["only_other"], 1);
+  EXPECT_DOUBLE_EQ(p["exact"]["p"].get<double>(), 1.0);
+  EXPECT_EQ(p["paper"]["only_this"], 0);
+  EXPECT_EQ(p["paper"]["only_other"], 0);
+  EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), HasSubstr("| `exact` | 1 | 1 | 1 |"));
+  // Other episodes (another campaign) are not paired.
+  WriteRun(other_, TwentyRight());
+  ReportDirectory(run_, other_);
+  EXPECT_TRUE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"]["paired"].is_null());
+  EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), Not(HasSubstr("episode by episode")));
+}
+
 TEST_F(CompareTest, WithoutCompareThereIsNoComparison) {
   ReportDirectory(run_);
   EXPECT_TRUE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"].is_null());

@@ -490,6 +490,71 @@ std::string ComparisonMarkdown(const std::string& dir, const ComparedRun& other,
   return md;
 }
 
+// True when both runs hold the very same episodes, the isolators' inputs included (one
+// campaign and its reisolation under other parameters): then the runs can be compared
+// episode by episode.
+bool SameEpisodes(const std::vector<record::EpisodeRecord>& a, const std::vector<record::EpisodeRecord>& b) {
+  if (a.size() != b.size()) return false;
+  std::map<int, const record::EpisodeRecord*> by_index;
+  for (const record::EpisodeRecord& r : b) by_index[r.episode] = &r;
+  for (const record::EpisodeRecord& r : a) {
+    const auto it = by_index.find(r.episode);
+    if (it == by_index.end()) return false;
+    const record::EpisodeRecord& o = *it->second;
+    if (r.scenario != o.scenario || r.seed != o.seed || r.status != o.status || r.faults != o.faults ||
+        r.detection != o.detection || r.features != o.features) {
+      return false;
+    }
+  }
+  return by_index.size() == a.size();
+}
+
+struct PairedCount {
+  std::string isolator;
+  int only_this = 0, only_other = 0;
+};
+
+// Per isolator of both runs: single manifested faults (class level) right in this run and
+// wrong in the other, and the reverse. `episodes` and `other_episodes` hold the same episodes.
+std::vector<PairedCount> PairedCounts(const std::vector<IsolatorScore>& scores,
+                                      const std::vector<IsolatorScore>& other_scores,
+                                      const std::vector<ScoredEpisode>& episodes,
+                                      const std::vector<ScoredEpisode>& other_episodes) {
+  std::map<int, std::size_t> at;
+  for (std::size_t j = 0; j < other_episodes.size(); ++j) at[other_episodes[j].episode] = j;
+  std::vector<PairedCount> out;
+  for (const IsolatorScore& s : scores) {
+    const auto o = std::find_if(other_scores.begin(), other_scores.end(),
+                                [&s](const IsolatorScore& x) { return x.name == s.name; });
+    if (o == other_scores.end()) continue;
+    PairedCount c{s.name};
+    for (std::size_t i = 0; i < episodes.size(); ++i) {
+      if (episodes[i].truth_models.size() != 1) continue;
+      const std::size_t j = at.at(episodes[i].episode);
+      if (s.class_correct[i] && !o->class_correct[j]) ++c.only_this;
+      if (!s.class_correct[i] && o->class_correct[j]) ++c.only_other;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string PairedComparisonMarkdown(const std::string& dir, const std::string& other_dir,
+                                     const std::vector<PairedCount>& counts) {
+  std::string md = fmt::format(
+      "Both runs hold the very same episodes, the isolators' inputs included (e.g. one campaign and its "
+      "`reisolate` under other parameters), so they are also compared episode by episode: per isolator, over the "
+      "single manifested faults (class level), *b* = right in `{}` only, *c* = right in `{}` only, two-sided exact "
+      "McNemar p. This paired test is the one to read here; the intervals above treat the runs as independent "
+      "samples.\n\n| isolator | b | c | p |\n|---|---|---|---|\n",
+      RunName(dir), RunName(other_dir));
+  for (const PairedCount& c : counts) {
+    md += fmt::format("| `{}` | {} | {} | {:.3g} |\n", c.isolator, c.only_this, c.only_other,
+                      internal::McNemarExactP(c.only_this, c.only_other));
+  }
+  return md + "\n";
+}
+
 // The ranking key: accuracy on single manifested faults (all scored episodes if there
 // are none), macro-F1 breaking ties; undefined values rank last.
 std::pair<double, double> RankKey(const IsolatorScore& s) {
@@ -919,6 +984,23 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
                              {"isolators", gaps}};
     extra_sections += ComparisonMarkdown(dir, *compare, records, summary.scored,
                                          static_cast<int>(other.scored.size()), rows);
+    metrics["comparison"]["paired"] = nullptr;
+    if (SameEpisodes(records, compare->records)) {
+      const std::vector<std::string> other_labels = internal::InstanceLabels(other.scored);
+      std::vector<IsolatorScore> other_scores;
+      for (const std::string& name : ReportedIsolators(other.scored)) {
+        other_scores.push_back(internal::ScoreIsolator(name, other.scored, other_labels));
+      }
+      const std::vector<PairedCount> paired = PairedCounts(scores, other_scores, parsed.scored, other.scored);
+      nlohmann::json pj = nlohmann::json::object();
+      for (const PairedCount& c : paired) {
+        pj[c.isolator] = {{"only_this", c.only_this},
+                          {"only_other", c.only_other},
+                          {"p", internal::McNemarExactP(c.only_this, c.only_other)}};
+      }
+      metrics["comparison"]["paired"] = pj;
+      extra_sections += PairedComparisonMarkdown(dir, compare->dir, paired);
+    }
     summary.compared_with = compare->dir;
     for (const GapRow& r : rows) {
       if (!std::isfinite(r.gap.difference)) continue;
