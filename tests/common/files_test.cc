@@ -1,10 +1,14 @@
 // Durable output (faultline/common/files.h): what WriteFileAtomic does with each kind of
 // path, and the checks that refuse an unusable output path before any work.
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -70,6 +74,36 @@ TEST(WriteFileAtomic, RegularFileIsReplacedWithoutATemporaryLeft) {
   std::ofstream(path) << "old\n";
   WriteFileAtomic(path, "new\n");
   EXPECT_EQ(ReadTextFile(path, 100), "new\n");
+  EXPECT_EQ(Entries(dir), 1u);
+  fs::remove_all(dir);
+}
+
+// In a child process: writes 1 MiB to `path` under a 16 KiB file size limit and exits 3
+// after printing the InputError, 0 if the write claims success.
+[[noreturn]] void WriteBeyondTheFileSizeLimit(const std::string& path) {
+  struct rlimit limit {};
+  limit.rlim_cur = limit.rlim_max = 16384;
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, SIG_IGN);  // a failed write, not a killed process
+  try {
+    WriteFileAtomic(path, std::string(std::size_t{1} << 20, 'x'));
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    std::exit(3);
+  }
+  std::exit(0);
+}
+
+// A disk that fills up part way through a write (here the file size limit, which fails a
+// write with EFBIG as a full disk fails it with ENOSPC, after a first partial write): the
+// error names the file, the old contents stay whole and no temporary is left.
+TEST(WriteFileAtomic, AWriteThatRunsOutOfSpaceLeavesTheOldFileWhole) {
+  const std::string dir = MakeTempDir("files-full");
+  const std::string path = dir + "/out.json";
+  std::ofstream(path) << "old\n";
+  EXPECT_EXIT(WriteBeyondTheFileSizeLimit(path), ::testing::ExitedWithCode(3),
+              "out\\.json.*: write failed: File too large");
+  EXPECT_EQ(ReadTextFile(path, 100), "old\n");
   EXPECT_EQ(Entries(dir), 1u);
   fs::remove_all(dir);
 }
