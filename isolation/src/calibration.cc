@@ -47,6 +47,19 @@ double PooledNoEvidence(const std::vector<double>& s, const std::vector<double>&
   return (s[0] + f[0] + 2.0 * pseudocount) / (n + 2.0 * k * pseudocount);
 }
 
+// Counts by check, in detection_checks order; a counted check not in the list throws.
+std::vector<double> CheckCounts(const std::map<std::string, double>& counts, const std::vector<std::string>& checks) {
+  std::vector<double> n(checks.size(), 0.0);
+  for (const auto& [check, count] : counts) {
+    const auto it = std::find(checks.begin(), checks.end(), check);
+    if (it == checks.end()) {
+      throw std::invalid_argument("detection check '" + check + "' of the records is not in the base's detection_checks");
+    }
+    n[static_cast<std::size_t>(it - checks.begin())] = count;
+  }
+  return n;
+}
+
 // Within one action: (n_a(x, y) + s P(y | x)) / (n_a(x) + s), P the type's estimate.
 std::vector<double> TowardsPooled(const std::vector<double>& counts, const std::vector<double>& pooled, double s) {
   const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
@@ -83,6 +96,17 @@ void EstimateActionTables(const TypeCounts& c, FailureType t, const IsolatorPara
     const std::string where = field + ".by_action." + action;
     support->push_back({where + ".cpt.success", n_s});
     support->push_back({where + ".cpt.failure", n_f});
+    const bool detected_here = !a.detection[0].empty() || !a.detection[1].empty();
+    if (!base.detection_checks.empty() && detected_here) {
+      const double s_checks = static_cast<double>(base.detection_checks.size()) * pseudocount;
+      for (std::size_t z = 0; z < 2; ++z) {
+        const std::vector<double> n = CheckCounts(a.detection[z], base.detection_checks);
+        (z == 0 ? e.check_success : e.check_failure) =
+            TowardsPooled(n, z == 0 ? m->check_success : m->check_failure, s_checks);
+        support->push_back({where + (z == 0 ? ".detection.success" : ".detection.failure"),
+                            std::accumulate(n.begin(), n.end(), 0.0)});
+      }
+    }
     m->by_action[action] = std::move(e);
   }
 }
@@ -141,9 +165,17 @@ void CalibrationCounts::AddOnsetTick(FailureType type, bool started) {
   (started ? At(counts_, type).onset_start : At(counts_, type).onset_stay) += 1.0;
 }
 
-void CalibrationCounts::AddDetection(FailureType type, int latent, const std::string& check) {
+void CalibrationCounts::AddDetection(FailureType type, int latent, const std::string& check,
+                                     const std::string& action) {
   CheckLatent(latent);
-  At(counts_, type).detection[static_cast<std::size_t>(latent)][check] += 1.0;
+  TypeCounts& c = At(counts_, type);
+  c.detection[static_cast<std::size_t>(latent)][check] += 1.0;
+  if (action.empty()) return;
+  auto [it, fresh] = c.by_action.try_emplace(action);
+  if (fresh) {
+    for (auto& row : it->second.emissions) row.assign(c.emissions[0].size(), 0.0);
+  }
+  it->second.detection[static_cast<std::size_t>(latent)][check] += 1.0;
 }
 
 void CalibrationCounts::Merge(const CalibrationCounts& other) {
@@ -170,6 +202,9 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
         for (std::size_t y = 0; y < tb.emissions[z].size(); ++y) ta.emissions[z][y] += tb.emissions[z][y];
       }
       ta.runs += tb.runs;
+      for (std::size_t z = 0; z < 2; ++z) {
+        for (const auto& [check, n] : tb.detection[z]) ta.detection[z][check] += n;
+      }
     }
     a.onset_stay += b.onset_stay;
     a.onset_start += b.onset_start;
@@ -227,8 +262,6 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
       if (n_s + n_f > 0.0) m.evidence_weight = c.runs / (n_s + n_f);
       result.support.push_back({field + ".evidence_weight", n_s + n_f});
     }
-    m.by_action.clear();
-    if (by_action) EstimateActionTables(c, t, base, pseudocount, tie_no_evidence, field, &m, &result.support);
     const std::vector<double> first{c.first[0], c.first[1]};
     if (Smooth(first, pseudocount, &p)) m.prior_failure = p[1];
     report("prior", first);
@@ -240,18 +273,14 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
     report("recovery", from_f);
     if (!base.detection_checks.empty()) {
       for (std::size_t z = 0; z < 2; ++z) {
-        std::vector<double> n(base.detection_checks.size(), 0.0);
-        for (const auto& [check, count] : c.detection[z]) {
-          const auto it = std::find(base.detection_checks.begin(), base.detection_checks.end(), check);
-          if (it == base.detection_checks.end()) {
-            throw std::invalid_argument("detection check '" + check + "' of the records is not in the base's detection_checks");
-          }
-          n[static_cast<std::size_t>(it - base.detection_checks.begin())] = count;
-        }
+        const std::vector<double> n = CheckCounts(c.detection[z], base.detection_checks);
         if (Smooth(n, pseudocount, &p)) (z == 0 ? m.check_success : m.check_failure) = p;
         report(z == 0 ? "detection.success" : "detection.failure", n);
       }
     }
+    // After the type's CPTs, weight and check tables: the action tables are smoothed towards them.
+    m.by_action.clear();
+    if (by_action) EstimateActionTables(c, t, base, pseudocount, tie_no_evidence, field, &m, &result.support);
     const std::vector<double> hazard{c.onset_stay, c.onset_start};
     if (Smooth(hazard, pseudocount, &p)) m.tick_onset = p[1];
     report("tick_onset", hazard);

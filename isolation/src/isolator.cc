@@ -60,10 +60,11 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     tab.log_cpt_f = LogVector(m.cpt_failure);
     tab.num_symbols = NumSymbols(t);
     const bool autoregressive = params_.emissions == EmissionModel::kAutoregressive;
-    auto emissions = [&](const std::vector<double>& cpt_s, const std::vector<double>& cpt_f, double w) {
+    auto emissions = [&](const std::vector<double>& cpt_s, const std::vector<double>& cpt_f, double w,
+                         const std::vector<double>& check_s, const std::vector<double>& check_f) {
       const std::vector<double> log_s = LogVector(cpt_s);
       const std::vector<double> log_f = LogVector(cpt_f);
-      Emissions e{Tempered(log_s, w), Tempered(log_f, w), {}, {}};
+      Emissions e{Tempered(log_s, w), Tempered(log_f, w), {}, {}, LogVector(check_s), LogVector(check_f)};
       // Independent emissions: every row of the next-symbol table is the CPT itself.
       for (int prev = 0; prev < tab.num_symbols; ++prev) {
         const auto p = static_cast<std::size_t>(prev);
@@ -74,16 +75,19 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
       }
       return e;
     };
-    const Emissions pooled = emissions(m.cpt_success, m.cpt_failure, m.evidence_weight);
+    const Emissions pooled = emissions(m.cpt_success, m.cpt_failure, m.evidence_weight, m.check_success, m.check_failure);
     for (const std::string& action : action_names_) {
       const auto own = m.by_action.find(action);
-      tab.emissions.push_back(own == m.by_action.end()
-                                  ? pooled
-                                  : emissions(own->second.cpt_success, own->second.cpt_failure,
-                                              own->second.evidence_weight));
+      if (own == m.by_action.end()) {
+        tab.emissions.push_back(pooled);
+        continue;
+      }
+      const ActionEmissions& a = own->second;
+      const bool own_checks = !a.check_success.empty();
+      tab.emissions.push_back(emissions(a.cpt_success, a.cpt_failure, a.evidence_weight,
+                                        own_checks ? a.check_success : m.check_success,
+                                        own_checks ? a.check_failure : m.check_failure));
     }
-    tab.log_check_s = LogVector(m.check_success);
-    tab.log_check_f = LogVector(m.check_failure);
     tab.tick_onset = m.tick_onset;
     tab.log_stay = SafeLog(1.0 - m.tick_onset);
     tab.log_start = SafeLog(m.tick_onset);
@@ -168,6 +172,7 @@ void IsolatorState::Reset() {
   }
   active_.clear();
   last_related_.clear();
+  action_id_ = last_action_id_ = -1;
   in_action_ = false;
   num_plans_ = 0;
 }
@@ -375,6 +380,7 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
     s.open = false;
   }
   state->last_related_ = state->active_;  // within reserved capacity
+  state->last_action_id_ = state->action_id_;
   state->active_.clear();
   state->in_action_ = false;
 }
@@ -389,15 +395,16 @@ void ObserveDetection(const IsolatorModel& model, std::string_view check, Isolat
   }
   const auto c = static_cast<std::size_t>(it - checks.begin());
   for (int i : state->last_related_) {
-    const IsolatorModel::Tables& tab = model.tables(model.instances()[static_cast<std::size_t>(i)].type);
+    const IsolatorModel::Emissions& em = model.tables(model.instances()[static_cast<std::size_t>(i)].type)
+                                             .emissions[static_cast<std::size_t>(state->last_action_id_)];
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
     for (auto& row : s.nodes.back().log_evidence_exact) {
-      row[kSuccess] += tab.log_check_s[c];
-      row[kFailure] += tab.log_check_f[c];
+      row[kSuccess] += em.log_check_s[c];
+      row[kFailure] += em.log_check_f[c];
     }
     if (s.flat_ticks > 0) {
-      s.flat_alpha[kSuccess] += tab.log_check_s[c];
-      s.flat_alpha[kFailure] += tab.log_check_f[c];
+      s.flat_alpha[kSuccess] += em.log_check_s[c];
+      s.flat_alpha[kFailure] += em.log_check_f[c];
     }
   }
 }

@@ -39,6 +39,26 @@ void CheckCpt(const std::string& field, const std::vector<double>& cpt, FailureT
   }
 }
 
+// A check table: one probability per detection check (none without checks), summing to 1.
+void CheckCheckTable(const std::string& where, const std::vector<double>& table,
+                     const std::vector<std::string>& checks) {
+  if (table.size() != checks.size()) {
+    Reject(where, "has " + std::to_string(table.size()) + " entries for " + std::to_string(checks.size()) +
+                      " detection_checks");
+  }
+  double sum = 0.0;
+  for (std::size_t c = 0; c < table.size(); ++c) {
+    CheckProbability(where + "." + checks[c], table[c]);
+    sum += table[c];
+  }
+  if (!table.empty() && std::abs(sum - 1.0) > kProbabilitySumTolerance) {
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "sums to " << sum << ", not 1";
+    Reject(where, msg.str());
+  }
+}
+
 void CheckEvidenceWeight(const std::string& field, double w) {
   if (!std::isfinite(w) || w <= 0.0 || w > 1.0) {
     std::ostringstream msg;
@@ -105,24 +125,8 @@ void ValidateParams(const IsolatorParams& params) {
   for (FailureType t : kAllFailureTypes) {
     const FailureModelParams& m = params.models[static_cast<std::size_t>(t)];
     const std::string field = "models." + std::string(FailureTypeKey(t));
-    for (const auto& [name, table] : {std::pair{"success", &m.check_success}, std::pair{"failure", &m.check_failure}}) {
-      const std::string where = field + ".detection." + name;
-      if (table->size() != params.detection_checks.size()) {
-        Reject(where, "has " + std::to_string(table->size()) + " entries for " +
-                          std::to_string(params.detection_checks.size()) + " detection_checks");
-      }
-      double sum = 0.0;
-      for (std::size_t c = 0; c < table->size(); ++c) {
-        CheckProbability(where + "." + params.detection_checks[c], (*table)[c]);
-        sum += (*table)[c];
-      }
-      if (!table->empty() && std::abs(sum - 1.0) > kProbabilitySumTolerance) {
-        std::ostringstream msg;
-        msg.precision(12);
-        msg << "sums to " << sum << ", not 1";
-        Reject(where, msg.str());
-      }
-    }
+    CheckCheckTable(field + ".detection.success", m.check_success, params.detection_checks);
+    CheckCheckTable(field + ".detection.failure", m.check_failure, params.detection_checks);
     CheckProbability(field + ".prior", m.prior_failure);
     CheckProbability(field + ".onset", m.onset);
     CheckProbability(field + ".recovery", m.recovery);
@@ -144,6 +148,9 @@ void ValidateParams(const IsolatorParams& params) {
       CheckEvidenceWeight(where + ".evidence_weight", e.evidence_weight);
       CheckCpt(where + ".cpt.success", e.cpt_success, t);
       CheckCpt(where + ".cpt.failure", e.cpt_failure, t);
+      if (e.check_success.empty() && e.check_failure.empty()) continue;
+      CheckCheckTable(where + ".detection.success", e.check_success, params.detection_checks);
+      CheckCheckTable(where + ".detection.failure", e.check_failure, params.detection_checks);
     }
     for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
       const std::string next = field + ".next." + name;

@@ -277,6 +277,33 @@ TEST(Calibrate, PerActionTablesAreSmoothedTowardsTheTypesOnHandCountedData) {
   EXPECT_THROW(Calibrate(c, AutoregressiveBase(), 1.0, false, true), std::invalid_argument);
 }
 
+TEST(Calibrate, PerActionCheckTablesAreSmoothedTowardsTheTypesOnHandCountedData) {
+  IsolatorParams base = Base();
+  base.relations["pick-up"] = {Relation{FailureType::kGripper, -1}};
+  base.relations["move-to-loc"] = {Relation{FailureType::kGripper, -1}};
+  base.detection_checks = {"effect", "held"};
+  for (auto& m : base.models) m.check_success = m.check_failure = {0.5, 0.5};
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, -1, "pick-up");
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1, "move-to-loc");
+  // Gripper failed: held x3 in pick-up, effect x1 in move-to-loc; gripper fine: held x1 in pick-up.
+  for (int i = 0; i < 3; ++i) c.AddDetection(FailureType::kGripper, kFailure, "held", "pick-up");
+  c.AddDetection(FailureType::kGripper, kFailure, "effect", "move-to-loc");
+  c.AddDetection(FailureType::kGripper, kSuccess, "held", "pick-up");
+  const FailureModelParams g = Model(Calibrate(c, base, 1.0, false, true), FailureType::kGripper);
+  // The type's: failure (1, 3) -> (2, 4) / 6; success (0, 1) -> (1, 2) / 3.
+  ExpectNear(g.check_failure, {2.0 / 6, 4.0 / 6});
+  ExpectNear(g.check_success, {1.0 / 3, 2.0 / 3});
+  // Pick-up, s = 2 checks * 1: failure (0 + 2 * 2/6, 3 + 2 * 4/6) / 5, success (0 + 2/3, 1 + 4/3) / 3.
+  const ActionEmissions& pick = g.by_action.at("pick-up");
+  ExpectNear(pick.check_failure, {(2.0 * 2 / 6) / 5, (3 + 2.0 * 4 / 6) / 5});
+  ExpectNear(pick.check_success, {(2.0 / 3) / 3, (1 + 4.0 / 3) / 3});
+  // Move-to-loc saw no success detection: that row is the type's.
+  const ActionEmissions& move = g.by_action.at("move-to-loc");
+  ExpectNear(move.check_success, g.check_success);
+  ExpectNear(move.check_failure, {(1 + 2.0 * 2 / 6) / 3, (2.0 * 4 / 6) / 3});
+}
+
 TEST(Calibrate, RejectsBadInput) {
   CalibrationCounts c;
   EXPECT_THROW(c.AddTick(FailureType::kGripper, 2, 0, -1), std::invalid_argument);

@@ -235,7 +235,7 @@ TEST(HhmmExactBruteForce, PerActionEmissionsEqualEnumerationWithEachNodesTables)
     own.evidence_weight = 1.0 - testing::Uniform01(rng);
     IsolatorParams params = MakeParams(c, true);
     params.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["c"] = {own.evidence_weight, own.cpt_s,
-                                                                                     own.cpt_f};
+                                                                                     own.cpt_f, {}, {}};
     const IsolatorModel model(params, {"box"});
     IsolatorState state(model);
     Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
@@ -263,8 +263,10 @@ TEST(HhmmExactBruteForce, PerActionEmissionsEqualEnumerationWithEachNodesTables)
 
 TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
   // ObserveDetection after the failed (last) action: the enumeration's joint weights
-  // times P(check | z_K), and the flat chain's end times P(check | x_T).
+  // times P(check | z_K), and the flat chain's end times P(check | x_T), with the failed
+  // action's own check tables when it has them.
   std::mt19937_64 rng(4010);
+  int own_check_cases = 0;
   for (int k = 0; k < 300; ++k) {
     const ChainParams c = RandomChain(rng);
     IsolatorParams p = MakeParams(c, true);
@@ -273,10 +275,18 @@ TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
       m.check_success = testing::RandomDistribution(rng, 3, 0.0);
       m.check_failure = testing::RandomDistribution(rng, 3, 0.0);
     }
+    // Action "c" (the type's emissions) has its own check tables: they apply when it failed.
+    FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    g.by_action["c"] = {c.evidence_weight, c.cpt_s, c.cpt_f, testing::RandomDistribution(rng, 3, 0.0),
+                        testing::RandomDistribution(rng, 3, 0.0)};
+    if (!c.next_s.empty()) g.by_action.clear();  // per-action tables are for independent emissions
     const IsolatorModel model(p, {"box"});
     IsolatorState state(model);
     Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
     if (!plan.back().related) plan.push_back({true, {kGripperEmpty}});  // the failed action relates the gripper
+    const bool own_checks = !g.by_action.empty() && UniformInt(rng, 2) == 1;
+    plan.back().own = own_checks;
+    own_check_cases += own_checks ? 1 : 0;
     RunPlan(model, plan, &state);
     const int check = UniformInt(rng, 3);
     const IsolationResult flat_before = IsolateFlat(model, state);
@@ -284,10 +294,10 @@ TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
     const auto nodes = RelatedNodes(plan);
     const int K = static_cast<int>(nodes.size());
     std::vector<double> W = EnumerateHhmmExact(c, kFreshQ0, true, nodes);
-    const FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
+    const std::vector<double>& check_s = own_checks ? g.by_action.at("c").check_success : g.check_success;
+    const std::vector<double>& check_f = own_checks ? g.by_action.at("c").check_failure : g.check_failure;
     for (std::size_t zmask = 0; zmask < W.size(); ++zmask) {
-      W[zmask] *= ((zmask >> K) & 1u) ? g.check_failure[static_cast<std::size_t>(check)]
-                                       : g.check_success[static_cast<std::size_t>(check)];
+      W[zmask] *= ((zmask >> K) & 1u) ? check_f[static_cast<std::size_t>(check)] : check_s[static_cast<std::size_t>(check)];
     }
     const UpperChainResult r = SolveUpperChain(model, state, Gripper(model), VerticalMode::kExact);
     ExpectChainMatches(r, W, K, kPosteriorTol, "case " + std::to_string(k));
@@ -295,10 +305,11 @@ TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
     const IsolationResult flat = IsolateFlat(model, state);
     if (flat_before.beliefs.empty()) continue;
     const double q = flat_before.beliefs[0].probability;
-    const double fs = (1 - q) * g.check_success[static_cast<std::size_t>(check)];
-    const double ff = q * g.check_failure[static_cast<std::size_t>(check)];
+    const double fs = (1 - q) * check_s[static_cast<std::size_t>(check)];
+    const double ff = q * check_f[static_cast<std::size_t>(check)];
     EXPECT_NEAR(flat.beliefs[0].probability, ff / (fs + ff), 1e-12) << "case " << k;
   }
+  EXPECT_GT(own_check_cases, 50);
   // Paper mode's evidence is left as it was; an unknown check is refused.
   const ChainParams c = RandomChain(rng);
   IsolatorParams p = MakeParams(c, true);

@@ -48,6 +48,11 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
         EXPECT_NEAR(e.cpt_success[k], f.cpt_success[k], 1e-12) << action;
         EXPECT_NEAR(e.cpt_failure[k], f.cpt_failure[k], 1e-12) << action;
       }
+      ASSERT_EQ(e.check_success.size(), f.check_success.size()) << action;
+      for (std::size_t k = 0; k < e.check_success.size(); ++k) {
+        EXPECT_NEAR(e.check_success[k], f.check_success[k], 1e-12) << action;
+        EXPECT_NEAR(e.check_failure[k], f.check_failure[k], 1e-12) << action;
+      }
     }
     ASSERT_EQ(x.next_success.size(), y.next_success.size());
     ASSERT_EQ(x.next_failure.size(), y.next_failure.size());
@@ -98,8 +103,20 @@ TEST(WriteParams, AutoregressiveTablesRoundTrip) {
 TEST(WriteParams, PerActionTablesRoundTrip) {
   IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
   FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
-  g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7}, {0.5, 0.1, 0.1, 0.3}};
-  g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure};
+  g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7}, {0.5, 0.1, 0.1, 0.3}, {}, {}};
+  g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure, {}, {}};
+  // The default has detection checks; its per-action check tables round-trip too.
+  IsolatorParams d = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  const std::size_t checks = d.detection_checks.size();
+  ASSERT_GT(checks, 1u);
+  ActionEmissions& pick = d.models[static_cast<std::size_t>(FailureType::kExternal)].by_action["pick-up"];
+  pick.check_success.assign(checks, 1.0 / static_cast<double>(checks));
+  pick.check_failure.assign(checks, 0.0);
+  pick.check_failure[1] = 1.0 / 3;
+  pick.check_failure[0] = 2.0 / 3;
+  const std::string with_checks = WriteParams(d, "");
+  EXPECT_NE(with_checks.find("        detection:"), std::string::npos);
+  ExpectEqual(d, ParseParams(with_checks, "written.yaml"));
   const std::string text = WriteParams(p, "");
   EXPECT_NE(text.find("    by_action:"), std::string::npos);
   ExpectEqual(p, ParseParams(text, "written.yaml"));

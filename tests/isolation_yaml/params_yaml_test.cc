@@ -142,6 +142,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "detected: 0.5, displaced: 0, unrecognised: 0, missing: 0}, failure: {unobserved: 0.5, detected: 0.6, "
                 "displaced: 0, unrecognised: 0, missing: 0}}}} # B",
                 "models.vision.by_action.pick-up.cpt.failure: probabilities sum to 1.1, not 1", 1},
+        BadCase{"ByActionDetectionUnknownCheck", "    tick_onset: 0.2       # B",
+                "    tick_onset: 0.2\n    by_action: {pick-up: {evidence_weight: 0.5, cpt: {success: {unobserved: 0.5, "
+                "detected: 0.5, displaced: 0, unrecognised: 0, missing: 0}, failure: {unobserved: 0.5, detected: 0.5, "
+                "displaced: 0, unrecognised: 0, missing: 0}}, detection: {success: {teleport: 1}}}} # B",
+                "models.vision.by_action.pick-up.detection.success.teleport: 'teleport' is not one of the detection_checks",
+                1},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

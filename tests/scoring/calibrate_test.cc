@@ -56,6 +56,18 @@ TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
   EXPECT_EQ(v.by_action.at("pick-up").runs, 1.0);
 }
 
+TEST(CalibrateCounts, TheDetectionCountsForTheFailedActionByName) {
+  record::EpisodeRecord r = Record();
+  r.detection = record::Detection{1, "pick-up(red_box)", 0.6, "gone", "seen"};
+  isolation::CalibrationCounts counts;
+  CountEpisode(r, "test", &counts);
+  const isolation::TypeCounts& v = counts.counts(FailureType::kVision);
+  // Red box's vision failed at the detected action 1: one failure detection by `seen`.
+  EXPECT_EQ(v.detection[1].at("seen"), 1.0);
+  EXPECT_EQ(v.by_action.at("pick-up").detection[1].at("seen"), 1.0);
+  EXPECT_TRUE(v.by_action.at("move-to-obj").detection[1].empty());
+}
+
 TEST(CalibrateCounts, TheStepAfterThePlanIsTheDiagnosticLook) {
   record::EpisodeRecord r = Record();
   r.features.push_back({2, {0.7}, {{"Vision(red_box)", "2"}}});

@@ -11,6 +11,15 @@ std::string RelationText(const Relation& r) {
   return text;
 }
 
+void WriteCheckTables(std::ostream& out, const std::vector<std::string>& checks, const std::vector<double>& success,
+                      const std::vector<double>& failure, const std::string& indent) {
+  for (const auto& [name, table] : {std::pair{"success", &success}, std::pair{"failure", &failure}}) {
+    out << indent << name << ": {";
+    for (std::size_t c = 0; c < table->size(); ++c) out << (c ? ", " : "") << checks[c] << ": " << (*table)[c];
+    out << "}\n";
+  }
+}
+
 void WriteCpt(std::ostream& out, FailureType t, const std::vector<double>& cpt) {
   out << '{';
   for (int s = 0; s < NumSymbols(t); ++s) {
@@ -66,13 +75,7 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
     out << "\n";
     if (!p.detection_checks.empty()) {
       out << "    detection:  # P(the check that found the failure | latent at the failed action)\n";
-      for (const auto& [name, table] : {std::pair{"success", &m.check_success}, std::pair{"failure", &m.check_failure}}) {
-        out << "      " << name << ": {";
-        for (std::size_t c = 0; c < table->size(); ++c) {
-          out << (c ? ", " : "") << p.detection_checks[c] << ": " << (*table)[c];
-        }
-        out << "}\n";
-      }
+      WriteCheckTables(out, p.detection_checks, m.check_success, m.check_failure, "      ");
     }
     if (!m.by_action.empty()) out << "    by_action:  # the emissions within these actions\n";
     for (const auto& [action, e] : m.by_action) {
@@ -83,6 +86,9 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       out << "\n          failure: ";
       WriteCpt(out, t, e.cpt_failure);
       out << "\n";
+      if (e.check_success.empty()) continue;
+      out << "        detection:\n";
+      WriteCheckTables(out, p.detection_checks, e.check_success, e.check_failure, "          ");
     }
     if (p.emissions != EmissionModel::kAutoregressive) continue;
     out << "    next:  # P(symbol | previous symbol, latent)\n";

@@ -158,6 +158,13 @@ FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emiss
       e.cpt_success = ParseCpt(action_cpt.Map("success"), type);
       e.cpt_failure = ParseCpt(action_cpt.Map("failure"), type);
       action_cpt.Finish();
+      if (a.Has("detection")) {
+        if (checks.empty()) a.Fail("detection", "detection tables need the top-level `detection_checks` list");
+        MapReader detection = a.Map("detection");
+        e.check_success = ParseCheckTable(detection.Map("success"), checks);
+        e.check_failure = ParseCheckTable(detection.Map("failure"), checks);
+        detection.Finish();
+      }
       a.Finish();
       out.by_action[action] = std::move(e);
     }

@@ -106,7 +106,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
         }
       }
       if (record.detection && action.action_index == record.detection->action_index) {
-        counts->AddDetection(type, node_failed ? 1 : 0, record.detection->check);
+        counts->AddDetection(type, node_failed ? 1 : 0, record.detection->check, action_name);
       }
       Chain& chain = chains.try_emplace(name, Chain{type, {}}).first->second;
       chain.node_latents.push_back(node_failed ? 1 : 0);

@@ -19,6 +19,8 @@ namespace faultline::isolation {
 struct ActionTickCounts {
   std::array<std::vector<double>, 2> emissions;  ///< [z][y], as TypeCounts::emissions
   double runs = 0.0;                              ///< as TypeCounts::runs
+  /// Detections whose failed action was this one, as TypeCounts::detection.
+  std::array<std::map<std::string, double>, 2> detection;
 };
 
 /// Sufficient statistics for one model type.
@@ -69,7 +71,8 @@ class CalibrationCounts {
   /// onset tick, false for the success ticks before it (ticks after it are not counted).
   void AddOnsetTick(FailureType type, bool started);
   /// A detected failure: the model's latent at the failed action and the check that found it.
-  void AddDetection(FailureType type, int latent, const std::string& check);
+  /// A non-empty `action` (the failed action's name) also counts it for that action.
+  void AddDetection(FailureType type, int latent, const std::string& check, const std::string& action = "");
 
   void Merge(const CalibrationCounts& other);
   const TypeCounts& counts(FailureType type) const {
@@ -113,7 +116,10 @@ struct CalibrationResult {
 /// with s = k * pseudocount / w: the k * pseudocount observations of the Laplace estimate,
 /// counted in runs (1 / w ticks each, w the type's evidence weight), so an action with few
 /// runs keeps close to the pooled table. The no-evidence symbol is tied within each
-/// action's pair as above. Without it the result has no per-action tables.
+/// action's pair as above. With base.detection_checks, an action that failed in a counted
+/// detection also gets its own check tables, smoothed the same way towards the type's with
+/// s = (number of checks) * pseudocount detections. Without it the result has no
+/// per-action tables.
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
                             double pseudocount = 1.0, bool tie_no_evidence = false, bool by_action = false);
 

@@ -34,7 +34,8 @@
 ///      paper: min_t P(y_t | z_n), the paper's minimum observation probability
 ///             (untempered, as the paper defines it).
 ///  - The detection: the check c that found the failure is observed at the failed
-///    action's node, P(c | z_n) (params.detection_checks; exact mode and flat baseline).
+///    action's node, P(c | z_n) (params.detection_checks; exact mode and flat baseline),
+///    from the failed action's own check tables when it has them (by_action).
 ///  - On a failure: forward-backward over the upper chain gives P(z_n = F | y)
 ///    (exact posteriors of the tempered model in exact mode), Viterbi labels the
 ///    nodes (the MAP of z_1..z_K with z_0 summed out), and a model is a candidate
@@ -105,6 +106,9 @@ class IsolatorModel {
   struct Emissions {
     std::vector<double> log_first_s, log_first_f;
     std::vector<double> log_next_s, log_next_f;
+    /// log P(check | x) of the monitor's detection when this action failed (empty without
+    /// detection checks): the action's own check tables or the type's.
+    std::vector<double> log_check_s, log_check_f;
   };
 
   /// Log-space tables of one type, precomputed from FailureModelParams.
@@ -113,8 +117,6 @@ class IsolatorModel {
     int num_symbols = 0;
     /// Indexed by action_id(): the action's own tables (by_action) or the type's.
     std::vector<Emissions> emissions;
-    /// log P(check | x) of the monitor's detection checks (empty without them).
-    std::vector<double> log_check_s, log_check_f;
     double log_stay = 0.0;     ///< log(1 - tick_onset)
     double log_start = 0.0;    ///< log(tick_onset)
     double tick_onset = 0.0;
@@ -202,7 +204,8 @@ class IsolatorState {
   std::vector<InstanceState> instances_;
   std::vector<int> active_;  // capacity num_instances, reserved once
   std::vector<int> last_related_;
-  int action_id_ = -1;  // of the open action
+  int action_id_ = -1;       // of the open action
+  int last_action_id_ = -1;  // of the most recently ended action
   bool in_action_ = false;
   int num_plans_ = 0;
 };
@@ -237,7 +240,8 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
 
 /// The monitor found the just-ended action failed with `check` (one of
 /// params.detection_checks): one more observation of that action's node of every related
-/// instance, P(check | z) multiplied into its exact evidence e(., z), and into the flat
+/// instance, P(check | z) (the action's own check tables when by_action gives them)
+/// multiplied into its exact evidence e(., z), and into the flat
 /// baseline's P(check | x_T) at its last tick. Paper mode's evidence is the paper's and
 /// stays as it was. Call once, after EndAction of the failed action and before any
 /// Isolate. A model without detection_checks ignores it; throws std::invalid_argument for

@@ -61,6 +61,12 @@ struct ActionEmissions {
   double evidence_weight = 1.0;
   std::vector<double> cpt_success;
   std::vector<double> cpt_failure;
+  /// P(check | latent) of the monitor's detection when this action is the failed one, over
+  /// IsolatorParams::detection_checks; empty: the type's check tables. Which check finds a
+  /// failure depends on the action as much as on the cause (`held` only fires while
+  /// something should be in the hand).
+  std::vector<double> check_success;
+  std::vector<double> check_failure;
 };
 
 /// Parameters of one failure model type (shared by all its instances).
