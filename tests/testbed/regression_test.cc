@@ -152,12 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
             Case{"faults/external_move_transport", {{"external"}}},
             Case{"faults/external_knock_tower", {{"external"}}},
             Case{"faults/external_remove_table", {{"external"}}},
-            Case{"faults/two_faults_tower",
-                 {{"vision", "external"},
-                  -1,
-                  "external",
-                  "the moved red_block is the one reference in view during the look; per-action emissions put "
-                  "ExternalEvent at 0.41 and Localization at 0.52 (perceived control), both near the threshold"}}),
+            Case{"faults/two_faults_tower", {{"vision", "external"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
     [](const ::testing::TestParamInfo<Param>& param) {
       std::string name = std::get<0>(param.param).scenario;
