@@ -12,6 +12,15 @@ TypeCounts& At(std::array<TypeCounts, kNumFailureTypes>& c, FailureType t) {
   return c[static_cast<std::size_t>(t)];
 }
 
+// The counts of `action` within the type's, zeroed (one entry per symbol) when new.
+ActionTickCounts& ActionCounts(TypeCounts* c, const std::string& action) {
+  auto [it, fresh] = c->by_action.try_emplace(action);
+  if (fresh) {
+    for (auto& row : it->second.emissions) row.assign(c->emissions[0].size(), 0.0);
+  }
+  return it->second;
+}
+
 void CheckLatent(int latent) {
   if (latent != kSuccess && latent != kFailure) {
     throw std::invalid_argument("latent must be 0 (success) or 1 (failure), got " +
@@ -141,11 +150,7 @@ void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int pr
   }
   if (previous_symbol != symbol) c.runs += 1.0;
   if (action.empty()) return;
-  auto [it, fresh] = c.by_action.try_emplace(action);
-  ActionTickCounts& a = it->second;
-  if (fresh) {
-    for (auto& row : a.emissions) row.assign(c.emissions[0].size(), 0.0);
-  }
+  ActionTickCounts& a = ActionCounts(&c, action);
   a.emissions[z][static_cast<std::size_t>(symbol)] += 1.0;
   if (previous_symbol != symbol) a.runs += 1.0;
 }
@@ -171,11 +176,7 @@ void CalibrationCounts::AddDetection(FailureType type, int latent, const std::st
   TypeCounts& c = At(counts_, type);
   c.detection[static_cast<std::size_t>(latent)][check] += 1.0;
   if (action.empty()) return;
-  auto [it, fresh] = c.by_action.try_emplace(action);
-  if (fresh) {
-    for (auto& row : it->second.emissions) row.assign(c.emissions[0].size(), 0.0);
-  }
-  it->second.detection[static_cast<std::size_t>(latent)][check] += 1.0;
+  ActionCounts(&c, action).detection[static_cast<std::size_t>(latent)][check] += 1.0;
 }
 
 void CalibrationCounts::Merge(const CalibrationCounts& other) {
@@ -195,10 +196,8 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
     }
     a.runs += b.runs;
     for (const auto& [action, tb] : b.by_action) {
-      auto [it, fresh] = a.by_action.try_emplace(action);
-      ActionTickCounts& ta = it->second;
+      ActionTickCounts& ta = ActionCounts(&a, action);
       for (std::size_t z = 0; z < 2; ++z) {
-        if (fresh) ta.emissions[z].assign(tb.emissions[z].size(), 0.0);
         for (std::size_t y = 0; y < tb.emissions[z].size(); ++y) ta.emissions[z][y] += tb.emissions[z][y];
       }
       ta.runs += tb.runs;

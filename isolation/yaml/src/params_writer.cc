@@ -28,6 +28,16 @@ void WriteCpt(std::ostream& out, FailureType t, const std::vector<double>& cpt) 
   out << '}';
 }
 
+// "cpt:" and its success and failure rows, the key at `indent`.
+void WriteCpts(std::ostream& out, FailureType t, const std::vector<double>& success, const std::vector<double>& failure,
+               const std::string& indent) {
+  out << indent << "cpt:\n" << indent << "  success: ";
+  WriteCpt(out, t, success);
+  out << "\n" << indent << "  failure: ";
+  WriteCpt(out, t, failure);
+  out << "\n";
+}
+
 }  // namespace
 
 std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
@@ -67,12 +77,8 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
         << "    onset: " << m.onset << "\n"
         << "    recovery: " << m.recovery << "\n"
         << "    tick_onset: " << m.tick_onset << "\n"
-        << "    evidence_weight: " << m.evidence_weight << "\n"
-        << "    cpt:\n      success: ";
-    WriteCpt(out, t, m.cpt_success);
-    out << "\n      failure: ";
-    WriteCpt(out, t, m.cpt_failure);
-    out << "\n";
+        << "    evidence_weight: " << m.evidence_weight << "\n";
+    WriteCpts(out, t, m.cpt_success, m.cpt_failure, "    ");
     if (!p.detection_checks.empty()) {
       out << "    detection:  # P(the check that found the failure | latent at the failed action)\n";
       WriteCheckTables(out, p.detection_checks, m.check_success, m.check_failure, "      ");
@@ -80,12 +86,8 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
     if (!m.by_action.empty()) out << "    by_action:  # the emissions within these actions\n";
     for (const auto& [action, e] : m.by_action) {
       out << "      " << action << ":\n"
-          << "        evidence_weight: " << e.evidence_weight << "\n"
-          << "        cpt:\n          success: ";
-      WriteCpt(out, t, e.cpt_success);
-      out << "\n          failure: ";
-      WriteCpt(out, t, e.cpt_failure);
-      out << "\n";
+          << "        evidence_weight: " << e.evidence_weight << "\n";
+      WriteCpts(out, t, e.cpt_success, e.cpt_failure, "        ");
       if (e.check_success.empty()) continue;
       out << "        detection:\n";
       WriteCheckTables(out, p.detection_checks, e.check_success, e.check_failure, "          ");
