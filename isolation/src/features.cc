@@ -9,7 +9,7 @@ namespace {
 constexpr std::array<std::string_view, kNumVisionSymbols> kVisionNames = {
     "unobserved", "detected", "displaced", "unrecognised", "missing"};
 constexpr std::array<std::string_view, kNumGripperSymbols> kGripperNames = {
-    "idle", "holding", "weak", "empty"};
+    "idle", "holding", "weak", "empty", "closed_empty"};
 constexpr std::array<std::string_view, kNumLocalizationSymbols> kLocalizationNames = {
     "no_reference", "consistent", "common_shift", "partial_shift"};
 constexpr std::array<std::string_view, kNumExternalSymbols> kExternalNames = {
@@ -195,7 +195,10 @@ int VisionFeature(int object, const Observation& obs, const Expectation& expect,
 int GripperFeature(const Observation& obs, const Expectation& expect,
                    const FeatureParams& params) noexcept {
   if (expect.holding == kNoObject) return kGripperIdle;
-  if (obs.handempty || obs.holding != expect.holding) return kGripperEmpty;
+  if (obs.handempty) {
+    return obs.finger_gap_m && *obs.finger_gap_m < params.closed_gap_m ? kGripperClosedEmpty : kGripperEmpty;
+  }
+  if (obs.holding != expect.holding) return kGripperEmpty;
   return obs.grip_force_N >= params.min_grip_force_N ? kGripperHolding : kGripperWeak;
 }
 

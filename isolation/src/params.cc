@@ -78,8 +78,9 @@ std::string_view EmissionModelKey(EmissionModel model) {
 }
 
 void ValidateParams(const IsolatorParams& params) {
-  if (params.version != 1) {
-    Reject("version", std::to_string(params.version) + " is not a supported version (1)");
+  if (params.version != kParamsVersion) {
+    Reject("version", std::to_string(params.version) + " is not a supported version (" +
+                          std::to_string(kParamsVersion) + ")");
   }
   if (!std::isfinite(params.threshold) || params.threshold <= 0.0 || params.threshold > 1.0) {
     Reject("threshold", "must be in (0, 1]");
@@ -96,6 +97,9 @@ void ValidateParams(const IsolatorParams& params) {
   }
   if (!(f.min_grip_force_N >= 0.0) || !std::isfinite(f.min_grip_force_N)) {
     Reject("features.min_grip_force_N", "must be a non-negative force");
+  }
+  if (!(f.closed_gap_m >= 0.0) || !std::isfinite(f.closed_gap_m)) {
+    Reject("features.closed_gap_m", "must be a non-negative distance");
   }
   for (const auto& [action, related] : params.relations) {
     if (action.empty()) Reject("relations", "an action name is empty");

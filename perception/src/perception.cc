@@ -736,11 +736,12 @@ bool CoveredByOther(const std::vector<Segment>& segments, int si, const Percepti
 }
 
 // Stage 6: predicates. object(o) with clear(o) and onground(o) for each detection,
-// segment(s) for the rest, handempty and holding(o) from the pads. `label_of_segment`
+// segment(s) for the rest, handempty and holding(o) from the pads, the finger gap from the
+// encoders. `label_of_segment`
 // receives each segment's index in the output (detections first, then segments).
 isolation::Observation MakeObservation(double time_s, const std::vector<Segment>& segments,
                                        const std::vector<ObjectModel>& models,
-                                       const PadForces& pads, const PerceptionParams& p,
+                                       const GripperSensors& gripper, const PerceptionParams& p,
                                        std::vector<int>* label_of_segment) {
   isolation::Observation obs;
   obs.time_s = time_s;
@@ -770,9 +771,10 @@ isolation::Observation MakeObservation(double time_s, const std::vector<Segment>
     (*label_of_segment)[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
     obs.segments.push_back(sp);
   }
-  obs.grip_force_N = pads.left_N + pads.right_N;
-  obs.handempty = !(pads.left_N >= p.contact_force_N && pads.right_N >= p.contact_force_N);
-  obs.holding = obs.handempty ? isolation::kNoObject : pads.grasp_object;
+  obs.grip_force_N = gripper.left_N + gripper.right_N;
+  obs.handempty = !(gripper.left_N >= p.contact_force_N && gripper.right_N >= p.contact_force_N);
+  obs.holding = obs.handempty ? isolation::kNoObject : gripper.grasp_object;
+  obs.finger_gap_m = gripper.finger_gap_m;
   return obs;
 }
 
@@ -800,7 +802,7 @@ void FillDebug(const WorldCloud& cloud, const std::vector<char>& removed,
 
 isolation::Observation Perception::Perceive(const RgbdFrame& frame,
                                             const Eigen::Isometry3d& X_WR_believed,
-                                            const PadForces& pads, std::uint64_t seed,
+                                            const GripperSensors& gripper, std::uint64_t seed,
                                             PerceptionWorkspace* workspace,
                                             PerceptionDebug* debug) const {
   ValidateFrame(frame);
@@ -821,7 +823,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   }
   std::vector<int> label_of_segment;
   isolation::Observation obs =
-      MakeObservation(frame.time_s, segments, models_, pads, params_, &label_of_segment);
+      MakeObservation(frame.time_s, segments, models_, gripper, params_, &label_of_segment);
   obs.markers = std::move(markers);
   if (debug != nullptr) {
     FillDebug(ws.cloud, ws.removed, segments, label_of_segment, plane_heights_m, debug);

@@ -1,4 +1,4 @@
-# faultline isolator parameters, version 1 (loaded by faultline::isolation_yaml).
+# faultline isolator parameters, version 2 (loaded by faultline::isolation_yaml).
 #
 # Hand-set parameters: the starting point `faultline calibrate` refines into the
 # bundled default.yaml (see the README), and the parameters the example traces under
@@ -10,7 +10,7 @@
 # long run of such ticks does not accumulate into a false candidate. Each CPT row is P(symbol | latent)
 # and must sum to 1. "No evidence" symbols (unobserved, idle, no_reference) carry
 # the same probability under success and failure, so they do not move the belief.
-version: 1
+version: 2
 mode: exact            # vertical transition: exact (child-HMM likelihood) or paper (minimum)
 threshold: 0.5         # isolateModels: P(failure) a failure-labelled node must reach
 carry_belief: true     # carry each model's end-of-plan belief into the next plan
@@ -22,6 +22,7 @@ features:
   position_tolerance_m: 0.05   # 5x the 1 cm segmentation accuracy
   shift_agreement_m: 0.04      # displaced objects agreeing within this share one offset
   min_grip_force_N: 2.0        # below this, holding(o) is a weak grip
+  closed_gap_m: 0.01           # finger pads closer than this: closed shut (on nothing, if handempty)
 
 baselines:
   flat_ticks_per_action: 20    # flat HMM: per-action rates spread over ~2 s at 10 Hz
@@ -57,8 +58,10 @@ models:
     recovery: 0.01
     tick_onset: 0.2
     cpt:
-      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.02}
-      failure: {idle: 0.50, holding: 0.05, weak: 0.20, empty: 0.25}
+      # closed_empty: the fingers met nothing, which another cause explains as well (the
+      # object moved or never where the hand went), but also a slipped weak grip.
+      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.01, closed_empty: 0.01}
+      failure: {idle: 0.50, holding: 0.05, weak: 0.20, empty: 0.17, closed_empty: 0.08}
     detection:
       success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
       failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}

@@ -341,9 +341,15 @@ inline void GripperTick(int symbol, const FeatureParams& fp, double time_s, Obse
       obs->holding = 0;
       obs->grip_force_N = 0.5 * fp.min_grip_force_N;
       break;
+    case kGripperClosedEmpty:
+      expect->holding = 0;
+      obs->handempty = true;
+      obs->finger_gap_m = 0.5 * fp.closed_gap_m;
+      break;
     default:  // kGripperEmpty
       expect->holding = 0;
       obs->handempty = true;
+      obs->finger_gap_m = fp.closed_gap_m + 0.04;
       break;
   }
 }

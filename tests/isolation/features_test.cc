@@ -1,4 +1,6 @@
 // features_i: one case per symbol of every alphabet, from hand-built predicates.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "faultline/isolation/features.h"
@@ -61,6 +63,29 @@ TEST(GripperFeature, EverySymbol) {
   EXPECT_EQ(GripperFeature(o, e, kParams), kGripperHolding);
   o.grip_force_N = 1.0;
   EXPECT_EQ(GripperFeature(o, e, kParams), kGripperWeak);
+}
+
+// An empty hand where o should be: the encoders say whether the fingers met nothing.
+TEST(GripperFeature, AnEmptyHandIsClosedEmptyOnlyWhenTheEncodersSayTheFingersClosedShut) {
+  Expectation e;
+  e.holding = 0;
+  Observation o;  // handempty
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);  // no encoders reported
+  o.finger_gap_m = 0.0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperClosedEmpty);
+  o.finger_gap_m = std::nextafter(kParams.closed_gap_m, 0.0);
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperClosedEmpty);
+  o.finger_gap_m = kParams.closed_gap_m;  // the bound itself is not closed
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);
+  o.finger_gap_m = 0.1;  // stayed open (no_close) or let go at the object's width (drop)
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);
+  o.finger_gap_m = 0.0;
+  o.handempty = false;
+  o.holding = 1;  // holding another object: not closed on nothing
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperEmpty);
+  e.holding = kNoObject;  // nothing expected in the hand: no evidence, whatever the fingers
+  o.handempty = true;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperIdle);
 }
 
 TEST(LocalizationFeature, EverySymbol) {

@@ -127,11 +127,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ZeroEvidenceWeight", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    evidence_weight: 0 # B",
                 "models.vision.evidence_weight: must be > 0", 1},
-        BadCase{"Version", "version: 1", "version: 7", "version: unsupported version 7"},
+        BadCase{"Version", "version: 2", "version: 7", "version: unsupported version 7"},
+        BadCase{"VersionOne", "version: 2", "version: 1",
+                "version: version 1 predates the gripper symbol closed_empty (version 2)"},
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 31},  // models.vision's first key
+                "models.vision: missing required key 'next'", 32},  // models.vision's first key
         BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
         BadCase{"ByActionUnrelated", "    tick_onset: 0.2       # B",

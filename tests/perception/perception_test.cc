@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -205,20 +206,25 @@ TEST_F(PerceptionTest, WrongBelievedPoseShiftsPositions) {
   }
 }
 
-TEST_F(PerceptionTest, PadForcesGiveHandemptyAndHolding) {
+TEST_F(PerceptionTest, GripperSensorsGiveHandemptyHoldingAndTheFingerGap) {
   const RgbdFrame frame = See(MakeScene({}));
-  const auto empty = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.1, 0.0, 2}, 5,
+  const auto empty = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.1, 0.0, 2, std::nullopt}, 5,
                                            workspace_);
   EXPECT_TRUE(empty.handempty);
   EXPECT_EQ(empty.holding, isolation::kNoObject);
-  const auto one_pad = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 0.1, 2}, 5,
+  const auto one_pad = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 0.1, 2, std::nullopt}, 5,
                                              workspace_);
   EXPECT_TRUE(one_pad.handempty);  // a single touching pad is not a grasp
-  const auto held = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 2.5, 2}, 5,
+  const auto held = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {3.0, 2.5, 2, std::nullopt}, 5,
                                           workspace_);
   EXPECT_FALSE(held.handempty);
   EXPECT_EQ(held.holding, 2);
   EXPECT_DOUBLE_EQ(held.grip_force_N, 5.5);
+  EXPECT_FALSE(held.finger_gap_m.has_value());  // no encoders reported
+  const auto closed = perception_->Perceive(frame, Eigen::Isometry3d::Identity(), {0.0, 0.0, 2, 0.004}, 5,
+                                            workspace_);
+  ASSERT_TRUE(closed.finger_gap_m.has_value());
+  EXPECT_DOUBLE_EQ(*closed.finger_gap_m, 0.004);
 }
 
 TEST_F(PerceptionTest, EmptySceneIsAResultNotAnError) {
@@ -324,7 +330,7 @@ TEST_F(PerceptionTest, ReusedWorkspaceGivesTheSameObservationAsAFreshOne) {
   PerceptionWorkspace reused;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
-    const PadForces pads{1.0, 1.0, static_cast<int>(i % 4)};
+    const GripperSensors pads{1.0, 1.0, static_cast<int>(i % 4), 0.05};
     PerceptionDebug debug_reused, debug_fresh;
     const isolation::Observation a = perception_->Perceive(
         frames[i], Eigen::Isometry3d::Identity(), pads, 100 + i, &reused, &debug_reused);

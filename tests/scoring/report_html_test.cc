@@ -105,15 +105,15 @@ TEST_F(ReportHtmlTest, EachEpisodeShowsItsTruthDetectionCandidatesAndReplayComma
     }
   }
   EXPECT_THAT(html, HasSubstr("localization/bias on robot"));  // episode 1's injected fault
-  EXPECT_THAT(html, HasSubstr("Localization(Robot) 0.996"));    // ... and its exact candidate
+  EXPECT_THAT(html, HasSubstr("Localization(Robot) 1.000"));    // ... and its exact candidate
 }
 
-// Episodes 4 (gripper fault, `exact` names gripper and external: multiple) and 191 (an
-// unmanifested fault, named external) are detected and misclassified.
+// Episodes 134 (an external knock during pick-up, named gripper) and 191 (a gripper fault,
+// named external) are detected and misclassified.
 TEST_F(ReportHtmlTest, MisclassifiedEpisodesGetTheirTimelinesAndOthersNone) {
   WriteReport(dir_, records_, {}, nullptr, &params_);
   const std::string html = ReadText(fs::path(dir_) / "report.html");
-  for (int k : {4, 191}) {
+  for (int k : {134, 191}) {
     const std::string path = "timelines/episode_" + std::to_string(k) + ".png";
     EXPECT_TRUE(fs::is_regular_file(fs::path(dir_) / path)) << path;
     EXPECT_THAT(html, HasSubstr("src=\"" + path + "\""));
@@ -139,16 +139,16 @@ TEST_F(ReportHtmlTest, ParametersThatDoNotReproduceTheRecordDrawNoTimeline) {
   EXPECT_FALSE(fs::exists(fs::path(dir_) / "timelines"));
 }
 
-// The class matrix of `exact` counts episode 4 (gripper fault, predicted multiple): its cell lists it.
+// The class matrix of `exact` counts episode 134 (external event, predicted gripper): its cell lists it.
 TEST_F(ReportHtmlTest, AMatrixCellListsTheEpisodesItCounts) {
   WriteReport(dir_, records_);
   const std::string html = ReadText(fs::path(dir_) / "report.html");
-  // Rows and columns in kClassLabels order: gripper 2, multiple 5.
-  const std::string cell = "id=\"cell-exact-class-2-5\"";
+  // Rows and columns in kClassLabels order: gripper 2, external 4.
+  const std::string cell = "id=\"cell-exact-class-4-2\"";
   ASSERT_THAT(html, HasSubstr(cell));
   const std::string list = html.substr(html.find(cell), html.find("</div>", html.find(cell)) - html.find(cell));
-  EXPECT_THAT(list, HasSubstr("href=\"#episode-4\""));
-  EXPECT_THAT(html, HasSubstr("href=\"#cell-exact-class-2-5\""));
+  EXPECT_THAT(list, HasSubstr("href=\"#episode-134\""));
+  EXPECT_THAT(html, HasSubstr("href=\"#cell-exact-class-4-2\""));
 }
 
 // ff_look2's report.md declared `relation_only` best on 300 fault-free episodes, by macro-F1
@@ -160,7 +160,13 @@ TEST_F(ReportHtmlTest, AReportWithoutAManifestedFaultNamesNoBestIsolator) {
     for (const record::FaultTruth& f : r.faults) manifested = manifested || f.manifested;
     if (!manifested) fault_free.push_back(r);
   }
-  ASSERT_GE(fault_free.size(), 1u);
+  // And a false alarm: the sample's campaign raised none, so a detected episode stands in with
+  // its faults removed (nothing injected, yet the monitor raised a failure).
+  const auto detected = std::find_if(records_.begin(), records_.end(), [](const auto& r) { return r.detection.has_value(); });
+  ASSERT_NE(detected, records_.end());
+  fault_free.push_back(*detected);
+  fault_free.back().faults.clear();
+  ASSERT_GE(fault_free.size(), 2u);
   ASSERT_TRUE(std::any_of(fault_free.begin(), fault_free.end(), [](const auto& r) { return r.detection.has_value(); }));
   const ReportSummary summary = WriteReport(dir_, fault_free);
   EXPECT_EQ(summary.best_isolator, "");

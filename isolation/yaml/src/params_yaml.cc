@@ -186,7 +186,14 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
   MapReader r(root, file);
   IsolatorParams p;
   p.version = r.Int("version");
-  if (p.version != 1) r.Fail("version", "unsupported version " + std::to_string(p.version) + " (this build reads 1)");
+  if (p.version == 1) {
+    r.Fail("version", "version 1 predates the gripper symbol closed_empty (version 2): add it to every "
+                      "gripper CPT row (hand-set), or calibrate again from records of schema 9 or later");
+  }
+  if (p.version != kParamsVersion) {
+    r.Fail("version", "unsupported version " + std::to_string(p.version) + " (this build reads " +
+                          std::to_string(kParamsVersion) + ")");
+  }
   const std::string mode = r.String("mode", "exact");
   if (mode == "exact") {
     p.mode = VerticalMode::kExact;
@@ -222,6 +229,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.features.position_tolerance_m = fr.DoubleIn("position_tolerance_m", 1e-4, 10.0, p.features.position_tolerance_m);
     p.features.shift_agreement_m = fr.DoubleIn("shift_agreement_m", 1e-4, 10.0, p.features.shift_agreement_m);
     p.features.min_grip_force_N = fr.DoubleIn("min_grip_force_N", 0.0, 1e4, p.features.min_grip_force_N);
+    p.features.closed_gap_m = fr.DoubleIn("closed_gap_m", 0.0, 1.0, p.features.closed_gap_m);
     fr.Finish();
   }
   if (auto b = r.OptionalNode("baselines")) {

@@ -156,6 +156,7 @@ std::vector<std::string> PlanOf(const record::EpisodeRecord& record) {
 
 std::vector<float> RecordFeatureVector(const FeatureLayout& layout, const record::EpisodeRecord& record) {
   if (!record.detection) throw std::invalid_argument("RecordFeatureVector: the record has no detection");
+  record::RequireCurrentFeatures(record, "episode " + std::to_string(record.episode));
   return FeatureVector(layout, record.features, PlanOf(record), *record.detection);
 }
 

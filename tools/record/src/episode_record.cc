@@ -321,6 +321,14 @@ json ToJson(const EpisodeRecord& r) {
   return j;
 }
 
+void RequireCurrentFeatures(const EpisodeRecord& record, const std::string& where) {
+  if (record.schema >= kFeatureAlphabetSchema || record.features.empty()) return;
+  throw InputError(where + ": schema " + std::to_string(record.schema) + " features predate the gripper symbol " +
+                   "closed_empty (schema " + std::to_string(kFeatureAlphabetSchema) + "): their 'empty' mixes " +
+                   "fingers closed on nothing with fingers that did not close; run the campaign again with this " +
+                   "faultline to calibrate or re-isolate from it");
+}
+
 EpisodeRecord FromJson(const json& j, const std::string& where) {
   JsonObject obj(j, JsonPlace{where, 0});
   EpisodeRecord r;

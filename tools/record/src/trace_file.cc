@@ -203,6 +203,11 @@ class TraceParser {
     tick.observation.handempty = observe.Bool("handempty", true);
     tick.observation.holding = Object(observe, "holding", true);
     tick.observation.grip_force_N = observe.Double("grip_force_N", 0.0);
+    if (observe.Has("finger_gap_m")) {
+      const double gap_m = observe.Double("finger_gap_m");
+      if (gap_m < 0.0) observe.Fail("finger_gap_m", "must be a non-negative distance");
+      tick.observation.finger_gap_m = gap_m;
+    }
     observe.Finish();
     for (int k = 0; k < repeat; ++k) {
       tick.observation.time_s = time_s + k * dt_s;
@@ -275,16 +280,17 @@ struct EventJson {
     for (const isolation::MarkerPercept& m : t.observation.markers) {
       markers.push_back({{"id", m.marker}, {"p", Vec(m.p_W)}});
     }
+    nlohmann::json observe = {{"objects", seen},
+                              {"segments", segments},
+                              {"markers", markers},
+                              {"handempty", t.observation.handempty},
+                              {"holding", Name(t.observation.holding)},
+                              {"grip_force_N", t.observation.grip_force_N}};
+    if (t.observation.finger_gap_m) observe["finger_gap_m"] = *t.observation.finger_gap_m;
     return {{"event", "tick"},
             {"time_s", t.observation.time_s},
             {"expect", {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}}},
-            {"observe",
-             {{"objects", seen},
-              {"segments", segments},
-              {"markers", markers},
-              {"handempty", t.observation.handempty},
-              {"holding", Name(t.observation.holding)},
-              {"grip_force_N", t.observation.grip_force_N}}}};
+            {"observe", std::move(observe)}};
   }
 };
 

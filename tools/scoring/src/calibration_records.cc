@@ -60,6 +60,7 @@ std::string ActionName(const record::EpisodeRecord& record, int index, const std
 
 void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
                   isolation::CalibrationCounts* counts) {
+  record::RequireCurrentFeatures(record, where);
   const std::vector<ActiveWindow> windows = Windows(record);
   struct Chain {
     isolation::FailureType type;

@@ -61,6 +61,7 @@ isolation::IsolatorModel ReplayModel(const record::EpisodeRecord& record, const 
 
 void ReplayFeatures(const record::EpisodeRecord& record, const isolation::IsolatorModel& model,
                     const std::string& where, const ReplayHooks& hooks) {
+  record::RequireCurrentFeatures(record, where);
   isolation::IsolatorState state(model);
   isolation::BeginPlan(model, &state);
   const int plan_size = static_cast<int>(record.actions.size());

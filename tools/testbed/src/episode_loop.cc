@@ -155,7 +155,8 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
           {"holding", obs.holding == kNoObject
                           ? nlohmann::json(nullptr)
                           : nlohmann::json(scenario.world.objects.at(static_cast<std::size_t>(obs.holding)).name)},
-          {"grip_force_N", obs.grip_force_N}};
+          {"grip_force_N", obs.grip_force_N},
+          {"finger_gap_m", obs.finger_gap_m ? nlohmann::json(*obs.finger_gap_m) : nlohmann::json(nullptr)}};
 }
 
 std::string TargetName(const sim::Scenario& scenario, int object) {
@@ -357,7 +358,7 @@ const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
 }
 
 // One perception tick: render (with vision faults), self-filter, depth noise, perceive
-// through the believed base pose, with the pressure pads.
+// through the believed base pose, with the pressure pads and the finger encoders.
 isolation::Observation EpisodeLoop::Sense() {
   {
     sim::ScopedStageTime time(Time(kRender));
@@ -383,10 +384,14 @@ isolation::Observation EpisodeLoop::Sense() {
     sim::ApplyDepthNoise(scenario_.depth_noise, tick_seed, &im_.frame, &im_.depth_noise, debug ? 1 : p.pixel_stride);
   }
   std::optional<sim::ScopedStageTime> perceiving(std::in_place, Time(kPerception));
-  perception::PadForces pads;
-  pads.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
-  pads.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
-  pads.grasp_object = monitor_.grasp_object();
+  perception::GripperSensors gripper;
+  gripper.left_N = world_.MeasurePadForce_N(sim::Finger::kLeft);
+  gripper.right_N = world_.MeasurePadForce_N(sim::Finger::kRight);
+  gripper.grasp_object = monitor_.grasp_object();
+  // The pads cannot pass through each other: a gap below 0 is the solver's slack on the
+  // joints' lower limit (micrometres), which an encoder of the real pads would read as 0.
+  gripper.finger_gap_m =
+      std::max(0.0, world_.finger_q_m(sim::Finger::kLeft) + world_.finger_q_m(sim::Finger::kRight));
   const Eigen::Isometry3d X_WR_believed = sim::ToIsometry(world_.base_pose());
   // This tick's image moves into rgbd_ (which keeps it for the observer) and rgbd_'s buffers,
   // the last tick's, go back to the camera for the next render: no copy and no allocation
@@ -398,7 +403,7 @@ isolation::Observation EpisodeLoop::Sense() {
   im_.frame.rgb8 = std::move(spare_rgb);
   im_.frame.depth_m = std::move(spare_depth);
   im_.frame.labels = std::move(labels);
-  isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, pads, sim::SplitMix64(tick_seed),
+  isolation::Observation obs = per_.perception->Perceive(rgbd_, X_WR_believed, gripper, sim::SplitMix64(tick_seed),
                                                         &im_.perception_workspace, debug ? &debug_ : nullptr);
   perceiving.reset();
   if (frames_dir_) {

@@ -39,12 +39,17 @@ enum VisionSymbol : int {
   kNumVisionSymbols
 };
 
-/// Gripper(Robot): the pressure pads against what the hand should hold.
+/// Gripper(Robot): the pressure pads and the finger encoders against what the hand should
+/// hold. An empty hand where o should be is told apart by where the fingers are: closed to
+/// their stop, they met nothing (o was not between them: moved away, or never where the hand
+/// went); anywhere else, they did not close or let go (no_close, drop).
 enum GripperSymbol : int {
-  kGripperIdle = 0,   ///< nothing expected in the hand: no evidence
-  kGripperHolding,    ///< holding(o) as expected with a normal grip force
-  kGripperWeak,       ///< holding(o) as expected but the grip force is below normal
-  kGripperEmpty,      ///< handempty (or another object) while o should be held
+  kGripperIdle = 0,     ///< nothing expected in the hand: no evidence
+  kGripperHolding,      ///< holding(o) as expected with a normal grip force
+  kGripperWeak,         ///< holding(o) as expected but the grip force is below normal
+  kGripperEmpty,        ///< handempty (or another object) while o should be held, the fingers
+                        ///< not closed shut (or their gap not reported)
+  kGripperClosedEmpty,  ///< handempty while o should be held, the fingers closed shut
   kNumGripperSymbols
 };
 
@@ -84,6 +89,10 @@ struct FeatureParams {
   double shift_agreement_m = 0.04;
   /// Grip force below this, while holding, is a weak grip [N].
   double min_grip_force_N = 2.0;
+  /// A gap between the finger pads below this is closed shut [m]. Default: 1 cm, above the
+  /// encoders' and the pads' compliance (millimetres) and below any object the robot grasps
+  /// (the bundled ones are 5 cm wide).
+  double closed_gap_m = 0.01;
 };
 
 int VisionFeature(int object, const Observation& obs, const Expectation& expect,

@@ -53,6 +53,9 @@ struct Observation {
   bool handempty = true;
   int holding = kNoObject;    ///< holding(o), from the gripper pressure pads
   double grip_force_N = 0.0;  ///< summed normal force on both finger pads [N]
+  /// Distance between the finger pads, from the finger joints' encoders [m]; nullopt when
+  /// not reported (a trace without it).
+  std::optional<double> finger_gap_m;
 };
 
 /// Where the executor believes an object is, and whether the camera should see it.

@@ -109,8 +109,12 @@ struct FailureModelParams {
   std::map<std::string, ActionEmissions> by_action;
 };
 
+/// The parameter file's version: 2 since the gripper symbol closed_empty (version 1 files
+/// have four gripper symbols and are refused with a message saying so).
+inline constexpr int kParamsVersion = 2;
+
 struct IsolatorParams {
-  int version = 1;
+  int version = kParamsVersion;
   VerticalMode mode = VerticalMode::kExact;
   /// The lower level's emission model (exact mode and the flat baseline; paper mode's
   /// minimum observation probability always reads the CPTs).

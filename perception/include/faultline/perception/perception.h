@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,13 +88,17 @@ struct MarkerModel {
   ObjectTemplate appearance;
 };
 
-/// Gripper pressure sensors: normal force on each finger pad.
-struct PadForces {
+/// The gripper's sensors: the pressure pads' normal force on each finger, and the finger
+/// joints' encoders.
+struct GripperSensors {
   double left_N = 0.0;
   double right_N = 0.0;
   /// The object the last grasp was commanded on: pressure says *that* something is held,
   /// the grasp command says *what* (as on the paper's robot).
   int grasp_object = isolation::kNoObject;
+  /// Distance between the pads from the encoders [m] (isolation::Observation::finger_gap_m);
+  /// nullopt: no encoders.
+  std::optional<double> finger_gap_m;
 };
 
 /// Tuning of the pipeline, every number it uses; the defaults suit a VGA structured-light
@@ -281,7 +286,7 @@ class Perception {
   /// malformed frame (sizes, intrinsics) or a null workspace; an empty scene is an
   /// Observation without objects or segments.
   isolation::Observation Perceive(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_believed,
-                                  const PadForces& pads, std::uint64_t seed,
+                                  const GripperSensors& gripper, std::uint64_t seed,
                                   PerceptionWorkspace* workspace,
                                   PerceptionDebug* debug = nullptr) const;
 

@@ -1,4 +1,4 @@
 # Two thresholds: yaml-cpp alone would keep the first.
-version: 1
+version: 2
 threshold: 0.5
 threshold: 0.1

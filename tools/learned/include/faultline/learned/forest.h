@@ -94,7 +94,8 @@ struct TrainingSet {
 std::optional<isolation::FailureType> TrainingLabel(const record::EpisodeRecord& record);
 
 /// Features of `record` at the end of its isolation (every step, the look's included),
-/// as the in-loop forest sees them after the look. Requires a detection.
+/// as the in-loop forest sees them after the look. Requires a detection; throws InputError
+/// for features of an older alphabet (record::RequireCurrentFeatures).
 std::vector<float> RecordFeatureVector(const FeatureLayout& layout, const record::EpisodeRecord& record);
 
 /// A trained forest with its layout; movable, not copyable.

@@ -18,9 +18,11 @@
 ///   5  without the optional `forest` lists; read as without the learned baseline.
 ///   6  without the optional `profile`; read as unprofiled.
 ///   7  faults without `manifested_s`; read as unknown (nullopt).
-///   8  this layout. A record of a later schema is refused with a message saying so.
+///   8  the Gripper features without closed_empty: read as they are, but calibration and
+///      re-isolation refuse their features (RequireCurrentFeatures).
+///   9  this layout. A record of a later schema is refused with a message saying so.
 ///
-/// Layout (schema 8), units in the key names:
+/// Layout (schema 9), units in the key names:
 ///   schema, version (software), scenario, source (scenario file), control, episode, seed,
 ///   status: succeeded | failed | invalid   (campaigns add crashed | timeout)
 ///   invalid_reason,
@@ -71,7 +73,12 @@ namespace faultline::record {
 /// 7: the optional `profile` (where the episode's time went, issue 14).
 /// 8: each fault's `manifested_s` (when it first manifested; vision manifestation is
 /// measured on the labelled pixels perception consumes, issue 12).
-inline constexpr int kEpisodeSchema = 8;
+/// 9: the Gripper features' symbol 4, closed_empty (the finger encoders); in earlier
+/// records `empty` (3) stands for both an empty hand closed shut and one that did not
+/// close.
+inline constexpr int kEpisodeSchema = 9;
+/// The first schema whose features use this build's symbol alphabets.
+inline constexpr int kFeatureAlphabetSchema = 9;
 
 /// An injected fault as ground truth (never seen by the monitor or the isolator).
 struct FaultTruth {
@@ -251,13 +258,19 @@ nlohmann::json ToJson(const EpisodeRecord& record);
 /// action failed for another reason) and is for the reader to treat as it sees fit.
 void FillConsequences(EpisodeRecord* record);
 
-/// Reads a record of schema 1 to 6. Strict: unknown keys, missing keys, wrong types,
+/// Reads a record of schema 1 to 9. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
 /// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused. Schema 4:
 /// a fault's consequence_action must index an action, be set iff consequence is true,
 /// and agree with FillConsequences over the record's actions. Schemas 1 to 3: both are
 /// derived with FillConsequences.
 EpisodeRecord FromJson(const nlohmann::json& json, const std::string& where);
+
+/// Throws InputError naming `where` when `record` holds features written with older symbol
+/// alphabets (schema < kFeatureAlphabetSchema): calibrating or re-isolating from them would
+/// read their Gripper `empty` as "did not close" where it may have been "closed on nothing".
+/// Every consumer of features (calibration, re-isolation, the forest's training) calls it.
+void RequireCurrentFeatures(const EpisodeRecord& record, const std::string& where);
 
 /// Parses one JSON line and reads it (FromJson). Throws InputError naming `where`.
 EpisodeRecord ParseRecordLine(const std::string& line, const std::string& where);
