@@ -169,6 +169,7 @@ void IsolatorState::Reset() {
     s.carried = false;
     s.open = false;
     s.flat_ticks = 0;
+    s.nodes_at_detection = -1;
   }
   active_.clear();
   last_related_.clear();
@@ -228,6 +229,7 @@ void BeginPlan(const IsolatorModel& model, IsolatorState* state) {
     }
     // An instance with no node in the previous plan keeps its z_0 belief.
     s.nodes.clear();
+    s.nodes_at_detection = -1;
   }
   ++state->num_plans_;
 }
@@ -388,11 +390,14 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
 void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state) {
   if (state->in_action_) throw std::logic_error("ObserveDetection while an action is open");
   const std::vector<std::string>& checks = model.params().detection_checks;
-  if (checks.empty()) return;
   const auto it = std::find(checks.begin(), checks.end(), check);
-  if (it == checks.end()) {
+  if (!checks.empty() && it == checks.end()) {
     throw std::invalid_argument("detection check '" + std::string(check) + "' is not in the parameters' detection_checks");
   }
+  for (InstanceState& s : state->instances_) {
+    if (s.nodes_at_detection < 0) s.nodes_at_detection = static_cast<int>(s.nodes.size());
+  }
+  if (checks.empty()) return;
   const auto c = static_cast<std::size_t>(it - checks.begin());
   for (int i : state->last_related_) {
     const IsolatorModel::Emissions& em = model.tables(model.instances()[static_cast<std::size_t>(i)].type)
@@ -507,13 +512,16 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
   result.threshold = model.params().threshold;
   for (int i = 0; i < model.num_instances(); ++i) {
     const InstanceState& s = state.instances()[static_cast<std::size_t>(i)];
-    if (s.nodes.empty()) continue;
+    const std::size_t candidates =
+        s.nodes_at_detection < 0 ? s.nodes.size() : static_cast<std::size_t>(s.nodes_at_detection);
+    if (candidates == 0) continue;
     const UpperChainResult chain = SolveUpperChain(model, state, i, mode);
     ModelBelief b = BeliefOf(model, i);
     b.log_evidence = chain.log_evidence;
     for (std::size_t n = 0; n < s.nodes.size(); ++n) {
       const bool failed = chain.labels[n] == kFailure;
       b.nodes.push_back({s.nodes[n].action_index, chain.p_failure[n], failed});
+      if (n >= candidates) continue;  // after the detection: evidence only
       b.probability = std::max(b.probability, chain.p_failure[n]);
       if (!failed) continue;
       if (b.onset_action < 0) {

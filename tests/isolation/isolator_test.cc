@@ -226,6 +226,47 @@ TEST(IsolateModels, OnlyFailureLabelledNodesCountForTheThreshold) {
   EXPECT_EQ(r.beliefs[0].onset_action, -1);
 }
 
+// A step after the detection (the diagnostic look) is evidence for the nodes before it, never
+// a cause: its node, which carries the onset hazard even without evidence, does not count
+// towards the probability, the threshold or the onset, in either mode.
+TEST(IsolateModels, NodesAfterTheDetectionAreEvidenceNotCandidates) {
+  const IsolatorModel model(TableParams(0.5), {"box", "cup"});
+  for (VerticalMode mode : {VerticalMode::kExact, VerticalMode::kPaper}) {
+    SCOPED_TRACE(VerticalModeKey(mode));
+    IsolatorState state(model);
+    BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &state);
+    Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &state);
+    EndAction(model, 0.2, &state);
+    const IsolationResult at_detection = Isolate(model, state, mode);
+    ObserveDetection(model, "effect", &state);  // TableParams has no checks: it only marks
+    BeginAction(model, 1, "place", {}, 0.3, &state);  // the gripper only, no tick: no evidence
+    EndAction(model, 0.4, &state);
+    const IsolationResult r = Isolate(model, state, mode);
+    const ModelBelief& g = *std::find_if(r.beliefs.begin(), r.beliefs.end(),
+                                         [](const ModelBelief& b) { return b.name == "Gripper(Robot)"; });
+    ASSERT_EQ(g.nodes.size(), 2u);  // the step after the detection is still listed
+    EXPECT_GT(g.nodes[1].p_failure, g.nodes[0].p_failure);  // the onset hazard
+    EXPECT_EQ(g.probability, g.nodes[0].p_failure);
+    EXPECT_NE(g.onset_action, 1);
+    // Vision(box) has no node after the detection: as before it.
+    const ModelBelief& v = r.beliefs[r.beliefs[0].name == "Vision(box)" ? 0 : 1];
+    ASSERT_EQ(v.name, "Vision(box)");
+    EXPECT_EQ(v.probability, at_detection.beliefs[at_detection.beliefs[0].name == "Vision(box)" ? 0 : 1].probability);
+    // Without the detection mark the same steps make the later node a candidate.
+    IsolatorState unmarked(model);
+    BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &unmarked);
+    Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &unmarked);
+    EndAction(model, 0.2, &unmarked);
+    BeginAction(model, 1, "place", {}, 0.3, &unmarked);
+    EndAction(model, 0.4, &unmarked);
+    const IsolationResult u = Isolate(model, unmarked, mode);
+    const ModelBelief& gu = *std::find_if(u.beliefs.begin(), u.beliefs.end(),
+                                          [](const ModelBelief& b) { return b.name == "Gripper(Robot)"; });
+    EXPECT_EQ(gu.probability, std::max(gu.nodes[0].p_failure, gu.nodes[1].p_failure));
+    EXPECT_GT(gu.probability, g.probability);
+  }
+}
+
 void ExpectIdentical(const IsolationResult& a, const IsolationResult& b) {
   ASSERT_EQ(a.beliefs.size(), b.beliefs.size());
   EXPECT_EQ(Names(a.candidates), Names(b.candidates));

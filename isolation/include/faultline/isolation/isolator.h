@@ -169,6 +169,9 @@ struct InstanceState {
   double vit_f = 0.0;
   double vit_onset_s = 0.0;
   int last_symbol = -1;    ///< symbol of the latest tick (for traces)
+  /// Nodes of this plan when the detection was observed (ObserveDetection), -1 before: the
+  /// nodes after it (the diagnostic look) are evidence for the earlier ones, never a cause.
+  int nodes_at_detection = -1;
   // Flat-HMM baseline: forward log alpha over every related tick of the episode.
   std::array<double, 2> flat_alpha{0.0, 0.0};
   int flat_ticks = 0;
@@ -244,8 +247,10 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
 /// multiplied into its exact evidence e(., z), and into the flat
 /// baseline's P(check | x_T) at its last tick. Paper mode's evidence is the paper's and
 /// stays as it was. Call once, after EndAction of the failed action and before any
-/// Isolate. A model without detection_checks ignores it; throws std::invalid_argument for
-/// a check not in the list, std::logic_error while an action is open.
+/// Isolate. It also marks the detection: the nodes added after it (the diagnostic look)
+/// are evidence, not candidates (ModelBelief::probability), in every mode. A model
+/// without detection_checks only marks; throws std::invalid_argument for a check not in
+/// the list, std::logic_error while an action is open (the state is unchanged then).
 void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state);
 
 /// What the upper level concluded about one node.
@@ -261,11 +266,14 @@ struct ModelBelief {
   std::string name;
   FailureType type = FailureType::kVision;
   int object = kNoObject;
-  /// Highest P(z_n = F | evidence) over the model's nodes: its belief that it
-  /// failed at some related action (used for ranking and calibration).
+  /// Highest P(z_n = F | evidence) over the model's candidate nodes: its belief that it
+  /// failed at some related action up to the detected failure (used for ranking and
+  /// calibration). Nodes after ObserveDetection (the diagnostic look) enter every node's
+  /// evidence through the upper chain but are no candidates: a fault that starts after the
+  /// detection did not cause it. Without a detection every node is a candidate.
   double probability = 0.0;
   bool isolated = false;      ///< a failure-labelled node reaches the threshold
-  int onset_action = -1;      ///< action index of the first failure-labelled node
+  int onset_action = -1;      ///< action index of the first failure-labelled candidate node
   double onset_time_s = 0.0;  ///< estimated fault onset (lower-level Viterbi)
   double log_evidence = 0.0;  ///< log of the upper chain's normaliser
   std::vector<NodeBelief> nodes;
@@ -276,7 +284,7 @@ struct IsolationResult {
   double threshold = 0.5;
   /// isolateModels: the isolated models, most probable first (ties: instance order).
   std::vector<ModelBelief> candidates;
-  /// Every instance with at least one node, most probable first.
+  /// Every instance with at least one candidate node, most probable first.
   std::vector<ModelBelief> beliefs;
 };
 
