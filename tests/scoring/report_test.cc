@@ -1042,6 +1042,11 @@ TEST_F(CompareTest, TheSameEpisodesUnderOtherParametersArePaired) {
   EXPECT_EQ(p["paper"]["only_this"], 0);
   EXPECT_EQ(p["paper"]["only_other"], 0);
   EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), HasSubstr("| `exact` | 1 | 1 | 1 |"));
+  // Other isolator inputs (a build that senses otherwise) on the same episodes: still paired.
+  other[1]["features"] = json::array({{{"action_index", 0}, {"times", {0.1}}, {"models", {{"Gripper(Robot)", "4"}}}}});
+  WriteRun(other_, other);
+  ReportDirectory(run_, other_);
+  EXPECT_FALSE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"]["paired"].is_null());
   // Other episodes (another campaign) are not paired.
   WriteRun(other_, TwentyRight());
   ReportDirectory(run_, other_);

@@ -490,9 +490,11 @@ std::string ComparisonMarkdown(const std::string& dir, const ComparedRun& other,
   return md;
 }
 
-// True when both runs hold the very same episodes, the isolators' inputs included (one
-// campaign and its reisolation under other parameters): then the runs can be compared
-// episode by episode.
+// True when both runs hold the very same episodes: scenario, seed, outcome, injected faults
+// and detection (one campaign and its reisolation under other parameters, or the campaign run
+// again by a build whose robot did the same but senses or isolates otherwise): then the runs
+// can be compared episode by episode. The isolators' inputs may differ: they are the
+// treatment, the episodes the subjects.
 bool SameEpisodes(const std::vector<record::EpisodeRecord>& a, const std::vector<record::EpisodeRecord>& b) {
   if (a.size() != b.size()) return false;
   std::map<int, const record::EpisodeRecord*> by_index;
@@ -502,7 +504,7 @@ bool SameEpisodes(const std::vector<record::EpisodeRecord>& a, const std::vector
     if (it == by_index.end()) return false;
     const record::EpisodeRecord& o = *it->second;
     if (r.scenario != o.scenario || r.seed != o.seed || r.status != o.status || r.faults != o.faults ||
-        r.detection != o.detection || r.features != o.features) {
+        r.detection != o.detection) {
       return false;
     }
   }
@@ -542,8 +544,9 @@ std::vector<PairedCount> PairedCounts(const std::vector<IsolatorScore>& scores,
 std::string PairedComparisonMarkdown(const std::string& dir, const std::string& other_dir,
                                      const std::vector<PairedCount>& counts) {
   std::string md = fmt::format(
-      "Both runs hold the very same episodes, the isolators' inputs included (e.g. one campaign and its "
-      "`reisolate` under other parameters), so they are also compared episode by episode: per isolator, over the "
+      "Both runs hold the very same episodes: scenario, seed, outcome, injected faults and detection (e.g. one "
+      "campaign and its `reisolate` under other parameters), so they are also compared episode by episode: per "
+      "isolator, over the "
       "single manifested faults (class level), *b* = right in `{}` only, *c* = right in `{}` only, two-sided exact "
       "McNemar p. This paired test is the one to read here; the intervals above treat the runs as independent "
       "samples.\n\n| isolator | b | c | p |\n|---|---|---|---|\n",
