@@ -28,6 +28,7 @@ namespace faultline::tools {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using faultline::testing::BinaryPath;
 using faultline::testing::MakeTempDir;
 using faultline::testing::SourcePath;
@@ -228,6 +229,37 @@ TEST(CampaignProgram, SigtermKeepsCompleteLinesAndExitsBySignalAndTheFileIsLocke
   const Result resumed = RunFaultline(Campaign(dir + "/out", {"--resume"}), dir, "resumed");
   ASSERT_EQ(resumed.exit_code(), 0) << resumed.err;
   EXPECT_EQ(Records(results).size(), static_cast<std::size_t>(kEpisodes));
+  std::filesystem::remove_all(dir);
+}
+
+// A disk that fills up during the campaign: a file size limit (prlimit, util-linux) with
+// SIGXFSZ ignored fails the append with EFBIG, as a full disk fails it with ENOSPC. The
+// campaign stops with an error naming the file, the results file keeps complete records only
+// (the failed line is cut back off), and --resume afterwards completes them.
+TEST(CampaignProgram, AFullDiskStopsWithAClearErrorKeepsCompleteRecordsAndResumeCompletes) {
+  const std::string dir = MakeTempDir("campaign-full");
+  const std::string out = dir + "/out";
+  const std::string results = out + "/episodes.jsonl";
+  // Room for campaign.json and two or three of the six records (each 6-10 kB).
+  std::vector<std::string> args = {"-c", "trap '' XFSZ; exec prlimit --fsize=25000:25000 \"$0\" \"$@\"",
+                                   BinaryPath("tools/faultline")};
+  for (const std::string& a : Campaign(out, {"--jobs", "2"})) args.push_back(a);
+  const Result full = Wait(faultline::testing::StartProgram("/bin/sh", args, dir, "full"));
+  ASSERT_EQ(full.exit_code(), 1) << full.err;
+  EXPECT_THAT(full.err, HasSubstr(results + ": write failed: File too large"));
+  const std::string text = ReadText(results);
+  ASSERT_FALSE(text.empty()) << full.err;
+  EXPECT_EQ(text.back(), '\n');
+  const std::vector<std::string> kept = Lines(results);
+  ASSERT_GE(kept.size(), 1u);
+  ASSERT_LT(kept.size(), static_cast<std::size_t>(kEpisodes));
+  EXPECT_EQ(Records(results).size(), kept.size());  // each line a whole record
+  const Result resumed = RunFaultline(Campaign(out, {"--jobs", "2", "--resume"}), dir, "resumed");
+  ASSERT_EQ(resumed.exit_code(), 0) << resumed.err;
+  EXPECT_THAT(resumed.err, Not(HasSubstr("truncated")));
+  const std::vector<std::string> all = Lines(results);
+  ASSERT_EQ(Records(results).size(), static_cast<std::size_t>(kEpisodes));
+  for (std::size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(all[i], kept[i]) << "record " << i << " changed";
   std::filesystem::remove_all(dir);
 }
 

@@ -91,7 +91,16 @@ AppendFile::~AppendFile() {
 bool AppendFile::TryLock() { return ::flock(fd_, LOCK_EX | LOCK_NB) == 0; }
 
 void AppendFile::Append(const std::string& line) {
-  common::WriteAll(fd_, line, path_);
+  // Under the lock nobody else appends: the end now is where the line starts. A write that
+  // fails part way (a full disk) is cut back off, so the file holds complete lines only.
+  const off_t start = ::lseek(fd_, 0, SEEK_END);
+  if (start < 0) throw InputError(Errno(path_ + ": cannot find the end of the results file"));
+  try {
+    common::WriteAll(fd_, line, path_);
+  } catch (const InputError&) {
+    if (::ftruncate(fd_, start) == 0) ::fsync(fd_);
+    throw;
+  }
   if (::fsync(fd_) != 0) throw InputError(Errno(path_ + ": fsync failed"));
 }
 

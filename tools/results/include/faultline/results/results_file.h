@@ -48,7 +48,8 @@ ResultsContents ReadResults(const std::string& path);
 void TruncateFile(const std::string& path, std::size_t bytes);
 
 /// An append-only results file: each Append is one write() of the whole line and
-/// an fsync. Creating the file fsyncs its directory too.
+/// an fsync; a write that fails part way (ENOSPC) is cut back to the line's start, so the
+/// file keeps complete lines only. Creating the file fsyncs its directory too.
 class AppendFile {
  public:
   explicit AppendFile(const std::string& path);
@@ -58,7 +59,7 @@ class AppendFile {
   /// Takes an exclusive advisory lock (flock) on the file; false when another process
   /// holds it (another campaign appending to the same file).
   bool TryLock();
-  /// `line` must end with '\n'. Throws std::runtime_error on I/O errors.
+  /// `line` must end with '\n'. Throws InputError naming the file on I/O errors.
   void Append(const std::string& line);
   int fd() const { return fd_; }
 
