@@ -46,9 +46,9 @@ if(FAULTLINE_BUILD_SIM)
   endif()
   # The isolation-only configuration and an installed-package consumer, built in a
   # scratch tree (not inside that very configuration: no recursion).
-  add_test(NAME IsolationOnly.BuildsTestsInstallsAndLinksFromConsumer
+  add_test(NAME IsolationOnly.BuildsInstallsAndLinksFromConsumer
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${FAULTLINE_SOURCE_DIR}
       -DWORK_DIR=${CMAKE_BINARY_DIR}/isolation-only-check
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/isolation_only.cmake)
-  set_tests_properties(IsolationOnly.BuildsTestsInstallsAndLinksFromConsumer PROPERTIES TIMEOUT 900)
+  set_tests_properties(IsolationOnly.BuildsInstallsAndLinksFromConsumer PROPERTIES TIMEOUT 900)
 endif()

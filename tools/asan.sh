@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Builds the `asan` preset (AddressSanitizer + UBSan, gcc, RelWithDebInfo) and runs its
-# tests: the isolation-only build (isolation, YAML, trace, record, learned, scoring, CLI
-# and fuzz-regression suites; no simulator, to keep CI time down). Any sanitizer report
-# aborts the test that caused it. Usage: tools/asan.sh
+# Builds the `asan` preset (clang-14, AddressSanitizer + UBSan, RelWithDebInfo -O1; no
+# simulator) and runs its suites: isolation, its YAML loader, traces, records, learned,
+# scoring, the commands that need no simulator, and the fuzz-regression replay of every
+# corpus and kept input through the URDF, scenario and campaign readers too. The same tree
+# holds the libFuzzer targets (tools/fuzz.sh). Any sanitizer report aborts the test that
+# caused it. Usage: tools/asan.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh --isolation-only
+tools/setup.sh --isolation-only --fuzz
 cmake --preset asan
 cmake --build --preset asan -j "$(nproc)"
 ctest --preset asan -j "$(nproc)" --timeout 900

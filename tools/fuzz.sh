@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the `fuzz` preset (clang-14, libFuzzer + ASan + UBSan; no Bullet, OSMesa or PCL:
-# the scenario, campaign and URDF readers build without them) and runs each
+# Builds the fuzz targets of the `asan` preset (clang-14, libFuzzer + ASan + UBSan; no Bullet,
+# OSMesa or PCL: the scenario, campaign and URDF readers build without them; build preset
+# `fuzz`) and runs each
 # fuzz target of tests/fuzz for a bounded time on a copy of its seed corpus
 # (tests/fuzz/corpus/<target>/ plus the kept crashes, tests/fuzz/regressions/<target>/).
 # Prints each target's number of executions (libFuzzer's stat::number_of_executed_units).
@@ -10,7 +11,7 @@
 # input that takes more than -rss_limit_mb. The crashing input is saved as
 # tests/fuzz/regressions/<target>/<crash|timeout|oom|leak>-<sha1>: fix the reader, add a unit
 # test, and commit the input with the fix; fuzz_regression_test replays it in every normal
-# build from then on. The run's corpus and log stay in build/fuzz/runs/<target>/.
+# build from then on. The run's corpus and log stay in build/asan/runs/<target>/.
 #
 # Usage: tools/fuzz.sh [seconds per target (default 20)]
 set -euo pipefail
@@ -20,12 +21,12 @@ seconds="${1:-20}"
 targets=(params_yaml trace_file episode_record scenario_yaml campaign_yaml urdf_model)
 
 tools/setup.sh --isolation-only --fuzz
-cmake --preset fuzz >/dev/null
+cmake --preset asan >/dev/null
 cmake --build --preset fuzz
 
 failed=()
 for t in "${targets[@]}"; do
-  run="build/fuzz/runs/$t"
+  run="build/asan/runs/$t"
   rm -rf "$run"
   mkdir -p "$run/corpus" "$run/artifacts"
   cp tests/fuzz/corpus/"$t"/* "$run/corpus/"
@@ -34,7 +35,7 @@ for t in "${targets[@]}"; do
     cp tests/fuzz/regressions/"$t"/* "$run/corpus/" 2>/dev/null || true
   fi
   rc=0
-  "build/fuzz/tests/fuzz/${t}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  "build/asan/tests/fuzz/${t}_fuzz" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$run/artifacts/" "$run/corpus" >"$run/log" 2>&1 || rc=$?
   execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$run/log" | tail -1)
   if ((rc == 0)); then
@@ -49,6 +50,6 @@ for t in "${targets[@]}"; do
   fi
 done
 if ((${#failed[@]})); then
-  echo "fuzz: crashes in: ${failed[*]} (logs in build/fuzz/runs/<target>/log)" >&2
+  echo "fuzz: crashes in: ${failed[*]} (logs in build/asan/runs/<target>/log)" >&2
   exit 1
 fi

@@ -1,8 +1,8 @@
 # ctest driver (cmake -P): builds the repository with FAULTLINE_BUILD_SIM=OFF (the
 # simulator's dependencies are then never searched: cmake/FaultlineDependencies.cmake),
-# runs that build's tests (isolation, its YAML loader, records, scoring and the commands
-# that need no simulator), installs it, checks the installed `faultline` finds its
-# bundled data under the prefix, then builds and runs tests/consumer against the prefix.
+# without its tests (the `asan` preset builds and runs those, with no simulator either:
+# tools/asan.sh, in CI), installs it, checks the installed `faultline` finds its bundled
+# data under the prefix, then builds and runs tests/consumer against the prefix.
 # Inputs: SOURCE_DIR, WORK_DIR.
 foreach(var SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${var})
@@ -22,10 +22,9 @@ endfunction()
 
 run(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${build} -G Ninja
     -DCMAKE_BUILD_TYPE=Release -DFAULTLINE_BUILD_SIM=OFF
-    -DFAULTLINE_BUILD_BENCHMARKS=OFF -DFAULTLINE_WERROR=ON
+    -DFAULTLINE_BUILD_BENCHMARKS=OFF -DFAULTLINE_BUILD_TESTS=OFF -DFAULTLINE_WERROR=ON
     -DCMAKE_INSTALL_PREFIX=${prefix})
 run(build ${CMAKE_COMMAND} --build ${build} -j 2)
-run(test ${CMAKE_CTEST_COMMAND} --test-dir ${build} --output-on-failure -j 2)
 run(install ${CMAKE_COMMAND} --install ${build})
 # The installed program replays a bundled trace, and calibrates from its bundled default
 # parameters found under the prefix, not in the source tree.

@@ -159,7 +159,10 @@ TEST(FlatBaseline, AutoregressiveEmissionsEqualEnumerationOverPaths) {
       }
       EndAction(model, a + 1.0, &state);
     }
-    const auto [trans, emit] = FlatChain(p);  // emit: the first ticks' factors
+    // Not a structured binding: clang 14 (the asan preset) cannot capture one in a lambda.
+    const std::pair<Eigen::Matrix2d, Eigen::MatrixXd> chain = FlatChain(p);
+    const Eigen::Matrix2d& trans = chain.first;
+    const Eigen::MatrixXd& emit = chain.second;  // the first ticks' factors
     auto factor = [&](int x, std::size_t t) {
       const auto y = static_cast<std::size_t>(symbols[t]);
       if (previous[t] < 0) return emit(x, symbols[t]);
