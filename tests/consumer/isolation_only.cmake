@@ -30,7 +30,7 @@ run(install ${CMAKE_COMMAND} --install ${build})
 # parameters found under the prefix, not in the source tree.
 run(installed-isolate ${prefix}/bin/faultline isolate --params ${prefix}/share/faultline/scenarios/params/handset.yaml
     ${prefix}/share/faultline/scenarios/traces/transport_vision.jsonl)
-file(WRITE ${WORK_DIR}/records.jsonl [=[{"schema":9,"version":"0.1.0","scenario":"s","source":"s.yaml","episode":0,"seed":1,"status":"succeeded","invalid_reason":"","faults":[],"actions":[],"detection":null,"isolation":null,"latency":{"onset_to_detection_s":null},"objects":[],"features":[{"action_index":0,"times":[0.1,0.2],"models":{"ExternalEvent":"00"}}],"sim_time_s":1.0,"wall_time_s":1.0,"ticks":2}
+file(WRITE ${WORK_DIR}/records.jsonl [=[{"schema":9,"version":"0.1.0","scenario":"s","source":"s.yaml","control":"perceived","episode":0,"seed":1,"status":"succeeded","invalid_reason":"","faults":[],"actions":[],"detection":null,"isolation":null,"latency":{"onset_to_detection_s":null},"objects":[],"features":[{"action_index":0,"times":[0.1,0.2],"models":{"ExternalEvent":"00"}}],"sim_time_s":1.0,"wall_time_s":1.0,"ticks":2}
 ]=])
 execute_process(COMMAND ${prefix}/bin/faultline calibrate ${WORK_DIR}/records.jsonl --out ${WORK_DIR}/p.yaml
                 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
