@@ -175,6 +175,7 @@ void IsolatorState::Reset() {
   last_related_.clear();
   action_id_ = last_action_id_ = -1;
   in_action_ = false;
+  detected_ = false;
   num_plans_ = 0;
 }
 
@@ -231,6 +232,7 @@ void BeginPlan(const IsolatorModel& model, IsolatorState* state) {
     s.nodes.clear();
     s.nodes_at_detection = -1;
   }
+  state->detected_ = false;
   ++state->num_plans_;
 }
 
@@ -397,6 +399,7 @@ void ObserveDetection(const IsolatorModel& model, std::string_view check, Isolat
   for (InstanceState& s : state->instances_) {
     if (s.nodes_at_detection < 0) s.nodes_at_detection = static_cast<int>(s.nodes.size());
   }
+  state->detected_ = true;
   if (checks.empty()) return;
   const auto c = static_cast<std::size_t>(it - checks.begin());
   for (int i : state->last_related_) {
@@ -455,6 +458,14 @@ UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState
     }
   }
   out.log_evidence = LogAdd(alpha[K - 1][0], alpha[K - 1][1]);
+  // P(every candidate node succeeded, evidence): z_1..z_C = S, the later nodes summed out by
+  // the backward message of z_C = S.
+  const std::size_t C = s.nodes_at_detection < 0 ? K : static_cast<std::size_t>(s.nodes_at_detection);
+  if (C > 0) {
+    double all_success = LogAdd(s.log_q0[0] + psi[0][0][0], s.log_q0[1] + psi[0][1][0]);
+    for (std::size_t n = 1; n < C; ++n) all_success += psi[n][0][0];
+    out.p_any_failure = -std::expm1(all_success + beta[C - 1][0] - out.log_evidence);
+  }
   out.p_failure.resize(K);
   for (std::size_t n = 0; n < K; ++n) {
     const double lf = alpha[n][1] + beta[n][1];
@@ -495,6 +506,16 @@ ModelBelief BeliefOf(const IsolatorModel& model, int instance) {
   return b;
 }
 
+// A detected failure means some model failed: conditions the models' independent beliefs
+// p_i = P(model i failed | its evidence) on that, p_i / (1 - prod_j (1 - p_j)).
+void ConditionOnAFailure(IsolationResult* result) {
+  double none = 1.0;
+  for (const ModelBelief& b : result->beliefs) none *= 1.0 - b.probability;
+  const double some = 1.0 - none;
+  if (!(some > 0.0)) return;  // no model can have failed: nothing to condition on
+  for (ModelBelief& b : result->beliefs) b.probability = std::min(1.0, b.probability / some);
+}
+
 // Most probable first (stable: ties keep instance order); candidates = isolated.
 void RankAndSelect(IsolationResult* result) {
   std::stable_sort(result->beliefs.begin(), result->beliefs.end(),
@@ -518,12 +539,14 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
     const UpperChainResult chain = SolveUpperChain(model, state, i, mode);
     ModelBelief b = BeliefOf(model, i);
     b.log_evidence = chain.log_evidence;
+    bool labelled_failure = false;
     for (std::size_t n = 0; n < s.nodes.size(); ++n) {
       const bool failed = chain.labels[n] == kFailure;
       b.nodes.push_back({s.nodes[n].action_index, chain.p_failure[n], failed});
       if (n >= candidates) continue;  // after the detection: evidence only
       b.probability = std::max(b.probability, chain.p_failure[n]);
       if (!failed) continue;
+      labelled_failure = true;
       if (b.onset_action < 0) {
         b.onset_action = s.nodes[n].action_index;
         // A fault entering from a success-labelled (or fresh) predecessor started
@@ -534,7 +557,17 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
       }
       if (chain.p_failure[n] >= result.threshold) b.isolated = true;
     }
+    // Exact mode: the probability that the model failed at some candidate node (the paper's
+    // rule keeps the highest node posterior and its threshold test).
+    if (mode == VerticalMode::kExact) {
+      b.probability = chain.p_any_failure;
+      b.isolated = labelled_failure;  // decided against the threshold below
+    }
     result.beliefs.push_back(std::move(b));
+  }
+  if (mode == VerticalMode::kExact) {
+    if (state.detected()) ConditionOnAFailure(&result);
+    for (ModelBelief& b : result.beliefs) b.isolated = b.isolated && b.probability >= result.threshold;
   }
   RankAndSelect(&result);
   return result;

@@ -167,6 +167,8 @@ void ExpectChainMatches(const UpperChainResult& r, const std::vector<double>& W,
         << where << " node " << n + 1;
   }
   EXPECT_NEAR(r.log_evidence, std::log(truth.total), LogTol(std::log(truth.total))) << where;
+  // P(some node failed) = 1 - the weight of z_1..z_K = S (masks 0 and 1: z_0 summed out).
+  EXPECT_NEAR(r.p_any_failure, 1.0 - (W[0] + W[1]) / truth.total, p_tol) << where;
 
   EXPECT_GE(WeightOfLabels(W, r.labels), truth.max_weight * (1.0 - 1e-10)) << where;
   // Labelling weights L(z_1..z_K) = W(z_0 = S, z) + W(z_0 = F, z), indexed by mask >> 1.

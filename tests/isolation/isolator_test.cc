@@ -193,8 +193,8 @@ TEST(IsolateModels, ThresholdIsInclusiveAndRespected) {
   const IsolationResult base = RunScenario(IsolatorModel(TableParams(0.5), {"box", "cup"}), sc);
   ASSERT_FALSE(base.beliefs.empty());
   ASSERT_EQ(base.beliefs[0].name, "Gripper(Robot)");
-  const double p = LabelledMax(base.beliefs[0]);
-  ASSERT_GT(p, 0.0);  // a failure-labelled node
+  ASSERT_GT(LabelledMax(base.beliefs[0]), 0.0);  // a failure-labelled node
+  const double p = base.beliefs[0].probability;  // exact mode's threshold test reads it
   ASSERT_LT(p, 1.0);
 
   const IsolationResult at = RunScenario(IsolatorModel(TableParams(p), {"box", "cup"}), sc);
@@ -205,21 +205,22 @@ TEST(IsolateModels, ThresholdIsInclusiveAndRespected) {
   const IsolationResult over = RunScenario(IsolatorModel(TableParams(above), {"box", "cup"}), sc);
   EXPECT_TRUE(over.candidates.empty());
   ASSERT_FALSE(over.beliefs.empty());
-  EXPECT_EQ(LabelledMax(over.beliefs[0]), p);
+  EXPECT_EQ(over.beliefs[0].probability, p);
   EXPECT_FALSE(over.beliefs[0].isolated);
 }
 
 TEST(IsolateModels, OnlyFailureLabelledNodesCountForTheThreshold) {
   // One empty tick: the gripper's last node has a posterior of ~0.35 but Viterbi
   // labels it success; a threshold below that posterior still isolates nothing,
-  // while ModelBelief::probability (max over all nodes) reports it.
+  // while ModelBelief::probability (exact mode: that some node failed, at least the
+  // highest node posterior) reports it.
   const Scenario sc{false, true, 1};
   const IsolationResult base = RunScenario(IsolatorModel(TableParams(0.5), {"box", "cup"}), sc);
   ASSERT_EQ(base.beliefs[0].name, "Gripper(Robot)");
   const ModelBelief& g = base.beliefs[0];
   ASSERT_EQ(g.nodes.size(), 2u);
   ASSERT_FALSE(g.nodes[1].labelled_failure);
-  EXPECT_EQ(g.probability, std::max(g.nodes[0].p_failure, g.nodes[1].p_failure));
+  EXPECT_GE(g.probability, std::max(g.nodes[0].p_failure, g.nodes[1].p_failure));
   const double below = 0.5 * g.nodes[1].p_failure;
   const IsolationResult r = RunScenario(IsolatorModel(TableParams(below), {"box", "cup"}), sc);
   EXPECT_TRUE(r.candidates.empty());
@@ -228,42 +229,60 @@ TEST(IsolateModels, OnlyFailureLabelledNodesCountForTheThreshold) {
 
 // A step after the detection (the diagnostic look) is evidence for the nodes before it, never
 // a cause: its node, which carries the onset hazard even without evidence, does not count
-// towards the probability, the threshold or the onset, in either mode.
+// towards the probability, the threshold or the onset, in either mode. In exact mode the
+// detection also means some model failed: the beliefs are conditioned on it.
 TEST(IsolateModels, NodesAfterTheDetectionAreEvidenceNotCandidates) {
   const IsolatorModel model(TableParams(0.5), {"box", "cup"});
+  const auto find = [](const IsolationResult& r, const std::string& name) {
+    return *std::find_if(r.beliefs.begin(), r.beliefs.end(), [&](const ModelBelief& b) { return b.name == name; });
+  };
   for (VerticalMode mode : {VerticalMode::kExact, VerticalMode::kPaper}) {
     SCOPED_TRACE(VerticalModeKey(mode));
+    const bool exact = mode == VerticalMode::kExact;
     IsolatorState state(model);
     BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &state);
     Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &state);
     EndAction(model, 0.2, &state);
-    const IsolationResult at_detection = Isolate(model, state, mode);
     ObserveDetection(model, "effect", &state);  // TableParams has no checks: it only marks
+    EXPECT_TRUE(state.detected());
     BeginAction(model, 1, "place", {}, 0.3, &state);  // the gripper only, no tick: no evidence
     EndAction(model, 0.4, &state);
     const IsolationResult r = Isolate(model, state, mode);
-    const ModelBelief& g = *std::find_if(r.beliefs.begin(), r.beliefs.end(),
-                                         [](const ModelBelief& b) { return b.name == "Gripper(Robot)"; });
+    const ModelBelief g = find(r, "Gripper(Robot)");
+    const ModelBelief v = find(r, "Vision(box)");
     ASSERT_EQ(g.nodes.size(), 2u);  // the step after the detection is still listed
+    ASSERT_EQ(v.nodes.size(), 1u);
     EXPECT_GT(g.nodes[1].p_failure, g.nodes[0].p_failure);  // the onset hazard
-    EXPECT_EQ(g.probability, g.nodes[0].p_failure);
     EXPECT_NE(g.onset_action, 1);
-    // Vision(box) has no node after the detection: as before it.
-    const ModelBelief& v = r.beliefs[r.beliefs[0].name == "Vision(box)" ? 0 : 1];
-    ASSERT_EQ(v.name, "Vision(box)");
-    EXPECT_EQ(v.probability, at_detection.beliefs[at_detection.beliefs[0].name == "Vision(box)" ? 0 : 1].probability);
-    // Without the detection mark the same steps make the later node a candidate.
+    // One candidate node each: P(some candidate node failed) is that node's posterior.
+    const double pg = g.nodes[0].p_failure;
+    const double pv = v.nodes[0].p_failure;
+    if (exact) {
+      // p_any_failure comes from the all-success path, the node posterior from the marginal:
+      // two log-space sums of a few O(1) terms, equal to ~1e-14.
+      const double some = 1.0 - (1.0 - pg) * (1.0 - pv);
+      EXPECT_NEAR(g.probability, pg / some, 1e-12);
+      EXPECT_NEAR(v.probability, pv / some, 1e-12);
+    } else {
+      EXPECT_EQ(g.probability, pg);
+      EXPECT_EQ(v.probability, pv);
+    }
+    // Without the detection mark the same steps make the later node a candidate, and nothing
+    // is conditioned.
     IsolatorState unmarked(model);
     BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &unmarked);
     Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &unmarked);
     EndAction(model, 0.2, &unmarked);
     BeginAction(model, 1, "place", {}, 0.3, &unmarked);
     EndAction(model, 0.4, &unmarked);
-    const IsolationResult u = Isolate(model, unmarked, mode);
-    const ModelBelief& gu = *std::find_if(u.beliefs.begin(), u.beliefs.end(),
-                                          [](const ModelBelief& b) { return b.name == "Gripper(Robot)"; });
-    EXPECT_EQ(gu.probability, std::max(gu.nodes[0].p_failure, gu.nodes[1].p_failure));
-    EXPECT_GT(gu.probability, g.probability);
+    EXPECT_FALSE(unmarked.detected());
+    const ModelBelief gu = find(Isolate(model, unmarked, mode), "Gripper(Robot)");
+    if (exact) {
+      EXPECT_GE(gu.probability, gu.nodes[1].p_failure);  // some of two nodes failed
+    } else {
+      EXPECT_EQ(gu.probability, std::max(gu.nodes[0].p_failure, gu.nodes[1].p_failure));
+    }
+    EXPECT_GT(gu.probability, pg);
   }
 }
 

@@ -105,7 +105,7 @@ TEST_F(ReportHtmlTest, EachEpisodeShowsItsTruthDetectionCandidatesAndReplayComma
     }
   }
   EXPECT_THAT(html, HasSubstr("localization/bias on robot"));  // episode 1's injected fault
-  EXPECT_THAT(html, HasSubstr("Localization(Robot) 0.999"));    // ... and its exact candidate
+  EXPECT_THAT(html, HasSubstr("Localization(Robot) 1.000"));    // ... and its exact candidate
 }
 
 // Episodes 134 (an external knock during pick-up, named gripper) and 191 (a gripper fault,

@@ -112,7 +112,7 @@ TEST(Timeline, MarksComeFromTheRecord) {
   ASSERT_TRUE(t.detection && t.isolation);
   EXPECT_EQ(t.detection->time_s, r.detection->time_s);
   EXPECT_EQ(t.detection->label, "detected: pose");
-  EXPECT_EQ(t.isolation->label, "isolated: localization");  // the record's exact list names it at 0.999
+  EXPECT_EQ(t.isolation->label, "isolated: localization");  // the record's exact list names it at 1.000
   EXPECT_EQ(t.isolation->time_s, r.features.back().times_s.back());  // the end of the look
   EXPECT_EQ(t.threshold, Default().threshold);
   ASSERT_FALSE(t.actions.empty());

@@ -193,6 +193,8 @@ class IsolatorState {
   const std::vector<int>& last_related() const { return last_related_; }
   bool in_action() const { return in_action_; }
   int num_plans() const { return num_plans_; }
+  /// ObserveDetection was called in this plan: some model failed.
+  bool detected() const { return detected_; }
 
  private:
   friend void BeginPlan(const IsolatorModel&, IsolatorState*);
@@ -210,6 +212,7 @@ class IsolatorState {
   int action_id_ = -1;       // of the open action
   int last_action_id_ = -1;  // of the most recently ended action
   bool in_action_ = false;
+  bool detected_ = false;
   int num_plans_ = 0;
 };
 
@@ -266,13 +269,19 @@ struct ModelBelief {
   std::string name;
   FailureType type = FailureType::kVision;
   int object = kNoObject;
-  /// Highest P(z_n = F | evidence) over the model's candidate nodes: its belief that it
-  /// failed at some related action up to the detected failure (used for ranking and
-  /// calibration). Nodes after ObserveDetection (the diagnostic look) enter every node's
-  /// evidence through the upper chain but are no candidates: a fault that starts after the
-  /// detection did not cause it. Without a detection every node is a candidate.
+  /// The model's belief that it failed at some related action up to the detected failure
+  /// (used for ranking, the threshold and calibration). Exact mode: P(some candidate node
+  /// failed | evidence) (UpperChainResult::p_any_failure), and after ObserveDetection
+  /// conditioned on the detection's meaning that some model failed: the models' chains are
+  /// independent, so P_i / (1 - prod_j (1 - P_j)) over the listed models. Paper mode: the
+  /// highest P(z_n = F | evidence) over the candidate nodes, the paper's rule. Nodes after
+  /// ObserveDetection (the diagnostic look) enter every node's evidence through the upper
+  /// chain but are no candidates: a fault that starts after the detection did not cause it.
+  /// Without a detection every node is a candidate.
   double probability = 0.0;
-  bool isolated = false;      ///< a failure-labelled node reaches the threshold
+  /// A candidate node is labelled failure (Viterbi) and the threshold is reached: exact mode
+  /// by `probability`, paper mode by that node's posterior (isolateModels).
+  bool isolated = false;
   int onset_action = -1;      ///< action index of the first failure-labelled candidate node
   double onset_time_s = 0.0;  ///< estimated fault onset (lower-level Viterbi)
   double log_evidence = 0.0;  ///< log of the upper chain's normaliser
@@ -318,6 +327,9 @@ struct UpperChainResult {
   std::vector<double> p_failure;
   std::vector<int> labels;
   double log_evidence = 0.0;
+  /// P(some candidate node failed | evidence) = 1 - P(z_1..z_C = S | evidence), C the nodes up
+  /// to the detection (all nodes without one); 0 without candidate nodes.
+  double p_any_failure = 0.0;
 };
 UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState& state,
                                  int instance, VerticalMode mode);
