@@ -30,6 +30,11 @@ std::string InstanceName(FailureType type, const std::string& object) {
   return name + "(Robot)";
 }
 
+// The nodes that can be a cause: those up to the detection (all of them without one).
+std::size_t CandidateNodes(const InstanceState& s) {
+  return s.nodes_at_detection < 0 ? s.nodes.size() : static_cast<std::size_t>(s.nodes_at_detection);
+}
+
 }  // namespace
 
 IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> object_names,
@@ -175,7 +180,6 @@ void IsolatorState::Reset() {
   last_related_.clear();
   action_id_ = last_action_id_ = -1;
   in_action_ = false;
-  detected_ = false;
   num_plans_ = 0;
 }
 
@@ -232,7 +236,6 @@ void BeginPlan(const IsolatorModel& model, IsolatorState* state) {
     s.nodes.clear();
     s.nodes_at_detection = -1;
   }
-  state->detected_ = false;
   ++state->num_plans_;
 }
 
@@ -399,7 +402,6 @@ void ObserveDetection(const IsolatorModel& model, std::string_view check, Isolat
   for (InstanceState& s : state->instances_) {
     if (s.nodes_at_detection < 0) s.nodes_at_detection = static_cast<int>(s.nodes.size());
   }
-  state->detected_ = true;
   if (checks.empty()) return;
   const auto c = static_cast<std::size_t>(it - checks.begin());
   for (int i : state->last_related_) {
@@ -460,7 +462,7 @@ UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState
   out.log_evidence = LogAdd(alpha[K - 1][0], alpha[K - 1][1]);
   // P(every candidate node succeeded, evidence): z_1..z_C = S, the later nodes summed out by
   // the backward message of z_C = S.
-  const std::size_t C = s.nodes_at_detection < 0 ? K : static_cast<std::size_t>(s.nodes_at_detection);
+  const std::size_t C = CandidateNodes(s);
   if (C > 0) {
     double all_success = LogAdd(s.log_q0[0] + psi[0][0][0], s.log_q0[1] + psi[0][1][0]);
     for (std::size_t n = 1; n < C; ++n) all_success += psi[n][0][0];
@@ -533,18 +535,19 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
   result.threshold = model.params().threshold;
   for (int i = 0; i < model.num_instances(); ++i) {
     const InstanceState& s = state.instances()[static_cast<std::size_t>(i)];
-    const std::size_t candidates =
-        s.nodes_at_detection < 0 ? s.nodes.size() : static_cast<std::size_t>(s.nodes_at_detection);
+    const std::size_t candidates = CandidateNodes(s);
     if (candidates == 0) continue;
     const UpperChainResult chain = SolveUpperChain(model, state, i, mode);
     ModelBelief b = BeliefOf(model, i);
     b.log_evidence = chain.log_evidence;
+    double highest_node = 0.0;          // the paper's rule: its highest node posterior ...
     bool labelled_failure = false;
+    bool labelled_above = false;        // ... and a failure-labelled node at the threshold
     for (std::size_t n = 0; n < s.nodes.size(); ++n) {
       const bool failed = chain.labels[n] == kFailure;
       b.nodes.push_back({s.nodes[n].action_index, chain.p_failure[n], failed});
       if (n >= candidates) continue;  // after the detection: evidence only
-      b.probability = std::max(b.probability, chain.p_failure[n]);
+      highest_node = std::max(highest_node, chain.p_failure[n]);
       if (!failed) continue;
       labelled_failure = true;
       if (b.onset_action < 0) {
@@ -555,14 +558,13 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
                                   : chain.labels[n - 1] == kSuccess;
         b.onset_time_s = fresh ? s.nodes[n].onset_time_s : s.nodes[n].start_time_s;
       }
-      if (chain.p_failure[n] >= result.threshold) b.isolated = true;
+      if (chain.p_failure[n] >= result.threshold) labelled_above = true;
     }
-    // Exact mode: the probability that the model failed at some candidate node (the paper's
-    // rule keeps the highest node posterior and its threshold test).
-    if (mode == VerticalMode::kExact) {
-      b.probability = chain.p_any_failure;
-      b.isolated = labelled_failure;  // decided against the threshold below
-    }
+    // Exact mode: that the model failed at some candidate node (its threshold test follows the
+    // conditioning below).
+    const bool exact = mode == VerticalMode::kExact;
+    b.probability = exact ? chain.p_any_failure : highest_node;
+    b.isolated = exact ? labelled_failure : labelled_above;
     result.beliefs.push_back(std::move(b));
   }
   if (mode == VerticalMode::kExact) {

@@ -193,8 +193,8 @@ class IsolatorState {
   const std::vector<int>& last_related() const { return last_related_; }
   bool in_action() const { return in_action_; }
   int num_plans() const { return num_plans_; }
-  /// ObserveDetection was called in this plan: some model failed.
-  bool detected() const { return detected_; }
+  /// ObserveDetection was called in this plan: some model failed. (It marks every instance.)
+  bool detected() const { return !instances_.empty() && instances_.front().nodes_at_detection >= 0; }
 
  private:
   friend void BeginPlan(const IsolatorModel&, IsolatorState*);
@@ -212,7 +212,6 @@ class IsolatorState {
   int action_id_ = -1;       // of the open action
   int last_action_id_ = -1;  // of the most recently ended action
   bool in_action_ = false;
-  bool detected_ = false;
   int num_plans_ = 0;
 };
 
