@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -288,54 +289,156 @@ TEST(Camera, ThousandsOfFramesDoNotGrowMemory) {
 namespace faultline::sim {
 namespace {
 
-// RenderDepth draws only the rectangle its triangles project into: its image must equal the
-// depth of a full colour render of the same scene, pixel for pixel, whether the scene is
-// small in the view, partly outside it, crosses the near plane (the whole image is drawn)
-// or is not in view at all.
-TEST(Camera, DepthOnlyRenderEqualsTheFullRendersDepth) {
-  Camera camera(SmallParams(160, 120));
-  const Eigen::Vector3f grey(0.5f, 0.5f, 0.5f);
-  struct Case {
-    const char* name;
-    Eigen::Vector3d p_WG;
-    Eigen::Vector3d size_m;
-  };
-  const Case cases[] = {
-      {"small, centred", {0.0, 0.0, 1.5}, {0.1, 0.2, 0.1}},
-      {"partly left of the view", {-0.9, 0.1, 1.2}, {0.5, 0.3, 0.3}},
-      {"partly below the view", {0.1, 0.7, 1.0}, {0.3, 0.4, 0.2}},
-      {"crossing the near plane", {0.0, 0.0, 0.2}, {0.3, 0.3, 0.6}},
-      {"behind the camera", {0.0, 0.0, -1.0}, {0.3, 0.3, 0.3}},
-      {"out of view to the right", {5.0, 0.0, 1.0}, {0.3, 0.3, 0.3}},
-  };
-  for (const Case& c : cases) {
-    RenderScene scene;
-    const Eigen::Isometry3d X_WG =
-        Eigen::Translation3d(c.p_WG) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized());
-    scene.primitives.push_back(Box(X_WG, c.size_m, grey));
-    RenderPrimitive cylinder = Box(X_WG * Eigen::Translation3d(0.0, 0.0, c.size_m.z()), c.size_m, grey);
-    cylinder.shape = PrimitiveShape::kCylinder;
-    cylinder.size_m = Eigen::Vector3d(0.05, 0.05, 0.2);
-    scene.primitives.push_back(cylinder);
-    const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
-    const CameraFrame full = camera.Render(scene, X_WC);
-    std::vector<float> depth_only;
-    camera.RenderDepth(scene, X_WC, &depth_only);
-    ASSERT_EQ(depth_only.size(), full.depth_m.size()) << c.name;
-    int differ = 0, returns = 0;
-    for (std::size_t i = 0; i < depth_only.size(); ++i) {
-      differ += depth_only[i] != full.depth_m[i];
-      returns += full.depth_m[i] > 0.f;
-    }
-    EXPECT_EQ(differ, 0) << c.name << ": " << returns << " pixels return";
+// A scene with every primitive kind, tilted, at several depths, partly crossing the near
+// plane and partly outside the view; labelled as objects 0.. so each primitive's pixels are
+// known.
+RenderScene EveryShape() {
+  RenderScene scene;
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  RenderPrimitive ground;
+  ground.shape = PrimitiveShape::kPlane;
+  ground.X_WG = Eigen::Translation3d(0.0, 0.4, 0.0) * Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX());
+  ground.size_m = Eigen::Vector3d(3.0, 5.0, 0.0);
+  scene.primitives.push_back(ground);
+  scene.primitives.push_back(Box(Eigen::Translation3d(-0.3, 0.1, 1.4) * tilt, {0.2, 0.15, 0.25}, {0.9f, 0.2f, 0.1f}));
+  RenderPrimitive cylinder = Box(Eigen::Translation3d(0.05, 0.0, 1.1) * tilt, {0.08, 0.08, 0.3}, {0.2f, 0.9f, 0.1f});
+  cylinder.shape = PrimitiveShape::kCylinder;
+  scene.primitives.push_back(cylinder);
+  RenderPrimitive sphere = Box(Eigen::Translation3d(0.35, -0.1, 1.6) * tilt, {0.12, 0.12, 0.12}, {0.2f, 0.2f, 0.9f});
+  sphere.shape = PrimitiveShape::kSphere;
+  scene.primitives.push_back(sphere);
+  RenderPrimitive mesh = Box(Eigen::Translation3d(-0.1, -0.3, 0.9) * tilt, {0.3, 0.2, 0.25}, {0.9f, 0.9f, 0.1f});
+  mesh.shape = PrimitiveShape::kMesh;  // a tetrahedron, scaled
+  const Eigen::Vector3f v[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& [i, j, k] : {std::array{0, 1, 2}, std::array{0, 1, 3}, std::array{0, 2, 3}, std::array{1, 2, 3}}) {
+    mesh.mesh_vertices.insert(mesh.mesh_vertices.end(), {v[i], v[j], v[k]});
   }
+  scene.primitives.push_back(mesh);
+  scene.primitives.push_back(Box(Eigen::Translation3d(-0.5, 0.35, 0.05) * tilt, {0.3, 0.3, 0.3}, {0.5f, 0.5f, 0.5f}));
+  scene.primitives.push_back(Box(Eigen::Translation3d(0.9, 0.0, 1.0) * tilt, {0.4, 0.3, 0.3}, {0.5f, 0.5f, 0.5f}));
+  for (std::size_t p = 1; p < scene.primitives.size(); ++p) scene.primitives[p].object = static_cast<int>(p);
+  return scene;
+}
+
+// Window depth's resolution at camera Z z: one step of the 24-bit buffer, dz/dd * 2^-24
+// with dz/dd = z^2 (f - n) / (n f).
+double DepthStep(const CameraParams& p, double z) {
+  return z * z * (p.far_m - p.near_m) / (p.near_m * p.far_m) * 0x1.0p-24;
+}
+
+// SceneRays against the rendered depth of the same scene, pixel by pixel. Where both see a
+// surface they agree within four depth steps (llvmpipe interpolates window depth in single
+// precision, whose spacing near d = 1 is one 24-bit step, before the buffer rounds it to 24
+// bits), plus the tessellation: a sphere's facets lie
+// up to r (1 - cos(pi / 24)) = 0.86% of r inside it (the rings are 7.5 degrees apart); where
+// only one does, the pixel centre is within the rasteriser's rounding of a silhouette, so
+// such pixels are a small share of the silhouettes.
+TEST(SceneRays, DepthEqualsTheRenderedDepthAtPixelCentres) {
+  const CameraParams params = SmallParams(320, 240);
+  Camera camera(params);
+  const RenderScene scene = EveryShape();
+  const Eigen::Isometry3d X_WC = Eigen::Translation3d(0.02, -0.01, 0.0) * Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY());
+  const CameraFrame frame = camera.Render(scene, X_WC);
+  SceneRays rays;
+  rays.Set(scene, X_WC, camera.intrinsics(), params.near_m, params.far_m);
+  const double sphere_sag = 0.12 * (1.0 - std::cos(std::numbers::pi / 24));
+  int both = 0, only_one = 0, edges = 0;
+  for (int v = 0; v < params.height; ++v) {
+    for (int u = 0; u < params.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * params.width + u;
+      const float rendered = frame.depth_m[i];
+      const float cast = rays.DepthAt(u, v);
+      // A silhouette pixel: a 4-neighbour shows another label.
+      const bool edge = (u > 0 && frame.labels[i - 1] != frame.labels[i]) ||
+                        (u + 1 < params.width && frame.labels[i + 1] != frame.labels[i]) ||
+                        (v > 0 && frame.labels[i - params.width] != frame.labels[i]) ||
+                        (v + 1 < params.height && frame.labels[i + params.width] != frame.labels[i]);
+      edges += edge;
+      if ((rendered > 0.f) != (cast > 0.f)) {
+        ++only_one;
+        EXPECT_TRUE(edge) << "pixel (" << u << ", " << v << ") rendered " << rendered << " cast " << cast;
+        continue;
+      }
+      if (rendered == 0.f) continue;
+      ++both;
+      // The sag is radial; along the ray it is the sag over the cosine of the incidence
+      // (at most: Z is the ray length over |d_C| >= 1).
+      double sag = 0.0;
+      if (frame.labels[i] == PixelLabel(scene.primitives[3])) {
+        const Eigen::Vector3d d_C((u - camera.intrinsics().cx) / camera.intrinsics().fx,
+                                  (v - camera.intrinsics().cy) / camera.intrinsics().fy, 1.0);
+        const Eigen::Vector3d p_W = X_WC * (static_cast<double>(cast) * d_C);
+        const Eigen::Vector3d n_W = (p_W - scene.primitives[3].X_WG.translation()).normalized();
+        sag = sphere_sag / std::abs(n_W.dot((X_WC.linear() * d_C).normalized()));
+      }
+      const double tolerance = 4.0 * DepthStep(params, rendered) + sag;
+      if (!edge) {
+        EXPECT_NEAR(cast, rendered, tolerance) << "pixel (" << u << ", " << v << ")";
+      }
+    }
+  }
+  EXPECT_GT(both, params.width * params.height / 2);
+  EXPECT_LE(only_one, edges / 50) << "of " << edges << " silhouette pixels";
+  SceneRays none;
+  EXPECT_EQ(none.DepthAt(10, 10), 0.f);
+}
+
+// The self filter drawn in the colour pass drops what the former way dropped: the hull
+// rendered alone, then per pixel hull_z <= scene_z + margin (or the scene has no return).
+// The two differ only where hull_z - margin and scene_z are within the depth buffer's
+// resolution (the shader's single precision and the buffer's 24 bits, a few steps), and
+// colour and labels are the scene's whatever the hull.
+TEST(Camera, SelfFilterDropsWhatTwoSeparateRendersWouldDrop) {
+  const CameraParams params = SmallParams(320, 240);
+  Camera camera(params);
+  const RenderScene scene = EveryShape();
+  RenderScene hull;  // a padded "arm" over the box and the cylinder, one link beyond the ground's edge
+  RenderPrimitive link = Box(Eigen::Translation3d(-0.15, 0.05, 1.15) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()),
+                             {0.5, 0.06, 0.06}, {0.2f, 0.2f, 0.2f});
+  link.robot_link = true;
+  hull.primitives.push_back(link);
+  RenderPrimitive finger = link;
+  finger.shape = PrimitiveShape::kCylinder;
+  finger.X_WG = Eigen::Translation3d(0.05, 0.02, 1.05) * Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitX());
+  finger.size_m = Eigen::Vector3d(0.03, 0.03, 0.2);
+  hull.primitives.push_back(finger);
+  RenderPrimitive sky = link;
+  sky.X_WG = Eigen::Translation3d(0.0, -0.7, 1.5);
+  sky.size_m = Eigen::Vector3d(0.4, 0.1, 0.1);
+  hull.primitives.push_back(sky);
+  const Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  const CameraFrame plain = camera.Render(scene, X_WC);
+  const CameraFrame alone = camera.Render(hull, X_WC);
+  for (const double margin : {0.0, 0.02, 0.2}) {
+    const SelfFilter filter{&hull, margin};
+    CameraFrame filtered;
+    camera.Render(scene, X_WC, &filtered, &filter);
+    EXPECT_EQ(filtered.rgb8, plain.rgb8);
+    EXPECT_EQ(filtered.labels, plain.labels);
+    int dropped = 0, differ = 0;
+    for (std::size_t i = 0; i < plain.depth_m.size(); ++i) {
+      const float z = plain.depth_m[i], robot = alone.depth_m[i];
+      const bool drop = robot > 0.f && (z == 0.f || robot <= z + static_cast<float>(margin));
+      dropped += drop;
+      const float got = filtered.depth_m[i];
+      EXPECT_TRUE(got == 0.f || got == z) << "margin " << margin << " pixel " << i;
+      if (got != (drop ? 0.f : z)) {
+        ++differ;
+        EXPECT_NEAR(robot - margin, z, 8.0 * DepthStep(params, z)) << "margin " << margin << " pixel " << i;
+      }
+    }
+    EXPECT_GT(dropped, 500) << "margin " << margin;
+    EXPECT_LE(differ, 2) << "margin " << margin;
+  }
+  const SelfFilter bad{&hull, -0.01};
+  CameraFrame frame;
+  EXPECT_THROW(camera.Render(scene, X_WC, &frame, &bad), std::invalid_argument);
 }
 
 // The label buffer comes out of the colour pass (the label rides in the alpha channel, which
 // the lighting must leave alone). Checked against a second way to find whose surface a pixel
-// shows: each primitive rendered alone, depth only. A pixel shows the primitive whose lone
-// depth equals the scene's depth there (the depth-only pass is pixel-exact, as tested
-// above); its label must be that primitive's, and no return must read kLabelNothing. The
+// shows: each primitive rendered alone. A pixel shows the primitive whose lone
+// depth equals the scene's depth there; its label must be that primitive's, and no return must read kLabelNothing. The
 // scene has every label kind, faces lit from every side, and occlusion between them.
 TEST(Camera, LabelsNameThePrimitiveEachPixelShows) {
   Camera camera(SmallParams(160, 120));
@@ -366,7 +469,7 @@ TEST(Camera, LabelsNameThePrimitiveEachPixelShows) {
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
     RenderScene one;
     one.primitives.push_back(scene.primitives[p]);
-    camera.RenderDepth(one, X_WC, &alone[p]);
+    alone[p] = camera.Render(one, X_WC).depth_m;
   }
   int wrong = 0, unexplained = 0;
   std::vector<int> seen(scene.primitives.size(), 0);

@@ -27,14 +27,19 @@ struct Fixture {
   sim::Scenario scenario;
   sim::CameraParams camera{};
   sim::CameraIntrinsics K;
-  sim::CameraFrame no_robot;
+  sim::SceneRays no_robot;  // nothing to cast against
+  sim::SceneRays arm;       // a robot link 0.3 m in front of every pixel (the base at the origin)
   Monitor monitor{scenario, MonitorParams{}};
   void Init() {
     camera = scenario.world.camera;
     K = sim::IntrinsicsFromParams(camera);
-    no_robot.width = camera.width;
-    no_robot.height = camera.height;
-    no_robot.depth_m.assign(static_cast<std::size_t>(camera.width * camera.height), 0.0f);
+    sim::RenderScene link;
+    link.primitives.emplace_back();
+    link.primitives[0].shape = sim::PrimitiveShape::kPlane;
+    link.primitives[0].X_WG = CameraMount() * Eigen::Translation3d(0.0, 0.0, 0.3);
+    link.primitives[0].size_m = Eigen::Vector3d(10.0, 10.0, 0.0);
+    link.primitives[0].robot_link = true;
+    arm.Set(link, CameraMount(), K, camera.near_m, camera.far_m);
     monitor.Anchor({}, CameraMount(), K, camera);
   }
 };
@@ -73,9 +78,9 @@ isolation::Expectation Carrying() {
 // Watch over `ticks` ticks of the same predicates, the base at the origin, no robot link in
 // view: the tick (1-based) of the first violation, or 0.
 int FirstViolation(Fixture* f, const isolation::Observation& obs, const isolation::Expectation& expect, int ticks,
-                   std::optional<Violation>* violation, const sim::CameraFrame* robot_depth = nullptr) {
+                   std::optional<Violation>* violation, const sim::SceneRays* robot_rays = nullptr) {
   for (int t = 1; t <= ticks; ++t) {
-    *violation = f->monitor.Watch(obs, expect, {}, robot_depth != nullptr ? *robot_depth : f->no_robot);
+    *violation = f->monitor.Watch(obs, expect, {}, robot_rays != nullptr ? *robot_rays : f->no_robot);
     if (*violation) return t;
   }
   return 0;
@@ -122,9 +127,7 @@ TEST(Monitor, ExpectationFollowsTheCameraTheArmAndTheHand) {
   EXPECT_TRUE(f.monitor.Expect({0.0, 0.0, 0.0}, f.no_robot, false, false).objects[0].visible);
   EXPECT_FALSE(f.monitor.Expect({0.0, 0.0, 3.14159}, f.no_robot, false, false).objects[0].visible);
   // The robot's own link in front of every pixel hides it.
-  sim::CameraFrame arm = f.no_robot;
-  arm.depth_m.assign(arm.depth_m.size(), 0.3f);
-  EXPECT_FALSE(f.monitor.Expect({0.0, 0.0, 0.0}, arm, false, false).objects[0].visible);
+  EXPECT_FALSE(f.monitor.Expect({0.0, 0.0, 0.0}, f.arm, false, false).objects[0].visible);
   // During pick-up the box is expected in the hand once the fingers have closed.
   f.monitor.BeginAction(1);
   EXPECT_EQ(f.monitor.Expect({}, f.no_robot, true, false).holding, kNoObject);
@@ -207,9 +210,7 @@ TEST(Monitor, ObjectsNotManipulatedMustStayWhereBelievedAndBeSeen) {
   isolation::Expectation red_hidden = BothInView();
   red_hidden.objects[0].visible = false;
   EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), red_hidden, 5, &v), 0);
-  sim::CameraFrame arm = f.no_robot;
-  arm.depth_m.assign(arm.depth_m.size(), 0.3f);
-  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v, &arm), 0);
+  EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v, &f.arm), 0);
   f.monitor.BeginAction(0);
   EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 2, &v), 0);
   isolation::Observation green_moved = BothSeen(kRed);

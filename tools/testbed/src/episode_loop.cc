@@ -90,10 +90,11 @@ std::vector<perception::MarkerModel> MarkerModels(const sim::Scenario& scenario,
 }
 
 // Self-filtering, as robots do with their URDF (ROS robot_self_filter): the robot's own
-// links, inflated by `padding_m`, are rendered alone; pixels where a link is the nearest
-// surface lose their depth return, so the arm and mast never become segments.
-void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, double padding_m,
-                       sim::RenderScene* robot_only, sim::CameraFrame* robot_frame, sim::CameraFrame* frame) {
+// links, inflated by `padding_m`, are the hull the camera's self filter draws (pixels where
+// a link is the nearest surface, or nearly so, lose their depth return, so the arm and
+// mast never become segments) and the monitor casts rays against (is the arm in front of
+// an object?).
+void RobotHull(const sim::RenderScene& scene, double padding_m, sim::RenderScene* robot_only) {
   robot_only->primitives.clear();
   for (const sim::RenderPrimitive& p : scene.primitives) {
     if (!p.robot_link) continue;
@@ -106,23 +107,6 @@ void RemoveRobotPixels(const sim::RenderScene& scene, sim::Camera* camera, doubl
       case sim::PrimitiveShape::kPlane: break;
     }
     robot_only->primitives.push_back(std::move(q));
-  }
-  // Depth only: the hull's colour is never looked at (robot_frame->rgb8 stays empty).
-  camera->RenderDepth(*robot_only, frame->X_WC, &robot_frame->depth_m);
-  robot_frame->width = frame->width;
-  robot_frame->height = frame->height;
-  robot_frame->intrinsics = frame->intrinsics;
-  robot_frame->X_WC = frame->X_WC;
-  const float margin = 2.0f * static_cast<float>(padding_m);
-  float* depth = frame->depth_m.data();
-  const float* hull = robot_frame->depth_m.data();
-  for (std::size_t i = 0; i < frame->depth_m.size(); ++i) {
-    const float z = depth[i];
-    const float robot = hull[i];
-    // The padded robot hull is the nearest surface along this ray, or nearly so. (Bitwise
-    // operators and a select, no branch: the loop vectorises.)
-    const bool drop = (robot > 0.0f) & ((z == 0.0f) | (robot <= z + margin));
-    depth[i] = drop ? 0.0f : z;
   }
 }
 
@@ -202,7 +186,8 @@ struct EpisodeRunner::Impl {
   std::map<std::string, PerScenario> scenarios;
   // Buffers reused frame after frame.
   sim::RenderScene scene, robot_only;
-  sim::CameraFrame frame, robot_frame;
+  sim::CameraFrame frame;
+  sim::SceneRays robot_rays;  // the robot's padded links, for the monitor
   sim::DepthNoiseWorkspace depth_noise;
   perception::PerceptionWorkspace perception_workspace;
 
@@ -361,14 +346,21 @@ const EpisodeRunner::Impl::PerScenario& EpisodeLoop::PerScenario() {
 // through the believed base pose, with the pressure pads and the finger encoders.
 isolation::Observation EpisodeLoop::Sense() {
   {
-    sim::ScopedStageTime time(Time(kRender));
+    sim::ScopedStageTime time(Time(kRender), /*counts_call=*/false);  // the rest of this call below
     world_.FillRenderScene(&im_.scene);
     episode_.faults().PerturbScene(world_, &im_.scene);
-    camera_.Render(im_.scene, world_.X_WC(), &im_.frame);
   }
   {
     sim::ScopedStageTime time(Time(kSelfFilter));
-    RemoveRobotPixels(im_.scene, &camera_, kSelfFilterPadding_m, &im_.robot_only, &im_.robot_frame, &im_.frame);
+    RobotHull(im_.scene, kSelfFilterPadding_m, &im_.robot_only);
+    im_.robot_rays.Set(im_.robot_only, world_.X_WC(), camera_.intrinsics(), camera_.params().near_m,
+                       camera_.params().far_m);
+  }
+  {
+    // The scene and, in the same pass, the self filter's hull.
+    sim::ScopedStageTime time(Time(kRender));
+    const sim::SelfFilter self_filter{&im_.robot_only, 2.0 * kSelfFilterPadding_m};
+    camera_.Render(im_.scene, world_.X_WC(), &im_.frame, &self_filter);
   }
   // Ground truth for scoring: did a vision fault change pixels of its object that perception
   // consumes (the frame's labels, after the self filter)?
@@ -429,7 +421,7 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
 isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observation& obs, bool closing,
                                               bool closed) {
   const isolation::Expectation expect = Timed(kMonitor, [&] {
-    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_frame, closing, closed);
+    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed);
     Track(obs, e.holding);
     return e;
   });
@@ -550,7 +542,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     monitor_.Anchor(first_look, X_RC_, camera_.intrinsics(), scenario_.world.camera);
     Track(first_look, kNoObject);
   });
-  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_frame, false, false));
+  if (options_.observer) Notify(-1, first_look, monitor_.Expect(world_.base_pose(), im_.robot_rays, false, false));
   if (!options_.trace_path.empty()) {
     trace_ = record::TraceHeaderLine(fmt::format("{} seed {}", scenario_.name, seed_), object_names_);
   }
@@ -573,7 +565,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     Timed(kMonitor, [&] {
       monitor_.Remember(obs, world_.base_pose());
       // While it runs: the action's invariants; one that keeps failing stops it.
-      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_frame);
+      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_rays);
     });
     if (!ended && !violation) continue;
     Timed(kRecord, [&] { CloseFeatures(k); });

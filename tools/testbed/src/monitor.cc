@@ -83,7 +83,7 @@ bool Monitor::Covered(int o) const {
   return false;
 }
 
-bool Monitor::WhollyInView(int o, const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) const {
+bool Monitor::WhollyInView(int o, const sim::Pose2& base_believed, const sim::SceneRays& robot_rays) const {
   const Eigen::Isometry3d X_CW = (sim::ToIsometry(base_believed) * X_RC_).inverse();
   const Eigen::Vector3d p_C = X_CW * map_[static_cast<std::size_t>(o)].p_W;
   if (p_C.z() < params_.min_depth_m) return false;
@@ -93,21 +93,18 @@ bool Monitor::WhollyInView(int o, const sim::Pose2& base_believed, const sim::Ca
   const Eigen::Vector2d uv = sim::Project(intrinsics_, p_C);
   const double m = params_.visible_margin_px + r;
   if (uv.x() < m || uv.x() > width_ - 1 - m || uv.y() < m || uv.y() > height_ - 1 - m) return false;
-  if (robot_depth.width != width_ || robot_depth.height != height_) return true;
   const int u0 = static_cast<int>(uv.x() - r), u1 = static_cast<int>(uv.x() + r);
   const int v0 = static_cast<int>(uv.y() - r), v1 = static_cast<int>(uv.y() + r);
   for (int v = v0; v <= v1; v += 2) {
     for (int u = u0; u <= u1; u += 2) {
-      const float arm = robot_depth.depth_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(width_) +
-                                            static_cast<std::size_t>(u)];
-      if (arm > 0.0f) return false;  // the robot's links are in the way
+      if (robot_rays.DepthAt(u, v) > 0.0f) return false;  // the robot's links are in the way
     }
   }
   return true;
 }
 
 std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
-                                        const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) {
+                                        const sim::Pose2& base_believed, const sim::SceneRays& robot_rays) {
   std::optional<Violation> out;
   auto report = [&](Check c, int o, bool failing, auto detail) {
     if (Persists(c, o, failing) && !out) out = Violation{kCheckNames[c], detail()};
@@ -152,7 +149,7 @@ std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const
     if (d != nullptr) seen_in_action_[static_cast<std::size_t>(o)] = 1;
     report(kSeen, o,
            watched && d == nullptr && seen_in_action_[static_cast<std::size_t>(o)] && !Covered(o) &&
-               WhollyInView(o, base_believed, robot_depth),
+               WhollyInView(o, base_believed, robot_rays),
            [&] { return fmt::format("object({}) expected in view, not perceived", name); });
   }
   return out;
@@ -182,7 +179,7 @@ void Monitor::BeginAction(int action_index) {
   if (call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) grasp_ = call.objects.at(0);
 }
 
-isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
+isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
                                        bool close_commanded, bool grasp_closed) const {
   isolation::Expectation out;
   out.holding = holding_;
@@ -221,10 +218,8 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
     const double v = uv.y();
     const double m = params_.visible_margin_px;
     e.visible = u >= m && u <= width_ - 1 - m && v >= m && v <= height_ - 1 - m;
-    if (e.visible && robot_depth.width == width_ && robot_depth.height == height_) {
-      const auto i = static_cast<std::size_t>(std::lround(v)) * static_cast<std::size_t>(width_) +
-                     static_cast<std::size_t>(std::lround(u));
-      const float arm = robot_depth.depth_m[i];
+    if (e.visible) {
+      const float arm = robot_rays.DepthAt(static_cast<double>(std::lround(u)), static_cast<double>(std::lround(v)));
       if (arm > 0.0f && arm < p_C.z()) e.visible = false;  // the robot's own links are in front
     }
   }
@@ -238,10 +233,9 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
       const Eigen::Vector2d uv = sim::Project(intrinsics_, p_C);
       const double margin = params_.visible_margin_px + 0.5 * spec.diameter_m * intrinsics_.fx / p_C.z();
       e.visible = uv.x() >= margin && uv.x() <= width_ - 1 - margin && uv.y() >= margin && uv.y() <= height_ - 1 - margin;
-      if (e.visible && robot_depth.width == width_ && robot_depth.height == height_) {
-        const auto i = static_cast<std::size_t>(std::lround(uv.y())) * static_cast<std::size_t>(width_) +
-                       static_cast<std::size_t>(std::lround(uv.x()));
-        if (robot_depth.depth_m[i] > 0.0f) e.visible = false;
+      if (e.visible && robot_rays.DepthAt(static_cast<double>(std::lround(uv.x())),
+                                          static_cast<double>(std::lround(uv.y()))) > 0.0f) {
+        e.visible = false;
       }
     }
     out.markers.push_back(e);

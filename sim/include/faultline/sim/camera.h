@@ -60,10 +60,11 @@ struct CameraFrame {
   /// Colour, 8-bit RGB, row-major, top row first: 3 * width * height bytes.
   std::vector<std::uint8_t> rgb8;
   /// Camera Z of the surface seen through each pixel [m]; 0 means no return (nothing
-  /// closer than the far plane, or a dropout of the noise model). width * height values.
+  /// closer than the far plane, the self filter's pixels, or a dropout of the noise model).
+  /// width * height values.
   std::vector<float> depth_m;
   /// Per pixel, the label of the nearest surface (kLabelNothing, ...); width * height
-  /// values. Render() writes it in the same pass as the colour; RenderDepth() does not.
+  /// values, written in the same pass as the colour.
   std::vector<std::uint8_t> labels;
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera C in world W
@@ -73,6 +74,52 @@ struct CameraFrame {
 /// view `params.fov_deg` and square pixels, principal point at the image centre.
 /// Throws std::invalid_argument when the parameters are not a valid camera.
 CameraIntrinsics IntrinsicsFromParams(const CameraParams& params);
+
+/// A robot self filter, as robots do with their URDF (ROS robot_self_filter), drawn by
+/// Render() in the colour pass. `hull` (the robot's links, usually inflated) is drawn after
+/// the scene into neither colour nor depth; a pixel loses its depth return when a hull
+/// surface lies along its ray no more than `margin_m` behind the scene's nearest surface
+/// (camera Z: hull_z <= scene_z + margin_m), or when the hull is there and the scene has
+/// nothing before the far plane. The comparison runs per fragment on the GPU's depth values
+/// (24-bit window depth, the hull's shifted by the margin in camera Z in single precision):
+/// it agrees with the same test on the linear depths of two separate renders except where
+/// hull_z - margin_m and scene_z are within the depth buffer's resolution, about 5 um at 2 m.
+struct SelfFilter {
+  const RenderScene* hull = nullptr;
+  double margin_m = 0.0;
+};
+
+/// The camera Z of a scene's nearest surface along single pixel rays, by ray casting: for
+/// questions about a few pixels ("is the arm in front of this object's centre?") without
+/// rendering the scene. Surfaces are those Camera::Render draws: boxes, planes and meshes
+/// exactly, cylinders as their 48-sided prisms, spheres as true spheres (their tessellation
+/// lies within r (1 - cos(pi / 48)) = 0.2% of r inside); the nearest one at or beyond the
+/// near plane and at or before the far plane, as the clipped render shows it. It agrees with
+/// Render()'s depth at a pixel centre except within the rasteriser's rounding of an edge
+/// (1/256 px) and the depth buffer's resolution (24 bits of window depth, about 5 um at 2 m).
+class SceneRays {
+ public:
+  /// Casts against `scene` seen from X_WC through `k`, clipped to [near_m, far_m]; keeps
+  /// what it needs of the scene (a copy: the scene may change afterwards), reusing its
+  /// memory. Without a call, no pixel has a surface.
+  void Set(const RenderScene& scene, const Eigen::Isometry3d& X_WC, const CameraIntrinsics& k, double near_m,
+           double far_m);
+  /// Camera Z [m] of the nearest surface through pixel (u, v) (integer values are pixel
+  /// centres), 0 when the ray meets none within the clip range.
+  float DepthAt(double u, double v) const;
+
+ private:
+  struct Shape {
+    PrimitiveShape shape = PrimitiveShape::kBox;
+    Eigen::Isometry3d X_GC = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+    std::size_t first_triangle = 0, triangles = 0;  // kMesh: its range of triangles_
+  };
+  std::vector<Shape> shapes_;
+  std::vector<Eigen::Vector3d> triangles_;  // kMesh triangles in G, scaled, 3 vertices each
+  CameraIntrinsics k_;
+  double near_m_ = 0.0, far_m_ = 0.0;
+};
 
 namespace internal {
 class GlContext;
@@ -97,18 +144,13 @@ class Camera {
   Camera(Camera&&) = delete;
   Camera& operator=(Camera&&) = delete;
 
-  /// Renders `scene` seen from camera pose `X_WC` into `frame`, reusing its buffers.
-  /// Throws std::invalid_argument for a primitive with a negative or non-finite size, or
-  /// a kMesh whose vertex count is not a multiple of three.
-  void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame);
-
-  /// Depth only (no shading, no colour written), as Render()'s depth_m: for masks such as a
-  /// robot self filter, where the colour would be thrown away. Draws, clears and reads back
-  /// only the pixel rectangle the scene's triangles project into (the whole image when one
-  /// of them reaches behind the near plane); every pixel outside it has no return, as it
-  /// would in a full render, so the image is the same, at the cost of the rectangle.
-  void RenderDepth(const RenderScene& scene, const Eigen::Isometry3d& X_WC,
-                   std::vector<float>* depth_m);
+  /// Renders `scene` seen from camera pose `X_WC` into `frame`, reusing its buffers. With a
+  /// `self_filter`, its hull is drawn in the same pass, after the scene, and the pixels it
+  /// claims have no depth return (see SelfFilter); colour and labels are the scene's.
+  /// Throws std::invalid_argument for a primitive with a negative or non-finite size, a
+  /// kMesh whose vertex count is not a multiple of three, or a negative or non-finite margin.
+  void Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC, CameraFrame* frame,
+              const SelfFilter* self_filter = nullptr);
 
   /// Convenience form of Render() returning a fresh frame.
   CameraFrame Render(const RenderScene& scene, const Eigen::Isometry3d& X_WC);
@@ -120,26 +162,21 @@ class Camera {
   static std::string RendererName();
 
  private:
-  // Pixel rectangle [x0, x1) x [y0, y1), image rows (top row 0).
-  struct PixelRect {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  };
-  // Tessellates `scene` into mesh_, draws it and reads the depth buffer into depth_buffer_
-  // (and the colour into rgba_buffer_ when `colour`, always over the whole image); a
-  // depth-only draw covers only the rectangle its triangles project into. Returns the
-  // rectangle read back.
-  PixelRect Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, bool colour);
-  // The pixels `mesh`'s triangles can cover seen from X_WC (see Draw); empty for no mesh.
-  PixelRect CoverRect(const internal::Mesh& mesh, const Eigen::Isometry3d& X_WC) const;
-  // Converts depth_buffer_ within `rect` to metric camera Z, top row first; no return
-  // outside it.
-  void LinearDepth(const PixelRect& rect, std::vector<float>* depth_m) const;
+  // Tessellates `scene` (and the filter's hull) into mesh_ (hull_mesh_), draws them into
+  // rgba_buffer_ and reads the depth and the stencil (which the hull marks) into
+  // depth_buffer_.
+  void Draw(const RenderScene& scene, const Eigen::Isometry3d& X_WC, const SelfFilter* self_filter);
+  // Converts depth_buffer_ to metric camera Z, top row first; no return where `filtered`
+  // (the self filter's stencil marks).
+  void LinearDepth(bool filtered, std::vector<float>* depth_m) const;
   CameraParams params_;
   CameraIntrinsics intrinsics_;
   internal::GlContext* context_;  // process-wide, never owned by a Camera
-  // Scratch, reused frame after frame: the scene as triangles in W, and the client memory
-  // OSMesa renders into (RGBA8 and 32-bit depth, bottom row first).
+  // Scratch, reused frame after frame: the scene and the self filter's hull as triangles in
+  // W, the client memory OSMesa renders into (RGBA8) and the depth and stencil read back
+  // (24-bit depth above 8-bit stencil; bottom row first).
   std::unique_ptr<internal::Mesh> mesh_;
+  std::unique_ptr<internal::Mesh> hull_mesh_;
   std::vector<std::uint8_t> rgba_buffer_;
   std::vector<std::uint32_t> depth_buffer_;
 };

@@ -31,10 +31,12 @@ inline double ProcessCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-/// Adds the time from construction to destruction to `stage` (nothing when null).
+/// Adds the time from construction to destruction to `stage` (nothing when null), as one
+/// call of it; with `counts_call` false, as part of a call another scope counts (a stage
+/// timed in two parts of one tick).
 class ScopedStageTime {
  public:
-  explicit ScopedStageTime(StageTime* stage) : stage_(stage) {
+  explicit ScopedStageTime(StageTime* stage, bool counts_call = true) : stage_(stage), counts_call_(counts_call) {
     if (stage_ == nullptr) return;
     wall_start_ = std::chrono::steady_clock::now();
     cpu_start_ = ProcessCpuSeconds();
@@ -43,13 +45,14 @@ class ScopedStageTime {
     if (stage_ == nullptr) return;
     stage_->cpu_s += ProcessCpuSeconds() - cpu_start_;
     stage_->wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
-    ++stage_->calls;
+    if (counts_call_) ++stage_->calls;
   }
   ScopedStageTime(const ScopedStageTime&) = delete;
   ScopedStageTime& operator=(const ScopedStageTime&) = delete;
 
  private:
   StageTime* stage_;
+  bool counts_call_;
   std::chrono::steady_clock::time_point wall_start_;
   double cpu_start_ = 0.0;
 };

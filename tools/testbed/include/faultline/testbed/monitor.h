@@ -133,16 +133,15 @@ class Monitor {
   void Anchor(const isolation::Observation& first_look, const Eigen::Isometry3d& X_RC,
               const sim::CameraIntrinsics& intrinsics, const sim::CameraParams& camera);
   void BeginAction(int action_index);
-  /// The expectation for the isolator at this tick. `robot_depth` is the robot's own
-  /// links rendered alone from its camera (the self filter's image, known from the
-  /// robot's model and joint encoders): an object behind the arm is not expected to be
-  /// seen.
+  /// The expectation for the isolator at this tick. `robot_rays` casts rays from the
+  /// camera against the robot's own links (the self filter's hull, known from the robot's
+  /// model and joint encoders): an object behind the arm is not expected to be seen.
   /// `grasp_closed`: the executor has commanded its fingers closed and their encoders
   /// show them at rest (on an object, or shut on nothing). During pick-up the target
   /// is expected in the hand from then on; during put-down and stack until the fingers
   /// are commanded open. The object put down or stacked is not expected at its old place
   /// while the action runs: moving it is the action's effect, judged at the end.
-  isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth,
+  isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
                                 bool close_commanded, bool grasp_closed) const;
   /// The running action's expected effects against `obs` (one frame).
   Verdict Judge(const isolation::Observation& obs, const sim::Pose2& base_believed) const;
@@ -157,9 +156,9 @@ class Monitor {
   /// expectation (from Expect); the first that has now failed debounce_ticks ticks in a
   /// row, if any. Also anchors objects seen for the first time. The counts restart with
   /// each action.
-  /// `base_believed` and `robot_depth` as for Expect.
+  /// `base_believed` and `robot_rays` as for Expect.
   std::optional<Violation> Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
-                                 const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth);
+                                 const sim::Pose2& base_believed, const sim::SceneRays& robot_rays);
   /// After a success: the world model takes the action's effects (an object put down or
   /// stacked is where the latest remembered frame that saw it put it).
   void Commit();
@@ -195,7 +194,7 @@ class Monitor {
   bool Covered(int o) const;
   /// Whether object `o`, where the map has it, projects wholly into the image with the
   /// visibility margin, no pixel of its footprint's image covered by the robot's links.
-  bool WhollyInView(int o, const sim::Pose2& base_believed, const sim::CameraFrame& robot_depth) const;
+  bool WhollyInView(int o, const sim::Pose2& base_believed, const sim::SceneRays& robot_rays) const;
 
   const sim::Scenario& scenario_;
   MonitorParams params_;
