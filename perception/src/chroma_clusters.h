@@ -44,9 +44,10 @@ struct GridClusterWorkspace {
 };
 
 /// The clusters of the points `indices` of `cloud` (see the file comment), those with at
-/// least `min_size` and at most `max_size` points; `condition(a, b)` decides whether
-/// neighbour b joins a's cluster and must be symmetric for the clusters not to depend on
-/// the order of the points (PCL's requirement too). Indices are into `cloud`.
+/// least `min_size` and at most `max_size` points; `condition(a, b)`, given the two points'
+/// indices into `cloud`, decides whether neighbour b joins a's cluster and must be symmetric
+/// for the clusters not to depend on the order of the points (PCL's requirement too).
+/// Indices are into `cloud`.
 template <class PointT, class Condition>
 void ChromaGridClusters(const pcl::PointCloud<PointT>& cloud, const std::vector<int>& indices, float tolerance,
                         int min_size, int max_size, const Condition& condition, GridClusterWorkspace* ws,
@@ -122,12 +123,12 @@ void ChromaGridClusters(const pcl::PointCloud<PointT>& cloud, const std::vector<
       // in the same order when the first is set aside, the rest filtered, and only the
       // joining ones sorted (in a dense cluster most neighbours are already processed).
       const auto first = std::min_element(ws->neighbours.begin(), ws->neighbours.end());
-      const PointT& pa = cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(query)])];
+      const int query_index = indices[static_cast<std::size_t>(query)];
       ws->joining.clear();
       for (auto it = ws->neighbours.begin(); it != ws->neighbours.end(); ++it) {
         const int j = it->second;
         if (it == first || ws->processed[static_cast<std::size_t>(j)]) continue;
-        if (condition(pa, cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(j)])])) {
+        if (condition(query_index, indices[static_cast<std::size_t>(j)])) {
           ws->joining.push_back(*it);
         }
       }

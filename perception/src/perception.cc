@@ -98,6 +98,7 @@ struct WorldCloud {
   std::shared_ptr<Cloud> points = std::make_shared<Cloud>();
   std::vector<int> pixel_of;    // v * w + u
   std::vector<float> sigma_of;  // expected depth noise of the point [m]
+  std::vector<Eigen::Vector2f> chroma_of;  // Chroma of the point, once per frame
   std::vector<float> slope_u;   // BuildWorldCloud's scratch: each grid column's (u - cx) / fx
 };
 
@@ -276,6 +277,7 @@ void BuildWorldCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_belie
   cloud.clear();
   out->pixel_of.clear();
   out->sigma_of.clear();
+  out->chroma_of.clear();
   const int s = p.pixel_stride;
   cloud.reserve(static_cast<std::size_t>(w / s + 1) * (h / s + 1));
   // Each column's and row's ray slope, (u - cx) / fx as a float, once per image instead of
@@ -296,6 +298,7 @@ void BuildWorldCloud(const RgbdFrame& frame, const Eigen::Isometry3d& X_WR_belie
       pt.r = frame.rgb8[3 * idx], pt.g = frame.rgb8[3 * idx + 1], pt.b = frame.rgb8[3 * idx + 2];
       cloud.push_back(pt);
       out->pixel_of.push_back(idx);
+      out->chroma_of.push_back(Chroma(pt));
       out->sigma_of.push_back(
           static_cast<float>(p.depth_sigma_0_m + p.depth_sigma_quad_per_m * z * z));
     }
@@ -431,7 +434,10 @@ const Clusters& ChromaClusters(const WorldCloud& cloud, const pcl::Indices& indi
   const float tol = static_cast<float>(chroma_tolerance);
   internal::ChromaGridClusters(
       *cloud.points, indices, static_cast<float>(tolerance_m), min_size, max_size,
-      [tol](const Point& a, const Point& b) { return (Chroma(a) - Chroma(b)).norm() < tol; }, &scratch->grid,
+      [tol, &chroma = cloud.chroma_of](int a, int b) {
+        return (chroma[static_cast<std::size_t>(a)] - chroma[static_cast<std::size_t>(b)]).norm() < tol;
+      },
+      &scratch->grid,
       &scratch->clusters);
   return scratch->clusters;
 }
@@ -449,8 +455,8 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
   if (markers.empty()) return out;
   const Cloud& points = *cloud.points;
   const float tol = static_cast<float>(p.marker_chroma_tolerance);
-  auto colour_of = [&](const Point& q) {
-    const Eigen::Vector2f c = Chroma(q);
+  auto colour_of = [&](int i) {
+    const Eigen::Vector2f& c = cloud.chroma_of[static_cast<std::size_t>(i)];
     for (std::size_t m = 0; m < markers.size(); ++m) {
       if ((c - marker_chroma[m]).norm() < tol) return static_cast<int>(m);
     }
@@ -459,7 +465,7 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
   pcl::Indices& indices = scratch->indices;
   indices.clear();
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    if (removed[i] && colour_of(points[i]) >= 0) indices.push_back(i);
+    if (removed[i] && colour_of(i) >= 0) indices.push_back(i);
   }
   if (indices.empty()) return out;
   const Clusters& clusters = ChromaClusters(cloud, indices, p.marker_cluster_m, p.marker_chroma_tolerance,
@@ -482,7 +488,7 @@ std::vector<isolation::MarkerPercept> DetectMarkers(const WorldCloud& cloud, con
       hi[axis] = (*values)[static_cast<std::size_t>(k_hi)];
     }
     const Eigen::Vector2d centre = 0.5 * (lo + hi);
-    const Eigen::Vector2f colour = Chroma(points[c.indices.front()]);
+    const Eigen::Vector2f& colour = cloud.chroma_of[static_cast<std::size_t>(c.indices.front())];
     int nearest = -1;
     double nearest_distance = std::numeric_limits<double>::infinity();
     for (std::size_t m = 0; m < markers.size(); ++m) {
@@ -637,7 +643,7 @@ void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
         SegmentMask(seg, cloud, frame.width, frame.height, p.pixel_stride, &roi);
     const cv::Mat crop = image(roi);
     Eigen::Vector2f chroma_sum = Eigen::Vector2f::Zero();
-    for (const int i : seg.points) chroma_sum += Chroma((*cloud.points)[static_cast<std::size_t>(i)]);
+    for (const int i : seg.points) chroma_sum += cloud.chroma_of[static_cast<std::size_t>(i)];
     const Eigen::Vector2f chroma = chroma_sum / static_cast<float>(seg.points.size());
     for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
       const double dh = (seg.extent_m.z() - ModelHeight(models[mi])) / p.height_sigma_m;

@@ -50,7 +50,10 @@ std::vector<pcl::PointIndices> Pcl(const std::shared_ptr<Cloud>& cloud, const st
 std::vector<pcl::PointIndices> Grid(const std::shared_ptr<Cloud>& cloud, const std::vector<int>& indices,
                                     float tolerance, int min_size, int max_size, GridClusterWorkspace* ws) {
   std::vector<pcl::PointIndices> clusters;
-  ChromaGridClusters(*cloud, indices, tolerance, min_size, max_size, SameColour, ws, &clusters);
+  ChromaGridClusters(
+      *cloud, indices, tolerance, min_size, max_size,
+      [&cloud](int a, int b) { return SameColour((*cloud)[static_cast<std::size_t>(a)], (*cloud)[static_cast<std::size_t>(b)]); },
+      ws, &clusters);
   return clusters;
 }
 
@@ -159,7 +162,7 @@ TEST(ChromaGridClusters, NothingToClusterGivesNoClusters) {
   auto cloud = std::make_shared<Cloud>();
   GridClusterWorkspace ws;
   std::vector<pcl::PointIndices> clusters(2);
-  ChromaGridClusters(*cloud, {}, 0.01f, 1, 10, SameColour, &ws, &clusters);
+  ChromaGridClusters(*cloud, {}, 0.01f, 1, 10, [](int, int) { return true; }, &ws, &clusters);
   EXPECT_TRUE(clusters.empty());
 }
 
