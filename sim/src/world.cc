@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -411,33 +412,34 @@ struct World::Impl {
   void CheckHealth() {
     if (!health.valid) return;
     const double vmax = config.physics.max_speed_mps;
-    std::ostringstream why;
+    // Every step runs it: the message is only formatted for a violation.
+    std::optional<std::ostringstream> why;
     // Base (6) and joint velocities, in m/s or rad/s; a joint turning at
     // max_speed_mps rad/s is already absurd for a robot this size.
     const btScalar* velocities = multibody->getVelocityVector();
     for (int k = 0; k < 6 + multibody->getNumDofs(); ++k) {
       const double qd = velocities[k];
       if (!std::isfinite(qd) || std::abs(qd) > vmax) {
-        why << "robot joint velocity " << qd << " out of bounds";
+        why.emplace() << "robot joint velocity " << qd << " out of bounds";
         break;
       }
     }
-    for (std::size_t i = 0; i < objects.size() && why.str().empty(); ++i) {
+    for (std::size_t i = 0; i < objects.size() && !why; ++i) {
       const btVector3 p = objects[i]->getWorldTransform().getOrigin();
       const btVector3 v = objects[i]->getLinearVelocity();
       const std::string& name = config.objects[i].name;
       if (!std::isfinite(p.x() + p.y() + p.z()) || !std::isfinite(v.length())) {
-        why << "non-finite state of object '" << name << "'";
+        why.emplace() << "non-finite state of object '" << name << "'";
       } else if (v.length() > vmax) {
-        why << "object '" << name << "' moves at " << v.length() << " m/s";
+        why.emplace() << "object '" << name << "' moves at " << v.length() << " m/s";
       } else if (p.z() < kFellThroughZ_m) {
-        why << "object '" << name << "' fell through the ground";
+        why.emplace() << "object '" << name << "' fell through the ground";
       }
     }
-    if (!why.str().empty()) {
+    if (why) {
       health.valid = false;
-      why << " at t = " << time_s << " s";
-      health.reason = why.str();
+      *why << " at t = " << time_s << " s";
+      health.reason = why->str();
     }
   }
 
