@@ -130,9 +130,10 @@ TEST(Camera, RenderingAnotherSceneInBetweenChangesNothing) {
   EXPECT_EQ(again.rgb8, first.rgb8);
 }
 
-TEST(Camera, LimitsLlvmpipeToOneThreadAndNamesRenderer) {
+TEST(Camera, RasterisesOnTheCallingThreadAndNamesRenderer) {
   Camera camera(SmallParams(32, 24));
   ASSERT_NE(std::getenv("LP_NUM_THREADS"), nullptr);
+  EXPECT_STREQ(std::getenv("LP_NUM_THREADS"), "0");  // unless the environment set it
   EXPECT_FALSE(Camera::RendererName().empty());
   EXPECT_NE(Camera::RendererName(), "unknown");
 }

@@ -1,5 +1,5 @@
 // Milliseconds per 640x480 RGB-D frame: the robot's view of the ground, a table and the
-// bundled objects, rendered by OSMesa llvmpipe on one thread (LP_NUM_THREADS=1), with and
+// bundled objects, rendered by OSMesa llvmpipe on the calling thread (LP_NUM_THREADS=0), with and
 // without the depth noise model. Goal (issue 4): at most 5 ms per frame.
 #include <benchmark/benchmark.h>
 
@@ -29,7 +29,7 @@ void BM_RenderVga(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.depth_m.data());
   }
 }
-// Process CPU time: llvmpipe rasterises on its own thread.
+// Process CPU time: llvmpipe would rasterise on threads of its own if LP_NUM_THREADS asked for them.
 BENCHMARK(BM_RenderVga)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_RenderVgaWithDepthNoise(benchmark::State& state) {

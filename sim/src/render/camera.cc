@@ -48,9 +48,11 @@ class GlContext {
  private:
   GlContext() {
     // llvmpipe spawns one rasteriser thread per core unless told otherwise; campaigns run
-    // one worker per core, so each worker renders on its own thread. Must precede the
-    // first context creation, which is when Mesa reads it. An explicit setting wins.
-    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+    // one worker per core. 0 rasterises on the calling thread itself: the same pixels as
+    // one rasteriser thread, without waking and waiting for it at every frame (which cost a
+    // third of the render on a 2-vCPU VM). Must precede the first context creation, which
+    // is when Mesa reads it. An explicit setting wins.
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,   24,
                            OSMESA_STENCIL_BITS, 8,

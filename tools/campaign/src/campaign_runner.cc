@@ -278,7 +278,7 @@ class Pool {
       for (int fd : parent_fds_) ::close(fd);
       ::close(task[1]);
       ::close(result[0]);
-      ::setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+      ::setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
       WorkerMain(task[0], result[1], campaign_, hooks_, profile_);
     }
     ::close(task[0]);

@@ -304,8 +304,8 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
   }
   md += fmt::format(
       "\nWall time per scored episode: mean {} s, median {} s, p90 {} s ({} episodes). The records hold wall "
-      "time, not CPU time; an episode is single-threaded in a campaign worker (llvmpipe with LP_NUM_THREADS=1 "
-      "unless set), so its wall time bounds its CPU time from above and is close to it when no more workers run "
+      "time, not CPU time; an episode is single-threaded in a campaign worker (llvmpipe with LP_NUM_THREADS=0 "
+      "unless set: it rasterises on the worker's thread), so its wall time bounds its CPU time from above and is close to it when no more workers run "
       "than there are free cores.\n\n",
       Fixed(d.wall_time_s.mean, 2), Fixed(d.wall_time_s.median, 2), Fixed(d.wall_time_s.p90, 2), d.wall_time_s.count);
   return md;

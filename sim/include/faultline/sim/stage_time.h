@@ -24,7 +24,7 @@ struct StageTime {
   }
 };
 
-/// The process's CPU time [s], all threads: llvmpipe rasterises on a thread of its own.
+/// The process's CPU time [s], all threads (llvmpipe's rasteriser threads too, when LP_NUM_THREADS asks for some).
 inline double ProcessCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);

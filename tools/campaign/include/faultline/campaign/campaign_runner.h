@@ -5,8 +5,8 @@
 ///
 /// Processes: the parent loads and validates the campaign (scenarios, parameters,
 /// URDFs), then forks J workers. Each worker builds its own EpisodeRunner after the
-/// fork (hence its own OSMesa context; LP_NUM_THREADS=1 unless set, so llvmpipe does
-/// not oversubscribe); the parent never creates a GL context. Tasks (episode indices)
+/// fork (hence its own OSMesa context; LP_NUM_THREADS=0 unless set, so llvmpipe
+/// rasterises on the worker's own thread and does not oversubscribe); the parent never creates a GL context. Tasks (episode indices)
 /// go to idle workers over a pipe, records come back over another, one JSON line
 /// each. Episode k runs with DeriveEpisode(campaign, k) alone, so records do not
 /// depend on J, on the order of completion or on sharding.
