@@ -41,7 +41,6 @@ std::string Format(const char* what, double value, const char* unit) {
 ActionController::ActionController(World* world, const Scenario& scenario, const ActionCall& call,
                                    const ObjectBeliefs* beliefs)
     : world_(world),
-      scenario_(scenario),
       beliefs_(beliefs),
       navigation_(scenario.navigation),
       manipulation_(scenario.manipulation),
@@ -70,7 +69,6 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
 
 ActionController::ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s)
     : world_(world),
-      scenario_(scenario),
       beliefs_(nullptr),
       navigation_(scenario.navigation),
       manipulation_(scenario.manipulation),

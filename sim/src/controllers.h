@@ -94,7 +94,6 @@ class ActionController {
   std::string CheckAtObject(int object) const;
 
   World* world_;
-  const Scenario& scenario_;
   const ObjectBeliefs* beliefs_;  // null: the oracle
   // The scenario's tuning (validated by Episode).
   const NavigationParams& navigation_;
