@@ -8,6 +8,10 @@ project(faultline VERSION 0.1.0 DESCRIPTION "Testbed for robot failure isolation
 option(FAULTLINE_BUILD_SIM "Build robots/, sim/, perception/ and the testbed (needs Bullet, PCL, OSMesa)" ON)
 option(FAULTLINE_BUILD_TOOLS "Build the tools libraries and the faultline program" ON)
 option(FAULTLINE_BUILD_TESTS "Build the GoogleTest suites" ON)
+# The simulator's own suites (robots, sim, render, perception, testbed, campaign, slurm and
+# the isolation-only consumer check). The `asan` preset builds the simulator without them:
+# it runs the program's episodes and a campaign (tests/cli) under the sanitizers instead.
+option(FAULTLINE_SIM_SUITES "With FAULTLINE_BUILD_SIM, build the simulator's own test suites" ON)
 option(FAULTLINE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FAULTLINE_WERROR "Treat compiler warnings as errors (CI)" OFF)
 # Sanitizers for every target (the `asan` and `fuzz` presets): a -fsanitize= list such as

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the fuzz targets of the `asan` preset (clang-14, libFuzzer + ASan + UBSan; no Bullet,
-# OSMesa or PCL: the scenario, campaign and URDF readers build without them; build preset
-# `fuzz`) and runs each
+# Builds the fuzz targets of the `asan` preset (clang-14, libFuzzer + ASan + UBSan; build
+# preset `fuzz`: the targets link no Bullet, OSMesa or PCL, the scenario, campaign and URDF
+# readers build without them, though the tree configures the simulator) and runs each
 # fuzz target of tests/fuzz for a bounded time on a copy of its seed corpus
 # (tests/fuzz/corpus/<target>/ plus the kept crashes, tests/fuzz/regressions/<target>/).
 # Prints each target's number of executions (libFuzzer's stat::number_of_executed_units).
@@ -20,7 +20,7 @@ seconds="${1:-20}"
 # tests/fuzz/CMakeLists.txt FUZZ_TARGETS
 targets=(params_yaml trace_file episode_record scenario_yaml campaign_yaml urdf_model)
 
-tools/setup.sh --isolation-only --fuzz
+tools/setup.sh --fuzz
 cmake --preset asan >/dev/null
 cmake --build --preset fuzz
 

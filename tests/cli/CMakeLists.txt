@@ -9,3 +9,10 @@ add_dependencies(cli_malformed_input_test faultline)
 if(FAULTLINE_BUILD_SIM)
   target_compile_definitions(cli_malformed_input_test PRIVATE FAULTLINE_WITH_SIM)
 endif()
+
+# Whole episodes and a small campaign through the real program (its sanitized run in the
+# `asan` build).
+if(FAULTLINE_BUILD_SIM)
+  faultline_test(cli_program_episodes_test SOURCES program_episodes_test.cc LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(cli_program_episodes_test faultline)
+endif()
