@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds with warnings as errors and
-# runs the whole test suite, then the hardening builds: the suites without the simulator
-# under ASan + UBSan (tools/asan.sh, clang-14) and the six fuzz targets for 10 s each in
-# that same tree (tools/fuzz.sh). Idempotent. Usage: tools/test.sh
+# runs the whole test suite, then the hardening builds: the suites other than the
+# simulator's own, with whole episodes and a campaign through the program, under ASan +
+# UBSan (tools/asan.sh, clang-14) and the six fuzz targets for 10 s each in that same tree
+# (tools/fuzz.sh). Idempotent. Usage: tools/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh --fuzz
