@@ -9,6 +9,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -472,6 +473,7 @@ void Camera::LinearDepth(bool filtered, std::vector<float>* depth_m) const {
   // Window depth d = f/(f-n) * (1 - n/z) for camera Z z, so z = n f / (f - d (f - n)).
   // d = 1 is the cleared background: nothing before the far plane, no return.
   constexpr double kDepthScale = 1.0 / std::numeric_limits<std::uint32_t>::max();
+  const std::uint32_t marks = filtered ? 0xffu : 0x00u;  // which stencil bits drop a pixel
   for (int row = 0; row < h; ++row) {
     const int gl_row = h - 1 - row;  // GL's rows start at the bottom
     const std::uint32_t* src = depth_buffer_.data() + static_cast<std::size_t>(gl_row) * w;
@@ -480,7 +482,6 @@ void Camera::LinearDepth(bool filtered, std::vector<float>* depth_m) const {
     // double by way of a signed 32-bit value (the conversion the vector unit has; exact), and
     // the background and the self filter's pixels are masked to +0 instead of branched
     // around (the background's z, about f, is finite).
-    const std::uint32_t marks = filtered ? 0xffu : 0x00u;  // which stencil bits drop a pixel
     for (int col = 0; col < w; ++col) {
       // The 24 depth bits as GL_UNSIGNED_INT depth reads them: scaled to 32 bits by
       // replicating the top 8 (d24 * (2^32 - 1) / (2^24 - 1), to the nearest integer).
@@ -542,6 +543,20 @@ bool ClipHalfSpace(double a, double b, double* t0, double* t1) {
   return *t0 <= *t1;
 }
 
+// The outward normals (x, y) of the tessellated cylinder's sides (AddCylinder: side i is the
+// chord between rim angles 2 pi i / n and 2 pi (i + 1) / n), computed once.
+const std::array<Eigen::Vector2d, kRoundSegments>& CylinderSideNormals() {
+  static const std::array<Eigen::Vector2d, kRoundSegments> normals = [] {
+    std::array<Eigen::Vector2d, kRoundSegments> n;
+    for (int i = 0; i < kRoundSegments; ++i) {
+      const double a = 2.0 * std::numbers::pi * (i + 0.5) / kRoundSegments;
+      n[static_cast<std::size_t>(i)] = Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+    return n;
+  }();
+  return normals;
+}
+
 // The nearest surface of a convex solid the ray enters at t0 and leaves at t1, at or beyond
 // `near_m` (the faces are drawn without culling: clipped at the near plane, the far side
 // shows); infinity when neither is.
@@ -600,10 +615,10 @@ float SceneRays::DepthAt(double u, double v) const {
         const double r = s.size_m.x() * std::cos(std::numbers::pi / kRoundSegments);
         const double hz = 0.5 * s.size_m.z();
         bool hit = ClipHalfSpace(d.z(), hz - o.z(), &t0, &t1) && ClipHalfSpace(-d.z(), hz + o.z(), &t0, &t1);
-        for (int i = 0; i < kRoundSegments && hit; ++i) {
-          const double a = 2.0 * std::numbers::pi * (i + 0.5) / kRoundSegments;
-          const double nx = std::cos(a), ny = std::sin(a);
+        for (const Eigen::Vector2d& side : CylinderSideNormals()) {
+          const double nx = side.x(), ny = side.y();
           hit = ClipHalfSpace(nx * d.x() + ny * d.y(), r - (nx * o.x() + ny * o.y()), &t0, &t1);
+          if (!hit) break;
         }
         if (hit) t = NearestOfSolid(t0, t1, near_m_);
         break;
