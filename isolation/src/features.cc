@@ -9,7 +9,7 @@ namespace {
 constexpr std::array<std::string_view, kNumVisionSymbols> kVisionNames = {
     "unobserved", "detected", "displaced", "unrecognised", "missing"};
 constexpr std::array<std::string_view, kNumGripperSymbols> kGripperNames = {
-    "idle", "holding", "weak", "empty", "closed_empty"};
+    "idle", "holding", "weak", "empty", "closed_empty", "off_command"};
 constexpr std::array<std::string_view, kNumLocalizationSymbols> kLocalizationNames = {
     "no_reference", "consistent", "common_shift", "partial_shift"};
 constexpr std::array<std::string_view, kNumExternalSymbols> kExternalNames = {
@@ -194,7 +194,11 @@ int VisionFeature(int object, const Observation& obs, const Expectation& expect,
 
 int GripperFeature(const Observation& obs, const Expectation& expect,
                    const FeatureParams& params) noexcept {
-  if (expect.holding == kNoObject) return kGripperIdle;
+  if (expect.holding == kNoObject) {
+    const bool off = expect.finger_gap_m && obs.finger_gap_m &&
+                     std::abs(*obs.finger_gap_m - *expect.finger_gap_m) > params.finger_hold_tolerance_m;
+    return off ? kGripperOffCommand : kGripperIdle;
+  }
   if (obs.handempty) {
     return obs.finger_gap_m && *obs.finger_gap_m < params.closed_gap_m ? kGripperClosedEmpty : kGripperEmpty;
   }

@@ -98,6 +98,7 @@ struct World::Impl {
   // before scaling), and the odometry error.
   double gripper_force_N = 0.0;
   bool gripper_closing = false;
+  std::optional<double> gripper_hold_m;
   double grip_force_scale = 1.0;
   Pose2 odometry_error;
   Eigen::Vector3d odometry_error_rate_W = Eigen::Vector3d::Zero();
@@ -538,6 +539,7 @@ void World::CommandGripper(double speed_mps, double max_force_N) {
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = speed_mps < 0.0;
+  impl_->gripper_hold_m.reset();
   impl_->ApplyGripperForceBound();
 }
 
@@ -550,10 +552,13 @@ void World::CommandGripperPosition(double q_m, double max_force_N) {
   }
   impl_->gripper_force_N = max_force_N;
   impl_->gripper_closing = false;
+  impl_->gripper_hold_m = q_m;
   impl_->ApplyGripperForceBound();
 }
 
 bool World::gripper_closing() const { return impl_->gripper_closing; }
+
+std::optional<double> World::gripper_hold_m() const { return impl_->gripper_hold_m; }
 
 void World::SetGripForceScale(double scale) {
   impl_->grip_force_scale = scale;

@@ -346,6 +346,11 @@ inline void GripperTick(int symbol, const FeatureParams& fp, double time_s, Obse
       obs->handempty = true;
       obs->finger_gap_m = 0.5 * fp.closed_gap_m;
       break;
+    case kGripperOffCommand:  // open fingers held at 8 cm, shut
+      expect->holding = kNoObject;
+      expect->finger_gap_m = 0.08;
+      obs->finger_gap_m = 0.0;
+      break;
     default:  // kGripperEmpty
       expect->holding = 0;
       obs->handempty = true;

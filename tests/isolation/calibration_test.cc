@@ -45,7 +45,8 @@ const FailureModelParams& Model(const CalibrationResult& r, FailureType t) {
 
 TEST(Calibrate, SmoothedCountsOnHandCountedData) {
   CalibrationCounts c;
-  // Gripper, success: holding x3, weak x1 (alphabet idle, holding, weak, empty, closed_empty).
+  // Gripper, success: holding x3, weak x1 (alphabet idle, holding, weak, empty, closed_empty,
+  // off_command).
   for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, i == 0 ? -1 : kGripperHolding);
   c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding);
   c.AddFirstNode(FailureType::kGripper, kSuccess);
@@ -56,12 +57,14 @@ TEST(Calibrate, SmoothedCountsOnHandCountedData) {
   c.AddOnsetTick(FailureType::kGripper, true);
   const CalibrationResult r = Calibrate(c, Base(), 1.0);
   const FailureModelParams& g = Model(r, FailureType::kGripper);
-  // (count + 1) / (4 + 5): idle 1/9, holding 4/9, weak 2/9, empty and closed_empty 1/9.
-  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperIdle], 1.0 / 9);
-  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperHolding], 4.0 / 9);
-  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperWeak], 2.0 / 9);
-  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperEmpty], 1.0 / 9);
-  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperClosedEmpty], 1.0 / 9);
+  // (count + 1) / (4 + 6): idle 1/10, holding 4/10, weak 2/10, empty, closed_empty and
+  // off_command 1/10.
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperIdle], 1.0 / 10);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperHolding], 4.0 / 10);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperWeak], 2.0 / 10);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperEmpty], 1.0 / 10);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperClosedEmpty], 1.0 / 10);
+  EXPECT_DOUBLE_EQ(g.cpt_success[kGripperOffCommand], 1.0 / 10);
   EXPECT_DOUBLE_EQ(g.prior_failure, 2.0 / 4);   // (1 + 1) / (2 + 2)
   EXPECT_DOUBLE_EQ(g.onset, 1.0 / 3);           // S->F: (0 + 1) / (1 + 2)
   EXPECT_DOUBLE_EQ(g.recovery, 1.0 / 3);        // F->S: (0 + 1) / (1 + 2)
@@ -136,12 +139,12 @@ TEST(Calibrate, AutoregressiveTablesAreSmoothedCountsPerPreviousSymbolAndTheWeig
   for (auto& m : base.models) m.evidence_weight = 0.25;
   const CalibrationResult r = Calibrate(c, base, 1.0);
   const FailureModelParams& g = Model(r, FailureType::kGripper);
-  // (count + 1) / (3 + 5) over idle, holding, weak, empty, closed_empty.
-  ExpectNear(g.next_success[kGripperHolding], {1.0 / 8, 3.0 / 8, 2.0 / 8, 1.0 / 8, 1.0 / 8});
-  // (count + 1) / (2 + 5).
-  ExpectNear(g.next_failure[kGripperEmpty], {1.0 / 7, 2.0 / 7, 1.0 / 7, 2.0 / 7, 1.0 / 7});
-  // No sample: the smoothed CPT, (count + 1) / (3 + 5) over the failure ticks.
-  ExpectNear(g.next_failure[kGripperHolding], {1.0 / 8, 2.0 / 8, 1.0 / 8, 3.0 / 8, 1.0 / 8});
+  // (count + 1) / (3 + 6) over idle, holding, weak, empty, closed_empty, off_command.
+  ExpectNear(g.next_success[kGripperHolding], {1.0 / 9, 3.0 / 9, 2.0 / 9, 1.0 / 9, 1.0 / 9, 1.0 / 9});
+  // (count + 1) / (2 + 6).
+  ExpectNear(g.next_failure[kGripperEmpty], {1.0 / 8, 2.0 / 8, 1.0 / 8, 2.0 / 8, 1.0 / 8, 1.0 / 8});
+  // No sample: the smoothed CPT, (count + 1) / (3 + 6) over the failure ticks.
+  ExpectNear(g.next_failure[kGripperHolding], {1.0 / 9, 2.0 / 9, 1.0 / 9, 3.0 / 9, 1.0 / 9, 1.0 / 9});
   EXPECT_EQ(g.evidence_weight, 1.0);
   bool reported = false;
   for (const EstimateSupport& e : r.support) {
@@ -168,8 +171,8 @@ TEST(Calibrate, TiedNoEvidenceHoldsInEveryNextSymbolRow) {
     for (double v : g.next_failure[p]) sum += v;
     EXPECT_NEAR(sum, 1.0, 1e-12) << p;
   }
-  // Pooled over both latents of the row "after holding": (1 + 0 + 2) / (4 + 2 * 5).
-  EXPECT_NEAR(g.next_success[kGripperHolding][kGripperIdle], 3.0 / 14, 1e-15);
+  // Pooled over both latents of the row "after holding": (1 + 0 + 2) / (4 + 2 * 6).
+  EXPECT_NEAR(g.next_success[kGripperHolding][kGripperIdle], 3.0 / 16, 1e-15);
 }
 
 TEST(Calibrate, EvidenceWeightIsRunsPerTickPooledOverLatents) {
@@ -217,12 +220,12 @@ TEST(Calibrate, TiedNoEvidenceSymbolHasLikelihoodRatioOne) {
   for (int i = 0; i < 3; ++i) c.AddTick(FailureType::kGripper, kFailure, kGripperEmpty, i == 0 ? -1 : kGripperEmpty);
   const FailureModelParams untied = Model(Calibrate(c, Base(), 1.0), FailureType::kGripper);
   const FailureModelParams g = Model(Calibrate(c, Base(), 1.0, /*tie_no_evidence=*/true), FailureType::kGripper);
-  // Pooled idle (five symbols): (6 + 1 + 2 * 1) / (8 + 4 + 2 * 5 * 1) = 9 / 22.
-  EXPECT_NEAR(g.cpt_success[kGripperIdle], 9.0 / 22, 1e-12);
-  EXPECT_NEAR(g.cpt_failure[kGripperIdle], 9.0 / 22, 1e-12);
-  // The other symbols keep their untied proportions: success (2+1)/13 of holding,
-  // rescaled from 1 - 7/13 to 1 - 9/22: 3/13 * (13/22) / (6/13) = 13/44.
-  EXPECT_NEAR(g.cpt_success[kGripperHolding], 13.0 / 44, 1e-12);
+  // Pooled idle (six symbols): (6 + 1 + 2 * 1) / (8 + 4 + 2 * 6 * 1) = 9 / 24.
+  EXPECT_NEAR(g.cpt_success[kGripperIdle], 9.0 / 24, 1e-12);
+  EXPECT_NEAR(g.cpt_failure[kGripperIdle], 9.0 / 24, 1e-12);
+  // The other symbols keep their untied proportions: success (2+1)/14 of holding,
+  // rescaled from 1 - 7/14 to 1 - 9/24: 3/14 * (15/24) / (7/14) = 15/56.
+  EXPECT_NEAR(g.cpt_success[kGripperHolding], 15.0 / 56, 1e-12);
   EXPECT_NEAR(g.cpt_failure[kGripperEmpty] / g.cpt_failure[kGripperHolding],
               untied.cpt_failure[kGripperEmpty] / untied.cpt_failure[kGripperHolding], 1e-12);
   for (const auto* row : {&g.cpt_success, &g.cpt_failure}) {
@@ -246,19 +249,19 @@ TEST(Calibrate, PerActionTablesAreSmoothedTowardsTheTypesOnHandCountedData) {
   for (int i = 0; i < 2; ++i) c.AddTick(FailureType::kGripper, kSuccess, kGripperIdle, i == 0 ? -1 : kGripperIdle, "move-to-loc");
   const CalibrationResult r = Calibrate(c, base, 1.0, /*tie_no_evidence=*/false, /*by_action=*/true);
   const FailureModelParams& g = Model(r, FailureType::kGripper);
-  // Pooled over all 12 ticks: success (6, 3, 1, 0, 0) -> (7, 4, 2, 1, 1) / 15, failure
-  // (0, 0, 0, 2, 0) -> (1, 1, 1, 3, 1) / 7; 5 runs, w = 5 / 12. Prior strength
-  // s = 5 symbols * 1 / w = 12 ticks.
-  ExpectNear(g.cpt_success, {7.0 / 15, 4.0 / 15, 2.0 / 15, 1.0 / 15, 1.0 / 15});
+  // Pooled over all 12 ticks: success (6, 3, 1, 0, 0, 0) -> (7, 4, 2, 1, 1, 1) / 16, failure
+  // (0, 0, 0, 2, 0, 0) -> (1, 1, 1, 3, 1, 1) / 8; 5 runs, w = 5 / 12. Prior strength
+  // s = 6 symbols * 1 / w = 14.4 ticks.
+  ExpectNear(g.cpt_success, {7.0 / 16, 4.0 / 16, 2.0 / 16, 1.0 / 16, 1.0 / 16, 1.0 / 16});
   EXPECT_NEAR(g.evidence_weight, 5.0 / 12, 1e-15);
   ASSERT_EQ(g.by_action.size(), 1u);  // move-to-loc does not relate the gripper
   const ActionEmissions& pick = g.by_action.at("pick-up");
   EXPECT_NEAR(pick.evidence_weight, 3.0 / 6, 1e-15);
-  const double s = 12.0;
-  ExpectNear(pick.cpt_success, {(0 + s * 7 / 15) / (4 + s), (3 + s * 4 / 15) / (4 + s), (1 + s * 2 / 15) / (4 + s),
-                                (0 + s * 1 / 15) / (4 + s), (0 + s * 1 / 15) / (4 + s)});
-  ExpectNear(pick.cpt_failure, {(s / 7) / (2 + s), (s / 7) / (2 + s), (s / 7) / (2 + s), (2 + s * 3 / 7) / (2 + s),
-                                (s / 7) / (2 + s)});
+  const double s = 14.4;
+  ExpectNear(pick.cpt_success, {(0 + s * 7 / 16) / (4 + s), (3 + s * 4 / 16) / (4 + s), (1 + s * 2 / 16) / (4 + s),
+                                (0 + s * 1 / 16) / (4 + s), (0 + s * 1 / 16) / (4 + s), (0 + s * 1 / 16) / (4 + s)});
+  ExpectNear(pick.cpt_failure, {(s / 8) / (2 + s), (s / 8) / (2 + s), (s / 8) / (2 + s), (2 + s * 3 / 8) / (2 + s),
+                                (s / 8) / (2 + s), (s / 8) / (2 + s)});
   int found = 0;
   for (const EstimateSupport& e : r.support) {
     if (e.field == "models.gripper.by_action.pick-up.cpt.success") found += e.samples == 4.0 ? 1 : 100;

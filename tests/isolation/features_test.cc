@@ -88,6 +88,37 @@ TEST(GripperFeature, AnEmptyHandIsClosedEmptyOnlyWhenTheEncodersSayTheFingersClo
   EXPECT_EQ(GripperFeature(o, e, kParams), kGripperIdle);
 }
 
+// Nothing expected in the hand: the encoders against the opening the fingers hold. Fingers
+// that leave it by more than finger_hold_tolerance_m have lost their motor's force (no_close,
+// drop before the grasp); without a held opening, or without encoders, there is no evidence.
+TEST(GripperFeature, OpenFingersOffTheirHeldOpeningAreOffCommand) {
+  FeatureParams p = kParams;
+  p.finger_hold_tolerance_m = 0x1p-5;  // 3.1 cm; with the opening below, both sides of the
+  const double held_m = 0x1p-4;        // bound are exact in binary
+  Expectation e;  // nothing expected in the hand
+  Observation o;  // handempty
+  o.finger_gap_m = 0.0;
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperIdle);  // no opening held (closing, or none yet)
+  e.finger_gap_m = held_m;
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperOffCommand);  // collapsed shut
+  o.finger_gap_m = held_m + p.finger_hold_tolerance_m;  // the bound itself is still where held
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperIdle);
+  o.finger_gap_m = std::nextafter(held_m + p.finger_hold_tolerance_m, 1.0);
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperOffCommand);
+  o.finger_gap_m = held_m - p.finger_hold_tolerance_m;
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperIdle);
+  o.finger_gap_m = held_m + 2.0 * p.finger_hold_tolerance_m;  // pushed wider
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperOffCommand);
+  o.finger_gap_m = held_m - 0.01;  // the drift of a held opening while the arm moves
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperIdle);
+  o.finger_gap_m.reset();  // no encoders reported
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperIdle);
+  o.finger_gap_m = 0.0;
+  e.holding = 0;  // something expected in the hand: the pads and encoders judge it as before
+  EXPECT_EQ(GripperFeature(o, e, p), kGripperClosedEmpty);
+  EXPECT_EQ(SymbolName(FailureType::kGripper, kGripperOffCommand), "off_command");
+}
+
 TEST(LocalizationFeature, EverySymbol) {
   const Expectation e = TwoObjects();
   Observation o;

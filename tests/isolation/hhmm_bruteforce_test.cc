@@ -505,8 +505,8 @@ ChainParams HandChain(double prior, double onset, double recovery) {
   c.onset = onset;
   c.recovery = recovery;
   c.tick_onset = 0.2;  // unused by paper mode
-  c.cpt_s = {0.1, 0.6, 0.2, 0.1, 0.0};  // closed_empty unused here
-  c.cpt_f = {0.1, 0.1, 0.3, 0.5, 0.0};
+  c.cpt_s = {0.1, 0.6, 0.2, 0.1, 0.0, 0.0};  // closed_empty and off_command unused here
+  c.cpt_f = {0.1, 0.1, 0.3, 0.5, 0.0, 0.0};
   return c;
 }
 
@@ -648,8 +648,8 @@ TEST(HhmmEvidenceWeight, SmallerWeightTempersASaturatedPosterior) {
   c.onset = 0.5;
   c.recovery = 0.5;
   c.tick_onset = 1.0;
-  c.cpt_s = {0.1, 0.6, 0.1, 0.2, 0.0};  // closed_empty unused here
-  c.cpt_f = {0.1, 0.2, 0.3, 0.4, 0.0};
+  c.cpt_s = {0.1, 0.6, 0.1, 0.2, 0.0, 0.0};  // closed_empty and off_command unused here
+  c.cpt_f = {0.1, 0.2, 0.3, 0.4, 0.0, 0.0};
   const Plan plan{ActionSpec{true, std::vector<int>(30, kGripperWeak)}};
   const auto posterior = [&](double w) {
     c.evidence_weight = w;

@@ -34,9 +34,9 @@ IsolatorParams TableParams(double threshold = 0.5) {
     m.cpt_success.assign(n, 1.0 / static_cast<double>(n));
     m.cpt_failure.assign(n, 1.0 / static_cast<double>(n));
   }
-  // idle, holding, weak, empty, closed_empty
-  p.models[static_cast<std::size_t>(FailureType::kGripper)].cpt_success = {0.25, 0.65, 0.05, 0.03, 0.02};
-  p.models[static_cast<std::size_t>(FailureType::kGripper)].cpt_failure = {0.25, 0.05, 0.20, 0.40, 0.10};
+  // idle, holding, weak, empty, closed_empty, off_command (no tick here has it)
+  p.models[static_cast<std::size_t>(FailureType::kGripper)].cpt_success = {0.25, 0.65, 0.05, 0.03, 0.02, 0.0};
+  p.models[static_cast<std::size_t>(FailureType::kGripper)].cpt_failure = {0.25, 0.05, 0.20, 0.40, 0.10, 0.0};
   // unobserved, detected, displaced, unrecognised, missing
   p.models[static_cast<std::size_t>(FailureType::kVision)].cpt_success = {0.2, 0.7, 0.05, 0.03, 0.02};
   p.models[static_cast<std::size_t>(FailureType::kVision)].cpt_failure = {0.2, 0.05, 0.15, 0.2, 0.4};

@@ -103,8 +103,8 @@ TEST(WriteParams, AutoregressiveTablesRoundTrip) {
 TEST(WriteParams, PerActionTablesRoundTrip) {
   IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
   FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
-  g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7 - 1.0 / 97, 1.0 / 97},
-                            {0.5, 0.1, 0.1, 0.2, 0.1}, {}, {}};
+  g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7 - 2.0 / 97, 1.0 / 97, 1.0 / 97},
+                            {0.5, 0.1, 0.1, 0.15, 0.1, 0.05}, {}, {}};
   g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure, {}, {}};
   // The default has detection checks; its per-action check tables round-trip too.
   IsolatorParams d = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));

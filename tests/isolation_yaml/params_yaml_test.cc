@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 32},  // models.vision's first key
+                "models.vision: missing required key 'next'", 33},  // models.vision's first key
         BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
         BadCase{"ByActionUnrelated", "    tick_onset: 0.2       # B",

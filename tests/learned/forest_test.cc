@@ -36,14 +36,14 @@ record::Detection GripDetection() { return {1, "pick-up(a)", 0.6, "grip force lo
 
 TEST(ForestFeatures, HandBuiltRecordGivesHandCountedFrequencies) {
   const FeatureLayout layout = Layout();
-  ASSERT_EQ(layout.size(), 57 + 3 + 6);  // 3 windows x 19 symbols, 3 failed actions, 6 checks
+  ASSERT_EQ(layout.size(), 60 + 3 + 6);  // 3 windows x 20 symbols, 3 failed actions, 6 checks
   const std::vector<float> x = FeatureVector(layout, Steps(), kPlan, GripDetection());
   // Hand counts, entries (type, window, symbol) as in the header:
   std::vector<double> expected = {
       // vision all: 10 ticks, detected 7, missing 3; failed "14"; look "44" + "11" (pooled)
       0, 0.7, 0, 0, 0.3, 0, 0.5, 0, 0, 0.5, 0, 0.5, 0, 0, 0.5,
       // gripper all "23"+"3"; failed "23"; look "3"
-      0, 0, 1.0 / 3, 2.0 / 3, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0, 1, 0,
+      0, 0, 1.0 / 3, 2.0 / 3, 0, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 0, 0, 1, 0, 0,
       // localization all "1111"+"11"; failed "11"; no look ticks -> zeros
       0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0,
       // external all "1111"+"12"; failed "12"; no look ticks
@@ -56,8 +56,8 @@ TEST(ForestFeatures, HandBuiltRecordGivesHandCountedFrequencies) {
     EXPECT_FLOAT_EQ(x[i], static_cast<float>(expected[i])) << "entry " << i << " " << names[i];
   }
   EXPECT_EQ(names[1], "vision.all.detected");
-  EXPECT_EQ(names[57 + 2], "action=pick-up");
-  EXPECT_EQ(names[60 + 3], "check=grip");
+  EXPECT_EQ(names[60 + 2], "action=pick-up");
+  EXPECT_EQ(names[63 + 3], "check=grip");
 }
 
 TEST(ForestFeatures, WithoutLookTheLookWindowIsZero) {

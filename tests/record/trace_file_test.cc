@@ -22,6 +22,8 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   tick.observation.handempty = false;
   tick.observation.holding = 0;
   tick.observation.grip_force_N = 11.5;
+  tick.observation.finger_gap_m = 0.0625;
+  tick.expectation.finger_gap_m = 0.0859375;  // the opening the fingers are held at
   tick.expectation.objects.push_back({0, Eigen::Vector3d(1.25, 0.0, 0.025), false, true});
   tick.expectation.holding = 0;
   tick.observation.markers.push_back({1, Eigen::Vector3d(2.0, 1.0, 0.001)});
@@ -55,6 +57,8 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   EXPECT_FALSE(t.observation.handempty);
   EXPECT_EQ(t.observation.holding, 0);
   EXPECT_EQ(t.observation.grip_force_N, 11.5);
+  EXPECT_EQ(t.observation.finger_gap_m, 0.0625);
+  EXPECT_EQ(t.expectation.finger_gap_m, 0.0859375);
   ASSERT_EQ(t.expectation.objects.size(), 1u);
   EXPECT_FALSE(t.expectation.objects[0].visible);
   EXPECT_EQ(t.expectation.holding, 0);

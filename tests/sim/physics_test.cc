@@ -185,6 +185,24 @@ TEST_F(WorldPhysics, PressureNoiseHasTheConfiguredSpread) {
   EXPECT_NEAR(sum / n, 0.1 / std::sqrt(2.0 * std::numbers::pi), 0.004);
 }
 
+// The opening the last command holds the fingers at is the executor's to know (the isolator's
+// Gripper symbols compare the encoders with it); a speed command holds none.
+TEST_F(WorldPhysics, AHeldFingerPositionIsReachedAndKnownUntilTheNextCommand) {
+  World world(BoxWorld(Eigen::Vector3d(5.0, 0.0, 0.025), 0.8), robot_);
+  const double q_m = world.finger_open_m() - 0.002;
+  world.CommandGripperPosition(q_m, 20.0);
+  for (int i = 0; i < 480; ++i) world.Step();  // 2 s at 240 Hz
+  ASSERT_TRUE(world.gripper_hold_m());
+  EXPECT_EQ(*world.gripper_hold_m(), q_m);
+  // Held within a millimetre, the scale of Expectation::finger_gap_m's 1 cm tolerance.
+  EXPECT_NEAR(world.finger_q_m(Finger::kLeft), q_m, 1e-3);
+  EXPECT_NEAR(world.finger_q_m(Finger::kRight), q_m, 1e-3);
+  EXPECT_FALSE(world.gripper_closing());
+  world.CommandGripper(-0.05, 20.0);
+  EXPECT_FALSE(world.gripper_hold_m());
+  EXPECT_TRUE(world.gripper_closing());
+}
+
 TEST_F(WorldPhysics, UnknownRobotPartIsAnError) {
   WorldConfig c = BoxWorld(Eigen::Vector3d(5.0, 0.0, 0.025), 0.8);
   c.robot.left_pad_link = "no_such_pad";

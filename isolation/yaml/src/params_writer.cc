@@ -61,7 +61,8 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "  position_tolerance_m: " << p.features.position_tolerance_m << "\n"
       << "  shift_agreement_m: " << p.features.shift_agreement_m << "\n"
       << "  min_grip_force_N: " << p.features.min_grip_force_N << "\n"
-      << "  closed_gap_m: " << p.features.closed_gap_m << "\n\n"
+      << "  closed_gap_m: " << p.features.closed_gap_m << "\n"
+      << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n\n"
       << "baselines:\n"
       << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n"
       << "relations:\n";

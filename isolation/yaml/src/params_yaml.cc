@@ -230,6 +230,8 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.features.shift_agreement_m = fr.DoubleIn("shift_agreement_m", 1e-4, 10.0, p.features.shift_agreement_m);
     p.features.min_grip_force_N = fr.DoubleIn("min_grip_force_N", 0.0, 1e4, p.features.min_grip_force_N);
     p.features.closed_gap_m = fr.DoubleIn("closed_gap_m", 0.0, 1.0, p.features.closed_gap_m);
+    p.features.finger_hold_tolerance_m =
+        fr.DoubleIn("finger_hold_tolerance_m", 1e-4, 1.0, p.features.finger_hold_tolerance_m);
     fr.Finish();
   }
   if (auto b = r.OptionalNode("baselines")) {

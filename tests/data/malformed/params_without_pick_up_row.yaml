@@ -61,8 +61,8 @@ models:
     cpt:
       # closed_empty: the fingers met nothing, which another cause explains as well (the
       # object moved or never where the hand went), but also a slipped weak grip.
-      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.01, closed_empty: 0.01}
-      failure: {idle: 0.50, holding: 0.05, weak: 0.20, empty: 0.17, closed_empty: 0.08}
+      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.01, closed_empty: 0.005, off_command: 0.005}
+      failure: {idle: 0.50, holding: 0.05, weak: 0.18, empty: 0.15, closed_empty: 0.07, off_command: 0.05}
     detection:
       success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
       failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}

@@ -188,8 +188,8 @@ models:
     tick_onset: 0.122807017544
     evidence_weight: 0.0322722605252
     cpt:
-      success: {idle: 0.491127731339, holding: 0.50067406099, weak: 3.07048976444e-05, empty: 0.00641732360769, closed_empty: 0.00175017916573}
-      failure: {idle: 0.491127731339, holding: 0.130983852937, weak: 0.0294713669109, empty: 0.294058749844, closed_empty: 0.0543582989689}
+      success: {idle: 0.491127731339, holding: 0.50067406099, weak: 3.07048976444e-05, empty: 0.00641732360769, closed_empty: 0.00175017916573, off_command: 0}
+      failure: {idle: 0.491127731339, holding: 0.130983852937, weak: 0.0294713669109, empty: 0.294058749844, closed_empty: 0.0543582989689, off_command: 0}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.261538461538, pose: 0.384615384615, held: 0.246153846154, grip: 0.0153846153846, still: 0.0461538461538, seen: 0.0461538461538}
       failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
@@ -197,37 +197,37 @@ models:
       move-to-loc:
         evidence_weight: 0.0291185729276
         cpt:
-          success: {idle: 0.0369208295513, holding: 0.962509488903, weak: 1.19377736288e-06, empty: 0.000500442458523, closed_empty: 6.8045309684e-05}
-          failure: {idle: 0.0369208295513, holding: 0.257815293772, weak: 0.0479642300934, empty: 0.595779182219, closed_empty: 0.061520464364}
+          success: {idle: 0.0369208295513, holding: 0.962509488903, weak: 1.19377736288e-06, empty: 0.000500442458523, closed_empty: 6.8045309684e-05, off_command: 0}
+          failure: {idle: 0.0369208295513, holding: 0.257815293772, weak: 0.0479642300934, empty: 0.595779182219, closed_empty: 0.061520464364, off_command: 0}
         detection:
           success: {effect: 0.0523076923077, pose: 0.876923076923, held: 0.0492307692308, grip: 0.00307692307692, still: 0.00923076923077, seen: 0.00923076923077}
           failure: {effect: 0.0104347826087, pose: 0.00521739130435, held: 0.678260869565, grip: 0.295652173913, still: 0.00521739130435, seen: 0.00521739130435}
       observe:
         evidence_weight: 0.0356326219512
         cpt:
-          success: {idle: 0.670794187961, holding: 0.268614290459, weak: 1.41109155997e-06, empty: 0.0605096782699, closed_empty: 8.04322189182e-05}
-          failure: {idle: 0.670794187961, holding: 0.0819966140736, weak: 0.0199241325845, empty: 0.185932304927, closed_empty: 0.041352760454}
+          success: {idle: 0.670794187961, holding: 0.268614290459, weak: 1.41109155997e-06, empty: 0.0605096782699, closed_empty: 8.04322189182e-05, off_command: 0}
+          failure: {idle: 0.670794187961, holding: 0.0819966140736, weak: 0.0199241325845, empty: 0.185932304927, closed_empty: 0.041352760454, off_command: 0}
       pick-up:
         evidence_weight: 0.0380378910266
         cpt:
-          success: {idle: 0.595510039537, holding: 0.400271847058, weak: 3.50379027062e-07, empty: 7.32292166559e-05, closed_empty: 0.00414453380951}
-          failure: {idle: 0.595510039537, holding: 0.109202678789, weak: 0.0130211209305, empty: 0.258249426584, closed_empty: 0.0240167341607}
+          success: {idle: 0.595510039537, holding: 0.400271847058, weak: 3.50379027062e-07, empty: 7.32292166559e-05, closed_empty: 0.00414453380951, off_command: 0}
+          failure: {idle: 0.595510039537, holding: 0.109202678789, weak: 0.0130211209305, empty: 0.258249426584, closed_empty: 0.0240167341607, off_command: 0}
         detection:
           success: {effect: 0.0682274247492, pose: 0.100334448161, held: 0.716387959866, grip: 0.00401337792642, still: 0.0989966555184, seen: 0.0120401337793}
           failure: {effect: 0.0442857142857, pose: 0.00428571428571, held: 0.664285714286, grip: 0.278571428571, still: 0.00428571428571, seen: 0.00428571428571}
       put-down:
         evidence_weight: 0.0312415836251
         cpt:
-          success: {idle: 0.578986223569, holding: 0.420161194543, weak: 1.24026630198e-06, empty: 0.00078064644228, closed_empty: 7.06951792127e-05}
-          failure: {idle: 0.578986223569, holding: 0.108369054422, weak: 0.024383037245, empty: 0.243288527178, closed_empty: 0.0449731575853}
+          success: {idle: 0.578986223569, holding: 0.420161194543, weak: 1.24026630198e-06, empty: 0.00078064644228, closed_empty: 7.06951792127e-05, off_command: 0}
+          failure: {idle: 0.578986223569, holding: 0.108369054422, weak: 0.024383037245, empty: 0.243288527178, closed_empty: 0.0449731575853, off_command: 0}
         detection:
           success: {effect: 0.704615384615, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.0184615384615}
           failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
       stack:
         evidence_weight: 0.0218351962568
         cpt:
-          success: {idle: 0.374841796544, holding: 0.624741736601, weak: 6.05841870088e-07, empty: 0.000381328025856, closed_empty: 3.4532986595e-05}
-          failure: {idle: 0.374841796544, holding: 0.179910438547, weak: 0.0498729917436, empty: 0.339860769674, closed_empty: 0.0555140034916}
+          success: {idle: 0.374841796544, holding: 0.624741736601, weak: 6.05841870088e-07, empty: 0.000381328025856, closed_empty: 3.4532986595e-05, off_command: 0}
+          failure: {idle: 0.374841796544, holding: 0.179910438547, weak: 0.0498729917436, empty: 0.339860769674, closed_empty: 0.0555140034916, off_command: 0}
         detection:
           success: {effect: 0.571282051282, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.151794871795}
           failure: {effect: 0.0218181818182, pose: 0.0109090909091, held: 0.509090909091, grip: 0.436363636364, still: 0.0109090909091, seen: 0.0109090909091}

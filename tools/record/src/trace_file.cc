@@ -161,6 +161,11 @@ class TraceParser {
       }
     }
     tick.expectation.holding = Object(expect, "holding", true);
+    if (expect.Has("finger_gap_m")) {
+      const double gap_m = expect.Double("finger_gap_m");
+      if (gap_m < 0.0) expect.Fail("finger_gap_m", "must be a non-negative distance");
+      tick.expectation.finger_gap_m = gap_m;
+    }
     expect.Finish();
 
     JsonObject observe = obj.Object("observe");
@@ -287,10 +292,9 @@ struct EventJson {
                               {"holding", Name(t.observation.holding)},
                               {"grip_force_N", t.observation.grip_force_N}};
     if (t.observation.finger_gap_m) observe["finger_gap_m"] = *t.observation.finger_gap_m;
-    return {{"event", "tick"},
-            {"time_s", t.observation.time_s},
-            {"expect", {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}}},
-            {"observe", std::move(observe)}};
+    nlohmann::json expect = {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}};
+    if (t.expectation.finger_gap_m) expect["finger_gap_m"] = *t.expectation.finger_gap_m;
+    return {{"event", "tick"}, {"time_s", t.observation.time_s}, {"expect", std::move(expect)}, {"observe", std::move(observe)}};
   }
 };
 

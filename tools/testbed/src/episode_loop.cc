@@ -271,6 +271,22 @@ class EpisodeLoop {
   // gripper `closing` and `closed` on its object) and the tracker, the isolator's update, the
   // observer, the trace and the features. Returns the expectation.
   isolation::Expectation Perceived(int k, const isolation::Observation& obs, bool closing, bool closed);
+  // The opening the executor holds the fingers at (Expectation::finger_gap_m): the last
+  // gripper command's position target, from the first tick the encoders read it within
+  // finger_hold_tolerance_m until the next command. Its own command and encoders: no ground
+  // truth.
+  std::optional<double> HeldGap(const isolation::Observation& obs) {
+    const std::optional<double> hold = world_.gripper_hold_m();
+    if (hold != hold_m_) {
+      hold_m_ = hold;
+      hold_reached_ = false;
+    }
+    if (!hold || !obs.finger_gap_m) return std::nullopt;
+    const double gap_m = 2.0 * *hold;  // both fingers at the target (finger_gap_m's sum)
+    const double tolerance_m = per_.model->params().features.finger_hold_tolerance_m;
+    if (std::abs(*obs.finger_gap_m - gap_m) <= tolerance_m) hold_reached_ = true;
+    return hold_reached_ ? std::optional<double>(gap_m) : std::nullopt;
+  }
   void Trace(const isolation::TraceEvent& event) {
     if (!options_.trace_path.empty()) trace_ += record::TraceEventLine(event, object_names_);
   }
@@ -317,6 +333,10 @@ class EpisodeLoop {
   perception::RgbdFrame rgbd_;
   perception::PerceptionDebug debug_;
   int look_object_ = kNoObject;  // the diagnostic look's object, once it runs
+  // The gripper command the fingers are held at, and whether the encoders have read its
+  // opening since it was given (HeldGap).
+  std::optional<double> hold_m_;
+  bool hold_reached_ = false;
 
   std::array<sim::StageTime, kStages> times_{};
   int tick_ = 0;
@@ -421,7 +441,8 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
 isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observation& obs, bool closing,
                                               bool closed) {
   const isolation::Expectation expect = Timed(kMonitor, [&] {
-    const isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed);
+    isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed);
+    e.finger_gap_m = HeldGap(obs);
     Track(obs, e.holding);
     return e;
   });

@@ -42,14 +42,20 @@ enum VisionSymbol : int {
 /// Gripper(Robot): the pressure pads and the finger encoders against what the hand should
 /// hold. An empty hand where o should be is told apart by where the fingers are: closed to
 /// their stop, they met nothing (o was not between them: moved away, or never where the hand
-/// went); anywhere else, they did not close or let go (no_close, drop).
+/// went); anywhere else, they did not close or let go (no_close, drop). With nothing expected
+/// in the hand, the encoders are checked against the opening the fingers were commanded to
+/// hold: fingers that leave it have lost their motor's force (a real hand's motor fault).
 enum GripperSymbol : int {
-  kGripperIdle = 0,     ///< nothing expected in the hand: no evidence
+  kGripperIdle = 0,     ///< nothing expected in the hand, the fingers where commanded (or no
+                        ///< opening to hold): no evidence
   kGripperHolding,      ///< holding(o) as expected with a normal grip force
   kGripperWeak,         ///< holding(o) as expected but the grip force is below normal
   kGripperEmpty,        ///< handempty (or another object) while o should be held, the fingers
                         ///< not closed shut (or their gap not reported)
   kGripperClosedEmpty,  ///< handempty while o should be held, the fingers closed shut
+  kGripperOffCommand,   ///< nothing expected in the hand, the fingers more than
+                        ///< finger_hold_tolerance_m off the opening they are held at and had
+                        ///< reached (Expectation::finger_gap_m)
   kNumGripperSymbols
 };
 
@@ -93,6 +99,11 @@ struct FeatureParams {
   /// encoders' and the pads' compliance (millimetres) and below any object the robot grasps
   /// (the bundled ones are 5 cm wide).
   double closed_gap_m = 0.01;
+  /// Open fingers further than this from the opening they are held at have left it (and
+  /// within it they have reached it) [m]. Default: 2.5 cm, half the narrowest bundled object:
+  /// fault-free, the held fingers drift up to about 1 cm shut while the arm moves (the
+  /// opening force is small); fingers whose motor lost its force close by 8 cm.
+  double finger_hold_tolerance_m = 0.025;
 };
 
 int VisionFeature(int object, const Observation& obs, const Expectation& expect,

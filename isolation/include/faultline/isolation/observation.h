@@ -78,6 +78,10 @@ struct Expectation {
   std::vector<ExpectedObject> objects;
   std::vector<ExpectedMarker> markers;  ///< every marker of the map
   int holding = kNoObject;  ///< object that should be in the gripper, or kNoObject
+  /// The distance between the finger pads the executor holds them at [m]: set once the
+  /// encoders have read it after the command (an open hand), until the next gripper
+  /// command; unset while the fingers close or travel, and in a trace without it.
+  std::optional<double> finger_gap_m;
 };
 
 }  // namespace faultline::isolation

@@ -17,6 +17,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -76,6 +77,9 @@ class World {
   void CommandGripperPosition(double q_m, double max_force_N);
   /// Whether the last gripper command closes the fingers (a closing speed).
   bool gripper_closing() const;
+  /// The finger position the last gripper command holds them at (CommandGripperPosition's
+  /// q_m), or nullopt when it drives them at a speed or no command was given [m].
+  std::optional<double> gripper_hold_m() const;
 
   // --- Fault hooks (sim/faults.h) -------------------------------------------
   /// Multiplies the force bound of every gripper command, the current one included

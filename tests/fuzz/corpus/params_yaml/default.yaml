@@ -117,6 +117,7 @@ features:
   shift_agreement_m: 0.04
   min_grip_force_N: 2
   closed_gap_m: 0.01
+  finger_hold_tolerance_m: 0.025
 
 baselines:
   flat_ticks_per_action: 20
@@ -186,10 +187,10 @@ models:
     onset: 0.0758017492711
     recovery: 0.0217391304348
     tick_onset: 0.122807017544
-    evidence_weight: 0.0322722605252
+    evidence_weight: 0.0324482910371
     cpt:
-      success: {idle: 0.491127731339, holding: 0.50067406099, weak: 3.07048976444e-05, empty: 0.00641732360769, closed_empty: 0.00175017916573}
-      failure: {idle: 0.491127731339, holding: 0.130983852937, weak: 0.0294713669109, empty: 0.294058749844, closed_empty: 0.0543582989689}
+      success: {idle: 0.489955128017, holding: 0.501797495026, weak: 3.0773794617e-05, empty: 0.00643172307496, closed_empty: 0.00175410629317, off_command: 3.0773794617e-05}
+      failure: {idle: 0.489955128017, holding: 0.124857985798, weak: 0.0280930468044, empty: 0.280306178115, closed_empty: 0.051816064106, off_command: 0.0249715971595}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.261538461538, pose: 0.384615384615, held: 0.246153846154, grip: 0.0153846153846, still: 0.0461538461538, seen: 0.0461538461538}
       failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
@@ -197,37 +198,37 @@ models:
       move-to-loc:
         evidence_weight: 0.0291185729276
         cpt:
-          success: {idle: 0.0369208295513, holding: 0.962509488903, weak: 1.19377736288e-06, empty: 0.000500442458523, closed_empty: 6.8045309684e-05}
-          failure: {idle: 0.0369208295513, holding: 0.257815293772, weak: 0.0479642300934, empty: 0.595779182219, closed_empty: 0.061520464364}
+          success: {idle: 0.0433291805788, holding: 0.956043927044, weak: 1.41276134698e-06, empty: 0.000543539458007, closed_empty: 8.05273967781e-05, off_command: 1.41276134698e-06}
+          failure: {idle: 0.0433291805788, holding: 0.247346414009, weak: 0.0467234552388, empty: 0.570391651739, closed_empty: 0.0622225347159, off_command: 0.0299867637185}
         detection:
           success: {effect: 0.0523076923077, pose: 0.876923076923, held: 0.0492307692308, grip: 0.00307692307692, still: 0.00923076923077, seen: 0.00923076923077}
           failure: {effect: 0.0104347826087, pose: 0.00521739130435, held: 0.678260869565, grip: 0.295652173913, still: 0.00521739130435, seen: 0.00521739130435}
       observe:
         evidence_weight: 0.0356326219512
         cpt:
-          success: {idle: 0.670794187961, holding: 0.268614290459, weak: 1.41109155997e-06, empty: 0.0605096782699, closed_empty: 8.04322189182e-05}
-          failure: {idle: 0.670794187961, holding: 0.0819966140736, weak: 0.0199241325845, empty: 0.185932304927, closed_empty: 0.041352760454}
+          success: {idle: 0.668799526188, holding: 0.271004926205, weak: 1.67478244744e-06, empty: 0.0600967354424, closed_empty: 9.54625995039e-05, off_command: 1.67478244744e-06}
+          failure: {idle: 0.668799526188, holding: 0.0820161110251, weak: 0.0199062345656, empty: 0.185948124529, closed_empty: 0.0412501876265, off_command: 0.00207981606542}
       pick-up:
-        evidence_weight: 0.0380378910266
+        evidence_weight: 0.0384784843589
         cpt:
-          success: {idle: 0.595510039537, holding: 0.400271847058, weak: 3.50379027062e-07, empty: 7.32292166559e-05, closed_empty: 0.00414453380951}
-          failure: {idle: 0.595510039537, holding: 0.109202678789, weak: 0.0130211209305, empty: 0.258249426584, closed_empty: 0.0240167341607}
+          success: {idle: 0.592243486871, holding: 0.403497411702, weak: 4.21309919174e-07, empty: 8.80537731074e-05, closed_empty: 0.00417020503332, off_command: 4.21309919174e-07}
+          failure: {idle: 0.592243486871, holding: 0.0853419798227, weak: 0.010789763216, empty: 0.201126551245, closed_empty: 0.0199011188206, off_command: 0.0905971000242}
         detection:
           success: {effect: 0.0682274247492, pose: 0.100334448161, held: 0.716387959866, grip: 0.00401337792642, still: 0.0989966555184, seen: 0.0120401337793}
           failure: {effect: 0.0442857142857, pose: 0.00428571428571, held: 0.664285714286, grip: 0.278571428571, still: 0.00428571428571, seen: 0.00428571428571}
       put-down:
         evidence_weight: 0.0312415836251
         cpt:
-          success: {idle: 0.578986223569, holding: 0.420161194543, weak: 1.24026630198e-06, empty: 0.00078064644228, closed_empty: 7.06951792127e-05}
-          failure: {idle: 0.578986223569, holding: 0.108369054422, weak: 0.024383037245, empty: 0.243288527178, closed_empty: 0.0449731575853}
+          success: {idle: 0.577589822314, holding: 0.421496853272, weak: 1.47436180646e-06, empty: 0.000826337066906, closed_empty: 8.40386229681e-05, off_command: 1.47436180646e-06}
+          failure: {idle: 0.577589822314, holding: 0.103405184256, weak: 0.0232661664576, empty: 0.232144638655, closed_empty: 0.0429131514663, off_command: 0.0206810368512}
         detection:
           success: {effect: 0.704615384615, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.0184615384615}
           failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
       stack:
         evidence_weight: 0.0218351962568
         cpt:
-          success: {idle: 0.374841796544, holding: 0.624741736601, weak: 6.05841870088e-07, empty: 0.000381328025856, closed_empty: 3.4532986595e-05}
-          failure: {idle: 0.374841796544, holding: 0.179910438547, weak: 0.0498729917436, empty: 0.339860769674, closed_empty: 0.0555140034916}
+          success: {idle: 0.375652620019, holding: 0.623900447227, weak: 7.21474836375e-07, empty: 0.000404365738129, closed_empty: 4.11240656734e-05, off_command: 7.21474836375e-07}
+          failure: {idle: 0.375652620019, holding: 0.170289557775, weak: 0.0463803974646, empty: 0.327314882279, closed_empty: 0.0542283823121, off_command: 0.0261341601504}
         detection:
           success: {effect: 0.571282051282, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.151794871795}
           failure: {effect: 0.0218181818182, pose: 0.0109090909091, held: 0.509090909091, grip: 0.436363636364, still: 0.0109090909091, seen: 0.0109090909091}

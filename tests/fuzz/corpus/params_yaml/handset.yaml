@@ -23,6 +23,7 @@ features:
   shift_agreement_m: 0.04      # displaced objects agreeing within this share one offset
   min_grip_force_N: 2.0        # below this, holding(o) is a weak grip
   closed_gap_m: 0.01           # finger pads closer than this: closed shut (on nothing, if handempty)
+  finger_hold_tolerance_m: 0.025  # open fingers this far off the opening held: off_command
 
 baselines:
   flat_ticks_per_action: 20    # flat HMM: per-action rates spread over ~2 s at 10 Hz
@@ -60,8 +61,9 @@ models:
     cpt:
       # closed_empty: the fingers met nothing, which another cause explains as well (the
       # object moved or never where the hand went), but also a slipped weak grip.
-      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.01, closed_empty: 0.01}
-      failure: {idle: 0.50, holding: 0.05, weak: 0.20, empty: 0.17, closed_empty: 0.08}
+      # off_command: open fingers that left the opening they held, a motor without force.
+      success: {idle: 0.50, holding: 0.46, weak: 0.02, empty: 0.01, closed_empty: 0.005, off_command: 0.005}
+      failure: {idle: 0.50, holding: 0.05, weak: 0.18, empty: 0.15, closed_empty: 0.07, off_command: 0.05}
     detection:
       success: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}
       failure: {effect: 0.2, pose: 0.2, held: 0.15, grip: 0.15, still: 0.15, seen: 0.15}

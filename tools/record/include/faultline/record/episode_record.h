@@ -76,7 +76,10 @@ namespace faultline::record {
 /// 9: the Gripper features' symbol 4, closed_empty (the finger encoders); in earlier
 /// records `empty` (3) stands for both an empty hand closed shut and one that did not
 /// close.
-inline constexpr int kEpisodeSchema = 9;
+/// 10: the Gripper features' symbol 5, off_command (open fingers off the opening they are
+/// held at); in earlier records such ticks are `idle` (0), a no-evidence symbol, so their
+/// features still calibrate and re-isolate, without that evidence.
+inline constexpr int kEpisodeSchema = 10;
 /// The first schema whose features use this build's symbol alphabets.
 inline constexpr int kFeatureAlphabetSchema = 9;
 
@@ -258,7 +261,7 @@ nlohmann::json ToJson(const EpisodeRecord& record);
 /// action failed for another reason) and is for the reader to treat as it sees fit.
 void FillConsequences(EpisodeRecord* record);
 
-/// Reads a record of schema 1 to 9. Strict: unknown keys, missing keys, wrong types,
+/// Reads a record of schema 1 to 10. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
 /// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused. Schema 4:
 /// a fault's consequence_action must index an action, be set iff consequence is true,
