@@ -78,9 +78,10 @@ isolation::Expectation Carrying() {
 // Watch over `ticks` ticks of the same predicates, the base at the origin, no robot link in
 // view: the tick (1-based) of the first violation, or 0.
 int FirstViolation(Fixture* f, const isolation::Observation& obs, const isolation::Expectation& expect, int ticks,
-                   std::optional<Violation>* violation, const sim::SceneRays* robot_rays = nullptr) {
+                   std::optional<Violation>* violation, const sim::SceneRays* robot_rays = nullptr,
+                   bool close_commanded = false) {
   for (int t = 1; t <= ticks; ++t) {
-    *violation = f->monitor.Watch(obs, expect, {}, robot_rays != nullptr ? *robot_rays : f->no_robot);
+    *violation = f->monitor.Watch(obs, expect, {}, robot_rays != nullptr ? *robot_rays : f->no_robot, close_commanded);
     if (*violation) return t;
   }
   return 0;
@@ -169,7 +170,7 @@ TEST(Monitor, DroppedObjectIsAFailureOnlyOnceItPersistsForTheDebounceWindow) {
   holding.grip_force_N = 30.0;
   const isolation::Observation* ticks[] = {&empty_hand, &empty_hand, &holding, &empty_hand, &empty_hand};
   for (const isolation::Observation* obs : ticks) {
-    EXPECT_FALSE(f.monitor.Watch(*obs, Carrying(), {}, f.no_robot));
+    EXPECT_FALSE(f.monitor.Watch(*obs, Carrying(), {}, f.no_robot, true));
   }
 }
 
@@ -217,10 +218,68 @@ TEST(Monitor, ObjectsNotManipulatedMustStayWhereBelievedAndBeSeen) {
   green_moved.objects[1].p_W.x() += 0.2;
   EXPECT_EQ(FirstViolation(&f, green_moved, BothInView(), 5, &v), 3) << "the count restarts with a good tick";
   EXPECT_EQ(v->detail, "object(green_block) seen 0.20 m from where it is believed");
-  // During pick-up the hand covers its target: neither missing nor displaced counts.
+  // During pick-up the other objects are watched as before.
   f.monitor.BeginAction(1);
   EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), BothInView(), 5, &v), 0);
   EXPECT_EQ(FirstViolation(&f, isolation::Observation{}, BothInView(), 5, &v), 3) << "red_block is watched";
+}
+
+// A pick-up's target lies where it is believed until the fingers are commanded closed on it:
+// moved or gone from view before then is a failure; once they close, the hand moves and
+// covers it, and neither counts.
+TEST(Monitor, PickUpTargetIsWatchedUntilTheFingersAreCommandedClosed) {
+  Fixture f("scenarios/blocks_tower.yaml");
+  f.monitor.BeginAction(1);  // pick-up(green_block)
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 2, &v), 0);
+  isolation::Observation green_moved = BothSeen(kRed);
+  green_moved.objects[1].p_W.y() += 0.1;
+  EXPECT_EQ(FirstViolation(&f, green_moved, BothInView(), 5, &v), 3);
+  EXPECT_EQ(v->check, "still");
+  EXPECT_EQ(v->detail, "object(green_block) seen 0.10 m from where it is believed");
+  f.monitor.BeginAction(1);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 1, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), BothInView(), 5, &v), 3);
+  EXPECT_EQ(v->check, "seen");
+  EXPECT_EQ(v->detail, "object(green_block) expected in view, not perceived");
+  f.monitor.BeginAction(1);
+  EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 1, &v, nullptr, true), 0);
+  EXPECT_EQ(FirstViolation(&f, green_moved, BothInView(), 5, &v, nullptr, true), 0) << "closing on it";
+  EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), BothInView(), 5, &v, nullptr, true), 0) << "in the closing hand";
+}
+
+// A stack's support lies where it is believed until the fingers are commanded open over it:
+// moved or gone from view while the object is carried onto it is a failure; once they open,
+// the object set on it covers and may shift it, and neither counts.
+TEST(Monitor, StackSupportIsWatchedUntilTheFingersAreCommandedOpen) {
+  Fixture f("scenarios/blocks_tower.yaml");
+  f.monitor.BeginAction(2);  // stack(green_block, red_block)
+  isolation::Expectation carrying;
+  carrying.objects = {{0, kRed, true, true}, {1, kGreen, false, true}};
+  carrying.holding = 1;
+  auto holding_green = [](isolation::Observation obs) {
+    obs.handempty = false;
+    obs.holding = 1;
+    obs.grip_force_N = 30.0;  // the grasp's 2 x 15 N
+    return obs;
+  };
+  std::optional<Violation> v;
+  EXPECT_EQ(FirstViolation(&f, holding_green(Seen(0, kRed)), carrying, 2, &v, nullptr, true), 0);
+  const isolation::Observation red_moved = holding_green(Seen(0, kRed + Eigen::Vector3d(0.0, 0.1, 0.0)));
+  EXPECT_EQ(FirstViolation(&f, red_moved, carrying, 5, &v, nullptr, true), 3);
+  EXPECT_EQ(v->check, "still");
+  EXPECT_EQ(v->detail, "object(red_block) seen 0.10 m from where it is believed");
+  f.monitor.BeginAction(2);
+  EXPECT_EQ(FirstViolation(&f, holding_green(Seen(0, kRed)), carrying, 1, &v, nullptr, true), 0);
+  EXPECT_EQ(FirstViolation(&f, holding_green({}), carrying, 5, &v, nullptr, true), 3);
+  EXPECT_EQ(v->check, "seen");
+  EXPECT_EQ(v->detail, "object(red_block) expected in view, not perceived");
+  f.monitor.BeginAction(2);
+  isolation::Expectation released = carrying;
+  released.holding = kNoObject;
+  EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), released, 1, &v), 0);
+  EXPECT_EQ(FirstViolation(&f, Seen(0, kRed + Eigen::Vector3d(0.0, 0.1, 0.0)), released, 5, &v), 0) << "released on it";
+  EXPECT_EQ(FirstViolation(&f, isolation::Observation{}, released, 5, &v), 0) << "under the released object";
 }
 
 TEST(Monitor, ObjectFirstSeenLaterIsAnchoredWithinTheGate) {

@@ -586,7 +586,7 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     Timed(kMonitor, [&] {
       monitor_.Remember(obs, world_.base_pose());
       // While it runs: the action's invariants; one that keeps failing stops it.
-      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_rays);
+      if (!ended) violation = monitor_.Watch(obs, expect, world_.base_pose(), im_.robot_rays, world_.gripper_closing());
     });
     if (!ended && !violation) continue;
     Timed(kRecord, [&] { CloseFeatures(k); });

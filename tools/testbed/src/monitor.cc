@@ -104,7 +104,8 @@ bool Monitor::WhollyInView(int o, const sim::Pose2& base_believed, const sim::Sc
 }
 
 std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
-                                        const sim::Pose2& base_believed, const sim::SceneRays& robot_rays) {
+                                        const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
+                                        bool close_commanded) {
   std::optional<Violation> out;
   auto report = [&](Check c, int o, bool failing, auto detail) {
     if (Persists(c, o, failing) && !out) out = Violation{kCheckNames[c], detail()};
@@ -126,11 +127,21 @@ std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const
   report(kPose, kNoObject, pose_off && *pose_off > params_.pose_tolerance_m, [&] {
     return fmt::format("every reference marker in view is at least {:.2f} m from its place in the map", *pose_off);
   });
+  // The one of the action's objects that lies where it is believed for now, like the target
+  // of move-to-obj: a pick-up's target until the fingers are commanded closed on it, a stack's
+  // support until they are commanded open over it.
+  int resting = kNoObject;
+  if ((call.type == sim::ActionType::kPickUp || call.type == sim::ActionType::kUnstack) && !close_commanded) {
+    resting = call.objects.at(0);
+  } else if (call.type == sim::ActionType::kStack && close_commanded) {
+    resting = call.objects.at(1);
+  }
   for (const isolation::ExpectedObject& e : expect.objects) {
     const int o = e.object;
-    const bool manipulated = o == h || o == grasp_ ||
-                             (call.type != sim::ActionType::kMoveToObj &&
-                              std::find(call.objects.begin(), call.objects.end(), o) != call.objects.end());
+    const bool manipulated = o != resting &&
+                             (o == h || o == grasp_ ||
+                              (call.type != sim::ActionType::kMoveToObj &&
+                               std::find(call.objects.begin(), call.objects.end(), o) != call.objects.end()));
     const bool watched = e.visible && !manipulated;
     const isolation::ObjectPercept* d = watched ? Find(obs, o) : nullptr;
     const std::string& name = scenario_.world.objects[static_cast<std::size_t>(o)].name;

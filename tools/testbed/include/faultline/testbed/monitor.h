@@ -20,9 +20,11 @@
 ///  - held: the object the executor believes in its hand is in it (the pads press);
 ///  - grip: while holding, the pads' summed force is within [min, max]_grip_fraction of
 ///    what the grasp commanded (both fingers at sim::GripperParams::grip_force_N);
-///  - still: an object the action does not manipulate (the target of move-to-obj included),
-///    expected in view, is seen within moved_tolerance_m of where it is believed (plus half
-///    its footprint when another object is believed on it, as its top is then hidden);
+///  - still: an object the action does not manipulate (the target of move-to-obj included,
+///    a pick-up's until the fingers are commanded closed on it, and a stack's support until
+///    they are commanded open over it), expected in view, is
+///    seen within moved_tolerance_m of where it is believed (plus half its footprint when
+///    another object is believed on it, as its top is then hidden);
 ///  - seen: such an object, with nothing believed on it, detected earlier in the action, is
 ///    detected still, while its whole footprint is in the image and clear of the robot's
 ///    own links (an object perception never picked out, e.g. small and far, is no evidence
@@ -75,11 +77,13 @@ struct MonitorParams {
   /// The end-of-action verdict is the majority of the verdicts on the action's last this
   /// many frames (a tie succeeds; 1 judges the last frame alone). [frames, >= 1]
   int end_vote_frames = 3;
-  /// "still": an object is where believed when seen within this [m]. Above perception's
-  /// error (about 1 cm, up to half a block's width for a block covered by another) and
-  /// the task's pose jitter of objects not yet anchored is not an issue (they are
-  /// anchored on sight); below the smallest displacement worth a detection.
-  double moved_tolerance_m = 0.05;
+  /// "still": an object is where believed when seen within this [m] (plus half its
+  /// footprint when covered, as above). The anchor and each later sighting are one frame's
+  /// estimate each: on the 300 episodes of the fault-free campaign the difference never
+  /// exceeded 2.1 cm (43,220 sightings of uncovered objects, one above 2 cm). Below a
+  /// knocked block's displacement: a 5 cm cube tipped over an edge moves 3-4 cm. The task's
+  /// pose jitter of objects not yet anchored is not an issue (they are anchored on sight).
+  double moved_tolerance_m = 0.03;
   /// "grip": the summed pad force while holding within these fractions of the commanded
   /// one (fault-free it stays within 2% of it while carrying a 0.1 kg block). [-]
   double min_grip_fraction = 0.5;
@@ -156,9 +160,11 @@ class Monitor {
   /// expectation (from Expect); the first that has now failed debounce_ticks ticks in a
   /// row, if any. Also anchors objects seen for the first time. The counts restart with
   /// each action.
-  /// `base_believed` and `robot_rays` as for Expect.
+  /// `base_believed` and `robot_rays` as for Expect; `close_commanded`: the executor has
+  /// commanded its fingers closed.
   std::optional<Violation> Watch(const isolation::Observation& obs, const isolation::Expectation& expect,
-                                 const sim::Pose2& base_believed, const sim::SceneRays& robot_rays);
+                                 const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
+                                 bool close_commanded);
   /// After a success: the world model takes the action's effects (an object put down or
   /// stacked is where the latest remembered frame that saw it put it).
   void Commit();
