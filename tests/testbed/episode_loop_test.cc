@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "faultline/testbed/episode_loop.h"
+#include "faultline/isolation/features.h"
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/isolation/trace.h"
 #include "faultline/common/data_paths.h"
@@ -113,6 +114,34 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
+
+// The held opening in the loop (Expectation::finger_gap_m): a no_close that takes the finger
+// motors' force while the open hand approaches the blue block lets the fingers drift off the
+// opening the executor holds them at. The Gripper symbol reads off_command from some tick
+// after the fault starts until the close is commanded (then something is expected in the
+// hand), and on no tick of the fault-free part of the episode.
+TEST(EpisodeLoop, FingersDriftingOffTheirHeldOpeningReadOffCommand) {
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_no_close_approach_tower.yaml"));
+  EpisodeRunner runner(DefaultParams());
+  const record::EpisodeRecord r = runner.Run(scenario, scenario.seed, 0);
+  ASSERT_EQ(r.faults.size(), 1u);
+  ASSERT_TRUE(r.faults[0].started);
+  const double start_s = r.faults[0].start_s;
+  const char off_command = static_cast<char>('0' + isolation::kGripperOffCommand);
+  int before = 0, after = 0;
+  for (const record::ActionFeatures& f : r.features) {
+    const auto it = f.models.find("Gripper(Robot)");
+    if (it == f.models.end()) continue;
+    ASSERT_EQ(it->second.size(), f.times_s.size());
+    for (std::size_t t = 0; t < f.times_s.size(); ++t) {
+      if (it->second[t] != off_command) continue;
+      ++(f.times_s[t] < start_s ? before : after);
+      EXPECT_EQ(f.action_index, 4) << "off_command outside pick-up(blue_block) at " << f.times_s[t] << " s";
+    }
+  }
+  EXPECT_EQ(before, 0);
+  EXPECT_GE(after, 10) << "the fingers drift for a second or more before the grasp";
+}
 
 // --profile times the stages and changes nothing else: the record equals the unprofiled
 // one's once profile and wall time are set aside, every stage ran (but the observer's: there

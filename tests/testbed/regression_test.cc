@@ -62,7 +62,8 @@ nlohmann::json Essentials(const record::EpisodeRecord& r) {
     e["detection"] = nullptr;
     return e;
   }
-  e["detection"] = {{"action_index", r.detection->action_index}, {"action", r.detection->action}};
+  e["detection"] = {{"action_index", r.detection->action_index}, {"action", r.detection->action},
+                    {"check", r.detection->check}};
   for (const char* mode : {"exact", "paper", "flat"}) {
     const std::vector<record::Candidate>& list = r.isolation->isolators.at(mode);
     nlohmann::json named = nlohmann::json::array();
@@ -146,11 +147,14 @@ INSTANTIATE_TEST_SUITE_P(
             Case{"faults/vision_misidentify_tower", {{"vision"}}},
             Case{"faults/gripper_weak_transport", {{"gripper"}}},
             Case{"faults/gripper_no_close_table", {{"gripper"}}},
+            Case{"faults/gripper_no_close_approach_tower", {{"gripper"}}},
             Case{"faults/localization_jump_tower", {{"localization"}}},
             Case{"faults/localization_bias_table", {{"localization"}}},
             Case{"faults/localization_jump_transport", {{"localization"}}},
             Case{"faults/external_move_transport", {{"external"}}},
             Case{"faults/external_knock_tower", {{"external"}}},
+            Case{"faults/external_knock_transport", {{"external"}}},
+            Case{"faults/external_knock_pickup_table", {{"external"}}},
             Case{"faults/external_remove_table", {{"external"}}},
             Case{"faults/two_faults_tower", {{"vision", "external"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
