@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace faultline::isolation {
 namespace {
 
@@ -65,54 +67,55 @@ const MarkerPercept* FindMarker(const Observation& obs, int marker) noexcept {
 }
 
 // Planar displacements of the detected references: the in-view objects and the map's markers
-// expected in view and seen. A localization error moves every perceived position by (about)
-// one planar offset; an external event moves one object and no marker.
+// expected in view and seen. A localization error moves and turns the whole perceived world
+// by one rigid motion of the plane (the believed pose composed with the inverse of the true
+// one); an external event moves one object and no marker.
 struct ShiftStats {
-  int detected = 0;    // in-view objects with a detection
+  int detected = 0;    // references seen
   int displaced = 0;   // of those, farther than the tolerance (planar)
-  bool agree = true;   // every displaced offset within shift_agreement of their mean
+  bool agree = true;   // every reference within shift_agreement of one rigid motion's image
 };
+
+// Calls f(expected, seen) with the planar positions of each reference seen.
+template <typename F>
+void ForEachReference(const Observation& obs, const Expectation& expect, F&& f) {
+  for (const ExpectedObject& e : expect.objects) {
+    if (!InView(e, expect)) continue;
+    if (const ObjectPercept* d = FindDetection(obs, e.object)) f(e.p_W.head<2>(), d->p_W.head<2>());
+  }
+  for (const ExpectedMarker& e : expect.markers) {
+    const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
+    if (d != nullptr) f(e.p_W.head<2>(), d->p_W.head<2>());
+  }
+}
 
 ShiftStats ComputeShift(const Observation& obs, const Expectation& expect,
                         const FeatureParams& params) noexcept {
   ShiftStats stats;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const ExpectedObject& e : expect.objects) {
-    if (!InView(e, expect)) continue;
-    const ObjectPercept* d = FindDetection(obs, e.object);
-    if (d == nullptr) continue;
+  Eigen::Vector2d sum_expected = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sum_seen = Eigen::Vector2d::Zero();
+  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
     ++stats.detected;
-    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
-    if (offset.norm() > params.position_tolerance_m) {
-      ++stats.displaced;
-      sum += offset;
-    }
-  }
-  for (const ExpectedMarker& e : expect.markers) {
-    const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
-    if (d == nullptr) continue;
-    ++stats.detected;
-    const Eigen::Vector2d offset = (d->p_W - e.p_W).head<2>();
-    if (offset.norm() > params.position_tolerance_m) {
-      ++stats.displaced;
-      sum += offset;
-    }
-  }
+    if ((o - e).norm() > params.position_tolerance_m) ++stats.displaced;
+    sum_expected += e;
+    sum_seen += o;
+  });
   if (stats.displaced < 2) return stats;
-  const Eigen::Vector2d mean = sum / stats.displaced;
-  auto check = [&](const Eigen::Vector2d& offset) {
-    if (offset.norm() > params.position_tolerance_m && (offset - mean).norm() > params.shift_agreement_m) {
-      stats.agree = false;
-    }
-  };
-  for (const ExpectedObject& e : expect.objects) {
-    if (!InView(e, expect)) continue;
-    if (const ObjectPercept* d = FindDetection(obs, e.object)) check((d->p_W - e.p_W).head<2>());
-  }
-  for (const ExpectedMarker& e : expect.markers) {
-    const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
-    if (d != nullptr) check((d->p_W - e.p_W).head<2>());
-  }
+  // The least-squares rigid motion taking the expected positions to the seen ones (2-D
+  // Kabsch: the rotation from the centred cross terms, then the translation of the centroids).
+  const Eigen::Vector2d c_expected = sum_expected / stats.detected;
+  const Eigen::Vector2d c_seen = sum_seen / stats.detected;
+  double dot = 0.0, cross = 0.0;
+  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    const Eigen::Vector2d a = e - c_expected, b = o - c_seen;
+    dot += a.dot(b);
+    cross += a.x() * b.y() - a.y() * b.x();
+  });
+  const Eigen::Rotation2Dd R(std::atan2(cross, dot));
+  const Eigen::Vector2d t = c_seen - R * c_expected;
+  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    if ((R * e + t - o).norm() > params.shift_agreement_m) stats.agree = false;
+  });
   return stats;
 }
 

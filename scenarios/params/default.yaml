@@ -240,37 +240,37 @@ models:
     evidence_weight: 0.0262967368258
     cpt:
       success: {no_reference: 0.00961687606639, consistent: 0.979670340177, common_shift: 0.000109874705193, partial_shift: 0.0106029090511}
-      failure: {no_reference: 0.00961687606639, consistent: 0.00263516573996, common_shift: 0.664500960759, partial_shift: 0.323246997435}
+      failure: {no_reference: 0.00961687606639, consistent: 0.00263516573996, common_shift: 0.975889712364, partial_shift: 0.0118582458298}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0338983050847, pose: 0.00847457627119, held: 0.364406779661, grip: 0.127118644068, still: 0.169491525424, seen: 0.296610169492}
       failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
     by_action:  # the emissions within these actions
       move-to-loc:
-        evidence_weight: 0.0372536945813
+        evidence_weight: 0.0375615763547
         cpt:
           success: {no_reference: 0.00138663938073, consistent: 0.998121390588, common_shift: 5.04584647007e-06, partial_shift: 0.000486924184362}
-          failure: {no_reference: 0.00138663938073, consistent: 0.014171324336, common_shift: 0.696213341817, partial_shift: 0.288228694467}
+          failure: {no_reference: 0.00138663938073, consistent: 0.014171324336, common_shift: 0.926921595841, partial_shift: 0.0575204404425}
         detection:
           success: {effect: 0.00884303610906, pose: 0.00221075902727, held: 0.616801768607, grip: 0.250552689757, still: 0.0442151805453, seen: 0.0773765659543}
           failure: {effect: 0.003125, pose: 0.98125, held: 0.003125, grip: 0.003125, still: 0.00625, seen: 0.003125}
       move-to-obj:
-        evidence_weight: 0.0321389360216
+        evidence_weight: 0.0323385567422
         cpt:
           success: {no_reference: 0.000477142633163, consistent: 0.998268491386, common_shift: 1.65994300442e-06, partial_shift: 0.00125270603803}
-          failure: {no_reference: 0.000477142633163, consistent: 0.00942358243303, common_shift: 0.620473487957, partial_shift: 0.369625786977}
+          failure: {no_reference: 0.000477142633163, consistent: 0.00942358243303, common_shift: 0.959468533225, partial_shift: 0.0306307417086}
         detection:
           success: {effect: 0.00472999605834, pose: 0.00118249901458, held: 0.0508474576271, grip: 0.0177374852188, still: 0.256208119827, seen: 0.669294442255}
           failure: {effect: 0.00234375, pose: 0.9609375, held: 0.00234375, grip: 0.00234375, still: 0.0296875, seen: 0.00234375}
       observe:
-        evidence_weight: 0.04270337039
+        evidence_weight: 0.0421739897653
         cpt:
           success: {no_reference: 0.00752369642586, consistent: 0.911396480299, common_shift: 0.000805569099692, partial_shift: 0.0802742541755}
-          failure: {no_reference: 0.00752369642586, consistent: 0.000180037616437, common_shift: 0.669277144019, partial_shift: 0.323019121938}
+          failure: {no_reference: 0.00752369642586, consistent: 0.000180037616437, common_shift: 0.987892848831, partial_shift: 0.00440341712657}
       pick-up:
         evidence_weight: 0.0179523361555
         cpt:
           success: {no_reference: 0.0234242334744, consistent: 0.973660096221, common_shift: 1.29498743862e-06, partial_shift: 0.00291437531746}
-          failure: {no_reference: 0.0234242334744, consistent: 0.00259842776016, common_shift: 0.655236866853, partial_shift: 0.318740471913}
+          failure: {no_reference: 0.0234242334744, consistent: 0.00259842776016, common_shift: 0.962284413845, partial_shift: 0.0116929249207}
         detection:
           success: {effect: 0.0240677966102, pose: 0.00101694915254, held: 0.603728813559, grip: 0.135254237288, still: 0.140338983051, seen: 0.095593220339}
           failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
@@ -278,7 +278,7 @@ models:
         evidence_weight: 0.0147479954181
         cpt:
           success: {no_reference: 0.00328278340339, consistent: 0.991024476536, common_shift: 2.34172280406e-06, partial_shift: 0.00569039833794}
-          failure: {no_reference: 0.00328278340339, consistent: 0.00265201920159, common_shift: 0.668750842, partial_shift: 0.325314355395}
+          failure: {no_reference: 0.00328278340339, consistent: 0.00265201920159, common_shift: 0.982131110988, partial_shift: 0.0119340864071}
         detection:
           success: {effect: 0.110169491525, pose: 0.00254237288136, held: 0.209322033898, grip: 0.18813559322, still: 0.200847457627, seen: 0.288983050847}
           failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
@@ -287,40 +287,40 @@ models:
     onset: 0.0524109014675
     recovery: 0.0243902439024
     tick_onset: 0.11963190184
-    evidence_weight: 0.0644441935302
+    evidence_weight: 0.0644724213854
     cpt:
-      success: {no_reference: 0.278502088272, as_expected: 0.641671725269, displaced: 0.022446469563, gone: 0.0375792550035, all_shifted: 0.0198004618927}
+      success: {no_reference: 0.278502088272, as_expected: 0.641671725269, displaced: 0.00505417195458, gone: 0.0375792550035, all_shifted: 0.0371927595011}
       failure: {no_reference: 0.278502088272, as_expected: 0.208840042194, displaced: 0.199953231888, gone: 0.312149212002, all_shifted: 0.000555425644133}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0408163265306, pose: 0.34693877551, held: 0.183673469388, grip: 0.102040816327, still: 0.0408163265306, seen: 0.285714285714}
       failure: {effect: 0.0232558139535, pose: 0.0232558139535, held: 0.325581395349, grip: 0.0232558139535, still: 0.418604651163, seen: 0.186046511628}
     by_action:  # the emissions within these actions
       move-to-obj:
-        evidence_weight: 0.0579898193432
+        evidence_weight: 0.0580896297036
         cpt:
-          success: {no_reference: 0.0042476188943, as_expected: 0.965689865232, displaced: 0.00440982490631, gone: 0.020154592587, all_shifted: 0.00549809838007}
-          failure: {no_reference: 0.0042476188943, as_expected: 0.381096376997, displaced: 0.433281759803, gone: 0.181205291064, all_shifted: 0.000168953242476}
+          success: {no_reference: 0.00424578751795, as_expected: 0.965691840099, displaced: 0.000644411723728, gone: 0.0201545509707, all_shifted: 0.00926340968909}
+          failure: {no_reference: 0.00424578751795, as_expected: 0.381106040995, displaced: 0.433297739852, gone: 0.181181535755, all_shifted: 0.000168895879041}
         detection:
           success: {effect: 0.00394996708361, pose: 0.565832784727, held: 0.0177748518762, grip: 0.00987491770902, still: 0.0362080315997, seen: 0.366359447005}
           failure: {effect: 0.00664451827243, pose: 0.00664451827243, held: 0.093023255814, grip: 0.00664451827243, still: 0.548172757475, seen: 0.338870431894}
       observe:
         evidence_weight: 0.0564672666314
         cpt:
-          success: {no_reference: 0.31521152049, as_expected: 0.338244404861, displaced: 0.149483178291, gone: 0.0571988586322, all_shifted: 0.139862037725}
-          failure: {no_reference: 0.31521152049, as_expected: 0.160370219651, displaced: 0.155013359197, gone: 0.369374879703, all_shifted: 3.00209591206e-05}
+          success: {no_reference: 0.315211948858, as_expected: 0.338241984011, displaced: 0.0240253870928, gone: 0.0571989985258, all_shifted: 0.265321681512}
+          failure: {no_reference: 0.315211948858, as_expected: 0.160369175726, displaced: 0.155012395365, gone: 0.369376471506, all_shifted: 3.00085445361e-05}
       pick-up:
         evidence_weight: 0.0306522420822
         cpt:
-          success: {no_reference: 0.543344589975, as_expected: 0.453440377845, displaced: 0.00237899592727, gone: 0.00071315327265, all_shifted: 0.000122882979165}
-          failure: {no_reference: 0.543344589975, as_expected: 0.22274443301, displaced: 0.123368952247, gone: 0.110436777928, all_shifted: 0.000105246839825}
+          success: {no_reference: 0.543345983595, as_expected: 0.453439197138, displaced: 0.00227104726111, gone: 0.000713052047688, all_shifted: 0.000230719957655}
+          failure: {no_reference: 0.543345983595, as_expected: 0.222755625803, displaced: 0.123368157971, gone: 0.1104250184, all_shifted: 0.000105214230109}
         detection:
           success: {effect: 0.0389030612245, pose: 0.0650510204082, held: 0.50318877551, grip: 0.206632653061, still: 0.0389030612245, seen: 0.147321428571}
           failure: {effect: 0.00581395348837, pose: 0.00581395348837, held: 0.623062015504, grip: 0.00581395348837, still: 0.312984496124, seen: 0.046511627907}
       stack:
         evidence_weight: 0.141895761741
         cpt:
-          success: {no_reference: 0.160553050985, as_expected: 0.718725350795, displaced: 0.00451770748021, gone: 0.115985239672, all_shifted: 0.000218651067537}
-          failure: {no_reference: 0.160553050985, as_expected: 0.187399626412, displaced: 0.331556480015, gone: 0.320109969692, all_shifted: 0.000380872895703}
+          success: {no_reference: 0.160551928526, as_expected: 0.71872619612, displaced: 0.00432564843323, gone: 0.115985695049, all_shifted: 0.000410531872324}
+          failure: {no_reference: 0.160551928526, as_expected: 0.187385530682, displaced: 0.331582454832, gone: 0.320099281046, all_shifted: 0.000380804913604}
         detection:
           success: {effect: 0.140306122449, pose: 0.130102040816, held: 0.19387755102, grip: 0.225765306122, still: 0.015306122449, seen: 0.294642857143}
           failure: {effect: 0.0139534883721, pose: 0.0139534883721, held: 0.195348837209, grip: 0.0139534883721, still: 0.551162790698, seen: 0.211627906977}

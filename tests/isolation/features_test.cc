@@ -1,7 +1,8 @@
 // features_i: one case per symbol of every alphabet, from hand-built predicates.
-#include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "faultline/isolation/features.h"
 
@@ -179,6 +180,34 @@ TEST(LocalizationFeature, MarkersAreReferences) {
   o.objects.clear();
   o.markers = {{1, Eigen::Vector3d(2.5, -1.0, 0.001)}};
   EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationNoReference);
+}
+
+// A localization error turns the perceived world as well as shifting it: the references then
+// move by different offsets, one rigid motion of the plane for all of them. A move of one
+// object that keeps no such motion is not a common shift.
+TEST(LocalizationFeature, ATurnOfTheWholeWorldIsACommonShift) {
+  Expectation e = TwoObjects();
+  e.markers = {{0, Eigen::Vector3d(2.5, 1.0, 0.0), true}};
+  // The three references turned by 10 degrees about the robot at the origin, then shifted by
+  // (0.05, -0.03): offsets from 0.08 m to 0.45 m, far apart, but one motion.
+  const Eigen::Rotation2Dd R(10.0 * std::numbers::pi / 180.0);
+  auto moved = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = R * p.head<2>() + Eigen::Vector2d(0.05, -0.03);
+    return Eigen::Vector3d(q.x(), q.y(), p.z());
+  };
+  Observation o;
+  o.objects = {Seen(0, moved(e.objects[0].p_W).x(), moved(e.objects[0].p_W).y()),
+               Seen(1, moved(e.objects[1].p_W).x(), moved(e.objects[1].p_W).y())};
+  o.markers = {{0, moved(e.markers[0].p_W)}};
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAllShifted);
+  // The same offsets, but object 1 also pushed 20 cm along x: no rigid motion explains it.
+  o.objects[1].p_W.x() += 0.2;
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationPartialShift);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalDisplaced);
+  // Within shift_agreement_m of the rigid motion still agrees (3 cm off it, 4 cm allowed).
+  o.objects[1].p_W.x() -= 0.2 - 0.03;
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
 }
 
 TEST(FeatureNames, RoundTripForEveryTypeAndSymbol) {

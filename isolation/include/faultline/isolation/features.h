@@ -64,7 +64,8 @@ enum GripperSymbol : int {
 enum LocalizationSymbol : int {
   kLocalizationNoReference = 0,  ///< no reference seen: no evidence
   kLocalizationConsistent,       ///< every reference seen is where it should be
-  kLocalizationCommonShift,      ///< every reference seen is displaced by one common offset
+  kLocalizationCommonShift,      ///< every reference seen is displaced, by one rigid motion of
+                                 ///< the plane when several (a shift and a turn)
   kLocalizationPartialShift,     ///< some displaced, some not, or offsets disagree
   kNumLocalizationSymbols
 };
@@ -76,7 +77,8 @@ enum ExternalSymbol : int {
   kExternalDisplaced,        ///< an object moved or toppled while others stayed in place
   kExternalGone,             ///< nothing at all where an expected object should be
   kExternalAllShifted,       ///< every reference seen (two at least, objects and markers)
-                             ///< displaced by one offset (points to localization)
+                             ///< displaced by one rigid motion of the plane (points to
+                             ///< localization)
   kNumExternalSymbols
 };
 
@@ -91,7 +93,8 @@ struct FeatureParams {
   /// A detection farther than this from its expected position is displaced [m].
   /// Default: 5 cm, five times the 1 cm segmentation accuracy.
   double position_tolerance_m = 0.05;
-  /// Two displacements agree (a common shift) when they differ by less than this [m].
+  /// Displaced references agree (a common shift) when one rigid motion of the plane takes
+  /// every reference seen to within this of where it is seen [m].
   double shift_agreement_m = 0.04;
   /// Grip force below this, while holding, is a weak grip [N].
   double min_grip_force_N = 2.0;

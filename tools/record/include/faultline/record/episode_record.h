@@ -79,7 +79,11 @@ namespace faultline::record {
 /// 10: the Gripper features' symbol 5, off_command (open fingers off the opening they are
 /// held at); in earlier records such ticks are `idle` (0), a no-evidence symbol, so their
 /// features still calibrate and re-isolate, without that evidence.
-inline constexpr int kEpisodeSchema = 10;
+/// 11: Localization's common_shift and ExternalEvent's all_shifted take the references seen
+/// as displaced by one rigid motion of the plane (a shift and a turn), not by one offset; in
+/// earlier records references displaced by a turn read partial_shift and displaced. Their
+/// features still calibrate and re-isolate, with those ticks as they were read.
+inline constexpr int kEpisodeSchema = 11;
 /// The first schema whose features use this build's symbol alphabets.
 inline constexpr int kFeatureAlphabetSchema = 9;
 
@@ -261,7 +265,7 @@ nlohmann::json ToJson(const EpisodeRecord& record);
 /// action failed for another reason) and is for the reader to treat as it sees fit.
 void FillConsequences(EpisodeRecord* record);
 
-/// Reads a record of schema 1 to 10. Strict: unknown keys, missing keys, wrong types,
+/// Reads a record of schema 1 to 11. Strict: unknown keys, missing keys, wrong types,
 /// non-finite numbers and unknown statuses throw InputError naming `where` (e.g.
 /// "runs/x/episodes.jsonl:12") and the key path; a later schema is refused. Schema 4:
 /// a fault's consequence_action must index an action, be set iff consequence is true,
