@@ -288,4 +288,98 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
   return result;
 }
 
+namespace {
+
+// log sigmoid(z) without overflow.
+double LogSigmoid(double z) { return z >= 0.0 ? -std::log1p(std::exp(-z)) : z - std::log1p(std::exp(z)); }
+
+struct SmoothedTargets {
+  double positive = 1.0, negative = 0.0;
+};
+
+SmoothedTargets PlattTargets(std::span<const double> scores, std::span<const int> labels) {
+  if (scores.size() != labels.size()) {
+    throw std::invalid_argument("FitProbabilityMap: " + std::to_string(scores.size()) + " scores but " +
+                                std::to_string(labels.size()) + " labels");
+  }
+  double n_pos = 0.0;
+  for (int y : labels) {
+    if (y != 0 && y != 1) throw std::invalid_argument("FitProbabilityMap: label " + std::to_string(y) + " is not 0 or 1");
+    n_pos += y;
+  }
+  const double n_neg = static_cast<double>(labels.size()) - n_pos;
+  return {(n_pos + 1.0) / (n_pos + 2.0), 1.0 / (n_neg + 2.0)};
+}
+
+double Loss(double slope, double intercept, std::span<const double> logits, std::span<const int> labels,
+            const SmoothedTargets& t) {
+  double loss = 0.0;
+  for (std::size_t i = 0; i < logits.size(); ++i) {
+    const double z = slope * logits[i] + intercept;
+    const double target = labels[i] ? t.positive : t.negative;
+    loss -= target * LogSigmoid(z) + (1.0 - target) * LogSigmoid(-z);
+  }
+  return loss;
+}
+
+}  // namespace
+
+double ProbabilityMapLoss(const ProbabilityMap& map, std::span<const double> scores, std::span<const int> labels) {
+  const SmoothedTargets t = PlattTargets(scores, labels);
+  std::vector<double> logits(scores.size());
+  std::transform(scores.begin(), scores.end(), logits.begin(), ProbabilityMapLogit);
+  return Loss(map.slope, map.intercept, logits, labels, t);
+}
+
+std::optional<ProbabilityMap> FitProbabilityMap(std::span<const double> scores, std::span<const int> labels) {
+  const SmoothedTargets t = PlattTargets(scores, labels);
+  const long n_pos = std::count(labels.begin(), labels.end(), 1);
+  if (n_pos == 0 || n_pos == static_cast<long>(labels.size())) return std::nullopt;
+  std::vector<double> logits(scores.size());
+  std::transform(scores.begin(), scores.end(), logits.begin(), ProbabilityMapLogit);
+  const auto [lo, hi] = std::minmax_element(logits.begin(), logits.end());
+  if (*hi - *lo < 1e-9) return std::nullopt;
+
+  double a = 1.0, b = 0.0;
+  double loss = Loss(a, b, logits, labels, t);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    double ga = 0.0, gb = 0.0, haa = 0.0, hab = 0.0, hbb = 0.0;
+    for (std::size_t i = 0; i < logits.size(); ++i) {
+      const double x = logits[i];
+      const double z = a * x + b;
+      const double q = std::exp(LogSigmoid(z));
+      const double r = q - (labels[i] ? t.positive : t.negative);
+      const double w = q * (1.0 - q);
+      ga += r * x;
+      gb += r;
+      haa += w * x * x;
+      hab += w * x;
+      hbb += w;
+    }
+    // The Hessian is positive definite for two distinct logits and q in (0, 1); the ridge
+    // only guards q rounding to 0 or 1 at every pair.
+    const double ridge = 1e-12 * (haa + hbb) + 1e-300;
+    haa += ridge;
+    hbb += ridge;
+    const double det = haa * hbb - hab * hab;
+    if (!(det > 0.0)) break;
+    const double da = (hbb * ga - hab * gb) / det;
+    const double db = (haa * gb - hab * ga) / det;
+    double step = 1.0;
+    double next = Loss(a - da, b - db, logits, labels, t);
+    for (int halving = 0; halving < 60 && !(next <= loss); ++halving) {
+      step *= 0.5;
+      next = Loss(a - step * da, b - step * db, logits, labels, t);
+    }
+    if (!(next <= loss)) break;
+    a -= step * da;
+    b -= step * db;
+    const bool converged = step * (std::abs(da) + std::abs(db)) < 1e-12 * (1.0 + std::abs(a) + std::abs(b));
+    loss = next;
+    if (converged) break;
+  }
+  if (!(a > 0.0) || !std::isfinite(a) || !std::isfinite(b)) return std::nullopt;
+  return ProbabilityMap{a, b};
+}
+
 }  // namespace faultline::isolation

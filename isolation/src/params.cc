@@ -69,6 +69,24 @@ void CheckEvidenceWeight(const std::string& field, double w) {
 
 }  // namespace
 
+const ProbabilityMap* ProbabilityMaps::Find(std::string_view name) const {
+  if (name == "exact") return &exact;
+  if (name == "paper") return &paper;
+  if (name == "flat") return &flat;
+  return nullptr;
+}
+
+double ProbabilityMapLogit(double p) {
+  const double q = std::clamp(p, 0.0, 1.0);
+  return std::clamp(std::log(q) - std::log1p(-q), -kMapLogitLimit, kMapLogitLimit);
+}
+
+double ApplyProbabilityMap(const ProbabilityMap& map, double p) {
+  if (map == ProbabilityMap{}) return p;
+  const double z = map.slope * ProbabilityMapLogit(p) + map.intercept;
+  return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
+}
+
 std::string_view VerticalModeKey(VerticalMode mode) {
   return mode == VerticalMode::kPaper ? "paper" : "exact";
 }
@@ -87,6 +105,12 @@ void ValidateParams(const IsolatorParams& params) {
   }
   if (!std::isfinite(params.flat_ticks_per_action) || params.flat_ticks_per_action < 1.0) {
     Reject("baselines.flat_ticks_per_action", "must be at least 1");
+  }
+  for (std::string_view name : kMappedIsolators) {
+    const ProbabilityMap& map = *params.probability_maps.Find(name);
+    const std::string field = "probability_maps." + std::string(name);
+    if (!std::isfinite(map.slope) || map.slope <= 0.0) Reject(field + ".slope", "must be positive and finite");
+    if (!std::isfinite(map.intercept)) Reject(field + ".intercept", "must be finite");
   }
   const FeatureParams& f = params.features;
   if (!(f.position_tolerance_m > 0.0) || !std::isfinite(f.position_tolerance_m)) {

@@ -23,3 +23,6 @@ faultline_test(isolation_calibration_test
 faultline_test(isolation_baselines_test
   SOURCES baselines_test.cc
   LIBS faultline::isolation)
+faultline_test(isolation_probability_map_test
+  SOURCES probability_map_test.cc
+  LIBS faultline::isolation)

@@ -2,9 +2,11 @@
 #include <algorithm>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "faultline/isolation/params_yaml.h"
+#include "faultline/isolation/strict_yaml.h"
 #include "test_paths.h"
 
 namespace faultline::isolation {
@@ -16,6 +18,10 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
   EXPECT_DOUBLE_EQ(a.threshold, b.threshold);
   EXPECT_EQ(a.carry_belief, b.carry_belief);
   EXPECT_DOUBLE_EQ(a.features.position_tolerance_m, b.features.position_tolerance_m);
+  for (std::string_view name : kMappedIsolators) {
+    EXPECT_NEAR(a.probability_maps.Find(name)->slope, b.probability_maps.Find(name)->slope, 1e-11) << name;
+    EXPECT_NEAR(a.probability_maps.Find(name)->intercept, b.probability_maps.Find(name)->intercept, 1e-11) << name;
+  }
   ASSERT_EQ(a.relations.size(), b.relations.size());
   for (const auto& [action, related] : a.relations) {
     ASSERT_EQ(b.relations.count(action), 1u) << action;
@@ -132,6 +138,26 @@ TEST(WriteParams, EvidenceWeightsRoundTrip) {
   const std::string text = WriteParams(p, "");
   EXPECT_NE(text.find("    evidence_weight: 1\n"), std::string::npos);
   ExpectEqual(p, ParseParams(text, "written.yaml"));
+}
+
+// The maps are written only when one is not the identity, and read back; a file without
+// them has identity maps; a slope that would reverse the ranking is refused with its line.
+TEST(WriteParams, ProbabilityMapsRoundTripAndAreOptional) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
+  EXPECT_EQ(p.probability_maps, ProbabilityMaps{});
+  EXPECT_EQ(WriteParams(p, "").find("probability_maps"), std::string::npos);
+  p.probability_maps.flat = {1.0 / 3, -2.0 / 7};
+  p.probability_maps.paper = {2.5, 0.125};
+  const std::string text = WriteParams(p, "");
+  EXPECT_NE(text.find("  exact: {slope: 1, intercept: 0}\n"), std::string::npos);
+  ExpectEqual(p, ParseParams(text, "written.yaml"));
+  std::string bad = text;
+  bad.replace(bad.find("slope: 2.5"), 10, "slope: 0");
+  const int line = 1 + static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<long>(bad.find("slope: 0")), '\n'));
+  EXPECT_THAT([&] { ParseParams(bad, "bad.yaml"); },
+              ::testing::ThrowsMessage<faultline::yaml::YamlError>(::testing::AllOf(
+                  ::testing::HasSubstr("bad.yaml:" + std::to_string(line)),
+                  ::testing::HasSubstr("probability_maps.paper.slope: must be > 0"))));
 }
 
 }  // namespace

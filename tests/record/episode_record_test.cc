@@ -36,11 +36,11 @@ EpisodeRecord FullRecord() {
   Isolation iso;
   iso.threshold = 0.5;
   for (const std::string& name : kIsolatorNames) {
-    iso.isolators[name] = {{"Vision(red_box)", "vision", "red_box", 0.75, 1},
-                           {"Gripper(Robot)", "gripper", "robot", 0.125, std::nullopt}};
+    iso.isolators[name] = {{"Vision(red_box)", "vision", "red_box", 0.75, 0.625, 1},
+                           {"Gripper(Robot)", "gripper", "robot", 0.125, 0.25, std::nullopt}};
     // Before the diagnostic look the order was the other way round.
-    iso.at_detection[name] = {{"Gripper(Robot)", "gripper", "robot", 0.5, 1},
-                              {"Vision(red_box)", "vision", "red_box", 0.25, std::nullopt}};
+    iso.at_detection[name] = {{"Gripper(Robot)", "gripper", "robot", 0.5, 0.375, 1},
+                              {"Vision(red_box)", "vision", "red_box", 0.25, 0.25, std::nullopt}};
   }
   r.isolation = iso;
   r.onset_to_detection_s = 2.75;
@@ -89,17 +89,39 @@ TEST(EpisodeRecord, SyntheticRecordWithoutDetectionRoundTrips) {
   EXPECT_EQ(FromJson(ToJson(r), "test"), r);
 }
 
-// The record as a writer of schema 4 to 7 wrote it: no fault's manifested_s (schema 8).
+// The record as a writer of schema 4 to 7 wrote it: no fault's manifested_s (schema 8), no
+// candidate's calibrated probability (schema 12).
+// j without its candidates' calibrated probabilities, as schemas before 12 wrote it.
+void EraseCalibrated(nlohmann::json* j) {
+  for (const char* part : {"", "at_detection"}) {
+    nlohmann::json& lists = *part ? (*j)["isolation"][part] : (*j)["isolation"];
+    if (!lists.is_object()) continue;
+    for (auto& [name, list] : lists.items()) {
+      if (!list.is_array()) continue;
+      for (nlohmann::json& c : list) c.erase("calibrated");
+    }
+  }
+}
+
 nlohmann::json OlderSchema(const EpisodeRecord& r, int schema) {
   nlohmann::json j = ToJson(r);
   j["schema"] = schema;
   for (nlohmann::json& f : j["faults"]) f.erase("manifested_s");
+  EraseCalibrated(&j);
   return j;
 }
 
-// r as read from an older schema: when its faults manifested is unknown.
+// r as read from an older schema: when its faults manifested is unknown, and each
+// candidate's calibrated probability is its score.
 EpisodeRecord WithoutManifestationTimes(EpisodeRecord r) {
   for (FaultTruth& f : r.faults) f.manifested_s.reset();
+  if (r.isolation) {
+    for (auto* lists : {&r.isolation->isolators, &r.isolation->at_detection}) {
+      for (auto& [name, list] : *lists) {
+        for (Candidate& c : list) c.calibrated = c.probability;
+      }
+    }
+  }
   return r;
 }
 
@@ -151,9 +173,9 @@ TEST(EpisodeRecord, DerivesTheConsequencesOfSchemaThreeRecords) {
 // Schema 4 predates the diagnostic look: its isolation has no at_detection.
 TEST(EpisodeRecord, ForestListsRoundTripAndAreOptional) {
   EpisodeRecord r = FullRecord();
-  r.isolation->isolators[kForestIsolator] = {{"Gripper(Robot)", "gripper", "robot", 0.6, 1},
-                                             {"Vision(red_box)", "vision", "red_box", 0.0, std::nullopt}};
-  r.isolation->at_detection[kForestIsolator] = {{"Vision(red_box)", "vision", "red_box", 0.7, 1}};
+  r.isolation->isolators[kForestIsolator] = {{"Gripper(Robot)", "gripper", "robot", 0.6, 0.6, 1},
+                                             {"Vision(red_box)", "vision", "red_box", 0.0, 0.0, std::nullopt}};
+  r.isolation->at_detection[kForestIsolator] = {{"Vision(red_box)", "vision", "red_box", 0.7, 0.7, 1}};
   const nlohmann::json j = ToJson(r);
   EXPECT_TRUE(j["isolation"].contains("forest"));
   EXPECT_EQ(FromJson(j, "test"), r);
@@ -203,6 +225,7 @@ TEST(EpisodeRecord, ManifestationTimeIsCheckedAndNewInSchemaEight) {
   j["schema"] = 7;
   EXPECT_THAT([&] { FromJson(j, "m.jsonl:2"); }, ::testing::ThrowsMessage<InputError>(HasSubstr("unknown key 'manifested_s'")));
   for (auto& f : j["faults"]) f.erase("manifested_s");
+  EraseCalibrated(&j);
   EXPECT_FALSE(FromJson(j, "old").faults[0].manifested_s.has_value());
 }
 
@@ -211,7 +234,26 @@ TEST(EpisodeRecord, ReadsSchemaFourRecordsWithoutALook) {
   j["isolation"].erase("at_detection");
   const EpisodeRecord r = FromJson(j, "old.jsonl:4");
   EXPECT_TRUE(r.isolation->at_detection.empty());
-  EXPECT_EQ(r.isolation->isolators, FullRecord().isolation->isolators);
+  EXPECT_EQ(r.isolation->isolators, WithoutManifestationTimes(FullRecord()).isolation->isolators);
+}
+
+// Schema 12's calibrated probability: read back as written, checked as a probability, and
+// the score itself in older records (which had no probability maps).
+TEST(EpisodeRecord, CalibratedProbabilityIsNewInSchemaTwelve) {
+  nlohmann::json j = ToJson(FullRecord());
+  EXPECT_EQ(j["isolation"]["exact"][0]["calibrated"], 0.625);
+  EXPECT_EQ(FromJson(j, "t").isolation->isolators.at("exact")[0].calibrated, 0.625);
+  j["isolation"]["exact"][0]["calibrated"] = 1.5;
+  EXPECT_THAT([&] { FromJson(j, "m.jsonl:3"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("isolation.exact[0].calibrated: not in [0, 1]")));
+  j["isolation"]["exact"][0].erase("calibrated");
+  EXPECT_THAT([&] { FromJson(j, "m.jsonl:3"); }, ::testing::ThrowsMessage<InputError>(HasSubstr("calibrated")));
+  j = ToJson(FullRecord());
+  j["schema"] = 11;
+  EraseCalibrated(&j);
+  const EpisodeRecord old = FromJson(j, "old");
+  EXPECT_EQ(old.isolation->isolators.at("exact")[0].calibrated, 0.75);
+  EXPECT_EQ(old.isolation->at_detection.at("paper")[0].calibrated, 0.5);
 }
 
 TEST(EpisodeRecord, RefusesConsequenceKeysInSchemaThreeRecords) {

@@ -2,7 +2,7 @@
 # (OpenCV decodes the PNGs back); calibration counts from records; belief timelines and
 # report.html on recorded episodes (tests/data/records).
 faultline_test(scoring_report_test SOURCES report_test.cc LIBS faultline::scoring opencv_core opencv_imgcodecs)
-faultline_test(scoring_calibrate_test SOURCES calibrate_test.cc LIBS faultline::scoring)
+faultline_test(scoring_calibrate_test SOURCES calibrate_test.cc LIBS faultline::scoring faultline::isolation_yaml fmt::fmt)
 faultline_test(scoring_reisolation_test SOURCES reisolation_test.cc LIBS faultline::scoring faultline::isolation_yaml)
 faultline_test(scoring_timeline_test SOURCES timeline_test.cc
                LIBS faultline::scoring faultline::isolation_yaml opencv_core opencv_imgcodecs)

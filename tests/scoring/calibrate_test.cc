@@ -1,6 +1,13 @@
 // faultline calibrate's labelling: a model's latent at a tick is failure while a fault of
 // its type (and object) is active; nodes and onsets follow from the ticks.
+#include <set>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include "faultline/isolation/params_yaml.h"
+#include "faultline/scoring/reisolation.h"
+#include "test_paths.h"
 
 #include "faultline/common/input_error.h"
 #include "faultline/scoring/calibration_records.h"
@@ -100,6 +107,53 @@ TEST(CalibrateCounts, MalformedRecordsAreErrorsNamingWhere) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("runs/x.jsonl:3: unknown model 'Telepathy'"), std::string::npos) << e.what();
   }
+}
+
+// The probability maps: fitted on the records re-isolated with the new tables, whatever maps
+// the base had, one pair per candidate labelled by the manifested faults (recomputed here from
+// Reisolate and isolation::FitProbabilityMap).
+TEST(CalibrateFromRecords, FitsEachIsolatorsMapOnTheRecordsReisolatedWithTheNewTables) {
+  const std::string records = faultline::testing::SourcePath("tests/data/records/def_look2_sample.jsonl");
+  isolation::IsolatorParams base =
+      isolation::LoadParamsFile(faultline::testing::SourcePath("tests/data/records/def_look2_sample.params.yaml"));
+  const CalibrationRun run = CalibrateFromRecords({records}, base, 1.0, true);
+  base.probability_maps.exact = {3.0, 2.0};  // the base's maps do not carry over
+  EXPECT_EQ(CalibrateFromRecords({records}, base, 1.0, true).result.params.probability_maps,
+            run.result.params.probability_maps);
+
+  isolation::IsolatorParams tables = run.result.params;
+  tables.probability_maps = {};
+  std::map<std::string, std::pair<std::vector<double>, std::vector<int>>> pairs;
+  int detected = 0;
+  for (const record::EpisodeRecord& r : record::ReadRecordsFile(records)) {
+    const auto isolation = Reisolate(r, tables, "test");
+    if (!isolation) continue;
+    ++detected;
+    std::set<std::string> causes;
+    for (const record::FaultTruth& f : r.faults) {
+      if (f.manifested) causes.insert(record::FaultModelName(f.type, f.target));
+    }
+    for (const char* name : {"exact", "paper", "flat"}) {
+      for (const record::Candidate& c : isolation->isolators.at(name)) {
+        pairs[name].first.push_back(c.probability);
+        pairs[name].second.push_back(causes.count(c.model) ? 1 : 0);
+      }
+    }
+  }
+  ASSERT_GE(detected, 3);
+  for (const char* name : {"exact", "paper", "flat"}) {
+    const auto want = isolation::FitProbabilityMap(pairs[name].first, pairs[name].second);
+    const isolation::ProbabilityMap got = *run.result.params.probability_maps.Find(name);
+    if (want) {
+      EXPECT_EQ(got, *want) << name;
+    } else {
+      EXPECT_EQ(got, isolation::ProbabilityMap{}) << name;
+    }
+    EXPECT_NE(run.header.find(fmt::format("probability_maps.{}: {} pairs", name, pairs[name].first.size())),
+              std::string::npos)
+        << run.header;
+  }
+  EXPECT_NE(run.result.params.probability_maps, isolation::ProbabilityMaps{});
 }
 
 }  // namespace

@@ -56,10 +56,10 @@ json Fault(const std::string& type, const std::string& target, bool manifested,
 // Candidates in the order Vision(red_box), Gripper(Robot), Localization(Robot), ExternalEvent.
 json Candidates(double vision, double gripper, double localization, double external) {
   return json::array(
-      {{{"model", "Vision(red_box)"}, {"type", "vision"}, {"target", "red_box"}, {"probability", vision}, {"onset_action", nullptr}},
-       {{"model", "Gripper(Robot)"}, {"type", "gripper"}, {"target", "robot"}, {"probability", gripper}, {"onset_action", nullptr}},
-       {{"model", "Localization(Robot)"}, {"type", "localization"}, {"target", "robot"}, {"probability", localization}, {"onset_action", nullptr}},
-       {{"model", "ExternalEvent"}, {"type", "external"}, {"target", "robot"}, {"probability", external}, {"onset_action", nullptr}}});
+      {{{"model", "Vision(red_box)"}, {"type", "vision"}, {"target", "red_box"}, {"probability", vision}, {"calibrated", vision}, {"onset_action", nullptr}},
+       {{"model", "Gripper(Robot)"}, {"type", "gripper"}, {"target", "robot"}, {"probability", gripper}, {"calibrated", gripper}, {"onset_action", nullptr}},
+       {{"model", "Localization(Robot)"}, {"type", "localization"}, {"target", "robot"}, {"probability", localization}, {"calibrated", localization}, {"onset_action", nullptr}},
+       {{"model", "ExternalEvent"}, {"type", "external"}, {"target", "robot"}, {"probability", external}, {"calibrated", external}, {"onset_action", nullptr}}});
 }
 
 // A scored record; `candidates` null means no detection. Every isolator gets the same
@@ -244,6 +244,23 @@ TEST_F(ReportTest, BrierAndEceMatchHandCount) {
   EXPECT_EQ(c["bins"][1]["count"], 5);
   EXPECT_NEAR(c["bins"][1]["observed_frequency"].get<double>(), 0.2, kTol);
   EXPECT_TRUE(c["bins"][5]["mean_probability"].is_null());  // empty bin
+}
+
+// Brier and ECE read the calibrated probabilities; the ECE of the score reads the scores. One
+// record, relation_only's list the one above with calibrated values of its own.
+TEST_F(ReportTest, CalibrationReadsTheCalibratedProbabilityAndTheScoreSeparately) {
+  json list = Candidates(0.9, 0.1, 0.0, 0.0);  // Vision true
+  list[0]["calibrated"] = 0.6;
+  list[1]["calibrated"] = 0.3;
+  WriteReport(dir_, {Record(1, {Fault("vision", "red_box", true)}, Candidates(0.5, 0.5, 0.0, 0.0), 1.0,
+                            {{"relation_only", list}})});
+  const json c = ReadJson(Path("metrics.json"))["isolators"]["relation_only"]["calibration"];
+  // Calibrated: (.6, 1) (.3, 0) (0, 0) (0, 0): Brier (.16 + .09) / 4; ECE (.4 + .3) / 4.
+  EXPECT_NEAR(c["brier"].get<double>(), 0.25 / 4.0, kTol);
+  EXPECT_NEAR(c["ece"].get<double>(), 0.7 / 4.0, kTol);
+  // Scores: (.9, 1) (.1, 0) (0, 0) (0, 0): Brier (.01 + .01) / 4; ECE (.1 + .1) / 4.
+  EXPECT_NEAR(c["score_brier"].get<double>(), 0.02 / 4.0, kTol);
+  EXPECT_NEAR(c["score_ece"].get<double>(), 0.2 / 4.0, kTol);
 }
 
 TEST(ReportCalibration, TopBinIncludesProbabilityOne) {
@@ -440,12 +457,14 @@ TEST_F(ReportTest, LargeInstanceMatrixUsesSmallerCells) {
                     {"type", "vision"},
                     {"target", o},
                     {"probability", 0.1},
+                    {"calibrated", 0.1},
                     {"onset_action", nullptr}});
   }
   list.push_back({{"model", "Gripper(Robot)"},
                   {"type", "gripper"},
                   {"target", "robot"},
                   {"probability", 0.4},
+                  {"calibrated", 0.4},
                   {"onset_action", nullptr}});
   WriteReport(dir_, {Record(1, {Fault("gripper", "robot", true)}, list)});
   const cv::Mat image = cv::imread(Path("confusion_exact_instance.png"), cv::IMREAD_COLOR);
@@ -830,6 +849,9 @@ TEST_F(ReportTest, ConsequencesOfOldSchemaRecordsAreDerived) {
   r["faults"][0].erase("consequence_action");
   r["faults"][0].erase("manifested_s");  // schema 8's
   r["detection"].erase("check");  // nor a detection check (read as "effect")
+  for (const auto& name : kReportIsolators) {
+    for (json& c : r["isolation"][name]) c.erase("calibrated");  // schema 12's
+  }
   WriteReport(dir_, {r});
   EXPECT_EQ(ReadJson(Path("metrics.json"))["diagnosis"]["faults"]["overall"]["consequential"]["detected"], 1);
 }

@@ -30,7 +30,12 @@ std::string ActionLabel(const isolation::ActionRecord& a) {
   return a.action + "(" + args + ")";
 }
 
-void PrintIsolation(const isolation::IsolationResult& r, const std::string& title) {
+// The ranked candidates; with a probability map, each one's calibrated probability beside
+// its score (the threshold reads the score).
+void PrintIsolation(const isolation::IsolationResult& r, const std::string& title, const isolation::ProbabilityMap& map) {
+  const auto calibrated = [&map](double p) {
+    return map == isolation::ProbabilityMap{} ? std::string() : fmt::format(" (calibrated {:.3f})", ApplyProbabilityMap(map, p));
+  };
   fmt::print("{} (threshold {:.2f}):\n", title, r.threshold);
   if (r.candidates.empty()) fmt::print("  no model reaches the threshold: cause not isolated\n");
   int rank = 0;
@@ -38,7 +43,7 @@ void PrintIsolation(const isolation::IsolationResult& r, const std::string& titl
     const std::string onset = b.onset_action < 0 ? std::string()
                                                  : fmt::format("   onset: action {} at {:.1f} s",
                                                                b.onset_action, b.onset_time_s);
-    fmt::print("  {}. {:<24} P(failure) = {:.3f}{}\n", ++rank, b.name, b.probability, onset);
+    fmt::print("  {}. {:<24} P(failure) = {:.3f}{}{}\n", ++rank, b.name, b.probability, calibrated(b.probability), onset);
   }
   std::string others;
   for (const isolation::ModelBelief& b : r.beliefs) {
@@ -84,17 +89,18 @@ void RunIsolate(const IsolateOptions& opt) {
     fmt::print("no failure detected: nothing to isolate\n");
   } else {
     fmt::print("failure detected: action {} at {:.1f} s\n", result.failed_action, result.detection_time_s);
-    if (result.looked) {
-      PrintIsolation(params.mode == isolation::VerticalMode::kExact ? result.exact_at_detection
-                                                                    : result.paper_at_detection,
-                     "primary mode at detection, before the diagnostic look");
-    }
     const bool exact_primary = params.mode == isolation::VerticalMode::kExact;
+    const isolation::ProbabilityMaps& maps = params.probability_maps;
+    if (result.looked) {
+      PrintIsolation(exact_primary ? result.exact_at_detection : result.paper_at_detection,
+                     "primary mode at detection, before the diagnostic look", exact_primary ? maps.exact : maps.paper);
+    }
     PrintIsolation(exact_primary ? result.exact : result.paper,
-                   exact_primary ? "HHMM, exact mode (primary)" : "HHMM, paper mode (primary)");
-    PrintIsolation(exact_primary ? result.paper : result.exact,
-                   exact_primary ? "HHMM, paper mode" : "HHMM, exact mode");
-    PrintIsolation(result.flat, "baseline: flat HMM");
+                   exact_primary ? "HHMM, exact mode (primary)" : "HHMM, paper mode (primary)",
+                   exact_primary ? maps.exact : maps.paper);
+    PrintIsolation(exact_primary ? result.paper : result.exact, exact_primary ? "HHMM, paper mode" : "HHMM, exact mode",
+                   exact_primary ? maps.paper : maps.exact);
+    PrintIsolation(result.flat, "baseline: flat HMM", maps.flat);
     std::string related;
     for (const isolation::ModelBelief& b : result.relation_only.candidates) {
       related += (related.empty() ? "" : ", ") + b.name;

@@ -64,8 +64,16 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "  closed_gap_m: " << p.features.closed_gap_m << "\n"
       << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n\n"
       << "baselines:\n"
-      << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n"
-      << "relations:\n";
+      << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n";
+  if (p.probability_maps != ProbabilityMaps{}) {
+    out << "probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept)\n";
+    for (std::string_view name : kMappedIsolators) {
+      const ProbabilityMap& map = *p.probability_maps.Find(name);
+      out << "  " << name << ": {slope: " << map.slope << ", intercept: " << map.intercept << "}\n";
+    }
+    out << "\n";
+  }
+  out << "relations:\n";
   for (const auto& [action, related] : p.relations) {
     out << "  " << action << ": [";
     for (std::size_t i = 0; i < related.size(); ++i) out << (i ? ", " : "") << RelationText(related[i]);

@@ -239,6 +239,20 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.flat_ticks_per_action = br.DoubleIn("flat_ticks_per_action", 1.0, 1e6, p.flat_ticks_per_action);
     br.Finish();
   }
+  if (r.OptionalNode("probability_maps")) {
+    MapReader mr = r.Map("probability_maps");
+    for (std::string_view isolator : kMappedIsolators) {
+      const std::string name(isolator);
+      if (!mr.Has(name)) continue;
+      ProbabilityMap* map = p.probability_maps.Find(name);
+      MapReader one = mr.Map(name);
+      map->slope = one.DoubleIn("slope", 0.0, 1e6);
+      if (map->slope <= 0.0) one.Fail("slope", "must be > 0 (the map must keep the isolator's ranking)");
+      map->intercept = one.DoubleIn("intercept", -1e6, 1e6);
+      one.Finish();
+    }
+    mr.Finish();
+  }
   MapReader rel = r.Map("relations");
   for (const std::string& action : rel.Keys()) {
     const YAML::Node list = rel.Node(action);

@@ -339,6 +339,7 @@ std::vector<record::Candidate> Forest::Isolate(const std::vector<record::ActionF
                    ? model.substr(open + 1, close - open - 1)
                    : "robot";
     c.probability = t == FailureType::kVision && model != vision_choice ? 0.0 : votes[static_cast<std::size_t>(t)];
+    c.calibrated = c.probability;  // no map: see the header
     if (c.probability > 0.0) c.onset_action = detection.action_index;
     out.push_back(std::move(c));
   }

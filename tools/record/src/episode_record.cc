@@ -118,15 +118,18 @@ FaultTruth ReadFault(JsonObject& f, int schema, const std::vector<ActionOutcome>
   return out;
 }
 
-Candidate ReadCandidate(JsonObject& c) {
+Candidate ReadCandidate(JsonObject& c, int schema) {
   Candidate out;
   out.model = c.String("model");
   out.type = FaultType(c, "type");
   out.target = c.String("target");
-  out.probability = c.Double("probability");
-  if (out.probability < -1e-9 || out.probability > 1.0 + 1e-9) {
-    c.Fail("probability", "not in [0, 1]: " + std::to_string(out.probability));
-  }
+  const auto probability = [&c](const char* key) {
+    const double p = c.Double(key);
+    if (p < -1e-9 || p > 1.0 + 1e-9) c.Fail(key, "not in [0, 1]: " + std::to_string(p));
+    return p;
+  };
+  out.probability = probability("probability");
+  out.calibrated = schema >= 12 ? probability("calibrated") : out.probability;
   c.Get("onset_action");
   if (const json* onset = c.Find("onset_action")) out.onset_action = common::AsInt(*onset, c.place(), c.Path("onset_action"));
   c.Finish();
@@ -142,7 +145,7 @@ void ReadIsolators(JsonObject& obj, int schema, std::map<std::string, std::vecto
     std::vector<Candidate>& candidates = (*out)[name];
     for (std::size_t i = 0; i < list.size(); ++i) {
       JsonObject c(list[i], obj.place(), obj.Path(Item(name, i)));
-      candidates.push_back(ReadCandidate(c));
+      candidates.push_back(ReadCandidate(c, schema));
     }
   }
 }
@@ -271,7 +274,7 @@ json ToJson(const EpisodeRecord& r) {
         json list = json::array();
         for (const Candidate& c : candidates) {
           list.push_back({{"model", c.model}, {"type", c.type}, {"target", c.target}, {"probability", c.probability},
-                          {"onset_action", Nullable(c.onset_action)}});
+                          {"calibrated", c.calibrated}, {"onset_action", Nullable(c.onset_action)}});
         }
         (*out)[name] = std::move(list);
       }

@@ -4,7 +4,8 @@
 
 namespace faultline::record {
 
-std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const isolation::IsolationResult& result) {
+std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
+                                   const isolation::ProbabilityMap& map) {
   std::vector<bool> listed(static_cast<std::size_t>(model.num_instances()), false);
   std::vector<Candidate> out;
   auto add = [&](int instance, double probability, int onset_action) {
@@ -12,7 +13,7 @@ std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const
     const std::string target =
         m.object < 0 ? std::string("robot") : model.object_names().at(static_cast<std::size_t>(m.object));
     out.push_back({m.name, std::string(isolation::FailureTypeKey(m.type)), target, probability,
-                   onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
+                   isolation::ApplyProbabilityMap(map, probability), onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
     listed[static_cast<std::size_t>(instance)] = true;
   };
   for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability, b.onset_action);
@@ -24,10 +25,11 @@ std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const
 
 std::map<std::string, std::vector<Candidate>> IsolateAll(const isolation::IsolatorModel& model,
                                                          const isolation::IsolatorState& state) {
+  const isolation::ProbabilityMaps& maps = model.params().probability_maps;
   std::map<std::string, std::vector<Candidate>> by;
-  by["exact"] = CandidatesOf(model, isolation::Isolate(model, state, isolation::VerticalMode::kExact));
-  by["paper"] = CandidatesOf(model, isolation::Isolate(model, state, isolation::VerticalMode::kPaper));
-  by["flat"] = CandidatesOf(model, isolation::IsolateFlat(model, state));
+  by["exact"] = CandidatesOf(model, isolation::Isolate(model, state, isolation::VerticalMode::kExact), maps.exact);
+  by["paper"] = CandidatesOf(model, isolation::Isolate(model, state, isolation::VerticalMode::kPaper), maps.paper);
+  by["flat"] = CandidatesOf(model, isolation::IsolateFlat(model, state), maps.flat);
   by["relation_only"] = CandidatesOf(model, isolation::IsolateRelationOnly(model, state));
   return by;
 }

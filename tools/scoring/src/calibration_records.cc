@@ -1,13 +1,17 @@
 #include "faultline/scoring/calibration_records.h"
 
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/trace.h"
+#include "faultline/scoring/reisolation.h"
 
 namespace faultline::scoring {
 namespace {
@@ -121,16 +125,60 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
   }
 }
 
+namespace {
+
+// The maps of exact, paper and flat fitted on `scored` re-isolated with `params` (identity
+// maps first: the base's maps belong to other tables). Returns the header's lines.
+std::string FitProbabilityMaps(const std::vector<std::pair<record::EpisodeRecord, std::string>>& scored,
+                               isolation::IsolatorParams* params) {
+  params->probability_maps = {};
+  std::map<std::string, std::pair<std::vector<double>, std::vector<int>>> pairs;
+  int detected = 0;
+  for (const auto& [r, where] : scored) {
+    const std::optional<record::Isolation> isolation = Reisolate(r, *params, where);
+    if (!isolation) continue;
+    ++detected;
+    std::set<std::string> causes;
+    for (const record::FaultTruth& f : r.faults) {
+      if (f.manifested) causes.insert(record::FaultModelName(f.type, f.target));
+    }
+    for (std::string_view name : isolation::kMappedIsolators) {
+      auto& [scores, labels] = pairs[std::string(name)];
+      for (const record::Candidate& c : isolation->isolators.at(std::string(name))) {
+        scores.push_back(c.probability);
+        labels.push_back(causes.count(c.model) ? 1 : 0);
+      }
+    }
+  }
+  std::string header = fmt::format(
+      "Probability maps (Platt): fitted on the {} detected episodes re-isolated with these tables, one pair\n"
+      "per candidate (score, whether its model is a manifested fault's):\n",
+      detected);
+  for (std::string_view name : isolation::kMappedIsolators) {
+    const auto& [scores, labels] = pairs[std::string(name)];
+    const long causes = std::count(labels.begin(), labels.end(), 1);
+    const std::optional<isolation::ProbabilityMap> map = isolation::FitProbabilityMap(scores, labels);
+    if (map) *params->probability_maps.Find(name) = *map;
+    header += fmt::format("  probability_maps.{}: {} pairs, {} causes{}\n", name, scores.size(), causes,
+                          map ? "" : " (identity: no ranking-keeping map fits)");
+  }
+  return header;
+}
+
+}  // namespace
+
 CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
                                     double pseudocount, bool by_action) {
   isolation::CalibrationCounts counts;
   CalibrationRun run;
+  std::vector<std::pair<record::EpisodeRecord, std::string>> scored;  // with where they came from
   for (const std::string& file : record::RecordInputFiles(inputs)) {
-    const std::vector<record::EpisodeRecord> records = record::ReadRecordsFile(file);
-    for (const record::EpisodeRecord& r : records) {
+    for (record::EpisodeRecord& r : record::ReadRecordsFile(file)) {
       if (!r.scored()) continue;
-      CountEpisode(r, fmt::format("{}: episode {}", file, r.episode), &counts);
+      std::string where = fmt::format("{}: episode {}", file, r.episode);
+      CountEpisode(r, where, &counts);
       ++run.episodes;
+      scored.emplace_back(std::move(r), std::move(where));
     }
   }
   if (run.episodes == 0) throw InputError("no usable episode records in the inputs");
@@ -144,6 +192,7 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
       "unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
       run.episodes, pseudocount, by_action ? ";\nper-action emission tables smoothed towards each type's" : "");
   for (const isolation::EstimateSupport& e : run.result.support) run.header += fmt::format("  {}: {:g}\n", e.field, e.samples);
+  run.header += FitProbabilityMaps(scored, &run.result.params);
   return run;
 }
 

@@ -156,6 +156,8 @@ nlohmann::json IsolatorJson(const IsolatorScore& s, const EpisodeCounts& counts)
        {{"pairs", s.calibration.pairs},
         {"brier", Num(s.calibration.brier)},
         {"ece", Num(s.calibration.ece)},
+        {"score_brier", Num(s.score_calibration.brier)},
+        {"score_ece", Num(s.score_calibration.ece)},
         {"bins", bins}}},
   };
 }
@@ -825,16 +827,21 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
   md += "## Isolators\n\n";
   md += fmt::format(
       "| isolator | accuracy, single manifested fault (n={}) | macro-F1 (class) | false alarms (shared) | top-2 | "
-      "Brier | ECE | "
-      "tied -> multiple |\n|---|---|---|---|---|---|---|---|\n",
+      "Brier | ECE | ECE of the score | "
+      "tied -> multiple |\n|---|---|---|---|---|---|---|---|---|\n",
       counts.single_fault);
   for (const IsolatorScore& s : scores) {
-    md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} |\n", s.name,
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n", s.name,
                       Rate(s.single_fault_correct_class, s.single_fault_episodes), Fixed(s.class_metrics.macro_f1),
                       Rate(counts.detected_fault_free, counts.fault_free),
                       Fixed(Ratio(s.top2_credit, s.single_fault_episodes)), Fixed(s.calibration.brier),
-                      Fixed(s.calibration.ece), s.tied_predictions);
+                      Fixed(s.calibration.ece), Fixed(s.score_calibration.ece), s.tied_predictions);
   }
+  md +=
+      "\nBrier and ECE read each candidate's calibrated probability: its score through the parameter file's "
+      "probability map for exact, paper and flat (fitted by `calibrate` on the calibration campaign; the identity "
+      "when the file has none), the score itself for relation_only and forest. The ECE of the score is the same "
+      "without the map. The ranking and the threshold read the score.\n";
   md += fmt::format("\n{}\n", best_paragraph);
   md += fmt::format("{}\n", forest_paragraph);
   md += fmt::format("{}\n", PairedTable(scores, parsed.scored, counts));

@@ -16,7 +16,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // sorting (stable: ties keep record order) makes the scoring independent of that promise.
 std::vector<Candidate> Ranked(const std::vector<record::Candidate>& list) {
   std::vector<Candidate> ranked;
-  for (const record::Candidate& c : list) ranked.push_back({c.model, c.type, c.probability});
+  for (const record::Candidate& c : list) ranked.push_back({c.model, c.type, c.probability, c.calibrated});
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const Candidate& a, const Candidate& b) { return a.probability > b.probability; });
   return ranked;
@@ -316,7 +316,7 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
   s.class_confusion.counts.assign(kClassLabels.size(), std::vector<int>(kClassLabels.size(), 0));
   s.instance_confusion.labels = instance_labels;
   s.instance_confusion.counts.assign(instance_labels.size(), std::vector<int>(instance_labels.size(), 0));
-  std::vector<std::pair<double, int>> pairs;
+  std::vector<std::pair<double, int>> pairs, score_pairs;
   static const std::vector<Candidate> kNoCandidates;
   for (const ScoredEpisode& e : episodes) {
     const auto it = e.ranked.find(name);
@@ -335,12 +335,17 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
       s.top2_credit += e.detected ? TopTwoCredit(ranked, truth.class_label) : 0.0;
     }
     if (e.detected) {
-      for (const Candidate& c : ranked) pairs.emplace_back(c.probability, e.truth_models.count(c.model) ? 1 : 0);
+      for (const Candidate& c : ranked) {
+        const int cause = e.truth_models.count(c.model) ? 1 : 0;
+        pairs.emplace_back(c.calibrated, cause);
+        score_pairs.emplace_back(c.probability, cause);
+      }
     }
   }
   s.class_metrics = ComputeMetrics(s.class_confusion);
   s.instance_metrics = ComputeMetrics(s.instance_confusion);
   s.calibration = ComputeCalibration(pairs);
+  s.score_calibration = ComputeCalibration(score_pairs);
   return s;
 }
 

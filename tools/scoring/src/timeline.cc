@@ -25,7 +25,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::string NamedClass(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
                        double threshold) {
   std::vector<internal::Candidate> ranked;
-  for (const record::Candidate& c : record::CandidatesOf(model, result)) ranked.push_back({c.model, c.type, c.probability});
+  for (const record::Candidate& c : record::CandidatesOf(model, result)) ranked.push_back({c.model, c.type, c.probability, c.calibrated});
   return internal::Predict(ranked, threshold, true).label.class_label;
 }
 

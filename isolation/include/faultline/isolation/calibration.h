@@ -8,6 +8,8 @@
 
 #include <array>
 #include <map>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -122,5 +124,20 @@ struct CalibrationResult {
 /// per-action tables.
 CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParams& base,
                             double pseudocount = 1.0, bool tie_no_evidence = false, bool by_action = false);
+
+/// Platt's objective for a probability map (ProbabilityMap) on labelled scores: the
+/// cross-entropy sum_i -[t_i log q_i + (1 - t_i) log(1 - q_i)], q_i the map of scores[i],
+/// with Platt's smoothed targets t = (N+ + 1) / (N+ + 2) for label 1 and 1 / (N- + 2) for
+/// label 0 (N+, N- the label counts), which keep the optimum finite when the scores
+/// separate the labels. Exposed for tests.
+double ProbabilityMapLoss(const ProbabilityMap& map, std::span<const double> scores, std::span<const int> labels);
+
+/// The map minimising ProbabilityMapLoss (Platt 1999): Newton's method on the convex loss,
+/// each step halved until the loss does not rise. `labels` are 0 (the model was not a
+/// cause) or 1, one per score in [0, 1]. nullopt when the data cannot fix a ranking-keeping
+/// map: no label of one kind, fewer than two distinct logits (within kMapLogitLimit), or an
+/// optimum with slope <= 0 (scores that rank causes no higher than the others). Throws
+/// std::invalid_argument when the sizes differ or a label is not 0 or 1.
+std::optional<ProbabilityMap> FitProbabilityMap(std::span<const double> scores, std::span<const int> labels);
 
 }  // namespace faultline::isolation

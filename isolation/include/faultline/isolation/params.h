@@ -8,6 +8,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "faultline/isolation/features.h"
@@ -113,6 +114,45 @@ struct FailureModelParams {
 /// have four gripper symbols and are refused with a message saying so).
 inline constexpr int kParamsVersion = 2;
 
+/// A monotone map from an isolator's score to a calibrated probability (Platt 1999):
+/// sigmoid(slope * logit(p) + intercept), the logit read within +-kMapLogitLimit. The
+/// identity (slope 1, intercept 0) returns p itself. `calibrate` fits one per isolator on
+/// the calibration campaign (isolation::FitProbabilityMap); the isolators' rules (ranking,
+/// threshold) read their own scores, the map only states them as frequencies.
+struct ProbabilityMap {
+  double slope = 1.0;
+  double intercept = 0.0;
+
+  bool operator==(const ProbabilityMap&) const = default;
+};
+
+/// |logit p| the map reads at most: logit(1 - 1e-6). A score closer to 0 or 1 than a
+/// millionth carries no more certainty through the map (an isolator's saturated 1.0 is a
+/// rounding of its log-odds, not a measured frequency).
+inline constexpr double kMapLogitLimit = 13.815509557963774;
+
+/// logit(p) = log(p / (1 - p)) within +-kMapLogitLimit, p clamped to [0, 1]: what a map reads.
+double ProbabilityMapLogit(double p);
+
+/// The calibrated probability of score p (in [0, 1]) under `map`.
+double ApplyProbabilityMap(const ProbabilityMap& map, double p);
+
+/// The isolators that read these parameters, as files and records name them.
+inline constexpr std::array<std::string_view, 3> kMappedIsolators = {"exact", "paper", "flat"};
+
+/// One map per isolator of kMappedIsolators.
+struct ProbabilityMaps {
+  ProbabilityMap exact, paper, flat;
+
+  /// The map of isolator `name`; nullptr for a name outside kMappedIsolators.
+  const ProbabilityMap* Find(std::string_view name) const;
+  ProbabilityMap* Find(std::string_view name) {
+    return const_cast<ProbabilityMap*>(static_cast<const ProbabilityMaps*>(this)->Find(name));
+  }
+
+  bool operator==(const ProbabilityMaps&) const = default;
+};
+
 struct IsolatorParams {
   int version = kParamsVersion;
   VerticalMode mode = VerticalMode::kExact;
@@ -137,6 +177,8 @@ struct IsolatorParams {
   /// The flat-HMM baseline spreads each model's per-action onset and recovery
   /// rates over this many perception ticks (about 2 s of a 10 Hz camera).
   double flat_ticks_per_action = 20.0;
+  /// Score -> calibrated probability per isolator (identity unless calibrated).
+  ProbabilityMaps probability_maps;
 };
 
 /// Throws std::invalid_argument naming the offending field (e.g.
@@ -147,7 +189,8 @@ struct IsolatorParams {
 /// autoregressive emissions (or present under independent ones), a detection check is
 /// empty or listed twice, a model's check tables do not match detection_checks, or a
 /// per-action table names an action the relation table does not relate to the model,
-/// is malformed, or comes with autoregressive emissions.
+/// is malformed, or comes with autoregressive emissions, or a probability map's slope is
+/// not positive and finite or its intercept not finite.
 void ValidateParams(const IsolatorParams& params);
 
 /// Tolerance on CPT sums: values written with 12 significant digits pass.

@@ -31,7 +31,9 @@
 /// tell the objects apart; giving the class to the least-seen object is what the symbols
 /// suggest). onset_action = the failed action's index for a candidate with a positive
 /// probability (the forest does not estimate onsets), null otherwise. Ranked by probability,
-/// ties by model name.
+/// ties by model name. calibrated = probability: the forest gets no probability map, since
+/// its votes on the very episodes it was trained on are overconfident (a map fitted on them
+/// would need out-of-bag votes, which OpenCV's RTrees does not expose per sample).
 
 #include <array>
 #include <cstdint>

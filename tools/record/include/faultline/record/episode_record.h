@@ -36,8 +36,9 @@
 ///   isolation: null | {threshold, exact: [...], paper: [...], flat: [...],
 ///                      relation_only: [...], forest (optional): [...],
 ///                      at_detection: null | {exact: [...], ..., forest (optional)}},
-///              each list every model {model, type, target, probability, onset_action
-///              (null if none)}, ranked by probability; at_detection holds the isolators'
+///              each list every model {model, type, target, probability (the
+///              isolator's score), calibrated (the score through the params' probability
+///              map), onset_action (null if none)}, ranked by probability; at_detection holds the isolators'
 ///              lists at detection when a diagnostic look followed (the lists above are
 ///              after it); `forest` (learned::Forest) is there iff the parameters had a
 ///              forest file,
@@ -83,7 +84,9 @@ namespace faultline::record {
 /// as displaced by one rigid motion of the plane (a shift and a turn), not by one offset; in
 /// earlier records references displaced by a turn read partial_shift and displaced. Their
 /// features still calibrate and re-isolate, with those ticks as they were read.
-inline constexpr int kEpisodeSchema = 11;
+/// 12: each candidate's `calibrated` probability (isolation::ProbabilityMap); earlier
+/// records read with calibrated = probability.
+inline constexpr int kEpisodeSchema = 12;
 /// The first schema whose features use this build's symbol alphabets.
 inline constexpr int kFeatureAlphabetSchema = 9;
 
@@ -145,7 +148,8 @@ struct Candidate {
   std::string model;   ///< "Vision(red_box)", "Gripper(Robot)", ...
   std::string type;    ///< vision | gripper | localization | external
   std::string target;  ///< object name, or "robot"
-  double probability = 0.0;
+  double probability = 0.0;  ///< the isolator's score: its ranking and threshold read it
+  double calibrated = 0.0;   ///< the score as a frequency (the params' probability map)
   std::optional<int> onset_action;  ///< first failure-labelled related action
 
   bool operator==(const Candidate&) const = default;

@@ -15,10 +15,13 @@ namespace faultline::record {
 
 /// Every model of `model`, most probable first as `result` ranks them; models never related
 /// to an action follow with probability 0 (instance order). Target: the object's name for
-/// per-object models, "robot" for the others.
-std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const isolation::IsolationResult& result);
+/// per-object models, "robot" for the others. Each one's `calibrated` is its probability
+/// through `map` (the identity by default: relation_only's 1 / n needs none).
+std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
+                                    const isolation::ProbabilityMap& map = {});
 
-/// exact, paper, flat and relation_only on `state` now.
+/// exact, paper, flat and relation_only on `state` now, exact, paper and flat through the
+/// params' probability maps.
 std::map<std::string, std::vector<Candidate>> IsolateAll(const isolation::IsolatorModel& model,
                                                          const isolation::IsolatorState& state);
 

@@ -32,7 +32,8 @@ inline constexpr int kCalibrationBins = 10;
 struct Candidate {
   std::string model;  ///< "Vision(red_box)", ...
   std::string type;   ///< vision | gripper | localization | external
-  double probability = 0.0;
+  double probability = 0.0;  ///< the isolator's score (ranking, threshold)
+  double calibrated = 0.0;   ///< the score through the params' probability map (calibration)
 };
 
 /// One injected fault of a scored episode, as the diagnosis metrics see it.
@@ -175,7 +176,9 @@ struct IsolatorScore {
   int single_fault_correct_class = 0, single_fault_correct_instance = 0;
   double top2_credit = 0.0;  ///< sum over single-fault episodes
   int tied_predictions = 0;
-  Calibration calibration;
+  /// Of the calibrated probabilities (record::Candidate::calibrated), and of the scores
+  /// themselves (the same without a probability map).
+  Calibration calibration, score_calibration;
   /// Per scored episode (in order): class prediction correct?
   std::vector<bool> class_correct;
   /// Per scored episode (in order): the predicted labels, the matrices' columns (the HTML
