@@ -105,6 +105,11 @@
 #   models.external.by_action.stack.detection.success: 10
 #   models.external.by_action.stack.detection.failure: 4
 #   models.external.tick_onset: 324
+# Probability maps (Platt): fitted on the 176 detected episodes re-isolated with these tables, one pair
+# per candidate (score, whether its model is a manifested fault's):
+#   probability_maps.exact: 792 pairs, 176 causes
+#   probability_maps.paper: 792 pairs, 176 causes
+#   probability_maps.flat: 792 pairs, 176 causes
 version: 2
 mode: exact
 emissions: independent
@@ -121,6 +126,11 @@ features:
 
 baselines:
   flat_ticks_per_action: 20
+
+probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept)
+  exact: {slope: 0.919579374692, intercept: -0.647069999291}
+  paper: {slope: 0.60674458044, intercept: -0.0677064171343}
+  flat: {slope: 1.35207349892, intercept: -0.456762872594}
 
 relations:
   move-to-loc: [localization, gripper]
