@@ -1076,6 +1076,41 @@ TEST_F(CompareTest, TheSameEpisodesUnderOtherParametersArePaired) {
   EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), Not(HasSubstr("episode by episode")));
 }
 
+// Two runs of different episodes: exact against each other isolator with both runs'
+// discordant episodes added up.
+TEST_F(CompareTest, OtherEpisodesArePooledForExactAgainstTheOthers) {
+  std::vector<json> here = SixEpisodes();
+  // E1 (vision): flat names the gripper. exact vs flat here: b 1 (E1), c 0 (E3 both wrong).
+  here[0] = Record(1, {Fault("vision", "red_box", true)}, Candidates(0.7, 0.2, 0.1, 0.0), 2.0,
+                   {{"flat", Candidates(0.1, 0.8, 0.1, 0.0)}});
+  WriteRun(run_, here);
+  // There: 20 vision faults; flat wrong on 3, exact wrong (flat right) on 1: b 3, c 1.
+  std::vector<json> there = TwentyRight();
+  for (int k : {2, 5, 7}) {
+    there[static_cast<std::size_t>(k)] = Record(k, {Fault("vision", "red_box", true)}, Candidates(0.9, 0.05, 0.05, 0.0),
+                                                nullptr, {{"flat", Candidates(0.05, 0.9, 0.05, 0.0)}});
+  }
+  there[11] = Record(11, {Fault("vision", "red_box", true)}, Candidates(0.9, 0.05, 0.05, 0.0), nullptr,
+                     {{"exact", Candidates(0.05, 0.05, 0.9, 0.0)}});
+  WriteRun(other_, there);
+  ReportDirectory(run_, other_);
+  const json c = ReadJson((fs::path(run_) / "metrics.json").string())["comparison"];
+  EXPECT_TRUE(c["paired"].is_null());
+  const json& flat = c["pooled"]["flat"];
+  EXPECT_EQ(flat["only_exact"], 4);
+  EXPECT_EQ(flat["only_other"], 1);
+  // 2 P[Binomial(5, 1/2) <= 1] = 2 (1 + 5) / 32.
+  EXPECT_NEAR(flat["p"].get<double>(), 0.375, 1e-12);
+  // paper had exact's list everywhere but E11 there (exact alone wrong): b 0, c 1.
+  EXPECT_EQ(c["pooled"]["paper"]["only_exact"], 0);
+  EXPECT_EQ(c["pooled"]["paper"]["only_other"], 1);
+  EXPECT_THAT(ReadText((fs::path(run_) / "report.md").string()), HasSubstr("| `flat` | 1 + 3 = 4 | 0 + 1 = 1 | 0.375 |"));
+  // The same episodes are paired instead, never pooled.
+  WriteRun(other_, here);
+  ReportDirectory(run_, other_);
+  EXPECT_TRUE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"]["pooled"].is_null());
+}
+
 TEST_F(CompareTest, WithoutCompareThereIsNoComparison) {
   ReportDirectory(run_);
   EXPECT_TRUE(ReadJson((fs::path(run_) / "metrics.json").string())["comparison"].is_null());

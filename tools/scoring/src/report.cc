@@ -583,23 +583,68 @@ std::pair<int, int> Discordant(const IsolatorScore& a, const IsolatorScore& b, c
   return {only_a, only_b};
 }
 
+// McNemar's b and c of the HHMM's exact mode against one other isolator.
+struct ExactDiscordance {
+  std::string other;
+  int b = 0, c = 0;  // only exact right, only the other right
+};
+
+// Exact against every other isolator on one run's episodes (its single manifested faults
+// when it has any); empty without exact or episodes.
+std::vector<ExactDiscordance> ExactAgainstOthers(const std::vector<IsolatorScore>& scores,
+                                                 const std::vector<ScoredEpisode>& episodes, const EpisodeCounts& counts) {
+  const auto exact = std::find_if(scores.begin(), scores.end(), [](const IsolatorScore& s) { return s.name == "exact"; });
+  std::vector<ExactDiscordance> out;
+  if (exact == scores.end() || episodes.empty()) return out;
+  for (const IsolatorScore& other : scores) {
+    if (other.name == "exact") continue;
+    const auto [b, c] = Discordant(*exact, other, episodes, counts.single_fault > 0);
+    out.push_back({other.name, b, c});
+  }
+  return out;
+}
+
 // The HHMM's exact mode against every other isolator on the same episodes.
 std::string PairedTable(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
                         const EpisodeCounts& counts) {
-  const auto exact = std::find_if(scores.begin(), scores.end(), [](const IsolatorScore& s) { return s.name == "exact"; });
-  if (exact == scores.end() || episodes.empty()) return "";
+  const std::vector<ExactDiscordance> rows = ExactAgainstOthers(scores, episodes, counts);
+  if (rows.empty()) return "";
   const bool single = counts.single_fault > 0;
   std::string md = fmt::format(
       "`exact` against each other isolator on the same {} episodes ({}): *b* = only `exact` right, *c* = only the "
       "other right, two-sided exact McNemar p.\n\n| `exact` vs | b | c | p |\n|---|---|---|---|\n",
       single ? counts.single_fault : static_cast<int>(episodes.size()),
       single ? "single manifested faults, class level" : "class level");
-  for (const IsolatorScore& other : scores) {
-    if (other.name == "exact") continue;
-    const auto [b, c] = Discordant(*exact, other, episodes, single);
-    md += fmt::format("| `{}` | {} | {} | {:.3g} |\n", other.name, b, c, internal::McNemarExactP(b, c));
+  for (const ExactDiscordance& r : rows) {
+    md += fmt::format("| `{}` | {} | {} | {:.3g} |\n", r.other, r.b, r.c, internal::McNemarExactP(r.b, r.c));
   }
   return md;
+}
+
+// Exact against each other isolator over two runs of different episodes: each run's
+// discordant episodes added up (the runs are independent samples, so their pairs are too).
+std::string PooledPairedMarkdown(const std::string& dir, const std::string& other_dir,
+                                 const std::vector<ExactDiscordance>& here, const std::vector<ExactDiscordance>& there,
+                                 nlohmann::json* metrics) {
+  std::string md;
+  *metrics = nlohmann::json::object();
+  for (const ExactDiscordance& a : here) {
+    const auto b = std::find_if(there.begin(), there.end(), [&a](const ExactDiscordance& x) { return x.other == a.other; });
+    if (b == there.end()) continue;
+    const int only_exact = a.b + b->b, only_other = a.c + b->c;
+    const double p = internal::McNemarExactP(only_exact, only_other);
+    md += fmt::format("| `{}` | {} + {} = {} | {} + {} = {} | {:.3g} |\n", a.other, a.b, b->b, only_exact, a.c, b->c,
+                      only_other, p);
+    (*metrics)[a.other] = {{"only_exact", only_exact}, {"only_other", only_other}, {"p", p}};
+  }
+  if (md.empty()) return "";
+  return fmt::format(
+             "`exact` against each other isolator pooled over both runs: the runs hold different episodes, independent "
+             "samples of the same kind, so the episodes where exactly one of the two is right add up (each run's as "
+             "in its own table: single manifested faults, class level). *b* = only `exact` right (`{}` + `{}`), *c* "
+             "= only the other right, two-sided exact McNemar p.\n\n| `exact` vs | b | c | p |\n|---|---|---|---|\n",
+             RunName(dir), RunName(other_dir)) +
+         md + "\n";
 }
 
 std::string BestParagraph(const std::vector<IsolatorScore>& scores, const std::vector<ScoredEpisode>& episodes,
@@ -995,12 +1040,19 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
     extra_sections += ComparisonMarkdown(dir, *compare, records, summary.scored,
                                          static_cast<int>(other.scored.size()), rows);
     metrics["comparison"]["paired"] = nullptr;
-    if (SameEpisodes(records, compare->records)) {
-      const std::vector<std::string> other_labels = internal::InstanceLabels(other.scored);
-      std::vector<IsolatorScore> other_scores;
-      for (const std::string& name : ReportedIsolators(other.scored)) {
-        other_scores.push_back(internal::ScoreIsolator(name, other.scored, other_labels));
-      }
+    metrics["comparison"]["pooled"] = nullptr;
+    const std::vector<std::string> other_labels = internal::InstanceLabels(other.scored);
+    std::vector<IsolatorScore> other_scores;
+    for (const std::string& name : ReportedIsolators(other.scored)) {
+      other_scores.push_back(internal::ScoreIsolator(name, other.scored, other_labels));
+    }
+    if (!SameEpisodes(records, compare->records)) {
+      nlohmann::json pooled;
+      extra_sections += PooledPairedMarkdown(
+          dir, compare->dir, ExactAgainstOthers(scores, parsed.scored, counts),
+          ExactAgainstOthers(other_scores, other.scored, CountEpisodes(other.scored)), &pooled);
+      if (!pooled.empty()) metrics["comparison"]["pooled"] = std::move(pooled);
+    } else {
       const std::vector<PairedCount> paired = PairedCounts(scores, other_scores, parsed.scored, other.scored);
       nlohmann::json pj = nlohmann::json::object();
       for (const PairedCount& c : paired) {
