@@ -1,110 +1,115 @@
 # Calibrated by `faultline calibrate` from 240 episodes (pseudocount 1; the no-evidence symbols
 # unobserved, idle and no_reference tied across latents;
 # per-action emission tables smoothed towards each type's). Samples per estimate:
-#   models.vision.cpt.success: 45725
-#   models.vision.cpt.failure: 2479
-#   models.vision.evidence_weight: 48204
-#   models.vision.prior: 336
-#   models.vision.onset: 514
-#   models.vision.recovery: 47
-#   models.vision.detection.success: 107
-#   models.vision.detection.failure: 34
-#   models.vision.by_action.move-to-obj.cpt.success: 10149
+#   models.vision.cpt.success: 43527
+#   models.vision.cpt.failure: 2003
+#   models.vision.evidence_weight: 45530
+#   models.vision.prior: 335
+#   models.vision.onset: 503
+#   models.vision.recovery: 44
+#   models.vision.detection.success: 114
+#   models.vision.detection.failure: 35
+#   models.vision.by_action.move-to-obj.cpt.success: 9931
 #   models.vision.by_action.move-to-obj.cpt.failure: 88
-#   models.vision.by_action.move-to-obj.detection.success: 44
+#   models.vision.by_action.move-to-obj.detection.success: 50
 #   models.vision.by_action.move-to-obj.detection.failure: 21
-#   models.vision.by_action.observe.cpt.success: 4648
-#   models.vision.by_action.observe.cpt.failure: 600
-#   models.vision.by_action.pick-up.cpt.success: 12907
-#   models.vision.by_action.pick-up.cpt.failure: 711
-#   models.vision.by_action.pick-up.detection.success: 38
-#   models.vision.by_action.pick-up.detection.failure: 1
-#   models.vision.by_action.put-down.cpt.success: 2984
-#   models.vision.by_action.put-down.cpt.failure: 729
+#   models.vision.by_action.observe.cpt.success: 4975
+#   models.vision.by_action.observe.cpt.failure: 692
+#   models.vision.by_action.pick-up.cpt.success: 12231
+#   models.vision.by_action.pick-up.cpt.failure: 525
+#   models.vision.by_action.pick-up.detection.success: 40
+#   models.vision.by_action.pick-up.detection.failure: 4
+#   models.vision.by_action.put-down.cpt.success: 2595
+#   models.vision.by_action.put-down.cpt.failure: 525
 #   models.vision.by_action.put-down.detection.success: 0
-#   models.vision.by_action.put-down.detection.failure: 9
-#   models.vision.by_action.stack.cpt.success: 15037
-#   models.vision.by_action.stack.cpt.failure: 351
-#   models.vision.by_action.stack.detection.success: 25
-#   models.vision.by_action.stack.detection.failure: 3
+#   models.vision.by_action.put-down.detection.failure: 6
+#   models.vision.by_action.stack.cpt.success: 13795
+#   models.vision.by_action.stack.cpt.failure: 173
+#   models.vision.by_action.stack.detection.success: 24
+#   models.vision.by_action.stack.detection.failure: 4
 #   models.vision.tick_onset: 251
-#   models.gripper.cpt.success: 31744
+#   models.gripper.cpt.success: 29434
 #   models.gripper.cpt.failure: 2341
-#   models.gripper.evidence_weight: 34085
+#   models.gripper.evidence_weight: 31775
 #   models.gripper.prior: 240
-#   models.gripper.onset: 341
+#   models.gripper.onset: 321
 #   models.gripper.recovery: 44
-#   models.gripper.detection.success: 59
+#   models.gripper.detection.success: 61
 #   models.gripper.detection.failure: 44
-#   models.gripper.by_action.move-to-loc.cpt.success: 3759
+#   models.gripper.by_action.move-to-loc.cpt.success: 3195
 #   models.gripper.by_action.move-to-loc.cpt.failure: 53
 #   models.gripper.by_action.move-to-loc.detection.success: 24
 #   models.gripper.by_action.move-to-loc.detection.failure: 17
-#   models.gripper.by_action.observe.cpt.success: 3683
+#   models.gripper.by_action.observe.cpt.success: 4102
 #   models.gripper.by_action.observe.cpt.failure: 1565
-#   models.gripper.by_action.pick-up.cpt.success: 12911
+#   models.gripper.by_action.pick-up.cpt.success: 12049
 #   models.gripper.by_action.pick-up.cpt.failure: 707
-#   models.gripper.by_action.pick-up.detection.success: 17
+#   models.gripper.by_action.pick-up.detection.success: 22
 #   models.gripper.by_action.pick-up.detection.failure: 22
-#   models.gripper.by_action.put-down.cpt.success: 3713
+#   models.gripper.by_action.put-down.cpt.success: 3120
 #   models.gripper.by_action.put-down.cpt.failure: 0
-#   models.gripper.by_action.put-down.detection.success: 9
+#   models.gripper.by_action.put-down.detection.success: 6
 #   models.gripper.by_action.put-down.detection.failure: 0
-#   models.gripper.by_action.stack.cpt.success: 7678
+#   models.gripper.by_action.stack.cpt.success: 6968
 #   models.gripper.by_action.stack.cpt.failure: 16
 #   models.gripper.by_action.stack.detection.success: 9
 #   models.gripper.by_action.stack.detection.failure: 5
 #   models.gripper.tick_onset: 340
-#   models.localization.cpt.success: 38357
+#   models.localization.cpt.success: 36422
 #   models.localization.cpt.failure: 2252
-#   models.localization.evidence_weight: 40609
+#   models.localization.evidence_weight: 38674
 #   models.localization.prior: 240
-#   models.localization.onset: 556
+#   models.localization.onset: 544
 #   models.localization.recovery: 58
-#   models.localization.detection.success: 101
+#   models.localization.detection.success: 112
 #   models.localization.detection.failure: 58
-#   models.localization.by_action.move-to-loc.cpt.success: 3723
+#   models.localization.by_action.move-to-loc.cpt.success: 3159
 #   models.localization.by_action.move-to-loc.cpt.failure: 89
 #   models.localization.by_action.move-to-loc.detection.success: 17
 #   models.localization.by_action.move-to-loc.detection.failure: 24
-#   models.localization.by_action.move-to-obj.cpt.success: 10133
+#   models.localization.by_action.move-to-obj.cpt.success: 9915
 #   models.localization.by_action.move-to-obj.cpt.failure: 104
-#   models.localization.by_action.move-to-obj.detection.success: 31
+#   models.localization.by_action.move-to-obj.detection.success: 37
 #   models.localization.by_action.move-to-obj.detection.failure: 34
-#   models.localization.by_action.observe.cpt.success: 3189
+#   models.localization.by_action.observe.cpt.success: 3608
 #   models.localization.by_action.observe.cpt.failure: 2059
-#   models.localization.by_action.pick-up.cpt.success: 13618
+#   models.localization.by_action.pick-up.cpt.success: 12756
 #   models.localization.by_action.pick-up.cpt.failure: 0
-#   models.localization.by_action.pick-up.detection.success: 39
+#   models.localization.by_action.pick-up.detection.success: 44
 #   models.localization.by_action.pick-up.detection.failure: 0
-#   models.localization.by_action.stack.cpt.success: 7694
+#   models.localization.by_action.stack.cpt.success: 6984
 #   models.localization.by_action.stack.cpt.failure: 0
 #   models.localization.by_action.stack.detection.success: 14
 #   models.localization.by_action.stack.detection.failure: 0
 #   models.localization.tick_onset: 320
-#   models.external.cpt.success: 33709
-#   models.external.cpt.failure: 3088
-#   models.external.evidence_weight: 36797
+#   models.external.cpt.success: 33317
+#   models.external.cpt.failure: 2109
+#   models.external.evidence_weight: 35426
 #   models.external.prior: 240
-#   models.external.onset: 477
-#   models.external.recovery: 40
-#   models.external.detection.success: 88
-#   models.external.detection.failure: 30
-#   models.external.by_action.move-to-obj.cpt.success: 9865
-#   models.external.by_action.move-to-obj.cpt.failure: 372
+#   models.external.onset: 475
+#   models.external.recovery: 39
+#   models.external.detection.success: 92
+#   models.external.detection.failure: 37
+#   models.external.by_action.move-to-obj.cpt.success: 9821
+#   models.external.by_action.move-to-obj.cpt.failure: 198
 #   models.external.by_action.move-to-obj.detection.success: 56
-#   models.external.by_action.move-to-obj.detection.failure: 9
-#   models.external.by_action.observe.cpt.success: 4345
-#   models.external.by_action.observe.cpt.failure: 903
-#   models.external.by_action.pick-up.cpt.success: 12297
-#   models.external.by_action.pick-up.cpt.failure: 1321
-#   models.external.by_action.pick-up.detection.success: 23
-#   models.external.by_action.pick-up.detection.failure: 16
-#   models.external.by_action.stack.cpt.success: 7202
-#   models.external.by_action.stack.cpt.failure: 492
-#   models.external.by_action.stack.detection.success: 9
-#   models.external.by_action.stack.detection.failure: 5
+#   models.external.by_action.move-to-obj.detection.failure: 15
+#   models.external.by_action.observe.cpt.success: 4531
+#   models.external.by_action.observe.cpt.failure: 1136
+#   models.external.by_action.pick-up.cpt.success: 12034
+#   models.external.by_action.pick-up.cpt.failure: 722
+#   models.external.by_action.pick-up.detection.success: 26
+#   models.external.by_action.pick-up.detection.failure: 18
+#   models.external.by_action.stack.cpt.success: 6931
+#   models.external.by_action.stack.cpt.failure: 53
+#   models.external.by_action.stack.detection.success: 10
+#   models.external.by_action.stack.detection.failure: 4
 #   models.external.tick_onset: 324
+# Probability maps (Platt): fitted on the 176 detected episodes re-isolated with these tables, one pair
+# per candidate (score, whether its model is a manifested fault's):
+#   probability_maps.exact: 792 pairs, 176 causes
+#   probability_maps.paper: 792 pairs, 176 causes
+#   probability_maps.flat: 792 pairs, 176 causes
 version: 2
 mode: exact
 emissions: independent
@@ -122,6 +127,11 @@ features:
 baselines:
   flat_ticks_per_action: 20
 
+probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept)
+  exact: {slope: 0.919579374692, intercept: -0.647069999291}
+  paper: {slope: 0.60674458044, intercept: -0.0677064171343}
+  flat: {slope: 1.35207349892, intercept: -0.456762872594}
+
 relations:
   move-to-loc: [localization, gripper]
   move-to-obj: [vision(arg1), external, localization]
@@ -133,194 +143,194 @@ relations:
 
 models:
   vision:
-    prior: 0.0680473372781
-    onset: 0.0368217054264
-    recovery: 0.0816326530612
+    prior: 0.0682492581602
+    onset: 0.0376237623762
+    recovery: 0.0869565217391
     tick_onset: 0.146245059289
-    evidence_weight: 0.0536055099162
+    evidence_weight: 0.0533274763892
     cpt:
-      success: {unobserved: 0.546314348529, detected: 0.374919436739, displaced: 0.0380169083392, unrecognised: 0.0124141234362, missing: 0.0283351829557}
-      failure: {unobserved: 0.546314348529, detected: 0.0466944571399, displaced: 0.000576474779505, unrecognised: 0.400073496977, missing: 0.00634122257456}
+      success: {unobserved: 0.531927975406, detected: 0.390766527105, displaced: 0.0382881001713, unrecognised: 0.0118738691603, missing: 0.0271435281571}
+      failure: {unobserved: 0.531927975406, detected: 0.0487324344371, displaced: 0.000601634993051, unrecognised: 0.417534685177, missing: 0.0012032699861}
     detection:  # P(the check that found the failure | latent at the failed action)
-      success: {effect: 0.115044247788, pose: 0.300884955752, held: 0.309734513274, grip: 0.115044247788, still: 0.0530973451327, seen: 0.106194690265}
-      failure: {effect: 0.325, pose: 0.025, held: 0.025, grip: 0.025, still: 0.075, seen: 0.525}
+      success: {effect: 0.0333333333333, pose: 0.283333333333, held: 0.275, grip: 0.108333333333, still: 0.183333333333, seen: 0.116666666667}
+      failure: {effect: 0.219512195122, pose: 0.0243902439024, held: 0.0243902439024, grip: 0.0243902439024, still: 0.0731707317073, seen: 0.634146341463}
     by_action:  # the emissions within these actions
       move-to-obj:
-        evidence_weight: 0.0469864218033
+        evidence_weight: 0.0477093522308
         cpt:
-          success: {unobserved: 0.0103528896737, detected: 0.960658509833, displaced: 0.0185142284651, unrecognised: 0.00283310239543, missing: 0.00764126963233}
-          failure: {unobserved: 0.0103528896737, detected: 0.109016866077, displaced: 0.000408338124611, unrecognised: 0.868136038955, missing: 0.0120858671691}
+          success: {unobserved: 0.0103607736309, detected: 0.960428386681, displaced: 0.0186225739215, unrecognised: 0.00279088560009, missing: 0.00779738016649}
+          failure: {unobserved: 0.0103607736309, detected: 0.109322878422, displaced: 0.000423280617419, unrecognised: 0.871542791254, missing: 0.00835027607594}
         detection:
-          success: {effect: 0.0138053097345, pose: 0.69610619469, held: 0.0371681415929, grip: 0.0138053097345, still: 0.0863716814159, seen: 0.152743362832}
-          failure: {effect: 0.0722222222222, pose: 0.00555555555556, held: 0.00555555555556, grip: 0.00555555555556, still: 0.0537037037037, seen: 0.857407407407}
+          success: {effect: 0.00357142857143, pose: 0.619642857143, held: 0.0294642857143, grip: 0.0116071428571, still: 0.198214285714, seen: 0.1375}
+          failure: {effect: 0.0487804878049, pose: 0.00542005420054, held: 0.00542005420054, grip: 0.00542005420054, still: 0.0532971996387, seen: 0.881662149955}
       observe:
-        evidence_weight: 0.0626905487805
+        evidence_weight: 0.0591141697547
         cpt:
-          success: {unobserved: 0.413265987795, detected: 0.142095107698, displaced: 0.309840119085, unrecognised: 0.000914623199685, missing: 0.133884162222}
-          failure: {unobserved: 0.413265987795, detected: 0.070179979389, displaced: 6.05173916354e-05, unrecognised: 0.515827824116, missing: 0.00066569130799}
+          success: {unobserved: 0.407163560453, detected: 0.174652975556, displaced: 0.29476892531, unrecognised: 0.000863836565453, missing: 0.122550702116}
+          failure: {unobserved: 0.407163560453, detected: 0.0572527416085, displaced: 5.16164309955e-05, unrecognised: 0.535428848646, missing: 0.000103232861991}
       pick-up:
-        evidence_weight: 0.043471875459
+        evidence_weight: 0.0425682031985
         cpt:
-          success: {unobserved: 0.746124672214, detected: 0.240143791228, displaced: 0.00470999407195, unrecognised: 0.00543381530003, missing: 0.00358772718546}
-          failure: {unobserved: 0.746124672214, detected: 0.0311455014493, displaced: 0.000102394260274, unrecognised: 0.221501095213, missing: 0.00112633686302}
+          success: {unobserved: 0.743750309678, detected: 0.24444686238, displaced: 0.00477648925209, unrecognised: 0.00465813038772, missing: 0.00236820830222}
+          failure: {unobserved: 0.743750309678, detected: 0.0354155096525, displaced: 0.00012057155669, unrecognised: 0.220472466, missing: 0.000241143113381}
         detection:
-          success: {effect: 0.0384151246983, pose: 0.0410297666935, held: 0.724054706356, grip: 0.152051488335, still: 0.0299678197908, seen: 0.0144810941271}
-          failure: {effect: 0.278571428571, pose: 0.0214285714286, held: 0.0214285714286, grip: 0.0214285714286, still: 0.207142857143, seen: 0.45}
+          success: {effect: 0.0260869565217, pose: 0.0369565217391, held: 0.644565217391, grip: 0.144565217391, still: 0.132608695652, seen: 0.0152173913043}
+          failure: {effect: 0.131707317073, pose: 0.0146341463415, held: 0.0146341463415, grip: 0.0146341463415, still: 0.143902439024, seen: 0.680487804878}
       put-down:
-        evidence_weight: 0.015082143819
+        evidence_weight: 0.0150641025641
         cpt:
-          success: {unobserved: 0.978296421647, detected: 0.0179355316729, displaced: 0.0018186666169, unrecognised: 0.000593871328777, missing: 0.00135550873483}
-          failure: {unobserved: 0.978296421647, detected: 0.00223378633625, displaced: 2.75776090895e-05, unrecognised: 0.0191388607081, missing: 0.000303353699984}
+          success: {unobserved: 0.973462555656, detected: 0.0221545924981, displaced: 0.0021707520936, unrecognised: 0.000673191571884, missing: 0.00153890818064}
+          failure: {unobserved: 0.973462555656, detected: 0.00276289587646, displaced: 3.41098256353e-05, unrecognised: 0.0236722189909, missing: 6.82196512705e-05}
         detection:
-          success: {effect: 0.115044247788, pose: 0.300884955752, held: 0.309734513274, grip: 0.115044247788, still: 0.0530973451327, seen: 0.106194690265}
-          failure: {effect: 0.73, pose: 0.01, held: 0.01, grip: 0.01, still: 0.03, seen: 0.21}
+          success: {effect: 0.0333333333333, pose: 0.283333333333, held: 0.275, grip: 0.108333333333, still: 0.183333333333, seen: 0.116666666667}
+          failure: {effect: 0.609756097561, pose: 0.0121951219512, held: 0.0121951219512, grip: 0.0121951219512, still: 0.0365853658537, seen: 0.317073170732}
       stack:
-        evidence_weight: 0.0731739017416
+        evidence_weight: 0.0733820160367
         cpt:
-          success: {unobserved: 0.666402251325, detected: 0.254957314645, displaced: 0.00786479341519, unrecognised: 0.0315237898439, missing: 0.0392518507704}
-          failure: {unobserved: 0.666402251325, detected: 0.00868377889534, displaced: 0.000107207146856, unrecognised: 0.305683231882, missing: 0.0191235307505}
+          success: {unobserved: 0.66297437722, detected: 0.266688435357, displaced: 0.00304050702666, unrecognised: 0.0309914890389, missing: 0.0363051913571}
+          failure: {unobserved: 0.66297437722, detected: 0.0308685577536, displaced: 0.0003810933056, unrecognised: 0.305013785109, missing: 0.000762186611201}
         detection:
-          success: {effect: 0.377105338281, pose: 0.0582357978875, held: 0.188980873537, grip: 0.215815015701, still: 0.0102769055096, seen: 0.149586069084}
-          failure: {effect: 0.55, pose: 0.0166666666667, held: 0.0166666666667, grip: 0.0166666666667, still: 0.05, seen: 0.35}
+          success: {effect: 0.0733333333333, pose: 0.0566666666667, held: 0.188333333333, grip: 0.221666666667, still: 0.236666666667, seen: 0.223333333333}
+          failure: {effect: 0.331707317073, pose: 0.0146341463415, held: 0.0146341463415, grip: 0.0146341463415, still: 0.0439024390244, seen: 0.580487804878}
   gripper:
     prior: 0.0826446280992
-    onset: 0.0758017492711
+    onset: 0.0804953560372
     recovery: 0.0217391304348
     tick_onset: 0.122807017544
-    evidence_weight: 0.0324482910371
+    evidence_weight: 0.0329504327301
     cpt:
-      success: {idle: 0.489955128017, holding: 0.501797495026, weak: 3.0773794617e-05, empty: 0.00643172307496, closed_empty: 0.00175410629317, off_command: 3.0773794617e-05}
-      failure: {idle: 0.489955128017, holding: 0.124857985798, weak: 0.0280930468044, empty: 0.280306178115, closed_empty: 0.051816064106, off_command: 0.0249715971595}
+      success: {idle: 0.498537137824, holding: 0.496621654884, weak: 3.31589540552e-05, empty: 0.00308378272713, closed_empty: 0.00169110665681, off_command: 3.31589540552e-05}
+      failure: {idle: 0.498537137824, holding: 0.122757126604, weak: 0.0276203534858, empty: 0.275589749225, closed_empty: 0.0509442075406, off_command: 0.0245514253208}
     detection:  # P(the check that found the failure | latent at the failed action)
-      success: {effect: 0.261538461538, pose: 0.384615384615, held: 0.246153846154, grip: 0.0153846153846, still: 0.0461538461538, seen: 0.0461538461538}
+      success: {effect: 0.134328358209, pose: 0.373134328358, held: 0.208955223881, grip: 0.0149253731343, still: 0.149253731343, seen: 0.119402985075}
       failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
     by_action:  # the emissions within these actions
       move-to-loc:
-        evidence_weight: 0.0291185729276
+        evidence_weight: 0.0314039408867
         cpt:
-          success: {idle: 0.0433291805788, holding: 0.956043927044, weak: 1.41276134698e-06, empty: 0.000543539458007, closed_empty: 8.05273967781e-05, off_command: 1.41276134698e-06}
-          failure: {idle: 0.0433291805788, holding: 0.247346414009, weak: 0.0467234552388, empty: 0.570391651739, closed_empty: 0.0622225347159, off_command: 0.0299867637185}
+          success: {idle: 0.0502629355424, holding: 0.949193302455, weak: 1.74496016179e-06, empty: 0.000451279114117, closed_empty: 8.8992968251e-05, off_command: 1.74496016179e-06}
+          failure: {idle: 0.0502629355424, holding: 0.245825187573, weak: 0.0462616174371, empty: 0.567178666617, closed_empty: 0.0610499366257, off_command: 0.0294216562052}
         detection:
-          success: {effect: 0.0523076923077, pose: 0.876923076923, held: 0.0492307692308, grip: 0.00307692307692, still: 0.00923076923077, seen: 0.00923076923077}
+          success: {effect: 0.0268656716418, pose: 0.874626865672, held: 0.0417910447761, grip: 0.00298507462687, still: 0.0298507462687, seen: 0.0238805970149}
           failure: {effect: 0.0104347826087, pose: 0.00521739130435, held: 0.678260869565, grip: 0.295652173913, still: 0.00521739130435, seen: 0.00521739130435}
       observe:
-        evidence_weight: 0.0356326219512
+        evidence_weight: 0.0344097406035
         cpt:
-          success: {idle: 0.668799526188, holding: 0.271004926205, weak: 1.67478244744e-06, empty: 0.0600967354424, closed_empty: 9.54625995039e-05, off_command: 1.67478244744e-06}
-          failure: {idle: 0.668799526188, holding: 0.0820161110251, weak: 0.0199062345656, empty: 0.185948124529, closed_empty: 0.0412501876265, off_command: 0.00207981606542}
+          success: {idle: 0.668949803964, holding: 0.30777726395, weak: 1.5809948842e-06, empty: 0.0231891393575, closed_empty: 8.06307390941e-05, off_command: 1.5809948842e-06}
+          failure: {idle: 0.668949803964, holding: 0.081982741767, weak: 0.0199040153903, empty: 0.185879844229, closed_empty: 0.0412626035267, off_command: 0.0020209911227}
       pick-up:
-        evidence_weight: 0.0384784843589
+        evidence_weight: 0.0389620570712
         cpt:
-          success: {idle: 0.592243486871, holding: 0.403497411702, weak: 4.21309919174e-07, empty: 8.80537731074e-05, closed_empty: 0.00417020503332, off_command: 4.21309919174e-07}
-          failure: {idle: 0.592243486871, holding: 0.0853419798227, weak: 0.010789763216, empty: 0.201126551245, closed_empty: 0.0199011188206, off_command: 0.0905971000242}
+          success: {idle: 0.593860521163, holding: 0.402115380063, weak: 4.77528509283e-07, empty: 4.44101513633e-05, closed_empty: 0.0039787335653, off_command: 4.77528509283e-07}
+          failure: {idle: 0.593860521163, holding: 0.0847797814847, weak: 0.0105665997817, empty: 0.199973973959, closed_empty: 0.0194895062641, off_command: 0.0913296173469}
         detection:
-          success: {effect: 0.0682274247492, pose: 0.100334448161, held: 0.716387959866, grip: 0.00401337792642, still: 0.0989966555184, seen: 0.0120401337793}
+          success: {effect: 0.0287846481876, pose: 0.0799573560768, held: 0.509061833689, grip: 0.00319829424307, still: 0.246268656716, seen: 0.132729211087}
           failure: {effect: 0.0442857142857, pose: 0.00428571428571, held: 0.664285714286, grip: 0.278571428571, still: 0.00428571428571, seen: 0.00428571428571}
       put-down:
-        evidence_weight: 0.0312415836251
+        evidence_weight: 0.0307692307692
         cpt:
-          success: {idle: 0.577589822314, holding: 0.421496853272, weak: 1.47436180646e-06, empty: 0.000826337066906, closed_empty: 8.40386229681e-05, off_command: 1.47436180646e-06}
-          failure: {idle: 0.577589822314, holding: 0.103405184256, weak: 0.0232661664576, empty: 0.232144638655, closed_empty: 0.0429131514663, off_command: 0.0206810368512}
+          success: {idle: 0.577053134276, holding: 0.422371168739, weak: 1.8474411566e-06, empty: 0.000477782603173, closed_empty: 9.42194989864e-05, off_command: 1.8474411566e-06}
+          failure: {idle: 0.577053134276, holding: 0.103536564437, weak: 0.0232957269982, empty: 0.23243958716, closed_empty: 0.0429676742412, off_command: 0.0207073128873}
         detection:
-          success: {effect: 0.704615384615, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.0184615384615}
+          success: {effect: 0.567164179104, pose: 0.186567164179, held: 0.10447761194, grip: 0.00746268656716, still: 0.0746268656716, seen: 0.0597014925373}
           failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
       stack:
-        evidence_weight: 0.0218351962568
+        evidence_weight: 0.022479954181
         cpt:
-          success: {idle: 0.375652620019, holding: 0.623900447227, weak: 7.21474836375e-07, empty: 0.000404365738129, closed_empty: 4.11240656734e-05, off_command: 7.21474836375e-07}
-          failure: {idle: 0.375652620019, holding: 0.170289557775, weak: 0.0463803974646, empty: 0.327314882279, closed_empty: 0.0542283823121, off_command: 0.0261341601504}
+          success: {idle: 0.3721408134, holding: 0.627457704513, weak: 8.4126326538e-07, empty: 0.000356895133618, closed_empty: 4.29044265344e-05, off_command: 8.4126326538e-07}
+          failure: {idle: 0.3721408134, holding: 0.171737978617, weak: 0.0469783933329, empty: 0.328711525351, closed_empty: 0.0542747724537, off_command: 0.0261565168451}
         detection:
-          success: {effect: 0.571282051282, pose: 0.153846153846, held: 0.0984615384615, grip: 0.00615384615385, still: 0.0184615384615, seen: 0.151794871795}
+          success: {effect: 0.187064676617, pose: 0.149253731343, held: 0.0835820895522, grip: 0.00597014925373, still: 0.259701492537, seen: 0.314427860697}
           failure: {effect: 0.0218181818182, pose: 0.0109090909091, held: 0.509090909091, grip: 0.436363636364, still: 0.0109090909091, seen: 0.0109090909091}
   localization:
     prior: 0.119834710744
-    onset: 0.0555555555556
+    onset: 0.0567765567766
     recovery: 0.0166666666667
     tick_onset: 0.167701863354
-    evidence_weight: 0.0266197148415
+    evidence_weight: 0.0262967368258
     cpt:
-      success: {no_reference: 0.0124085973853, consistent: 0.975748027455, common_shift: 0.000104346917705, partial_shift: 0.0117390282418}
-      failure: {no_reference: 0.0124085973853, consistent: 0.00262773765662, common_shift: 0.662627845745, partial_shift: 0.322335819213}
+      success: {no_reference: 0.00961687606639, consistent: 0.979670340177, common_shift: 0.000109874705193, partial_shift: 0.0106029090511}
+      failure: {no_reference: 0.00961687606639, consistent: 0.00263516573996, common_shift: 0.975889712364, partial_shift: 0.0118582458298}
     detection:  # P(the check that found the failure | latent at the failed action)
-      success: {effect: 0.0841121495327, pose: 0.00934579439252, held: 0.420560747664, grip: 0.140186915888, still: 0.0654205607477, seen: 0.280373831776}
+      success: {effect: 0.0338983050847, pose: 0.00847457627119, held: 0.364406779661, grip: 0.127118644068, still: 0.169491525424, seen: 0.296610169492}
       failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
     by_action:  # the emissions within these actions
       move-to-loc:
-        evidence_weight: 0.0346274921301
+        evidence_weight: 0.0375615763547
         cpt:
-          success: {no_reference: 0.00163625469106, consistent: 0.997904452648, common_shift: 4.04663137784e-06, partial_shift: 0.000455246030007}
-          failure: {no_reference: 0.00163625469106, consistent: 0.0142767525629, common_shift: 0.696287178766, partial_shift: 0.287799813981}
+          success: {no_reference: 0.00138663938073, consistent: 0.998121390588, common_shift: 5.04584647007e-06, partial_shift: 0.000486924184362}
+          failure: {no_reference: 0.00138663938073, consistent: 0.014171324336, common_shift: 0.926921595841, partial_shift: 0.0575204404425}
         detection:
-          success: {effect: 0.0219422998781, pose: 0.00243803331979, held: 0.631450629825, grip: 0.253961804145, still: 0.0170662332385, seen: 0.0731409995937}
+          success: {effect: 0.00884303610906, pose: 0.00221075902727, held: 0.616801768607, grip: 0.250552689757, still: 0.0442151805453, seen: 0.0773765659543}
           failure: {effect: 0.003125, pose: 0.98125, held: 0.003125, grip: 0.003125, still: 0.00625, seen: 0.003125}
       move-to-obj:
-        evidence_weight: 0.0317475822995
+        evidence_weight: 0.0323385567422
         cpt:
-          success: {no_reference: 0.000638588516123, consistent: 0.99782716851, common_shift: 1.52452053494e-06, partial_shift: 0.00153271845321}
-          failure: {no_reference: 0.000638588516123, consistent: 0.00948227641376, common_shift: 0.619926729029, partial_shift: 0.369952406041}
+          success: {no_reference: 0.000477142633163, consistent: 0.998268491386, common_shift: 1.65994300442e-06, partial_shift: 0.00125270603803}
+          failure: {no_reference: 0.000477142633163, consistent: 0.00942358243303, common_shift: 0.959468533225, partial_shift: 0.0306307417086}
         detection:
-          success: {effect: 0.0136398080323, pose: 0.00151553422581, held: 0.0681990401617, grip: 0.0227330133872, still: 0.118716847689, seen: 0.775195756504}
+          success: {effect: 0.00472999605834, pose: 0.00118249901458, held: 0.0508474576271, grip: 0.0177374852188, still: 0.256208119827, seen: 0.669294442255}
           failure: {effect: 0.00234375, pose: 0.9609375, held: 0.00234375, grip: 0.00234375, still: 0.0296875, seen: 0.00234375}
       observe:
-        evidence_weight: 0.0455411585366
+        evidence_weight: 0.0421739897653
         cpt:
-          success: {no_reference: 0.0129275963577, consistent: 0.900791986416, common_shift: 0.00091047108276, partial_shift: 0.0853699461431}
-          failure: {no_reference: 0.0129275963577, consistent: 0.00017656579316, common_shift: 0.665636434046, partial_shift: 0.321259403803}
+          success: {no_reference: 0.00752369642586, consistent: 0.911396480299, common_shift: 0.000805569099692, partial_shift: 0.0802742541755}
+          failure: {no_reference: 0.00752369642586, consistent: 0.000180037616437, common_shift: 0.987892848831, partial_shift: 0.00440341712657}
       pick-up:
-        evidence_weight: 0.0181377588486
+        evidence_weight: 0.0179523361555
         cpt:
-          success: {no_reference: 0.0292221355443, consistent: 0.967815446843, common_shift: 1.13904036425e-06, partial_shift: 0.00296127857221}
-          failure: {no_reference: 0.0292221355443, consistent: 0.00258300096973, common_shift: 0.651346744533, partial_shift: 0.316848118953}
+          success: {no_reference: 0.0234242334744, consistent: 0.973660096221, common_shift: 1.29498743862e-06, partial_shift: 0.00291437531746}
+          failure: {no_reference: 0.0234242334744, consistent: 0.00259842776016, common_shift: 0.962284413845, partial_shift: 0.0116929249207}
         detection:
-          success: {effect: 0.0334371754933, pose: 0.001246105919, held: 0.722741433022, grip: 0.152024922118, still: 0.0531671858775, seen: 0.0373831775701}
+          success: {effect: 0.0240677966102, pose: 0.00101694915254, held: 0.603728813559, grip: 0.135254237288, still: 0.140338983051, seen: 0.095593220339}
           failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
       stack:
-        evidence_weight: 0.0179360540681
+        evidence_weight: 0.0147479954181
         cpt:
-          success: {no_reference: 0.00359360064801, consistent: 0.98152165758, common_shift: 1.99852870869e-06, partial_shift: 0.0148827432429}
-          failure: {no_reference: 0.00359360064801, consistent: 0.0026511921934, common_shift: 0.668542298102, partial_shift: 0.325212909057}
+          success: {no_reference: 0.00328278340339, consistent: 0.991024476536, common_shift: 2.34172280406e-06, partial_shift: 0.00569039833794}
+          failure: {no_reference: 0.00328278340339, consistent: 0.00265201920159, common_shift: 0.982131110988, partial_shift: 0.0119340864071}
         detection:
-          success: {effect: 0.37523364486, pose: 0.00280373831776, held: 0.226168224299, grip: 0.192056074766, still: 0.0196261682243, seen: 0.184112149533}
+          success: {effect: 0.110169491525, pose: 0.00254237288136, held: 0.209322033898, grip: 0.18813559322, still: 0.200847457627, seen: 0.288983050847}
           failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
   external:
     prior: 0.0619834710744
-    onset: 0.0521920668058
-    recovery: 0.0238095238095
+    onset: 0.0524109014675
+    recovery: 0.0243902439024
     tick_onset: 0.11963190184
-    evidence_weight: 0.0658749354567
+    evidence_weight: 0.0644724213854
     cpt:
-      success: {no_reference: 0.292444371994, as_expected: 0.62848630837, displaced: 0.0219394841326, gone: 0.0377765951952, all_shifted: 0.0193532403077}
-      failure: {no_reference: 0.292444371994, as_expected: 0.243091721074, displaced: 0.187539832925, gone: 0.276506390637, all_shifted: 0.000417683369543}
+      success: {no_reference: 0.278502088272, as_expected: 0.641671725269, displaced: 0.00505417195458, gone: 0.0375792550035, all_shifted: 0.0371927595011}
+      failure: {no_reference: 0.278502088272, as_expected: 0.208840042194, displaced: 0.199953231888, gone: 0.312149212002, all_shifted: 0.000555425644133}
     detection:  # P(the check that found the failure | latent at the failed action)
-      success: {effect: 0.0531914893617, pose: 0.36170212766, held: 0.191489361702, grip: 0.106382978723, still: 0.0425531914894, seen: 0.244680851064}
-      failure: {effect: 0.138888888889, pose: 0.0277777777778, held: 0.444444444444, grip: 0.0277777777778, still: 0.138888888889, seen: 0.222222222222}
+      success: {effect: 0.0408163265306, pose: 0.34693877551, held: 0.183673469388, grip: 0.102040816327, still: 0.0408163265306, seen: 0.285714285714}
+      failure: {effect: 0.0232558139535, pose: 0.0232558139535, held: 0.325581395349, grip: 0.0232558139535, still: 0.418604651163, seen: 0.186046511628}
     by_action:  # the emissions within these actions
       move-to-obj:
-        evidence_weight: 0.0573410178763
+        evidence_weight: 0.0580896297036
         cpt:
-          success: {no_reference: 0.00427324272963, as_expected: 0.965609971936, displaced: 0.00438350044754, gone: 0.0202652140027, all_shifted: 0.00546807088414}
-          failure: {no_reference: 0.00427324272963, as_expected: 0.632587445529, displaced: 0.262517638981, gone: 0.100547519721, all_shifted: 7.41530396569e-05}
+          success: {no_reference: 0.00424578751795, as_expected: 0.965691840099, displaced: 0.000644411723728, gone: 0.0201545509707, all_shifted: 0.00926340968909}
+          failure: {no_reference: 0.00424578751795, as_expected: 0.381106040995, displaced: 0.433297739852, gone: 0.181181535755, all_shifted: 0.000168895879041}
         detection:
-          success: {effect: 0.00514756348662, pose: 0.567261496225, held: 0.0185312285518, grip: 0.0102951269732, still: 0.0363761153054, seen: 0.362388469458}
-          failure: {effect: 0.0555555555556, pose: 0.0111111111111, held: 0.177777777778, grip: 0.0111111111111, still: 0.255555555556, seen: 0.488888888889}
+          success: {effect: 0.00394996708361, pose: 0.565832784727, held: 0.0177748518762, grip: 0.00987491770902, still: 0.0362080315997, seen: 0.366359447005}
+          failure: {effect: 0.00664451827243, pose: 0.00664451827243, held: 0.093023255814, grip: 0.00664451827243, still: 0.548172757475, seen: 0.338870431894}
       observe:
-        evidence_weight: 0.0571646341463
+        evidence_weight: 0.0564672666314
         cpt:
-          success: {no_reference: 0.335085176497, as_expected: 0.306297556891, displaced: 0.155716984153, gone: 0.0572046935688, all_shifted: 0.145695588891}
-          failure: {no_reference: 0.335085176497, as_expected: 0.0474704647692, displaced: 0.191925723528, gone: 0.425491975901, all_shifted: 2.66593041561e-05}
+          success: {no_reference: 0.315211948858, as_expected: 0.338241984011, displaced: 0.0240253870928, gone: 0.0571989985258, all_shifted: 0.265321681512}
+          failure: {no_reference: 0.315211948858, as_expected: 0.160369175726, displaced: 0.155012395365, gone: 0.369376471506, all_shifted: 3.00085445361e-05}
       pick-up:
-        evidence_weight: 0.0309883977089
+        evidence_weight: 0.0306522420822
         cpt:
-          success: {no_reference: 0.558279155102, as_expected: 0.438648267575, displaced: 0.00227863454047, gone: 0.000681111288809, all_shifted: 0.000112831493254}
-          failure: {no_reference: 0.558279155102, as_expected: 0.292236290505, displaced: 0.0695591588288, gone: 0.0798831779619, all_shifted: 4.22176021225e-05}
+          success: {no_reference: 0.543345983595, as_expected: 0.453439197138, displaced: 0.00227104726111, gone: 0.000713052047688, all_shifted: 0.000230719957655}
+          failure: {no_reference: 0.543345983595, as_expected: 0.222755625803, displaced: 0.123368157971, gone: 0.1104250184, all_shifted: 0.000105214230109}
         detection:
-          success: {effect: 0.0454878943507, pose: 0.074834922964, held: 0.556859867938, grip: 0.228906823184, still: 0.0432868672047, seen: 0.050623624358}
-          failure: {effect: 0.0378787878788, pose: 0.00757575757576, held: 0.80303030303, grip: 0.00757575757576, still: 0.0833333333333, seen: 0.0606060606061}
+          success: {effect: 0.0389030612245, pose: 0.0650510204082, held: 0.50318877551, grip: 0.206632653061, still: 0.0389030612245, seen: 0.147321428571}
+          failure: {effect: 0.00581395348837, pose: 0.00581395348837, held: 0.623062015504, grip: 0.00581395348837, still: 0.312984496124, seen: 0.046511627907}
       stack:
-        evidence_weight: 0.144918118014
+        evidence_weight: 0.141895761741
         cpt:
-          success: {no_reference: 0.178234644786, as_expected: 0.701415416883, displaced: 0.00427231289763, gone: 0.115879434496, all_shifted: 0.000198190937388}
-          failure: {no_reference: 0.178234644786, as_expected: 0.249846260746, displaced: 0.258562655636, gone: 0.313283402951, all_shifted: 7.30358802998e-05}
+          success: {no_reference: 0.160551928526, as_expected: 0.71872619612, displaced: 0.00432564843323, gone: 0.115985695049, all_shifted: 0.000410531872324}
+          failure: {no_reference: 0.160551928526, as_expected: 0.187385530682, displaced: 0.331582454832, gone: 0.320099281046, all_shifted: 0.000380804913604}
         detection:
-          success: {effect: 0.221276595745, pose: 0.144680851064, held: 0.209929078014, grip: 0.242553191489, still: 0.0170212765957, seen: 0.164539007092}
-          failure: {effect: 0.439393939394, pose: 0.0151515151515, held: 0.242424242424, grip: 0.0151515151515, still: 0.0757575757576, seen: 0.212121212121}
+          success: {effect: 0.140306122449, pose: 0.130102040816, held: 0.19387755102, grip: 0.225765306122, still: 0.015306122449, seen: 0.294642857143}
+          failure: {effect: 0.0139534883721, pose: 0.0139534883721, held: 0.195348837209, grip: 0.0139534883721, still: 0.551162790698, seen: 0.211627906977}
