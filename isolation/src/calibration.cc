@@ -293,30 +293,37 @@ namespace {
 // log sigmoid(z) without overflow.
 double LogSigmoid(double z) { return z >= 0.0 ? -std::log1p(std::exp(-z)) : z - std::log1p(std::exp(z)); }
 
-struct SmoothedTargets {
-  double positive = 1.0, negative = 0.0;
+// Labelled scores as the fit reads them: validated, each score's logit, Platt's targets.
+struct PlattData {
+  std::vector<double> logits;
+  double positive_target = 1.0, negative_target = 0.0;
+  std::size_t positives = 0;
 };
 
-SmoothedTargets PlattTargets(std::span<const double> scores, std::span<const int> labels) {
+PlattData ReadPlattData(std::span<const double> scores, std::span<const int> labels) {
   if (scores.size() != labels.size()) {
     throw std::invalid_argument("FitProbabilityMap: " + std::to_string(scores.size()) + " scores but " +
                                 std::to_string(labels.size()) + " labels");
   }
-  double n_pos = 0.0;
+  PlattData d;
   for (int y : labels) {
     if (y != 0 && y != 1) throw std::invalid_argument("FitProbabilityMap: label " + std::to_string(y) + " is not 0 or 1");
-    n_pos += y;
+    d.positives += static_cast<std::size_t>(y);
   }
+  const auto n_pos = static_cast<double>(d.positives);
   const double n_neg = static_cast<double>(labels.size()) - n_pos;
-  return {(n_pos + 1.0) / (n_pos + 2.0), 1.0 / (n_neg + 2.0)};
+  d.positive_target = (n_pos + 1.0) / (n_pos + 2.0);
+  d.negative_target = 1.0 / (n_neg + 2.0);
+  d.logits.resize(scores.size());
+  std::transform(scores.begin(), scores.end(), d.logits.begin(), ProbabilityMapLogit);
+  return d;
 }
 
-double Loss(double slope, double intercept, std::span<const double> logits, std::span<const int> labels,
-            const SmoothedTargets& t) {
+double Loss(double slope, double intercept, const PlattData& d, std::span<const int> labels) {
   double loss = 0.0;
-  for (std::size_t i = 0; i < logits.size(); ++i) {
-    const double z = slope * logits[i] + intercept;
-    const double target = labels[i] ? t.positive : t.negative;
+  for (std::size_t i = 0; i < d.logits.size(); ++i) {
+    const double z = slope * d.logits[i] + intercept;
+    const double target = labels[i] ? d.positive_target : d.negative_target;
     loss -= target * LogSigmoid(z) + (1.0 - target) * LogSigmoid(-z);
   }
   return loss;
@@ -325,30 +332,25 @@ double Loss(double slope, double intercept, std::span<const double> logits, std:
 }  // namespace
 
 double ProbabilityMapLoss(const ProbabilityMap& map, std::span<const double> scores, std::span<const int> labels) {
-  const SmoothedTargets t = PlattTargets(scores, labels);
-  std::vector<double> logits(scores.size());
-  std::transform(scores.begin(), scores.end(), logits.begin(), ProbabilityMapLogit);
-  return Loss(map.slope, map.intercept, logits, labels, t);
+  return Loss(map.slope, map.intercept, ReadPlattData(scores, labels), labels);
 }
 
 std::optional<ProbabilityMap> FitProbabilityMap(std::span<const double> scores, std::span<const int> labels) {
-  const SmoothedTargets t = PlattTargets(scores, labels);
-  const long n_pos = std::count(labels.begin(), labels.end(), 1);
-  if (n_pos == 0 || n_pos == static_cast<long>(labels.size())) return std::nullopt;
-  std::vector<double> logits(scores.size());
-  std::transform(scores.begin(), scores.end(), logits.begin(), ProbabilityMapLogit);
+  const PlattData d = ReadPlattData(scores, labels);
+  if (d.positives == 0 || d.positives == labels.size()) return std::nullopt;
+  const std::vector<double>& logits = d.logits;
   const auto [lo, hi] = std::minmax_element(logits.begin(), logits.end());
   if (*hi - *lo < 1e-9) return std::nullopt;
 
   double a = 1.0, b = 0.0;
-  double loss = Loss(a, b, logits, labels, t);
+  double loss = Loss(a, b, d, labels);
   for (int iteration = 0; iteration < 200; ++iteration) {
     double ga = 0.0, gb = 0.0, haa = 0.0, hab = 0.0, hbb = 0.0;
     for (std::size_t i = 0; i < logits.size(); ++i) {
       const double x = logits[i];
       const double z = a * x + b;
       const double q = std::exp(LogSigmoid(z));
-      const double r = q - (labels[i] ? t.positive : t.negative);
+      const double r = q - (labels[i] ? d.positive_target : d.negative_target);
       const double w = q * (1.0 - q);
       ga += r * x;
       gb += r;
@@ -366,10 +368,10 @@ std::optional<ProbabilityMap> FitProbabilityMap(std::span<const double> scores, 
     const double da = (hbb * ga - hab * gb) / det;
     const double db = (haa * gb - hab * ga) / det;
     double step = 1.0;
-    double next = Loss(a - da, b - db, logits, labels, t);
+    double next = Loss(a - da, b - db, d, labels);
     for (int halving = 0; halving < 60 && !(next <= loss); ++halving) {
       step *= 0.5;
-      next = Loss(a - step * da, b - step * db, logits, labels, t);
+      next = Loss(a - step * da, b - step * db, d, labels);
     }
     if (!(next <= loss)) break;
     a -= step * da;
