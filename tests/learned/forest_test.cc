@@ -3,6 +3,8 @@
 // and the errors for missing or corrupt files.
 #include "faultline/learned/forest.h"
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -125,6 +127,38 @@ TEST(ForestTraining, TheSeedDrivesTheBootstrap) {
   const std::string a = Forest::Train(Layout(), Synthetic(30, 1), SmallForest(5)).Serialize("h");
   const std::string b = Forest::Train(Layout(), Synthetic(30, 1), SmallForest(6)).Serialize("h");
   EXPECT_NE(a, b);
+}
+
+// A campaign's workers write records in the order they finish: the same records in another
+// order train the same forest.
+TEST(ForestTraining, TheOrderTheRecordsWereWrittenInDoesNotMatter) {
+  std::mt19937 rng(3);
+  const std::array<const char*, 4> types = {"vision", "gripper", "localization", "external"};
+  std::vector<record::EpisodeRecord> records;
+  for (int k = 0; k < 40; ++k) {
+    record::EpisodeRecord r;
+    r.episode = k;
+    r.status = record::kFailed;
+    r.actions = {{kPlan[0], "success", "success", true, 0, 0.4, ""}, {kPlan[1], "failure", "failure", true, 0.4, 0.6, ""}};
+    r.detection = GripDetection();
+    r.features = Steps();
+    for (record::ActionFeatures& s : r.features) {
+      for (auto& [name, symbols] : s.models) {
+        for (char& c : symbols) c = static_cast<char>('0' + rng() % 4);  // in every model's alphabet
+      }
+    }
+    record::FaultTruth f;
+    f.type = types[static_cast<std::size_t>(k % 4)];
+    f.target = k % 4 == 0 ? "a" : "robot";
+    f.started = f.manifested = true;
+    r.faults = {f};
+    records.push_back(std::move(r));
+  }
+  const TrainingRun in_order = TrainFromRecords(records, Layout(), SmallForest());
+  std::shuffle(records.begin(), records.end(), rng);
+  const TrainingRun shuffled = TrainFromRecords(records, Layout(), SmallForest());
+  ASSERT_TRUE(in_order.forest && shuffled.forest);
+  EXPECT_EQ(in_order.forest->Serialize("h"), shuffled.forest->Serialize("h"));
 }
 
 TEST(ForestTraining, FewerThanTwoClassesIsRefused) {

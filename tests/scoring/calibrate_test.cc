@@ -1,6 +1,9 @@
 // faultline calibrate's labelling: a model's latent at a tick is failure while a fault of
 // its type (and object) is active; nodes and onsets follow from the ticks.
+#include <fstream>
 #include <set>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -154,6 +157,27 @@ TEST(CalibrateFromRecords, FitsEachIsolatorsMapOnTheRecordsReisolatedWithTheNewT
         << run.header;
   }
   EXPECT_NE(run.result.params.probability_maps, isolation::ProbabilityMaps{});
+}
+
+// A campaign's workers write records in the order they finish: the same records written in
+// another order calibrate the same parameters, maps included, bit for bit.
+TEST(CalibrateFromRecords, TheOrderTheRecordsWereWrittenInDoesNotMatter) {
+  const std::string records = faultline::testing::SourcePath("tests/data/records/def_look2_sample.jsonl");
+  const isolation::IsolatorParams base =
+      isolation::LoadParamsFile(faultline::testing::SourcePath("tests/data/records/def_look2_sample.params.yaml"));
+  std::vector<std::string> lines;
+  std::ifstream in(records);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_GE(lines.size(), 3u);
+  const std::string reversed = faultline::testing::MakeTempDir("calibrate_order") + "/episodes.jsonl";
+  {
+    std::ofstream out(reversed);
+    for (auto it = lines.rbegin(); it != lines.rend(); ++it) out << *it << "\n";
+  }
+  const CalibrationRun a = CalibrateFromRecords({records}, base, 1.0, true);
+  const CalibrationRun b = CalibrateFromRecords({reversed}, base, 1.0, true);
+  EXPECT_EQ(a.result.params.probability_maps, b.result.params.probability_maps);
+  EXPECT_EQ(isolation::WriteParams(a.result.params, a.header), isolation::WriteParams(b.result.params, b.header));
 }
 
 }  // namespace

@@ -386,7 +386,14 @@ TrainingRun TrainFromRecords(const std::vector<record::EpisodeRecord>& records, 
                              const ForestParams& params) {
   TrainingRun run;
   TrainingSet set;
-  for (const record::EpisodeRecord& r : records) {
+  // In episode order (ties: input order): the bootstrap draws index the examples, so the forest
+  // must not depend on the order a campaign's workers happened to finish in.
+  std::vector<const record::EpisodeRecord*> ordered;
+  for (const record::EpisodeRecord& r : records) ordered.push_back(&r);
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const record::EpisodeRecord* a, const record::EpisodeRecord* b) { return a->episode < b->episode; });
+  for (const record::EpisodeRecord* record : ordered) {
+    const record::EpisodeRecord& r = *record;
     if (!r.scored()) continue;
     ++run.episodes;
     const std::optional<FailureType> label = TrainingLabel(r);

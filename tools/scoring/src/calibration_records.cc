@@ -182,6 +182,10 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
     }
   }
   if (run.episodes == 0) throw InputError("no usable episode records in the inputs");
+  // The maps' sums in episode order (ties: input order), so they do not depend on the order a
+  // campaign's workers finished in (the counts are integers and do not).
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& a, const auto& b) { return a.first.episode < b.first.episode; });
   try {
     run.result = isolation::Calibrate(counts, base, pseudocount, /*tie_no_evidence=*/true, by_action);
   } catch (const std::invalid_argument& e) {

@@ -160,7 +160,9 @@ struct TrainingRun {
   std::string header;  ///< the forest file's header comment: sources, parameters, samples
 };
 
-/// Trains on every record with a TrainingLabel (scored records only).
+/// Trains on every record with a TrainingLabel (scored records only), in the order of their
+/// episode index (ties: the order given), so the forest is the same whatever order the
+/// records were written in.
 TrainingRun TrainFromRecords(const std::vector<record::EpisodeRecord>& records, const FeatureLayout& layout,
                              const ForestParams& params = {});
 

@@ -38,7 +38,8 @@ struct CalibrationRun {
 /// (isolation::FitProbabilityMap), fitted on the same records re-isolated with the new
 /// tables (Reisolate), pairs as the report's calibration counts them: every candidate of a
 /// detected episode, labelled by whether its model is a manifested fault's. A map the data
-/// cannot fix stays the identity; the header says which.
+/// cannot fix stays the identity; the header says which. The records are taken in episode
+/// order, so the result does not depend on the order they were written in.
 CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
                                     double pseudocount, bool by_action = false);
 
