@@ -509,13 +509,12 @@ ModelBelief BeliefOf(const IsolatorModel& model, int instance) {
 }
 
 // A detected failure means some model failed: conditions the models' independent beliefs
-// p_i = P(model i failed | its evidence) on that, p_i / (1 - prod_j (1 - p_j)).
-void ConditionOnAFailure(IsolationResult* result) {
-  double none = 1.0;
-  for (const ModelBelief& b : result->beliefs) none *= 1.0 - b.probability;
-  const double some = 1.0 - none;
-  if (!(some > 0.0)) return;  // no model can have failed: nothing to condition on
-  for (ModelBelief& b : result->beliefs) b.probability = std::min(1.0, b.probability / some);
+// p_i = P(model i failed | its evidence) on that (isolation::ConditionOnAFailure).
+void ConditionOnTheDetection(IsolationResult* result) {
+  std::vector<double> p;
+  for (const ModelBelief& b : result->beliefs) p.push_back(b.probability);
+  p = ConditionOnAFailure(p);
+  for (std::size_t k = 0; k < p.size(); ++k) result->beliefs[k].probability = p[k];
 }
 
 // Most probable first (stable: ties keep instance order); candidates = isolated.
@@ -531,6 +530,7 @@ void RankAndSelect(IsolationResult* result) {
 
 IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, VerticalMode mode) {
   IsolationResult result;
+  result.detected = state.detected();
   result.mode = mode;
   result.threshold = model.params().threshold;
   for (int i = 0; i < model.num_instances(); ++i) {
@@ -568,7 +568,7 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
     result.beliefs.push_back(std::move(b));
   }
   if (mode == VerticalMode::kExact) {
-    if (state.detected()) ConditionOnAFailure(&result);
+    if (state.detected()) ConditionOnTheDetection(&result);
     for (ModelBelief& b : result.beliefs) b.isolated = b.isolated && b.probability >= result.threshold;
   }
   RankAndSelect(&result);
@@ -577,6 +577,7 @@ IsolationResult Isolate(const IsolatorModel& model, const IsolatorState& state, 
 
 IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& state) {
   IsolationResult result;
+  result.detected = state.detected();
   result.mode = model.params().mode;
   result.threshold = model.params().threshold;
   for (int i = 0; i < model.num_instances(); ++i) {
@@ -594,6 +595,7 @@ IsolationResult IsolateFlat(const IsolatorModel& model, const IsolatorState& sta
 
 IsolationResult IsolateRelationOnly(const IsolatorModel& model, const IsolatorState& state) {
   IsolationResult result;
+  result.detected = state.detected();
   result.mode = model.params().mode;
   result.threshold = 0.0;
   const auto& related = state.last_related();

@@ -82,9 +82,27 @@ double ProbabilityMapLogit(double p) {
 }
 
 double ApplyProbabilityMap(const ProbabilityMap& map, double p) {
-  if (map == ProbabilityMap{}) return p;
+  if (map.slope == 1.0 && map.intercept == 0.0) return p;
   const double z = map.slope * ProbabilityMapLogit(p) + map.intercept;
   return z >= 0.0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
+}
+
+std::vector<double> ConditionOnAFailure(std::span<const double> scores) {
+  double none = 1.0;
+  for (double p : scores) none *= 1.0 - p;
+  const double some = 1.0 - none;
+  std::vector<double> out(scores.begin(), scores.end());
+  if (!(some > 0.0)) return out;  // no model can have failed: nothing to condition on
+  for (double& p : out) p = std::min(1.0, p / some);
+  return out;
+}
+
+std::vector<double> CalibratedProbabilities(const ProbabilityMap& map, std::span<const double> scores,
+                                            bool detected) {
+  std::vector<double> out =
+      map.conditioned && detected ? ConditionOnAFailure(scores) : std::vector<double>(scores.begin(), scores.end());
+  for (double& p : out) p = ApplyProbabilityMap(map, p);
+  return out;
 }
 
 std::string_view VerticalModeKey(VerticalMode mode) {

@@ -243,11 +243,15 @@ TEST(IsolateModels, NodesAfterTheDetectionAreEvidenceNotCandidates) {
     BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &state);
     Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &state);
     EndAction(model, 0.2, &state);
+    EXPECT_FALSE(Isolate(model, state, mode).detected);
     ObserveDetection(model, "effect", &state);  // TableParams has no checks: it only marks
     EXPECT_TRUE(state.detected());
+    EXPECT_TRUE(IsolateFlat(model, state).detected);
+    EXPECT_TRUE(IsolateRelationOnly(model, state).detected);
     BeginAction(model, 1, "place", {}, 0.3, &state);  // the gripper only, no tick: no evidence
     EndAction(model, 0.4, &state);
     const IsolationResult r = Isolate(model, state, mode);
+    EXPECT_TRUE(r.detected);
     const ModelBelief g = find(r, "Gripper(Robot)");
     const ModelBelief v = find(r, "Vision(box)");
     ASSERT_EQ(g.nodes.size(), 2u);  // the step after the detection is still listed

@@ -1,4 +1,5 @@
-// Probability maps (Platt scaling): the map against its closed form, the fit against the
+// Probability maps (Platt scaling): the map against its closed form (and its conditioning on
+// some model having failed, by hand), the fit against the
 // parameters the data were drawn from (within standard errors from the Fisher information)
 // and against a brute-force grid search of its own loss.
 #include <cmath>
@@ -39,6 +40,41 @@ TEST(ProbabilityMap, MatchesItsClosedForm) {
     const double q = ApplyProbabilityMap({0.6, -0.4}, 0.001 * i * (1.0 - 2e-6) + 1e-6);
     EXPECT_GT(q, previous) << i;
     previous = q;
+  }
+}
+
+TEST(CalibratedProbabilities, ConditionOnAFailureOnlyWhenTheMapSaysSoAfterADetection) {
+  using ::testing::DoubleNear;
+  using ::testing::ElementsAre;
+  using ::testing::ElementsAreArray;
+  // Scores 0.5, 0.2, 0: P(some model failed) = 1 - 0.5 * 0.8 = 0.6, so 5/6, 1/3, 0.
+  const std::vector<double> scores{0.5, 0.2, 0.0};
+  const ProbabilityMap conditioned{1.0, 0.0, true};
+  EXPECT_THAT(CalibratedProbabilities(conditioned, scores, true),
+              ElementsAre(DoubleNear(5.0 / 6.0, 1e-15), DoubleNear(1.0 / 3.0, 1e-15), 0.0));
+  EXPECT_THAT(ConditionOnAFailure(scores), ElementsAre(DoubleNear(5.0 / 6.0, 1e-15), DoubleNear(1.0 / 3.0, 1e-15), 0.0));
+  // Without a detection there is nothing to condition on; nor when no model can have failed.
+  EXPECT_THAT(CalibratedProbabilities(conditioned, scores, false), ElementsAreArray(scores));
+  EXPECT_THAT(CalibratedProbabilities(conditioned, std::vector<double>{0.0, 0.0}, true), ElementsAre(0.0, 0.0));
+  // A certain model: the condition holds already, nothing moves.
+  EXPECT_THAT(ConditionOnAFailure(std::vector<double>{1.0, 0.3}), ElementsAre(1.0, 0.3));
+  // Then the sigmoid: logit(5/6) = log 5, slope 2 gives odds 25. Unconditioned maps are the
+  // sigmoid alone, entry by entry.
+  EXPECT_NEAR(CalibratedProbabilities({2.0, 0.0, true}, scores, true)[0], 25.0 / 26.0, 1e-14);
+  const std::vector<double> plain = CalibratedProbabilities({2.0, -0.5}, scores, true);
+  for (std::size_t k = 0; k < scores.size(); ++k) EXPECT_EQ(plain[k], ApplyProbabilityMap({2.0, -0.5}, scores[k])) << k;
+  // Both steps keep the order of an episode's candidates.
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> s(1 + trial % 7);
+    for (double& p : s) p = u(rng);
+    const std::vector<double> q = CalibratedProbabilities({0.7, -1.2, true}, s, true);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        if (s[i] < s[j]) EXPECT_LE(q[i], q[j]) << trial;
+      }
+    }
   }
 }
 

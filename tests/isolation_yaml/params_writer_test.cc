@@ -21,6 +21,7 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
   for (std::string_view name : kMappedIsolators) {
     EXPECT_NEAR(a.probability_maps.Find(name)->slope, b.probability_maps.Find(name)->slope, 1e-11) << name;
     EXPECT_NEAR(a.probability_maps.Find(name)->intercept, b.probability_maps.Find(name)->intercept, 1e-11) << name;
+    EXPECT_EQ(a.probability_maps.Find(name)->conditioned, b.probability_maps.Find(name)->conditioned) << name;
   }
   ASSERT_EQ(a.relations.size(), b.relations.size());
   for (const auto& [action, related] : a.relations) {
@@ -140,17 +141,25 @@ TEST(WriteParams, EvidenceWeightsRoundTrip) {
   ExpectEqual(p, ParseParams(text, "written.yaml"));
 }
 
-// The maps are written only when one is not the identity, and read back; a file without
-// them has identity maps; a slope that would reverse the ranking is refused with its line.
+// The maps are written only when one is not the identity, and read back (a conditioned one
+// with its flag); a file without them has identity maps; a slope that would reverse the
+// ranking, or a flag that is not a boolean, is refused with its line.
 TEST(WriteParams, ProbabilityMapsRoundTripAndAreOptional) {
   IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
   EXPECT_EQ(p.probability_maps, ProbabilityMaps{});
   EXPECT_EQ(WriteParams(p, "").find("probability_maps"), std::string::npos);
   p.probability_maps.flat = {1.0 / 3, -2.0 / 7};
-  p.probability_maps.paper = {2.5, 0.125};
+  p.probability_maps.paper = {2.5, 0.125, true};
   const std::string text = WriteParams(p, "");
   EXPECT_NE(text.find("  exact: {slope: 1, intercept: 0}\n"), std::string::npos);
+  EXPECT_NE(text.find("  paper: {slope: 2.5, intercept: 0.125, conditioned: true}\n"), std::string::npos);
   ExpectEqual(p, ParseParams(text, "written.yaml"));
+  EXPECT_TRUE(ParseParams(text, "written.yaml").probability_maps.paper.conditioned);
+  std::string not_a_flag = text;
+  not_a_flag.replace(not_a_flag.find("conditioned: true"), 17, "conditioned: 2");
+  EXPECT_THAT([&] { ParseParams(not_a_flag, "flag.yaml"); },
+              ::testing::ThrowsMessage<faultline::yaml::YamlError>(::testing::AllOf(
+                  ::testing::HasSubstr("flag.yaml:"), ::testing::HasSubstr("probability_maps.paper.conditioned"))));
   std::string bad = text;
   bad.replace(bad.find("slope: 2.5"), 10, "slope: 0");
   const int line = 1 + static_cast<int>(std::count(bad.begin(), bad.begin() + static_cast<long>(bad.find("slope: 0")), '\n'));

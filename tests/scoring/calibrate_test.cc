@@ -1,9 +1,10 @@
 // faultline calibrate's labelling: a model's latent at a tick is failure while a fault of
 // its type (and object) is active; nodes and onsets follow from the ticks.
+#include <algorithm>
 #include <fstream>
-#include <set>
 #include <string>
 #include <vector>
+#include <set>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -113,8 +114,9 @@ TEST(CalibrateCounts, MalformedRecordsAreErrorsNamingWhere) {
 }
 
 // The probability maps: fitted on the records re-isolated with the new tables, whatever maps
-// the base had, one pair per candidate labelled by the manifested faults (recomputed here from
-// Reisolate and isolation::FitProbabilityMap).
+// the base had, one pair per candidate labelled by the manifested faults, paper's and flat's
+// scores conditioned on some model having failed (recomputed here from Reisolate and
+// isolation::FitProbabilityMap).
 TEST(CalibrateFromRecords, FitsEachIsolatorsMapOnTheRecordsReisolatedWithTheNewTables) {
   const std::string records = faultline::testing::SourcePath("tests/data/records/def_look2_sample.jsonl");
   isolation::IsolatorParams base =
@@ -137,17 +139,23 @@ TEST(CalibrateFromRecords, FitsEachIsolatorsMapOnTheRecordsReisolatedWithTheNewT
       if (f.manifested) causes.insert(record::FaultModelName(f.type, f.target));
     }
     for (const char* name : {"exact", "paper", "flat"}) {
+      // paper's and flat's scores are conditioned on some model having failed, episode by
+      // episode; exact's score is conditioned by the isolator itself.
+      const bool conditioned = std::string(name) != "exact";
+      double none = 1.0;
+      for (const record::Candidate& c : isolation->isolators.at(name)) none *= 1.0 - c.probability;
       for (const record::Candidate& c : isolation->isolators.at(name)) {
-        pairs[name].first.push_back(c.probability);
+        pairs[name].first.push_back(conditioned && none < 1.0 ? std::min(1.0, c.probability / (1.0 - none)) : c.probability);
         pairs[name].second.push_back(causes.count(c.model) ? 1 : 0);
       }
     }
   }
   ASSERT_GE(detected, 3);
   for (const char* name : {"exact", "paper", "flat"}) {
-    const auto want = isolation::FitProbabilityMap(pairs[name].first, pairs[name].second);
+    auto want = isolation::FitProbabilityMap(pairs[name].first, pairs[name].second);
     const isolation::ProbabilityMap got = *run.result.params.probability_maps.Find(name);
     if (want) {
+      want->conditioned = std::string(name) != "exact";
       EXPECT_EQ(got, *want) << name;
     } else {
       EXPECT_EQ(got, isolation::ProbabilityMap{}) << name;

@@ -3,6 +3,9 @@
 // loop on simulated episodes is tested in tests/testbed/episode_loop_test.cc.
 #include "faultline/scoring/reisolation.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -54,6 +57,37 @@ TEST(Reisolate, NamesTheGripperForAnEmptyHandAndListsEveryIsolator) {
   EXPECT_EQ(iso->isolators.at("exact").size(), 4u);  // every model of the one-object episode
   EXPECT_TRUE(iso->at_detection.empty());             // no diagnostic look in the features
   EXPECT_EQ(iso->threshold, Handset().threshold);
+}
+
+// The parameters' probability maps give each candidate's calibrated probability: a conditioned
+// map divides the episode's scores by P(some model failed) = 1 - prod (1 - p) before its sigmoid
+// (computed here by hand), an unconditioned one applies the sigmoid to the score alone.
+TEST(Reisolate, CalibratedProbabilitiesAreTheScoresThroughTheMaps) {
+  isolation::IsolatorParams p = Handset();
+  p.probability_maps.paper = {0.5, -0.25, true};
+  p.probability_maps.flat = {2.0, 0.5};
+  const std::optional<record::Isolation> iso = Reisolate(PickUpRecord(), p, "test");
+  ASSERT_TRUE(iso.has_value());
+  const auto sigmoid = [](double slope, double intercept, double q) {
+    return 1.0 / (1.0 + std::exp(-(slope * std::log(q / (1.0 - q)) + intercept)));
+  };
+  double none = 1.0;
+  for (const record::Candidate& c : iso->isolators.at("paper")) none *= 1.0 - c.probability;
+  ASSERT_LT(none, 1.0);
+  int checked = 0;
+  for (const record::Candidate& c : iso->isolators.at("paper")) {
+    const double q = std::min(1.0, c.probability / (1.0 - none));
+    if (q <= 1e-6 || q >= 1.0 - 1e-6) continue;  // the map reads the logit within +-logit(1 - 1e-6)
+    EXPECT_NEAR(c.calibrated, sigmoid(0.5, -0.25, q), 1e-12) << c.model;
+    ++checked;
+  }
+  for (const record::Candidate& c : iso->isolators.at("flat")) {
+    if (c.probability <= 1e-6 || c.probability >= 1.0 - 1e-6) continue;
+    EXPECT_NEAR(c.calibrated, sigmoid(2.0, 0.5, c.probability), 1e-12) << c.model;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
+  for (const record::Candidate& c : iso->isolators.at("exact")) EXPECT_EQ(c.calibrated, c.probability) << c.model;
 }
 
 TEST(Reisolate, TheLookBecomesTheListsAfterItAndTheDetectionsMoveToAtDetection) {

@@ -1,6 +1,7 @@
 // `faultline isolate --params P.yaml TRACE.jsonl`: replays a recorded plan trace
 // through the isolator and prints the ranked candidate causes.
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -33,8 +34,14 @@ std::string ActionLabel(const isolation::ActionRecord& a) {
 // The ranked candidates; with a probability map, each one's calibrated probability beside
 // its score (the threshold reads the score).
 void PrintIsolation(const isolation::IsolationResult& r, const std::string& title, const isolation::ProbabilityMap& map) {
-  const auto calibrated = [&map](double p) {
-    return map == isolation::ProbabilityMap{} ? std::string() : fmt::format(" (calibrated {:.3f})", ApplyProbabilityMap(map, p));
+  std::vector<double> scores;
+  for (const isolation::ModelBelief& b : r.beliefs) scores.push_back(b.probability);
+  const std::vector<double> mapped = isolation::CalibratedProbabilities(map, scores, r.detected);
+  std::map<int, double> calibrated_of;  // by instance
+  for (std::size_t k = 0; k < mapped.size(); ++k) calibrated_of[r.beliefs[k].instance] = mapped[k];
+  const auto calibrated = [&](const isolation::ModelBelief& b) {
+    return map == isolation::ProbabilityMap{} ? std::string()
+                                              : fmt::format(" (calibrated {:.3f})", calibrated_of.at(b.instance));
   };
   fmt::print("{} (threshold {:.2f}):\n", title, r.threshold);
   if (r.candidates.empty()) fmt::print("  no model reaches the threshold: cause not isolated\n");
@@ -43,7 +50,7 @@ void PrintIsolation(const isolation::IsolationResult& r, const std::string& titl
     const std::string onset = b.onset_action < 0 ? std::string()
                                                  : fmt::format("   onset: action {} at {:.1f} s",
                                                                b.onset_action, b.onset_time_s);
-    fmt::print("  {}. {:<24} P(failure) = {:.3f}{}{}\n", ++rank, b.name, b.probability, calibrated(b.probability), onset);
+    fmt::print("  {}. {:<24} P(failure) = {:.3f}{}{}\n", ++rank, b.name, b.probability, calibrated(b), onset);
   }
   std::string others;
   for (const isolation::ModelBelief& b : r.beliefs) {

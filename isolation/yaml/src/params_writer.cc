@@ -66,10 +66,12 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "baselines:\n"
       << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n";
   if (p.probability_maps != ProbabilityMaps{}) {
-    out << "probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept)\n";
+    out << "probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept), the\n"
+           "                   # scores first conditioned on some model having failed when `conditioned`\n";
     for (std::string_view name : kMappedIsolators) {
       const ProbabilityMap& map = *p.probability_maps.Find(name);
-      out << "  " << name << ": {slope: " << map.slope << ", intercept: " << map.intercept << "}\n";
+      out << "  " << name << ": {slope: " << map.slope << ", intercept: " << map.intercept
+          << (map.conditioned ? ", conditioned: true" : "") << "}\n";
     }
     out << "\n";
   }

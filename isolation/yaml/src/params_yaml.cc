@@ -249,6 +249,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
       map->slope = one.DoubleIn("slope", 0.0, 1e6);
       if (map->slope <= 0.0) one.Fail("slope", "must be > 0 (the map must keep the isolator's ranking)");
       map->intercept = one.DoubleIn("intercept", -1e6, 1e6);
+      map->conditioned = one.Bool("conditioned", false);
       one.Finish();
     }
     mr.Finish();

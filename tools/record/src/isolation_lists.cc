@@ -12,14 +12,18 @@ std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const
     const isolation::ModelInstance& m = model.instances().at(static_cast<std::size_t>(instance));
     const std::string target =
         m.object < 0 ? std::string("robot") : model.object_names().at(static_cast<std::size_t>(m.object));
-    out.push_back({m.name, std::string(isolation::FailureTypeKey(m.type)), target, probability,
-                   isolation::ApplyProbabilityMap(map, probability), onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
+    out.push_back({m.name, std::string(isolation::FailureTypeKey(m.type)), target, probability, probability,
+                   onset_action < 0 ? std::nullopt : std::optional<int>(onset_action)});
     listed[static_cast<std::size_t>(instance)] = true;
   };
   for (const isolation::ModelBelief& b : result.beliefs) add(b.instance, b.probability, b.onset_action);
   for (int i = 0; i < model.num_instances(); ++i) {
     if (!listed[static_cast<std::size_t>(i)]) add(i, 0.0, -1);
   }
+  std::vector<double> scores;
+  for (const Candidate& c : out) scores.push_back(c.probability);
+  const std::vector<double> calibrated = isolation::CalibratedProbabilities(map, scores, result.detected);
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].calibrated = calibrated[k];
   return out;
 }
 

@@ -127,8 +127,12 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
 
 namespace {
 
+bool ConditionedMap(std::string_view isolator) { return isolator != "exact"; }
+
 // The maps of exact, paper and flat fitted on `scored` re-isolated with `params` (identity
-// maps first: the base's maps belong to other tables). Returns the header's lines.
+// maps first: the base's maps belong to other tables). paper's and flat's are conditioned
+// (ProbabilityMap::conditioned): their scores are each model's belief on its own evidence,
+// which exact mode conditions on the detection itself. Returns the header's lines.
 std::string FitProbabilityMaps(const std::vector<std::pair<record::EpisodeRecord, std::string>>& scored,
                                isolation::IsolatorParams* params) {
   params->probability_maps = {};
@@ -144,10 +148,13 @@ std::string FitProbabilityMaps(const std::vector<std::pair<record::EpisodeRecord
     }
     for (std::string_view name : isolation::kMappedIsolators) {
       auto& [scores, labels] = pairs[std::string(name)];
+      std::vector<double> episode;
       for (const record::Candidate& c : isolation->isolators.at(std::string(name))) {
-        scores.push_back(c.probability);
+        episode.push_back(c.probability);
         labels.push_back(causes.count(c.model) ? 1 : 0);
       }
+      if (ConditionedMap(name)) episode = isolation::ConditionOnAFailure(episode);
+      scores.insert(scores.end(), episode.begin(), episode.end());
     }
   }
   std::string header = fmt::format(
@@ -157,9 +164,13 @@ std::string FitProbabilityMaps(const std::vector<std::pair<record::EpisodeRecord
   for (std::string_view name : isolation::kMappedIsolators) {
     const auto& [scores, labels] = pairs[std::string(name)];
     const long causes = std::count(labels.begin(), labels.end(), 1);
-    const std::optional<isolation::ProbabilityMap> map = isolation::FitProbabilityMap(scores, labels);
-    if (map) *params->probability_maps.Find(name) = *map;
-    header += fmt::format("  probability_maps.{}: {} pairs, {} causes{}\n", name, scores.size(), causes,
+    std::optional<isolation::ProbabilityMap> map = isolation::FitProbabilityMap(scores, labels);
+    if (map) {
+      map->conditioned = ConditionedMap(name);
+      *params->probability_maps.Find(name) = *map;
+    }
+    header += fmt::format("  probability_maps.{}: {} pairs, {} causes{}{}\n", name, scores.size(), causes,
+                          map && map->conditioned ? ", the scores conditioned on some model having failed" : "",
                           map ? "" : " (identity: no ranking-keeping map fits)");
   }
   return header;

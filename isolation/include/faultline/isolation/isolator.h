@@ -290,6 +290,8 @@ struct ModelBelief {
 struct IsolationResult {
   VerticalMode mode = VerticalMode::kExact;
   double threshold = 0.5;
+  /// The isolation followed ObserveDetection (a probability map may condition on it).
+  bool detected = false;
   /// isolateModels: the isolated models, most probable first (ties: instance order).
   std::vector<ModelBelief> candidates;
   /// Every instance with at least one candidate node, most probable first.

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -114,14 +115,20 @@ struct FailureModelParams {
 /// have four gripper symbols and are refused with a message saying so).
 inline constexpr int kParamsVersion = 2;
 
-/// A monotone map from an isolator's score to a calibrated probability (Platt 1999):
-/// sigmoid(slope * logit(p) + intercept), the logit read within +-kMapLogitLimit. The
-/// identity (slope 1, intercept 0) returns p itself. `calibrate` fits one per isolator on
-/// the calibration campaign (isolation::FitProbabilityMap); the isolators' rules (ranking,
-/// threshold) read their own scores, the map only states them as frequencies.
+/// A map from an isolator's score to a calibrated probability (Platt 1999):
+/// sigmoid(slope * logit(p) + intercept), the logit read within +-kMapLogitLimit. With
+/// `conditioned`, the scores of an isolation that followed a detection are first conditioned
+/// on its meaning that some model failed: p_i / (1 - prod_j (1 - p_j)) over the episode's
+/// models, the rule exact mode applies to its own score (ModelBelief::probability), for
+/// isolators whose scores are each model's belief on its own evidence (paper, flat). Both
+/// steps keep the order of an episode's candidates. The identity (slope 1, intercept 0, not
+/// conditioned) returns p itself. `calibrate` fits one per isolator on the calibration
+/// campaign (isolation::FitProbabilityMap); the isolators' rules (ranking, threshold) read
+/// their own scores, the map only states them as frequencies.
 struct ProbabilityMap {
   double slope = 1.0;
   double intercept = 0.0;
+  bool conditioned = false;
 
   bool operator==(const ProbabilityMap&) const = default;
 };
@@ -134,8 +141,18 @@ inline constexpr double kMapLogitLimit = 13.815509557963774;
 /// logit(p) = log(p / (1 - p)) within +-kMapLogitLimit, p clamped to [0, 1]: what a map reads.
 double ProbabilityMapLogit(double p);
 
-/// The calibrated probability of score p (in [0, 1]) under `map`.
+/// The calibrated probability of score p (in [0, 1]) under `map`'s sigmoid (its
+/// `conditioned` step is not applied: see CalibratedProbabilities).
 double ApplyProbabilityMap(const ProbabilityMap& map, double p);
+
+/// p_i / (1 - prod_j (1 - p_j)), capped at 1: one isolation's scores conditioned on some model
+/// having failed; the scores themselves when none can have (every p_j = 0).
+std::vector<double> ConditionOnAFailure(std::span<const double> scores);
+
+/// The calibrated probabilities of one isolation's scores (every model it lists) under `map`:
+/// conditioned first when the map is and the isolation followed a detection.
+std::vector<double> CalibratedProbabilities(const ProbabilityMap& map, std::span<const double> scores,
+                                            bool detected);
 
 /// The isolators that read these parameters, as files and records name them.
 inline constexpr std::array<std::string_view, 3> kMappedIsolators = {"exact", "paper", "flat"};

@@ -16,7 +16,8 @@ namespace faultline::record {
 /// Every model of `model`, most probable first as `result` ranks them; models never related
 /// to an action follow with probability 0 (instance order). Target: the object's name for
 /// per-object models, "robot" for the others. Each one's `calibrated` is its probability
-/// through `map` (the identity by default: relation_only's 1 / n needs none).
+/// through `map` (isolation::CalibratedProbabilities over the list; the identity by default:
+/// relation_only's 1 / n needs none).
 std::vector<Candidate> CandidatesOf(const isolation::IsolatorModel& model, const isolation::IsolationResult& result,
                                     const isolation::ProbabilityMap& map = {});
 

@@ -37,7 +37,8 @@ struct CalibrationRun {
 /// (isolation::Calibrate). Then the probability maps of exact, paper and flat
 /// (isolation::FitProbabilityMap), fitted on the same records re-isolated with the new
 /// tables (Reisolate), pairs as the report's calibration counts them: every candidate of a
-/// detected episode, labelled by whether its model is a manifested fault's. A map the data
+/// detected episode, labelled by whether its model is a manifested fault's; paper's and flat's
+/// scores conditioned on some model having failed (ProbabilityMap::conditioned). A map the data
 /// cannot fix stays the identity; the header says which. The records are taken in episode
 /// order, so the result does not depend on the order they were written in.
 CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, const isolation::IsolatorParams& base,
