@@ -108,8 +108,8 @@
 # Probability maps (Platt): fitted on the 176 detected episodes re-isolated with these tables, one pair
 # per candidate (score, whether its model is a manifested fault's):
 #   probability_maps.exact: 792 pairs, 176 causes
-#   probability_maps.paper: 792 pairs, 176 causes
-#   probability_maps.flat: 792 pairs, 176 causes
+#   probability_maps.paper: 792 pairs, 176 causes, the scores conditioned on some model having failed
+#   probability_maps.flat: 792 pairs, 176 causes, the scores conditioned on some model having failed
 version: 2
 mode: exact
 emissions: independent
@@ -127,10 +127,11 @@ features:
 baselines:
   flat_ticks_per_action: 20
 
-probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept)
+probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept), the
+                   # scores first conditioned on some model having failed when `conditioned`
   exact: {slope: 0.919579374692, intercept: -0.647069999291}
-  paper: {slope: 0.60674458044, intercept: -0.0677064171343}
-  flat: {slope: 1.35207349892, intercept: -0.456762872594}
+  paper: {slope: 0.542255038652, intercept: -0.913694031257, conditioned: true}
+  flat: {slope: 1.34001650787, intercept: -1.40944272237, conditioned: true}
 
 relations:
   move-to-loc: [localization, gripper]
