@@ -19,7 +19,9 @@
 
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/record/episode_record.h"
+#include "faultline/scoring/evidence.h"
 #include "faultline/scoring/report.h"
+#include "faultline/scoring/scoring.h"
 #include "test_paths.h"
 
 namespace faultline::scoring {
@@ -89,6 +91,30 @@ TEST_F(ReportHtmlTest, EveryLinkResolvesAndNothingComesFromTheNetwork) {
   }
   EXPECT_GT(anchors, 0);
   EXPECT_GT(files, 0);
+}
+
+// With the parameters, metrics.json and report.md count the evidence each manifested fault's
+// model saw (internal::ScoreEvidence over the detected episodes); without them there is none.
+TEST_F(ReportHtmlTest, WithTheParametersTheReportCountsTheEvidenceEachFaultsModelSaw) {
+  WriteReport(dir_, records_, {}, nullptr, &params_);
+  std::set<int> detected;
+  for (const internal::ScoredEpisode& e : internal::ParseRecords(records_, {}).scored) {
+    if (e.detected) detected.insert(e.episode);
+  }
+  ASSERT_FALSE(detected.empty());
+  const internal::EvidenceScore want = internal::ScoreEvidence(records_, {}, detected, params_);
+  ASSERT_FALSE(want.single.empty());
+  const nlohmann::json got = nlohmann::json::parse(ReadText(fs::path(dir_) / "metrics.json"))["evidence"];
+  for (const auto& [type, c] : want.single) {
+    EXPECT_EQ(got["single_fault"][type]["faults"], c.faults) << type;
+    EXPECT_EQ(got["single_fault"][type]["by_detection"], c.by_detection) << type;
+    EXPECT_EQ(got["single_fault"][type]["by_end"], c.by_end) << type;
+  }
+  EXPECT_EQ(got["multi_fault"]["episodes"], want.multi_episodes);
+  EXPECT_THAT(ReadText(fs::path(dir_) / "report.md"), HasSubstr("## Evidence in the symbols"));
+  WriteReport(dir_, records_, {}, nullptr, nullptr);
+  EXPECT_TRUE(nlohmann::json::parse(ReadText(fs::path(dir_) / "metrics.json"))["evidence"].is_null());
+  EXPECT_THAT(ReadText(fs::path(dir_) / "report.md"), Not(HasSubstr("## Evidence in the symbols")));
 }
 
 TEST_F(ReportHtmlTest, EachEpisodeShowsItsTruthDetectionCandidatesAndReplayCommand) {

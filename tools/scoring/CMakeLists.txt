@@ -12,6 +12,7 @@ faultline_module(scoring
     src/calibration_records.cc
     src/reisolation.cc
     src/feature_replay.cc
+    src/evidence.cc
     src/drawing.cc
     src/timeline.cc
     src/report_html.cc

@@ -18,6 +18,7 @@
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/params_yaml.h"
 #include "faultline/record/summary.h"
+#include "faultline/scoring/evidence.h"
 #include "faultline/scoring/plots.h"
 #include "faultline/scoring/scoring.h"
 #include "report_html.h"
@@ -391,6 +392,58 @@ std::string MultiFaultMarkdown(const std::map<std::string, internal::MultiFaultI
     md += fmt::format("| `{}` |", s.name);
     for (const auto& [classes, c] : multi.at(s.name).by_classes) md += fmt::format(" {} |", Rate(c.all_classes, c.detected));
     md += "\n";
+  }
+  return md + "\n";
+}
+
+// metrics.json "evidence" (with the parameters only).
+nlohmann::json EvidenceJson(const internal::EvidenceScore& e) {
+  const auto by_type = [](const std::map<std::string, internal::EvidenceCounts>& counts) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [type, c] : counts) {
+      j[type] = {{"faults", c.faults}, {"by_detection", c.by_detection}, {"by_end", c.by_end}};
+    }
+    return j;
+  };
+  return {{"single_fault", by_type(e.single)},
+          {"multi_fault",
+           {{"by_type", by_type(e.multi)},
+            {"episodes", e.multi_episodes},
+            {"every_fault_by_detection", e.multi_every_by_detection},
+            {"every_fault_by_end", e.multi_every_by_end}}}};
+}
+
+std::string EvidenceMarkdown(const internal::EvidenceScore& e) {
+  if (e.single.empty() && e.multi.empty()) return "";
+  std::string md = "## Evidence in the symbols\n\n";
+  md +=
+      "For each manifested fault of a detected episode: did its own model see, at a tick at or after the fault's "
+      "start, a symbol more likely under failure than under success, by the factors exact mode reads (the "
+      "action's own tables and evidence weight, from the parameters given to the report)? A model that saw none "
+      "cannot rise above its prior probability of having failed by its symbols, in exact mode and the flat "
+      "baseline alike (every failure path's emission product is at most the all-success path's). Only the "
+      "detection can lift it then: its check, and in exact mode its meaning that some model failed, which names "
+      "the one model left when the others' evidence rules them out. With two faults at once the first explains "
+      "the detection, so a second whose model saw nothing has the check alone to speak for it. A shortfall here "
+      "is the sensing's, not the isolation's.\n\n"
+      "| fault class | one-fault episodes: faults | seen by the detection | seen at all (the look's included) | "
+      "two or more: faults | seen by the detection | seen at all |\n|---|---|---|---|---|---|---|\n";
+  std::set<std::string> types;
+  for (const auto& [type, c] : e.single) types.insert(type);
+  for (const auto& [type, c] : e.multi) types.insert(type);
+  for (const std::string& type : types) {
+    const auto cell = [&type](const std::map<std::string, internal::EvidenceCounts>& counts) {
+      const auto it = counts.find(type);
+      const internal::EvidenceCounts c = it == counts.end() ? internal::EvidenceCounts{} : it->second;
+      return fmt::format("{} | {} | {}", c.faults, Rate(c.by_detection, c.faults), Rate(c.by_end, c.faults));
+    };
+    md += fmt::format("| {} | {} | {} |\n", type, cell(e.single), cell(e.multi));
+  }
+  if (e.multi_episodes > 0) {
+    md += fmt::format(
+        "\nEpisodes with two or more manifested faults: every fault's model saw evidence of it by the detection in "
+        "{}, at all in {}; in the others some cause has only the detection's check to speak for it.\n",
+        RateInterval(e.multi_every_by_detection, e.multi_episodes), RateInterval(e.multi_every_by_end, e.multi_episodes));
   }
   return md + "\n";
 }
@@ -1021,6 +1074,16 @@ ReportSummary WriteReport(const std::string& dir, const std::vector<record::Epis
       internal::ScoreMultiFault(parsed.scored, isolators);
   metrics["multi_fault"] = MultiFaultJson(multi);
   std::string extra_sections = MultiFaultMarkdown(multi, scores);
+  metrics["evidence"] = nullptr;
+  if (params != nullptr) {
+    std::set<int> detected;
+    for (const internal::ScoredEpisode& e : parsed.scored) {
+      if (e.detected) detected.insert(e.episode);
+    }
+    const internal::EvidenceScore evidence = internal::ScoreEvidence(records, origins, detected, *params);
+    metrics["evidence"] = EvidenceJson(evidence);
+    extra_sections += EvidenceMarkdown(evidence);
+  }
   metrics["comparison"] = nullptr;
   if (compare != nullptr) {
     const internal::ParsedRecords other = internal::ParseRecords(compare->records, {});

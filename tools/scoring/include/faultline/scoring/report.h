@@ -31,6 +31,13 @@
 /// isolator names every (at least one) manifested fault's class and instance at or above
 /// the threshold, with the ambiguity group size.
 ///
+/// With the parameters (`--params`, and always in a campaign's own report), metrics.json's
+/// `evidence` and report.md's "Evidence in the symbols" section hold internal::ScoreEvidence:
+/// for each manifested fault of a detected episode, whether its own model saw a symbol that
+/// favours failure since the fault began (faultline/scoring/evidence.h says why that bounds
+/// what the symbols can name), by class, for one-fault episodes and the others, and how many
+/// episodes of two or more faults had every fault seen. Without the parameters it is null.
+///
 /// With a run to compare with (`faultline report DIR --compare OTHER`, the hold-out gap of
 /// issue 13), OTHER's episodes.jsonl is re-scored by this code (its metrics.json is not
 /// read: it may be from older code) and metrics.json's `comparison` and report.md's
