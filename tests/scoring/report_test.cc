@@ -272,6 +272,31 @@ TEST(ReportCalibration, TopBinIncludesProbabilityOne) {
   EXPECT_NEAR(c.brier, 0.45125, kTol);
 }
 
+TEST(ReportCalibration, TheEceIntervalResamplesWholeEpisodes) {
+  // Two episodes: a resample is AA, AB (twice as likely) or BB, each with probability >= 1/4,
+  // far above the 2.5% tails of 2000 draws, so the percentile interval is the least and the
+  // largest of their ECEs (enumerated here). Episode A: (0.9, 1) (0.2, 0); B: (0.6, 0).
+  const std::vector<std::pair<double, int>> a = {{0.9, 1}, {0.2, 0}};
+  const std::vector<std::pair<double, int>> b = {{0.6, 0}};
+  const auto ece = [](std::vector<std::pair<double, int>> pairs) { return internal::ComputeCalibration(pairs).ece; };
+  std::vector<std::pair<double, int>> ab = a;
+  ab.insert(ab.end(), b.begin(), b.end());
+  const double aa = ece({a[0], a[1], a[0], a[1]}), mixed = ece(ab), bb = ece({b[0], b[0]});
+  // Tolerance: the same pairs summed in another order (a few ulps of values below 1).
+  const internal::Interval i = internal::EceInterval({a, b});
+  EXPECT_NEAR(i.lower, std::min({aa, mixed, bb}), 1e-15);
+  EXPECT_NEAR(i.upper, std::max({aa, mixed, bb}), 1e-15);
+  EXPECT_LT(i.lower + 0.1, i.upper);  // the three differ: the interval is not a point
+  // Episodes alike: no spread. Without pairs: NaN. The same call, the same interval.
+  const internal::Interval same = internal::EceInterval({a, a, a});
+  EXPECT_NEAR(same.lower, ece(a), 1e-15);
+  EXPECT_NEAR(same.upper, ece(a), 1e-15);
+  EXPECT_TRUE(std::isnan(internal::EceInterval({{}, {}}).lower));
+  const internal::Interval again = internal::EceInterval({a, b});
+  EXPECT_EQ(again.lower, i.lower);
+  EXPECT_EQ(again.upper, i.upper);
+}
+
 TEST(ReportMcNemar, ExactPValuesMatchBinomialSums) {
   // b 0, c 5: 2 * C(5,0) / 2^5 = 0.0625. b 1, c 4: 2 * (1 + 5) / 32 = 0.375.
   // b 3, c 3: 2 * (1 + 6 + 15 + 20) / 64 > 1 -> 1. No disagreement -> 1.

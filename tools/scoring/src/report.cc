@@ -27,6 +27,7 @@ namespace faultline::scoring {
 namespace {
 
 namespace fs = std::filesystem;
+using internal::EceCell;
 using internal::Fixed;
 using internal::IsolatorScore;
 using internal::Rate;
@@ -157,6 +158,9 @@ nlohmann::json IsolatorJson(const IsolatorScore& s, const EpisodeCounts& counts)
        {{"pairs", s.calibration.pairs},
         {"brier", Num(s.calibration.brier)},
         {"ece", Num(s.calibration.ece)},
+        {"ece_95",
+         {{"method", "bootstrap over episodes, percentile"}, {"resamples", internal::kEceResamples},
+          {"lower", Num(s.ece_95.lower)}, {"upper", Num(s.ece_95.upper)}}},
         {"score_brier", Num(s.score_calibration.brier)},
         {"score_ece", Num(s.score_calibration.ece)},
         {"bins", bins}}},
@@ -925,7 +929,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
   md += "## Isolators\n\n";
   md += fmt::format(
       "| isolator | accuracy, single manifested fault (n={}) | macro-F1 (class) | false alarms (shared) | top-2 | "
-      "Brier | ECE | ECE of the score | "
+      "Brier | ECE [95%] | ECE of the score | "
       "tied -> multiple |\n|---|---|---|---|---|---|---|---|---|\n",
       counts.single_fault);
   for (const IsolatorScore& s : scores) {
@@ -933,7 +937,7 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
                       Rate(s.single_fault_correct_class, s.single_fault_episodes), Fixed(s.class_metrics.macro_f1),
                       Rate(counts.detected_fault_free, counts.fault_free),
                       Fixed(Ratio(s.top2_credit, s.single_fault_episodes)), Fixed(s.calibration.brier),
-                      Fixed(s.calibration.ece), Fixed(s.score_calibration.ece), s.tied_predictions);
+                      EceCell(s), Fixed(s.score_calibration.ece), s.tied_predictions);
   }
   md +=
       "\nBrier and ECE read each candidate's calibrated probability: its score through the parameter file's "
@@ -950,7 +954,10 @@ std::string ReportMarkdown(const std::string& dir, const internal::ParsedRecords
       "whatever order the record lists them in: the isolator could not discriminate. This is how the relation "
       "table's uniform output over the related models is scored honestly; the last column counts such episodes. "
       "Top-2 breaks ties at the second place at random (expected credit). Brier and ECE (10 equal-width bins) "
-      "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes. "
+      "are over every (candidate probability, candidate is a manifested fault) pair of detected episodes; the "
+      "ECE's 95% interval is a percentile bootstrap over the detected episodes (" +
+      std::to_string(internal::kEceResamples) +
+      " resamples, each episode's pairs together, a fixed seed). "
       "All numbers, per-class precision/recall/F1 and the instance level are in `metrics.json`.\n\n";
   md += DiagnosisMarkdown(diagnosis, scores);
   md += extra_sections;

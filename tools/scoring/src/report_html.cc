@@ -206,6 +206,11 @@ std::string Rate(int numerator, int denominator) {
   return fmt::format("{:.3f} ({}/{})", static_cast<double>(numerator) / denominator, numerator, denominator);
 }
 
+std::string EceCell(const IsolatorScore& s) {
+  if (!std::isfinite(s.calibration.ece)) return "n/a";
+  return fmt::format("{} [{}, {}]", Fixed(s.calibration.ece), Fixed(s.ece_95.lower), Fixed(s.ece_95.upper));
+}
+
 std::string ReportHtml(const HtmlReportInput& in, std::vector<HtmlFigure>* figures) {
   const ReportSummary& summary = *in.summary;
   const std::vector<IsolatorScore>& scores = *in.scores;
@@ -223,14 +228,14 @@ std::string ReportHtml(const HtmlReportInput& in, std::vector<HtmlFigure>* figur
 
   // Headline numbers: the IsolatorScores report.md prints.
   html += "<h2>Headline</h2>\n<table><tr><th>isolator</th><th>class accuracy, single manifested fault</th>"
-          "<th>macro-F1 (class)</th><th>top-2</th><th>Brier</th><th>ECE</th><th>tied &rarr; multiple</th></tr>\n";
+          "<th>macro-F1 (class)</th><th>top-2</th><th>Brier</th><th>ECE [95%]</th><th>tied &rarr; multiple</th></tr>\n";
   for (const IsolatorScore& s : scores) {
     const IsolatorSummary& head = summary.isolators.at(s.name);
     html += fmt::format(
         "<tr><td><code>{}</code></td><td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td>"
         "<td class=\"num\">{}</td><td class=\"num\">{}</td><td class=\"num\">{}</td></tr>\n",
         s.name, Rate(s.single_fault_correct_class, s.single_fault_episodes), Fixed(head.macro_f1),
-        Fixed(head.top2_accuracy), Fixed(head.brier), Fixed(head.ece), s.tied_predictions);
+        Fixed(head.top2_accuracy), Fixed(head.brier), EceCell(s), s.tied_predictions);
   }
   const IsolatorSummary& shared = summary.isolators.at(scores.front().name);
   html += fmt::format(

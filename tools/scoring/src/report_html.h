@@ -20,6 +20,10 @@ std::string Fixed(double v, int digits = 3);
 /// "0.750 (3/4)", or "n/a" for an empty denominator (the report's rate format).
 std::string Rate(int numerator, int denominator);
 
+/// "0.045 [0.031, 0.067]": the ECE of an isolator's calibrated probabilities and its bootstrap
+/// interval (IsolatorScore::ece_95); "n/a" without pairs.
+std::string EceCell(const IsolatorScore& s);
+
 /// Misclassified episodes that get a belief timeline at most (the report's time and size
 /// stay bounded on large campaigns; the page says when the bound cut some off).
 inline constexpr int kMaxTimelines = 40;

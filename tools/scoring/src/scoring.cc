@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 #include <stdexcept>
 
 
@@ -286,6 +287,36 @@ Calibration ComputeCalibration(const std::vector<std::pair<double, int>>& pairs)
   return c;
 }
 
+Interval EceInterval(const std::vector<std::vector<std::pair<double, int>>>& pairs_by_episode) {
+  std::size_t total = 0;
+  for (const auto& e : pairs_by_episode) total += e.size();
+  if (total == 0) return {kNaN, kNaN};
+  const std::size_t n = pairs_by_episode.size();
+  std::mt19937_64 rng(0x5eedece);  // fixed: the interval is part of the report
+  std::vector<double> eces;
+  eces.reserve(kEceResamples);
+  std::vector<std::pair<double, int>> resample;
+  for (int r = 0; r < kEceResamples; ++r) {
+    resample.clear();
+    for (std::size_t k = 0; k < n; ++k) {
+      // Uniform on [0, n) from the top 53 bits (std::uniform_int_distribution is
+      // implementation-defined).
+      const auto pick = static_cast<std::size_t>(static_cast<double>(rng() >> 11) * 0x1.0p-53 * static_cast<double>(n));
+      const auto& e = pairs_by_episode[std::min(pick, n - 1)];
+      resample.insert(resample.end(), e.begin(), e.end());
+    }
+    if (!resample.empty()) eces.push_back(ComputeCalibration(resample).ece);
+  }
+  if (eces.empty()) return {kNaN, kNaN};
+  std::sort(eces.begin(), eces.end());
+  // Order statistics at 2.5% and 97.5% (nearest rank).
+  const auto at = [&eces](double q) {
+    const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(eces.size()))) - 1;
+    return eces[std::min(i, eces.size() - 1)];
+  };
+  return {at(0.025), at(0.975)};
+}
+
 Quantiles ComputeQuantiles(std::vector<double> values) {
   Quantiles q;
   q.count = static_cast<int>(values.size());
@@ -317,6 +348,7 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
   s.instance_confusion.labels = instance_labels;
   s.instance_confusion.counts.assign(instance_labels.size(), std::vector<int>(instance_labels.size(), 0));
   std::vector<std::pair<double, int>> pairs, score_pairs;
+  std::vector<std::vector<std::pair<double, int>>> by_episode;  // the calibrated pairs, episode by episode
   static const std::vector<Candidate> kNoCandidates;
   for (const ScoredEpisode& e : episodes) {
     const auto it = e.ranked.find(name);
@@ -335,10 +367,12 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
       s.top2_credit += e.detected ? TopTwoCredit(ranked, truth.class_label) : 0.0;
     }
     if (e.detected) {
+      by_episode.emplace_back();
       for (const Candidate& c : ranked) {
         const int cause = e.truth_models.count(c.model) ? 1 : 0;
         pairs.emplace_back(c.calibrated, cause);
         score_pairs.emplace_back(c.probability, cause);
+        by_episode.back().emplace_back(c.calibrated, cause);
       }
     }
   }
@@ -346,6 +380,7 @@ IsolatorScore ScoreIsolator(const std::string& name, const std::vector<ScoredEpi
   s.instance_metrics = ComputeMetrics(s.instance_confusion);
   s.calibration = ComputeCalibration(pairs);
   s.score_calibration = ComputeCalibration(score_pairs);
+  s.ece_95 = EceInterval(by_episode);
   return s;
 }
 

@@ -135,6 +135,10 @@ ConfusionMetrics ComputeMetrics(const Confusion& confusion);
 /// order would otherwise decide). 0 without candidates.
 double TopTwoCredit(const std::vector<Candidate>& ranked, const std::string& truth_class);
 
+struct Interval {
+  double lower = 0.0, upper = 0.0;  ///< NaN without trials
+};
+
 struct CalibrationBin {
   double lower = 0.0, upper = 0.0;
   int count = 0;
@@ -152,6 +156,15 @@ struct Calibration {
 /// Pairs (probability, indicator); bin b holds p in [b/10, (b+1)/10), the last bin
 /// includes 1 (probabilities are clamped into [0, 1] for binning only).
 Calibration ComputeCalibration(const std::vector<std::pair<double, int>>& pairs);
+
+/// Bootstrap resamples of EceInterval.
+inline constexpr int kEceResamples = 2000;
+
+/// 95% percentile interval of the ECE by a bootstrap over episodes: kEceResamples resamples of
+/// as many episodes as given, drawn with replacement, each episode's pairs together (the
+/// candidates of one isolation are not independent draws). The draws come from a fixed seed
+/// (platform-independent arithmetic), so a report is the same on every run. NaN without pairs.
+Interval EceInterval(const std::vector<std::vector<std::pair<double, int>>>& pairs_by_episode);
 
 struct Quantiles {
   int count = 0;
@@ -179,6 +192,8 @@ struct IsolatorScore {
   /// Of the calibrated probabilities (record::Candidate::calibrated), and of the scores
   /// themselves (the same without a probability map).
   Calibration calibration, score_calibration;
+  Interval ece_95;  ///< EceInterval of the calibrated probabilities' ECE
+
   /// Per scored episode (in order): class prediction correct?
   std::vector<bool> class_correct;
   /// Per scored episode (in order): the predicted labels, the matrices' columns (the HTML
@@ -196,10 +211,6 @@ std::vector<std::string> InstanceLabels(const std::vector<ScoredEpisode>& episod
 
 /// The standard normal quantile of 0.975: the z of a two-sided 95% interval.
 inline constexpr double kZ95 = 1.959963984540054;
-
-struct Interval {
-  double lower = 0.0, upper = 0.0;  ///< NaN without trials
-};
 
 /// Wilson score interval for a binomial proportion (Wilson 1927; Newcombe 1998's method
 /// 3, without continuity correction): the p with |x/n - p| <= z sqrt(p (1 - p) / n),
