@@ -72,7 +72,9 @@ TEST(CalibratedProbabilities, ConditionOnAFailureOnlyWhenTheMapSaysSoAfterADetec
     const std::vector<double> q = CalibratedProbabilities({0.7, -1.2, true}, s, true);
     for (std::size_t i = 0; i < s.size(); ++i) {
       for (std::size_t j = 0; j < s.size(); ++j) {
-        if (s[i] < s[j]) EXPECT_LE(q[i], q[j]) << trial;
+        if (s[i] < s[j]) {
+          EXPECT_LE(q[i], q[j]) << trial;
+        }
       }
     }
   }
