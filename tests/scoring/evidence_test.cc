@@ -8,14 +8,12 @@
 
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/params_yaml.h"
-#include "test_paths.h"
+#include "pick_up_record.h"
 
 namespace faultline::scoring::internal {
 namespace {
 
-isolation::IsolatorParams Handset() {
-  return isolation::LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
-}
+using testing::Handset;
 
 record::FaultTruth Fault(const std::string& type, const std::string& target, double start_s, bool manifested = true) {
   record::FaultTruth f;
@@ -27,25 +25,16 @@ record::FaultTruth Fault(const std::string& type, const std::string& target, dou
   return f;
 }
 
-// pick-up(box) detected by `held` at 0.3 s, then the diagnostic look at 0.5 s, in which the
-// box is gone and the hand empty.
+// The shared pick-up (detected by `held` at 0.3 s), then the diagnostic look at 0.5 s, in
+// which the box is gone and the hand empty.
 record::EpisodeRecord PickUpRecord(std::vector<record::FaultTruth> faults, int episode = 0) {
-  record::EpisodeRecord r;
+  record::EpisodeRecord r = testing::PickUpRecord();
   r.episode = episode;
-  r.status = record::kFailed;
-  r.objects = {{"box", {}, {}}};
-  r.actions = {{"pick-up(box)", "failure", "failure", true, 0.0, 0.3, ""}};
-  r.detection = record::Detection{0, "pick-up(box)", 0.3, "hand empty", "held"};
-  record::ActionFeatures pick;
-  pick.action_index = 0;
-  pick.times_s = {0.1, 0.2, 0.3};
-  pick.models = {{"Vision(box)", "000"}, {"Gripper(Robot)", "133"}, {"ExternalEvent", "111"},
-                 {"Localization(Robot)", "111"}};
   record::ActionFeatures look;
   look.action_index = 1;
   look.times_s = {0.5};
   look.models = {{"Vision(box)", "0"}, {"Gripper(Robot)", "3"}, {"ExternalEvent", "3"}, {"Localization(Robot)", "1"}};
-  r.features = {pick, look};
+  r.features.push_back(look);
   r.faults = std::move(faults);
   return r;
 }

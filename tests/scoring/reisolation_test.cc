@@ -11,6 +11,7 @@
 
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/params_yaml.h"
+#include "pick_up_record.h"
 #include "test_paths.h"
 
 namespace faultline::scoring {
@@ -18,25 +19,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-isolation::IsolatorParams Handset() {
-  return isolation::LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
-}
-
-// pick-up(box) detected by `held` after two ticks: the hand empty while the box should be held.
-record::EpisodeRecord PickUpRecord() {
-  record::EpisodeRecord r;
-  r.status = record::kFailed;
-  r.objects = {{"box", {}, {}}};
-  r.actions = {{"pick-up(box)", "failure", "failure", true, 0.0, 0.3, ""}};
-  r.detection = record::Detection{0, "pick-up(box)", 0.3, "hand empty", "held"};
-  record::ActionFeatures f;
-  f.action_index = 0;
-  f.times_s = {0.1, 0.2, 0.3};
-  f.models = {{"Vision(box)", "000"}, {"Gripper(Robot)", "133"}, {"ExternalEvent", "111"},
-              {"Localization(Robot)", "111"}};
-  r.features = {f};
-  return r;
-}
+using testing::Handset;
+using testing::PickUpRecord;
 
 std::string ExpectRefused(const record::EpisodeRecord& r, const isolation::IsolatorParams& p) {
   try {
