@@ -12,13 +12,47 @@ TypeCounts& At(std::array<TypeCounts, kNumFailureTypes>& c, FailureType t) {
   return c[static_cast<std::size_t>(t)];
 }
 
+// Zeroed next-symbol counts (TypeCounts::next) of a k-symbol alphabet.
+std::vector<std::vector<double>> ZeroNextCounts(std::size_t k) {
+  return std::vector<std::vector<double>>(static_cast<std::size_t>(kMaxRunClassEdge) * k, std::vector<double>(k, 0.0));
+}
+
 // The counts of `action` within the type's, zeroed (one entry per symbol) when new.
 ActionTickCounts& ActionCounts(TypeCounts* c, const std::string& action) {
   auto [it, fresh] = c->by_action.try_emplace(action);
   if (fresh) {
     for (auto& row : it->second.emissions) row.assign(c->emissions[0].size(), 0.0);
+    for (auto& table : it->second.next) table = ZeroNextCounts(c->emissions[0].size());
   }
   return it->second;
+}
+
+// Adds b's next-symbol counts into a's.
+void AddNextCounts(const std::array<std::vector<std::vector<double>>, 2>& b,
+                   std::array<std::vector<std::vector<double>>, 2>* a) {
+  for (std::size_t z = 0; z < 2; ++z) {
+    for (std::size_t row = 0; row < b[z].size(); ++row) {
+      for (std::size_t y = 0; y < b[z][row].size(); ++y) (*a)[z][row][y] += b[z][row][y];
+    }
+  }
+}
+
+// The next-symbol counts after previous symbol p over the run lengths d with
+// first <= d < end (TypeCounts::next's layout, k symbols).
+std::vector<double> RunCounts(const std::vector<std::vector<double>>& next, std::size_t k, std::size_t p, int first,
+                              int end) {
+  std::vector<double> n(k, 0.0);
+  for (int d = first; d < end && d <= kMaxRunClassEdge; ++d) {
+    const std::vector<double>& row = next[static_cast<std::size_t>(d - 1) * k + p];
+    for (std::size_t y = 0; y < k; ++y) n[y] += row[y];
+  }
+  return n;
+}
+
+// The lower edge of run class r and the lower edge of the next one (past the last: beyond
+// every counted length).
+std::pair<int, int> RunClassRange(const std::vector<int>& run_bins, std::size_t r) {
+  return {run_bins[r], r + 1 < run_bins.size() ? run_bins[r + 1] : kMaxRunClassEdge + 1};
 }
 
 void CheckLatent(int latent) {
@@ -77,6 +111,32 @@ std::vector<double> TowardsPooled(const std::vector<double>& counts, const std::
   return out;
 }
 
+// Next-symbol tables in FailureModelParams::next_success's layout from `counts`
+// (TypeCounts::next): each run class's row smoothed towards the same row of `towards_*`
+// with s pseudo-observations (TowardsPooled), its no-evidence symbol tied across the pair
+// when `tie_no_evidence`.
+void SmoothNextTables(const std::array<std::vector<std::vector<double>>, 2>& counts, const std::vector<int>& run_bins,
+                      std::size_t k, const std::vector<std::vector<double>>& towards_s,
+                      const std::vector<std::vector<double>>& towards_f, double s, bool tie_no_evidence,
+                      std::vector<std::vector<double>>* next_s, std::vector<std::vector<double>>* next_f) {
+  next_s->assign(run_bins.size() * k, {});
+  next_f->assign(run_bins.size() * k, {});
+  for (std::size_t r = 0; r < run_bins.size(); ++r) {
+    const auto [first, end] = RunClassRange(run_bins, r);
+    for (std::size_t p = 0; p < k; ++p) {
+      const std::size_t row = r * k + p;
+      const std::vector<double> n_s = RunCounts(counts[0], k, p, first, end);
+      const std::vector<double> n_f = RunCounts(counts[1], k, p, first, end);
+      (*next_s)[row] = TowardsPooled(n_s, towards_s[row], s);
+      (*next_f)[row] = TowardsPooled(n_f, towards_f[row], s);
+      if (!tie_no_evidence) continue;
+      const double total = std::accumulate(n_s.begin(), n_s.end(), 0.0) + std::accumulate(n_f.begin(), n_f.end(), 0.0);
+      const double p0 = (n_s[0] + n_f[0] + s * (towards_s[row][0] + towards_f[row][0])) / (total + 2.0 * s);
+      TieNoEvidence(p0, &(*next_s)[row], &(*next_f)[row]);
+    }
+  }
+}
+
 // The per-action tables of Calibrate's `by_action`, from the type's estimates in `m`.
 void EstimateActionTables(const TypeCounts& c, FailureType t, const IsolatorParams& base, double pseudocount,
                           bool tie_no_evidence, const std::string& field, FailureModelParams* m,
@@ -93,7 +153,8 @@ void EstimateActionTables(const TypeCounts& c, FailureType t, const IsolatorPara
     const double n_f = std::accumulate(a.emissions[1].begin(), a.emissions[1].end(), 0.0);
     if (n_s + n_f <= 0.0) continue;
     ActionEmissions e;
-    e.evidence_weight = a.runs / (n_s + n_f);
+    const bool autoregressive = base.emissions == EmissionModel::kAutoregressive;
+    e.evidence_weight = autoregressive ? 1.0 : a.runs / (n_s + n_f);
     e.cpt_success = TowardsPooled(a.emissions[0], m->cpt_success, s);
     e.cpt_failure = TowardsPooled(a.emissions[1], m->cpt_failure, s);
     if (tie_no_evidence) {
@@ -105,6 +166,21 @@ void EstimateActionTables(const TypeCounts& c, FailureType t, const IsolatorPara
     const std::string where = field + ".by_action." + action;
     support->push_back({where + ".cpt.success", n_s});
     support->push_back({where + ".cpt.failure", n_f});
+    if (autoregressive) {
+      SmoothNextTables(a.next, base.run_bins, static_cast<std::size_t>(k), m->next_success, m->next_failure,
+                       k * pseudocount, tie_no_evidence, &e.next_success, &e.next_failure);
+      for (std::size_t z = 0; z < 2; ++z) {
+        double samples = 0.0;
+        for (const std::vector<double>& row : a.next[z]) samples = std::accumulate(row.begin(), row.end(), samples);
+        support->push_back({where + (z == 0 ? ".next.success" : ".next.failure"), samples});
+      }
+    }
+    const double from_s = a.transitions_into[0][0] + a.transitions_into[0][1];
+    if (from_s > 0.0) {
+      const double s_onset = 2.0 * pseudocount;
+      e.onset = (a.transitions_into[0][1] + s_onset * m->onset) / (from_s + s_onset);
+      support->push_back({where + ".onset", from_s});
+    }
     const bool detected_here = !a.detection[0].empty() || !a.detection[1].empty();
     if (!base.detection_checks.empty() && detected_here) {
       const double s_checks = static_cast<double>(base.detection_checks.size()) * pseudocount;
@@ -127,12 +203,12 @@ CalibrationCounts::CalibrationCounts() {
     const auto n = static_cast<std::size_t>(NumSymbols(t));
     TypeCounts& c = At(counts_, t);
     for (auto& row : c.emissions) row.assign(n, 0.0);
-    for (auto& table : c.next) table.assign(n, std::vector<double>(n, 0.0));
+    for (auto& table : c.next) table = ZeroNextCounts(n);
   }
 }
 
 void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int previous_symbol,
-                                const std::string& action) {
+                                const std::string& action, int previous_run_length) {
   CheckLatent(latent);
   const auto check = [type](int y, int lowest) {
     if (y < lowest || y >= NumSymbols(type)) {
@@ -142,16 +218,25 @@ void CalibrationCounts::AddTick(FailureType type, int latent, int symbol, int pr
   };
   check(symbol, 0);
   check(previous_symbol, -1);  // -1: the action's first tick
+  if (previous_symbol >= 0 && previous_run_length < 1) {
+    throw std::invalid_argument("the previous symbol's run must have lasted at least one tick, got " +
+                                std::to_string(previous_run_length));
+  }
   TypeCounts& c = At(counts_, type);
   const auto z = static_cast<std::size_t>(latent);
-  c.emissions[z][static_cast<std::size_t>(symbol)] += 1.0;
-  if (previous_symbol >= 0) {
-    c.next[z][static_cast<std::size_t>(previous_symbol)][static_cast<std::size_t>(symbol)] += 1.0;
-  }
+  const auto y = static_cast<std::size_t>(symbol);
+  // The row of (run length, previous symbol) in TypeCounts::next.
+  const std::size_t row = previous_symbol < 0 ? 0
+                                              : static_cast<std::size_t>(std::min(previous_run_length, kMaxRunClassEdge) - 1) *
+                                                        c.emissions[0].size() +
+                                                    static_cast<std::size_t>(previous_symbol);
+  c.emissions[z][y] += 1.0;
+  if (previous_symbol >= 0) c.next[z][row][y] += 1.0;
   if (previous_symbol != symbol) c.runs += 1.0;
   if (action.empty()) return;
   ActionTickCounts& a = ActionCounts(&c, action);
-  a.emissions[z][static_cast<std::size_t>(symbol)] += 1.0;
+  a.emissions[z][y] += 1.0;
+  if (previous_symbol >= 0) a.next[z][row][y] += 1.0;
   if (previous_symbol != symbol) a.runs += 1.0;
 }
 
@@ -160,10 +245,13 @@ void CalibrationCounts::AddFirstNode(FailureType type, int latent) {
   At(counts_, type).first[static_cast<std::size_t>(latent)] += 1.0;
 }
 
-void CalibrationCounts::AddNodeTransition(FailureType type, int from_latent, int to_latent) {
+void CalibrationCounts::AddNodeTransition(FailureType type, int from_latent, int to_latent, const std::string& action) {
   CheckLatent(from_latent);
   CheckLatent(to_latent);
-  At(counts_, type).transitions[static_cast<std::size_t>(from_latent)][static_cast<std::size_t>(to_latent)] += 1.0;
+  const auto a = static_cast<std::size_t>(from_latent), b = static_cast<std::size_t>(to_latent);
+  TypeCounts& c = At(counts_, type);
+  c.transitions[a][b] += 1.0;
+  if (!action.empty()) ActionCounts(&c, action).transitions_into[a][b] += 1.0;
 }
 
 void CalibrationCounts::AddOnsetTick(FailureType type, bool started) {
@@ -184,19 +272,21 @@ void CalibrationCounts::Merge(const CalibrationCounts& other) {
     TypeCounts& a = At(counts_, t);
     const TypeCounts& b = other.counts(t);
     for (std::size_t z = 0; z < 2; ++z) {
-      for (std::size_t y = 0; y < a.emissions[z].size(); ++y) {
-        a.emissions[z][y] += b.emissions[z][y];
-        for (std::size_t x = 0; x < a.next[z][y].size(); ++x) a.next[z][y][x] += b.next[z][y][x];
-      }
+      for (std::size_t y = 0; y < a.emissions[z].size(); ++y) a.emissions[z][y] += b.emissions[z][y];
       a.first[z] += b.first[z];
       for (std::size_t k = 0; k < 2; ++k) a.transitions[z][k] += b.transitions[z][k];
     }
     for (std::size_t z = 0; z < 2; ++z) {
       for (const auto& [check, n] : b.detection[z]) a.detection[z][check] += n;
     }
+    AddNextCounts(b.next, &a.next);
     a.runs += b.runs;
     for (const auto& [action, tb] : b.by_action) {
       ActionTickCounts& ta = ActionCounts(&a, action);
+      AddNextCounts(tb.next, &ta.next);
+      for (std::size_t z = 0; z < 2; ++z) {
+        for (std::size_t k = 0; k < 2; ++k) ta.transitions_into[z][k] += tb.transitions_into[z][k];
+      }
       for (std::size_t z = 0; z < 2; ++z) {
         for (std::size_t y = 0; y < tb.emissions[z].size(); ++y) ta.emissions[z][y] += tb.emissions[z][y];
       }
@@ -214,9 +304,6 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
                             double pseudocount, bool tie_no_evidence, bool by_action) {
   if (!std::isfinite(pseudocount) || pseudocount < 0.0) {
     throw std::invalid_argument("pseudocount must be finite and >= 0");
-  }
-  if (by_action && base.emissions != EmissionModel::kIndependent) {
-    throw std::invalid_argument("per-action tables need independent emissions");
   }
   CalibrationResult result{base, {}};
   for (FailureType t : kAllFailureTypes) {
@@ -237,21 +324,33 @@ CalibrationResult Calibrate(const CalibrationCounts& counts, const IsolatorParam
       TieNoEvidence(PooledNoEvidence(c.emissions[0], c.emissions[1], pseudocount), &m.cpt_success, &m.cpt_failure);
     }
     if (base.emissions == EmissionModel::kAutoregressive) {
+      // The first-order rows over every run length, replicated per run class ...
       const std::size_t k = c.emissions[0].size();
-      m.next_success.assign(k, m.cpt_success);
-      m.next_failure.assign(k, m.cpt_failure);
+      std::vector<std::vector<double>> first_s(k, m.cpt_success), first_f(k, m.cpt_failure);
       std::array<std::vector<double>, 2> samples{std::vector<double>(k, 0.0), std::vector<double>(k, 0.0)};
       for (std::size_t prev = 0; prev < k; ++prev) {
+        const std::array<std::vector<double>, 2> n{RunCounts(c.next[0], k, prev, 1, kMaxRunClassEdge + 1),
+                                                   RunCounts(c.next[1], k, prev, 1, kMaxRunClassEdge + 1)};
         for (std::size_t z = 0; z < 2; ++z) {
-          std::vector<double>& row = (z == 0 ? m.next_success : m.next_failure)[prev];
           std::vector<double> p_row;
-          if (Smooth(c.next[z][prev], pseudocount, &p_row)) row = p_row;
-          samples[z][prev] = std::accumulate(c.next[z][prev].begin(), c.next[z][prev].end(), 0.0);
+          if (Smooth(n[z], pseudocount, &p_row)) (z == 0 ? first_s : first_f)[prev] = p_row;
+          samples[z][prev] = std::accumulate(n[z].begin(), n[z].end(), 0.0);
         }
-        if (tie_no_evidence) {
-          TieNoEvidence(PooledNoEvidence(c.next[0][prev], c.next[1][prev], pseudocount), &m.next_success[prev],
-                        &m.next_failure[prev]);
-        }
+        if (tie_no_evidence) TieNoEvidence(PooledNoEvidence(n[0], n[1], pseudocount), &first_s[prev], &first_f[prev]);
+      }
+      std::vector<std::vector<double>> towards_s, towards_f;
+      for (std::size_t r = 0; r < base.run_bins.size(); ++r) {
+        towards_s.insert(towards_s.end(), first_s.begin(), first_s.end());
+        towards_f.insert(towards_f.end(), first_f.begin(), first_f.end());
+      }
+      // ... and with several classes each class's rows smoothed towards them (one class: the
+      // first-order rows themselves).
+      if (base.run_bins.size() == 1) {
+        m.next_success = std::move(towards_s);
+        m.next_failure = std::move(towards_f);
+      } else {
+        SmoothNextTables(c.next, base.run_bins, k, towards_s, towards_f, static_cast<double>(k) * pseudocount,
+                         tie_no_evidence, &m.next_success, &m.next_failure);
       }
       report("next.success", samples[0]);
       report("next.failure", samples[1]);

@@ -89,34 +89,87 @@ void ForEachReference(const Observation& obs, const Expectation& expect, F&& f) 
   }
 }
 
-ShiftStats ComputeShift(const Observation& obs, const Expectation& expect,
-                        const FeatureParams& params) noexcept {
-  ShiftStats stats;
+// A rigid motion of the plane: p -> R p + t on the horizontal coordinates.
+struct PlaneMotion {
+  Eigen::Rotation2Dd R{0.0};
+  Eigen::Vector2d t = Eigen::Vector2d::Zero();
+
+  Eigen::Vector2d operator()(const Eigen::Vector2d& p) const { return R * p + t; }
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const {
+    return {(*this)(Eigen::Vector2d(p.head<2>())).x(), (*this)(Eigen::Vector2d(p.head<2>())).y(), p.z()};
+  }
+};
+
+// The least-squares rigid motion taking the expected positions to the seen ones (2-D Kabsch:
+// the rotation from the centred cross terms, then the translation of the centroids) over the
+// pairs each(f) calls f(expected, seen) with (at least one).
+template <typename Each>
+PlaneMotion FitMotion(Each&& each) {
+  int n = 0;
   Eigen::Vector2d sum_expected = Eigen::Vector2d::Zero();
   Eigen::Vector2d sum_seen = Eigen::Vector2d::Zero();
-  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
-    ++stats.detected;
-    if ((o - e).norm() > params.position_tolerance_m) ++stats.displaced;
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    ++n;
     sum_expected += e;
     sum_seen += o;
   });
-  if (stats.displaced < 2) return stats;
-  // The least-squares rigid motion taking the expected positions to the seen ones (2-D
-  // Kabsch: the rotation from the centred cross terms, then the translation of the centroids).
-  const Eigen::Vector2d c_expected = sum_expected / stats.detected;
-  const Eigen::Vector2d c_seen = sum_seen / stats.detected;
+  const Eigen::Vector2d c_expected = sum_expected / n;
+  const Eigen::Vector2d c_seen = sum_seen / n;
   double dot = 0.0, cross = 0.0;
-  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
     const Eigen::Vector2d a = e - c_expected, b = o - c_seen;
     dot += a.dot(b);
     cross += a.x() * b.y() - a.y() * b.x();
   });
-  const Eigen::Rotation2Dd R(std::atan2(cross, dot));
-  const Eigen::Vector2d t = c_seen - R * c_expected;
-  ForEachReference(obs, expect, [&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
-    if ((R * e + t - o).norm() > params.shift_agreement_m) stats.agree = false;
+  PlaneMotion m;
+  m.R = Eigen::Rotation2Dd(std::atan2(cross, dot));
+  m.t = c_seen - m.R * c_expected;
+  return m;
+}
+
+ShiftStats ComputeShift(const Observation& obs, const Expectation& expect,
+                        const FeatureParams& params) noexcept {
+  ShiftStats stats;
+  const auto each = [&](auto&& f) { ForEachReference(obs, expect, f); };
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    ++stats.detected;
+    if ((o - e).norm() > params.position_tolerance_m) ++stats.displaced;
+  });
+  if (stats.displaced < 2) return stats;
+  const PlaneMotion m = FitMotion(each);
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    if ((m(e) - o).norm() > params.shift_agreement_m) stats.agree = false;
   });
   return stats;
+}
+
+// Where the perceived world puts what the executor expects at a place: the markers' rigid
+// motion, when the map's markers expected in view and seen fix one (FeatureParams::
+// markers_frame; at least two seen, one of them displaced beyond position_tolerance, every
+// one within shift_agreement of the fit), else the identity. A localization error moves the
+// whole perceived world by one rigid motion (the believed pose composed with the inverse of
+// the true one); the markers are fixed to the floor, so no external event moves them: under
+// their motion, an object the error alone displaced is where it should be seen.
+PlaneMotion SeenFrame(const Observation& obs, const Expectation& expect, const FeatureParams& params) noexcept {
+  if (!params.markers_frame) return {};
+  const auto each = [&](auto&& f) {
+    for (const ExpectedMarker& e : expect.markers) {
+      const MarkerPercept* d = e.visible ? FindMarker(obs, e.marker) : nullptr;
+      if (d != nullptr) f(e.p_W.head<2>(), d->p_W.head<2>());
+    }
+  };
+  int seen = 0, displaced = 0;
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    ++seen;
+    if ((o - e).norm() > params.position_tolerance_m) ++displaced;
+  });
+  if (seen < 2 || displaced == 0) return {};
+  const PlaneMotion m = FitMotion(each);
+  bool agree = true;
+  each([&](const Eigen::Vector2d& e, const Eigen::Vector2d& o) {
+    if ((m(e) - o).norm() > params.shift_agreement_m) agree = false;
+  });
+  return agree ? m : PlaneMotion{};
 }
 
 }  // namespace
@@ -186,11 +239,11 @@ int VisionFeature(int object, const Observation& obs, const Expectation& expect,
                   const FeatureParams& params) noexcept {
   const ExpectedObject* e = FindExpected(expect, object);
   if (e == nullptr || !InView(*e, expect)) return kVisionUnobserved;
+  const Eigen::Vector3d where = SeenFrame(obs, expect, params)(e->p_W);
   if (const ObjectPercept* d = FindDetection(obs, object)) {
-    return (d->p_W - e->p_W).norm() <= params.position_tolerance_m ? kVisionDetected
-                                                                   : kVisionDisplaced;
+    return (d->p_W - where).norm() <= params.position_tolerance_m ? kVisionDetected : kVisionDisplaced;
   }
-  return SomethingElseNear(obs, object, e->p_W, params.position_tolerance_m)
+  return SomethingElseNear(obs, object, where, params.position_tolerance_m)
              ? kVisionUnrecognised
              : kVisionMissing;
 }
@@ -223,15 +276,17 @@ int ExternalFeature(const Observation& obs, const Expectation& expect,
   int in_view = 0;
   int gone = 0;
   int moved = 0;  // displaced in 3-D or toppled (onground changed)
+  const PlaneMotion frame = SeenFrame(obs, expect, params);
   for (const ExpectedObject& e : expect.objects) {
     if (!InView(e, expect)) continue;
     ++in_view;
+    const Eigen::Vector3d where = frame(e.p_W);
     const ObjectPercept* d = FindDetection(obs, e.object);
     if (d == nullptr) {
-      if (!SomethingElseNear(obs, e.object, e.p_W, params.position_tolerance_m)) ++gone;
+      if (!SomethingElseNear(obs, e.object, where, params.position_tolerance_m)) ++gone;
       continue;
     }
-    if ((d->p_W - e.p_W).norm() > params.position_tolerance_m || d->onground != e.onground) {
+    if ((d->p_W - where).norm() > params.position_tolerance_m || d->onground != e.onground) {
       ++moved;
     }
   }

@@ -64,40 +64,48 @@ IsolatorModel::IsolatorModel(IsolatorParams params, std::vector<std::string> obj
     tab.log_cpt_s = LogVector(m.cpt_success);
     tab.log_cpt_f = LogVector(m.cpt_failure);
     tab.num_symbols = NumSymbols(t);
+    for (int d = 0; d <= kMaxRunClassEdge; ++d) tab.run_class.push_back(RunClass(params_.run_bins, std::max(d, 1)));
     const bool autoregressive = params_.emissions == EmissionModel::kAutoregressive;
-    auto emissions = [&](const std::vector<double>& cpt_s, const std::vector<double>& cpt_f, double w,
-                         const std::vector<double>& check_s, const std::vector<double>& check_f) {
+    auto emissions = [&](const std::vector<double>& cpt_s, const std::vector<double>& cpt_f,
+                         const std::vector<std::vector<double>>& next_s, const std::vector<std::vector<double>>& next_f,
+                         double w, const std::vector<double>& check_s, const std::vector<double>& check_f) {
       const std::vector<double> log_s = LogVector(cpt_s);
       const std::vector<double> log_f = LogVector(cpt_f);
       Emissions e{Tempered(log_s, w), Tempered(log_f, w), {}, {}, LogVector(check_s), LogVector(check_f)};
-      // Independent emissions: every row of the next-symbol table is the CPT itself.
-      for (int prev = 0; prev < tab.num_symbols; ++prev) {
-        const auto p = static_cast<std::size_t>(prev);
-        const std::vector<double> ts = Tempered(autoregressive ? LogVector(m.next_success[p]) : log_s, w);
-        const std::vector<double> tf = Tempered(autoregressive ? LogVector(m.next_failure[p]) : log_f, w);
+      // One row per (run class, previous symbol); independent emissions: one class, every
+      // row the CPT itself.
+      const std::size_t rows = params_.run_bins.size() * static_cast<std::size_t>(tab.num_symbols);
+      for (std::size_t row = 0; row < rows; ++row) {
+        const std::vector<double> ts = Tempered(autoregressive ? LogVector(next_s[row]) : log_s, w);
+        const std::vector<double> tf = Tempered(autoregressive ? LogVector(next_f[row]) : log_f, w);
         e.log_next_s.insert(e.log_next_s.end(), ts.begin(), ts.end());
         e.log_next_f.insert(e.log_next_f.end(), tf.begin(), tf.end());
       }
       return e;
     };
-    const Emissions pooled = emissions(m.cpt_success, m.cpt_failure, m.evidence_weight, m.check_success, m.check_failure);
+    const Emissions pooled = emissions(m.cpt_success, m.cpt_failure, m.next_success, m.next_failure,
+                                       m.evidence_weight, m.check_success, m.check_failure);
+    const auto upper = [&m](double onset) -> Pair {
+      return {{{SafeLog(1.0 - onset), SafeLog(onset)}, {SafeLog(m.recovery), SafeLog(1.0 - m.recovery)}}};
+    };
+    tab.log_a_type = upper(m.onset);
     for (const std::string& action : action_names_) {
       const auto own = m.by_action.find(action);
+      const bool own_onset = own != m.by_action.end() && own->second.onset.has_value();
+      tab.log_a.push_back(upper(own_onset ? *own->second.onset : m.onset));
       if (own == m.by_action.end()) {
         tab.emissions.push_back(pooled);
         continue;
       }
       const ActionEmissions& a = own->second;
       const bool own_checks = !a.check_success.empty();
-      tab.emissions.push_back(emissions(a.cpt_success, a.cpt_failure, a.evidence_weight,
-                                        own_checks ? a.check_success : m.check_success,
+      tab.emissions.push_back(emissions(a.cpt_success, a.cpt_failure, a.next_success, a.next_failure,
+                                        a.evidence_weight, own_checks ? a.check_success : m.check_success,
                                         own_checks ? a.check_failure : m.check_failure));
     }
     tab.tick_onset = m.tick_onset;
     tab.log_stay = SafeLog(1.0 - m.tick_onset);
     tab.log_start = SafeLog(m.tick_onset);
-    tab.log_a = {{{SafeLog(1.0 - m.onset), SafeLog(m.onset)},
-                  {SafeLog(m.recovery), SafeLog(1.0 - m.recovery)}}};
     const std::array<double, 2> first{SafeLog(1.0 - m.prior_failure), SafeLog(m.prior_failure)};
     tab.log_first = {{first, first}};
     tab.log_flat_start = first;
@@ -206,7 +214,7 @@ std::array<double, 2> FilteredLastBelief(const IsolatorModel& model, const Insta
   const IsolatorModel::Tables& tab = model.tables(type);
   std::array<double, 2> alpha = s.log_q0;
   for (std::size_t n = 0; n < s.nodes.size(); ++n) {
-    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a;
+    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a[static_cast<std::size_t>(s.nodes[n].action_id)];
     const bool open = s.open && n + 1 == s.nodes.size();
     const Pair e = open ? OpenNodeExactEvidence(tab, s, s.nodes[n].num_ticks) : s.nodes[n].log_evidence_exact;
     std::array<double, 2> next{kLogZero, kLogZero};
@@ -264,6 +272,7 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
     UpperNode node;
     node.action_index = action_index;
+    node.action_id = state->action_id_;
     node.start_time_s = time_s;
     node.onset_time_s = time_s;
     s.nodes.push_back(node);  // within reserved capacity: no allocation
@@ -274,6 +283,7 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
     s.vit_s = s.vit_f = 0.0;
     s.vit_onset_s = time_s;
     s.last_symbol = -1;
+    s.run_length = 0;
   }
   state->in_action_ = true;
 }
@@ -290,7 +300,7 @@ void StepInstance(const IsolatorModel::Tables& tab, int action_id, int y, double
   // mode's minima take the type's raw CPTs.
   const IsolatorModel::Emissions& em = tab.emissions[static_cast<std::size_t>(action_id)];
   const bool first = node.num_ticks == 0;
-  const std::size_t at = first ? sym : static_cast<std::size_t>(s.last_symbol * tab.num_symbols + y);
+  const std::size_t at = first ? sym : tab.NextIndex(s.last_symbol, s.run_length, y);
   const double ls = first ? em.log_first_s[sym] : em.log_next_s[at];
   const double lf = first ? em.log_first_f[sym] : em.log_next_f[at];
   if (first) {
@@ -321,6 +331,7 @@ void StepInstance(const IsolatorModel::Tables& tab, int action_id, int y, double
     }
     s.vit_s = s.vit_s + tab.log_stay + ls;
   }
+  s.run_length = !first && y == s.last_symbol ? s.run_length + 1 : 1;
   s.last_symbol = y;
   ++node.num_ticks;
   if (s.flat_ticks == 0) {
@@ -437,7 +448,8 @@ UpperChainResult SolveUpperChain(const IsolatorModel& model, const IsolatorState
   // psi_n(k, z) = log T_n(k, z) + log e_n(k, z), with z_0 ~ q0.
   std::vector<Pair> psi(K);
   for (std::size_t n = 0; n < K; ++n) {
-    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : tab.log_a;
+    const Pair& into = mode == VerticalMode::kPaper ? tab.log_a_type : tab.log_a[static_cast<std::size_t>(s.nodes[n].action_id)];
+    const Pair& trans = (n == 0 && !s.carried) ? tab.log_first : into;
     const Pair& e = mode == VerticalMode::kExact ? s.nodes[n].log_evidence_exact
                                                  : s.nodes[n].log_evidence_paper;
     for (int k = 0; k < 2; ++k) {

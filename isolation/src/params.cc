@@ -67,7 +67,41 @@ void CheckEvidenceWeight(const std::string& field, double w) {
   }
 }
 
+// A next-symbol table of one type: one row per run class and previous symbol.
+void CheckNextTable(const std::string& field, const std::vector<std::vector<double>>& table, FailureType t,
+                    const std::vector<int>& run_bins) {
+  const std::size_t k = static_cast<std::size_t>(NumSymbols(t));
+  if (table.size() != run_bins.size() * k) {
+    Reject(field, "has " + std::to_string(table.size()) + " rows, autoregressive emissions need one per " +
+                      std::string(FailureTypeKey(t)) + " symbol (" + std::to_string(k) + ") and run class (" +
+                      std::to_string(run_bins.size()) + ")");
+  }
+  for (std::size_t row = 0; row < table.size(); ++row) {
+    std::string where = field;  // appended in steps: g++ 12 warns falsely (-Wrestrict) on one expression
+    where += '.';
+    where += SymbolName(t, static_cast<int>(row % k));
+    if (run_bins.size() > 1) {
+      where += '.';
+      where += std::to_string(run_bins[row / k]);
+    }
+    CheckCpt(where, table[row], t);
+  }
+}
+
 }  // namespace
+
+void ValidateRunBins(const std::vector<int>& run_bins) {
+  if (run_bins.empty() || run_bins.front() != 1) Reject("run_bins", "must start at 1");
+  for (std::size_t r = 1; r < run_bins.size(); ++r) {
+    if (run_bins[r] <= run_bins[r - 1]) Reject("run_bins", "must be strictly increasing");
+  }
+  if (run_bins.back() > kMaxRunClassEdge) Reject("run_bins", "must stay within " + std::to_string(kMaxRunClassEdge) + " ticks");
+}
+
+int RunClass(const std::vector<int>& run_bins, int run_length) noexcept {
+  const auto it = std::upper_bound(run_bins.begin(), run_bins.end(), run_length);
+  return it == run_bins.begin() ? 0 : static_cast<int>(it - run_bins.begin()) - 1;
+}
 
 const ProbabilityMap* ProbabilityMaps::Find(std::string_view name) const {
   if (name == "exact") return &exact;
@@ -164,6 +198,9 @@ void ValidateParams(const IsolatorParams& params) {
       }
     }
   }
+  ValidateRunBins(params.run_bins);
+  const bool autoregressive = params.emissions == EmissionModel::kAutoregressive;
+  if (!autoregressive && params.run_bins.size() > 1) Reject("run_bins", "are given, but the emissions are independent");
   for (std::size_t c = 0; c < params.detection_checks.size(); ++c) {
     const std::string& check = params.detection_checks[c];
     if (check.empty()) Reject("detection_checks", "a check name is empty");
@@ -186,10 +223,20 @@ void ValidateParams(const IsolatorParams& params) {
     CheckEvidenceWeight(field + ".evidence_weight", m.evidence_weight);
     CheckCpt(field + ".cpt.success", m.cpt_success, t);
     CheckCpt(field + ".cpt.failure", m.cpt_failure, t);
-    const bool autoregressive = params.emissions == EmissionModel::kAutoregressive;
+    // Next-symbol tables: required under autoregressive emissions, refused under independent ones.
+    const auto check_next = [&](const std::string& where, const std::vector<std::vector<double>>& s_table,
+                                const std::vector<std::vector<double>>& f_table) {
+      for (const auto& [name, table] : {std::pair{"success", &s_table}, std::pair{"failure", &f_table}}) {
+        const std::string next = where + ".next." + name;
+        if (autoregressive) {
+          CheckNextTable(next, *table, t, params.run_bins);
+        } else if (!table->empty()) {
+          Reject(next, "is given, but the emissions are independent");
+        }
+      }
+    };
     for (const auto& [action, e] : m.by_action) {
       const std::string where = field + ".by_action." + action;
-      if (autoregressive) Reject(where, "per-action tables need independent emissions");
       const auto rel = params.relations.find(action);
       const bool related = rel != params.relations.end() &&
                            std::any_of(rel->second.begin(), rel->second.end(), [t](const Relation& r) { return r.type == t; });
@@ -197,24 +244,13 @@ void ValidateParams(const IsolatorParams& params) {
       CheckEvidenceWeight(where + ".evidence_weight", e.evidence_weight);
       CheckCpt(where + ".cpt.success", e.cpt_success, t);
       CheckCpt(where + ".cpt.failure", e.cpt_failure, t);
+      check_next(where, e.next_success, e.next_failure);
+      if (e.onset) CheckProbability(where + ".onset", *e.onset);
       if (e.check_success.empty() && e.check_failure.empty()) continue;
       CheckCheckTable(where + ".detection.success", e.check_success, params.detection_checks);
       CheckCheckTable(where + ".detection.failure", e.check_failure, params.detection_checks);
     }
-    for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
-      const std::string next = field + ".next." + name;
-      if (!autoregressive) {
-        if (!table->empty()) Reject(next, "is given, but the emissions are independent");
-        continue;
-      }
-      if (static_cast<int>(table->size()) != NumSymbols(t)) {
-        Reject(next, "has " + std::to_string(table->size()) + " rows, autoregressive emissions need one per " +
-                         std::string(FailureTypeKey(t)) + " symbol (" + std::to_string(NumSymbols(t)) + ")");
-      }
-      for (std::size_t p = 0; p < table->size(); ++p) {
-        CheckCpt(next + "." + std::string(SymbolName(t, static_cast<int>(p))), (*table)[p], t);
-      }
-    }
+    check_next(field, m.next_success, m.next_failure);
   }
 }
 

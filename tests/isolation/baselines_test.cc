@@ -127,34 +127,44 @@ TEST(FlatBaseline, TemperedEmissionsEqualEnumerationOverPaths) {
 }
 
 TEST(FlatBaseline, AutoregressiveEmissionsEqualEnumerationOverPaths) {
-  // Autoregressive emissions: a tick's factor is P(y_t | y_t-1, x_t)^w when the previous
-  // tick belongs to the same action, P(y_t | x_t)^w at an action's first tick. Checked
-  // against the sum over all 2^T latent paths of the flat chain, over three actions.
+  // Autoregressive emissions: a tick's factor is P(y_t | y_t-1, r, x_t)^w when the previous
+  // tick belongs to the same action (r the class of the run it ends: one class, or runs of
+  // 1, 2-3 and 4 or more ticks), P(y_t | x_t)^w at an action's first tick. Checked against
+  // the sum over all 2^T latent paths of the flat chain, over three actions.
   std::mt19937_64 rng(2026);
   for (int trial = 0; trial < 100; ++trial) {
     IsolatorParams p = GripperOnly(rng);
     p.emissions = EmissionModel::kAutoregressive;
+    if (trial % 2 == 1) p.run_bins = {1, 2, 4};
     for (FailureModelParams& mt : p.models) {
       const int n = static_cast<int>(mt.cpt_success.size());
       for (auto* table : {&mt.next_success, &mt.next_failure}) {
         table->clear();
-        for (int r = 0; r < n; ++r) table->push_back(testing::RandomDistribution(rng, n, 0.0));
+        for (std::size_t r = 0; r < p.run_bins.size() * static_cast<std::size_t>(n); ++r) {
+          table->push_back(testing::RandomDistribution(rng, n, 0.0));
+        }
       }
     }
     auto& m = p.models[static_cast<std::size_t>(FailureType::kGripper)];
     m.evidence_weight = 1.0 - testing::Uniform01(rng);  // (0, 1]
     const IsolatorModel model(p, {"box"});
     IsolatorState state(model);
-    std::vector<int> symbols, previous;  // every tick; its action's previous symbol or -1
+    // Every tick; its action's previous symbol (or -1) and that symbol's run so far.
+    std::vector<int> symbols, previous, run;
     for (int a = 0; a < 3; ++a) {
       BeginAction(model, a, "grip", {}, a, &state);
-      for (int t = 0, ticks = 1 + testing::UniformInt(rng, 4); t < ticks; ++t) {
-        const int y = testing::UniformInt(rng, kNumGripperSymbols);
+      int length = 0;  // of the run the latest tick ends
+      for (int t = 0, ticks = 1 + testing::UniformInt(rng, 5); t < ticks; ++t) {
+        // Half the ticks repeat the previous one's symbol, for runs of every class.
+        const bool repeat = t > 0 && testing::UniformInt(rng, 2) == 1;
+        const int y = repeat ? symbols.back() : testing::UniformInt(rng, kNumGripperSymbols);
         Observation obs;
         Expectation expect;
         testing::GripperTick(y, p.features, a + 0.1 * t, &obs, &expect);
         Update(model, obs, expect, &state);
         previous.push_back(t == 0 ? -1 : symbols.back());
+        run.push_back(length);
+        length = t > 0 && y == symbols.back() ? length + 1 : 1;
         symbols.push_back(y);
       }
       EndAction(model, a + 1.0, &state);
@@ -166,7 +176,9 @@ TEST(FlatBaseline, AutoregressiveEmissionsEqualEnumerationOverPaths) {
     auto factor = [&](int x, std::size_t t) {
       const auto y = static_cast<std::size_t>(symbols[t]);
       if (previous[t] < 0) return emit(x, symbols[t]);
-      const auto& row = (x == kFailure ? m.next_failure : m.next_success)[static_cast<std::size_t>(previous[t])];
+      const std::size_t r = p.run_bins.size() == 1 ? 0 : run[t] >= 4 ? 2 : run[t] >= 2 ? 1 : 0;
+      const auto& row = (x == kFailure ? m.next_failure : m.next_success)[r * kNumGripperSymbols +
+                                                                          static_cast<std::size_t>(previous[t])];
       return std::pow(row[y], m.evidence_weight);
     };
     double total = 0.0, end_f = 0.0;

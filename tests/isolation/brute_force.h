@@ -143,21 +143,30 @@ struct ChainParams {
   double recovery = 0.0;
   double tick_onset = 0.0;  ///< h
   std::vector<double> cpt_s, cpt_f;
-  /// Autoregressive emissions when not empty: next_s[p][y] = P(y_t = y | y_t-1 = p, S).
+  /// Autoregressive emissions when not empty: next_s[r * K + p][y] = P(y_t = y | y_t-1 = p,
+  /// its run in class r, S), K symbols, r the class of run_bins (lower edges) holding the
+  /// length of the run y_t-1 ends.
   std::vector<std::vector<double>> next_s, next_f;
+  std::vector<int> run_bins{1};
   double evidence_weight = 1.0;  ///< w: exact-mode emission factors are P(.)^w
 };
 
-/// The exact-mode emission factor of one tick with symbol y after `previous` (-1 for an
-/// action's first tick): P(y | x)^w, or P(y | previous, x)^w under autoregressive
-/// emissions past the first tick. A tempered likelihood, not normalised over y for w < 1.
-inline double Emission(const ChainParams& c, int x, int previous, int y) {
-  const auto k = static_cast<std::size_t>(y);
-  if (c.next_s.empty() || previous < 0) {
+/// The exact-mode emission factor of tick t of an action's symbols y: P(y_t | x)^w, or
+/// P(y_t | y_t-1, the class of its run, x)^w under autoregressive emissions past the first
+/// tick. A tempered likelihood, not normalised over y for w < 1.
+inline double Emission(const ChainParams& c, int x, const std::vector<int>& y, std::size_t t) {
+  const auto k = static_cast<std::size_t>(y[t]);
+  if (c.next_s.empty() || t == 0) {
     return std::pow(x == kFailure ? c.cpt_f[k] : c.cpt_s[k], c.evidence_weight);
   }
-  const auto p = static_cast<std::size_t>(previous);
-  return std::pow(x == kFailure ? c.next_f[p][k] : c.next_s[p][k], c.evidence_weight);
+  int run = 1;  // ticks of the run y[t - 1] ends, within the action
+  while (run < static_cast<int>(t) && y[t - 1 - static_cast<std::size_t>(run)] == y[t - 1]) ++run;
+  std::size_t r = 0;  // the last class whose lower edge the run reaches
+  for (std::size_t b = 0; b < c.run_bins.size(); ++b) {
+    if (run >= c.run_bins[b]) r = b;
+  }
+  const std::size_t row = r * c.cpt_s.size() + static_cast<std::size_t>(y[t - 1]);
+  return std::pow(x == kFailure ? c.next_f[row][k] : c.next_s[row][k], c.evidence_weight);
 }
 
 /// Upper transition A(k, z).
@@ -209,8 +218,9 @@ inline double ChildPathProb(const ChainParams& c, int z_prev, int z, const std::
 /// Enumerates every (z, x_1..x_K) jointly: no factorisation over nodes, so this
 /// is the literal sum over all joint assignments.
 ///
-/// `node_emissions` (per-action emissions): when not empty, node n's ticks are scored
-/// with node_emissions[n-1]'s CPTs and weight (the rest of the chain is c's).
+/// `node_emissions` (per-action tables): when not empty, node n's ticks are scored with
+/// node_emissions[n-1]'s tables and weight, and it is entered with that one's onset and
+/// recovery (the rest of the chain is c's).
 inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::array<double, 2>& q0,
                                               bool first_via_prior,
                                               const std::vector<std::vector<int>>& nodes,
@@ -235,7 +245,7 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
       if (n == 1 && first_via_prior) {
         upper *= z == kFailure ? c.prior : 1.0 - c.prior;
       } else {
-        upper *= UpperA(c, zbit(n - 1), z);
+        upper *= UpperA(node_emissions.empty() ? c : node_emissions[static_cast<std::size_t>(n - 1)], zbit(n - 1), z);
       }
     }
     if (upper == 0.0) continue;
@@ -250,7 +260,7 @@ inline std::vector<double> EnumerateHhmmExact(const ChainParams& c, const std::a
         for (std::size_t t = 0; t < y.size(); ++t) xn[t] = static_cast<int>((xmask >> bit++) & 1u);
         p *= ChildPathProb(c, zbit(n - 1), zbit(n), xn, p_end_f[static_cast<std::size_t>(n - 1)]);
         const ChainParams& em = node_emissions.empty() ? c : node_emissions[static_cast<std::size_t>(n - 1)];
-        for (std::size_t t = 0; t < y.size(); ++t) p *= Emission(em, xn[t], t == 0 ? -1 : y[t - 1], y[t]);
+        for (std::size_t t = 0; t < y.size(); ++t) p *= Emission(em, xn[t], y, t);
       }
       sum += p;
     }

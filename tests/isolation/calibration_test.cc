@@ -281,7 +281,90 @@ TEST(Calibrate, PerActionTablesAreSmoothedTowardsTheTypesOnHandCountedData) {
   IsolatorParams with_table = base;
   with_table.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["pick-up"] = pick;
   EXPECT_TRUE(Model(Calibrate(c, with_table, 1.0), FailureType::kGripper).by_action.empty());
-  EXPECT_THROW(Calibrate(c, AutoregressiveBase(), 1.0, false, true), std::invalid_argument);
+}
+
+TEST(Calibrate, RunClassRowsAreSmoothedTowardsTheFirstOrderRow) {
+  // Gripper ticks of one action, success: h h h h w (h = holding, w = weak), so after h the
+  // run had lasted 1, 2, 3 and 4 ticks; classes {1, 3}: runs of 1-2 ticks and of 3 or more.
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1);
+  for (int run = 1; run <= 3; ++run) c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding, "", run);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding, "", 4);
+  IsolatorParams base = AutoregressiveBase();
+  base.run_bins = {1, 3};
+  for (auto& m : base.models) {
+    m.next_success.assign(2 * m.cpt_success.size(), m.cpt_success);
+    m.next_failure.assign(2 * m.cpt_failure.size(), m.cpt_failure);
+  }
+  const CalibrationResult r = Calibrate(c, base, 1.0);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  ASSERT_EQ(g.next_success.size(), 2u * kNumGripperSymbols);
+  // First order after h: {h: 3, w: 1}, (count + 1) / (4 + 6) = h 0.4, w 0.2, the rest 0.1.
+  // Class 1-2: {h: 2}, (n + 6 P) / (2 + 6): h (2 + 2.4) / 8, w 1.2 / 8, the rest 0.6 / 8.
+  ExpectNear(g.next_success[kGripperHolding], {0.075, 0.55, 0.15, 0.075, 0.075, 0.075});
+  // Class 3+: {h: 1, w: 1}: h (1 + 2.4) / 8, w (1 + 1.2) / 8.
+  ExpectNear(g.next_success[kNumGripperSymbols + kGripperHolding], {0.075, 0.425, 0.275, 0.075, 0.075, 0.075});
+  // A row without samples in any class: the smoothed CPT in both classes.
+  ExpectNear(g.next_success[kNumGripperSymbols + kGripperEmpty], g.cpt_success);
+  // The counts land in one row per run length: a run of 70 ticks is counted as the longest.
+  CalibrationCounts longest;
+  longest.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding, "", 70);
+  const auto& next = longest.counts(FailureType::kGripper).next[kSuccess];
+  EXPECT_EQ(next[static_cast<std::size_t>(kMaxRunClassEdge - 1) * kNumGripperSymbols + kGripperHolding][kGripperHolding],
+            1.0);
+  EXPECT_THROW(c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding, "", 0), std::invalid_argument);
+}
+
+TEST(Calibrate, PerActionOnsetIsSmoothedTowardsTheTypes) {
+  // Gripper: transitions from a success into pick-up S -> F once and S -> S three times, and
+  // four more S -> S elsewhere (no action named).
+  IsolatorParams base = Base();
+  base.relations["pick-up"] = {Relation{FailureType::kGripper, -1}};
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1, "pick-up");
+  c.AddNodeTransition(FailureType::kGripper, kSuccess, kFailure, "pick-up");
+  for (int i = 0; i < 3; ++i) c.AddNodeTransition(FailureType::kGripper, kSuccess, kSuccess, "pick-up");
+  for (int i = 0; i < 4; ++i) c.AddNodeTransition(FailureType::kGripper, kSuccess, kSuccess);
+  c.AddNodeTransition(FailureType::kGripper, kFailure, kFailure, "pick-up");  // not from a success
+  const CalibrationResult r = Calibrate(c, base, 1.0, false, /*by_action=*/true);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  EXPECT_NEAR(g.onset, 2.0 / 10, 1e-15);  // (1 + 1) / (8 + 2)
+  // (n_a(S -> F) + 2 onset) / (n_a(S -> .) + 2) = (1 + 0.4) / (4 + 2).
+  ASSERT_TRUE(g.by_action.at("pick-up").onset.has_value());
+  EXPECT_NEAR(*g.by_action.at("pick-up").onset, 1.4 / 6, 1e-15);
+  // Without transitions into an action, it keeps the type's onset.
+  CalibrationCounts ticks_only;
+  ticks_only.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1, "pick-up");
+  EXPECT_FALSE(Model(Calibrate(ticks_only, base, 1.0, false, true), FailureType::kGripper)
+                   .by_action.at("pick-up")
+                   .onset.has_value());
+}
+
+TEST(Calibrate, PerActionNextTablesAreSmoothedTowardsTheTypes) {
+  // Autoregressive emissions with per-action tables: pick-up's ticks h h w give after h
+  // {h: 1, w: 1}, and so does the type (every tick is pick-up's).
+  IsolatorParams base = AutoregressiveBase();
+  base.relations["pick-up"] = {Relation{FailureType::kGripper, -1}};
+  CalibrationCounts c;
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, -1, "pick-up");
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperHolding, kGripperHolding, "pick-up", 1);
+  c.AddTick(FailureType::kGripper, kSuccess, kGripperWeak, kGripperHolding, "pick-up", 2);
+  const CalibrationResult r = Calibrate(c, base, 1.0, false, /*by_action=*/true);
+  const FailureModelParams& g = Model(r, FailureType::kGripper);
+  // The type: (count + 1) / (2 + 6) = h 2/8, w 2/8, the rest 1/8.
+  ExpectNear(g.next_success[kGripperHolding], {0.125, 0.25, 0.25, 0.125, 0.125, 0.125});
+  // The action: (n + 6 P) / (2 + 6) = h (1 + 1.5) / 8, w the same, the rest 0.75 / 8.
+  const ActionEmissions& a = g.by_action.at("pick-up");
+  ExpectNear(a.next_success[kGripperHolding], {0.09375, 0.3125, 0.3125, 0.09375, 0.09375, 0.09375});
+  EXPECT_EQ(a.evidence_weight, 1.0);  // the tables model the persistence
+  bool reported = false;
+  for (const EstimateSupport& e : r.support) {
+    if (e.field == "models.gripper.by_action.pick-up.next.success") {
+      EXPECT_EQ(e.samples, 2.0);
+      reported = true;
+    }
+  }
+  EXPECT_TRUE(reported);
 }
 
 TEST(Calibrate, PerActionCheckTablesAreSmoothedTowardsTheTypesOnHandCountedData) {

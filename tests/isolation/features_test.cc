@@ -210,6 +210,53 @@ TEST(LocalizationFeature, ATurnOfTheWholeWorldIsACommonShift) {
   EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);
 }
 
+// Under a localization error the markers show the perceived world's rigid motion; Vision(o)
+// and ExternalEvent then expect each object where that motion puts it (markers_frame), so the
+// error alone leaves them with nothing to report, and what it does not explain stands out.
+TEST(VisionAndExternalFeatures, AreJudgedWhereTheMarkersPutEachObject) {
+  Expectation e = TwoObjects();
+  e.markers = {{0, Eigen::Vector3d(2.5, 1.0, 0.0), true}, {1, Eigen::Vector3d(2.0, -1.0, 0.0), true}};
+  const Eigen::Rotation2Dd R(8.0 * std::numbers::pi / 180.0);  // turned about the robot, then shifted
+  auto moved = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = R * p.head<2>() + Eigen::Vector2d(0.12, -0.05);
+    return Eigen::Vector3d(q.x(), q.y(), p.z());
+  };
+  const Eigen::Vector3d seen0 = moved(e.objects[0].p_W), seen1 = moved(e.objects[1].p_W);
+  Observation o;
+  o.markers = {{0, moved(e.markers[0].p_W)}, {1, moved(e.markers[1].p_W)}};
+  o.objects = {Seen(0, seen0.x(), seen0.y()), Seen(1, seen1.x(), seen1.y())};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationCommonShift);  // the pose still reads wrong
+  FeatureParams believed = kParams;
+  believed.markers_frame = false;
+  EXPECT_EQ(VisionFeature(0, o, e, believed), kVisionDisplaced);
+  EXPECT_EQ(ExternalFeature(o, e, believed), kExternalAllShifted);
+  // Object 0 gone from where the markers put it (and from where it is believed).
+  o.objects = {Seen(1, seen1.x(), seen1.y())};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
+  // Present there but not recognised: Vision's business.
+  o.segments.push_back({seen0, Eigen::Vector3d::Constant(0.05), 200});
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  o.segments.clear();
+  // Seen where it is believed while the markers moved: it did not move with the world.
+  o.objects = {Seen(0, 1.0, 0.0), Seen(1, seen1.x(), seen1.y())};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDisplaced);
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalDisplaced);
+  // One marker fixes no turn, and markers that disagree fix no motion: the believed places.
+  o.objects = {Seen(0, seen0.x(), seen0.y()), Seen(1, seen1.x(), seen1.y())};
+  o.markers.pop_back();
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDisplaced);
+  o.markers.push_back({1, moved(e.markers[1].p_W) + Eigen::Vector3d(0.2, 0.0, 0.0)});
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDisplaced);
+  // Markers where the map has them (within the tolerance) leave the believed places.
+  o.markers = {{0, e.markers[0].p_W}, {1, e.markers[1].p_W + Eigen::Vector3d(0.02, 0.0, 0.0)}};
+  o.objects = {Seen(0, 1.0, 0.0)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+}
+
 TEST(FeatureNames, RoundTripForEveryTypeAndSymbol) {
   for (FailureType t : kAllFailureTypes) {
     EXPECT_EQ(ParseFailureType(FailureTypeKey(t)), t);

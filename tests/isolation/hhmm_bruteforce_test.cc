@@ -1,10 +1,11 @@
 // The isolator's HHMM (isolator.h) against brute-force enumeration of every joint
 // upper/lower latent assignment of small random models (random evidence weights
-// too: emissions P(y | x)^w, independent or autoregressive), and paper mode and the evidence weight against
+// too: emissions P(y | x)^w, independent or autoregressive with random run-length classes), and paper mode and the evidence weight against
 // hand-computed examples.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -53,10 +54,11 @@ IsolatorParams MakeParams(const ChainParams& c, bool carry_belief) {
   g.evidence_weight = c.evidence_weight;
   if (!c.next_s.empty()) {
     p.emissions = EmissionModel::kAutoregressive;
+    p.run_bins = c.run_bins;
     for (FailureType t : kAllFailureTypes) {
       FailureModelParams& m = p.models[static_cast<std::size_t>(t)];
-      m.next_success.assign(m.cpt_success.size(), m.cpt_success);
-      m.next_failure.assign(m.cpt_failure.size(), m.cpt_failure);
+      m.next_success.assign(c.run_bins.size() * m.cpt_success.size(), m.cpt_success);
+      m.next_failure.assign(c.run_bins.size() * m.cpt_failure.size(), m.cpt_failure);
     }
     g.next_success = c.next_s;
     g.next_failure = c.next_f;
@@ -64,12 +66,17 @@ IsolatorParams MakeParams(const ChainParams& c, bool carry_belief) {
   return p;
 }
 
-// Random next-symbol tables (autoregressive emissions) for half of the chains.
+// Random next-symbol tables (autoregressive emissions) for half of the chains, with one to
+// three run-length classes.
 void MaybeAutoregressive(std::mt19937_64& rng, ChainParams* c) {
   if (UniformInt(rng, 2) == 0) return;
+  const std::vector<std::vector<int>> bins = {{1}, {1, 2}, {1, 3}, {1, 2, 3}};
+  c->run_bins = bins[static_cast<std::size_t>(UniformInt(rng, static_cast<int>(bins.size())))];
   for (auto* table : {&c->next_s, &c->next_f}) {
     table->clear();
-    for (int p = 0; p < kNumGripperSymbols; ++p) table->push_back(testing::RandomDistribution(rng, kNumGripperSymbols, 0.0));
+    for (std::size_t row = 0; row < c->run_bins.size() * kNumGripperSymbols; ++row) {
+      table->push_back(testing::RandomDistribution(rng, kNumGripperSymbols, 0.0));
+    }
   }
 }
 
@@ -114,7 +121,9 @@ Plan RandomPlan(std::mt19937_64& rng, int K, int max_ticks) {
     }
     ActionSpec a{true, {}};
     for (int t = UniformInt(rng, max_ticks + 1); t > 0; --t) {
-      a.symbols.push_back(UniformInt(rng, kNumGripperSymbols));
+      // Half the ticks repeat the previous symbol: runs of every run-length class occur.
+      const bool repeat = !a.symbols.empty() && UniformInt(rng, 2) == 1;
+      a.symbols.push_back(repeat ? a.symbols.back() : UniformInt(rng, kNumGripperSymbols));
     }
     plan.push_back(a);
   }
@@ -198,10 +207,11 @@ constexpr std::array<double, 2> kFreshQ0{1.0, 0.0};
 
 TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
   std::mt19937_64 rng(4001);
-  int failure_labels = 0, success_labels = 0, autoregressive = 0;
+  int failure_labels = 0, success_labels = 0, autoregressive = 0, binned = 0;
   for (int k = 0; k < 1000; ++k) {
     const ChainParams c = RandomChain(rng);
     autoregressive += c.next_s.empty() ? 0 : 1;
+    binned += c.next_s.empty() || c.run_bins.size() == 1 ? 0 : 1;
     const IsolatorModel model(MakeParams(c, true), {"box"});
     IsolatorState state(model);
     const Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
@@ -215,29 +225,35 @@ TEST(HhmmExactBruteForce, PosteriorsLabelsAndEvidenceEqualEnumeration) {
                        "case " + std::to_string(k));
     for (int l : r.labels) (l == kFailure ? failure_labels : success_labels)++;
   }
-  // Both labels and both emission models occur, so the checks are not vacuous.
+  // Both labels, both emission models and runs of every class occur, so the checks are not vacuous.
   EXPECT_GT(failure_labels, 250);
   EXPECT_GT(success_labels, 250);
   EXPECT_GT(autoregressive, 400);
   EXPECT_LT(autoregressive, 600);
+  EXPECT_GT(binned, 250);
 }
 
-TEST(HhmmExactBruteForce, PerActionEmissionsEqualEnumerationWithEachNodesTables) {
-  // Action "c" scores its ticks with its own CPTs and weight (by_action), "a" with the
-  // type's: the enumeration gives each node the tables of its action.
+TEST(HhmmExactBruteForce, PerActionTablesEqualEnumerationWithEachNodesTables) {
+  // Action "c" scores its ticks with its own CPTs, next-symbol tables and weight (by_action)
+  // and is entered with its own onset (in half the cases), "a" with the type's: the
+  // enumeration gives each node the tables and the onset of its action.
   std::mt19937_64 rng(4003);
   int own_nodes = 0, pooled_nodes = 0;
   for (int k = 0; k < 500; ++k) {
-    ChainParams c = RandomChain(rng);
-    c.next_s.clear();  // per-action tables are for independent emissions
-    c.next_f.clear();
+    const ChainParams c = RandomChain(rng);
     ChainParams own = c;
     own.cpt_s = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
     own.cpt_f = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
     own.evidence_weight = 1.0 - testing::Uniform01(rng);
+    for (auto* table : {&own.next_s, &own.next_f}) {  // the action's own next-symbol tables too
+      for (std::vector<double>& row : *table) row = testing::RandomDistribution(rng, kNumGripperSymbols, 0.0);
+    }
+    const bool own_onset = UniformInt(rng, 2) == 1;
+    if (own_onset) own.onset = UniformIn(rng, 0.01, 0.99);
     IsolatorParams params = MakeParams(c, true);
-    params.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["c"] = {own.evidence_weight, own.cpt_s,
-                                                                                     own.cpt_f, {}, {}};
+    params.models[static_cast<std::size_t>(FailureType::kGripper)].by_action["c"] = {
+        own.evidence_weight, own.cpt_s, own.cpt_f, {}, {}, own.next_s, own.next_f,
+        own_onset ? std::optional<double>(own.onset) : std::nullopt};
     const IsolatorModel model(params, {"box"});
     IsolatorState state(model);
     Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
@@ -280,13 +296,12 @@ TEST(HhmmExactBruteForce, TheDetectionCheckIsOneMoreObservationOfTheLastNode) {
     // Action "c" (the type's emissions) has its own check tables: they apply when it failed.
     FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
     g.by_action["c"] = {c.evidence_weight, c.cpt_s, c.cpt_f, testing::RandomDistribution(rng, 3, 0.0),
-                        testing::RandomDistribution(rng, 3, 0.0)};
-    if (!c.next_s.empty()) g.by_action.clear();  // per-action tables are for independent emissions
+                        testing::RandomDistribution(rng, 3, 0.0), c.next_s, c.next_f, std::nullopt};
     const IsolatorModel model(p, {"box"});
     IsolatorState state(model);
     Plan plan = RandomPlan(rng, 1 + UniformInt(rng, 4), 4);
     if (!plan.back().related) plan.push_back({true, {kGripperEmpty}});  // the failed action relates the gripper
-    const bool own_checks = !g.by_action.empty() && UniformInt(rng, 2) == 1;
+    const bool own_checks = UniformInt(rng, 2) == 1;
     plan.back().own = own_checks;
     own_check_cases += own_checks ? 1 : 0;
     RunPlan(model, plan, &state);
@@ -356,7 +371,7 @@ TEST(HhmmExactBruteForce, LowerViterbiOnsetIsTheMapOnsetTick) {
       testing::ForEachPath(2, static_cast<int>(y.size()), [&](const std::vector<int>& x) {
         if (x.back() != kFailure) return;
         double p = testing::FreshChainProb(c.tick_onset, x);
-        for (std::size_t t = 0; t < y.size(); ++t) p *= testing::Emission(c, x[t], t == 0 ? -1 : y[t - 1], y[t]);
+        for (std::size_t t = 0; t < y.size(); ++t) p *= testing::Emission(c, x[t], y, t);
         if (p > best) {  // random parameters: exact ties have probability 0
           best = p;
           onset = static_cast<int>(std::find(x.begin(), x.end(), kFailure) - x.begin());

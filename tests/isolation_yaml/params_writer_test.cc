@@ -1,5 +1,6 @@
 // WriteParams writes what ParseParams reads back.
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -15,6 +16,8 @@ namespace {
 void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
   EXPECT_EQ(a.mode, b.mode);
   EXPECT_EQ(a.emissions, b.emissions);
+  EXPECT_EQ(a.run_bins, b.run_bins);
+  EXPECT_EQ(a.features.markers_frame, b.features.markers_frame);
   EXPECT_DOUBLE_EQ(a.threshold, b.threshold);
   EXPECT_EQ(a.carry_belief, b.carry_belief);
   EXPECT_DOUBLE_EQ(a.features.position_tolerance_m, b.features.position_tolerance_m);
@@ -50,10 +53,21 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
       ASSERT_EQ(y.by_action.count(action), 1u) << action;
       const ActionEmissions& f = y.by_action.at(action);
       EXPECT_NEAR(e.evidence_weight, f.evidence_weight, 1e-12) << action;
+      ASSERT_EQ(e.onset.has_value(), f.onset.has_value()) << action;
+      if (e.onset) {
+        EXPECT_NEAR(*e.onset, *f.onset, 1e-12) << action;
+      }
       ASSERT_EQ(e.cpt_success.size(), f.cpt_success.size()) << action;
       for (std::size_t k = 0; k < e.cpt_success.size(); ++k) {
         EXPECT_NEAR(e.cpt_success[k], f.cpt_success[k], 1e-12) << action;
         EXPECT_NEAR(e.cpt_failure[k], f.cpt_failure[k], 1e-12) << action;
+      }
+      ASSERT_EQ(e.next_success.size(), f.next_success.size()) << action;
+      for (std::size_t row = 0; row < e.next_success.size(); ++row) {
+        for (std::size_t k = 0; k < e.next_success[row].size(); ++k) {
+          EXPECT_NEAR(e.next_success[row][k], f.next_success[row][k], 1e-12) << action;
+          EXPECT_NEAR(e.next_failure[row][k], f.next_failure[row][k], 1e-12) << action;
+        }
       }
       ASSERT_EQ(e.check_success.size(), f.check_success.size()) << action;
       for (std::size_t k = 0; k < e.check_success.size(); ++k) {
@@ -88,31 +102,56 @@ TEST(WriteParams, UnroundedProbabilitiesStillSumToOne) {
   ExpectEqual(p, ParseParams(WriteParams(p, ""), "written.yaml"));
 }
 
-TEST(WriteParams, AutoregressiveTablesRoundTrip) {
-  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
-  p.emissions = EmissionModel::kAutoregressive;
-  for (FailureModelParams& m : p.models) {
-    m.by_action.clear();  // per-action tables are for independent emissions
-    // Row p: the CPT rotated by p places, so every row differs.
-    for (std::size_t r = 0; r < m.cpt_success.size(); ++r) {
-      std::vector<double> s = m.cpt_success, f = m.cpt_failure;
-      std::rotate(s.begin(), s.begin() + static_cast<long>(r), s.end());
-      std::rotate(f.begin(), f.begin() + static_cast<long>(r), f.end());
-      m.next_success.push_back(s);
-      m.next_failure.push_back(f);
-    }
+// Next-symbol tables of `classes` run classes for a K-symbol CPT pair: row r the CPT rotated
+// by r + shift places, so rows differ.
+void RotatedTables(const std::vector<double>& cpt_s, const std::vector<double>& cpt_f, std::size_t classes,
+                   std::size_t shift, std::vector<std::vector<double>>* next_s, std::vector<std::vector<double>>* next_f) {
+  next_s->clear();
+  next_f->clear();
+  for (std::size_t r = 0; r < classes * cpt_s.size(); ++r) {
+    std::vector<double> s = cpt_s, f = cpt_f;
+    const auto by = static_cast<long>((r + shift) % cpt_s.size());
+    std::rotate(s.begin(), s.begin() + by, s.end());
+    std::rotate(f.begin(), f.begin() + by, f.end());
+    next_s->push_back(s);
+    next_f->push_back(f);
   }
-  const std::string text = WriteParams(p, "");
-  EXPECT_NE(text.find("emissions: autoregressive"), std::string::npos);
-  ExpectEqual(p, ParseParams(text, "written.yaml"));
+}
+
+TEST(WriteParams, AutoregressiveTablesRoundTrip) {
+  // One run class (first order) and three, the type's tables and every action's.
+  for (const std::vector<int>& bins : {std::vector<int>{1}, std::vector<int>{1, 4, 16}}) {
+    IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+    p.emissions = EmissionModel::kAutoregressive;
+    p.run_bins = bins;
+    for (FailureModelParams& m : p.models) {
+      RotatedTables(m.cpt_success, m.cpt_failure, bins.size(), 0, &m.next_success, &m.next_failure);
+      for (auto& [action, e] : m.by_action) {
+        e.evidence_weight = 1.0;
+        RotatedTables(e.cpt_success, e.cpt_failure, bins.size(), 1, &e.next_success, &e.next_failure);
+      }
+    }
+    const std::string text = WriteParams(p, "");
+    EXPECT_NE(text.find("emissions: autoregressive"), std::string::npos);
+    EXPECT_EQ(text.find("run_bins: [1, 4, 16]") != std::string::npos, bins.size() == 3);
+    ExpectEqual(p, ParseParams(text, "written.yaml"));
+  }
+}
+
+TEST(WriteParams, MarkersFrameRoundTrips) {
+  IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
+  for (bool on : {true, false}) {
+    p.features.markers_frame = on;
+    ExpectEqual(p, ParseParams(WriteParams(p, ""), "written.yaml"));
+  }
 }
 
 TEST(WriteParams, PerActionTablesRoundTrip) {
   IsolatorParams p = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/handset.yaml"));
   FailureModelParams& g = p.models[static_cast<std::size_t>(FailureType::kGripper)];
   g.by_action["observe"] = {1.0 / 37, {0.5, 1.0 / 3, 1.0 / 7, 0.5 - 1.0 / 3 - 1.0 / 7 - 2.0 / 97, 1.0 / 97, 1.0 / 97},
-                            {0.5, 0.1, 0.1, 0.15, 0.1, 0.05}, {}, {}};
-  g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure, {}, {}};
+                            {0.5, 0.1, 0.1, 0.15, 0.1, 0.05}, {}, {}, {}, {}, std::nullopt};
+  g.by_action["pick-up"] = {1.0, g.cpt_success, g.cpt_failure, {}, {}, {}, {}, 1.0 / 1999};  // with its own onset
   // The default has detection checks; its per-action check tables round-trip too.
   IsolatorParams d = LoadParamsFile(faultline::testing::SourcePath("scenarios/params/default.yaml"));
   const std::size_t checks = d.detection_checks.size();

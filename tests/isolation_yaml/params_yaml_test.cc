@@ -133,7 +133,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 33},  // models.vision's first key
+                "models.vision: missing required key 'next'", 34},  // models.vision's first key
+        BadCase{"RunBinsWithIndependentEmissions", "mode: exact ", "run_bins: [1, 4]\nmode: exact ",
+                "run_bins: run-length classes need `emissions: autoregressive`"},
+        BadCase{"RunBinsFromTwo", "mode: exact ", "emissions: autoregressive\nrun_bins: [2, 4]\nmode: exact ",
+                "run_bins[0]: the first class must start at 1 tick", 1},
+        BadCase{"RunBinsNotIncreasing", "mode: exact ", "emissions: autoregressive\nrun_bins: [1, 4, 4]\nmode: exact ",
+                "run_bins[2]: must be above the class before it", 1},
+        BadCase{"RunBinsTooLong", "mode: exact ", "emissions: autoregressive\nrun_bins: [1, 65]\nmode: exact ",
+                "run_bins[1]: must be from 1 to 64 ticks", 1},
         BadCase{"TablesWithIndependentEmissions", "    tick_onset: 0.2       # B",
                 "    tick_onset: 0.2\n    next: {} # B", "models.vision.next: next-symbol tables need", 1},
         BadCase{"ByActionUnrelated", "    tick_onset: 0.2       # B",

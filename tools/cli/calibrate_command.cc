@@ -1,5 +1,5 @@
 // `faultline calibrate EPISODES... --out params.yaml [--base P.yaml] [--pseudocount K]
-// [--emissions independent|autoregressive] [--by-action] [--no-forest]`: the isolator's parameters
+// [--emissions independent|autoregressive] [--run-bins 1,2,4,...] [--by-action] [--no-forest]`: the isolator's parameters
 // estimated from labelled episode records (scoring/calibration_records.h), written with the
 // support of every estimate, and the learned baseline trained on the same records
 // (learned/forest.h), written beside them as learned::ForestPathFor(out)
@@ -28,6 +28,7 @@ void AddCalibrateCommand(CLI::App& app) {
     std::string base_path;
     double pseudocount = 1.0;
     std::string emissions;
+    std::vector<int> run_bins;
     bool by_action = false;
     bool no_forest = false;
   };
@@ -42,8 +43,12 @@ void AddCalibrateCommand(CLI::App& app) {
   cmd->add_option("--pseudocount", opt->pseudocount, "Additive smoothing per outcome")->check(CLI::NonNegativeNumber);
   cmd->add_option("--emissions", opt->emissions, "Emission model to estimate (default: the base's)")
       ->check(CLI::IsMember({"independent", "autoregressive"}));
-  cmd->add_flag("--by-action", opt->by_action,
-                "Estimate each action's own emission tables too (independent emissions)");
+  cmd->add_option("--run-bins", opt->run_bins,
+                  "Autoregressive emissions: the run-length classes of the next-symbol tables, by lower edge in "
+                  "ticks, from 1 (default: the base's)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, isolation::kMaxRunClassEdge));
+  cmd->add_flag("--by-action", opt->by_action, "Estimate each action's own emission tables too");
   cmd->add_flag("--no-forest", opt->no_forest,
                 "Do not train the learned baseline (removes a forest file left beside --out)");
   cmd->callback([opt] {
@@ -55,11 +60,23 @@ void AddCalibrateCommand(CLI::App& app) {
       // Calibrate fills the next-symbol tables autoregressive emissions need; independent
       // ones have none.
       if (base.emissions == isolation::EmissionModel::kIndependent) {
+        base.run_bins = {1};
         for (isolation::FailureModelParams& m : base.models) {
           m.next_success.clear();
           m.next_failure.clear();
         }
       }
+    }
+    if (!opt->run_bins.empty()) {
+      if (base.emissions != isolation::EmissionModel::kAutoregressive) {
+        throw InputError("calibrate: --run-bins needs autoregressive emissions (--emissions autoregressive)");
+      }
+      try {
+        isolation::ValidateRunBins(opt->run_bins);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("calibrate: --run-bins: ") + e.what());
+      }
+      base.run_bins = opt->run_bins;
     }
     const scoring::CalibrationRun run = scoring::CalibrateFromRecords(opt->inputs, base, opt->pseudocount, opt->by_action);
     common::WriteFileAtomic(opt->out_path, isolation::WriteParams(run.result.params, run.header));

@@ -38,6 +38,34 @@ void WriteCpts(std::ostream& out, FailureType t, const std::vector<double>& succ
   out << "\n";
 }
 
+// "next:" and its success and failure tables (FailureModelParams::next_success), the key at
+// `indent`; with several run classes each previous symbol maps every class's lower edge to its row.
+void WriteNextTables(std::ostream& out, FailureType t, const std::vector<int>& run_bins,
+                     const std::vector<std::vector<double>>& success, const std::vector<std::vector<double>>& failure,
+                     const std::string& indent) {
+  out << indent << "next:  # P(symbol | previous symbol" << (run_bins.size() > 1 ? ", the run it ends" : "")
+      << ", latent)\n";
+  const auto k = static_cast<std::size_t>(NumSymbols(t));
+  for (const auto& [name, table] : {std::pair{"success", &success}, std::pair{"failure", &failure}}) {
+    out << indent << "  " << name << ":\n";
+    for (std::size_t prev = 0; prev < k; ++prev) {
+      out << indent << "    " << SymbolName(t, static_cast<int>(prev)) << ":";
+      if (run_bins.size() == 1) {
+        out << " ";
+        WriteCpt(out, t, (*table)[prev]);
+        out << "\n";
+        continue;
+      }
+      out << "\n";
+      for (std::size_t r = 0; r < run_bins.size(); ++r) {
+        out << indent << "      " << run_bins[r] << ": ";
+        WriteCpt(out, t, (*table)[r * k + prev]);
+        out << "\n";
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
@@ -48,7 +76,13 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
   for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   out << "version: " << p.version << "\n"
       << "mode: " << VerticalModeKey(p.mode) << "\n"
-      << "emissions: " << EmissionModelKey(p.emissions) << "\n"
+      << "emissions: " << EmissionModelKey(p.emissions) << "\n";
+  if (p.run_bins.size() > 1) {
+    out << "run_bins: [";
+    for (std::size_t r = 0; r < p.run_bins.size(); ++r) out << (r ? ", " : "") << p.run_bins[r];
+    out << "]  # run-length classes of the next-symbol tables, by lower edge [ticks]\n";
+  }
+  out
       << "threshold: " << p.threshold << "\n"
       << "carry_belief: " << (p.carry_belief ? "true" : "false") << "\n";
   if (!p.detection_checks.empty()) {
@@ -62,7 +96,8 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "  shift_agreement_m: " << p.features.shift_agreement_m << "\n"
       << "  min_grip_force_N: " << p.features.min_grip_force_N << "\n"
       << "  closed_gap_m: " << p.features.closed_gap_m << "\n"
-      << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n\n"
+      << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n"
+      << "  markers_frame: " << (p.features.markers_frame ? "true" : "false") << "\n\n"
       << "baselines:\n"
       << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n";
   if (p.probability_maps != ProbabilityMaps{}) {
@@ -97,22 +132,19 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
     }
     if (!m.by_action.empty()) out << "    by_action:  # the emissions within these actions\n";
     for (const auto& [action, e] : m.by_action) {
-      out << "      " << action << ":\n"
-          << "        evidence_weight: " << e.evidence_weight << "\n";
+      out << "      " << action << ":\n";
+      if (e.onset) out << "        onset: " << *e.onset << "\n";
+      out << "        evidence_weight: " << e.evidence_weight << "\n";
       WriteCpts(out, t, e.cpt_success, e.cpt_failure, "        ");
+      if (p.emissions == EmissionModel::kAutoregressive) {
+        WriteNextTables(out, t, p.run_bins, e.next_success, e.next_failure, "        ");
+      }
       if (e.check_success.empty()) continue;
       out << "        detection:\n";
       WriteCheckTables(out, p.detection_checks, e.check_success, e.check_failure, "          ");
     }
-    if (p.emissions != EmissionModel::kAutoregressive) continue;
-    out << "    next:  # P(symbol | previous symbol, latent)\n";
-    for (const auto& [name, table] : {std::pair{"success", &m.next_success}, std::pair{"failure", &m.next_failure}}) {
-      out << "      " << name << ":\n";
-      for (int prev = 0; prev < NumSymbols(t); ++prev) {
-        out << "        " << SymbolName(t, prev) << ": ";
-        WriteCpt(out, t, (*table)[static_cast<std::size_t>(prev)]);
-        out << "\n";
-      }
+    if (p.emissions == EmissionModel::kAutoregressive) {
+      WriteNextTables(out, t, p.run_bins, m.next_success, m.next_failure, "    ");
     }
   }
   return out.str();

@@ -84,15 +84,32 @@ std::vector<double> ParseCpt(MapReader cpt, FailureType type) {
 }
 
 // next: {success: {previous symbol: {symbol: p, ...}, ...}, failure: {...}}: one
-// distribution per previous symbol, every symbol of the alphabet named.
-std::vector<std::vector<double>> ParseNextTable(MapReader table, FailureType type) {
-  std::vector<std::vector<double>> rows;
+// distribution per previous symbol, every symbol of the alphabet named; with several run
+// classes, each previous symbol maps every class's lower edge to one distribution
+// ({detected: {1: {...}, 4: {...}}, ...}). Rows in FailureModelParams::next_success order.
+std::vector<std::vector<double>> ParseNextTable(MapReader table, FailureType type, const std::vector<int>& run_bins) {
   for (const std::string& key : table.Keys()) {
     if (!ParseSymbol(type, key)) {
       table.Fail(key, "unknown previous " + std::string(FailureTypeKey(type)) + " symbol '" + key + "'");
     }
   }
-  for (int s = 0; s < NumSymbols(type); ++s) rows.push_back(ParseCpt(table.Map(std::string(SymbolName(type, s))), type));
+  const auto k = static_cast<std::size_t>(NumSymbols(type));
+  std::vector<std::vector<double>> rows(run_bins.size() * k);
+  for (std::size_t p = 0; p < k; ++p) {
+    const std::string previous(SymbolName(type, static_cast<int>(p)));
+    if (run_bins.size() == 1) {
+      rows[p] = ParseCpt(table.Map(previous), type);
+      continue;
+    }
+    MapReader classes = table.Map(previous);
+    for (const std::string& key : classes.Keys()) {
+      if (std::none_of(run_bins.begin(), run_bins.end(), [&key](int edge) { return std::to_string(edge) == key; })) {
+        classes.Fail(key, "'" + key + "' is not a lower edge of run_bins");
+      }
+    }
+    for (std::size_t r = 0; r < run_bins.size(); ++r) rows[r * k + p] = ParseCpt(classes.Map(std::to_string(run_bins[r])), type);
+    classes.Finish();
+  }
   table.Finish();
   return rows;
 }
@@ -115,7 +132,21 @@ std::vector<double> ParseCheckTable(MapReader table, const std::vector<std::stri
   return p;
 }
 
-FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions,
+// `next` of a model or of one of its actions: required under autoregressive emissions, refused
+// under independent ones.
+void ParseNextTables(MapReader& m, FailureType type, EmissionModel emissions, const std::vector<int>& run_bins,
+                     std::vector<std::vector<double>>* success, std::vector<std::vector<double>>* failure) {
+  if (emissions == EmissionModel::kAutoregressive) {
+    MapReader next = m.Map("next");
+    *success = ParseNextTable(next.Map("success"), type, run_bins);
+    *failure = ParseNextTable(next.Map("failure"), type, run_bins);
+    next.Finish();
+  } else if (m.Has("next")) {
+    m.Fail("next", "next-symbol tables need `emissions: autoregressive` (the emissions are independent)");
+  }
+}
+
+FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emissions, const std::vector<int>& run_bins,
                               const std::vector<std::string>& checks,
                               const std::map<std::string, std::vector<Relation>>& relations) {
   FailureModelParams out;
@@ -130,18 +161,8 @@ FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emiss
   out.cpt_success = ParseCpt(cpt.Map("success"), type);
   out.cpt_failure = ParseCpt(cpt.Map("failure"), type);
   cpt.Finish();
-  if (emissions == EmissionModel::kAutoregressive) {
-    MapReader next = m.Map("next");
-    out.next_success = ParseNextTable(next.Map("success"), type);
-    out.next_failure = ParseNextTable(next.Map("failure"), type);
-    next.Finish();
-  } else if (m.Has("next")) {
-    m.Fail("next", "next-symbol tables need `emissions: autoregressive` (the emissions are independent)");
-  }
+  ParseNextTables(m, type, emissions, run_bins, &out.next_success, &out.next_failure);
   if (m.Has("by_action")) {
-    if (emissions == EmissionModel::kAutoregressive) {
-      m.Fail("by_action", "per-action tables need independent emissions (the emissions are autoregressive)");
-    }
     MapReader by_action = m.Map("by_action");
     for (const std::string& action : by_action.Keys()) {
       const auto rel = relations.find(action);
@@ -158,6 +179,8 @@ FailureModelParams ParseModel(MapReader m, FailureType type, EmissionModel emiss
       e.cpt_success = ParseCpt(action_cpt.Map("success"), type);
       e.cpt_failure = ParseCpt(action_cpt.Map("failure"), type);
       action_cpt.Finish();
+      ParseNextTables(a, type, emissions, run_bins, &e.next_success, &e.next_failure);
+      if (a.Has("onset")) e.onset = a.DoubleIn("onset", 0.0, 1.0);
       if (a.Has("detection")) {
         if (checks.empty()) a.Fail("detection", "detection tables need the top-level `detection_checks` list");
         MapReader detection = a.Map("detection");
@@ -208,6 +231,23 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
   } else if (emissions != "independent") {
     r.Fail("emissions", "unknown emission model '" + emissions + "' (expected independent or autoregressive)");
   }
+  if (auto bins = r.OptionalNode("run_bins")) {
+    if (p.emissions != EmissionModel::kAutoregressive) {
+      r.Fail("run_bins", "run-length classes need `emissions: autoregressive` (the emissions are independent)");
+    }
+    if (!bins->IsSequence() || bins->size() == 0) r.Fail("run_bins", "expected a non-empty list of run lengths [ticks]");
+    p.run_bins.clear();
+    for (std::size_t i = 0; i < bins->size(); ++i) {
+      const std::string key = "run_bins[" + std::to_string(i) + "]";
+      const int edge = faultline::yaml::AsInt((*bins)[i], file, key);
+      if (edge < 1 || edge > kMaxRunClassEdge) {
+        r.FailAt((*bins)[i], key, "must be from 1 to " + std::to_string(kMaxRunClassEdge) + " ticks");
+      }
+      if (i == 0 && edge != 1) r.FailAt((*bins)[i], key, "the first class must start at 1 tick");
+      if (i > 0 && edge <= p.run_bins.back()) r.FailAt((*bins)[i], key, "must be above the class before it");
+      p.run_bins.push_back(edge);
+    }
+  }
   p.threshold = r.DoubleIn("threshold", 0.0, 1.0);
   if (p.threshold <= 0.0) r.Fail("threshold", "must be > 0");
   p.carry_belief = r.Bool("carry_belief", true);
@@ -232,6 +272,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.features.closed_gap_m = fr.DoubleIn("closed_gap_m", 0.0, 1.0, p.features.closed_gap_m);
     p.features.finger_hold_tolerance_m =
         fr.DoubleIn("finger_hold_tolerance_m", 1e-4, 1.0, p.features.finger_hold_tolerance_m);
+    p.features.markers_frame = fr.Bool("markers_frame", p.features.markers_frame);
     fr.Finish();
   }
   if (auto b = r.OptionalNode("baselines")) {
@@ -277,7 +318,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     }
   }
   for (FailureType t : kAllFailureTypes) {
-    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions, p.detection_checks,
+    p.models[static_cast<std::size_t>(t)] = ParseModel(models.Map(std::string(FailureTypeKey(t))), t, p.emissions, p.run_bins, p.detection_checks,
                                                    p.relations);
   }
   models.Finish();

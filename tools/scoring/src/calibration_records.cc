@@ -69,6 +69,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
   struct Chain {
     isolation::FailureType type;
     std::vector<int> node_latents;
+    std::vector<std::string> node_actions;  // the relation table's name of each node's action
   };
   std::map<std::string, Chain> chains;  // per model instance, its related actions in order
   for (const record::ActionFeatures& action : record.features) {
@@ -91,13 +92,15 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
       bool node_failed = false;
       bool started_here = false;
       bool seen_success = false;
+      int run = 0;  // ticks of the run the previous symbol ends
       for (std::size_t i = 0; i < symbols.size(); ++i) {
         const int y = symbols[i] - '0';
         if (y < 0 || y >= isolation::NumSymbols(type)) {
           throw InputError(fmt::format("{}: model '{}' has symbol '{}' outside its alphabet", where, name, symbols[i]));
         }
         const bool f = active_at(times[i]);
-        counts->AddTick(type, f ? 1 : 0, y, /*previous_symbol=*/i == 0 ? -1 : symbols[i - 1] - '0', action_name);
+        counts->AddTick(type, f ? 1 : 0, y, /*previous_symbol=*/i == 0 ? -1 : symbols[i - 1] - '0', action_name, run);
+        run = i > 0 && symbols[i] == symbols[i - 1] ? run + 1 : 1;
         if (!f) seen_success = true;
         if (f && !node_failed && seen_success) started_here = true;
         node_failed = node_failed || f;
@@ -113,14 +116,15 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
       if (record.detection && action.action_index == record.detection->action_index) {
         counts->AddDetection(type, node_failed ? 1 : 0, record.detection->check, action_name);
       }
-      Chain& chain = chains.try_emplace(name, Chain{type, {}}).first->second;
+      Chain& chain = chains.try_emplace(name, Chain{type, {}, {}}).first->second;
       chain.node_latents.push_back(node_failed ? 1 : 0);
+      chain.node_actions.push_back(action_name);
     }
   }
   for (const auto& [name, chain] : chains) {
     counts->AddFirstNode(chain.type, chain.node_latents.front());
     for (std::size_t n = 1; n < chain.node_latents.size(); ++n) {
-      counts->AddNodeTransition(chain.type, chain.node_latents[n - 1], chain.node_latents[n]);
+      counts->AddNodeTransition(chain.type, chain.node_latents[n - 1], chain.node_latents[n], chain.node_actions[n]);
     }
   }
 }
@@ -202,10 +206,17 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("calibrate: ") + e.what());
   }
+  std::string emissions = "independent emissions";
+  if (base.emissions == isolation::EmissionModel::kAutoregressive) {
+    emissions = "autoregressive emissions, run-length classes from";
+    for (int edge : base.run_bins) emissions += fmt::format(" {}", edge);
+    emissions += " ticks";
+  }
   run.header = fmt::format(
-      "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; the no-evidence symbols\n"
-      "unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
-      run.episodes, pseudocount, by_action ? ";\nper-action emission tables smoothed towards each type's" : "");
+      "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; {}; the no-evidence\n"
+      "symbols unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
+      run.episodes, pseudocount, emissions,
+      by_action ? ";\nper-action tables (emissions, detection, onset) smoothed towards each type's" : "");
   for (const isolation::EstimateSupport& e : run.result.support) run.header += fmt::format("  {}: {:g}\n", e.field, e.samples);
   run.header += FitProbabilityMaps(scored, &run.result.params);
   return run;

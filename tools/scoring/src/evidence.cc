@@ -31,10 +31,12 @@ std::vector<FaultEvidence> SymbolEvidence(const record::EpisodeRecord& record, c
       if (!type) continue;
       const isolation::IsolatorModel::Tables& tables = model.tables(*type);
       const isolation::IsolatorModel::Emissions& em = tables.emissions[static_cast<std::size_t>(action)];
-      const auto y = static_cast<std::size_t>(symbols->second[t] - '0');
+      const std::string& s = symbols->second;
+      const int y = s[t] - '0';
       const bool first = t == 0;
-      const std::size_t at =
-          first ? y : static_cast<std::size_t>(symbols->second[t - 1] - '0') * static_cast<std::size_t>(tables.num_symbols) + y;
+      int run = 0;  // of the previous symbol, within the step
+      while (!first && run < static_cast<int>(t) && s[t - 1 - static_cast<std::size_t>(run)] == s[t - 1]) ++run;
+      const std::size_t at = first ? static_cast<std::size_t>(y) : tables.NextIndex(s[t - 1] - '0', run, y);
       const double log_f = first ? em.log_first_f[at] : em.log_next_f[at];
       const double log_s = first ? em.log_first_s[at] : em.log_next_s[at];
       if (!(log_f > log_s)) continue;

@@ -20,17 +20,23 @@ namespace faultline::isolation {
 /// Ticks of one model type within one action.
 struct ActionTickCounts {
   std::array<std::vector<double>, 2> emissions;  ///< [z][y], as TypeCounts::emissions
+  std::array<std::vector<std::vector<double>>, 2> next;  ///< as TypeCounts::next
   double runs = 0.0;                              ///< as TypeCounts::runs
   /// Detections whose failed action was this one, as TypeCounts::detection.
   std::array<std::map<std::string, double>, 2> detection;
+  /// transitions_into[a][b]: related actions with latent b after one with latent a, this
+  /// action the later (AddNodeTransition with an action name).
+  std::array<std::array<double, 2>, 2> transitions_into{};
 };
 
 /// Sufficient statistics for one model type.
 struct TypeCounts {
   /// emissions[z][y]: ticks with latent z (0 = success, 1 = failure) and symbol y.
   std::array<std::vector<double>, 2> emissions;
-  /// next[z][p][y]: ticks after an action's first with latent z, symbol y and previous
-  /// symbol p (the autoregressive emissions).
+  /// next[z][(d - 1) * K + p][y]: ticks after an action's first with latent z, symbol y and
+  /// previous symbol p whose run had lasted d ticks, d from 1 to kMaxRunClassEdge (longer runs
+  /// counted as kMaxRunClassEdge), K symbols: the autoregressive emissions, whose run classes
+  /// (IsolatorParams::run_bins) group them.
   std::array<std::vector<std::vector<double>>, 2> next;
   /// Ticks that start a run of identical symbols (pooled over both latents):
   /// ticks / runs is the mean run length, its inverse the evidence weight.
@@ -61,14 +67,18 @@ class CalibrationCounts {
   CalibrationCounts();
 
   /// One perception tick of a related action: the model's symbol, its true latent and the
-  /// symbol of the action's previous tick (-1 for the action's first tick). A tick starts
-  /// a run of identical symbols when it is the first or its symbol differs from the previous.
-  /// A non-empty `action` (the action's name, "pick-up") also counts it for that action.
-  void AddTick(FailureType type, int latent, int symbol, int previous_symbol, const std::string& action = "");
+  /// symbol of the action's previous tick (-1 for the action's first tick), whose run of
+  /// identical symbols within the action had lasted `previous_run_length` ticks (>= 1 after
+  /// the first tick; ignored on it). A tick starts a run when it is the first or its symbol
+  /// differs from the previous. A non-empty `action` (the action's name, "pick-up") also
+  /// counts it for that action.
+  void AddTick(FailureType type, int latent, int symbol, int previous_symbol, const std::string& action = "",
+               int previous_run_length = 1);
   /// The latent of the first related action of a plan.
   void AddFirstNode(FailureType type, int latent);
-  /// Latents of two consecutive related actions.
-  void AddNodeTransition(FailureType type, int from_latent, int to_latent);
+  /// Latents of two consecutive related actions; a non-empty `action` (the later one's name)
+  /// also counts it for that action.
+  void AddNodeTransition(FailureType type, int from_latent, int to_latent, const std::string& action = "");
   /// One tick of an action whose fault starts within it: `started` is true at the
   /// onset tick, false for the success ticks before it (ticks after it are not counted).
   void AddOnsetTick(FailureType type, bool started);
@@ -94,9 +104,12 @@ struct CalibrationResult {
 /// estimates (count + pseudocount) / (total + k * pseudocount). The emission model is
 /// `base`'s: under independent emissions each evidence weight becomes runs / ticks
 /// (1 / mean run length, unsmoothed; its support is the ticks); under autoregressive
-/// ones the next-symbol tables are estimated the same way per previous symbol (a row
-/// without samples takes the smoothed CPT) and every evidence weight is 1, as the
-/// tables model the persistence the weight stood in for. An estimate with no samples
+/// ones the next-symbol tables are estimated per previous symbol the same way (a row
+/// without samples takes the smoothed CPT), and each run class's row (base.run_bins)
+/// smoothed towards it, (n_r(y) + s P(y)) / (n_r + s) with s = k * pseudocount (the
+/// Laplace estimate's k * pseudocount observations), so a class with few samples keeps
+/// close to the first-order row; every evidence weight is 1, as the tables model the
+/// persistence the weight stood in for. An estimate with no samples
 /// at all keeps `base`'s value (and reports 0 samples). With base.detection_checks, the
 /// check tables are estimated the same way over those checks (a counted check not in the
 /// list throws std::invalid_argument: the base's alphabet must cover the monitor's). The relation table, mode, threshold and feature tolerances are kept. Throws
@@ -111,13 +124,16 @@ struct CalibrationResult {
 /// Under autoregressive emissions the same holds for each next-symbol row's entry of
 /// that symbol (entering "no evidence" from any previous symbol).
 ///
-/// With `by_action` (independent emissions only, else std::invalid_argument), every
-/// action the relation table relates to a type and whose ticks were counted gets its own
-/// tables (FailureModelParams::by_action): evidence weight runs / ticks of that action, and
-/// CPTs smoothed towards the type's pooled ones, (n_a(x, y) + s P(y | x)) / (n_a(x) + s)
-/// with s = k * pseudocount / w: the k * pseudocount observations of the Laplace estimate,
-/// counted in runs (1 / w ticks each, w the type's evidence weight), so an action with few
-/// runs keeps close to the pooled table. The no-evidence symbol is tied within each
+/// With `by_action`, every action the relation table relates to a type and whose ticks
+/// were counted gets its own tables (FailureModelParams::by_action): evidence weight runs /
+/// ticks of that action (1 under autoregressive emissions), and CPTs smoothed towards the
+/// type's pooled ones, (n_a(x, y) + s P(y | x)) / (n_a(x) + s) with s = k * pseudocount / w:
+/// the k * pseudocount observations of the Laplace estimate, counted in runs (1 / w ticks
+/// each, w the type's evidence weight), so an action with few runs keeps close to the
+/// pooled table; under autoregressive emissions each next-symbol row the same way towards
+/// the type's row, with s = k * pseudocount. An action with counted transitions into it from
+/// a success also gets its own onset, (n_a(S -> F) + s onset) / (n_a(S -> .) + s) with s = 2 *
+/// pseudocount (the Laplace estimate's two pseudo-observations) towards the type's. The no-evidence symbol is tied within each
 /// action's pair as above. With base.detection_checks, an action that failed in a counted
 /// detection also gets its own check tables, smoothed the same way towards the type's with
 /// s = (number of checks) * pseudocount detections. Without it the result has no

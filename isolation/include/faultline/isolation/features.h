@@ -33,6 +33,7 @@ bool IsPerObject(FailureType type);
 enum VisionSymbol : int {
   kVisionUnobserved = 0,  ///< o not expected in view (or held): no evidence
   kVisionDetected,        ///< object(o) detected within tolerance of its expected position
+                          ///< (in the markers' frame: FeatureParams::markers_frame)
   kVisionDisplaced,       ///< object(o) detected, but away from its expected position
   kVisionUnrecognised,    ///< no object(o), but a segment or another object is where o should be
   kVisionMissing,         ///< nothing at all where o should be
@@ -74,6 +75,7 @@ enum LocalizationSymbol : int {
 enum ExternalSymbol : int {
   kExternalNoReference = 0,  ///< no object expected in view: no evidence
   kExternalAsExpected,       ///< every expected object is (at least as a segment) in place
+                             ///< (in the markers' frame: FeatureParams::markers_frame)
   kExternalDisplaced,        ///< an object moved or toppled while others stayed in place
   kExternalGone,             ///< nothing at all where an expected object should be
   kExternalAllShifted,       ///< every reference seen (two at least, objects and markers)
@@ -107,6 +109,14 @@ struct FeatureParams {
   /// fault-free, the held fingers drift up to about 1 cm shut while the arm moves (the
   /// opening force is small); fingers whose motor lost its force close by 8 cm.
   double finger_hold_tolerance_m = 0.025;
+  /// Judge Vision(o) and ExternalEvent where the map's markers in view put an object: when at
+  /// least two markers are seen, one displaced beyond position_tolerance_m and all within
+  /// shift_agreement_m of one rigid motion of the plane, each object is expected where that
+  /// motion takes its believed position. Markers lie fixed on the floor, so their common
+  /// motion is the perceived world's offset under a localization error: an object only the
+  /// error displaced is then detected in place, and one an external event moved or vision
+  /// lost stands out from it. false: the believed positions themselves.
+  bool markers_frame = true;
 };
 
 int VisionFeature(int object, const Observation& obs, const Expectation& expect,

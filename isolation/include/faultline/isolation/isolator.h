@@ -9,19 +9,22 @@
 ///  - Upper level: one node n = 1..K per plan step related to i, latent
 ///    z_n in {S, F}. A virtual predecessor z_0 holds the belief carried from the
 ///    previous plan (or "success" in a fresh plan, with P(z_1 = F) = prior).
-///    P(z_n | z_n-1) = A with A(S,F) = onset, A(F,S) = recovery.
+///    P(z_n | z_n-1) = A_a with A_a(S,F) = onset of node n's action a (its by_action
+///    onset, else the type's; paper mode always the type's, the paper's one A per model),
+///    A_a(F,S) = recovery.
 ///  - Lower level: one tick t = 1..T_n while the related action runs, latent x_t,
 ///    symbol y_t = features_i(Observation, Expectation). Emissions (params.emissions):
 ///      independent:    b_x(y_t) = P(y_t | x_t)^w from the CPTs;
-///      autoregressive: b_x(y_1) = P(y_1 | x_1)^w, b_x(y_t) = P(y_t | y_t-1, x_t)^w for
-///                      t > 1 (the previous symbol of the same action is observed, so
-///                      the chain stays a two-state HMM with tick-dependent emissions).
+///      autoregressive: b_x(y_1) = P(y_1 | x_1)^w, b_x(y_t) = P(y_t | y_t-1, r_t-1, x_t)^w
+///                      for t > 1, r_t-1 the run-length class of the run y_t-1 ends
+///                      (params.run_bins; one class: first order). The previous symbols
+///                      of the same action are observed, so the chain stays a two-state
+///                      HMM with tick-dependent emissions.
 ///    w = evidence_weight tempers the evidence (a composite likelihood: under
 ///    independent emissions w = 1 / mean run length counts each run of identical
 ///    symbols about once; autoregressive emissions model the persistence, w = 1).
-///    The CPTs and w are the action's own when the model lists it under by_action
-///    (independent emissions): each upper node's child HMM then emits as its action
-///    does, P_a(y_t | x_t)^w_a.
+///    The tables and w are the action's own when the model lists it under by_action:
+///    each upper node's child HMM then emits as its action does, P_a(y_t | ...)^w_a.
 ///    Child HMM entered from the parent transition (z_n-1 -> z_n):
 ///      z_n = S             : x_t = S for every tick;
 ///      z_n-1 = F, z_n = F  : x_t = F for every tick (an active fault stays active);
@@ -41,6 +44,7 @@
 ///    nodes (the MAP of z_1..z_K with z_0 summed out), and a model is a candidate
 ///    when a failure-labelled node has P(z_n = F | y) >= threshold.
 
+#include <algorithm>
 #include <array>
 #include <span>
 #include <string>
@@ -101,8 +105,8 @@ class IsolatorModel {
 
   /// The emission model's log-factors in one action (exact lower chain and flat baseline),
   /// tempered by w = evidence_weight: w * log P(y_1 | x) for an action's first tick, and
-  /// log_next_*[p * num_symbols + y] = w * log P(y_t = y | y_t-1 = p, x) for the others
-  /// (each row the CPT itself under independent emissions).
+  /// log_next_*[Tables::NextIndex(p, d, y)] = w * log P(y_t = y | y_t-1 = p, its run of d
+  /// ticks, x) for the others (each row the CPT itself under independent emissions).
   struct Emissions {
     std::vector<double> log_first_s, log_first_f;
     std::vector<double> log_next_s, log_next_f;
@@ -120,10 +124,21 @@ class IsolatorModel {
     double log_stay = 0.0;     ///< log(1 - tick_onset)
     double log_start = 0.0;    ///< log(tick_onset)
     double tick_onset = 0.0;
-    std::array<std::array<double, 2>, 2> log_a{};      ///< upper transition A
+    /// Indexed by action_id(): the upper transition A into a node of that action (exact mode).
+    std::vector<std::array<std::array<double, 2>, 2>> log_a;
+    std::array<std::array<double, 2>, 2> log_a_type{};  ///< the type's A (paper mode)
     std::array<std::array<double, 2>, 2> log_first{};  ///< z_0 -> z_1 in a fresh plan
     std::array<double, 2> log_flat_start{};             ///< flat baseline: P(x_1)
     std::array<std::array<double, 2>, 2> log_flat{};    ///< flat baseline: per tick
+    /// run_class[d]: the class (IsolatorParams::run_bins) of a run of d ticks, d up to
+    /// kMaxRunClassEdge (longer runs are in the last class).
+    std::vector<int> run_class;
+    /// Where Emissions::log_next_* holds symbol y after `previous`, whose run had lasted
+    /// `run_length` >= 1 ticks.
+    std::size_t NextIndex(int previous, int run_length, int y) const noexcept {
+      const int r = run_class[static_cast<std::size_t>(std::min(run_length, kMaxRunClassEdge))];
+      return static_cast<std::size_t>((r * num_symbols + previous) * num_symbols + y);
+    }
   };
   const Tables& tables(FailureType t) const { return tables_[static_cast<std::size_t>(t)]; }
   /// Index of `action` among the relation table's actions (in key order), or -1.
@@ -141,6 +156,7 @@ class IsolatorModel {
 /// One upper-level node: a related action and the evidence its lower chain sent up.
 struct UpperNode {
   int action_index = -1;
+  int action_id = -1;  ///< IsolatorModel::action_id of its action
   double start_time_s = 0.0;
   double end_time_s = 0.0;
   int num_ticks = 0;
@@ -169,6 +185,7 @@ struct InstanceState {
   double vit_f = 0.0;
   double vit_onset_s = 0.0;
   int last_symbol = -1;    ///< symbol of the latest tick (for traces)
+  int run_length = 0;      ///< ticks of the open node's run of last_symbol so far
   /// Nodes of this plan when the detection was observed (ObserveDetection), -1 before: the
   /// nodes after it (the diagnostic look) are evidence for the earlier ones, never a cause.
   int nodes_at_detection = -1;

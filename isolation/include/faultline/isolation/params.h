@@ -7,6 +7,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -37,10 +38,15 @@ enum class EmissionModel {
   /// Independent ticks: b_x(y_t) = P(y_t | x_t)^w (w = evidence_weight, a tempered
   /// composite likelihood).
   kIndependent,
-  /// First-order autoregressive: b_x(y_t) = P(y_t | y_t-1, x_t)^w from the second tick of
-  /// an action on, P(y_1 | x_1)^w for its first. A run of one symbol is cheap under both
-  /// latents; how runs start, end and alternate carries the evidence. Perception symbols
-  /// persist for dozens of ticks, which the independent model can only temper away.
+  /// Autoregressive on the symbol and its run: b_x(y_t) = P(y_t | y_t-1, r_t-1, x_t)^w from
+  /// the second tick of an action on, P(y_1 | x_1)^w for its first, where r_t-1 is the class
+  /// (IsolatorParams::run_bins) of the length of the run of identical symbols that y_t-1
+  /// ends (counted within the action). With one class this is the first-order chain
+  /// P(y_t | y_t-1, x_t); with several it is a semi-Markov model of the symbol runs: whether
+  /// a run ends depends on how long it has lasted (a discrete hazard, constant within a
+  /// class), and which symbol follows on the one it ends. A run of one symbol is cheap under
+  /// both latents; how long runs last, and how they end, carries the evidence. Perception
+  /// symbols persist for dozens of ticks, which the independent model can only temper away.
   kAutoregressive,
 };
 
@@ -54,8 +60,9 @@ struct Relation {
   int argument = -1;  ///< -1 for robot- and world-level models
 };
 
-/// The emissions of one model type within one action (the child HMM of that action's
-/// upper nodes): its own CPTs and evidence weight, under independent emissions. What a
+/// The tables of one model type within one action: the emissions of the child HMM of that
+/// action's upper nodes (its own CPTs and evidence weight, and next-symbol tables under
+/// autoregressive emissions), its detection tables and the onset into its nodes. What a
 /// symbol means depends on what the robot does: during the diagnostic look (`observe`) the
 /// robot stands still and looks where the objects should be, during a stack it moves one
 /// of them on purpose.
@@ -69,6 +76,15 @@ struct ActionEmissions {
   /// something should be in the hand).
   std::vector<double> check_success;
   std::vector<double> check_failure;
+  /// Autoregressive emissions only: the action's own next-symbol tables, laid out as
+  /// FailureModelParams::next_success (required there, empty under independent emissions).
+  std::vector<std::vector<double>> next_success;
+  std::vector<std::vector<double>> next_failure;
+  /// P(failure at this action | success at the previous related one): the upper transition
+  /// into this action's nodes; unset, the type's `onset`. How often a fault starts depends on
+  /// what the robot does meanwhile: during the diagnostic look, a second or two after another
+  /// failure, hardly ever.
+  std::optional<double> onset;
 };
 
 /// Parameters of one failure model type (shared by all its instances).
@@ -94,9 +110,10 @@ struct FailureModelParams {
   /// P(symbol | failure). Each sums to 1.
   std::vector<double> cpt_success;
   std::vector<double> cpt_failure;
-  /// Autoregressive emissions only (empty otherwise): next_success[p][y] =
-  /// P(y_t = y | y_t-1 = p, x_t = success), one distribution per previous symbol p, and
-  /// next_failure the same under failure. The first tick of an action uses the CPTs above.
+  /// Autoregressive emissions only (empty otherwise): next_success[r * K + p][y] =
+  /// P(y_t = y | y_t-1 = p, its run in class r, x_t = success), one distribution per run
+  /// class r (IsolatorParams::run_bins) and previous symbol p (K symbols), and next_failure
+  /// the same under failure. The first tick of an action uses the CPTs above.
   std::vector<std::vector<double>> next_success;
   std::vector<std::vector<double>> next_failure;
   /// The monitor's detection as evidence (empty without IsolatorParams::detection_checks):
@@ -104,9 +121,8 @@ struct FailureModelParams {
   /// action), check_failure[c] the same given it did, over detection_checks.
   std::vector<double> check_success;
   std::vector<double> check_failure;
-  /// Per-action emissions (independent emissions only): an action listed here scores
-  /// its ticks with its own tables; every other related action with cpt_* and
-  /// evidence_weight above. Paper mode's minimum observation probability always reads
+  /// Per-action emissions: an action listed here scores its ticks with its own tables;
+  /// every other related action with cpt_*, next_* and evidence_weight above. Paper mode's minimum observation probability always reads
   /// cpt_* (the paper has one table per model).
   std::map<std::string, ActionEmissions> by_action;
 };
@@ -176,6 +192,11 @@ struct IsolatorParams {
   /// The lower level's emission model (exact mode and the flat baseline; paper mode's
   /// minimum observation probability always reads the CPTs).
   EmissionModel emissions = EmissionModel::kIndependent;
+  /// Autoregressive emissions: the classes of run length the next-symbol tables condition
+  /// on, by their lower edges in ticks, strictly increasing from 1 and at most
+  /// kMaxRunClassEdge: class r holds runs of run_bins[r] up to run_bins[r + 1] - 1 ticks,
+  /// the last class every longer run. {1}: one class, the first-order chain.
+  std::vector<int> run_bins{1};
   /// isolateModels returns a model when a failure-labelled node has at least this
   /// posterior probability.
   double threshold = 0.5;
@@ -198,15 +219,27 @@ struct IsolatorParams {
   ProbabilityMaps probability_maps;
 };
 
+/// The largest lower edge of a run-length class: calibration counts runs up to this length
+/// one by one and longer ones together.
+inline constexpr int kMaxRunClassEdge = 64;
+
+/// Throws std::invalid_argument ("run_bins must ...") unless the lower edges start at 1,
+/// increase strictly and stay within kMaxRunClassEdge.
+void ValidateRunBins(const std::vector<int>& run_bins);
+
+/// The class (index into run_bins) of a run of `run_length` >= 1 ticks.
+int RunClass(const std::vector<int>& run_bins, int run_length) noexcept;
+
 /// Throws std::invalid_argument naming the offending field (e.g.
 /// "models.vision.cpt_failure sums to 0.9, not 1") when a probability is outside
 /// [0, 1] or not finite, a CPT has the wrong size or does not sum to 1, a
 /// relation's argument is out of range, the threshold or an evidence weight is
-/// outside (0, 1], or the next-symbol tables are missing or malformed under
-/// autoregressive emissions (or present under independent ones), a detection check is
-/// empty or listed twice, a model's check tables do not match detection_checks, or a
-/// per-action table names an action the relation table does not relate to the model,
-/// is malformed, or comes with autoregressive emissions, or a probability map's slope is
+/// outside (0, 1], run_bins are not strictly increasing from 1 up to kMaxRunClassEdge, or
+/// the next-symbol tables (the type's and every per-action one) are missing or malformed
+/// under autoregressive emissions (or present under independent ones), a detection check
+/// is empty or listed twice, a model's check tables do not match detection_checks, or a
+/// per-action table names an action the relation table does not relate to the model or
+/// is malformed, or a probability map's slope is
 /// not positive and finite or its intercept not finite.
 void ValidateParams(const IsolatorParams& params);
 
