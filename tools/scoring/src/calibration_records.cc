@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "faultline/common/input_error.h"
 #include "faultline/isolation/trace.h"
@@ -208,13 +209,11 @@ CalibrationRun CalibrateFromRecords(const std::vector<std::string>& inputs, cons
   }
   std::string emissions = "independent emissions";
   if (base.emissions == isolation::EmissionModel::kAutoregressive) {
-    emissions = "autoregressive emissions, run-length classes from";
-    for (int edge : base.run_bins) emissions += fmt::format(" {}", edge);
-    emissions += " ticks";
+    emissions = fmt::format("autoregressive emissions, run-length classes from {} ticks", fmt::join(base.run_bins, ", "));
   }
   run.header = fmt::format(
-      "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g}; {}; the no-evidence\n"
-      "symbols unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
+      "Calibrated by `faultline calibrate` from {} episodes (pseudocount {:g};\n{}; the no-evidence symbols\n"
+      "unobserved, idle and no_reference tied across latents{}). Samples per estimate:\n",
       run.episodes, pseudocount, emissions,
       by_action ? ";\nper-action tables (emissions, detection, onset) smoothed towards each type's" : "");
   for (const isolation::EstimateSupport& e : run.result.support) run.header += fmt::format("  {}: {:g}\n", e.field, e.samples);
