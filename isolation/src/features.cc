@@ -96,7 +96,8 @@ struct PlaneMotion {
 
   Eigen::Vector2d operator()(const Eigen::Vector2d& p) const { return R * p + t; }
   Eigen::Vector3d operator()(const Eigen::Vector3d& p) const {
-    return {(*this)(Eigen::Vector2d(p.head<2>())).x(), (*this)(Eigen::Vector2d(p.head<2>())).y(), p.z()};
+    const Eigen::Vector2d q = (*this)(Eigen::Vector2d(p.head<2>()));
+    return {q.x(), q.y(), p.z()};
   }
 };
 

@@ -48,7 +48,7 @@ void AddCalibrateCommand(CLI::App& app) {
                   "ticks, from 1 (default: the base's)")
       ->delimiter(',')
       ->check(CLI::Range(1, isolation::kMaxRunClassEdge));
-  cmd->add_flag("--by-action", opt->by_action, "Estimate each action's own emission tables too");
+  cmd->add_flag("--by-action", opt->by_action, "Estimate each action's own tables too (emissions, detection, onset)");
   cmd->add_flag("--no-forest", opt->no_forest,
                 "Do not train the learned baseline (removes a forest file left beside --out)");
   cmd->callback([opt] {

@@ -121,9 +121,11 @@ struct FailureModelParams {
   /// action), check_failure[c] the same given it did, over detection_checks.
   std::vector<double> check_success;
   std::vector<double> check_failure;
-  /// Per-action emissions: an action listed here scores its ticks with its own tables;
-  /// every other related action with cpt_*, next_* and evidence_weight above. Paper mode's minimum observation probability always reads
-  /// cpt_* (the paper has one table per model).
+  /// Per-action tables: an action listed here scores its ticks with its own tables (and is
+  /// entered with its own onset, when it has one); every other related action with cpt_*,
+  /// next_*, evidence_weight and onset above. Paper mode's minimum observation probability
+  /// always reads cpt_*, and its upper chain the type's onset (the paper has one table per
+  /// model).
   std::map<std::string, ActionEmissions> by_action;
 };
 

@@ -33,8 +33,8 @@ struct CalibrationRun {
 
 /// Reads every record of `inputs` (campaign folders holding episodes*.jsonl, or JSONL
 /// files), counts them and calibrates from `base`. Throws InputError for a missing input,
-/// a malformed record, or no usable record. `by_action`: per-action emission tables
-/// (isolation::Calibrate). Then the probability maps of exact, paper and flat
+/// a malformed record, or no usable record. `by_action`: per-action tables (emissions,
+/// detection, onset: isolation::Calibrate). Then the probability maps of exact, paper and flat
 /// (isolation::FitProbabilityMap), fitted on the same records re-isolated with the new
 /// tables (Reisolate), pairs as the report's calibration counts them: every candidate of a
 /// detected episode, labelled by whether its model is a manifested fault's; paper's and flat's
