@@ -1,5 +1,6 @@
 #include "faultline/isolation/features.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -173,6 +174,28 @@ PlaneMotion SeenFrame(const Observation& obs, const Expectation& expect, const F
   return agree ? m : PlaneMotion{};
 }
 
+// A segment shaped like `object` (SegmentPercept::shaped_like) anywhere in view, which no
+// other object explains better: every other object it is shaped like that is expected in
+// view and not detected is farther from it than `where`, o's expected place (all in the
+// frame `frame` maps the believed positions into). Depth keeps an object's shape whatever
+// its colour looks like, and it keeps it wherever the object went.
+bool ShapedSegmentFor(const Observation& obs, const Expectation& expect, const PlaneMotion& frame,
+                      int object, const Eigen::Vector3d& where) noexcept {
+  for (const SegmentPercept& s : obs.segments) {
+    if (std::find(s.shaped_like.begin(), s.shaped_like.end(), object) == s.shaped_like.end()) continue;
+    const double distance_m = (s.p_W - where).norm();
+    bool nearest = true;
+    for (const int other : s.shaped_like) {
+      if (other == object) continue;
+      const ExpectedObject* e = FindExpected(expect, other);
+      if (e == nullptr || !InView(*e, expect) || FindDetection(obs, other) != nullptr) continue;
+      if ((s.p_W - frame(e->p_W)).norm() < distance_m) nearest = false;
+    }
+    if (nearest) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string_view FailureTypeKey(FailureType type) {
@@ -240,11 +263,13 @@ int VisionFeature(int object, const Observation& obs, const Expectation& expect,
                   const FeatureParams& params) noexcept {
   const ExpectedObject* e = FindExpected(expect, object);
   if (e == nullptr || !InView(*e, expect)) return kVisionUnobserved;
-  const Eigen::Vector3d where = SeenFrame(obs, expect, params)(e->p_W);
+  const PlaneMotion frame = SeenFrame(obs, expect, params);
+  const Eigen::Vector3d where = frame(e->p_W);
   if (const ObjectPercept* d = FindDetection(obs, object)) {
     return (d->p_W - where).norm() <= params.position_tolerance_m ? kVisionDetected : kVisionDisplaced;
   }
-  return SomethingElseNear(obs, object, where, params.position_tolerance_m)
+  return SomethingElseNear(obs, object, where, params.position_tolerance_m) ||
+                 ShapedSegmentFor(obs, expect, frame, object, where)
              ? kVisionUnrecognised
              : kVisionMissing;
 }

@@ -725,6 +725,21 @@ std::optional<double> FitBoxYaw(const WorldCloud& cloud, const Segment& seg, con
   return std::remainder(best_yaw, kQuarter);
 }
 
+// Whether a segment that matched no template has the geometry of model `m`: the height the
+// detection's agreement accepts (height_sigma_m, min_match_score, as DetectObjects gates a
+// candidate before its appearance), and a footprint no wider than the model's turned any way
+// (its horizontal diagonal, plus yaw_size_tolerance_m for the noise on the extent) nor
+// narrower than half its narrowest side (a sliver, such as a finger, is no object seen in
+// part). A colour fault changes how an object looks, not its shape.
+bool ShapedLike(const Segment& seg, const ObjectModel& m, const PerceptionParams& p) {
+  const double dh = (seg.extent_m.z() - ModelHeight(m)) / p.height_sigma_m;
+  if (std::exp(-0.5 * dh * dh) < p.min_match_score) return false;
+  const Eigen::Vector2d sides = m.size_m.head<2>();
+  const double wide = std::max(seg.extent_m.x(), seg.extent_m.y());
+  const double narrow = std::min(seg.extent_m.x(), seg.extent_m.y());
+  return wide <= sides.norm() + p.yaw_size_tolerance_m && narrow >= 0.5 * sides.minCoeff();
+}
+
 // clear(o) fails when another segment rests on top of segment `si`: its bottom is near the
 // top of `si` and its centre lies within the footprint of `si`.
 bool CoveredByOther(const std::vector<Segment>& segments, int si, const PerceptionParams& p) {
@@ -742,9 +757,9 @@ bool CoveredByOther(const std::vector<Segment>& segments, int si, const Percepti
 }
 
 // Stage 6: predicates. object(o) with clear(o) and onground(o) for each detection,
-// segment(s) for the rest, handempty and holding(o) from the pads, the finger gap from the
-// encoders. `label_of_segment`
-// receives each segment's index in the output (detections first, then segments).
+// segment(s) for the rest with the objects each is shaped like, handempty and holding(o)
+// from the pads, the finger gap from the encoders. `label_of_segment` receives each
+// segment's index in the output (detections first, then segments).
 isolation::Observation MakeObservation(double time_s, const std::vector<Segment>& segments,
                                        const std::vector<ObjectModel>& models,
                                        const GripperSensors& gripper, const PerceptionParams& p,
@@ -774,6 +789,9 @@ isolation::Observation MakeObservation(double time_s, const std::vector<Segment>
     sp.p_W = seg.p_W;
     sp.extent_m = seg.extent_m;
     sp.num_points = static_cast<int>(seg.points.size());
+    for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
+      if (ShapedLike(seg, models[static_cast<std::size_t>(mi)], p)) sp.shaped_like.push_back(mi);
+    }
     (*label_of_segment)[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
     obs.segments.push_back(sp);
   }

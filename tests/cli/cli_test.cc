@@ -271,6 +271,10 @@ INSTANTIATE_TEST_SUITE_P(
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[{"name":"b","p":[0,0,0]}],"holding":null},"observe":{"objects":[]}})",
                      "bad.jsonl:2: expect.objects[0].name: unknown object 'b'"},
+        BadTraceCase{"UnknownShapedLike",
+                     "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
+                     R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[],"segments":[{"p":[0,0,0],"shaped_like":["a","c"]}]}})",
+                     "bad.jsonl:2: observe.segments[0].shaped_like: unknown object 'c'"},
         BadTraceCase{"Typo",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[{"name":"a","p":[0,0,0],"scroe":1}]}})",

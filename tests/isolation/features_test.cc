@@ -30,7 +30,7 @@ TEST(VisionFeature, EverySymbol) {
   Expectation e = TwoObjects();
   Observation o;
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
-  o.segments.push_back({Eigen::Vector3d(1.01, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200});
+  o.segments.push_back({Eigen::Vector3d(1.01, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}});
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
   o.segments.clear();
   o.objects.push_back(Seen(1, 1.0, 0.02));  // object 1 detected where 0 should be
@@ -48,6 +48,35 @@ TEST(VisionFeature, EverySymbol) {
   e.holding = 0;  // a held object is not judged by the camera
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
   EXPECT_EQ(VisionFeature(5, o, e, kParams), kVisionUnobserved);  // not expected at all
+}
+
+// A segment shaped like o anywhere in view is o unrecognised (a colour fault keeps the shape),
+// unless another object it is shaped like, expected in view and not detected, is nearer.
+TEST(VisionFeature, SegmentShapedLikeTheObjectAnywhereInView) {
+  Expectation e = TwoObjects();  // object 0 at (1, 0), object 1 at (1, 0.5)
+  Observation o;
+  const SegmentPercept far{Eigen::Vector3d(1.4, -0.3, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0}};
+  o.segments = {far};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);  // 0.5 m from where 0 should be
+  o.segments[0].shaped_like.clear();  // the same segment with another shape: nothing of 0 in view
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  // Shaped like both objects, both missing: it is the nearer one's.
+  const SegmentPercept near1{Eigen::Vector3d(1.1, 0.45, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0, 1}};
+  o.segments = {near1};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  EXPECT_EQ(VisionFeature(1, o, e, kParams), kVisionUnrecognised);
+  // Object 1 detected elsewhere, or not expected in view: it no longer claims the segment.
+  o.objects = {Seen(1, 1.0, 0.8)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  o.objects.clear();
+  e.objects[1].visible = false;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  // A detection of o itself decides first; External still reads a missing o as gone.
+  e.objects[1].visible = true;
+  o.segments = {far};
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
+  o.objects = {Seen(0, 1.0, 0.0), Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
 }
 
 TEST(GripperFeature, EverySymbol) {
@@ -149,7 +178,7 @@ TEST(ExternalFeature, EverySymbol) {
   o.objects = {Seen(1, 1.0, 0.5)};
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
   // Present but unrecognised is Vision's business, not an external event.
-  o.segments.push_back({Eigen::Vector3d(1.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200});
+  o.segments.push_back({Eigen::Vector3d(1.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}});
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
   o.segments.clear();
   o.objects = {Seen(0, 1.12, -0.15), Seen(1, 1.13, 0.36)};
@@ -237,7 +266,7 @@ TEST(VisionAndExternalFeatures, AreJudgedWhereTheMarkersPutEachObject) {
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
   // Present there but not recognised: Vision's business.
-  o.segments.push_back({seen0, Eigen::Vector3d::Constant(0.05), 200});
+  o.segments.push_back({seen0, Eigen::Vector3d::Constant(0.05), 200, {}});
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
   o.segments.clear();

@@ -109,6 +109,13 @@ TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm)
     for (const auto& s : obs.segments) best = std::min(best, (s.p_W - truth).norm());
     EXPECT_LT(best, 0.01) << "unknown object at " << truth.transpose();
   }
+  // The purple box, 8 cm tall, has no bundled object's shape (5 cm boxes, a 10 cm cylinder:
+  // at least 2 cm off, beyond the 1.5 cm the height agreement accepts).
+  for (const auto& s : obs.segments) {
+    if ((s.p_W - purple_centre).norm() < 0.01) {
+      EXPECT_TRUE(s.shaped_like.empty()) << s.shaped_like.size();
+    }
+  }
 }
 
 TEST_F(PerceptionTest, StackedBlockCoversTheOneBelow) {
@@ -182,7 +189,9 @@ TEST_F(PerceptionTest, ObjectOfAnotherColourIsASegmentNotTheObject) {
         EXPECT_GT(Find(obs, kYellow)->score, 0.9) << what;
       } else {
         EXPECT_EQ(Find(obs, kYellow), nullptr) << what << ": score " << (Find(obs, kYellow) ? Find(obs, kYellow)->score : 0.0);
-        EXPECT_EQ(obs.segments.size(), 1u) << what;
+        ASSERT_EQ(obs.segments.size(), 1u) << what;
+        // Its colour is gone, not its shape: the cylinder's and no box's (5 cm tall).
+        EXPECT_EQ(obs.segments[0].shaped_like, std::vector<int>{kYellow}) << what;
       }
       if (blend == 1.0f) {
         PerceptionWorkspace ws;
@@ -298,6 +307,7 @@ void ExpectSameObservation(const isolation::Observation& a, const isolation::Obs
     EXPECT_EQ(a.segments[i].p_W, b.segments[i].p_W);
     EXPECT_EQ(a.segments[i].extent_m, b.segments[i].extent_m);
     EXPECT_EQ(a.segments[i].num_points, b.segments[i].num_points);
+    EXPECT_EQ(a.segments[i].shaped_like, b.segments[i].shaped_like);
   }
   EXPECT_EQ(a.handempty, b.handempty);
   EXPECT_EQ(a.holding, b.holding);

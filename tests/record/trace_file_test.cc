@@ -18,7 +18,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   isolation::TickEvent tick;
   tick.observation.time_s = 0.25;
   tick.observation.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), 0.875, true, false, std::nullopt});
-  tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312});
+  tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312, {1, 0}});
   tick.observation.handempty = false;
   tick.observation.holding = 0;
   tick.observation.grip_force_N = 11.5;
@@ -54,6 +54,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   ASSERT_EQ(t.observation.segments.size(), 1u);
   EXPECT_EQ(t.observation.segments[0].num_points, 312);
   EXPECT_EQ(t.observation.segments[0].extent_m, Eigen::Vector3d(0.05, 0.05, 0.025));
+  EXPECT_EQ(t.observation.segments[0].shaped_like, (std::vector<int>{1, 0}));
   EXPECT_FALSE(t.observation.handempty);
   EXPECT_EQ(t.observation.holding, 0);
   EXPECT_EQ(t.observation.grip_force_N, 11.5);

@@ -111,6 +111,11 @@ class TraceParser {
   int Object(JsonObject& obj, const std::string& key, bool allow_null) {
     const std::string name = allow_null ? obj.StringOrNull(key) : obj.String(key);
     if (name.empty() && allow_null) return kNoObject;
+    return ObjectNamed(obj, key, name);
+  }
+
+  // The index of object `name`, read at `key` of `obj`.
+  int ObjectNamed(JsonObject& obj, const std::string& key, const std::string& name) {
     for (std::size_t i = 0; i < out_.trace.objects.size(); ++i) {
       if (out_.trace.objects[i] == name) return static_cast<int>(i);
     }
@@ -190,6 +195,11 @@ class TraceParser {
         x.p_W = Point(s, "p");
         if (s.Has("extent")) x.extent_m = Point(s, "extent");
         x.num_points = s.Int("points", 0);
+        if (s.Has("shaped_like")) {
+          for (const std::string& name : s.Strings("shaped_like")) {
+            x.shaped_like.push_back(ObjectNamed(s, "shaped_like", name));
+          }
+        }
         s.Finish();
         tick.observation.segments.push_back(x);
       }
@@ -275,7 +285,10 @@ struct EventJson {
     }
     nlohmann::json segments = nlohmann::json::array();
     for (const isolation::SegmentPercept& s : t.observation.segments) {
-      segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points}});
+      nlohmann::json shaped_like = nlohmann::json::array();
+      for (const int o : s.shaped_like) shaped_like.push_back(Name(o));
+      segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points},
+                          {"shaped_like", shaped_like}});
     }
     nlohmann::json expected_markers = nlohmann::json::array();
     for (const isolation::ExpectedMarker& m : t.expectation.markers) {

@@ -122,9 +122,12 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
   }
   nlohmann::json segments = nlohmann::json::array();
   for (const isolation::SegmentPercept& s : obs.segments) {
+    nlohmann::json shaped_like = nlohmann::json::array();
+    for (const int o : s.shaped_like) shaped_like.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
     segments.push_back({{"p_W", {s.p_W.x(), s.p_W.y(), s.p_W.z()}},
                         {"extent_m", {s.extent_m.x(), s.extent_m.y(), s.extent_m.z()}},
-                        {"num_points", s.num_points}});
+                        {"num_points", s.num_points},
+                        {"shaped_like", shaped_like}});
   }
   nlohmann::json markers = nlohmann::json::array();
   for (const isolation::MarkerPercept& m : obs.markers) {

@@ -35,8 +35,10 @@ enum VisionSymbol : int {
   kVisionDetected,        ///< object(o) detected within tolerance of its expected position
                           ///< (in the markers' frame: FeatureParams::markers_frame)
   kVisionDisplaced,       ///< object(o) detected, but away from its expected position
-  kVisionUnrecognised,    ///< no object(o), but a segment or another object is where o should be
-  kVisionMissing,         ///< nothing at all where o should be
+  kVisionUnrecognised,    ///< no object(o), but a segment or another object is where o should be,
+                          ///< or a segment shaped like o (SegmentPercept::shaped_like) anywhere
+                          ///< in view that no other missing object is nearer to
+  kVisionMissing,         ///< nothing at all where o should be, nor a segment shaped like o
   kNumVisionSymbols
 };
 

@@ -33,6 +33,10 @@ struct SegmentPercept {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();       ///< centroid, believed world frame [m]
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< axis-aligned size [m]
   int num_points = 0;
+  /// The objects whose shape the segment's geometry fits (its height, and a footprint no
+  /// larger than the object's turned any way), for the perception to say that something
+  /// shaped like o is there though it does not look like o: a colour fault keeps the shape.
+  std::vector<int> shaped_like;
 };
 
 /// A reference marker of the robot's map seen whole on the floor: which one and where its

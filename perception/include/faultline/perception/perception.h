@@ -9,8 +9,9 @@
 /// reference markers are found by colour and size; colour-aware Euclidean
 /// clustering of what remains into segments; template matching of each segment's image
 /// region against the object templates (scored together with the segment's height and
-/// colour against the object model) -> object(o) detections; unmatched segments stay segment(s); then
-/// clear(o), onground(o), handempty and holding(o).
+/// colour against the object model) -> object(o) detections; unmatched segments stay
+/// segment(s), each with the objects whose shape it fits; then clear(o), onground(o),
+/// handempty and holding(o).
 ///
 /// Camera frame C (OpenCV convention): +Z optical axis forward, +X right, +Y down; pixel
 /// (u, v) = (column, row), row 0 at the top, integer coordinates at pixel centres.
