@@ -5,7 +5,9 @@
 # of those it detects. Run and score it with
 #   faultline campaign scenarios/campaigns/two_faults.yaml --out runs/two_faults --jobs 2
 #   faultline report runs/two_faults
-# and read report.md's "Two or more manifested faults" section (metrics.json "multi_fault").
+# and read report.md's "Two or more manifested faults" section (metrics.json "multi_fault"):
+# every manifested fault, and apart the causes, the faults begun by the detection (a fault
+# begun in the diagnostic look cannot have caused the detected failure).
 # Episode count: the second fault only manifests if it starts before the first one's
 # detection ends the plan. Pairing the single-fault episodes of runs/def_look2 (default.yaml,
 # same scenario, different classes) and asking whether each fault started before the other's

@@ -113,5 +113,25 @@ TEST(ScoreEvidence, CountsByClassForOneAndSeveralFaultsOverTheDetectedEpisodes) 
   EXPECT_EQ(s.multi_every_by_end, 1);
 }
 
+// Causes are the faults begun by the detection (0.3 s): record 2's external event, begun in
+// the look at 0.4 s and seen there, makes it an episode of two faults but of one cause.
+TEST(ScoreEvidence, EpisodesOfTwoCausesLeaveOutAFaultBegunAfterTheDetection) {
+  const std::vector<record::EpisodeRecord> records = {
+      PickUpRecord({Fault("gripper", "robot", 0.15), Fault("external", "box", 0.0)}, 0),  // both causes, both seen
+      PickUpRecord({Fault("gripper", "robot", 0.15), Fault("vision", "box", 0.0)}, 1),    // vision never seen
+      PickUpRecord({Fault("gripper", "robot", 0.15), Fault("external", "box", 0.4)}, 2),  // one cause
+  };
+  const EvidenceScore s = ScoreEvidence(records, {}, {0, 1, 2}, Handset());
+  EXPECT_EQ(s.multi_episodes, 3);
+  EXPECT_EQ(s.multi_every_by_end, 2);  // 0 and 2
+  EXPECT_EQ(s.multi_cause_episodes, 2);
+  EXPECT_EQ(s.multi_every_cause_by_end, 1);  // 0
+  const std::vector<FaultEvidence> later = Evidence(records[2]);
+  ASSERT_EQ(later.size(), 2u);
+  EXPECT_TRUE(later[0].cause);
+  EXPECT_FALSE(later[1].cause);
+  EXPECT_TRUE(later[1].by_end);
+}
+
 }  // namespace
 }  // namespace faultline::scoring::internal

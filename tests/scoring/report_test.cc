@@ -936,6 +936,27 @@ TEST_F(ReportTest, MultiFaultNamingMatchesHandCount) {
   EXPECT_NEAR(relation["ambiguity_group"]["mean"].get<double>(), 0.75, kTol);
 }
 
+// Causes: the manifested faults begun at or before the detection (3 s). M1 M2 M3 M5 have two
+// each; M8 (V at 0.5 s, G at 4 s, in the look; group {V}) has one, so it is not scored for
+// causes, though the plain count calls it a miss: G started later.
+TEST_F(ReportTest, MultiFaultCausesAreTheFaultsBegunByTheDetection) {
+  std::vector<json> episodes = MultiFaultEpisodes();
+  episodes.push_back(Record(8, {Fault("vision", "red_box", true), Fault("gripper", "robot", true, nullptr, 4.0)},
+                            Candidates(0.7, 0.2, 0.1, 0.0)));
+  WriteReport(dir_, episodes);
+  const json exact = ReadJson(Path("metrics.json"))["multi_fault"]["isolators"]["exact"]["overall"];
+  EXPECT_EQ(exact["detected"], 5);  // M1 M2 M3 M5 M8
+  EXPECT_EQ(exact["all_classes_named"]["count"], 2);  // M1 M5
+  EXPECT_EQ(exact["started_later"], 1);               // M8
+  EXPECT_EQ(exact["with_causes"], 4);                 // M1 M2 M3 M5
+  EXPECT_EQ(exact["all_cause_classes_named"]["count"], 2);    // M1 M5
+  EXPECT_EQ(exact["all_cause_instances_named"]["count"], 1);  // M1
+  EXPECT_NEAR(exact["all_cause_classes_named"]["rate"].get<double>(), 0.5, kTol);
+  const std::string md = ReadText(Path("report.md"));
+  EXPECT_THAT(md, HasSubstr("In 1 of the 5 detected episodes a manifested fault began after the detection"));
+  EXPECT_THAT(md, HasSubstr("| `exact` | 0.500 (2/4) [0.150, 0.850] | 0.250 (1/4) [0.046, 0.699] |"));
+}
+
 TEST_F(ReportTest, MultiFaultSectionOnlyWithSuchEpisodes) {
   WriteReport(dir_, MultiFaultEpisodes());
   const std::string md = ReadText(Path("report.md"));

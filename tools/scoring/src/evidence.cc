@@ -19,6 +19,7 @@ std::vector<FaultEvidence> SymbolEvidence(const record::EpisodeRecord& record, c
   }
   if (out.empty() || !record.detection) return out;
   const double detection_s = record.detection->time_s;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].cause = faults[k]->started && faults[k]->start_s <= detection_s;
   ReplayHooks hooks;
   hooks.tick = [&](const ReplayStep& step, std::size_t t, const isolation::IsolatorState&) {
     const int action = model.action_id(step.action.substr(0, step.action.find('(')));
@@ -71,6 +72,12 @@ EvidenceScore ScoreEvidence(const std::vector<record::EpisodeRecord>& records, c
     };
     score.multi_every_by_detection += all(&FaultEvidence::by_detection) ? 1 : 0;
     score.multi_every_by_end += all(&FaultEvidence::by_end) ? 1 : 0;
+    const auto causes = std::count_if(faults.begin(), faults.end(), [](const FaultEvidence& f) { return f.cause; });
+    if (causes < 2) continue;
+    ++score.multi_cause_episodes;
+    const bool every_cause_seen =
+        std::all_of(faults.begin(), faults.end(), [](const FaultEvidence& f) { return !f.cause || f.by_end; });
+    score.multi_every_cause_by_end += every_cause_seen ? 1 : 0;
   }
   return score;
 }

@@ -336,16 +336,21 @@ std::string PairKeyList(const std::map<std::string, internal::MultiFaultCounts>&
 }
 
 nlohmann::json MultiFaultCountsJson(const internal::MultiFaultCounts& c) {
-  const auto share = [&c](int n) {
-    return nlohmann::json{{"count", n}, {"rate", Num(Ratio(n, c.detected))},
-                          {"interval_95", IntervalJson(internal::WilsonInterval(n, c.detected))}};
+  const auto share_of = [](int n, int of) {
+    return nlohmann::json{{"count", n}, {"rate", Num(Ratio(n, of))},
+                          {"interval_95", IntervalJson(internal::WilsonInterval(n, of))}};
   };
+  const auto share = [&](int n) { return share_of(n, c.detected); };
   return {{"episodes", c.episodes},
           {"detected", c.detected},
           {"all_classes_named", share(c.all_classes)},
           {"any_class_named", share(c.any_class)},
           {"all_instances_named", share(c.all_instances)},
-          {"any_instance_named", share(c.any_instance)}};
+          {"any_instance_named", share(c.any_instance)},
+          {"started_later", c.started_later},
+          {"with_causes", c.with_causes},
+          {"all_cause_classes_named", share_of(c.all_cause_classes, c.with_causes)},
+          {"all_cause_instances_named", share_of(c.all_cause_instances, c.with_causes)}};
 }
 
 // metrics.json "multi_fault".
@@ -387,16 +392,36 @@ std::string MultiFaultMarkdown(const std::map<std::string, internal::MultiFaultI
                       Rate(c.any_class, c.detected), RateInterval(c.all_instances, c.detected),
                       Rate(c.any_instance, c.detected), Fixed(m.ambiguity.mean, 2));
   }
-  md += "\nEvery class named, by the classes of the manifested faults (detected episodes):\n\n| isolator |";
-  for (const auto& [classes, c] : any.by_classes) md += fmt::format(" {} |", classes);
-  md += "\n|---|";
-  for (std::size_t i = 0; i < any.by_classes.size(); ++i) md += "---|";
-  md += "\n";
+  md += fmt::format(
+      "\nIn {} of the {} detected episodes a manifested fault began after the detection, during the diagnostic "
+      "look. It cannot have caused the detected failure, and the isolators name the cause of that failure "
+      "(`exact`: a model that failed at or before the detected step), so the table below scores the {} detected "
+      "episodes with two or more *causes*, manifested faults begun at or before the detection:\n\n"
+      "| isolator | every cause's class named | every cause's instance named |\n|---|---|---|\n",
+      any.overall.started_later, any.overall.detected, any.overall.with_causes);
   for (const IsolatorScore& s : scores) {
-    md += fmt::format("| `{}` |", s.name);
-    for (const auto& [classes, c] : multi.at(s.name).by_classes) md += fmt::format(" {} |", Rate(c.all_classes, c.detected));
-    md += "\n";
+    const internal::MultiFaultCounts& c = multi.at(s.name).overall;
+    md += fmt::format("| `{}` | {} | {} |\n", s.name, RateInterval(c.all_cause_classes, c.with_causes),
+                      RateInterval(c.all_cause_instances, c.with_causes));
   }
+  // One row per isolator, one column per class pair: the share `part` of `whole`.
+  const auto by_classes = [&](const std::string& caption, int internal::MultiFaultCounts::*part,
+                              int internal::MultiFaultCounts::*whole) {
+    md += "\n" + caption + ":\n\n| isolator |";
+    for (const auto& [classes, c] : any.by_classes) md += fmt::format(" {} |", classes);
+    md += "\n|---|";
+    for (std::size_t i = 0; i < any.by_classes.size(); ++i) md += "---|";
+    md += "\n";
+    for (const IsolatorScore& s : scores) {
+      md += fmt::format("| `{}` |", s.name);
+      for (const auto& [classes, c] : multi.at(s.name).by_classes) md += fmt::format(" {} |", Rate(c.*part, c.*whole));
+      md += "\n";
+    }
+  };
+  by_classes("Every class named, by the classes of the manifested faults (detected episodes)",
+             &internal::MultiFaultCounts::all_classes, &internal::MultiFaultCounts::detected);
+  by_classes("Every cause's class named, by the same classes (episodes with two or more causes)",
+             &internal::MultiFaultCounts::all_cause_classes, &internal::MultiFaultCounts::with_causes);
   return md + "\n";
 }
 
@@ -414,7 +439,9 @@ nlohmann::json EvidenceJson(const internal::EvidenceScore& e) {
            {{"by_type", by_type(e.multi)},
             {"episodes", e.multi_episodes},
             {"every_fault_by_detection", e.multi_every_by_detection},
-            {"every_fault_by_end", e.multi_every_by_end}}}};
+            {"every_fault_by_end", e.multi_every_by_end},
+            {"cause_episodes", e.multi_cause_episodes},
+            {"every_cause_by_end", e.multi_every_cause_by_end}}}};
 }
 
 std::string EvidenceMarkdown(const internal::EvidenceScore& e) {
@@ -448,6 +475,10 @@ std::string EvidenceMarkdown(const internal::EvidenceScore& e) {
         "\nEpisodes with two or more manifested faults: every fault's model saw evidence of it by the detection in "
         "{}, at all in {}; in the others some cause has only the detection's check to speak for it.\n",
         RateInterval(e.multi_every_by_detection, e.multi_episodes), RateInterval(e.multi_every_by_end, e.multi_episodes));
+    md += fmt::format(
+        "Of the {} episodes with two or more causes (manifested faults begun at or before the detection), every "
+        "cause's model saw evidence of it at all in {}.\n",
+        e.multi_cause_episodes, RateInterval(e.multi_every_cause_by_end, e.multi_cause_episodes));
   }
   return md + "\n";
 }

@@ -51,7 +51,7 @@ ScoredEpisode ParseScored(const record::EpisodeRecord& record, const std::string
     }
   }
   for (const record::FaultTruth& f : record.faults) {
-    e.faults.push_back({f.type, f.started, f.start_s, f.manifested, f.consequence});
+    e.faults.push_back({f.type, FaultModelName(f.type, f.target), f.started, f.start_s, f.manifested, f.consequence});
   }
   e.wall_time_s = record.wall_time_s;
   return e;
@@ -504,6 +504,17 @@ std::map<std::string, MultiFaultIsolation> ScoreMultiFault(const std::vector<Sco
     for (const std::string& type : truth_types) pair += (pair.empty() ? "" : "+") + type;
     const bool detected = std::any_of(e.faults.begin(), e.faults.end(),
                                       [&e](const ScoredFault& f) { return f.manifested && FaultDetected(e, f); });
+    std::set<std::string> cause_models, cause_types;
+    bool later = false;
+    for (const ScoredFault& f : e.faults) {
+      if (!f.manifested) continue;
+      if (!FaultDetected(e, f)) {
+        later = true;
+        continue;
+      }
+      cause_models.insert(f.model);
+      cause_types.insert(f.type);
+    }
     for (const std::string& name : isolators) {
       MultiFaultIsolation& isolator = out.at(name);
       std::vector<MultiFaultCounts*> into = {&isolator.overall, &isolator.by_classes[pair]};
@@ -527,6 +538,11 @@ std::map<std::string, MultiFaultIsolation> ScoreMultiFault(const std::vector<Sco
         if (named(truth_types, group_types, false)) ++c->any_class;
         if (named(e.truth_models, group_models, true)) ++c->all_instances;
         if (named(e.truth_models, group_models, false)) ++c->any_instance;
+        if (later) ++c->started_later;
+        if (cause_models.size() < 2) continue;
+        ++c->with_causes;
+        if (named(cause_types, group_types, true)) ++c->all_cause_classes;
+        if (named(cause_models, group_models, true)) ++c->all_cause_instances;
       }
     }
   }

@@ -30,6 +30,7 @@ struct FaultEvidence {
   std::string type;           ///< vision | gripper | localization | external
   bool by_detection = false;  ///< such a tick at or before the detection
   bool by_end = false;        ///< such a tick at all (the diagnostic look's included)
+  bool cause = false;         ///< begun at or before the detection (a possible cause of it)
 };
 
 /// The evidence of each manifested fault of `record` (record order), its features replayed
@@ -51,6 +52,8 @@ struct EvidenceScore {
   int multi_episodes = 0;            ///< episodes with two or more manifested faults
   int multi_every_by_detection = 0;  ///< ... every fault with evidence by the detection
   int multi_every_by_end = 0;        ///< ... every fault with evidence at all
+  int multi_cause_episodes = 0;      ///< episodes with two or more causes (FaultEvidence::cause)
+  int multi_every_cause_by_end = 0;  ///< ... every cause with evidence at all
 };
 
 /// Scores `records` (origins[i] names record i in messages; "record i" when empty).

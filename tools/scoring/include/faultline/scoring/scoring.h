@@ -38,7 +38,8 @@ struct Candidate {
 
 /// One injected fault of a scored episode, as the diagnosis metrics see it.
 struct ScoredFault {
-  std::string type;  ///< vision | gripper | localization | external
+  std::string type;   ///< vision | gripper | localization | external
+  std::string model;  ///< its model's name ("Vision(red_box)")
   bool started = false;
   double start_s = 0.0;  ///< simulated time the fault began
   bool manifested = false;
@@ -304,6 +305,14 @@ struct MultiFaultCounts {
   int any_class = 0;      ///< ... at least one has
   int all_instances = 0;  ///< ... every manifested fault's model is in the group
   int any_instance = 0;   ///< ... at least one is
+  /// Detected episodes whose failure has two or more possible causes: manifested faults that
+  /// started at or before the detection. The isolators name the cause of the detected failure
+  /// (exact mode: a model that failed at or before the detected step), and a fault that began
+  /// later, during the diagnostic look, cannot have caused it.
+  int with_causes = 0;
+  int all_cause_classes = 0;    ///< ... every such fault's class has a model in the group
+  int all_cause_instances = 0;  ///< ... every such fault's model is in the group
+  int started_later = 0;  ///< detected episodes with a manifested fault begun after the detection
 };
 
 struct MultiFaultIsolation {
