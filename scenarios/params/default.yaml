@@ -192,9 +192,9 @@ baselines:
 
 probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept), the
                    # scores first conditioned on some model having failed when `conditioned`
-  exact: {slope: 0.600905237074, intercept: -1.18526337954}
-  paper: {slope: 0.550958628269, intercept: -0.931008193546, conditioned: true}
-  flat: {slope: 0.909424793902, intercept: -1.30871443151, conditioned: true}
+  exact: {slope: 0.600762788552, intercept: -1.18541840736}
+  paper: {slope: 0.551613454472, intercept: -0.932259250946, conditioned: true}
+  flat: {slope: 0.910083168041, intercept: -1.30955253121, conditioned: true}
 
 relations:
   move-to-loc: [localization, gripper]
@@ -213,7 +213,7 @@ models:
     tick_onset: 0.146245059289
     evidence_weight: 1
     cpt:
-      success: {unobserved: 0.531927975406, detected: 0.403210159661, displaced: 0.0258444676156, unrecognised: 0.0119194502319, missing: 0.0270979470855}
+      success: {unobserved: 0.531927975406, detected: 0.403210159661, displaced: 0.0258444676156, unrecognised: 0.0121245650542, missing: 0.0268928322632}
       failure: {unobserved: 0.531927975406, detected: 0.0487324344371, displaced: 0.000601634993051, unrecognised: 0.417534685177, missing: 0.0012032699861}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0333333333333, pose: 0.283333333333, held: 0.275, grip: 0.108333333333, still: 0.183333333333, seen: 0.116666666667}
@@ -222,17 +222,17 @@ models:
       move-to-obj:
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.00112865487627, detected: 0.973784776195, displaced: 0.0147032626649, unrecognised: 0.00272268858771, missing: 0.00766061767653}
+          success: {unobserved: 0.00112865487627, detected: 0.973784776195, displaced: 0.0147032626649, unrecognised: 0.00282341000205, missing: 0.00755989626219}
           failure: {unobserved: 0.00112865487627, detected: 0.113261676166, displaced: 3.32606574716e-05, unrecognised: 0.874453130695, missing: 0.011123277606}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.998446087249, detected: 1.63764500228e-05, displaced: 2.88996176872e-06, unrecognised: 1.15598470749e-05, missing: 0.00152308649199}
-              2: {unobserved: 0.9984731324, detected: 0.000757407628086, displaced: 0.000750658315654, unrecognised: 5.78512494207e-06, missing: 1.30165311197e-05}
-              4: {unobserved: 0.986415569472, detected: 0.00226615727721, displaced: 8.73009446148e-07, unrecognised: 0.0108573011115, missing: 0.000460099129752}
-              8: {unobserved: 0.983810079777, detected: 0.0110464174218, displaced: 0.00128463624592, unrecognised: 1.98312698866e-06, missing: 0.00385688342825}
-              16: {unobserved: 0.988974312979, detected: 0.000161451695975, displaced: 0.000160012988602, unrecognised: 0.00175798481357, missing: 0.00894623752319}
-              32: {unobserved: 0.999176177783, detected: 1.12114835565e-06, displaced: 0.00010268924624, unrecognised: 7.91398839282e-07, missing: 0.0007192204231}
+              1: {unobserved: 0.998446087249, detected: 1.63764500228e-05, displaced: 2.88996176872e-06, unrecognised: 1.22020608013e-05, missing: 0.00152244427826}
+              2: {unobserved: 0.9984731324, detected: 0.000757407628086, displaced: 0.000750658315654, unrecognised: 6.10652077219e-06, missing: 1.26951352896e-05}
+              4: {unobserved: 0.986415569472, detected: 0.00226615727721, displaced: 8.73009446148e-07, unrecognised: 0.0113097371583, missing: 7.66308291619e-06}
+              8: {unobserved: 0.983810079777, detected: 0.0110464174218, displaced: 0.00128463624592, unrecognised: 2.09330071026e-06, missing: 0.00385677325453}
+              16: {unobserved: 0.988974312979, detected: 0.000161451695975, displaced: 0.000160012988602, unrecognised: 0.00191775801761, missing: 0.00878646431915}
+              32: {unobserved: 0.999176177783, detected: 1.12114835565e-06, displaced: 0.00010268924624, unrecognised: 8.35365441465e-07, missing: 0.000719176456498}
             detected:
               1: {unobserved: 0.000256308717871, detected: 0.936559257881, displaced: 0.0061930685991, unrecognised: 0.000790450629807, missing: 0.0562009141725}
               2: {unobserved: 0.00179181103619, detected: 0.98252120792, displaced: 0.0051133476064, unrecognised: 0.00182557413557, missing: 0.00874805930138}
@@ -241,26 +241,26 @@ models:
               16: {unobserved: 2.10602764571e-05, detected: 0.99698425289, displaced: 5.88021308145e-07, unrecognised: 0.00299408567552, missing: 1.31372110137e-08}
               32: {unobserved: 5.13605905946e-05, detected: 0.996816152158, displaced: 9.72952569043e-09, unrecognised: 0.00313244452609, missing: 3.29957827763e-08}
             displaced:
-              1: {unobserved: 0.00795276864183, detected: 0.0141415462339, displaced: 0.941320660602, unrecognised: 7.16920591662e-06, missing: 0.0365778553168}
-              2: {unobserved: 0.00206582657552, detected: 0.0320278223271, displaced: 0.96353136035, unrecognised: 5.21075053873e-06, missing: 0.00236977999676}
-              4: {unobserved: 0.0017493424783, detected: 7.16356597139e-05, displaced: 0.994191721125, unrecognised: 4.47722873212e-06, missing: 0.00398282350801}
-              8: {unobserved: 0.00175945684824, detected: 0.00149145781393, displaced: 0.943033289182, unrecognised: 2.23211968544e-06, missing: 0.0537135640363}
-              16: {unobserved: 0.000145208811077, detected: 8.93900536912e-05, displaced: 0.709088927083, unrecognised: 5.5868783557e-06, missing: 0.290670887174}
-              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 3.00574829944e-05, missing: 0.000601149659887}
+              1: {unobserved: 0.00795276864183, detected: 0.0141415462339, displaced: 0.941320660602, unrecognised: 1.43384118332e-05, missing: 0.0365706861109}
+              2: {unobserved: 0.00206582657552, detected: 0.0320278223271, displaced: 0.96353136035, unrecognised: 1.04215010775e-05, missing: 0.00236456924622}
+              4: {unobserved: 0.0017493424783, detected: 7.16356597139e-05, displaced: 0.994191721125, unrecognised: 8.95445746424e-06, missing: 0.00397834627928}
+              8: {unobserved: 0.00175945684824, detected: 0.00149145781393, displaced: 0.943033289182, unrecognised: 4.46423937087e-06, missing: 0.0537113319166}
+              16: {unobserved: 0.000145208811077, detected: 8.93900536912e-05, displaced: 0.709088927083, unrecognised: 0.0726509611585, missing: 0.218025512894}
+              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 6.01149659887e-05, missing: 0.000571092176893}
             unrecognised:
-              1: {unobserved: 0.014318735042, detected: 0.896779958082, displaced: 0.031807932871, unrecognised: 0.0344075855624, missing: 0.0226857884425}
-              2: {unobserved: 0.00974486180014, detected: 0.341383027309, displaced: 0.000223332078461, unrecognised: 0.599509119911, missing: 0.0491396589016}
-              4: {unobserved: 0.0184698694527, detected: 0.182887747071, displaced: 0.00033809153833, unrecognised: 0.790697232326, missing: 0.00760705961242}
-              8: {unobserved: 0.00575581678942, detected: 0.108390070141, displaced: 0.000315626961264, unrecognised: 0.87843687948, missing: 0.00710160662843}
-              16: {unobserved: 0.00275612252933, detected: 0.0727440616496, displaced: 0.000753824473053, unrecognised: 0.906784940704, missing: 0.0169610506437}
-              32: {unobserved: 0.00562248995984, detected: 0.405739660545, displaced: 0.00420455606782, unrecognised: 0.489830781901, missing: 0.094602511526}
+              1: {unobserved: 0.0139157809889, detected: 0.867939663395, displaced: 0.0308386301854, unrecognised: 0.0343532287247, missing: 0.0529526967062}
+              2: {unobserved: 0.00956971848922, detected: 0.337162083673, displaced: 0.0215398319927, unrecognised: 0.5845552724, missing: 0.0471730934447}
+              4: {unobserved: 0.0184563315491, detected: 0.182452817134, displaced: 0.000663772635518, unrecognised: 0.790627750214, missing: 0.00779932846733}
+              8: {unobserved: 0.00574269543661, detected: 0.107985066835, displaced: 0.000619669066165, unrecognised: 0.878371457134, missing: 0.00728111152744}
+              16: {unobserved: 0.00273493969179, detected: 0.0717771070363, displaced: 0.00147994035126, unrecognised: 0.906618713793, missing: 0.0173892991273}
+              32: {unobserved: 0.00557927697125, detected: 0.400244025451, displaced: 0.00825245413302, unrecognised: 0.488957907381, missing: 0.096966336063}
             missing:
-              1: {unobserved: 0.00392607782725, detected: 0.679771735479, displaced: 0.0369490730579, unrecognised: 0.00741214250652, missing: 0.27194097113}
-              2: {unobserved: 0.00156123347674, detected: 0.318046511231, displaced: 0.00356856444133, unrecognised: 0.0186317542854, missing: 0.658191936565}
-              4: {unobserved: 0.00955607065682, detected: 0.289186312333, displaced: 0.0130409155666, unrecognised: 0.0350412234085, missing: 0.653175478035}
-              8: {unobserved: 0.000626929012346, detected: 0.027830851162, displaced: 0.0061109987645, unrecognised: 0.00141949116124, missing: 0.9640117299}
-              16: {unobserved: 0.000550474254743, detected: 0.00435824459889, displaced: 0.000348659567911, unrecognised: 0.00124209971068, missing: 0.993500521868}
-              32: {unobserved: 0.00470196759259, detected: 0.045808847166, displaced: 0.00366470777328, unrecognised: 0.0130555214423, missing: 0.932768956026}
+              1: {unobserved: 0.00393851550072, detected: 0.679867683621, displaced: 0.0369526117952, unrecognised: 0.00771099992781, missing: 0.271530189155}
+              2: {unobserved: 0.00165389929169, detected: 0.333186118741, displaced: 0.00286760013905, unrecognised: 0.020849353648, missing: 0.64144302818}
+              4: {unobserved: 0.00970493931601, detected: 0.291100165473, displaced: 0.00889375937576, unrecognised: 0.0356319057609, missing: 0.654669230075}
+              8: {unobserved: 0.000631865461262, detected: 0.0278450781804, displaced: 0.00606393509565, unrecognised: 0.00148091559489, missing: 0.963978205668}
+              16: {unobserved: 0.000554808697693, detected: 0.00437074292376, displaced: 0.000307489451923, unrecognised: 0.00129584840453, missing: 0.993471110522}
+              32: {unobserved: 0.00473899095946, detected: 0.0459396808307, displaced: 0.00323193734487, unrecognised: 0.013620307382, missing: 0.932469083483}
           failure:
             unobserved:
               1: {unobserved: 0.998446087249, detected: 0.000388478187713, displaced: 0.000388478187713, unrecognised: 0.000388478187713, missing: 0.000388478187713}
@@ -284,19 +284,19 @@ models:
               16: {unobserved: 0.000145208811077, detected: 0.104097992399, displaced: 0.00128516039999, unrecognised: 0.89190131759, missing: 0.00257032079997}
               32: {unobserved: 0.000522108389702, detected: 0.104058752211, displaced: 0.00128467595323, unrecognised: 0.891565111539, missing: 0.00256935190645}
             unrecognised:
-              1: {unobserved: 0.014318735042, detected: 0.0601626076943, displaced: 1.03562801265e-05, unrecognised: 0.925497944703, missing: 1.03562801265e-05}
-              2: {unobserved: 0.00974486180014, detected: 0.0927460293442, displaced: 9.79875808906e-06, unrecognised: 0.897489511339, missing: 9.79875808906e-06}
-              4: {unobserved: 0.0184698694527, detected: 0.0418700398301, displaced: 3.74146387593e-05, unrecognised: 0.93958526144, missing: 3.74146387593e-05}
-              8: {unobserved: 0.00575581678942, detected: 0.146584678935, displaced: 3.71577343216e-05, unrecognised: 0.847585188807, missing: 3.71577343216e-05}
-              16: {unobserved: 0.00275612252933, detected: 0.00296624653763, displaced: 5.93249307526e-05, unrecognised: 0.994158981072, missing: 5.93249307526e-05}
-              32: {unobserved: 0.00562248995984, detected: 0.00533104580601, displaced: 0.00010662091612, unrecognised: 0.988833222402, missing: 0.00010662091612}
+              1: {unobserved: 0.0139157809889, detected: 0.0602082886364, displaced: 1.03745116935e-05, unrecognised: 0.925855181351, missing: 1.03745116935e-05}
+              2: {unobserved: 0.00956971848922, detected: 0.0927675331544, displaced: 9.80870719037e-06, unrecognised: 0.897643130942, missing: 9.80870719037e-06}
+              4: {unobserved: 0.0184563315491, detected: 0.0418709881885, displaced: 3.74275804949e-05, unrecognised: 0.939597825101, missing: 3.74275804949e-05}
+              8: {unobserved: 0.00574269543661, detected: 0.146585763244, displaced: 3.71705557734e-05, unrecognised: 0.847597200208, missing: 3.71705557734e-05}
+              16: {unobserved: 0.00273493969179, detected: 0.00296727501655, displaced: 5.93455003311e-05, unrecognised: 0.994179094291, missing: 5.93455003311e-05}
+              32: {unobserved: 0.00557927697125, detected: 0.00533295757131, displaced: 0.000106659151426, unrecognised: 0.988874447155, missing: 0.000106659151426}
             missing:
-              1: {unobserved: 0.00392607782725, detected: 0.137499733361, displaced: 0.137499733361, unrecognised: 0.583574722089, missing: 0.137499733361}
-              2: {unobserved: 0.00156123347674, detected: 0.199687753305, displaced: 0.199687753305, unrecognised: 0.399375506609, missing: 0.199687753305}
-              4: {unobserved: 0.00955607065682, detected: 0.198088785869, displaced: 0.198088785869, unrecognised: 0.396177571737, missing: 0.198088785869}
-              8: {unobserved: 0.000626929012346, detected: 0.199874614198, displaced: 0.199874614198, unrecognised: 0.399749228395, missing: 0.199874614198}
-              16: {unobserved: 0.000550474254743, detected: 0.199889905149, displaced: 0.199889905149, unrecognised: 0.399779810298, missing: 0.199889905149}
-              32: {unobserved: 0.00470196759259, detected: 0.199059606481, displaced: 0.199059606481, unrecognised: 0.398119212963, missing: 0.199059606481}
+              1: {unobserved: 0.00393851550072, detected: 0.13749405719, displaced: 0.13749405719, unrecognised: 0.583579312929, missing: 0.13749405719}
+              2: {unobserved: 0.00165389929169, detected: 0.199669220142, displaced: 0.199669220142, unrecognised: 0.399338440283, missing: 0.199669220142}
+              4: {unobserved: 0.00970493931601, detected: 0.198059012137, displaced: 0.198059012137, unrecognised: 0.396118024274, missing: 0.198059012137}
+              8: {unobserved: 0.000631865461262, detected: 0.199873626908, displaced: 0.199873626908, unrecognised: 0.399747253815, missing: 0.199873626908}
+              16: {unobserved: 0.000554808697693, detected: 0.19988903826, displaced: 0.19988903826, unrecognised: 0.399778076521, missing: 0.19988903826}
+              32: {unobserved: 0.00473899095946, detected: 0.199052201808, displaced: 0.199052201808, unrecognised: 0.398104403616, missing: 0.199052201808}
         detection:
           success: {effect: 0.00357142857143, pose: 0.619642857143, held: 0.0294642857143, grip: 0.0116071428571, still: 0.198214285714, seen: 0.1375}
           failure: {effect: 0.0487804878049, pose: 0.00542005420054, held: 0.00542005420054, grip: 0.00542005420054, still: 0.0532971996387, seen: 0.881662149955}
@@ -304,17 +304,17 @@ models:
         onset: 0.000518948446569
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.403262159548, detected: 0.279991787799, displaced: 0.191406730789, unrecognised: 0.00108553889359, missing: 0.124253782971}
+          success: {unobserved: 0.403262159548, detected: 0.279991787799, displaced: 0.191406730789, unrecognised: 0.00172941029671, missing: 0.123609911567}
           failure: {unobserved: 0.403262159548, detected: 0.0573212661905, displaced: 2.9605349578e-06, unrecognised: 0.539407692657, missing: 5.9210699156e-06}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.999832009432, detected: 1.77042702949e-06, displaced: 3.12428299321e-07, unrecognised: 1.24971319729e-06, missing: 0.000164657999134}
-              2: {unobserved: 0.990434490942, detected: 0.00478258238721, displaced: 0.00478238958852, unrecognised: 1.65256022901e-07, missing: 3.71826051527e-07}
-              4: {unobserved: 0.994686954464, detected: 0.00516764716768, displaced: 1.12149747378e-08, unrecognised: 0.000139476563768, missing: 5.91058910052e-06}
-              8: {unobserved: 0.944108347446, detected: 0.0264196235568, displaced: 0.00775526331971, unrecognised: 1.53599400578e-08, missing: 0.0217167503172}
-              16: {unobserved: 0.999783385324, detected: 3.1719390172e-06, displaced: 3.14367364641e-06, unrecognised: 3.45380120543e-05, missing: 0.000175761051536}
-              32: {unobserved: 0.999979557761, detected: 2.78200584531e-08, displaced: 2.54812025411e-06, unrecognised: 1.96376883198e-08, missing: 1.7846660623e-05}
+              1: {unobserved: 0.999832009432, detected: 1.77042702949e-06, displaced: 3.12428299321e-07, unrecognised: 1.31914170825e-06, missing: 0.000164588570623}
+              2: {unobserved: 0.990434490942, detected: 0.00478258238721, displaced: 0.00478238958852, unrecognised: 1.74436913062e-07, missing: 3.62645161366e-07}
+              4: {unobserved: 0.994686954464, detected: 0.00516764716768, displaced: 1.12149747378e-08, unrecognised: 0.000145288710313, missing: 9.84425560319e-08}
+              8: {unobserved: 0.944108347446, detected: 0.0264196235568, displaced: 0.00775526331971, unrecognised: 1.6213270061e-08, missing: 0.0217167494638}
+              16: {unobserved: 0.999783385324, detected: 3.1719390172e-06, displaced: 3.14367364641e-06, unrecognised: 3.76769748056e-05, missing: 0.000172622088785}
+              32: {unobserved: 0.999979557761, detected: 2.78200584531e-08, displaced: 2.54812025411e-06, unrecognised: 2.07286710042e-08, missing: 1.78455696403e-05}
             detected:
               1: {unobserved: 0.00945343447023, detected: 0.965931694611, displaced: 0.000375509192304, unrecognised: 0.0186182564457, missing: 0.00562110528068}
               2: {unobserved: 0.000521434873033, detected: 0.973313613968, displaced: 0.0241714383444, unrecognised: 0.000631488173637, missing: 0.0013620246408}
@@ -323,26 +323,26 @@ models:
               16: {unobserved: 0.000150744878607, detected: 0.995456703767, displaced: 4.24767494671e-06, unrecognised: 0.00438820878036, missing: 9.48989455307e-08}
               32: {unobserved: 0.00147958009059, detected: 0.998202606665, displaced: 2.98617960344e-07, unrecognised: 0.000316501921569, missing: 1.01270438725e-06}
             displaced:
-              1: {unobserved: 0.0232536644355, detected: 0.0875516812278, displaced: 0.845863939325, unrecognised: 4.65142192578e-06, missing: 0.0433260635898}
-              2: {unobserved: 0.00096084957001, detected: 0.0261853245593, displaced: 0.947146925835, unrecognised: 2.25254007692e-06, missing: 0.025704647496}
-              4: {unobserved: 0.00043099742219, detected: 1.56278893803e-05, displaced: 0.968614564231, unrecognised: 9.76743086269e-07, missing: 0.0309378337147}
-              8: {unobserved: 0.000358407876493, detected: 0.0144913572943, displaced: 0.970477326284, unrecognised: 4.12816610484e-07, missing: 0.014672495729}
-              16: {unobserved: 1.01061077306e-05, detected: 4.66982449673e-06, displaced: 0.99972529773, unrecognised: 2.91864031046e-07, missing: 0.000259634473364}
-              32: {unobserved: 3.30448347912e-05, detected: 1.57160797874e-05, displaced: 0.999930611731, unrecognised: 9.82254986712e-07, missing: 1.96450997342e-05}
+              1: {unobserved: 0.0232536644355, detected: 0.0875516812278, displaced: 0.845863939325, unrecognised: 9.30284385155e-06, missing: 0.0433214121678}
+              2: {unobserved: 0.00096084957001, detected: 0.0261853245593, displaced: 0.947146925835, unrecognised: 4.50508015384e-06, missing: 0.025702394956}
+              4: {unobserved: 0.00043099742219, detected: 1.56278893803e-05, displaced: 0.968614564231, unrecognised: 1.95348617254e-06, missing: 0.0309368569716}
+              8: {unobserved: 0.000358407876493, detected: 0.0144913572943, displaced: 0.970477326284, unrecognised: 8.25633220967e-07, missing: 0.0146720829124}
+              16: {unobserved: 1.01061077306e-05, detected: 4.66982449673e-06, displaced: 0.99972529773, unrecognised: 6.40330262478e-05, missing: 0.000195893311147}
+              32: {unobserved: 3.30448347912e-05, detected: 1.57160797874e-05, displaced: 0.999930611731, unrecognised: 1.96450997342e-06, missing: 1.86628447475e-05}
             unrecognised:
-              1: {unobserved: 0.0116810733238, detected: 0.797386979584, displaced: 0.00189428024592, unrecognised: 0.113924423103, missing: 0.0751132437429}
-              2: {unobserved: 0.00372275619331, detected: 0.593442520255, displaced: 0.000138649688555, unrecognised: 0.372189043931, missing: 0.0305070299321}
-              4: {unobserved: 0.00278041045525, detected: 0.185811151783, displaced: 0.000343495828186, unrecognised: 0.803336285799, missing: 0.00772865613418}
-              8: {unobserved: 0.000580043552423, detected: 0.364740168779, displaced: 0.000226134359825, unrecognised: 0.629365630213, missing: 0.00508802309607}
-              16: {unobserved: 0.000210391032774, detected: 0.0729297603068, displaced: 0.000755748811469, unrecognised: 0.909099751591, missing: 0.0170043482581}
-              32: {unobserved: 0.000749665327979, detected: 0.407727937826, displaced: 0.00422515997747, unrecognised: 0.492231137375, missing: 0.0950660994931}
+              1: {unobserved: 0.0112396692602, detected: 0.655120990123, displaced: 0.00156738831498, unrecognised: 0.182533933213, missing: 0.149538019088}
+              2: {unobserved: 0.00361522698482, detected: 0.523905612819, displaced: 0.124608681497, unrecognised: 0.321893923766, missing: 0.0259765549334}
+              4: {unobserved: 0.00277837249126, detected: 0.18536709175, displaced: 0.000674374914905, unrecognised: 0.803256255594, missing: 0.00792390525013}
+              8: {unobserved: 0.00057872124555, detected: 0.364446326263, displaced: 0.000443965543654, unrecognised: 0.62931439181, missing: 0.00521659513793}
+              16: {unobserved: 0.000208774022274, detected: 0.0719589251615, displaced: 0.00148368917859, unrecognised: 0.908915263789, missing: 0.0174333478484}
+              32: {unobserved: 0.000743903596167, detected: 0.402190213075, displaced: 0.00829258171289, unrecognised: 0.491335466489, missing: 0.0974378351265}
             missing:
-              1: {unobserved: 0.00575216053759, detected: 0.0739015232097, displaced: 0.10788190844, unrecognised: 0.0111099096084, missing: 0.801354498204}
-              2: {unobserved: 0.000648512367262, detected: 0.0166825461167, displaced: 0.0346322968672, unrecognised: 0.00683373801204, missing: 0.941202906637}
-              4: {unobserved: 0.000955607065682, detected: 0.00701121551477, displaced: 0.0197844018536, unrecognised: 0.00200305319917, missing: 0.970245722367}
-              8: {unobserved: 3.70963912631e-05, detected: 0.000848486301175, displaced: 0.0062837589104, unrecognised: 4.32763912947e-05, missing: 0.992787382006}
-              16: {unobserved: 2.68524026704e-05, detected: 0.000108954688658, displaced: 8.71637509261e-06, unrecognised: 3.10520862674e-05, missing: 0.999824424447}
-              32: {unobserved: 0.00195915316358, detected: 0.0120462478118, displaced: 0.000963699824947, unrecognised: 0.00343318062637, missing: 0.981597718573}
+              1: {unobserved: 0.0056392381033, detected: 0.0721551792373, displaced: 0.105125373407, unrecognised: 0.0368398137681, missing: 0.780240395485}
+              2: {unobserved: 0.000671896587251, detected: 0.0169663771109, displaced: 0.0349088795342, unrecognised: 0.0243672948489, missing: 0.923085551919}
+              4: {unobserved: 0.000997704041833, detected: 0.007330120998, displaced: 0.0103226092153, unrecognised: 0.00209671052406, missing: 0.979252855221}
+              8: {unobserved: 3.73884888321e-05, detected: 0.000848919923725, displaced: 0.00628232317864, unrecognised: 4.51490473725e-05, missing: 0.992786219361}
+              16: {unobserved: 2.70638389119e-05, detected: 0.000109267131426, displaced: 7.68713487417e-06, unrecognised: 3.2395782684e-05, missing: 0.999823586112}
+              32: {unobserved: 0.00197457956644, detected: 0.0120805839615, displaced: 0.000849890328952, unrecognised: 0.00358168067201, missing: 0.981513265471}
           failure:
             unobserved:
               1: {unobserved: 0.999832009432, detected: 4.19976419149e-05, displaced: 4.19976419149e-05, unrecognised: 4.19976419149e-05, missing: 4.19976419149e-05}
@@ -366,34 +366,34 @@ models:
               16: {unobserved: 1.01061077306e-05, detected: 0.104112058362, displaced: 0.00128533405385, unrecognised: 0.892021833369, missing: 0.00257066810769}
               32: {unobserved: 3.30448347912e-05, detected: 0.104109670139, displaced: 0.00128530456962, unrecognised: 0.892001371317, missing: 0.00257060913924}
             unrecognised:
-              1: {unobserved: 0.0116810733238, detected: 0.238259932391, displaced: 4.68164601263e-06, unrecognised: 0.750049630993, missing: 4.68164601263e-06}
-              2: {unobserved: 0.00372275619331, detected: 0.193508578178, displaced: 3.5165616436e-06, unrecognised: 0.802761632506, missing: 3.5165616436e-06}
-              4: {unobserved: 0.00278041045525, detected: 0.0723867085845, displaced: 3.83745245801e-06, unrecognised: 0.924825206055, missing: 3.83745245801e-06}
-              8: {unobserved: 0.000580043552423, detected: 0.0260088718477, displaced: 2.43855051214e-06, unrecognised: 0.973406207499, missing: 2.43855051214e-06}
-              16: {unobserved: 0.000210391032774, detected: 0.000117696303627, displaced: 2.35392607253e-06, unrecognised: 0.999667204811, missing: 2.35392607253e-06}
-              32: {unobserved: 0.000749665327979, detected: 0.000380656395898, displaced: 7.61312791796e-06, unrecognised: 0.99885445202, missing: 7.61312791796e-06}
+              1: {unobserved: 0.0112396692602, detected: 0.238360852453, displaced: 4.69054718655e-06, unrecognised: 0.750390097193, missing: 4.69054718655e-06}
+              2: {unobserved: 0.00361522698482, detected: 0.193527603113, displaced: 3.52012334436e-06, unrecognised: 0.802850129655, missing: 3.52012334436e-06}
+              4: {unobserved: 0.00277837249126, detected: 0.0723868623653, displaced: 3.83877160184e-06, unrecognised: 0.9248270876, missing: 3.83877160184e-06}
+              8: {unobserved: 0.00057872124555, detected: 0.0260089353151, displaced: 2.43938740259e-06, unrecognised: 0.973407464665, missing: 2.43938740259e-06}
+              16: {unobserved: 0.000208774022274, detected: 0.000117737203602, displaced: 2.35474407203e-06, unrecognised: 0.999668779286, missing: 2.35474407203e-06}
+              32: {unobserved: 0.000743903596167, detected: 0.00038079392284, displaced: 7.61587845679e-06, unrecognised: 0.998860070724, missing: 7.61587845679e-06}
             missing:
-              1: {unobserved: 0.00575216053759, detected: 0.165393353169, displaced: 0.165393353169, unrecognised: 0.498067779956, missing: 0.165393353169}
-              2: {unobserved: 0.000648512367262, detected: 0.199870297527, displaced: 0.199870297527, unrecognised: 0.399740595053, missing: 0.199870297527}
-              4: {unobserved: 0.000955607065682, detected: 0.199808878587, displaced: 0.199808878587, unrecognised: 0.399617757174, missing: 0.199808878587}
-              8: {unobserved: 3.70963912631e-05, detected: 0.199992580722, displaced: 0.199992580722, unrecognised: 0.399985161443, missing: 0.199992580722}
-              16: {unobserved: 2.68524026704e-05, detected: 0.199994629519, displaced: 0.199994629519, unrecognised: 0.399989259039, missing: 0.199994629519}
-              32: {unobserved: 0.00195915316358, detected: 0.199608169367, displaced: 0.199608169367, unrecognised: 0.399216338735, missing: 0.199608169367}
+              1: {unobserved: 0.0056392381033, detected: 0.165409636529, displaced: 0.165409636529, unrecognised: 0.498131852309, missing: 0.165409636529}
+              2: {unobserved: 0.000671896587251, detected: 0.199865620683, displaced: 0.199865620683, unrecognised: 0.399731241365, missing: 0.199865620683}
+              4: {unobserved: 0.000997704041833, detected: 0.199800459192, displaced: 0.199800459192, unrecognised: 0.399600918383, missing: 0.199800459192}
+              8: {unobserved: 3.73884888321e-05, detected: 0.199992522302, displaced: 0.199992522302, unrecognised: 0.399985044604, missing: 0.199992522302}
+              16: {unobserved: 2.70638389119e-05, detected: 0.199994587232, displaced: 0.199994587232, unrecognised: 0.399989174464, missing: 0.199994587232}
+              32: {unobserved: 0.00197457956644, detected: 0.199605084087, displaced: 0.199605084087, unrecognised: 0.399210168173, missing: 0.199605084087}
       pick-up:
         onset: 0.0701174303477
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.746695854595, detected: 0.242039202421, displaced: 0.00450593694306, unrecognised: 0.00458062550131, missing: 0.00217838054001}
+          success: {unobserved: 0.746695854595, detected: 0.242039202421, displaced: 0.00450593694306, unrecognised: 0.00458070783226, missing: 0.00217829820906}
           failure: {unobserved: 0.746695854595, detected: 0.0395884111113, displaced: 9.72657245394e-06, unrecognised: 0.213686554577, missing: 1.94531449079e-05}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.995390737769, detected: 4.4871651748e-07, displaced: 7.91852677906e-08, unrecognised: 3.16741071162e-07, missing: 0.00460841758796}
-              2: {unobserved: 0.999957090372, detected: 2.12854602741e-05, displaced: 2.10957840465e-05, unrecognised: 1.62579623665e-07, missing: 3.65804153247e-07}
-              4: {unobserved: 0.999838472883, detected: 2.69459842712e-05, displaced: 1.03806117259e-08, unrecognised: 0.00012909989431, missing: 5.47085766649e-06}
-              8: {unobserved: 0.999901998062, detected: 6.68669335462e-05, displaced: 7.77624846202e-06, unrecognised: 1.20044006578e-08, missing: 2.3346751987e-05}
-              16: {unobserved: 0.999963932983, detected: 5.28137703549e-07, displaced: 5.23431431475e-07, unrecognised: 5.75068633812e-06, missing: 2.92647612796e-05}
-              32: {unobserved: 0.997487217376, detected: 1.75984519203e-09, displaced: 0.000314097375078, unrecognised: 1.24224366496e-09, missing: 0.00219868224667}
+              1: {unobserved: 0.995390737769, detected: 4.4871651748e-07, displaced: 7.91852677906e-08, unrecognised: 3.34337797338e-07, missing: 0.00460839999123}
+              2: {unobserved: 0.999957090372, detected: 2.12854602741e-05, displaced: 2.10957840465e-05, unrecognised: 1.7161182498e-07, missing: 3.56771951932e-07}
+              4: {unobserved: 0.999838472883, detected: 2.69459842712e-05, displaced: 1.03806117259e-08, unrecognised: 0.000134479633273, missing: 9.11187029273e-08}
+              8: {unobserved: 0.999901998062, detected: 6.68669335462e-05, displaced: 7.77624846202e-06, unrecognised: 1.26713118054e-08, missing: 2.33460850759e-05}
+              16: {unobserved: 0.999963932983, detected: 5.28137703549e-07, displaced: 5.23431431475e-07, unrecognised: 6.27333339091e-06, missing: 2.87421142268e-05}
+              32: {unobserved: 0.997487217376, detected: 1.75984519203e-09, displaced: 0.000314097375078, unrecognised: 1.31125720191e-09, missing: 0.00219868217766}
             detected:
               1: {unobserved: 0.0242515735621, detected: 0.968809092005, displaced: 0.000105862178865, unrecognised: 0.00524879080034, missing: 0.00158468145345}
               2: {unobserved: 0.0242874706617, detected: 0.966131007528, displaced: 0.0022927817115, unrecognised: 0.00690674205111, missing: 0.00038199804786}
@@ -402,26 +402,26 @@ models:
               16: {unobserved: 0.040924247528, detected: 0.92861225474, displaced: 4.27727345961e-06, unrecognised: 0.0304591248986, missing: 9.55602173318e-08}
               32: {unobserved: 0.0115407247066, detected: 0.983815999629, displaced: 4.3628311114e-06, unrecognised: 0.00462411714502, missing: 1.47956881169e-05}
             displaced:
-              1: {unobserved: 0.0723447337994, detected: 0.0366601316786, displaced: 0.796153184831, unrecognised: 1.8585240156e-05, missing: 0.0948233644509}
-              2: {unobserved: 0.054131653151, detected: 0.00826481592385, displaced: 0.931965839142, unrecognised: 1.23691452402e-05, missing: 0.00562532263814}
-              4: {unobserved: 0.0407491401639, detected: 9.98597611181e-05, displaced: 0.953592722247, unrecognised: 6.24123506988e-06, missing: 0.00555203659287}
-              8: {unobserved: 0.0989245762534, detected: 0.00375702992844, displaced: 0.891088539696, unrecognised: 5.6227808683e-06, missing: 0.00622423134162}
-              16: {unobserved: 0.000145208811077, detected: 8.93900536912e-05, displaced: 0.99478987598, unrecognised: 5.5868783557e-06, missing: 0.00496993827719}
-              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 3.00574829944e-05, missing: 0.000601149659887}
+              1: {unobserved: 0.0723447337994, detected: 0.0366601316786, displaced: 0.796153184831, unrecognised: 3.7170480312e-05, missing: 0.0948047792108}
+              2: {unobserved: 0.054131653151, detected: 0.00826481592385, displaced: 0.931965839142, unrecognised: 2.47382904803e-05, missing: 0.0056129534929}
+              4: {unobserved: 0.0407491401639, detected: 9.98597611181e-05, displaced: 0.953592722247, unrecognised: 1.24824701398e-05, missing: 0.0055457953578}
+              8: {unobserved: 0.0989245762534, detected: 0.00375702992844, displaced: 0.891088539696, unrecognised: 1.12455617366e-05, missing: 0.00621860856075}
+              16: {unobserved: 0.000145208811077, detected: 8.93900536912e-05, displaced: 0.99478987598, unrecognised: 0.00122572393423, missing: 0.00374980122132}
+              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 6.01149659887e-05, missing: 0.000571092176893}
             unrecognised:
-              1: {unobserved: 0.327693184463, detected: 0.547754261632, displaced: 0.000390222765882, unrecognised: 0.108688961878, missing: 0.0154733692604}
-              2: {unobserved: 0.148092369478, detected: 0.389366957573, displaced: 0.000159199583599, unrecognised: 0.427352859074, missing: 0.0350286142914}
-              4: {unobserved: 0.141952605745, detected: 0.159879304701, displaced: 0.000295557471396, unrecognised: 0.691222488976, missing: 0.00665004310641}
-              8: {unobserved: 0.097711419842, detected: 0.0983652951077, displaced: 0.000286435271684, unrecognised: 0.797192056166, missing: 0.00644479361289}
-              16: {unobserved: 0.00275612252933, detected: 0.0727440616496, displaced: 0.000753824473053, unrecognised: 0.906784940704, missing: 0.0169610506437}
-              32: {unobserved: 0.00562248995984, detected: 0.405739660545, displaced: 0.00420455606782, unrecognised: 0.489830781901, missing: 0.094602511526}
+              1: {unobserved: 0.327553091168, detected: 0.546715483367, displaced: 0.000390484464219, unrecognised: 0.10939225805, missing: 0.0159486829506}
+              2: {unobserved: 0.147926956351, detected: 0.386341483791, displaced: 0.0153562956015, unrecognised: 0.416744362789, missing: 0.0336309014675}
+              4: {unobserved: 0.141946288056, detected: 0.159498066188, displaced: 0.000580262083185, unrecognised: 0.691157304195, missing: 0.00681807947743}
+              8: {unobserved: 0.0976959127887, detected: 0.0979981406383, displaced: 0.000562359389821, unrecognised: 0.797135864353, missing: 0.00660772283039}
+              16: {unobserved: 0.00273493969179, detected: 0.0717771070363, displaced: 0.00147994035126, unrecognised: 0.906618713793, missing: 0.0173892991273}
+              32: {unobserved: 0.00557927697125, detected: 0.400244025451, displaced: 0.00825245413302, unrecognised: 0.488957907381, missing: 0.096966336063}
             missing:
-              1: {unobserved: 0.374879222869, detected: 0.127844474919, displaced: 0.00773349872599, unrecognised: 0.0298067283514, missing: 0.459736075134}
-              2: {unobserved: 0.0613031355219, detected: 0.0856068172219, displaced: 0.00671651729266, unrecognised: 0.0350674625352, missing: 0.811306067428}
-              4: {unobserved: 0.12383039866, detected: 0.0648719822743, displaced: 0.0949772898234, unrecognised: 0.0185334527739, missing: 0.697786876468}
-              8: {unobserved: 0.000626929012346, detected: 0.027830851162, displaced: 0.0061109987645, unrecognised: 0.00141949116124, missing: 0.9640117299}
-              16: {unobserved: 0.000550474254743, detected: 0.00435824459889, displaced: 0.000348659567911, unrecognised: 0.00124209971068, missing: 0.993500521868}
-              32: {unobserved: 0.00470196759259, detected: 0.045808847166, displaced: 0.00366470777328, unrecognised: 0.0130555214423, missing: 0.932768956026}
+              1: {unobserved: 0.374914839843, detected: 0.128243974164, displaced: 0.00774846161703, unrecognised: 0.0310083104736, missing: 0.458084413902}
+              2: {unobserved: 0.0613530224461, detected: 0.0856118811489, displaced: 0.00515194468833, unrecognised: 0.0374580525783, missing: 0.810425099138}
+              4: {unobserved: 0.12392672544, detected: 0.0658843525635, displaced: 0.0927813367748, unrecognised: 0.0188455845993, missing: 0.698562000623}
+              8: {unobserved: 0.000631865461262, detected: 0.0278450781804, displaced: 0.00606393509565, unrecognised: 0.00148091559489, missing: 0.963978205668}
+              16: {unobserved: 0.000554808697693, detected: 0.00437074292376, displaced: 0.000307489451923, unrecognised: 0.00129584840453, missing: 0.993471110522}
+              32: {unobserved: 0.00473899095946, detected: 0.0459396808307, displaced: 0.00323193734487, unrecognised: 0.013620307382, missing: 0.932469083483}
           failure:
             unobserved:
               1: {unobserved: 0.995390737769, detected: 0.0011523155577, displaced: 0.0011523155577, unrecognised: 0.0011523155577, missing: 0.0011523155577}
@@ -445,19 +445,19 @@ models:
               16: {unobserved: 0.000145208811077, detected: 0.104097992399, displaced: 0.00128516039999, unrecognised: 0.89190131759, missing: 0.00257032079997}
               32: {unobserved: 0.000522108389702, detected: 0.104058752211, displaced: 0.00128467595323, unrecognised: 0.891565111539, missing: 0.00256935190645}
             unrecognised:
-              1: {unobserved: 0.327693184463, detected: 0.118641856072, displaced: 9.6852678103e-06, unrecognised: 0.553645588929, missing: 9.6852678103e-06}
-              2: {unobserved: 0.148092369478, detected: 0.0583362924505, displaced: 9.78754650511e-06, unrecognised: 0.793551762979, missing: 9.78754650511e-06}
-              4: {unobserved: 0.141952605745, detected: 0.0977822553203, displaced: 1.39017790288e-05, unrecognised: 0.760237335377, missing: 1.39017790288e-05}
-              8: {unobserved: 0.097711419842, detected: 0.0316273327062, displaced: 5.41062802638e-05, unrecognised: 0.870553034891, missing: 5.41062802638e-05}
-              16: {unobserved: 0.00275612252933, detected: 0.00296624653763, displaced: 5.93249307526e-05, unrecognised: 0.994158981072, missing: 5.93249307526e-05}
-              32: {unobserved: 0.00562248995984, detected: 0.00533104580601, displaced: 0.00010662091612, unrecognised: 0.988833222402, missing: 0.00010662091612}
+              1: {unobserved: 0.327553091168, detected: 0.11866637131, displaced: 9.69970040572e-06, unrecognised: 0.553761138121, missing: 9.69970040572e-06}
+              2: {unobserved: 0.147926956351, detected: 0.0583552859131, displaced: 9.79749076636e-06, unrecognised: 0.793698162754, missing: 9.79749076636e-06}
+              4: {unobserved: 0.141946288056, detected: 0.0977828352817, displaced: 1.39065836618e-05, unrecognised: 0.760243063495, missing: 1.39065836618e-05}
+              8: {unobserved: 0.0976959127887, detected: 0.0316283809466, displaced: 5.4124815332e-05, unrecognised: 0.870567456634, missing: 5.4124815332e-05}
+              16: {unobserved: 0.00273493969179, detected: 0.00296727501655, displaced: 5.93455003311e-05, unrecognised: 0.994179094291, missing: 5.93455003311e-05}
+              32: {unobserved: 0.00557927697125, detected: 0.00533295757131, displaced: 0.000106659151426, unrecognised: 0.988874447155, missing: 0.000106659151426}
             missing:
-              1: {unobserved: 0.374879222869, detected: 0.103988982788, displaced: 0.103988982788, unrecognised: 0.313153828766, missing: 0.103988982788}
-              2: {unobserved: 0.0613031355219, detected: 0.187739372896, displaced: 0.187739372896, unrecognised: 0.375478745791, missing: 0.187739372896}
-              4: {unobserved: 0.12383039866, detected: 0.175233920268, displaced: 0.175233920268, unrecognised: 0.350467840536, missing: 0.175233920268}
-              8: {unobserved: 0.000626929012346, detected: 0.199874614198, displaced: 0.199874614198, unrecognised: 0.399749228395, missing: 0.199874614198}
-              16: {unobserved: 0.000550474254743, detected: 0.199889905149, displaced: 0.199889905149, unrecognised: 0.399779810298, missing: 0.199889905149}
-              32: {unobserved: 0.00470196759259, detected: 0.199059606481, displaced: 0.199059606481, unrecognised: 0.398119212963, missing: 0.199059606481}
+              1: {unobserved: 0.374914839843, detected: 0.103981485496, displaced: 0.103981485496, unrecognised: 0.313140703668, missing: 0.103981485496}
+              2: {unobserved: 0.0613530224461, detected: 0.187729395511, displaced: 0.187729395511, unrecognised: 0.375458791022, missing: 0.187729395511}
+              4: {unobserved: 0.12392672544, detected: 0.175214654912, displaced: 0.175214654912, unrecognised: 0.350429309824, missing: 0.175214654912}
+              8: {unobserved: 0.000631865461262, detected: 0.199873626908, displaced: 0.199873626908, unrecognised: 0.399747253815, missing: 0.199873626908}
+              16: {unobserved: 0.000554808697693, detected: 0.19988903826, displaced: 0.19988903826, unrecognised: 0.399778076521, missing: 0.19988903826}
+              32: {unobserved: 0.00473899095946, detected: 0.199052201808, displaced: 0.199052201808, unrecognised: 0.398104403616, missing: 0.199052201808}
         detection:
           success: {effect: 0.0260869565217, pose: 0.0369565217391, held: 0.644565217391, grip: 0.144565217391, still: 0.132608695652, seen: 0.0152173913043}
           failure: {effect: 0.131707317073, pose: 0.0146341463415, held: 0.0146341463415, grip: 0.0146341463415, still: 0.143902439024, seen: 0.680487804878}
@@ -465,17 +465,17 @@ models:
         onset: 0.0019801980198
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.998504562222, detected: 0.00128821137272, displaced: 8.25701840754e-05, unrecognised: 3.8081310645e-05, missing: 8.65749108163e-05}
+          success: {unobserved: 0.998504562222, detected: 0.00128821137272, displaced: 8.25701840754e-05, unrecognised: 3.87366295662e-05, missing: 8.59195918951e-05}
           failure: {unobserved: 0.998504562222, detected: 0.000155694678713, displaced: 1.92215652732e-06, unrecognised: 0.00133397662996, missing: 3.84431305464e-06}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.999672860474, detected: 3.447673689e-06, displaced: 6.08413003941e-07, unrecognised: 2.43365201577e-06, missing: 0.000320649787787}
-              2: {unobserved: 0.999823822969, detected: 8.7393187856e-05, displaced: 8.66144210369e-05, unrecognised: 6.67514416393e-07, missing: 1.50190743688e-06}
-              4: {unobserved: 0.99931391765, detected: 0.000114452387738, displaced: 4.40913861691e-08, unrecognised: 0.000548348540983, missing: 2.32373297854e-05}
-              8: {unobserved: 0.999580572015, detected: 0.000286176617145, displaced: 3.32807317596e-05, unrecognised: 5.13763468565e-08, missing: 9.99192597992e-05}
-              16: {unobserved: 0.999855305945, detected: 2.1187886611e-06, displaced: 2.09990798691e-06, unrecognised: 2.30706668447e-05, missing: 0.000117404691906}
-              32: {unobserved: 0.999994933443, detected: 6.89513133852e-09, displaced: 6.31545179825e-07, unrecognised: 4.86715153308e-09, missing: 4.42324983454e-06}
+              1: {unobserved: 0.999672860474, detected: 3.447673689e-06, displaced: 6.08413003941e-07, unrecognised: 2.56885490553e-06, missing: 0.000320514584897}
+              2: {unobserved: 0.999823822969, detected: 8.7393187856e-05, displaced: 8.66144210369e-05, unrecognised: 7.04598550637e-07, missing: 1.46482330264e-06}
+              4: {unobserved: 0.99931391765, detected: 0.000114452387738, displaced: 4.40913861691e-08, unrecognised: 0.000571198846378, missing: 3.87024389706e-07}
+              8: {unobserved: 0.999580572015, detected: 0.000286176617145, displaced: 3.32807317596e-05, unrecognised: 5.42305883486e-08, missing: 9.99164055577e-05}
+              16: {unobserved: 0.999855305945, detected: 2.1187886611e-06, displaced: 2.09990798691e-06, unrecognised: 2.51674280526e-05, missing: 0.000115307930698}
+              32: {unobserved: 0.999994933443, detected: 6.89513133852e-09, displaced: 6.31545179825e-07, unrecognised: 5.13754884047e-09, missing: 4.42297943723e-06}
             detected:
               1: {unobserved: 0.00871449640762, detected: 0.858514914529, displaced: 0.0050765415563, unrecognised: 0.0517018344411, missing: 0.0759922130658}
               2: {unobserved: 0.00750866217167, detected: 0.938222864238, displaced: 0.00441962891729, unrecognised: 0.0157906965294, missing: 0.0340581481434}
@@ -484,26 +484,26 @@ models:
               16: {unobserved: 0.00706993480665, detected: 0.985270902039, displaced: 0.000394213629956, unrecognised: 0.00725614224507, missing: 8.80727886807e-06}
               32: {unobserved: 0.0115407247066, detected: 0.983815999629, displaced: 4.3628311114e-06, unrecognised: 0.00462411714502, missing: 1.47956881169e-05}
             displaced:
-              1: {unobserved: 0.0302205208389, detected: 0.0936516299972, displaced: 0.833845490263, unrecognised: 4.74776809249e-05, missing: 0.0422348812196}
-              2: {unobserved: 0.00826330630208, detected: 0.0243936589676, displaced: 0.950703350072, unrecognised: 3.65076141428e-05, missing: 0.0166031770437}
-              4: {unobserved: 0.00594776442622, detected: 0.000415788110115, displaced: 0.970493333484, unrecognised: 2.59867568822e-05, missing: 0.0231171272231}
-              8: {unobserved: 0.00774161013224, detected: 0.0116423088037, displaced: 0.961310968548, unrecognised: 1.74239099637e-05, missing: 0.0192876886064}
-              16: {unobserved: 0.000275896741046, detected: 0.000250303834233, displaced: 0.985541678654, unrecognised: 1.56439896396e-05, missing: 0.0139164767814}
-              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 3.00574829944e-05, missing: 0.000601149659887}
+              1: {unobserved: 0.0302205208389, detected: 0.0936516299972, displaced: 0.833845490263, unrecognised: 9.49553618499e-05, missing: 0.0421874035387}
+              2: {unobserved: 0.00826330630208, detected: 0.0243936589676, displaced: 0.950703350072, unrecognised: 7.30152282856e-05, missing: 0.0165666694296}
+              4: {unobserved: 0.00594776442622, detected: 0.000415788110115, displaced: 0.970493333484, unrecognised: 5.19735137644e-05, missing: 0.0230911404663}
+              8: {unobserved: 0.00774161013224, detected: 0.0116423088037, displaced: 0.961310968548, unrecognised: 3.48478199275e-05, missing: 0.0192702646964}
+              16: {unobserved: 0.000275896741046, detected: 0.000250303834233, displaced: 0.985541678654, unrecognised: 0.00343218722643, missing: 0.0104999335446}
+              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 6.01149659887e-05, missing: 0.000571092176893}
             unrecognised:
-              1: {unobserved: 0.0887761572606, detected: 0.541997189507, displaced: 0.00366318348573, unrecognised: 0.220308513606, missing: 0.14525495614}
-              2: {unobserved: 0.0331325301205, detected: 0.333320304173, displaced: 0.000218057461471, unrecognised: 0.585350020997, missing: 0.0479790872474}
-              4: {unobserved: 0.0258578172338, detected: 0.181511156498, displaced: 0.000335546733486, unrecognised: 0.784745678032, missing: 0.00754980150343}
-              8: {unobserved: 0.00748256182625, detected: 0.108201824619, displaced: 0.000315078798853, unrecognised: 0.876911261782, missing: 0.00708927297418}
-              16: {unobserved: 0.00275612252933, detected: 0.0727440616496, displaced: 0.000753824473053, unrecognised: 0.906784940704, missing: 0.0169610506437}
-              32: {unobserved: 0.00562248995984, detected: 0.405739660545, displaced: 0.00420455606782, unrecognised: 0.489830781901, missing: 0.094602511526}
+              1: {unobserved: 0.0876694202298, detected: 0.532076330144, displaced: 0.00366551915407, unrecognised: 0.22687674909, missing: 0.149711981383}
+              2: {unobserved: 0.0325370428633, detected: 0.32934355158, displaced: 0.0210403396835, unrecognised: 0.57099988056, missing: 0.0460791853129}
+              4: {unobserved: 0.0258388641687, detected: 0.181080525797, displaced: 0.000658780169781, unrecognised: 0.78468116287, missing: 0.00774066699493}
+              8: {unobserved: 0.0074655040676, detected: 0.107797954702, displaced: 0.000618595328803, unrecognised: 0.876849450788, missing: 0.00726849511343}
+              16: {unobserved: 0.00273493969179, detected: 0.0717771070363, displaced: 0.00147994035126, unrecognised: 0.906618713793, missing: 0.0173892991273}
+              32: {unobserved: 0.00557927697125, detected: 0.400244025451, displaced: 0.00825245413302, unrecognised: 0.488957907381, missing: 0.096966336063}
             missing:
-              1: {unobserved: 0.0247342903117, detected: 0.36306250056, displaced: 0.0219621801201, unrecognised: 0.0846474228597, missing: 0.505593606148}
-              2: {unobserved: 0.00421533038721, detected: 0.20025009562, displaced: 0.0157111696678, unrecognised: 0.0820292466619, missing: 0.697794157663}
-              4: {unobserved: 0.0105116777225, detected: 0.147302589568, displaced: 0.0156616809077, unrecognised: 0.0420832768094, missing: 0.784440774993}
-              8: {unobserved: 0.000626929012346, detected: 0.027830851162, displaced: 0.0061109987645, unrecognised: 0.00141949116124, missing: 0.9640117299}
-              16: {unobserved: 0.000550474254743, detected: 0.00435824459889, displaced: 0.000348659567911, unrecognised: 0.00124209971068, missing: 0.993500521868}
-              32: {unobserved: 0.00470196759259, detected: 0.045808847166, displaced: 0.00366470777328, unrecognised: 0.0130555214423, missing: 0.932768956026}
+              1: {unobserved: 0.0248126476545, detected: 0.364201704763, displaced: 0.0220049553876, unrecognised: 0.0880608980648, missing: 0.50091979413}
+              2: {unobserved: 0.00430013815841, detected: 0.200264849412, displaced: 0.0120515215101, unrecognised: 0.0876225490923, missing: 0.695760941827}
+              4: {unobserved: 0.0106754332476, detected: 0.149605478132, displaced: 0.010681227178, unrecognised: 0.0427932063524, missing: 0.78624465509}
+              8: {unobserved: 0.000631865461262, detected: 0.0278450781804, displaced: 0.00606393509565, unrecognised: 0.00148091559489, missing: 0.963978205668}
+              16: {unobserved: 0.000554808697693, detected: 0.00437074292376, displaced: 0.000307489451923, unrecognised: 0.00129584840453, missing: 0.993471110522}
+              32: {unobserved: 0.00473899095946, detected: 0.0459396808307, displaced: 0.00323193734487, unrecognised: 0.013620307382, missing: 0.932469083483}
           failure:
             unobserved:
               1: {unobserved: 0.999672860474, detected: 8.17848816238e-05, displaced: 8.17848816238e-05, unrecognised: 8.17848816238e-05, missing: 8.17848816238e-05}
@@ -527,19 +527,19 @@ models:
               16: {unobserved: 0.000275896741046, detected: 0.104084386072, displaced: 0.00128499242064, unrecognised: 0.891784739925, missing: 0.00256998484128}
               32: {unobserved: 0.000522108389702, detected: 0.104058752211, displaced: 0.00128467595323, unrecognised: 0.891565111539, missing: 0.00256935190645}
             unrecognised:
-              1: {unobserved: 0.0887761572606, detected: 0.160800852859, displaced: 6.2107592162e-05, unrecognised: 0.750298774696, missing: 6.2107592162e-05}
-              2: {unobserved: 0.0331325301205, detected: 0.14011742929, displaced: 5.70642222284e-05, unrecognised: 0.826635912145, missing: 5.70642222284e-05}
-              4: {unobserved: 0.0258578172338, detected: 0.0756812262251, displaced: 6.76279686277e-05, unrecognised: 0.898325700604, missing: 6.76279686277e-05}
-              8: {unobserved: 0.00748256182625, detected: 0.0347900659768, displaced: 5.95169082902e-05, unrecognised: 0.95760833838, missing: 5.95169082902e-05}
-              16: {unobserved: 0.00275612252933, detected: 0.00296624653763, displaced: 5.93249307526e-05, unrecognised: 0.994158981072, missing: 5.93249307526e-05}
-              32: {unobserved: 0.00562248995984, detected: 0.00533104580601, displaced: 0.00010662091612, unrecognised: 0.988833222402, missing: 0.00010662091612}
+              1: {unobserved: 0.0876694202298, detected: 0.160994831068, displaced: 6.22031481219e-05, unrecognised: 0.751211342406, missing: 6.22031481219e-05}
+              2: {unobserved: 0.0325370428633, detected: 0.140202900781, displaced: 5.71179581581e-05, unrecognised: 0.82714582044, missing: 5.71179581581e-05}
+              4: {unobserved: 0.0258388641687, detected: 0.0756827050599, displaced: 6.76511507908e-05, unrecognised: 0.89834312847, missing: 6.76511507908e-05}
+              8: {unobserved: 0.0074655040676, detected: 0.0347912190412, displaced: 5.95372968652e-05, unrecognised: 0.957624202297, missing: 5.95372968652e-05}
+              16: {unobserved: 0.00273493969179, detected: 0.00296727501655, displaced: 5.93455003311e-05, unrecognised: 0.994179094291, missing: 5.93455003311e-05}
+              32: {unobserved: 0.00557927697125, detected: 0.00533295757131, displaced: 0.000106659151426, unrecognised: 0.988874447155, missing: 0.000106659151426}
             missing:
-              1: {unobserved: 0.0247342903117, detected: 0.162235671584, displaced: 0.162235671584, unrecognised: 0.488558694937, missing: 0.162235671584}
-              2: {unobserved: 0.00421533038721, detected: 0.199156933923, displaced: 0.199156933923, unrecognised: 0.398313867845, missing: 0.199156933923}
-              4: {unobserved: 0.0105116777225, detected: 0.197897664456, displaced: 0.197897664456, unrecognised: 0.395795328911, missing: 0.197897664456}
-              8: {unobserved: 0.000626929012346, detected: 0.199874614198, displaced: 0.199874614198, unrecognised: 0.399749228395, missing: 0.199874614198}
-              16: {unobserved: 0.000550474254743, detected: 0.199889905149, displaced: 0.199889905149, unrecognised: 0.399779810298, missing: 0.199889905149}
-              32: {unobserved: 0.00470196759259, detected: 0.199059606481, displaced: 0.199059606481, unrecognised: 0.398119212963, missing: 0.199059606481}
+              1: {unobserved: 0.0248126476545, detected: 0.162220183741, displaced: 0.162220183741, unrecognised: 0.488526801123, missing: 0.162220183741}
+              2: {unobserved: 0.00430013815841, detected: 0.199139972368, displaced: 0.199139972368, unrecognised: 0.398279944737, missing: 0.199139972368}
+              4: {unobserved: 0.0106754332476, detected: 0.19786491335, displaced: 0.19786491335, unrecognised: 0.395729826701, missing: 0.19786491335}
+              8: {unobserved: 0.000631865461262, detected: 0.199873626908, displaced: 0.199873626908, unrecognised: 0.399747253815, missing: 0.199873626908}
+              16: {unobserved: 0.000554808697693, detected: 0.19988903826, displaced: 0.19988903826, unrecognised: 0.399778076521, missing: 0.19988903826}
+              32: {unobserved: 0.00473899095946, detected: 0.199052201808, displaced: 0.199052201808, unrecognised: 0.398104403616, missing: 0.199052201808}
         detection:
           success: {effect: 0.0333333333333, pose: 0.283333333333, held: 0.275, grip: 0.108333333333, still: 0.183333333333, seen: 0.116666666667}
           failure: {effect: 0.609756097561, pose: 0.0121951219512, held: 0.0121951219512, grip: 0.0121951219512, still: 0.0365853658537, seen: 0.317073170732}
@@ -547,17 +547,17 @@ models:
         onset: 0.0272145798651
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.664638666458, detected: 0.265246291728, displaced: 0.00280433291316, unrecognised: 0.0310367344241, missing: 0.0362739744766}
+          success: {unobserved: 0.664638666458, detected: 0.265246291728, displaced: 0.00280433291316, unrecognised: 0.0313951504564, missing: 0.0359155584443}
           failure: {unobserved: 0.664638666458, detected: 0.00979752310369, displaced: 0.000120957075354, unrecognised: 0.325200939212, missing: 0.000241914150708}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.999913671514, detected: 9.09802779044e-07, displaced: 1.60553431596e-07, unrecognised: 6.42213726384e-07, missing: 8.46159162216e-05}
-              2: {unobserved: 0.999956271095, detected: 2.16918652436e-05, displaced: 2.14985675128e-05, unrecognised: 1.65683769225e-07, missing: 3.72788480756e-07}
-              4: {unobserved: 0.964961588661, detected: 0.0037591755527, displaced: 5.44907882933e-09, unrecognised: 0.0300280149156, missing: 0.00125121542168}
-              8: {unobserved: 0.978112893471, detected: 0.0210581109128, displaced: 5.19128220749e-06, unrecognised: 8.01391980346e-09, missing: 0.000823796319912}
-              16: {unobserved: 0.964865146482, detected: 0.000509204996406, displaced: 0.000509201336375, unrecognised: 0.00560120921008, missing: 0.0285152379753}
-              32: {unobserved: 0.999998215676, detected: 2.42830486362e-09, displaced: 2.22415521397e-07, unrecognised: 1.71409755079e-09, missing: 1.55776569856e-06}
+              1: {unobserved: 0.999913671514, detected: 9.09802779044e-07, displaced: 1.60553431596e-07, unrecognised: 6.77892266738e-07, missing: 8.45802376813e-05}
+              2: {unobserved: 0.999956271095, detected: 2.16918652436e-05, displaced: 2.14985675128e-05, unrecognised: 1.7488842307e-07, missing: 3.6358382691e-07}
+              4: {unobserved: 0.964961588661, detected: 0.0037591755527, displaced: 5.44907882933e-09, unrecognised: 0.0312791825065, missing: 4.78308030574e-08}
+              8: {unobserved: 0.978112893471, detected: 0.0210581109128, displaced: 5.19128220749e-06, unrecognised: 8.45913757032e-09, missing: 0.000823795874694}
+              16: {unobserved: 0.964865146482, detected: 0.000509204996406, displaced: 0.000509201336375, unrecognised: 0.00611040993645, missing: 0.0280060372489}
+              32: {unobserved: 0.999998215676, detected: 2.42830486362e-09, displaced: 2.22415521397e-07, unrecognised: 1.8093251925e-09, missing: 1.55767047092e-06}
             detected:
               1: {unobserved: 0.00559556290637, detected: 0.696417535491, displaced: 0.00822079833091, unrecognised: 0.133848940481, missing: 0.155917162791}
               2: {unobserved: 0.000167979019501, detected: 0.840137626178, displaced: 5.02189044221e-05, unrecognised: 0.0479027524742, missing: 0.111741423424}
@@ -566,26 +566,26 @@ models:
               16: {unobserved: 0.0200831757036, detected: 0.964485675847, displaced: 0.00236938271539, unrecognised: 0.0130617136158, missing: 5.2118171565e-08}
               32: {unobserved: 0.0474532530366, detected: 0.942988899197, displaced: 2.96867370655e-08, unrecognised: 0.00955771740342, missing: 1.00676760483e-07}
             displaced:
-              1: {unobserved: 0.0651102604195, detected: 0.369142632203, displaced: 0.551475450085, unrecognised: 1.60252457243e-05, missing: 0.0142556320464}
-              2: {unobserved: 0.00550887086806, detected: 0.012179962104, displaced: 0.974002830471, unrecognised: 1.82285633064e-05, missing: 0.00829010799351}
-              4: {unobserved: 0.00424840316159, detected: 0.00023077459306, displaced: 0.982675715373, unrecognised: 1.44234120663e-05, missing: 0.0128306834608}
-              8: {unobserved: 0.00430089451791, detected: 0.00447186766061, displaced: 0.983812049838, unrecognised: 6.69260889759e-06, missing: 0.00740849537503}
-              16: {unobserved: 0.000153275967248, detected: 9.62661646891e-05, displaced: 0.994392202623, unrecognised: 6.01663529307e-06, missing: 0.00535223860968}
-              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 3.00574829944e-05, missing: 0.000601149659887}
+              1: {unobserved: 0.0651102604195, detected: 0.369142632203, displaced: 0.551475450085, unrecognised: 3.20504914487e-05, missing: 0.0142396068007}
+              2: {unobserved: 0.00550887086806, detected: 0.012179962104, displaced: 0.974002830471, unrecognised: 3.64571266129e-05, missing: 0.0082718794302}
+              4: {unobserved: 0.00424840316159, detected: 0.00023077459306, displaced: 0.982675715373, unrecognised: 2.88468241325e-05, missing: 0.0128162600487}
+              8: {unobserved: 0.00430089451791, detected: 0.00447186766061, displaced: 0.983812049838, unrecognised: 1.33852177952e-05, missing: 0.00740180276613}
+              16: {unobserved: 0.000153275967248, detected: 9.62661646891e-05, displaced: 0.994392202623, unrecognised: 0.00132000974654, missing: 0.00403824549843}
+              32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 6.01149659887e-05, missing: 0.000571092176893}
             unrecognised:
-              1: {unobserved: 0.0513573659085, detected: 0.476427361015, displaced: 8.93071892342e-05, unrecognised: 0.273547372005, missing: 0.198578593883}
-              2: {unobserved: 0.0245402663285, detected: 0.30305116601, displaced: 1.23905117614e-05, unrecognised: 0.624212112348, missing: 0.0481840648014}
-              4: {unobserved: 0.00404028394279, detected: 0.167613509176, displaced: 2.83834715276e-05, unrecognised: 0.8276791953, missing: 0.000638628109371}
-              8: {unobserved: 0.00111680027257, detected: 0.0570837126643, displaced: 2.53965282142e-05, unrecognised: 0.94120266865, missing: 0.00057142188482}
-              16: {unobserved: 0.000861288290417, detected: 0.0134663931612, displaced: 0.000139548115661, unrecognised: 0.98239293783, missing: 0.00313983260236}
-              32: {unobserved: 0.00562248995984, detected: 0.405739660545, displaced: 0.00420455606782, unrecognised: 0.489830781901, missing: 0.094602511526}
+              1: {unobserved: 0.0508256738425, detected: 0.471591104259, displaced: 8.85019183999e-05, unrecognised: 0.280724463314, missing: 0.196770256666}
+              2: {unobserved: 0.0237282696799, detected: 0.303821756075, displaced: 0.0121455401603, unrecognised: 0.613814780935, missing: 0.04648965315}
+              4: {unobserved: 0.00403732252636, detected: 0.167577311199, displaced: 5.57254528958e-05, unrecognised: 0.82767486675, missing: 0.000654774071525}
+              8: {unobserved: 0.00111425433845, detected: 0.0570512261227, displaced: 4.98611528156e-05, unrecognised: 0.94119878984, missing: 0.000585868545583}
+              16: {unobserved: 0.000854668653684, detected: 0.0132874262412, displaced: 0.000273967551364, unrecognised: 0.982364818825, missing: 0.00321911872853}
+              32: {unobserved: 0.00557927697125, detected: 0.400244025451, displaced: 0.00825245413302, unrecognised: 0.488957907381, missing: 0.096966336063}
             missing:
-              1: {unobserved: 0.00107540392659, detected: 0.354548116811, displaced: 0.00492989819229, unrecognised: 0.121816939267, missing: 0.517629641802}
-              2: {unobserved: 0.000227855696606, detected: 0.255534192424, displaced: 0.0115462532995, unrecognised: 0.118932080553, missing: 0.613759618026}
-              4: {unobserved: 0.00113028792715, detected: 0.315019541154, displaced: 0.000889393620337, unrecognised: 0.093250424336, missing: 0.589710352962}
-              8: {unobserved: 0.000298537624927, detected: 0.258670587688, displaced: 0.001909491099, unrecognised: 0.000443545456636, missing: 0.738677838131}
-              16: {unobserved: 0.000550474254743, detected: 0.00435824459889, displaced: 0.000348659567911, unrecognised: 0.00124209971068, missing: 0.993500521868}
-              32: {unobserved: 0.00470196759259, detected: 0.045808847166, displaced: 0.00366470777328, unrecognised: 0.0130555214423, missing: 0.932768956026}
+              1: {unobserved: 0.00108827401993, detected: 0.357751233949, displaced: 0.00497504029337, unrecognised: 0.122985201176, missing: 0.513200250562}
+              2: {unobserved: 0.000236271327385, detected: 0.254215579294, displaced: 0.00598946823041, unrecognised: 0.121105375047, missing: 0.618453306101}
+              4: {unobserved: 0.00114789604813, detected: 0.315147695803, displaced: 0.000606559177358, unrecognised: 0.0932899637104, missing: 0.589807885262}
+              8: {unobserved: 0.000300888314887, detected: 0.258674824049, displaced: 0.00189478368025, unrecognised: 0.000462738247815, missing: 0.738666765708}
+              16: {unobserved: 0.000554808697693, detected: 0.00437074292376, displaced: 0.000307489451923, unrecognised: 0.00129584840453, missing: 0.993471110522}
+              32: {unobserved: 0.00473899095946, detected: 0.0459396808307, displaced: 0.00323193734487, unrecognised: 0.013620307382, missing: 0.932469083483}
           failure:
             unobserved:
               1: {unobserved: 0.999913671514, detected: 2.15821215396e-05, displaced: 2.15821215396e-05, unrecognised: 2.15821215396e-05, missing: 2.15821215396e-05}
@@ -609,31 +609,31 @@ models:
               16: {unobserved: 0.000153275967248, detected: 0.104097152502, displaced: 0.00128515003089, unrecognised: 0.891894121438, missing: 0.00257030006178}
               32: {unobserved: 0.000522108389702, detected: 0.104058752211, displaced: 0.00128467595323, unrecognised: 0.891565111539, missing: 0.00256935190645}
             unrecognised:
-              1: {unobserved: 0.0513573659085, detected: 0.116336005835, displaced: 4.49335253869e-05, unrecognised: 0.832216761205, missing: 4.49335253869e-05}
-              2: {unobserved: 0.0245402663285, detected: 0.0999942666496, displaced: 4.07236635912e-05, unrecognised: 0.875384019695, missing: 4.07236635912e-05}
-              4: {unobserved: 0.00404028394279, detected: 0.0773762330751, displaced: 6.91426093886e-05, unrecognised: 0.918445197763, missing: 6.91426093886e-05}
-              8: {unobserved: 0.00111680027257, detected: 0.0350132008618, displaced: 5.98986350307e-05, unrecognised: 0.963750201596, missing: 5.98986350307e-05}
-              16: {unobserved: 0.000861288290417, detected: 0.00297188261686, displaced: 5.94376523371e-05, unrecognised: 0.996047953788, missing: 5.94376523371e-05}
-              32: {unobserved: 0.00562248995984, detected: 0.00533104580601, displaced: 0.00010662091612, unrecognised: 0.988833222402, missing: 0.00010662091612}
+              1: {unobserved: 0.0508256738425, detected: 0.116443343354, displaced: 4.49899073554e-05, unrecognised: 0.832641002989, missing: 4.49899073554e-05}
+              2: {unobserved: 0.0237282696799, detected: 0.10009494431, displaced: 4.07781779772e-05, unrecognised: 0.876095229654, missing: 4.07781779772e-05}
+              4: {unobserved: 0.00403732252636, detected: 0.0773764696593, displaced: 6.91651707274e-05, unrecognised: 0.918447877473, missing: 6.91651707274e-05}
+              8: {unobserved: 0.00111425433845, detected: 0.0350138488051, displaced: 5.99182773169e-05, unrecognised: 0.963752060302, missing: 5.99182773169e-05}
+              16: {unobserved: 0.000854668653684, detected: 0.00297286959867, displaced: 5.94573919735e-05, unrecognised: 0.996053546964, missing: 5.94573919735e-05}
+              32: {unobserved: 0.00557927697125, detected: 0.00533295757131, displaced: 0.000106659151426, unrecognised: 0.988874447155, missing: 0.000106659151426}
             missing:
-              1: {unobserved: 0.00107540392659, detected: 0.16617133269, displaced: 0.16617133269, unrecognised: 0.500410598004, missing: 0.16617133269}
-              2: {unobserved: 0.000227855696606, detected: 0.199954428861, displaced: 0.199954428861, unrecognised: 0.399908857721, missing: 0.199954428861}
-              4: {unobserved: 0.00113028792715, detected: 0.199773942415, displaced: 0.199773942415, unrecognised: 0.399547884829, missing: 0.199773942415}
-              8: {unobserved: 0.000298537624927, detected: 0.199940292475, displaced: 0.199940292475, unrecognised: 0.39988058495, missing: 0.199940292475}
-              16: {unobserved: 0.000550474254743, detected: 0.199889905149, displaced: 0.199889905149, unrecognised: 0.399779810298, missing: 0.199889905149}
-              32: {unobserved: 0.00470196759259, detected: 0.199059606481, displaced: 0.199059606481, unrecognised: 0.398119212963, missing: 0.199059606481}
+              1: {unobserved: 0.00108827401993, detected: 0.166166678987, displaced: 0.166166678987, unrecognised: 0.50041168902, missing: 0.166166678987}
+              2: {unobserved: 0.000236271327385, detected: 0.199952745735, displaced: 0.199952745735, unrecognised: 0.399905491469, missing: 0.199952745735}
+              4: {unobserved: 0.00114789604813, detected: 0.19977042079, displaced: 0.19977042079, unrecognised: 0.399540841581, missing: 0.19977042079}
+              8: {unobserved: 0.000300888314887, detected: 0.199939822337, displaced: 0.199939822337, unrecognised: 0.399879644674, missing: 0.199939822337}
+              16: {unobserved: 0.000554808697693, detected: 0.19988903826, displaced: 0.19988903826, unrecognised: 0.399778076521, missing: 0.19988903826}
+              32: {unobserved: 0.00473899095946, detected: 0.199052201808, displaced: 0.199052201808, unrecognised: 0.398104403616, missing: 0.199052201808}
         detection:
           success: {effect: 0.0733333333333, pose: 0.0566666666667, held: 0.188333333333, grip: 0.221666666667, still: 0.236666666667, seen: 0.223333333333}
           failure: {effect: 0.331707317073, pose: 0.0146341463415, held: 0.0146341463415, grip: 0.0146341463415, still: 0.0439024390244, seen: 0.580487804878}
     next:  # P(symbol | previous symbol, the run it ends, latent)
       success:
         unobserved:
-          1: {unobserved: 0.998135304699, detected: 1.96517400273e-05, displaced: 3.46795412247e-06, unrecognised: 1.38718164899e-05, missing: 0.00182770379038}
-          2: {unobserved: 0.99816775888, detected: 0.000908889153703, displaced: 0.000900789978784, unrecognised: 6.94214993049e-06, missing: 1.56198373436e-05}
-          4: {unobserved: 0.986415569472, detected: 0.00226615727721, displaced: 8.73009446148e-07, unrecognised: 0.0108573011115, missing: 0.000460099129752}
-          8: {unobserved: 0.983810079777, detected: 0.0110464174218, displaced: 0.00128463624592, unrecognised: 1.98312698866e-06, missing: 0.00385688342825}
-          16: {unobserved: 0.988974312979, detected: 0.000161451695975, displaced: 0.000160012988602, unrecognised: 0.00175798481357, missing: 0.00894623752319}
-          32: {unobserved: 0.999176177783, detected: 1.12114835565e-06, displaced: 0.00010268924624, unrecognised: 7.91398839282e-07, missing: 0.0007192204231}
+          1: {unobserved: 0.998135304699, detected: 1.96517400273e-05, displaced: 3.46795412247e-06, unrecognised: 1.46424729615e-05, missing: 0.00182693313391}
+          2: {unobserved: 0.99816775888, detected: 0.000908889153703, displaced: 0.000900789978784, unrecognised: 7.32782492663e-06, missing: 1.52341623475e-05}
+          4: {unobserved: 0.986415569472, detected: 0.00226615727721, displaced: 8.73009446148e-07, unrecognised: 0.0113097371583, missing: 7.66308291619e-06}
+          8: {unobserved: 0.983810079777, detected: 0.0110464174218, displaced: 0.00128463624592, unrecognised: 2.09330071026e-06, missing: 0.00385677325453}
+          16: {unobserved: 0.988974312979, detected: 0.000161451695975, displaced: 0.000160012988602, unrecognised: 0.00191775801761, missing: 0.00878646431915}
+          32: {unobserved: 0.999176177783, detected: 1.12114835565e-06, displaced: 0.00010268924624, unrecognised: 8.35365441465e-07, missing: 0.000719176456498}
         detected:
           1: {unobserved: 0.00871449640762, detected: 0.858514914529, displaced: 0.0050765415563, unrecognised: 0.0517018344411, missing: 0.0759922130658}
           2: {unobserved: 0.00750866217167, detected: 0.938222864238, displaced: 0.00441962891729, unrecognised: 0.0157906965294, missing: 0.0340581481434}
@@ -642,26 +642,26 @@ models:
           16: {unobserved: 0.00706993480665, detected: 0.985270902039, displaced: 0.000394213629956, unrecognised: 0.00725614224507, missing: 8.80727886807e-06}
           32: {unobserved: 0.0115407247066, detected: 0.983815999629, displaced: 4.3628311114e-06, unrecognised: 0.00462411714502, missing: 1.47956881169e-05}
         displaced:
-          1: {unobserved: 0.0302205208389, detected: 0.0936516299972, displaced: 0.833845490263, unrecognised: 4.74776809249e-05, missing: 0.0422348812196}
-          2: {unobserved: 0.00826330630208, detected: 0.0243936589676, displaced: 0.950703350072, unrecognised: 3.65076141428e-05, missing: 0.0166031770437}
-          4: {unobserved: 0.00594776442622, detected: 0.000415788110115, displaced: 0.970493333484, unrecognised: 2.59867568822e-05, missing: 0.0231171272231}
-          8: {unobserved: 0.00774161013224, detected: 0.0116423088037, displaced: 0.961310968548, unrecognised: 1.74239099637e-05, missing: 0.0192876886064}
-          16: {unobserved: 0.000275896741046, detected: 0.000250303834233, displaced: 0.985541678654, unrecognised: 1.56439896396e-05, missing: 0.0139164767814}
-          32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 3.00574829944e-05, missing: 0.000601149659887}
+          1: {unobserved: 0.0302205208389, detected: 0.0936516299972, displaced: 0.833845490263, unrecognised: 9.49553618499e-05, missing: 0.0421874035387}
+          2: {unobserved: 0.00826330630208, detected: 0.0243936589676, displaced: 0.950703350072, unrecognised: 7.30152282856e-05, missing: 0.0165666694296}
+          4: {unobserved: 0.00594776442622, detected: 0.000415788110115, displaced: 0.970493333484, unrecognised: 5.19735137644e-05, missing: 0.0230911404663}
+          8: {unobserved: 0.00774161013224, detected: 0.0116423088037, displaced: 0.961310968548, unrecognised: 3.48478199275e-05, missing: 0.0192702646964}
+          16: {unobserved: 0.000275896741046, detected: 0.000250303834233, displaced: 0.985541678654, unrecognised: 0.00343218722643, missing: 0.0104999335446}
+          32: {unobserved: 0.000522108389702, detected: 0.00048091972791, displaced: 0.99836576474, unrecognised: 6.01149659887e-05, missing: 0.000571092176893}
         unrecognised:
-          1: {unobserved: 0.0887761572606, detected: 0.541997189507, displaced: 0.00366318348573, unrecognised: 0.220308513606, missing: 0.14525495614}
-          2: {unobserved: 0.0331325301205, detected: 0.333320304173, displaced: 0.000218057461471, unrecognised: 0.585350020997, missing: 0.0479790872474}
-          4: {unobserved: 0.0258578172338, detected: 0.181511156498, displaced: 0.000335546733486, unrecognised: 0.784745678032, missing: 0.00754980150343}
-          8: {unobserved: 0.00748256182625, detected: 0.108201824619, displaced: 0.000315078798853, unrecognised: 0.876911261782, missing: 0.00708927297418}
-          16: {unobserved: 0.00275612252933, detected: 0.0727440616496, displaced: 0.000753824473053, unrecognised: 0.906784940704, missing: 0.0169610506437}
-          32: {unobserved: 0.00562248995984, detected: 0.405739660545, displaced: 0.00420455606782, unrecognised: 0.489830781901, missing: 0.094602511526}
+          1: {unobserved: 0.0876694202298, detected: 0.532076330144, displaced: 0.00366551915407, unrecognised: 0.22687674909, missing: 0.149711981383}
+          2: {unobserved: 0.0325370428633, detected: 0.32934355158, displaced: 0.0210403396835, unrecognised: 0.57099988056, missing: 0.0460791853129}
+          4: {unobserved: 0.0258388641687, detected: 0.181080525797, displaced: 0.000658780169781, unrecognised: 0.78468116287, missing: 0.00774066699493}
+          8: {unobserved: 0.0074655040676, detected: 0.107797954702, displaced: 0.000618595328803, unrecognised: 0.876849450788, missing: 0.00726849511343}
+          16: {unobserved: 0.00273493969179, detected: 0.0717771070363, displaced: 0.00147994035126, unrecognised: 0.906618713793, missing: 0.0173892991273}
+          32: {unobserved: 0.00557927697125, detected: 0.400244025451, displaced: 0.00825245413302, unrecognised: 0.488957907381, missing: 0.096966336063}
         missing:
-          1: {unobserved: 0.0247342903117, detected: 0.36306250056, displaced: 0.0219621801201, unrecognised: 0.0846474228597, missing: 0.505593606148}
-          2: {unobserved: 0.00421533038721, detected: 0.20025009562, displaced: 0.0157111696678, unrecognised: 0.0820292466619, missing: 0.697794157663}
-          4: {unobserved: 0.0105116777225, detected: 0.147302589568, displaced: 0.0156616809077, unrecognised: 0.0420832768094, missing: 0.784440774993}
-          8: {unobserved: 0.000626929012346, detected: 0.027830851162, displaced: 0.0061109987645, unrecognised: 0.00141949116124, missing: 0.9640117299}
-          16: {unobserved: 0.000550474254743, detected: 0.00435824459889, displaced: 0.000348659567911, unrecognised: 0.00124209971068, missing: 0.993500521868}
-          32: {unobserved: 0.00470196759259, detected: 0.045808847166, displaced: 0.00366470777328, unrecognised: 0.0130555214423, missing: 0.932768956026}
+          1: {unobserved: 0.0248126476545, detected: 0.364201704763, displaced: 0.0220049553876, unrecognised: 0.0880608980648, missing: 0.50091979413}
+          2: {unobserved: 0.00430013815841, detected: 0.200264849412, displaced: 0.0120515215101, unrecognised: 0.0876225490923, missing: 0.695760941827}
+          4: {unobserved: 0.0106754332476, detected: 0.149605478132, displaced: 0.010681227178, unrecognised: 0.0427932063524, missing: 0.78624465509}
+          8: {unobserved: 0.000631865461262, detected: 0.0278450781804, displaced: 0.00606393509565, unrecognised: 0.00148091559489, missing: 0.963978205668}
+          16: {unobserved: 0.000554808697693, detected: 0.00437074292376, displaced: 0.000307489451923, unrecognised: 0.00129584840453, missing: 0.993471110522}
+          32: {unobserved: 0.00473899095946, detected: 0.0459396808307, displaced: 0.00323193734487, unrecognised: 0.013620307382, missing: 0.932469083483}
       failure:
         unobserved:
           1: {unobserved: 0.998135304699, detected: 0.000466173825256, displaced: 0.000466173825256, unrecognised: 0.000466173825256, missing: 0.000466173825256}
@@ -685,19 +685,19 @@ models:
           16: {unobserved: 0.000275896741046, detected: 0.104084386072, displaced: 0.00128499242064, unrecognised: 0.891784739925, missing: 0.00256998484128}
           32: {unobserved: 0.000522108389702, detected: 0.104058752211, displaced: 0.00128467595323, unrecognised: 0.891565111539, missing: 0.00256935190645}
         unrecognised:
-          1: {unobserved: 0.0887761572606, detected: 0.160800852859, displaced: 6.2107592162e-05, unrecognised: 0.750298774696, missing: 6.2107592162e-05}
-          2: {unobserved: 0.0331325301205, detected: 0.14011742929, displaced: 5.70642222284e-05, unrecognised: 0.826635912145, missing: 5.70642222284e-05}
-          4: {unobserved: 0.0258578172338, detected: 0.0756812262251, displaced: 6.76279686277e-05, unrecognised: 0.898325700604, missing: 6.76279686277e-05}
-          8: {unobserved: 0.00748256182625, detected: 0.0347900659768, displaced: 5.95169082902e-05, unrecognised: 0.95760833838, missing: 5.95169082902e-05}
-          16: {unobserved: 0.00275612252933, detected: 0.00296624653763, displaced: 5.93249307526e-05, unrecognised: 0.994158981072, missing: 5.93249307526e-05}
-          32: {unobserved: 0.00562248995984, detected: 0.00533104580601, displaced: 0.00010662091612, unrecognised: 0.988833222402, missing: 0.00010662091612}
+          1: {unobserved: 0.0876694202298, detected: 0.160994831068, displaced: 6.22031481219e-05, unrecognised: 0.751211342406, missing: 6.22031481219e-05}
+          2: {unobserved: 0.0325370428633, detected: 0.140202900781, displaced: 5.71179581581e-05, unrecognised: 0.82714582044, missing: 5.71179581581e-05}
+          4: {unobserved: 0.0258388641687, detected: 0.0756827050599, displaced: 6.76511507908e-05, unrecognised: 0.89834312847, missing: 6.76511507908e-05}
+          8: {unobserved: 0.0074655040676, detected: 0.0347912190412, displaced: 5.95372968652e-05, unrecognised: 0.957624202297, missing: 5.95372968652e-05}
+          16: {unobserved: 0.00273493969179, detected: 0.00296727501655, displaced: 5.93455003311e-05, unrecognised: 0.994179094291, missing: 5.93455003311e-05}
+          32: {unobserved: 0.00557927697125, detected: 0.00533295757131, displaced: 0.000106659151426, unrecognised: 0.988874447155, missing: 0.000106659151426}
         missing:
-          1: {unobserved: 0.0247342903117, detected: 0.162235671584, displaced: 0.162235671584, unrecognised: 0.488558694937, missing: 0.162235671584}
-          2: {unobserved: 0.00421533038721, detected: 0.199156933923, displaced: 0.199156933923, unrecognised: 0.398313867845, missing: 0.199156933923}
-          4: {unobserved: 0.0105116777225, detected: 0.197897664456, displaced: 0.197897664456, unrecognised: 0.395795328911, missing: 0.197897664456}
-          8: {unobserved: 0.000626929012346, detected: 0.199874614198, displaced: 0.199874614198, unrecognised: 0.399749228395, missing: 0.199874614198}
-          16: {unobserved: 0.000550474254743, detected: 0.199889905149, displaced: 0.199889905149, unrecognised: 0.399779810298, missing: 0.199889905149}
-          32: {unobserved: 0.00470196759259, detected: 0.199059606481, displaced: 0.199059606481, unrecognised: 0.398119212963, missing: 0.199059606481}
+          1: {unobserved: 0.0248126476545, detected: 0.162220183741, displaced: 0.162220183741, unrecognised: 0.488526801123, missing: 0.162220183741}
+          2: {unobserved: 0.00430013815841, detected: 0.199139972368, displaced: 0.199139972368, unrecognised: 0.398279944737, missing: 0.199139972368}
+          4: {unobserved: 0.0106754332476, detected: 0.19786491335, displaced: 0.19786491335, unrecognised: 0.395729826701, missing: 0.19786491335}
+          8: {unobserved: 0.000631865461262, detected: 0.199873626908, displaced: 0.199873626908, unrecognised: 0.399747253815, missing: 0.199873626908}
+          16: {unobserved: 0.000554808697693, detected: 0.19988903826, displaced: 0.19988903826, unrecognised: 0.399778076521, missing: 0.19988903826}
+          32: {unobserved: 0.00473899095946, detected: 0.199052201808, displaced: 0.199052201808, unrecognised: 0.398104403616, missing: 0.199052201808}
   gripper:
     prior: 0.0826446280992
     onset: 0.0804953560372
