@@ -187,6 +187,7 @@ void IsolatorState::Reset() {
   active_.clear();
   last_related_.clear();
   action_id_ = last_action_id_ = -1;
+  action_index_ = last_action_index_ = -1;
   in_action_ = false;
   num_plans_ = 0;
 }
@@ -268,6 +269,8 @@ void BeginAction(const IsolatorModel& model, int action_index, const std::string
     throw;
   }
   state->action_id_ = model.action_id(action);  // in the table: RelatedInstances checked it
+  state->action_index_ = action_index;
+  state->action_start_s_ = time_s;
   for (int i : state->active_) {
     InstanceState& s = state->instances_[static_cast<std::size_t>(i)];
     UpperNode node;
@@ -399,16 +402,38 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state) 
   }
   state->last_related_ = state->active_;  // within reserved capacity
   state->last_action_id_ = state->action_id_;
+  state->last_action_index_ = state->action_index_;
+  state->last_start_s_ = state->action_start_s_;
+  state->last_end_s_ = time_s;
   state->active_.clear();
   state->in_action_ = false;
 }
 
-void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state) {
+void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state, int object) {
   if (state->in_action_) throw std::logic_error("ObserveDetection while an action is open");
   const std::vector<std::string>& checks = model.params().detection_checks;
   const auto it = std::find(checks.begin(), checks.end(), check);
   if (!checks.empty() && it == checks.end()) {
     throw std::invalid_argument("detection check '" + std::string(check) + "' is not in the parameters' detection_checks");
+  }
+  // The named object's Vision model, related to the failed action by the detection.
+  const int named = object == kNoObject || state->last_action_index_ < 0
+                        ? -1
+                        : model.InstanceIndex(FailureType::kVision, object);
+  const std::vector<int>& related = state->last_related_;
+  if (named >= 0 && std::find(related.begin(), related.end(), named) == related.end()) {
+    InstanceState& s = state->instances_[static_cast<std::size_t>(named)];
+    if (static_cast<int>(s.nodes.size()) >= model.max_nodes()) {
+      throw std::length_error(model.instances()[static_cast<std::size_t>(named)].name + ": plan has more than " +
+                              std::to_string(model.max_nodes()) + " related actions (max_nodes)");
+    }
+    UpperNode node;
+    node.action_index = state->last_action_index_;
+    node.action_id = state->last_action_id_;
+    node.start_time_s = node.onset_time_s = state->last_start_s_;
+    node.end_time_s = state->last_end_s_;
+    s.nodes.push_back(node);  // within reserved capacity; no ticks: evidence 1 everywhere
+    state->last_related_.push_back(named);
   }
   for (InstanceState& s : state->instances_) {
     if (s.nodes_at_detection < 0) s.nodes_at_detection = static_cast<int>(s.nodes.size());

@@ -205,6 +205,10 @@ INSTANTIATE_TEST_SUITE_P(
                   {"reisolate", "{tmp}/c", "--params", "{src}/scenarios/params/default.yaml", "--out", "{tmp}/out"},
                   {{"c/episodes.jsonl", "episodes_schema8_features.jsonl"}}, 1,
                   {"{tmp}/c/episodes.jsonl:1: schema 8 features predate the gripper symbol closed_empty"}},
+        Malformed{"ReisolateDetectionOfAnUnknownObject",
+                  {"reisolate", "{tmp}/c", "--params", "{src}/scenarios/params/default.yaml", "--out", "{tmp}/out"},
+                  {{"c/episodes.jsonl", "episodes_detection_object_unknown.jsonl"}}, 1,
+                  {"{tmp}/c/episodes.jsonl:1: detection.object 'ghost' is not one of the episode's objects"}},
         Malformed{"EpisodesIsADirectory", {"report", "{tmp}/c"}, {{"c/episodes.jsonl", ""}}, 1,
                   {"{tmp}/c/episodes.jsonl: is a directory, not a file"}},
         // campaign.json, read by merge and resume.

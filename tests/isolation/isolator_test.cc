@@ -227,6 +227,47 @@ TEST(IsolateModels, OnlyFailureLabelledNodesCountForTheThreshold) {
   EXPECT_EQ(r.beliefs[0].onset_action, -1);
 }
 
+// A check about an object the failed action does not relate (the monitor's `seen` watches every
+// object in view) relates that object's Vision model to the failed action: one node without
+// ticks, evidence 1, then the check's factor. Its posterior is the prior times the check's
+// likelihood, normalised: 0.1 * 0.7 / (0.1 * 0.7 + 0.9 * 0.2) = 0.28.
+TEST(ObserveDetection, TheCheckedObjectsVisionModelIsRelatedToTheFailedAction) {
+  IsolatorParams p = TableParams(0.5);
+  p.detection_checks = {"effect", "seen"};
+  for (FailureModelParams& m : p.models) {
+    m.check_success = {0.8, 0.2};
+    m.check_failure = {0.3, 0.7};
+  }
+  p.models[static_cast<std::size_t>(FailureType::kVision)].prior_failure = 0.1;
+  const IsolatorModel model(p, {"box", "cup"});
+  const int cup = model.InstanceIndex(FailureType::kVision, 1);
+  const int box = model.InstanceIndex(FailureType::kVision, 0);
+  for (const int named : {1, 0, kNoObject}) {
+    SCOPED_TRACE(named);
+    IsolatorState state(model);
+    BeginAction(model, 0, "pick", std::vector<int>{0}, 0.0, &state);
+    Update(model, MakeTick(true, true, 0.1).observation, MakeTick(true, true, 0.1).expectation, &state);
+    EndAction(model, 0.2, &state);
+    ObserveDetection(model, "seen", &state, named);
+    const InstanceState& s = state.instances()[static_cast<std::size_t>(cup)];
+    EXPECT_EQ(state.instances()[static_cast<std::size_t>(box)].nodes.size(), 1u);  // related already
+    if (named != 1) {
+      EXPECT_TRUE(s.nodes.empty());
+      continue;
+    }
+    ASSERT_EQ(s.nodes.size(), 1u);
+    EXPECT_EQ(s.nodes[0].action_index, 0);
+    EXPECT_EQ(s.nodes[0].num_ticks, 0);
+    EXPECT_EQ(s.nodes[0].end_time_s, 0.2);
+    EXPECT_THAT(state.last_related(), ::testing::Contains(cup));
+    const UpperChainResult chain = SolveUpperChain(model, state, cup, VerticalMode::kExact);
+    EXPECT_NEAR(chain.p_failure[0], 0.28, 1e-12);
+    EXPECT_NEAR(chain.p_any_failure, 0.28, 1e-12);
+    const IsolationResult r = Isolate(model, state, VerticalMode::kExact);
+    EXPECT_TRUE(std::any_of(r.beliefs.begin(), r.beliefs.end(), [](const ModelBelief& b) { return b.name == "Vision(cup)"; }));
+  }
+}
+
 // A step after the detection (the diagnostic look) is evidence for the nodes before it, never
 // a cause: its node, which carries the onset hazard even without evidence, does not count
 // towards the probability, the threshold or the onset, in either mode. In exact mode the

@@ -34,7 +34,7 @@ std::vector<record::ActionFeatures> Steps(bool with_second_vision = false) {
   return {move, pick, look};
 }
 
-record::Detection GripDetection() { return {1, "pick-up(a)", 0.6, "grip force low", "grip"}; }
+record::Detection GripDetection() { return {1, "pick-up(a)", 0.6, "grip force low", "grip", ""}; }
 
 TEST(ForestFeatures, HandBuiltRecordGivesHandCountedFrequencies) {
   const FeatureLayout layout = Layout();

@@ -32,7 +32,7 @@ EpisodeRecord FullRecord() {
   r.faults[0].consequence = true;
   r.faults[0].consequence_action = 1;
   r.faults[0].manifested_s = 3.5;
-  r.detection = Detection{1, "pick-up(red_box)", 6.0, "holding(red_box) expected, the pads read 0.0 N", "held"};
+  r.detection = Detection{1, "pick-up(red_box)", 6.0, "holding(red_box) expected, the pads read 0.0 N", "held", ""};
   Isolation iso;
   iso.threshold = 0.5;
   for (const std::string& name : kIsolatorNames) {
@@ -103,11 +103,17 @@ void EraseCalibrated(nlohmann::json* j) {
   }
 }
 
+// j without the detection's object, as schemas before 13 wrote it.
+void EraseDetectionObject(nlohmann::json* j) {
+  if ((*j)["detection"].is_object()) (*j)["detection"].erase("object");
+}
+
 nlohmann::json OlderSchema(const EpisodeRecord& r, int schema) {
   nlohmann::json j = ToJson(r);
   j["schema"] = schema;
   for (nlohmann::json& f : j["faults"]) f.erase("manifested_s");
   EraseCalibrated(&j);
+  EraseDetectionObject(&j);
   return j;
 }
 
@@ -226,6 +232,7 @@ TEST(EpisodeRecord, ManifestationTimeIsCheckedAndNewInSchemaEight) {
   EXPECT_THAT([&] { FromJson(j, "m.jsonl:2"); }, ::testing::ThrowsMessage<InputError>(HasSubstr("unknown key 'manifested_s'")));
   for (auto& f : j["faults"]) f.erase("manifested_s");
   EraseCalibrated(&j);
+  EraseDetectionObject(&j);
   EXPECT_FALSE(FromJson(j, "old").faults[0].manifested_s.has_value());
 }
 
@@ -251,9 +258,27 @@ TEST(EpisodeRecord, CalibratedProbabilityIsNewInSchemaTwelve) {
   j = ToJson(FullRecord());
   j["schema"] = 11;
   EraseCalibrated(&j);
+  EraseDetectionObject(&j);
   const EpisodeRecord old = FromJson(j, "old");
   EXPECT_EQ(old.isolation->isolators.at("exact")[0].calibrated, 0.75);
   EXPECT_EQ(old.isolation->at_detection.at("paper")[0].calibrated, 0.5);
+}
+
+// Schema 13's detection.object: the object the check named, null for none; unknown to older
+// schemas, whose records read with none.
+TEST(EpisodeRecord, DetectionObjectIsNewInSchemaThirteen) {
+  EpisodeRecord r = FullRecord();
+  EXPECT_TRUE(ToJson(r)["detection"]["object"].is_null());
+  r.detection->check = "seen";
+  r.detection->object = "red_box";
+  nlohmann::json j = ToJson(r);
+  EXPECT_EQ(j["detection"]["object"], "red_box");
+  EXPECT_EQ(FromJson(j, "t"), r);
+  j["schema"] = 12;
+  EXPECT_THAT([&] { FromJson(j, "o.jsonl:2"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("detection.object: unknown key 'object'")));
+  EraseDetectionObject(&j);
+  EXPECT_EQ(FromJson(j, "old").detection->object, "");
 }
 
 TEST(EpisodeRecord, RefusesConsequenceKeysInSchemaThreeRecords) {

@@ -69,7 +69,7 @@ TEST(CalibrateCounts, LabelsTicksNodesAndOnsetsFromTheInjectedTruth) {
 
 TEST(CalibrateCounts, TheDetectionCountsForTheFailedActionByName) {
   record::EpisodeRecord r = Record();
-  r.detection = record::Detection{1, "pick-up(red_box)", 0.6, "gone", "seen"};
+  r.detection = record::Detection{1, "pick-up(red_box)", 0.6, "gone", "seen", ""};
   isolation::CalibrationCounts counts;
   CountEpisode(r, "test", &counts);
   const isolation::TypeCounts& v = counts.counts(FailureType::kVision);
@@ -77,6 +77,37 @@ TEST(CalibrateCounts, TheDetectionCountsForTheFailedActionByName) {
   EXPECT_EQ(v.detection[1].at("seen"), 1.0);
   EXPECT_EQ(v.by_action.at("pick-up").detection[1].at("seen"), 1.0);
   EXPECT_TRUE(v.by_action.at("move-to-obj").detection[1].empty());
+}
+
+// A check about an object the failed action does not relate relates its Vision model there
+// (isolation::ObserveDetection): the count has that node too, without ticks, its latent
+// whether the fault was active at the detection. blue_box's vision fault starts at 0.45 s,
+// between move-to-obj (success for it) and the pick-up that `seen` stops at 0.6 s.
+TEST(CalibrateCounts, TheObjectTheDetectionNamedHasANodeAtTheFailedAction) {
+  record::EpisodeRecord r = Record();
+  record::FaultTruth blue = r.faults[0];
+  blue.target = "blue_box";
+  blue.start_s = 0.45;
+  r.faults.push_back(blue);
+  r.detection = record::Detection{1, "pick-up(red_box)", 0.6, "object(blue_box) expected in view, not perceived",
+                                  "seen", "blue_box"};
+  r.features.push_back({2, {0.7}, {{"Vision(blue_box)", "3"}}});  // the look, at blue_box
+  isolation::CalibrationCounts counts;
+  CountEpisode(r, "test", &counts);
+  const isolation::TypeCounts& v = counts.counts(FailureType::kVision);
+  EXPECT_EQ(v.detection[1].at("seen"), 2.0);  // red_box's model and blue_box's
+  // blue_box: S at move-to-obj, F at the pick-up (the onset), F in the look; red_box F -> F.
+  EXPECT_EQ(v.by_action.at("pick-up").transitions_into[0][1], 1.0);
+  EXPECT_EQ(v.by_action.at("pick-up").transitions_into[1][1], 1.0);
+  EXPECT_EQ(v.by_action.at("observe").transitions_into[1][1], 1.0);
+  EXPECT_EQ(v.by_action.at("observe").transitions_into[0][1], 0.0);
+  // No tick of its own there: the pick-up's emissions are red_box's two.
+  EXPECT_EQ(v.by_action.at("pick-up").emissions[1][3], 2.0);
+  // Named but related already (red_box): no second node.
+  r.detection->object = "red_box";
+  isolation::CalibrationCounts again;
+  CountEpisode(r, "test", &again);
+  EXPECT_EQ(again.counts(FailureType::kVision).detection[1].at("seen"), 1.0);
 }
 
 TEST(CalibrateCounts, TheStepAfterThePlanIsTheDiagnosticLook) {

@@ -17,7 +17,7 @@ inline record::EpisodeRecord PickUpRecord() {
   r.status = record::kFailed;
   r.objects = {{"box", {}, {}}};
   r.actions = {{"pick-up(box)", "failure", "failure", true, 0.0, 0.3, ""}};
-  r.detection = record::Detection{0, "pick-up(box)", 0.3, "hand empty", "held"};
+  r.detection = record::Detection{0, "pick-up(box)", 0.3, "hand empty", "held", ""};
   record::ActionFeatures f;
   f.action_index = 0;
   f.times_s = {0.1, 0.2, 0.3};

@@ -1,6 +1,8 @@
 // The monitor against hand-built predicates: each action's expected effects, the vote at
 // an action's end, the per-tick invariants with their debounce window, and the expectation
 // it hands the isolator (visibility through the camera and past the arm).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "faultline/testbed/monitor.h"
@@ -197,6 +199,7 @@ TEST(Monitor, ObjectsNotManipulatedMustStayWhereBelievedAndBeSeen) {
   EXPECT_EQ(FirstViolation(&f, BothSeen(kRed + Eigen::Vector3d(0.0, 0.1, 0.0)), BothInView(), 5, &v), 3);
   EXPECT_EQ(v->check, "still");
   EXPECT_EQ(v->detail, "object(red_block) seen 0.10 m from where it is believed");
+  EXPECT_EQ(v->object, 0);  // red_block, not the action's green_block
   // Seen once in the action, then not: a failure. Never seen in it: no evidence either way
   // (perception may never pick out a small far object).
   f.monitor.BeginAction(0);
@@ -205,6 +208,7 @@ TEST(Monitor, ObjectsNotManipulatedMustStayWhereBelievedAndBeSeen) {
   EXPECT_EQ(FirstViolation(&f, Seen(1, kGreen), BothInView(), 5, &v), 3);
   EXPECT_EQ(v->check, "seen");
   EXPECT_EQ(v->detail, "object(red_block) expected in view, not perceived");
+  EXPECT_EQ(v->object, 0);
   // Not expected in view, or with any of its image behind the robot's links: not missed.
   f.monitor.BeginAction(0);
   EXPECT_EQ(FirstViolation(&f, BothSeen(kRed), BothInView(), 1, &v), 0);
@@ -280,6 +284,22 @@ TEST(Monitor, StackSupportIsWatchedUntilTheFingersAreCommandedOpen) {
   EXPECT_EQ(FirstViolation(&f, Seen(0, kRed), released, 1, &v), 0);
   EXPECT_EQ(FirstViolation(&f, Seen(0, kRed + Eigen::Vector3d(0.0, 0.1, 0.0)), released, 5, &v), 0) << "released on it";
   EXPECT_EQ(FirstViolation(&f, isolation::Observation{}, released, 5, &v), 0) << "under the released object";
+}
+
+// The look turns to the object the detection named, else to the action's first object.
+TEST(Monitor, TheLookTurnsToTheNamedObject) {
+  Fixture f("scenarios/blocks_tower.yaml");
+  f.monitor.BeginAction(0);  // move-to-obj(green_block), the base at the origin facing +x
+  const sim::Pose2 base{0.0, 0.0, 0.0};
+  const std::optional<Monitor::Look> own = f.monitor.PlanLook(base);
+  ASSERT_TRUE(own.has_value());
+  EXPECT_EQ(own->object, 1);
+  EXPECT_NEAR(own->yaw_rad, std::atan2(kGreen.y(), kGreen.x()), 1e-12);
+  const std::optional<Monitor::Look> named = f.monitor.PlanLook(base, 0);
+  ASSERT_TRUE(named.has_value());
+  EXPECT_EQ(named->object, 0);
+  EXPECT_NEAR(named->yaw_rad, std::atan2(kRed.y(), kRed.x()), 1e-12);
+  EXPECT_EQ(f.monitor.PlanLook(base, kNoObject)->object, 1);
 }
 
 TEST(Monitor, ObjectFirstSeenLaterIsAnchoredWithinTheGate) {

@@ -265,7 +265,8 @@ json ToJson(const EpisodeRecord& r) {
   json detection = nullptr;
   if (r.detection) {
     detection = {{"action_index", r.detection->action_index}, {"action", r.detection->action},
-                 {"time_s", r.detection->time_s}, {"reason", r.detection->reason}, {"check", r.detection->check}};
+                 {"time_s", r.detection->time_s}, {"reason", r.detection->reason}, {"check", r.detection->check},
+                 {"object", r.detection->object.empty() ? json(nullptr) : json(r.detection->object)}};
   }
   json isolation = nullptr;
   if (r.isolation) {
@@ -374,7 +375,8 @@ EpisodeRecord FromJson(const json& j, const std::string& where) {
   if (obj.Has("detection")) {
     JsonObject d = obj.Object("detection");
     r.detection = Detection{d.Int("action_index"), d.String("action"), d.Double("time_s"), d.String("reason"),
-                            schema < 4 ? std::string("effect") : d.String("check")};
+                            schema < 4 ? std::string("effect") : d.String("check"),
+                            schema >= 13 ? d.StringOrNull("object") : std::string()};
     if (!(r.detection->check == "effect" || r.detection->check == "held" || r.detection->check == "grip" ||
           r.detection->check == "still" || r.detection->check == "seen" || r.detection->check == "pose")) {
       d.Fail("check", "expected effect, held, grip, still, seen or pose, got '" + r.detection->check + "'");

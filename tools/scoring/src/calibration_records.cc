@@ -36,6 +36,16 @@ std::vector<ActiveWindow> Windows(const record::EpisodeRecord& record) {
   return out;
 }
 
+// A fault of `type` on `target` (any target for robot-level models) is active at t.
+bool ActiveAt(const std::vector<ActiveWindow>& windows, isolation::FailureType type, const std::string& target,
+              double t) {
+  for (const ActiveWindow& w : windows) {
+    const bool matches = w.type == type && (!isolation::IsPerObject(type) || w.target == target);
+    if (matches && t >= w.start_s && t < w.end_s) return true;
+  }
+  return false;
+}
+
 // "Vision(red_box)" -> (kVision, "red_box"); robot-level models -> (type, "robot").
 std::optional<std::pair<isolation::FailureType, std::string>> ParseModelName(const std::string& name) {
   for (isolation::FailureType t : isolation::kAllFailureTypes) {
@@ -83,13 +93,7 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
       // clang 14 refuses for bindings (P1091 came with clang 16).
       const isolation::FailureType type = parsed->first;
       const std::string& target = parsed->second;
-      auto active_at = [&](double t) {
-        for (const ActiveWindow& w : windows) {
-          const bool matches = w.type == type && (!isolation::IsPerObject(type) || w.target == target);
-          if (matches && t >= w.start_s && t < w.end_s) return true;
-        }
-        return false;
-      };
+      const auto active_at = [&](double t) { return ActiveAt(windows, type, target, t); };
       bool node_failed = false;
       bool started_here = false;
       bool seen_success = false;
@@ -119,6 +123,18 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
       }
       Chain& chain = chains.try_emplace(name, Chain{type, {}, {}}).first->second;
       chain.node_latents.push_back(node_failed ? 1 : 0);
+      chain.node_actions.push_back(action_name);
+    }
+    // The object the detection's check named: the isolator relates its Vision model to the
+    // detected action (isolation::ObserveDetection), a node without ticks whose latent is
+    // whether the fault was active at the detection.
+    const std::string& named = record.detection ? record.detection->object : std::string();
+    const std::string vision = named.empty() ? "" : record::FaultModelName("vision", named);
+    if (!named.empty() && action.action_index == record.detection->action_index && !action.models.count(vision)) {
+      const int failed = ActiveAt(windows, isolation::FailureType::kVision, named, record.detection->time_s) ? 1 : 0;
+      counts->AddDetection(isolation::FailureType::kVision, failed, record.detection->check, action_name);
+      Chain& chain = chains.try_emplace(vision, Chain{isolation::FailureType::kVision, {}, {}}).first->second;
+      chain.node_latents.push_back(failed);
       chain.node_actions.push_back(action_name);
     }
   }

@@ -111,9 +111,14 @@ void ReplayFeatures(const record::EpisodeRecord& record, const isolation::Isolat
     }
     isolation::EndAction(model, f.times_s.empty() ? start : f.times_s.back(), &state);
     if (fed.detecting) {
+      const std::string& named = record.detection->object;
+      const int object = named.empty() ? isolation::kNoObject : model.ObjectIndex(named);
+      if (!named.empty() && object == isolation::kNoObject) {
+        throw InputError(fmt::format("{}: detection.object '{}' is not one of the episode's objects", where, named));
+      }
       try {
-        isolation::ObserveDetection(model, record.detection->check, &state);
-      } catch (const std::invalid_argument& e) {
+        isolation::ObserveDetection(model, record.detection->check, &state, object);
+      } catch (const std::exception& e) {
         throw InputError(fmt::format("{}: {}", at, e.what()));
       }
       detected = true;

@@ -310,9 +310,10 @@ class EpisodeLoop {
   bool EndAction(int k, const Verdict& verdict);
   // Every isolator's candidates now.
   std::map<std::string, std::vector<record::Candidate>> Isolate() const;
-  // After a detection: the diagnostic look (MonitorParams::look) as the isolator's step
-  // `observe`, then isolation again; the candidates at detection move to at_detection.
-  void Look();
+  // After a detection whose check named `named` (kNoObject: none): the diagnostic look
+  // (MonitorParams::look) as the isolator's step `observe`, then isolation again; the
+  // candidates at detection move to at_detection.
+  void Look(int named);
   record::EpisodeRecord MakeRecord(double wall_time_s) const;
   record::EpisodeProfile Profile(double wall_s, double cpu_s) const;
 
@@ -503,9 +504,11 @@ bool EpisodeLoop::EndAction(int k, const Verdict& verdict) {
   verdicts_.push_back(verdict.success ? "success" : "failure");
   if (options_.observer) options_.observer->OnActionEnd(k, verdict, world_.time_s());
   if (verdict.success) return true;
-  isolation::ObserveDetection(model, verdict.check, &state_);
+  isolation::ObserveDetection(model, verdict.check, &state_, verdict.object);
+  const std::string named =
+      verdict.object == kNoObject ? std::string() : object_names_.at(static_cast<std::size_t>(verdict.object));
   detection_ = record::Detection{k, sim::ActionText(scenario_, scenario_.plan[static_cast<std::size_t>(k)]),
-                                 world_.time_s(), verdict.reason, verdict.check};
+                                 world_.time_s(), verdict.reason, verdict.check, named};
   isolation_ = record::Isolation{model.params().threshold, Isolate(), {}};
   return false;
 }
@@ -520,9 +523,9 @@ std::map<std::string, std::vector<record::Candidate>> EpisodeLoop::Isolate() con
   return by;
 }
 
-void EpisodeLoop::Look() {
+void EpisodeLoop::Look(int named) {
   if (!scenario_.monitor.look || !world_.health().valid) return;
-  const std::optional<Monitor::Look> look = monitor_.PlanLook(world_.base_pose());
+  const std::optional<Monitor::Look> look = monitor_.PlanLook(world_.base_pose(), named);
   if (!look) return;
   const isolation::IsolatorModel& model = *per_.model;
   const int index = static_cast<int>(scenario_.plan.size());
@@ -596,9 +599,10 @@ record::EpisodeRecord EpisodeLoop::Run(const sim::StageTime& setup) {
     // A violation stopped the action; else the controller has finished its motions and the
     // monitor judges from the predicates.
     const Verdict verdict =
-        violation ? Verdict{false, violation->detail, violation->check} : Timed(kMonitor, [&] { return monitor_.JudgeAtEnd(); });
+        violation ? Verdict{false, violation->detail, violation->check, violation->object}
+                  : Timed(kMonitor, [&] { return monitor_.JudgeAtEnd(); });
     if (!Timed(kIsolator, [&] { return EndAction(k, verdict); })) {
-      Look();
+      Look(verdict.object);
       break;
     }
     Timed(kMonitor, [&] { monitor_.Commit(); });

@@ -108,7 +108,7 @@ std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const
                                         bool close_commanded) {
   std::optional<Violation> out;
   auto report = [&](Check c, int o, bool failing, auto detail) {
-    if (Persists(c, o, failing) && !out) out = Violation{kCheckNames[c], detail()};
+    if (Persists(c, o, failing) && !out) out = Violation{kCheckNames[c], detail(), o};
   };
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   const int h = expect.holding;
@@ -339,13 +339,16 @@ Verdict Monitor::JudgeAtEnd() const {
   return 2 * failures > num_recent_ ? last_failure : Verdict{};
 }
 
-std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed) const {
+std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, int named) const {
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
+  const bool look_at_named = named != kNoObject && named != holding_;
   Look look;
-  look.object = call.objects.empty() ? holding_ : call.objects[0];
+  look.object = look_at_named ? named : call.objects.empty() ? holding_ : call.objects[0];
   if (look.object == kNoObject) return std::nullopt;
   look.yaw_rad = base_believed.yaw_rad;
-  for (const int o : call.objects) {
+  std::vector<int> toward = call.objects;
+  if (look_at_named) toward.insert(toward.begin(), named);
+  for (const int o : toward) {
     if (o == holding_) continue;
     const Eigen::Vector3d& p = map_[static_cast<std::size_t>(o)].p_W;
     look.yaw_rad = std::atan2(p.y() - base_believed.y_m, p.x() - base_believed.x_m);

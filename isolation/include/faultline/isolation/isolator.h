@@ -221,13 +221,18 @@ class IsolatorState {
                      IsolatorState*) noexcept;
   friend void UpdateSymbols(const IsolatorModel&, std::span<const int>, double, IsolatorState*);
   friend void EndAction(const IsolatorModel&, double, IsolatorState*);
-  friend void ObserveDetection(const IsolatorModel&, std::string_view, IsolatorState*);
+  friend void ObserveDetection(const IsolatorModel&, std::string_view, IsolatorState*, int);
 
   std::vector<InstanceState> instances_;
   std::vector<int> active_;  // capacity num_instances, reserved once
   std::vector<int> last_related_;
   int action_id_ = -1;       // of the open action
   int last_action_id_ = -1;  // of the most recently ended action
+  int last_action_index_ = -1;  // its plan index, start and end
+  double last_start_s_ = 0.0;
+  double last_end_s_ = 0.0;
+  int action_index_ = -1;  // of the open action, and its start
+  double action_start_s_ = 0.0;
   bool in_action_ = false;
   int num_plans_ = 0;
 };
@@ -270,7 +275,14 @@ void EndAction(const IsolatorModel& model, double time_s, IsolatorState* state);
 /// are evidence, not candidates (ModelBelief::probability), in every mode. A model
 /// without detection_checks only marks; throws std::invalid_argument for a check not in
 /// the list, std::logic_error while an action is open (the state is unchanged then).
-void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state);
+///
+/// `object`: the object the check names (the monitor's `seen` and `still` watch every object
+/// in view, not only the action's), or kNoObject. When its Vision model is not related to the
+/// failed action, the detection relates it: a node for that action is appended to it with no
+/// ticks (evidence 1), and the check's factor and the candidacy follow as for the others.
+/// Throws std::length_error (the state unchanged) when that node would exceed max_nodes.
+void ObserveDetection(const IsolatorModel& model, std::string_view check, IsolatorState* state,
+                      int object = kNoObject);
 
 /// What the upper level concluded about one node.
 struct NodeBelief {

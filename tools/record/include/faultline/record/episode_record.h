@@ -32,7 +32,8 @@
 ///             consequence_action (null | index into actions)}],
 ///   actions: [{action, status (the monitor's verdict), truth (ground-truth outcome),
 ///              start_s, end_s, reason}]  (an action never run has action, status, truth),
-///   detection: null | {action_index, action, time_s, reason, check},
+///   detection: null | {action_index, action, time_s, reason, check, object (null | name;
+///              schema 13 on)},
 ///   isolation: null | {threshold, exact: [...], paper: [...], flat: [...],
 ///                      relation_only: [...], forest (optional): [...],
 ///                      at_detection: null | {exact: [...], ..., forest (optional)}},
@@ -86,7 +87,9 @@ namespace faultline::record {
 /// features still calibrate and re-isolate, with those ticks as they were read.
 /// 12: each candidate's `calibrated` probability (isolation::ProbabilityMap); earlier
 /// records read with calibrated = probability.
-inline constexpr int kEpisodeSchema = 12;
+/// 13: the detection's `object`, the object its check named (its Vision model is related to
+/// the detected action, isolation::ObserveDetection); earlier records read with none.
+inline constexpr int kEpisodeSchema = 13;
 /// The first schema whose features use this build's symbol alphabets.
 inline constexpr int kFeatureAlphabetSchema = 9;
 
@@ -139,6 +142,9 @@ struct Detection {
   /// (testbed::Monitor).
   /// Records before schema 4 read as "effect".
   std::string check = "effect";
+  /// The object the check named (`still`, `seen`: the monitor watches every object in view),
+  /// empty for none. Records before schema 13 read as none.
+  std::string object;
 
   bool operator==(const Detection&) const = default;
 };

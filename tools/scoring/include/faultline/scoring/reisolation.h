@@ -21,7 +21,8 @@ namespace faultline::scoring {
 /// becoming at_detection). nullopt for a record without a detection. The step of plan
 /// action k is that action (its arguments: the object names in its text, other arguments
 /// are not objects); the look's step is `observe` of the object its Vision model names.
-/// The detection's check is observed after the detecting action (isolation::ObserveDetection).
+/// The detection's check, and the object it named, are observed after the detecting action
+/// (isolation::ObserveDetection).
 /// Throws InputError naming `where` when the features do not fit: a step's models are not
 /// the ones the params' relation table relates, a symbol is outside its model's alphabet,
 /// a step names an action the table lacks, or the detecting action has no step.

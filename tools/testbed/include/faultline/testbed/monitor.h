@@ -109,6 +109,9 @@ struct MonitorParams {
 struct Violation {
   std::string check;   ///< held | grip | still | seen | pose
   std::string detail;  ///< what was seen, for a person
+  /// The object the check is about (still, seen: any object watched in view, not only the
+  /// action's); kNoObject for the others.
+  int object = isolation::kNoObject;
 };
 
 /// Throws std::invalid_argument naming the field: every distance and angle finite and > 0
@@ -126,6 +129,8 @@ struct Verdict {
   /// Which check failed (record::Detection::check): effect, or pose when the markers
   /// contradict the believed pose; a Violation's check when the action was stopped.
   std::string check = "effect";
+  /// The stopping Violation's object (kNoObject for the effects and the others).
+  int object = isolation::kNoObject;
 };
 
 class Monitor {
@@ -171,16 +176,18 @@ class Monitor {
 
   /// What the diagnostic look after the failed running action looks at.
   struct Look {
-    /// The observe step's argument: the action's first object, or for an action without
-    /// one the object believed in the hand.
+    /// The observe step's argument: the object the detection named (Verdict::object) when
+    /// it is not in the hand, else the action's first object, or for an action without one
+    /// the object believed in the hand.
     int object = isolation::kNoObject;
-    /// The believed heading to turn to: toward the first of the action's objects not
-    /// believed in the hand, else the current one. [rad]
+    /// The believed heading to turn to: toward the named object, else the first of the
+    /// action's objects not believed in the hand, else the current one. [rad]
     double yaw_rad = 0.0;
   };
-  /// The look after the running action failed, or nullopt when nothing is related to it
-  /// (no object argument, nothing held).
-  std::optional<Look> PlanLook(const sim::Pose2& base_believed) const;
+  /// The look after the running action failed with a check about `named` (kNoObject:
+  /// none), or nullopt when nothing is related to it (no object argument, nothing held,
+  /// nothing named).
+  std::optional<Look> PlanLook(const sim::Pose2& base_believed, int named = isolation::kNoObject) const;
   /// From now on the running action is over and the look runs: Expect has the world model
   /// as committed, without the action's own expectations.
   void BeginLook() { looking_ = true; }
