@@ -29,7 +29,9 @@
 /// metrics.json's `multi_fault` and report.md's "Two or more manifested faults" section
 /// (only when there are such episodes) hold internal::ScoreMultiFault: whether each
 /// isolator names every (at least one) manifested fault's class and instance at or above
-/// the threshold, with the ambiguity group size.
+/// the threshold, with the ambiguity group size; and apart, over the episodes with two or
+/// more causes (manifested faults begun at or before the detection), whether it names every
+/// cause.
 ///
 /// With the parameters (`--params`, and always in a campaign's own report), metrics.json's
 /// `evidence` and report.md's "Evidence in the symbols" section hold internal::ScoreEvidence:
