@@ -83,6 +83,8 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
     std::vector<std::string> node_actions;  // the relation table's name of each node's action
   };
   std::map<std::string, Chain> chains;  // per model instance, its related actions in order
+  const std::string named = record.detection ? record.detection->object : std::string();
+  const std::string vision = named.empty() ? std::string() : record::FaultModelName("vision", named);
   for (const record::ActionFeatures& action : record.features) {
     const std::vector<double>& times = action.times_s;
     const std::string action_name = ActionName(record, action.action_index, where);
@@ -128,8 +130,6 @@ void CountEpisode(const record::EpisodeRecord& record, const std::string& where,
     // The object the detection's check named: the isolator relates its Vision model to the
     // detected action (isolation::ObserveDetection), a node without ticks whose latent is
     // whether the fault was active at the detection.
-    const std::string& named = record.detection ? record.detection->object : std::string();
-    const std::string vision = named.empty() ? "" : record::FaultModelName("vision", named);
     if (!named.empty() && action.action_index == record.detection->action_index && !action.models.count(vision)) {
       const int failed = ActiveAt(windows, isolation::FailureType::kVision, named, record.detection->time_s) ? 1 : 0;
       counts->AddDetection(isolation::FailureType::kVision, failed, record.detection->check, action_name);

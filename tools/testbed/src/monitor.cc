@@ -346,12 +346,17 @@ std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, 
   look.object = look_at_named ? named : call.objects.empty() ? holding_ : call.objects[0];
   if (look.object == kNoObject) return std::nullopt;
   look.yaw_rad = base_believed.yaw_rad;
-  std::vector<int> toward = call.objects;
-  if (look_at_named) toward.insert(toward.begin(), named);
-  for (const int o : toward) {
-    if (o == holding_) continue;
+  const auto toward = [&](int o) {
     const Eigen::Vector3d& p = map_[static_cast<std::size_t>(o)].p_W;
     look.yaw_rad = std::atan2(p.y() - base_believed.y_m, p.x() - base_believed.x_m);
+  };
+  if (look_at_named) {
+    toward(named);
+    return look;
+  }
+  for (const int o : call.objects) {
+    if (o == holding_) continue;
+    toward(o);
     break;
   }
   return look;
