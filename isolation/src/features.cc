@@ -42,7 +42,8 @@ const ObjectPercept* FindDetection(const Observation& obs, int object) noexcept 
   return best;
 }
 
-// An object the camera should see: expected in view and not in the hand.
+// An object of the world the camera should see: expected in view and not in the hand (the
+// one the hand presents included: Vision(o) alone judges that one).
 bool InView(const ExpectedObject& e, const Expectation& expect) noexcept {
   return e.visible && e.object != expect.holding;
 }
@@ -196,6 +197,29 @@ bool ShapedSegmentFor(const Observation& obs, const Expectation& expect, const P
   return false;
 }
 
+// Vision(o) of the object the hand presents (Expectation::presented), `e` where the
+// executor believes the hand holds it. It moves with the robot, so the markers' frame does
+// not apply; the pads cut its height and outline, so the template's match is rare and its
+// shape says nothing, but its colour is o's: detected when o is detected there or a segment
+// there is coloured like o; unrecognised when only something else is there; missing when
+// nothing is. Unobserved once the pads no longer hold it (it fell: the hand has nothing to
+// judge the camera by).
+int InHandVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
+                        const FeatureParams& params) noexcept {
+  if (!e.visible || obs.holding != object) return kVisionUnobserved;
+  const double tolerance_m = params.position_tolerance_m;
+  if (const ObjectPercept* d = FindDetection(obs, object)) {
+    if ((d->p_W - e.p_W).norm() <= tolerance_m) return kVisionDetected;
+  }
+  for (const SegmentPercept& s : obs.segments) {
+    if ((s.p_W - e.p_W).norm() > tolerance_m) continue;
+    if (std::find(s.coloured_like.begin(), s.coloured_like.end(), object) != s.coloured_like.end()) {
+      return kVisionDetected;
+    }
+  }
+  return SomethingElseNear(obs, object, e.p_W, tolerance_m) ? kVisionUnrecognised : kVisionMissing;
+}
+
 }  // namespace
 
 std::string_view FailureTypeKey(FailureType type) {
@@ -262,6 +286,7 @@ std::optional<int> ParseSymbol(FailureType type, std::string_view name) {
 int VisionFeature(int object, const Observation& obs, const Expectation& expect,
                   const FeatureParams& params) noexcept {
   const ExpectedObject* e = FindExpected(expect, object);
+  if (e != nullptr && object == expect.presented) return InHandVisionFeature(object, *e, obs, params);
   if (e == nullptr || !InView(*e, expect)) return kVisionUnobserved;
   const PlaneMotion frame = SeenFrame(obs, expect, params);
   const Eigen::Vector3d where = frame(e->p_W);

@@ -132,6 +132,7 @@ struct Segment {
   bool on_plane = false;
   int model = isolation::kNoObject;  // the matched object, if any
   double score = 0.0;
+  Eigen::Vector2f chroma = Eigen::Vector2f::Zero();  // the points' mean chromaticity (Chroma)
   std::optional<double> yaw_rad;  // a detected box's yaw modulo a quarter turn (FitBoxYaw)
 };
 
@@ -534,18 +535,22 @@ std::vector<Segment> ClusterSegments(const WorldCloud& cloud, const std::vector<
   return segments;
 }
 
-// Stage 4: geometry of one segment. The camera sees the front and top of an object, so the
-// mean of its points lies towards the camera; the top face is seen whole from above, so its
-// points give the centre in x, y, and the support below the object gives the bottom.
+// Stage 4: geometry and colour of one segment. The camera sees the front and top of an
+// object, so the mean of its points lies towards the camera; the top face is seen whole from
+// above, so its points give the centre in x, y, and the support below the object gives the
+// bottom. Its colour: the points' mean chromaticity.
 void MeasureSegment(const WorldCloud& cloud, const std::vector<double>& plane_heights_m,
                     const PerceptionParams& p, std::vector<float>* zs, Segment* seg) {
   const Cloud& points = *cloud.points;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  Eigen::Vector2f chroma_sum = Eigen::Vector2f::Zero();
   for (const int i : seg->points) {
     const Eigen::Vector3d q = points[i].getVector3fMap().cast<double>();
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
+    chroma_sum += cloud.chroma_of[static_cast<std::size_t>(i)];
   }
+  seg->chroma = chroma_sum / static_cast<float>(seg->points.size());
   // The top: a high percentile of z rather than the maximum, which noise inflates; the band
   // below it is widened by the expected noise so it still holds the top face.
   zs->clear();
@@ -642,12 +647,9 @@ void DetectObjects(const RgbdFrame& frame, const WorldCloud& cloud,
     const cv::Mat seg_mask =
         SegmentMask(seg, cloud, frame.width, frame.height, p.pixel_stride, &roi);
     const cv::Mat crop = image(roi);
-    Eigen::Vector2f chroma_sum = Eigen::Vector2f::Zero();
-    for (const int i : seg.points) chroma_sum += cloud.chroma_of[static_cast<std::size_t>(i)];
-    const Eigen::Vector2f chroma = chroma_sum / static_cast<float>(seg.points.size());
     for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
       const double dh = (seg.extent_m.z() - ModelHeight(models[mi])) / p.height_sigma_m;
-      const double dc = (chroma - template_chroma[static_cast<std::size_t>(mi)]).norm() / p.chroma_sigma;
+      const double dc = (seg.chroma - template_chroma[static_cast<std::size_t>(mi)]).norm() / p.chroma_sigma;
       const double agreement = std::exp(-0.5 * (dh * dh + dc * dc));
       if (agreement < p.min_match_score) continue;  // appearance <= 1 cannot lift it
       const std::optional<double> appearance =
@@ -740,6 +742,15 @@ bool ShapedLike(const Segment& seg, const ObjectModel& m, const PerceptionParams
   return wide <= sides.norm() + p.yaw_size_tolerance_m && narrow >= 0.5 * sides.minCoeff();
 }
 
+// Whether a segment's colour agrees with model `mi`'s: its mean chromaticity within the
+// agreement the detection accepts (chroma_sigma, min_match_score, as DetectObjects gates a
+// candidate before its appearance). Of an object seen in part, whose height and outline the
+// pads cut (one held in the hand), the colour is what is left to say which object it is.
+bool ColouredLike(const Segment& seg, const Eigen::Vector2f& template_chroma, const PerceptionParams& p) {
+  const double dc = (seg.chroma - template_chroma).norm() / p.chroma_sigma;
+  return std::exp(-0.5 * dc * dc) >= p.min_match_score;
+}
+
 // clear(o) fails when another segment rests on top of segment `si`: its bottom is near the
 // top of `si` and its centre lies within the footprint of `si`.
 bool CoveredByOther(const std::vector<Segment>& segments, int si, const PerceptionParams& p) {
@@ -757,11 +768,12 @@ bool CoveredByOther(const std::vector<Segment>& segments, int si, const Percepti
 }
 
 // Stage 6: predicates. object(o) with clear(o) and onground(o) for each detection,
-// segment(s) for the rest with the objects each is shaped like, handempty and holding(o)
+// segment(s) for the rest with the objects each is shaped and coloured like, handempty and holding(o)
 // from the pads, the finger gap from the encoders. `label_of_segment` receives each
 // segment's index in the output (detections first, then segments).
 isolation::Observation MakeObservation(double time_s, const std::vector<Segment>& segments,
                                        const std::vector<ObjectModel>& models,
+                                       const std::vector<Eigen::Vector2f>& template_chroma,
                                        const GripperSensors& gripper, const PerceptionParams& p,
                                        std::vector<int>* label_of_segment) {
   isolation::Observation obs;
@@ -791,6 +803,7 @@ isolation::Observation MakeObservation(double time_s, const std::vector<Segment>
     sp.num_points = static_cast<int>(seg.points.size());
     for (int mi = 0; mi < static_cast<int>(models.size()); ++mi) {
       if (ShapedLike(seg, models[static_cast<std::size_t>(mi)], p)) sp.shaped_like.push_back(mi);
+      if (ColouredLike(seg, template_chroma[static_cast<std::size_t>(mi)], p)) sp.coloured_like.push_back(mi);
     }
     (*label_of_segment)[si] = static_cast<int>(obs.objects.size() + obs.segments.size());
     obs.segments.push_back(sp);
@@ -847,7 +860,7 @@ isolation::Observation Perception::Perceive(const RgbdFrame& frame,
   }
   std::vector<int> label_of_segment;
   isolation::Observation obs =
-      MakeObservation(frame.time_s, segments, models_, gripper, params_, &label_of_segment);
+      MakeObservation(frame.time_s, segments, models_, templates_->chroma, gripper, params_, &label_of_segment);
   obs.markers = std::move(markers);
   if (debug != nullptr) {
     FillDebug(ws.cloud, ws.removed, segments, label_of_segment, plane_heights_m, debug);

@@ -67,7 +67,8 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
   q_command_ = world_->arm_q();
 }
 
-ActionController::ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s)
+ActionController::ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s,
+                                   bool present_held)
     : world_(world),
       beliefs_(nullptr),
       navigation_(scenario.navigation),
@@ -79,14 +80,18 @@ ActionController::ActionController(World* world, const Scenario& scenario, doubl
   const bool arm_clear = (q - home).cwiseAbs().maxCoeff() < kArmClearTolerance_rad ||
                          ((X_WB() * world_->arm().Forward(q)).translation() - CarryPose().translation()).norm() <
                              kArmClearTolerance_m;
-  if (!arm_clear) {
+  if (present_held || !arm_clear) {
     phases_.push_back(MoveHand("lift", [this] {
       Eigen::Isometry3d X = X_WB() * world_->arm().Forward(world_->arm_q());
       const double z = X.translation().z();
       X.translation().z() = std::max(z, std::min(z + manipulation_.approach_height_m, CarryPose().translation().z()));
       return X;
     }));
-    phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
+    if (present_held) {
+      phases_.push_back(MoveHand("present", [this] { return PresentPose(); }));
+    } else {
+      phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
+    }
   }
   phases_.push_back(Navigate(
       [this, yaw_rad] {
@@ -438,14 +443,29 @@ void ActionController::AppendPlaceAndRetreat() {
   phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
 }
 
-Eigen::Isometry3d ActionController::CarryPose() const {
+double ActionController::CarryHeight() const {
   double table_top = 0.0;
   if (world_->config().table) table_top = world_->config().table->size_m.z();
-  const double z = std::max(manipulation_.min_carry_height_m, table_top + manipulation_.carry_above_table_m);
+  return std::max(manipulation_.min_carry_height_m, table_top + manipulation_.carry_above_table_m);
+}
+
+Eigen::Isometry3d ActionController::CarryPose() const {
+  const double z = CarryHeight();
   // Beside the base's front-left corner, out of the camera's view of the workspace
   // ahead (the mast camera looks over the arm's home), so the robot sees what it
   // just set down or is driving to.
   return X_WB() * TopDown(Eigen::Vector3d(manipulation_.carry_x_m, manipulation_.carry_y_m, z), kArmClosingYaw_rad);
+}
+
+Eigen::Isometry3d ActionController::PresentPose() const {
+  // In the base frame: the camera's mount (fixed on the mast) and the hand's place.
+  const Eigen::Vector3d p_BC = (ToIsometry(world_->true_base_pose()).inverse() * world_->X_WC()).translation();
+  const Eigen::Vector2d p_BG(manipulation_.present_x_m, manipulation_.present_y_m);
+  const Eigen::Vector2d sight = p_BG - p_BC.head<2>();
+  // The pads close across the line of sight: the held object's near face, free of them,
+  // faces the camera, and the pads show edge-on either side of it.
+  const double closing_yaw = std::atan2(sight.y(), sight.x()) + kPi / 2.0;
+  return X_WB() * TopDown(Eigen::Vector3d(p_BG.x(), p_BG.y(), CarryHeight()), closing_yaw);
 }
 
 Eigen::Isometry3d ActionController::PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw) {

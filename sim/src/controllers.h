@@ -33,10 +33,12 @@ class ActionController {
   ActionController(World* world, const Scenario& scenario, const ActionCall& call, const ObjectBeliefs* beliefs);
   /// The diagnostic look (Episode::StartLook): the base brought to rest; unless the arm is
   /// at its home or the hand at the carry pose (both out of the camera's view), the hand up
-  /// by the approach height (no higher than the carry pose) and to the carry pose; the base
-  /// turned in place to the believed heading `yaw_rad` (coarsely); then still for `dwell_s`. It has no success check; it
-  /// fails only as any phase can (the time limit of a move, an unreachable hand pose).
-  ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s);
+  /// by the approach height (no higher than the carry pose) and to the carry pose; with
+  /// `present_held`, up and to the present pose instead (PresentPose), whatever the arm's
+  /// pose; the base turned in place to the believed heading `yaw_rad` (coarsely); then
+  /// still for `dwell_s`. It has no success check; it fails only as any phase can (the
+  /// time limit of a move, an unreachable hand pose).
+  ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s, bool present_held);
   /// Runs the controller for the coming physics step; returns the action's status.
   ActionStatus Tick();
   const std::string& reason() const { return reason_; }
@@ -83,7 +85,11 @@ class ActionController {
   /// Top-down hand pose with the fingers closing along world yaw `closing_yaw`.
   static Eigen::Isometry3d TopDown(const Eigen::Vector3d& p_W, double closing_yaw);
   double ClosingYaw(int object);
+  /// The carry pose's height: min_carry_height_m, or carry_above_table_m over the table.
+  double CarryHeight() const;
   Eigen::Isometry3d CarryPose() const;
+  /// Present pose: ManipulationParams::present_x_m, present_y_m at the carry height.
+  Eigen::Isometry3d PresentPose() const;
   /// Hand pose that puts the held object's centre at p_WO (keeping the current grip offset).
   Eigen::Isometry3d PlaceHand(int held, const Eigen::Vector3d& p_WO, double closing_yaw);
 

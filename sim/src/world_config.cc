@@ -75,6 +75,8 @@ void ValidateManipulationParams(const ManipulationParams& p) {
   RequireNonNegative(kName, "place_clearance_m", p.place_clearance_m);
   RequireFinite(kName, "carry_x_m", p.carry_x_m);
   RequireFinite(kName, "carry_y_m", p.carry_y_m);
+  RequireFinite(kName, "present_x_m", p.present_x_m);
+  RequireFinite(kName, "present_y_m", p.present_y_m);
   RequireNonNegative(kName, "min_carry_height_m", p.min_carry_height_m);
   RequireNonNegative(kName, "carry_above_table_m", p.carry_above_table_m);
   RequirePositive(kName, "hand_speed_mps", p.hand_speed_mps);

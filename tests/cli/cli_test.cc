@@ -275,6 +275,14 @@ INSTANTIATE_TEST_SUITE_P(
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[],"segments":[{"p":[0,0,0],"shaped_like":["a","c"]}]}})",
                      "bad.jsonl:2: observe.segments[0].shaped_like: unknown object 'c'"},
+        BadTraceCase{"UnknownColouredLike",
+                     "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
+                     R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[],"segments":[{"p":[0,0,0],"coloured_like":["c"]}]}})",
+                     "bad.jsonl:2: observe.segments[0].coloured_like: unknown object 'c'"},
+        BadTraceCase{"PresentedNotHeld",
+                     "{\"event\":\"episode\",\"objects\":[\"a\",\"b\"]}\n"
+                     R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":"a","presented":"b"},"observe":{"objects":[]}})",
+                     "bad.jsonl:2: expect.presented: must be the object expected in the hand ('holding')"},
         BadTraceCase{"Typo",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[{"name":"a","p":[0,0,0],"scroe":1}]}})",

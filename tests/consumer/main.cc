@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   fi::Expectation expect;
   expect.objects.push_back({0, Eigen::Vector3d(1.0, 0.0, 0.025), true, true});
   fi::Observation obs;
-  obs.segments.push_back({Eigen::Vector3d(1.0, 0.01, 0.025), Eigen::Vector3d::Constant(0.05), 300, {}});
+  obs.segments.push_back({Eigen::Vector3d(1.0, 0.01, 0.025), Eigen::Vector3d::Constant(0.05), 300, {}, {}});
   for (int t = 0; t < 60; ++t) {
     obs.time_s = 0.1 * t;
     fi::Update(model, obs, expect, &state);

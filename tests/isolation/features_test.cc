@@ -30,7 +30,7 @@ TEST(VisionFeature, EverySymbol) {
   Expectation e = TwoObjects();
   Observation o;
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
-  o.segments.push_back({Eigen::Vector3d(1.01, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}});
+  o.segments.push_back({Eigen::Vector3d(1.01, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}, {}});
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
   o.segments.clear();
   o.objects.push_back(Seen(1, 1.0, 0.02));  // object 1 detected where 0 should be
@@ -55,13 +55,13 @@ TEST(VisionFeature, EverySymbol) {
 TEST(VisionFeature, SegmentShapedLikeTheObjectAnywhereInView) {
   Expectation e = TwoObjects();  // object 0 at (1, 0), object 1 at (1, 0.5)
   Observation o;
-  const SegmentPercept far{Eigen::Vector3d(1.4, -0.3, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0}};
+  const SegmentPercept far{Eigen::Vector3d(1.4, -0.3, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0}, {}};
   o.segments = {far};
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);  // 0.5 m from where 0 should be
   o.segments[0].shaped_like.clear();  // the same segment with another shape: nothing of 0 in view
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
   // Shaped like both objects, both missing: it is the nearer one's.
-  const SegmentPercept near1{Eigen::Vector3d(1.1, 0.45, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0, 1}};
+  const SegmentPercept near1{Eigen::Vector3d(1.1, 0.45, 0.025), Eigen::Vector3d::Constant(0.05), 200, {0, 1}, {}};
   o.segments = {near1};
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
   EXPECT_EQ(VisionFeature(1, o, e, kParams), kVisionUnrecognised);
@@ -77,6 +77,60 @@ TEST(VisionFeature, SegmentShapedLikeTheObjectAnywhereInView) {
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
   o.objects = {Seen(0, 1.0, 0.0), Seen(1, 1.0, 0.5)};
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+}
+
+// The object the diagnostic look presents in the hand: the pads cut its outline, so a
+// segment there of its colour is o seen, one of another colour o unrecognised, nothing there
+// o missing; once the pads lose it, nothing is judged. The markers' frame does not move it
+// (it moves with the robot), and it is no reference for the world's models.
+TEST(VisionFeature, AnObjectPresentedInTheHandIsJudgedByItsColourThere) {
+  Expectation e = TwoObjects();
+  const Eigen::Vector3d hand(0.6, 0.3, 0.5);
+  e.objects[0].p_W = hand;
+  e.objects[0].onground = false;
+  e.holding = 0;
+  e.presented = 0;
+  Observation o;
+  o.handempty = false;
+  o.holding = 0;
+  o.objects = {Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  // Part of it between the pads (2 cm in front of its centre), of its colour, of another's.
+  const SegmentPercept part{hand + Eigen::Vector3d(-0.02, 0.0, 0.0), Eigen::Vector3d(0.01, 0.02, 0.03), 40, {}, {0}};
+  o.segments = {part};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  o.segments[0].coloured_like = {1};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  // Of its colour but elsewhere: not what is in the hand.
+  o.segments = {part};
+  o.segments[0].p_W = hand + Eigen::Vector3d(0.0, 0.2, 0.0);
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  // The template matched there after all.
+  o.segments.clear();
+  o.objects.push_back(ObjectPercept{0, hand, 0.8, true, false, std::nullopt});
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  // Markers that fix a motion do not move the hand's object.
+  e.markers = {{0, Eigen::Vector3d(2.5, 1.0, 0.0), true}, {1, Eigen::Vector3d(2.0, -1.0, 0.0), true}};
+  o.markers = {{0, Eigen::Vector3d(2.7, 1.0, 0.0)}, {1, Eigen::Vector3d(2.2, -1.0, 0.0)}};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  o.markers.clear();
+  // It is no reference of the world: External and Localization see object 1 alone.
+  o.objects[1].p_W = hand + Eigen::Vector3d(0.3, 0.0, 0.0);  // even if it read 30 cm off
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationConsistent);
+  o.objects[1].p_W = hand;
+  // The pads lost it, or its place is out of view (behind the arm): nothing judged.
+  o.holding = kNoObject;
+  o.handempty = true;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
+  o.holding = 0;
+  o.handempty = false;
+  e.objects[0].visible = false;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
+  // Held and not presented (carried): the camera is not judged on it.
+  e.objects[0].visible = true;
+  e.presented = kNoObject;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
 }
 
 TEST(GripperFeature, EverySymbol) {
@@ -178,7 +232,7 @@ TEST(ExternalFeature, EverySymbol) {
   o.objects = {Seen(1, 1.0, 0.5)};
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
   // Present but unrecognised is Vision's business, not an external event.
-  o.segments.push_back({Eigen::Vector3d(1.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}});
+  o.segments.push_back({Eigen::Vector3d(1.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 200, {}, {}});
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
   o.segments.clear();
   o.objects = {Seen(0, 1.12, -0.15), Seen(1, 1.13, 0.36)};
@@ -266,7 +320,7 @@ TEST(VisionAndExternalFeatures, AreJudgedWhereTheMarkersPutEachObject) {
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalGone);
   // Present there but not recognised: Vision's business.
-  o.segments.push_back({seen0, Eigen::Vector3d::Constant(0.05), 200, {}});
+  o.segments.push_back({seen0, Eigen::Vector3d::Constant(0.05), 200, {}, {}});
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
   EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
   o.segments.clear();

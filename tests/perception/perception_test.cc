@@ -118,6 +118,24 @@ TEST_F(PerceptionTest, SegmentationRecoversEveryObjectOfClutteredSceneWithin1cm)
   }
 }
 
+// The converse: a yellow box half the cylinder's height, the part of the yellow cylinder a
+// hand's pads would leave in view, is not the cylinder (the height agreement refuses it) but
+// has its colour, and no other bundled object's (their chromaticities are more than 0.3
+// apart, ten times the 0.03 the agreement accepts: chroma_sigma sqrt(2 ln(1 / 0.75))).
+TEST_F(PerceptionTest, PartOfAnObjectIsAnUnmatchedSegmentOfItsColour) {
+  constexpr int kYellow = 3;
+  sim::RenderScene scene = MakeScene({});
+  const Eigen::Vector3d centre(0.8, 0.1, 0.025);
+  scene.primitives.push_back(
+      Unknown(sim::PrimitiveShape::kBox, centre, {0.05, 0.05, 0.05}, BundledObjects()[kYellow].rgb));
+  const isolation::Observation obs =
+      perception_->Perceive(See(scene), Eigen::Isometry3d::Identity(), {}, 4, workspace_);
+  EXPECT_EQ(Find(obs, kYellow), nullptr);
+  ASSERT_EQ(obs.segments.size(), 1u);
+  EXPECT_LT((obs.segments[0].p_W - centre).norm(), 0.01);
+  EXPECT_EQ(obs.segments[0].coloured_like, std::vector<int>{kYellow});
+}
+
 TEST_F(PerceptionTest, StackedBlockCoversTheOneBelow) {
   // green on red; blue beside them.
   const std::vector<Placement> layout = {
@@ -192,6 +210,8 @@ TEST_F(PerceptionTest, ObjectOfAnotherColourIsASegmentNotTheObject) {
         ASSERT_EQ(obs.segments.size(), 1u) << what;
         // Its colour is gone, not its shape: the cylinder's and no box's (5 cm tall).
         EXPECT_EQ(obs.segments[0].shaped_like, std::vector<int>{kYellow}) << what;
+        const std::vector<int>& coloured = obs.segments[0].coloured_like;
+        EXPECT_EQ(std::find(coloured.begin(), coloured.end(), kYellow), coloured.end()) << what;
       }
       if (blend == 1.0f) {
         PerceptionWorkspace ws;
@@ -308,6 +328,7 @@ void ExpectSameObservation(const isolation::Observation& a, const isolation::Obs
     EXPECT_EQ(a.segments[i].extent_m, b.segments[i].extent_m);
     EXPECT_EQ(a.segments[i].num_points, b.segments[i].num_points);
     EXPECT_EQ(a.segments[i].shaped_like, b.segments[i].shaped_like);
+    EXPECT_EQ(a.segments[i].coloured_like, b.segments[i].coloured_like);
   }
   EXPECT_EQ(a.handempty, b.handempty);
   EXPECT_EQ(a.holding, b.holding);

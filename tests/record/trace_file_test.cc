@@ -18,7 +18,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   isolation::TickEvent tick;
   tick.observation.time_s = 0.25;
   tick.observation.objects.push_back({1, Eigen::Vector3d(1.0, 0.5, 0.025), 0.875, true, false, std::nullopt});
-  tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312, {1, 0}});
+  tick.observation.segments.push_back({Eigen::Vector3d(0.5, 0.25, 0.0125), Eigen::Vector3d(0.05, 0.05, 0.025), 312, {1, 0}, {0}});
   tick.observation.handempty = false;
   tick.observation.holding = 0;
   tick.observation.grip_force_N = 11.5;
@@ -26,6 +26,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   tick.expectation.finger_gap_m = 0.0859375;  // the opening the fingers are held at
   tick.expectation.objects.push_back({0, Eigen::Vector3d(1.25, 0.0, 0.025), false, true});
   tick.expectation.holding = 0;
+  tick.expectation.presented = 0;  // the diagnostic look shows it in the hand
   tick.observation.markers.push_back({1, Eigen::Vector3d(2.0, 1.0, 0.001)});
   tick.expectation.markers = {{0, Eigen::Vector3d(3.0, 0.0, 0.0), false}, {1, Eigen::Vector3d(2.0, 1.0, 0.0), true}};
   const std::vector<isolation::TraceEvent> events = {
@@ -55,6 +56,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   EXPECT_EQ(t.observation.segments[0].num_points, 312);
   EXPECT_EQ(t.observation.segments[0].extent_m, Eigen::Vector3d(0.05, 0.05, 0.025));
   EXPECT_EQ(t.observation.segments[0].shaped_like, (std::vector<int>{1, 0}));
+  EXPECT_EQ(t.observation.segments[0].coloured_like, std::vector<int>{0});
   EXPECT_FALSE(t.observation.handempty);
   EXPECT_EQ(t.observation.holding, 0);
   EXPECT_EQ(t.observation.grip_force_N, 11.5);
@@ -63,6 +65,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   ASSERT_EQ(t.expectation.objects.size(), 1u);
   EXPECT_FALSE(t.expectation.objects[0].visible);
   EXPECT_EQ(t.expectation.holding, 0);
+  EXPECT_EQ(t.expectation.presented, 0);
   ASSERT_EQ(t.observation.markers.size(), 1u);
   EXPECT_EQ(t.observation.markers[0].marker, 1);
   EXPECT_EQ(t.observation.markers[0].p_W, Eigen::Vector3d(2.0, 1.0, 0.001));

@@ -139,6 +139,8 @@ TEST(ValidateParams, EveryImpossibleManipulationValueIsRejectedByName) {
                              {"place_clearance_m", &P::place_clearance_m, Rule::kNonNegative},
                              {"carry_x_m", &P::carry_x_m, Rule::kFinite},
                              {"carry_y_m", &P::carry_y_m, Rule::kFinite},
+                             {"present_x_m", &P::present_x_m, Rule::kFinite},
+                             {"present_y_m", &P::present_y_m, Rule::kFinite},
                              {"min_carry_height_m", &P::min_carry_height_m, Rule::kNonNegative},
                              {"carry_above_table_m", &P::carry_above_table_m, Rule::kNonNegative},
                              {"hand_speed_mps", &P::hand_speed_mps, Rule::kPositive},

@@ -113,6 +113,41 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
   }
 }
 
+// The look presents what the hand holds (sim::ManipulationParams::present_x_m): a grip
+// too weak for the grasp's force (a "grip" detection while carrying, the box still between
+// the pads) makes the look show red_box to the camera. Once the hand is there (before, the
+// box is out of view or behind the arm: unobserved), Vision(red_box) reads detected on
+// every tick of the look's dwell with a healthy camera, and unrecognised on every one once a
+// degrade fault, begun while the hand hid the box at the grasp, has painted it grey.
+TEST(EpisodeLoop, TheLookShowsTheHeldObjectToTheCamera) {
+  Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  scenario.faults[0].intensity = 0.1;  // 1.5 N per pad: below the grip band, enough to hold 100 g
+  sim::FaultSpec degrade;
+  degrade.type = sim::FaultType::kVision;
+  degrade.mode = "degrade";
+  degrade.target = 0;
+  degrade.onset = {1, 1.0};  // pick-up(red_box), as the hand closes over it
+  EpisodeRunner runner(DefaultParams());
+  const auto look_symbols = [&](const Scenario& s) {
+    const record::EpisodeRecord r = runner.Run(s, s.seed, 0);
+    EXPECT_TRUE(r.detection && r.detection->check == "grip") << (r.detection ? r.detection->reason : "no detection");
+    EXPECT_EQ(r.features.back().action_index, static_cast<int>(s.plan.size())) << "no look";
+    return r.features.back().models.at("Vision(red_box)");
+  };
+  // The symbols from the first one seen on: all `symbol`, and at least the dwell's 10 ticks.
+  const auto seen_as = [](const std::string& symbols, int symbol) {
+    const std::size_t first = symbols.find_first_not_of('0' + isolation::kVisionUnobserved);
+    if (first == std::string::npos) return false;
+    const std::string seen = symbols.substr(first);
+    return seen.size() >= 10 && seen == std::string(seen.size(), static_cast<char>('0' + symbol));
+  };
+  const std::string healthy = look_symbols(scenario);
+  EXPECT_TRUE(seen_as(healthy, isolation::kVisionDetected)) << healthy;
+  scenario.faults.push_back(degrade);
+  const std::string degraded = look_symbols(scenario);
+  EXPECT_TRUE(seen_as(degraded, isolation::kVisionUnrecognised)) << degraded;
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
 
 // The held opening in the loop (Expectation::finger_gap_m): a no_close that takes the finger

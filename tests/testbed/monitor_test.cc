@@ -302,6 +302,42 @@ TEST(Monitor, TheLookTurnsToTheNamedObject) {
   EXPECT_EQ(f.monitor.PlanLook(base, kNoObject)->object, 1);
 }
 
+// The look presents the object the pads held at the last tick when it is the look's own;
+// Expect then has it in the hand, where the executor believes the hand holds it, in view
+// unless outside the image or behind the robot's links, and nowhere without that belief.
+TEST(Monitor, TheLookPresentsTheHeldObjectAndExpectsItInTheHand) {
+  Fixture f;  // transport: move-to-obj, pick-up, move-to-loc, put-down of red_box
+  f.monitor.BeginAction(1);  // pick-up(red_box)
+  isolation::Observation held;
+  held.handempty = false;
+  held.holding = 0;
+  const sim::Pose2 base{0.0, 0.0, 0.0};
+  f.monitor.Remember(isolation::Observation{}, base);
+  EXPECT_FALSE(f.monitor.PlanLook(base)->present) << "the pads held nothing at the last tick";
+  f.monitor.Remember(held, base);
+  const std::optional<Monitor::Look> look = f.monitor.PlanLook(base);
+  ASSERT_TRUE(look.has_value());
+  EXPECT_EQ(look->object, 0);
+  EXPECT_TRUE(look->present);
+  f.monitor.BeginLook(*look);
+  EXPECT_EQ(f.monitor.presented(), 0);
+  const Eigen::Vector3d hand(0.45, 0.25, 0.45);  // ahead and to the left, in view
+  const isolation::Expectation e = f.monitor.Expect(base, f.no_robot, false, false, hand);
+  EXPECT_EQ(e.holding, 0) << "the failed pick-up committed nothing, but the pads hold it";
+  EXPECT_EQ(e.presented, 0);
+  EXPECT_EQ(e.objects[0].p_W, hand);
+  EXPECT_TRUE(e.objects[0].visible);
+  EXPECT_FALSE(e.objects[0].onground);
+  EXPECT_FALSE(f.monitor.Expect(base, f.arm, false, false, hand).objects[0].visible) << "behind a link";
+  EXPECT_FALSE(f.monitor.Expect(base, f.no_robot, false, false).objects[0].visible) << "no belief of the hand";
+  // Another object's look (the named one) presents nothing.
+  Fixture g("scenarios/blocks_tower.yaml");
+  g.monitor.BeginAction(1);  // pick-up(green_block)
+  g.monitor.Remember(held, base);  // red_block, object 0, in the pads
+  EXPECT_EQ(g.monitor.PlanLook(base)->object, 1);
+  EXPECT_FALSE(g.monitor.PlanLook(base)->present);
+}
+
 TEST(Monitor, ObjectFirstSeenLaterIsAnchoredWithinTheGate) {
   Fixture f("scenarios/blocks_tower.yaml");  // the first look saw nothing: nothing is anchored yet
   f.monitor.BeginAction(0);

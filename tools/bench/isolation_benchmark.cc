@@ -47,7 +47,7 @@ void Scene(fi::Observation* obs, fi::Expectation* expect) {
     // Every third object is displaced, so all feature branches run.
     obs->objects.push_back({o, p + Eigen::Vector3d(o % 3 == 0 ? 0.2 : 0.0, 0.0, 0.0), 0.9, true, true, std::nullopt});
   }
-  obs->segments.push_back({Eigen::Vector3d(3.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 100, {}});
+  obs->segments.push_back({Eigen::Vector3d(3.0, 0.0, 0.025), Eigen::Vector3d::Constant(0.05), 100, {}, {}});
   expect->holding = 0;
   obs->handempty = false;
   obs->holding = 0;

@@ -166,6 +166,12 @@ class TraceParser {
       }
     }
     tick.expectation.holding = Object(expect, "holding", true);
+    if (expect.Has("presented")) {
+      tick.expectation.presented = Object(expect, "presented", false);
+      if (tick.expectation.presented != tick.expectation.holding) {
+        expect.Fail("presented", "must be the object expected in the hand ('holding')");
+      }
+    }
     if (expect.Has("finger_gap_m")) {
       const double gap_m = expect.Double("finger_gap_m");
       if (gap_m < 0.0) expect.Fail("finger_gap_m", "must be a non-negative distance");
@@ -198,6 +204,11 @@ class TraceParser {
         if (s.Has("shaped_like")) {
           for (const std::string& name : s.Strings("shaped_like")) {
             x.shaped_like.push_back(ObjectNamed(s, "shaped_like", name));
+          }
+        }
+        if (s.Has("coloured_like")) {
+          for (const std::string& name : s.Strings("coloured_like")) {
+            x.coloured_like.push_back(ObjectNamed(s, "coloured_like", name));
           }
         }
         s.Finish();
@@ -287,8 +298,10 @@ struct EventJson {
     for (const isolation::SegmentPercept& s : t.observation.segments) {
       nlohmann::json shaped_like = nlohmann::json::array();
       for (const int o : s.shaped_like) shaped_like.push_back(Name(o));
+      nlohmann::json coloured_like = nlohmann::json::array();
+      for (const int o : s.coloured_like) coloured_like.push_back(Name(o));
       segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points},
-                          {"shaped_like", shaped_like}});
+                          {"shaped_like", shaped_like}, {"coloured_like", coloured_like}});
     }
     nlohmann::json expected_markers = nlohmann::json::array();
     for (const isolation::ExpectedMarker& m : t.expectation.markers) {
@@ -307,6 +320,7 @@ struct EventJson {
     if (t.observation.finger_gap_m) observe["finger_gap_m"] = *t.observation.finger_gap_m;
     nlohmann::json expect = {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}};
     if (t.expectation.finger_gap_m) expect["finger_gap_m"] = *t.expectation.finger_gap_m;
+    if (t.expectation.presented != kNoObject) expect["presented"] = Name(t.expectation.presented);
     return {{"event", "tick"}, {"time_s", t.observation.time_s}, {"expect", std::move(expect)}, {"observe", std::move(observe)}};
   }
 };

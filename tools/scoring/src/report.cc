@@ -299,8 +299,8 @@ std::string DiagnosisMarkdown(const internal::DiagnosisScore& d, const std::vect
   }
   if (d.isolators.at(scores.front().name).look.episodes > 0) {
     md += fmt::format(
-        "\nThe diagnostic look (after a detection, before isolating: the hand out of view, the gaze on the failed "
-        "action's object, {} episodes of one detected manifested fault had one): isolation given detection at the "
+        "\nThe diagnostic look (after a detection, before isolating: the hand out of view or showing the camera what "
+        "it holds, the gaze on the failed action's object, {} episodes of one detected manifested fault had one): isolation given detection at the "
         "detection and after the look.\n\n| isolator | at detection | after the look |\n|---|---|---|\n",
         d.isolators.at(scores.front().name).look.episodes);
     for (const IsolatorScore& s : scores) {

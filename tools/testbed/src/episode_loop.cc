@@ -124,10 +124,13 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
   for (const isolation::SegmentPercept& s : obs.segments) {
     nlohmann::json shaped_like = nlohmann::json::array();
     for (const int o : s.shaped_like) shaped_like.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
+    nlohmann::json coloured_like = nlohmann::json::array();
+    for (const int o : s.coloured_like) coloured_like.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
     segments.push_back({{"p_W", {s.p_W.x(), s.p_W.y(), s.p_W.z()}},
                         {"extent_m", {s.extent_m.x(), s.extent_m.y(), s.extent_m.z()}},
                         {"num_points", s.num_points},
-                        {"shaped_like", shaped_like}});
+                        {"shaped_like", shaped_like},
+                        {"coloured_like", coloured_like}});
   }
   nlohmann::json markers = nlohmann::json::array();
   for (const isolation::MarkerPercept& m : obs.markers) {
@@ -260,6 +263,16 @@ class EpisodeLoop {
   }
   const EpisodeRunner::Impl::PerScenario& PerScenario();
   isolation::Observation Sense();
+  /// Where the executor believes the object the look presents is (the tracker's pose of it
+  /// in the grasp frame, through the arm's encoders on the believed base); nullopt when the
+  /// look presents nothing or the tracker has no grasp of it.
+  std::optional<Eigen::Vector3d> InHand() const {
+    const int o = monitor_.presented();
+    if (o == kNoObject) return std::nullopt;
+    const sim::ObjectBelief belief = tracker_.Belief(o);
+    if (!belief.X_GO) return std::nullopt;
+    return (sim::ToIsometry(world_.base_pose()) * world_.arm().Forward(world_.arm_q()) * *belief.X_GO).translation();
+  }
   /// What the controllers aim at from now on (perceived control): `obs` placed through the
   /// arm's encoders on the believed base.
   void Track(const isolation::Observation& obs, int holding) {
@@ -445,7 +458,7 @@ void EpisodeLoop::WriteFrames(const perception::RgbdFrame& rgbd, const perceptio
 isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observation& obs, bool closing,
                                               bool closed) {
   const isolation::Expectation expect = Timed(kMonitor, [&] {
-    isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed);
+    isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed, InHand());
     e.finger_gap_m = HeldGap(obs);
     Track(obs, e.holding);
     return e;
@@ -534,8 +547,8 @@ void EpisodeLoop::Look(int named) {
   isolation::BeginAction(model, index, isolation::kObserveAction, args, world_.time_s(), &state_);
   Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
                                     world_.time_s()});
-  monitor_.BeginLook();
-  episode_.StartLook(look->yaw_rad, scenario_.monitor.look_dwell_s);
+  monitor_.BeginLook(*look);
+  episode_.StartLook(look->yaw_rad, scenario_.monitor.look_dwell_s, look->present);
   int steps = 0;
   while (!episode_.done()) {
     episode_.Step();

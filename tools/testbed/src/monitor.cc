@@ -191,9 +191,11 @@ void Monitor::BeginAction(int action_index) {
 }
 
 isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
-                                       bool close_commanded, bool grasp_closed) const {
+                                       bool close_commanded, bool grasp_closed,
+                                       const std::optional<Eigen::Vector3d>& in_hand_p_W) const {
   isolation::Expectation out;
-  out.holding = holding_;
+  out.holding = presented_ != kNoObject ? presented_ : holding_;
+  out.presented = presented_;
   int manipulated = kNoObject;
   if (action_ >= 0 && !looking_) {
     const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
@@ -215,7 +217,11 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
   const Eigen::Isometry3d X_CW = (sim::ToIsometry(base_believed) * X_RC_).inverse();
   out.objects = map_;
   for (isolation::ExpectedObject& e : out.objects) {
-    if (e.object == manipulated) {
+    if (e.object == presented_) {
+      e.onground = false;
+      if (in_hand_p_W) e.p_W = *in_hand_p_W;
+    }
+    if (e.object == manipulated || (e.object == presented_ && !in_hand_p_W)) {
       e.visible = false;
       continue;
     }
@@ -345,6 +351,7 @@ std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, 
   Look look;
   look.object = look_at_named ? named : call.objects.empty() ? holding_ : call.objects[0];
   if (look.object == kNoObject) return std::nullopt;
+  look.present = num_recent_ > 0 && recent_[static_cast<std::size_t>(num_recent_ - 1)].first.holding == look.object;
   look.yaw_rad = base_believed.yaw_rad;
   const auto toward = [&](int o) {
     const Eigen::Vector3d& p = map_[static_cast<std::size_t>(o)].p_W;
@@ -360,6 +367,11 @@ std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, 
     break;
   }
   return look;
+}
+
+void Monitor::BeginLook(const Look& look) {
+  looking_ = true;
+  presented_ = look.present ? look.object : kNoObject;
 }
 
 void Monitor::Commit() {

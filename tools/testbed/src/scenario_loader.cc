@@ -41,6 +41,8 @@ const ParamField<sim::ManipulationParams> kManipulationFields[] = {
     {"place_clearance_m", &sim::ManipulationParams::place_clearance_m},
     {"carry_x_m", &sim::ManipulationParams::carry_x_m},
     {"carry_y_m", &sim::ManipulationParams::carry_y_m},
+    {"present_x_m", &sim::ManipulationParams::present_x_m},
+    {"present_y_m", &sim::ManipulationParams::present_y_m},
     {"min_carry_height_m", &sim::ManipulationParams::min_carry_height_m},
     {"carry_above_table_m", &sim::ManipulationParams::carry_above_table_m},
     {"hand_speed_mps", &sim::ManipulationParams::hand_speed_mps},

@@ -37,6 +37,10 @@ struct SegmentPercept {
   /// larger than the object's turned any way), for the perception to say that something
   /// shaped like o is there though it does not look like o: a colour fault keeps the shape.
   std::vector<int> shaped_like;
+  /// The objects whose colour the segment's mean chromaticity agrees with (the agreement the
+  /// detection applies before appearance), for an object seen in part, whose outline says
+  /// nothing: one in the hand, between the pads (Expectation::presented).
+  std::vector<int> coloured_like;
 };
 
 /// A reference marker of the robot's map seen whole on the floor: which one and where its
@@ -82,6 +86,10 @@ struct Expectation {
   std::vector<ExpectedObject> objects;
   std::vector<ExpectedMarker> markers;  ///< every marker of the map
   int holding = kNoObject;  ///< object that should be in the gripper, or kNoObject
+  /// The held object the hand shows the camera (the diagnostic look's present pose), or
+  /// kNoObject. Its ExpectedObject is then where the executor believes the hand holds it,
+  /// in the believed frame (it moves with the robot: no reference for where the robot is).
+  int presented = kNoObject;
   /// The distance between the finger pads the executor holds them at [m]: set once the
   /// encoders have read it after the command (an open hand), until the next gripper
   /// command; unset while the fingers close or travel, and in a trace without it.

@@ -100,12 +100,13 @@ class Episode {
   /// The diagnostic look, after the robot's own monitor stopped the running action: that
   /// action ends where it is (its record keeps the status of its last step, kInExecution
   /// when it was still running), and the look runs instead (the hand lifted clear and to
-  /// the carry pose, out of the camera's view; the base turned in place to the believed
+  /// the carry pose, out of the camera's view, or with `present_held` to the present pose,
+  /// where the camera sees what the hand holds; the base turned in place to the believed
   /// heading `yaw_rad`; `dwell_s` still). Faults keep acting as during the stopped action.
   /// It may follow the plan's last action, which ended the episode. Step() then steps the
   /// look, and the episode is done (kFailed) when it ends, however it ends. Throws
   /// std::logic_error before any action ran, with invalid physics, or while looking.
-  void StartLook(double yaw_rad, double dwell_s);
+  void StartLook(double yaw_rad, double dwell_s, bool present_held = false);
   bool looking() const { return looking_; }
   bool done() const;
   /// Index of the running action (== plan size once done).

@@ -212,6 +212,14 @@ struct ManipulationParams {
   double carry_y_m = 0.50;
   double min_carry_height_m = 0.45;
   double carry_above_table_m = 0.15;
+  /// Present pose (the diagnostic look shows the camera what the hand holds): the grasp
+  /// frame at (present_x_m, present_y_m) in the base frame, at the carry pose's height, the
+  /// pads closing across the camera's line of sight, so the held object's near face, free
+  /// of them, faces the camera. Ahead and to the left, so the mast camera (on the base's
+  /// centre line) sees that face beside the forearm: straight ahead, the upper arm and
+  /// forearm lie on the camera's line of sight to the hand.
+  double present_x_m = 0.45;
+  double present_y_m = 0.25;
   /// A straight-line hand move lasts the longest of min_hand_move_s, its distance at
   /// hand_speed_mps and its rotation at hand_turn_radps.
   double hand_speed_mps = 0.3;

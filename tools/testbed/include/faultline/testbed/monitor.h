@@ -95,7 +95,8 @@ struct MonitorParams {
   double pose_tolerance_m = 0.05;
 
   /// The diagnostic look after a detection, before isolating (testbed::EpisodeRunner): the
-  /// hand out of the camera's view, the base turned toward the failed action's object (or,
+  /// hand out of the camera's view, or showing the camera the look's object when the pads
+  /// hold it (Look::present), the base turned toward the failed action's object (or,
   /// when that is in the hand or the action has none, the nearest reference marker), and
   /// look_dwell_s of perceiving still. Its ticks reach the isolator as one more step,
   /// observe(o). A campaign can turn it off (diagnostic_look: false).
@@ -150,8 +151,13 @@ class Monitor {
   /// is expected in the hand from then on; during put-down and stack until the fingers
   /// are commanded open. The object put down or stacked is not expected at its old place
   /// while the action runs: moving it is the action's effect, judged at the end.
+  /// During a look that presents the held object (Look::present), that object is expected
+  /// in the hand at `in_hand_p_W` (where the executor believes the hand holds it: the grasp
+  /// frame from the arm's encoders on the believed base and the object's pose in it), and
+  /// seen there unless outside the image or behind the robot's links; not seen without it.
   isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
-                                bool close_commanded, bool grasp_closed) const;
+                                bool close_commanded, bool grasp_closed,
+                                const std::optional<Eigen::Vector3d>& in_hand_p_W = std::nullopt) const;
   /// The running action's expected effects against `obs` (one frame).
   Verdict Judge(const isolation::Observation& obs, const sim::Pose2& base_believed) const;
   /// Keeps one tick's predicates and believed base pose among the running action's last
@@ -183,14 +189,21 @@ class Monitor {
     /// The believed heading to turn to: toward the named object, else the first of the
     /// action's objects not believed in the hand, else the current one. [rad]
     double yaw_rad = 0.0;
+    /// The object is in the hand (the pads pressed on it at the last tick): the hand
+    /// presents it to the camera (sim::Episode::StartLook's present pose), and Expect has it
+    /// there, in view, from then on.
+    bool present = false;
   };
   /// The look after the running action failed with a check about `named` (kNoObject:
   /// none), or nullopt when nothing is related to it (no object argument, nothing held,
   /// nothing named).
   std::optional<Look> PlanLook(const sim::Pose2& base_believed, int named = isolation::kNoObject) const;
-  /// From now on the running action is over and the look runs: Expect has the world model
-  /// as committed, without the action's own expectations.
-  void BeginLook() { looking_ = true; }
+  /// From now on the running action is over and `look` runs: Expect has the world model
+  /// as committed, without the action's own expectations, and the object the look
+  /// presents in the hand (Expectation::presented).
+  void BeginLook(const Look& look);
+  /// The object the running look presents in the hand, or kNoObject.
+  int presented() const { return presented_; }
 
   /// The object the last grasp was commanded on (for the pressure pads), or kNoObject.
   int grasp_object() const { return grasp_; }
@@ -216,6 +229,7 @@ class Monitor {
   int grasp_ = isolation::kNoObject;    // target of the last grasp command
   int action_ = -1;
   bool looking_ = false;
+  int presented_ = isolation::kNoObject;  // the look's object, when it shows it in the hand
   std::vector<char> anchored_;  // per object: seen once and anchored (or checked) since
   std::vector<char> seen_in_action_;  // per object: detected at some tick of the running action
   std::vector<int> failing_;    // per check and object (+1 for the hand): ticks failed in a row
