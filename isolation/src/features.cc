@@ -310,7 +310,8 @@ int GripperFeature(const Observation& obs, const Expectation& expect,
     return obs.finger_gap_m && *obs.finger_gap_m < params.closed_gap_m ? kGripperClosedEmpty : kGripperEmpty;
   }
   if (obs.holding != expect.holding) return kGripperEmpty;
-  return obs.grip_force_N >= params.min_grip_force_N ? kGripperHolding : kGripperWeak;
+  const double min_N = expect.grip_force_N ? params.min_grip_fraction * *expect.grip_force_N : params.min_grip_force_N;
+  return obs.grip_force_N >= min_N ? kGripperHolding : kGripperWeak;
 }
 
 int LocalizationFeature(const Observation& obs, const Expectation& expect,

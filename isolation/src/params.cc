@@ -171,6 +171,9 @@ void ValidateParams(const IsolatorParams& params) {
   if (!(f.shift_agreement_m > 0.0) || !std::isfinite(f.shift_agreement_m)) {
     Reject("features.shift_agreement_m", "must be a positive distance");
   }
+  if (!(f.min_grip_fraction > 0.0 && f.min_grip_fraction <= 1.0)) {
+    Reject("features.min_grip_fraction", "must be in (0, 1]");
+  }
   if (!(f.min_grip_force_N >= 0.0) || !std::isfinite(f.min_grip_force_N)) {
     Reject("features.min_grip_force_N", "must be a non-negative force");
   }

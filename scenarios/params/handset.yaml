@@ -21,7 +21,8 @@ detection_checks: [effect, pose, held, grip, still, seen]
 features:
   position_tolerance_m: 0.05   # 5x the 1 cm segmentation accuracy
   shift_agreement_m: 0.04      # displaced objects agreeing within this share one offset
-  min_grip_force_N: 2.0        # below this, holding(o) is a weak grip
+  min_grip_fraction: 0.5       # pads below this share of the grasp's commanded force: a weak grip
+  min_grip_force_N: 2.0        # ... or below this, when a trace lacks the commanded force
   closed_gap_m: 0.01           # finger pads closer than this: closed shut (on nothing, if handempty)
   finger_hold_tolerance_m: 0.025  # open fingers this far off the opening held: off_command
   markers_frame: true          # vision and external judged where the markers in view put each object

@@ -1,4 +1,5 @@
 // features_i: one case per symbol of every alphabet, from hand-built predicates.
+#include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -147,6 +148,27 @@ TEST(GripperFeature, EverySymbol) {
   EXPECT_EQ(GripperFeature(o, e, kParams), kGripperHolding);
   o.grip_force_N = 1.0;
   EXPECT_EQ(GripperFeature(o, e, kParams), kGripperWeak);
+}
+
+// The grip against the grasp's command: with the commanded force known, the pads are weak
+// below min_grip_fraction of it (the bound itself holds), whatever the absolute 2 N says;
+// without it, the absolute bound decides.
+TEST(GripperFeature, AGripIsWeakAgainstTheCommandedForce) {
+  Expectation e;
+  e.holding = 0;
+  e.grip_force_N = 30.0;
+  Observation o;
+  o.handempty = false;
+  o.holding = 0;
+  o.grip_force_N = 8.0;  // above 2 N, below half of 30 N
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperWeak);
+  o.grip_force_N = kParams.min_grip_fraction * 30.0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperHolding);
+  o.grip_force_N = std::nextafter(kParams.min_grip_fraction * 30.0, 0.0);
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperWeak);
+  e.grip_force_N.reset();
+  o.grip_force_N = 8.0;
+  EXPECT_EQ(GripperFeature(o, e, kParams), kGripperHolding);
 }
 
 // An empty hand where o should be: the encoders say whether the fingers met nothing.

@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 34},  // models.vision's first key
+                "models.vision: missing required key 'next'", 35},  // models.vision's first key
         BadCase{"RunBinsWithIndependentEmissions", "mode: exact ", "run_bins: [1, 4]\nmode: exact ",
                 "run_bins: run-length classes need `emissions: autoregressive`"},
         BadCase{"RunBinsFromTwo", "mode: exact ", "emissions: autoregressive\nrun_bins: [2, 4]\nmode: exact ",

@@ -27,6 +27,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   tick.expectation.objects.push_back({0, Eigen::Vector3d(1.25, 0.0, 0.025), false, true});
   tick.expectation.holding = 0;
   tick.expectation.presented = 0;  // the diagnostic look shows it in the hand
+  tick.expectation.grip_force_N = 30.0;
   tick.observation.markers.push_back({1, Eigen::Vector3d(2.0, 1.0, 0.001)});
   tick.expectation.markers = {{0, Eigen::Vector3d(3.0, 0.0, 0.0), false}, {1, Eigen::Vector3d(2.0, 1.0, 0.0), true}};
   const std::vector<isolation::TraceEvent> events = {
@@ -66,6 +67,7 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   EXPECT_FALSE(t.expectation.objects[0].visible);
   EXPECT_EQ(t.expectation.holding, 0);
   EXPECT_EQ(t.expectation.presented, 0);
+  EXPECT_EQ(t.expectation.grip_force_N, 30.0);
   ASSERT_EQ(t.observation.markers.size(), 1u);
   EXPECT_EQ(t.observation.markers[0].marker, 1);
   EXPECT_EQ(t.observation.markers[0].p_W, Eigen::Vector3d(2.0, 1.0, 0.001));

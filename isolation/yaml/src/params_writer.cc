@@ -94,6 +94,7 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "features:\n"
       << "  position_tolerance_m: " << p.features.position_tolerance_m << "\n"
       << "  shift_agreement_m: " << p.features.shift_agreement_m << "\n"
+      << "  min_grip_fraction: " << p.features.min_grip_fraction << "\n"
       << "  min_grip_force_N: " << p.features.min_grip_force_N << "\n"
       << "  closed_gap_m: " << p.features.closed_gap_m << "\n"
       << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n"

@@ -268,6 +268,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     MapReader fr(*f, file, "features");
     p.features.position_tolerance_m = fr.DoubleIn("position_tolerance_m", 1e-4, 10.0, p.features.position_tolerance_m);
     p.features.shift_agreement_m = fr.DoubleIn("shift_agreement_m", 1e-4, 10.0, p.features.shift_agreement_m);
+    p.features.min_grip_fraction = fr.DoubleIn("min_grip_fraction", 1e-6, 1.0, p.features.min_grip_fraction);
     p.features.min_grip_force_N = fr.DoubleIn("min_grip_force_N", 0.0, 1e4, p.features.min_grip_force_N);
     p.features.closed_gap_m = fr.DoubleIn("closed_gap_m", 0.0, 1.0, p.features.closed_gap_m);
     p.features.finger_hold_tolerance_m =

@@ -177,6 +177,11 @@ class TraceParser {
       if (gap_m < 0.0) expect.Fail("finger_gap_m", "must be a non-negative distance");
       tick.expectation.finger_gap_m = gap_m;
     }
+    if (expect.Has("grip_force_N")) {
+      const double force_N = expect.Double("grip_force_N");
+      if (!(force_N >= 0.0)) expect.Fail("grip_force_N", "must be a non-negative force");
+      tick.expectation.grip_force_N = force_N;
+    }
     expect.Finish();
 
     JsonObject observe = obj.Object("observe");
@@ -320,6 +325,7 @@ struct EventJson {
     if (t.observation.finger_gap_m) observe["finger_gap_m"] = *t.observation.finger_gap_m;
     nlohmann::json expect = {{"objects", expected}, {"markers", expected_markers}, {"holding", Name(t.expectation.holding)}};
     if (t.expectation.finger_gap_m) expect["finger_gap_m"] = *t.expectation.finger_gap_m;
+    if (t.expectation.grip_force_N) expect["grip_force_N"] = *t.expectation.grip_force_N;
     if (t.expectation.presented != kNoObject) expect["presented"] = Name(t.expectation.presented);
     return {{"event", "tick"}, {"time_s", t.observation.time_s}, {"expect", std::move(expect)}, {"observe", std::move(observe)}};
   }

@@ -115,7 +115,7 @@ std::optional<Violation> Monitor::Watch(const isolation::Observation& obs, const
   const std::string held = h == kNoObject ? "" : scenario_.world.objects[static_cast<std::size_t>(h)].name;
   report(kHeld, kNoObject, h != kNoObject && obs.handempty,
          [&] { return fmt::format("holding({}) expected, the pads read {:.1f} N", held, obs.grip_force_N); });
-  const double commanded_N = 2.0 * scenario_.world.gripper.grip_force_N;
+  const double commanded_N = CommandedGrip_N();
   const bool grip_off = h != kNoObject && !obs.handempty &&
                         (obs.grip_force_N < params_.min_grip_fraction * commanded_N ||
                          obs.grip_force_N > params_.max_grip_fraction * commanded_N);
@@ -214,6 +214,7 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
       case sim::ActionType::kMoveToLoc: break;
     }
   }
+  if (out.holding != kNoObject) out.grip_force_N = CommandedGrip_N();
   const Eigen::Isometry3d X_CW = (sim::ToIsometry(base_believed) * X_RC_).inverse();
   out.objects = map_;
   for (isolation::ExpectedObject& e : out.objects) {

@@ -100,7 +100,12 @@ struct FeatureParams {
   /// Displaced references agree (a common shift) when one rigid motion of the plane takes
   /// every reference seen to within this of where it is seen [m].
   double shift_agreement_m = 0.04;
-  /// Grip force below this, while holding, is a weak grip [N].
+  /// While holding, pads pressing less than this fraction of the force the grasp commands
+  /// (Expectation::grip_force_N) are a weak grip. Default: 0.5, the monitor's own grip
+  /// check's lower bound (testbed::MonitorParams::min_grip_fraction); fault-free the pads
+  /// stay within 2% of the command while carrying. [-]
+  double min_grip_fraction = 0.5;
+  /// Without the commanded force (a trace without it): a grip force below this is weak [N].
   double min_grip_force_N = 2.0;
   /// A gap between the finger pads below this is closed shut [m]. Default: 1 cm, above the
   /// encoders' and the pads' compliance (millimetres) and below any object the robot grasps

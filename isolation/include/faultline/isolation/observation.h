@@ -94,6 +94,9 @@ struct Expectation {
   /// encoders have read it after the command (an open hand), until the next gripper
   /// command; unset while the fingers close or travel, and in a trace without it.
   std::optional<double> finger_gap_m;
+  /// The summed pad force the executor's grasp commands while it holds an object [N]; unset
+  /// with nothing expected in the hand, and in a trace without it.
+  std::optional<double> grip_force_N;
 };
 
 }  // namespace faultline::isolation

@@ -146,8 +146,9 @@ class Monitor {
   /// The expectation for the isolator at this tick. `robot_rays` casts rays from the
   /// camera against the robot's own links (the self filter's hull, known from the robot's
   /// model and joint encoders): an object behind the arm is not expected to be seen.
-  /// `grasp_closed`: the executor has commanded its fingers closed and their encoders
-  /// show them at rest (on an object, or shut on nothing). During pick-up the target
+  /// While something is expected in the hand, the expectation has the force the grasp
+  /// commands (Expectation::grip_force_N). `grasp_closed`: the executor has commanded its
+  /// fingers closed and their encoders show them at rest (on an object, or shut on nothing). During pick-up the target
   /// is expected in the hand from then on; during put-down and stack until the fingers
   /// are commanded open. The object put down or stacked is not expected at its old place
   /// while the action runs: moving it is the action's effect, judged at the end.
@@ -216,6 +217,8 @@ class Monitor {
   /// Counts one tick of check `c` on object `o` (kNoObject for the hand's) failing or not;
   /// true once it has failed debounce_ticks ticks in a row.
   bool Persists(int c, int o, bool failing);
+  /// The summed pad force a grasp commands: both pads at sim::GripperParams::grip_force_N [N].
+  double CommandedGrip_N() const { return 2.0 * scenario_.world.gripper.grip_force_N; }
   /// Whether the map believes another object rests on object `o`.
   bool Covered(int o) const;
   /// Whether object `o`, where the map has it, projects wholly into the image with the
