@@ -157,12 +157,9 @@ INSTANTIATE_TEST_SUITE_P(
             Case{"faults/external_knock_pickup_table", {{"external"}}},
             Case{"faults/external_remove_table", {{"external"}}},
             Case{"faults/two_faults_tower", {{"vision", "external"}}},
-            // Seen only in the hand, in the look; the weak grip still presses 3 N, above the
-            // Gripper symbols' 2 N, so they read holding and only the grip check speaks for it.
-            Case{"faults/two_faults_held_transport",
-                 {{"vision", "gripper"}, -1, "gripper",
-                  "the pads press 3 N, a tenth of the grasp's 30 N but above min_grip_force_N (2 N): the Gripper "
-                  "symbols read holding"}}),
+            // The vision fault shows only in the look, which presents the held box; the weak
+            // grip (3 N of the grasp's 30 N) reads weak against the commanded force.
+            Case{"faults/two_faults_held_transport", {{"vision", "gripper"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
     [](const ::testing::TestParamInfo<Param>& param) {
       std::string name = std::get<0>(param.param).scenario;
