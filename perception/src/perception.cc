@@ -742,10 +742,11 @@ bool ShapedLike(const Segment& seg, const ObjectModel& m, const PerceptionParams
   return wide <= sides.norm() + p.yaw_size_tolerance_m && narrow >= 0.5 * sides.minCoeff();
 }
 
-// Whether a segment's colour agrees with model `mi`'s: its mean chromaticity within the
-// agreement the detection accepts (chroma_sigma, min_match_score, as DetectObjects gates a
-// candidate before its appearance). Of an object seen in part, whose height and outline the
-// pads cut (one held in the hand), the colour is what is left to say which object it is.
+// Whether a segment's colour agrees with a model's (`template_chroma`, its template's mean
+// chromaticity): the segment's mean chromaticity within the agreement the detection accepts
+// (chroma_sigma, min_match_score, as DetectObjects gates a candidate before its appearance).
+// Of an object seen in part, whose height and outline the pads cut (one held in the hand),
+// the colour is what is left to say which object it is.
 bool ColouredLike(const Segment& seg, const Eigen::Vector2f& template_chroma, const PerceptionParams& p) {
   const double dc = (seg.chroma - template_chroma).norm() / p.chroma_sigma;
   return std::exp(-0.5 * dc * dc) >= p.min_match_score;
