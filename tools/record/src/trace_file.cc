@@ -122,6 +122,14 @@ class TraceParser {
     obj.Fail(key, "unknown object '" + name + "' (not in the episode's objects)");
   }
 
+  // The indices of the objects listed at optional key `key` of `obj` (none without it).
+  std::vector<int> ObjectsNamed(JsonObject& obj, const std::string& key) {
+    std::vector<int> out;
+    if (!obj.Has(key)) return out;
+    for (const std::string& name : obj.Strings(key)) out.push_back(ObjectNamed(obj, key, name));
+    return out;
+  }
+
   // A marker's "id": an index into the map's markers.
   int MarkerId(JsonObject& obj) {
     const int id = obj.Int("id");
@@ -206,16 +214,8 @@ class TraceParser {
         x.p_W = Point(s, "p");
         if (s.Has("extent")) x.extent_m = Point(s, "extent");
         x.num_points = s.Int("points", 0);
-        if (s.Has("shaped_like")) {
-          for (const std::string& name : s.Strings("shaped_like")) {
-            x.shaped_like.push_back(ObjectNamed(s, "shaped_like", name));
-          }
-        }
-        if (s.Has("coloured_like")) {
-          for (const std::string& name : s.Strings("coloured_like")) {
-            x.coloured_like.push_back(ObjectNamed(s, "coloured_like", name));
-          }
-        }
+        x.shaped_like = ObjectsNamed(s, "shaped_like");
+        x.coloured_like = ObjectsNamed(s, "coloured_like");
         s.Finish();
         tick.observation.segments.push_back(x);
       }
@@ -276,6 +276,11 @@ struct EventJson {
   nlohmann::json Name(int o) const {
     return o == kNoObject ? nlohmann::json(nullptr) : nlohmann::json(objects.at(static_cast<std::size_t>(o)));
   }
+  nlohmann::json Names(const std::vector<int>& list) const {
+    nlohmann::json out = nlohmann::json::array();
+    for (const int o : list) out.push_back(Name(o));
+    return out;
+  }
   nlohmann::json operator()(const isolation::PlanStartEvent&) const { return {{"event", "plan"}}; }
   nlohmann::json operator()(const isolation::ActionStartEvent& e) const {
     return {{"event", "action_start"}, {"index", e.index}, {"action", e.action}, {"args", e.args},
@@ -301,12 +306,8 @@ struct EventJson {
     }
     nlohmann::json segments = nlohmann::json::array();
     for (const isolation::SegmentPercept& s : t.observation.segments) {
-      nlohmann::json shaped_like = nlohmann::json::array();
-      for (const int o : s.shaped_like) shaped_like.push_back(Name(o));
-      nlohmann::json coloured_like = nlohmann::json::array();
-      for (const int o : s.coloured_like) coloured_like.push_back(Name(o));
       segments.push_back({{"p", Vec(s.p_W)}, {"extent", Vec(s.extent_m)}, {"points", s.num_points},
-                          {"shaped_like", shaped_like}, {"coloured_like", coloured_like}});
+                          {"shaped_like", Names(s.shaped_like)}, {"coloured_like", Names(s.coloured_like)}});
     }
     nlohmann::json expected_markers = nlohmann::json::array();
     for (const isolation::ExpectedMarker& m : t.expectation.markers) {

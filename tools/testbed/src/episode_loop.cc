@@ -120,17 +120,18 @@ nlohmann::json ObservationJson(const isolation::Observation& obs, const sim::Sce
                        {"onground", o.onground},
                        {"yaw_rad", o.yaw_rad ? nlohmann::json(*o.yaw_rad) : nlohmann::json(nullptr)}});
   }
+  const auto names = [&](const std::vector<int>& list) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const int o : list) out.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
+    return out;
+  };
   nlohmann::json segments = nlohmann::json::array();
   for (const isolation::SegmentPercept& s : obs.segments) {
-    nlohmann::json shaped_like = nlohmann::json::array();
-    for (const int o : s.shaped_like) shaped_like.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
-    nlohmann::json coloured_like = nlohmann::json::array();
-    for (const int o : s.coloured_like) coloured_like.push_back(scenario.world.objects.at(static_cast<std::size_t>(o)).name);
     segments.push_back({{"p_W", {s.p_W.x(), s.p_W.y(), s.p_W.z()}},
                         {"extent_m", {s.extent_m.x(), s.extent_m.y(), s.extent_m.z()}},
                         {"num_points", s.num_points},
-                        {"shaped_like", shaped_like},
-                        {"coloured_like", coloured_like}});
+                        {"shaped_like", names(s.shaped_like)},
+                        {"coloured_like", names(s.coloured_like)}});
   }
   nlohmann::json markers = nlohmann::json::array();
   for (const isolation::MarkerPercept& m : obs.markers) {
