@@ -43,9 +43,9 @@ const ObjectPercept* FindDetection(const Observation& obs, int object) noexcept 
 }
 
 // An object of the world the camera should see: expected in view and not in the hand (the
-// one the hand presents included: Vision(o) alone judges that one).
+// one the hand presents included) nor fallen from it: Vision(o) alone judges those.
 bool InView(const ExpectedObject& e, const Expectation& expect) noexcept {
-  return e.visible && e.object != expect.holding;
+  return e.visible && e.object != expect.holding && e.object != expect.dropped;
 }
 
 // Something other than object(o) where o should be: an unmatched segment, or a
@@ -220,6 +220,31 @@ int InHandVisionFeature(int object, const ExpectedObject& e, const Observation& 
   return SomethingElseNear(obs, object, e.p_W, tolerance_m) ? kVisionUnrecognised : kVisionMissing;
 }
 
+// Vision(o) of the object the pads lost (Expectation::dropped), `e` on the floor where it
+// lands. It may have bounced or tumbled, so it is looked for within drop_radius_m (planar) of
+// there, relative to the robot (no markers' frame), and by colour as
+// well as by template (a tumbled box can fail the template's height gate): detected when o is
+// detected there or a segment there is coloured like o; unrecognised when only something else
+// is there; missing when nothing is.
+int DroppedVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
+                         const FeatureParams& params) noexcept {
+  if (!e.visible) return kVisionUnobserved;
+  const auto near = [&](const Eigen::Vector3d& p_W) { return (p_W - e.p_W).head<2>().norm() <= params.drop_radius_m; };
+  for (const ObjectPercept& p : obs.objects) {
+    if (p.object == object && near(p.p_W)) return kVisionDetected;
+  }
+  bool something = false;
+  for (const SegmentPercept& s : obs.segments) {
+    if (!near(s.p_W)) continue;
+    if (std::find(s.coloured_like.begin(), s.coloured_like.end(), object) != s.coloured_like.end()) {
+      return kVisionDetected;
+    }
+    something = true;
+  }
+  for (const ObjectPercept& p : obs.objects) something = something || (p.object != object && near(p.p_W));
+  return something ? kVisionUnrecognised : kVisionMissing;
+}
+
 }  // namespace
 
 std::string_view FailureTypeKey(FailureType type) {
@@ -287,6 +312,7 @@ int VisionFeature(int object, const Observation& obs, const Expectation& expect,
                   const FeatureParams& params) noexcept {
   const ExpectedObject* e = FindExpected(expect, object);
   if (e != nullptr && object == expect.presented) return InHandVisionFeature(object, *e, obs, params);
+  if (e != nullptr && object == expect.dropped) return DroppedVisionFeature(object, *e, obs, params);
   if (e == nullptr || !InView(*e, expect)) return kVisionUnobserved;
   const PlaneMotion frame = SeenFrame(obs, expect, params);
   const Eigen::Vector3d where = frame(e->p_W);

@@ -183,6 +183,9 @@ void ValidateParams(const IsolatorParams& params) {
   if (!(f.finger_hold_tolerance_m > 0.0) || !std::isfinite(f.finger_hold_tolerance_m)) {
     Reject("features.finger_hold_tolerance_m", "must be a positive distance");
   }
+  if (!(f.drop_radius_m > 0.0) || !std::isfinite(f.drop_radius_m)) {
+    Reject("features.drop_radius_m", "must be a positive distance");
+  }
   for (const auto& [action, related] : params.relations) {
     if (action.empty()) Reject("relations", "an action name is empty");
     for (std::size_t i = 0; i < related.size(); ++i) {

@@ -26,6 +26,7 @@ features:
   closed_gap_m: 0.01           # finger pads closer than this: closed shut (on nothing, if handempty)
   finger_hold_tolerance_m: 0.025  # open fingers this far off the opening held: off_command
   markers_frame: true          # vision and external judged where the markers in view put each object
+  drop_radius_m: 0.25          # a dropped object rests this near where it lands (0.17 m measured)
 
 baselines:
   flat_ticks_per_action: 20    # flat HMM: per-action rates spread over ~2 s at 10 Hz

@@ -67,8 +67,7 @@ ActionController::ActionController(World* world, const Scenario& scenario, const
   q_command_ = world_->arm_q();
 }
 
-ActionController::ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s,
-                                   bool present_held)
+ActionController::ActionController(World* world, const Scenario& scenario, const LookCommand& look)
     : world_(world),
       beliefs_(nullptr),
       navigation_(scenario.navigation),
@@ -80,27 +79,28 @@ ActionController::ActionController(World* world, const Scenario& scenario, doubl
   const bool arm_clear = (q - home).cwiseAbs().maxCoeff() < kArmClearTolerance_rad ||
                          ((X_WB() * world_->arm().Forward(q)).translation() - CarryPose().translation()).norm() <
                              kArmClearTolerance_m;
-  if (present_held || !arm_clear) {
+  if (look.present_held || !arm_clear) {
     phases_.push_back(MoveHand("lift", [this] {
       Eigen::Isometry3d X = X_WB() * world_->arm().Forward(world_->arm_q());
       const double z = X.translation().z();
       X.translation().z() = std::max(z, std::min(z + manipulation_.approach_height_m, CarryPose().translation().z()));
       return X;
     }));
-    if (present_held) {
+    if (look.present_held) {
       phases_.push_back(MoveHand("present", [this] { return PresentPose(); }));
     } else {
       phases_.push_back(MoveHand("carry", [this] { return CarryPose(); }));
     }
   }
   phases_.push_back(Navigate(
-      [this, yaw_rad] {
+      [this, look] {
         Pose2 p = world_->base_pose();
-        p.yaw_rad = yaw_rad;
+        if (look.stand_xy_m) p = {look.stand_xy_m->x(), look.stand_xy_m->y(), p.yaw_rad};
+        p.yaw_rad = look.yaw_rad;
         return p;
       },
       false, true));
-  phases_.push_back(Wait(dwell_s));
+  phases_.push_back(Wait(look.dwell_s));
   success_check_ = [] { return std::string(); };
   deadline_s_ = world_->time_s() + scenario.time_limits.manipulate_s + scenario.time_limits.move_s;
   q_command_ = world_->arm_q();

@@ -34,11 +34,11 @@ class ActionController {
   /// The diagnostic look (Episode::StartLook): the base brought to rest; unless the arm is
   /// at its home or the hand at the carry pose (both out of the camera's view), the hand up
   /// by the approach height (no higher than the carry pose) and to the carry pose; with
-  /// `present_held`, up and to the present pose instead (PresentPose), whatever the arm's
-  /// pose; the base turned in place to the believed heading `yaw_rad` (coarsely); then
-  /// still for `dwell_s`. It has no success check; it fails only as any phase can (the
-  /// time limit of a move, an unreachable hand pose).
-  ActionController(World* world, const Scenario& scenario, double yaw_rad, double dwell_s, bool present_held);
+  /// `look.present_held`, up and to the present pose instead (PresentPose), whatever the
+  /// arm's pose; the base to the believed heading `look.yaw_rad`, in place or at
+  /// `look.stand_xy_m` (coarsely); then still for `look.dwell_s`. It has no success check; it
+  /// fails only as any phase can (the time limit of a move, an unreachable hand pose).
+  ActionController(World* world, const Scenario& scenario, const LookCommand& look);
   /// Runs the controller for the coming physics step; returns the action's status.
   ActionStatus Tick();
   const std::string& reason() const { return reason_; }

@@ -77,13 +77,13 @@ void Episode::StartNextAction() {
   result_.actions.push_back(record);
 }
 
-void Episode::StartLook(double yaw_rad, double dwell_s, bool present_held) {
+void Episode::StartLook(const LookCommand& look) {
   if (looking_ || result_.status == EpisodeStatus::kInvalid || result_.actions.empty()) {
     throw std::logic_error("Episode::StartLook: no action has run, the physics is invalid, or already looking");
   }
   // The plan's last action may have ended it: the look runs on.
   result_.status = EpisodeStatus::kRunning;
-  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, yaw_rad, dwell_s, present_held);
+  controller_ = std::make_unique<ActionController>(world_.get(), scenario_, look);
   looking_ = true;
 }
 

@@ -283,6 +283,10 @@ INSTANTIATE_TEST_SUITE_P(
                      "{\"event\":\"episode\",\"objects\":[\"a\",\"b\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":"a","presented":"b"},"observe":{"objects":[]}})",
                      "bad.jsonl:2: expect.presented: must be the object expected in the hand ('holding')"},
+        BadTraceCase{"DroppedAndPresented",
+                     "{\"event\":\"episode\",\"objects\":[\"a\",\"b\"]}\n"
+                     R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":"a","presented":"a","dropped":"b"},"observe":{"objects":[]}})",
+                     "bad.jsonl:2: expect.dropped: a look presents the object in the hand ('presented') or looks for a dropped one, not both"},
         BadTraceCase{"Typo",
                      "{\"event\":\"episode\",\"objects\":[\"a\"]}\n"
                      R"({"event":"tick","time_s":0,"expect":{"objects":[],"holding":null},"observe":{"objects":[{"name":"a","p":[0,0,0],"scroe":1}]}})",

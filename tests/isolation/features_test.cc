@@ -134,6 +134,51 @@ TEST(VisionFeature, AnObjectPresentedInTheHandIsJudgedByItsColourThere) {
   EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
 }
 
+// The object the pads lost (Expectation::dropped), looked for on the floor where it lands: it
+// may have bounced or tumbled, so within drop_radius_m (planar) of there, and by colour as
+// well as by template. The markers' frame does not move it (it is placed relative to the
+// robot), and it is no reference for the world's models.
+TEST(VisionFeature, ADroppedObjectIsLookedForWithinTheDropRadiusOfWhereItLands) {
+  Expectation e = TwoObjects();
+  const Eigen::Vector3d landing(0.5, -0.3, 0.025);  // object 1 is 0.9 m away
+  e.objects[0].p_W = landing;
+  e.holding = 0;  // still believed in the hand (a failed move-to-loc committed nothing)
+  e.dropped = 0;
+  Observation o;
+  o.objects = {Seen(1, 1.0, 0.5)};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  // Rested 20 cm on (within the radius, far beyond position_tolerance_m), detected there.
+  const Eigen::Vector3d rest = landing + Eigen::Vector3d(0.2, 0.0, 0.0);
+  o.objects.push_back(ObjectPercept{0, rest, 0.8, true, false, std::nullopt});
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  // Beyond the radius: not what fell.
+  o.objects[1].p_W = landing + Eigen::Vector3d(0.0, std::nextafter(kParams.drop_radius_m, 1.0), 0.0);
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionMissing);
+  // Tumbled, the template refused it: a segment there of its colour is o, of another colour
+  // (painted by a degrade fault) or another object there is something else.
+  o.objects.pop_back();
+  o.segments = {SegmentPercept{rest, Eigen::Vector3d(0.05, 0.06, 0.05), 150, {0}, {0}}};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  o.segments[0].coloured_like.clear();
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  o.segments.clear();
+  o.objects.push_back(ObjectPercept{1, rest, 0.8, true, false, std::nullopt});  // misidentified
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnrecognised);
+  o.objects = {Seen(1, 1.0, 0.5), ObjectPercept{0, rest, 0.8, true, false, std::nullopt}};
+  // Markers that fix a motion do not move it.
+  e.markers = {{0, Eigen::Vector3d(2.5, 1.0, 0.0), true}, {1, Eigen::Vector3d(2.0, -1.0, 0.0), true}};
+  o.markers = {{0, Eigen::Vector3d(2.7, 1.0, 0.0)}, {1, Eigen::Vector3d(2.2, -1.0, 0.0)}};
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionDetected);
+  o.markers.clear();
+  e.markers.clear();
+  // It is no reference of the world, even read 20 cm from where it lands.
+  EXPECT_EQ(ExternalFeature(o, e, kParams), kExternalAsExpected);
+  EXPECT_EQ(LocalizationFeature(o, e, kParams), kLocalizationConsistent);
+  // Where it lands out of view: nothing judged.
+  e.objects[0].visible = false;
+  EXPECT_EQ(VisionFeature(0, o, e, kParams), kVisionUnobserved);
+}
+
 TEST(GripperFeature, EverySymbol) {
   Expectation e;
   Observation o;

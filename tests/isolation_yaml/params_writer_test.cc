@@ -22,6 +22,7 @@ void ExpectEqual(const IsolatorParams& a, const IsolatorParams& b) {
   EXPECT_EQ(a.carry_belief, b.carry_belief);
   EXPECT_DOUBLE_EQ(a.features.position_tolerance_m, b.features.position_tolerance_m);
   EXPECT_DOUBLE_EQ(a.features.min_grip_fraction, b.features.min_grip_fraction);
+  EXPECT_DOUBLE_EQ(a.features.drop_radius_m, b.features.drop_radius_m);
   for (std::string_view name : kMappedIsolators) {
     EXPECT_NEAR(a.probability_maps.Find(name)->slope, b.probability_maps.Find(name)->slope, 1e-11) << name;
     EXPECT_NEAR(a.probability_maps.Find(name)->intercept, b.probability_maps.Find(name)->intercept, 1e-11) << name;

@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"UnknownEmissions", "mode: exact ", "emissions: markov\nmode: exact ",
                 "emissions: unknown emission model 'markov'"},
         BadCase{"AutoregressiveWithoutTables", "mode: exact ", "emissions: autoregressive\nmode: exact ",
-                "models.vision: missing required key 'next'", 35},  // models.vision's first key
+                "models.vision: missing required key 'next'", 36},  // models.vision's first key
         BadCase{"RunBinsWithIndependentEmissions", "mode: exact ", "run_bins: [1, 4]\nmode: exact ",
                 "run_bins: run-length classes need `emissions: autoregressive`"},
         BadCase{"RunBinsFromTwo", "mode: exact ", "emissions: autoregressive\nrun_bins: [2, 4]\nmode: exact ",
@@ -158,6 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "displaced: 0, unrecognised: 0, missing: 0}}, detection: {success: {teleport: 1}}}} # B",
                 "models.vision.by_action.pick-up.detection.success.teleport: 'teleport' is not one of the detection_checks",
                 1},
+        BadCase{"ZeroDropRadius", "drop_radius_m: 0.25 ", "drop_radius_m: 0 ",
+                "features.drop_radius_m: value 0 is outside"},
         BadCase{"Syntax", "threshold: 0.5 ", "threshold: [0.5 ", "YAML syntax error", 1}),
     [](const auto& param_info) { return std::string(param_info.param.name); });
 

@@ -79,6 +79,26 @@ TEST(TraceFile, WrittenEventsReadBackEqual) {
   EXPECT_EQ(end.time_s, 0.5);
 }
 
+// The look for an object the pads lost names it (Expectation::dropped); without it, none.
+TEST(TraceFile, TheDroppedObjectReadsBack) {
+  const std::vector<std::string> objects = {"red_box", "blue_box"};
+  isolation::TickEvent tick;
+  tick.expectation.objects.push_back({1, Eigen::Vector3d(0.8, 0.6, 0.025), true, true});
+  tick.expectation.holding = 1;
+  tick.expectation.dropped = 1;
+  isolation::TickEvent plain = tick;
+  plain.expectation.dropped = isolation::kNoObject;
+  const std::string path = faultline::testing::MakeTempDir("trace") + "/t.jsonl";
+  {
+    std::ofstream out(path);
+    out << TraceHeaderLine("dropped", objects) << TraceEventLine(tick, objects) << TraceEventLine(plain, objects);
+  }
+  const TraceFile file = LoadTraceFile(path);
+  ASSERT_EQ(file.trace.events.size(), 2u);
+  EXPECT_EQ(std::get<isolation::TickEvent>(file.trace.events[0]).expectation.dropped, 1);
+  EXPECT_EQ(std::get<isolation::TickEvent>(file.trace.events[1]).expectation.dropped, isolation::kNoObject);
+}
+
 std::string WriteTrace(const std::string& text) {
   const std::string path = faultline::testing::MakeTempDir("trace") + "/t.jsonl";
   std::ofstream(path) << text;

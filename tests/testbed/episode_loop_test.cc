@@ -148,6 +148,37 @@ TEST(EpisodeLoop, TheLookShowsTheHeldObjectToTheCamera) {
   EXPECT_TRUE(seen_as(degraded, isolation::kVisionUnrecognised)) << degraded;
 }
 
+// The look finds what the pads lost (Monitor::Look::dropped): the box slips out while
+// carried (a 2% grip, the bundled scenario), and the look stands back from where it lands, so
+// the camera sees the floor there. Vision(red_box) reads detected on at least the dwell's
+// ticks with a healthy camera, and unrecognised on as many once a degrade fault, begun while
+// the hand hid the box at the grasp, has painted it grey; no tick reads the other.
+TEST(EpisodeLoop, TheLookFindsTheDroppedObjectOnTheFloor) {
+  Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
+  EpisodeRunner runner(DefaultParams());
+  const auto look_symbols = [&](const Scenario& s) {
+    const record::EpisodeRecord r = runner.Run(s, s.seed, 0);
+    EXPECT_TRUE(r.detection && r.detection->check == "held") << (r.detection ? r.detection->reason : "no detection");
+    EXPECT_EQ(r.features.back().action_index, static_cast<int>(s.plan.size())) << "no look";
+    return r.features.back().models.at("Vision(red_box)");
+  };
+  const auto count = [](const std::string& symbols, int symbol) {
+    return std::count(symbols.begin(), symbols.end(), static_cast<char>('0' + symbol));
+  };
+  const std::string healthy = look_symbols(scenario);
+  EXPECT_GE(count(healthy, isolation::kVisionDetected), 10) << healthy;
+  EXPECT_EQ(count(healthy, isolation::kVisionUnrecognised), 0) << healthy;
+  sim::FaultSpec degrade;
+  degrade.type = sim::FaultType::kVision;
+  degrade.mode = "degrade";
+  degrade.target = 0;
+  degrade.onset = {1, 1.0};  // pick-up(red_box), as the hand closes over it
+  scenario.faults.push_back(degrade);
+  const std::string degraded = look_symbols(scenario);
+  EXPECT_GE(count(degraded, isolation::kVisionUnrecognised), 10) << degraded;
+  EXPECT_EQ(count(degraded, isolation::kVisionDetected), 0) << degraded;
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, PerceivedScenario, ::testing::Values("transport", "blocks_tower", "table"));
 
 // The held opening in the loop (Expectation::finger_gap_m): a no_close that takes the finger

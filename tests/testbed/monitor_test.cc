@@ -338,6 +338,54 @@ TEST(Monitor, TheLookPresentsTheHeldObjectAndExpectsItInTheHand) {
   EXPECT_FALSE(g.monitor.PlanLook(base)->present);
 }
 
+// An object the pads lost (it fell) is looked for where it lands: from where the hand last
+// held it, with the hand's velocity, after the free fall from the hand's height to resting on
+// the floor. Expect has it there, on the ground; the look faces it and stands where the
+// camera's optical axis meets it. Without a last grip of the look's object, or when the pads
+// still hold it, nothing fell.
+TEST(Monitor, TheLookLooksForADroppedObjectWhereItLands) {
+  Fixture f;  // transport: red_box (0), 5 cm high
+  f.monitor.BeginAction(1);
+  f.monitor.Commit();        // pick-up(red_box) succeeded: held
+  f.monitor.BeginAction(2);  // move-to-loc(dest): the look's object is the one in the hand
+  const sim::Pose2 base{0.3, 0.1, 0.0};
+  f.monitor.Remember(isolation::Observation{}, base);  // the pads read nothing at the last tick
+  const Monitor::LastHeld held{0, Eigen::Vector3d(0.48, 0.6, 0.45), Eigen::Vector3d(0.4, -0.2, 0.0), 11.0};
+  const std::optional<Monitor::Look> look = f.monitor.PlanLook(base, kNoObject, held);
+  ASSERT_TRUE(look.has_value());
+  EXPECT_EQ(look->object, 0);
+  EXPECT_FALSE(look->present);
+  ASSERT_TRUE(look->dropped);
+  const double fall_s = std::sqrt(2.0 * (0.45 - 0.025) / 9.81);  // 0.294 s
+  const Eigen::Vector3d landing(0.48 + 0.4 * fall_s, 0.6 - 0.2 * fall_s, 0.025);
+  EXPECT_TRUE(look->drop_p_W.isApprox(landing, 1e-12)) << look->drop_p_W.transpose();
+  EXPECT_NEAR(look->yaw_rad, std::atan2(landing.y() - 0.1, landing.x() - 0.3), 1e-12);
+  // The base stands where the camera's optical axis meets the landing point.
+  ASSERT_TRUE(look->stand_xy_m.has_value());
+  const Eigen::Isometry3d X_WC =
+      sim::ToIsometry({look->stand_xy_m->x(), look->stand_xy_m->y(), look->yaw_rad}) * CameraMount();
+  const Eigen::Vector3d axis = X_WC.rotation().col(2);
+  const Eigen::Vector3d hit = X_WC.translation() + ((landing.z() - X_WC.translation().z()) / axis.z()) * axis;
+  EXPECT_TRUE(hit.isApprox(landing, 1e-12)) << hit.transpose();
+  EXPECT_FALSE(f.monitor.PlanLook(base)->stand_xy_m.has_value()) << "a look that turns in place";
+  f.monitor.BeginLook(*look);
+  const isolation::Expectation e = f.monitor.Expect(base, f.no_robot, false, false);
+  EXPECT_EQ(e.dropped, 0);
+  EXPECT_EQ(e.presented, kNoObject);
+  EXPECT_EQ(e.objects[0].p_W, look->drop_p_W);
+  EXPECT_TRUE(e.objects[0].onground);
+  // Another object's last grip, or none: nothing fell.
+  EXPECT_FALSE(f.monitor.PlanLook(base, kNoObject, Monitor::LastHeld{1, held.p_W, held.v_W, held.time_s})->dropped);
+  EXPECT_FALSE(f.monitor.PlanLook(base)->dropped);
+  // The pads hold it at the last tick: it is presented, not looked for.
+  isolation::Observation holding;
+  holding.handempty = false;
+  holding.holding = 0;
+  f.monitor.Remember(holding, base);
+  EXPECT_TRUE(f.monitor.PlanLook(base, kNoObject, held)->present);
+  EXPECT_FALSE(f.monitor.PlanLook(base, kNoObject, held)->dropped);
+}
+
 TEST(Monitor, ObjectFirstSeenLaterIsAnchoredWithinTheGate) {
   Fixture f("scenarios/blocks_tower.yaml");  // the first look saw nothing: nothing is anchored yet
   f.monitor.BeginAction(0);

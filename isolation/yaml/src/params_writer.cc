@@ -98,7 +98,8 @@ std::string WriteParams(const IsolatorParams& p, const std::string& comment) {
       << "  min_grip_force_N: " << p.features.min_grip_force_N << "\n"
       << "  closed_gap_m: " << p.features.closed_gap_m << "\n"
       << "  finger_hold_tolerance_m: " << p.features.finger_hold_tolerance_m << "\n"
-      << "  markers_frame: " << (p.features.markers_frame ? "true" : "false") << "\n\n"
+      << "  markers_frame: " << (p.features.markers_frame ? "true" : "false") << "\n"
+      << "  drop_radius_m: " << p.features.drop_radius_m << "\n\n"
       << "baselines:\n"
       << "  flat_ticks_per_action: " << p.flat_ticks_per_action << "\n\n";
   if (p.probability_maps != ProbabilityMaps{}) {

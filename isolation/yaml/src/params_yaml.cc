@@ -274,6 +274,7 @@ IsolatorParams ParseRoot(const YAML::Node& root, const std::string& file) {
     p.features.finger_hold_tolerance_m =
         fr.DoubleIn("finger_hold_tolerance_m", 1e-4, 1.0, p.features.finger_hold_tolerance_m);
     p.features.markers_frame = fr.Bool("markers_frame", p.features.markers_frame);
+    p.features.drop_radius_m = fr.DoubleIn("drop_radius_m", 1e-4, 10.0, p.features.drop_radius_m);
     fr.Finish();
   }
   if (auto b = r.OptionalNode("baselines")) {

@@ -180,6 +180,12 @@ class TraceParser {
         expect.Fail("presented", "must be the object expected in the hand ('holding')");
       }
     }
+    if (expect.Has("dropped")) {
+      tick.expectation.dropped = Object(expect, "dropped", false);
+      if (tick.expectation.presented != kNoObject) {
+        expect.Fail("dropped", "a look presents the object in the hand ('presented') or looks for a dropped one, not both");
+      }
+    }
     if (expect.Has("finger_gap_m")) {
       const double gap_m = expect.Double("finger_gap_m");
       if (gap_m < 0.0) expect.Fail("finger_gap_m", "must be a non-negative distance");
@@ -328,6 +334,7 @@ struct EventJson {
     if (t.expectation.finger_gap_m) expect["finger_gap_m"] = *t.expectation.finger_gap_m;
     if (t.expectation.grip_force_N) expect["grip_force_N"] = *t.expectation.grip_force_N;
     if (t.expectation.presented != kNoObject) expect["presented"] = Name(t.expectation.presented);
+    if (t.expectation.dropped != kNoObject) expect["dropped"] = Name(t.expectation.dropped);
     return {{"event", "tick"}, {"time_s", t.observation.time_s}, {"expect", std::move(expect)}, {"observe", std::move(observe)}};
   }
 };

@@ -345,6 +345,8 @@ class EpisodeLoop {
   isolation::IsolatorState state_;
   Monitor monitor_;
   ObjectTracker tracker_;
+  // Where the hand last held the object the executor expects in it (Monitor::PlanLook).
+  std::optional<Monitor::LastHeld> last_held_;
   int steps_per_tick_ = 1;
   std::optional<std::filesystem::path> frames_dir_;
   // The latest tick's frame and, for --frames or an observer, perception's debug output.
@@ -461,6 +463,17 @@ isolation::Expectation EpisodeLoop::Perceived(int k, const isolation::Observatio
   const isolation::Expectation expect = Timed(kMonitor, [&] {
     isolation::Expectation e = monitor_.Expect(world_.base_pose(), im_.robot_rays, closing, closed, InHand());
     e.finger_gap_m = HeldGap(obs);
+    if (e.holding == kNoObject) {
+      last_held_.reset();
+    } else if (obs.holding == e.holding) {
+      // The grasp frame from the arm's encoders on the believed base, and its velocity since
+      // the previous tick that held the same object.
+      const Eigen::Vector3d p = (sim::ToIsometry(world_.base_pose()) * world_.arm().Forward(world_.arm_q())).translation();
+      const bool before = last_held_ && last_held_->object == e.holding && obs.time_s > last_held_->time_s;
+      const Eigen::Vector3d v = before ? Eigen::Vector3d((p - last_held_->p_W) / (obs.time_s - last_held_->time_s))
+                                       : Eigen::Vector3d::Zero();
+      last_held_ = Monitor::LastHeld{e.holding, p, v, obs.time_s};
+    }
     Track(obs, e.holding);
     return e;
   });
@@ -539,7 +552,7 @@ std::map<std::string, std::vector<record::Candidate>> EpisodeLoop::Isolate() con
 
 void EpisodeLoop::Look(int named) {
   if (!scenario_.monitor.look || !world_.health().valid) return;
-  const std::optional<Monitor::Look> look = monitor_.PlanLook(world_.base_pose(), named);
+  const std::optional<Monitor::Look> look = monitor_.PlanLook(world_.base_pose(), named, last_held_);
   if (!look) return;
   const isolation::IsolatorModel& model = *per_.model;
   const int index = static_cast<int>(scenario_.plan.size());
@@ -549,7 +562,7 @@ void EpisodeLoop::Look(int named) {
   Trace(isolation::ActionStartEvent{index, isolation::kObserveAction, {object_names_.at(static_cast<std::size_t>(look->object))},
                                     world_.time_s()});
   monitor_.BeginLook(*look);
-  episode_.StartLook(look->yaw_rad, scenario_.monitor.look_dwell_s, look->present);
+  episode_.StartLook(sim::LookCommand{look->yaw_rad, look->stand_xy_m, scenario_.monitor.look_dwell_s, look->present});
   int steps = 0;
   while (!episode_.done()) {
     episode_.Step();

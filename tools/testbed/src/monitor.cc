@@ -196,6 +196,7 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
   isolation::Expectation out;
   out.holding = presented_ != kNoObject ? presented_ : holding_;
   out.presented = presented_;
+  out.dropped = dropped_;
   int manipulated = kNoObject;
   if (action_ >= 0 && !looking_) {
     const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
@@ -221,6 +222,10 @@ isolation::Expectation Monitor::Expect(const sim::Pose2& base_believed, const si
     if (e.object == presented_) {
       e.onground = false;
       if (in_hand_p_W) e.p_W = *in_hand_p_W;
+    }
+    if (e.object == dropped_) {
+      e.onground = true;
+      e.p_W = drop_p_W_;
     }
     if (e.object == manipulated || (e.object == presented_ && !in_hand_p_W)) {
       e.visible = false;
@@ -346,7 +351,8 @@ Verdict Monitor::JudgeAtEnd() const {
   return 2 * failures > num_recent_ ? last_failure : Verdict{};
 }
 
-std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, int named) const {
+std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, int named,
+                                               const std::optional<LastHeld>& last_held) const {
   const sim::ActionCall& call = scenario_.plan.at(static_cast<std::size_t>(action_));
   const bool look_at_named = named != kNoObject && named != holding_;
   Look look;
@@ -354,10 +360,30 @@ std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, 
   if (look.object == kNoObject) return std::nullopt;
   look.present = num_recent_ > 0 && recent_[static_cast<std::size_t>(num_recent_ - 1)].first.holding == look.object;
   look.yaw_rad = base_believed.yaw_rad;
-  const auto toward = [&](int o) {
-    const Eigen::Vector3d& p = map_[static_cast<std::size_t>(o)].p_W;
+  const auto toward_point = [&](const Eigen::Vector3d& p) {
     look.yaw_rad = std::atan2(p.y() - base_believed.y_m, p.x() - base_believed.x_m);
   };
+  const auto toward = [&](int o) { toward_point(map_[static_cast<std::size_t>(o)].p_W); };
+  if (!look.present && last_held && last_held->object == look.object) {
+    // It fell: from the hand's height to resting on the floor (its centre half its height
+    // up), with the hand's velocity, in the time a free fall takes from rest vertically
+    // (the hand moves nearly level while it carries).
+    const double half_height = 0.5 * scenario_.world.objects[static_cast<std::size_t>(look.object)].size_m.z();
+    const double g = -scenario_.world.physics.gravity_W_mps2.z();
+    const double fall_s = g > 0.0 ? std::sqrt(2.0 * std::max(last_held->p_W.z() - half_height, 0.0) / g) : 0.0;
+    const Eigen::Vector3d p = last_held->p_W + fall_s * last_held->v_W;
+    look.dropped = true;
+    look.drop_p_W = {p.x(), p.y(), half_height};
+    toward_point(look.drop_p_W);
+    // The optical axis (the camera frame's z) in the base frame, down to the landing height.
+    const Eigen::Vector3d o = X_RC_.translation();
+    const Eigen::Vector3d d = X_RC_.rotation().col(2);
+    if (d.z() < 0.0) {
+      const Eigen::Vector3d q = o + ((half_height - o.z()) / d.z()) * d;
+      look.stand_xy_m = look.drop_p_W.head<2>() - Eigen::Rotation2Dd(look.yaw_rad) * q.head<2>();
+    }
+    return look;
+  }
   if (look_at_named) {
     toward(named);
     return look;
@@ -373,6 +399,8 @@ std::optional<Monitor::Look> Monitor::PlanLook(const sim::Pose2& base_believed, 
 void Monitor::BeginLook(const Look& look) {
   looking_ = true;
   presented_ = look.present ? look.object : kNoObject;
+  dropped_ = look.dropped ? look.object : kNoObject;
+  drop_p_W_ = look.drop_p_W;
 }
 
 void Monitor::Commit() {

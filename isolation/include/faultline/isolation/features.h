@@ -124,6 +124,10 @@ struct FeatureParams {
   /// error displaced is then detected in place, and one an external event moved or vision
   /// lost stands out from it. false: the believed positions themselves.
   bool markers_frame = true;
+  /// A dropped object (Expectation::dropped) comes to rest within this planar distance of
+  /// where it lands [m]. Default: on seven seeds of the bundled gripper_weak_transport it
+  /// rested 0.03 to 0.17 m from there (a box bounces and tumbles).
+  double drop_radius_m = 0.25;
 };
 
 int VisionFeature(int object, const Observation& obs, const Expectation& expect,

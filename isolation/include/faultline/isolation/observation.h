@@ -90,6 +90,12 @@ struct Expectation {
   /// kNoObject. Its ExpectedObject is then where the executor believes the hand holds it,
   /// in the believed frame (it moves with the robot: no reference for where the robot is).
   int presented = kNoObject;
+  /// The object expected in the hand that the pads lost (it fell) and the diagnostic look
+  /// looks for, or kNoObject. Its ExpectedObject is then on the floor where it lands if it
+  /// left the hand as the hand last held it, in the believed frame (relative to the robot,
+  /// like the presented one: no reference for where the robot is); where it came to rest is
+  /// known only to within FeatureParams::drop_radius_m.
+  int dropped = kNoObject;
   /// The distance between the finger pads the executor holds them at [m]: set once the
   /// encoders have read it after the command (an open hand), until the next gripper
   /// command; unset while the fingers close or travel, and in a trace without it.

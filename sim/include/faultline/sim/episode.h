@@ -8,6 +8,7 @@
 /// next to the monitor's verdict for scoring.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,18 @@ struct ActionRecord {
 struct ObjectState {
   std::string name;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+};
+
+/// What the diagnostic look does (Episode::StartLook): the hand lifted clear and to the carry
+/// pose, out of the camera's view, or with `present_held` to the present pose, where the
+/// camera sees what the hand holds; the base brought to the believed heading `yaw_rad`, in
+/// place or, with `stand_xy_m`, at that believed position (the holonomic base drives there);
+/// then `dwell_s` still.
+struct LookCommand {
+  double yaw_rad = 0.0;
+  std::optional<Eigen::Vector2d> stand_xy_m;
+  double dwell_s = 1.0;
+  bool present_held = false;
 };
 
 enum class EpisodeStatus {
@@ -99,14 +112,12 @@ class Episode {
   void SetStepTimes(StageTime* controllers, StageTime* physics);
   /// The diagnostic look, after the robot's own monitor stopped the running action: that
   /// action ends where it is (its record keeps the status of its last step, kInExecution
-  /// when it was still running), and the look runs instead (the hand lifted clear and to
-  /// the carry pose, out of the camera's view, or with `present_held` to the present pose,
-  /// where the camera sees what the hand holds; the base turned in place to the believed
-  /// heading `yaw_rad`; `dwell_s` still). Faults keep acting as during the stopped action.
-  /// It may follow the plan's last action, which ended the episode. Step() then steps the
-  /// look, and the episode is done (kFailed) when it ends, however it ends. Throws
-  /// std::logic_error before any action ran, with invalid physics, or while looking.
-  void StartLook(double yaw_rad, double dwell_s, bool present_held = false);
+  /// when it was still running), and `look` runs instead (LookCommand). Faults keep acting
+  /// as during the stopped action. It may follow the plan's last action, which ended the
+  /// episode. Step() then steps the look, and the episode is done (kFailed) when it ends,
+  /// however it ends. Throws std::logic_error before any action ran, with invalid physics,
+  /// or while looking.
+  void StartLook(const LookCommand& look);
   bool looking() const { return looking_; }
   bool done() const;
   /// Index of the running action (== plan size once done).

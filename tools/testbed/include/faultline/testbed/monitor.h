@@ -97,7 +97,9 @@ struct MonitorParams {
   /// The diagnostic look after a detection, before isolating (testbed::EpisodeRunner): the
   /// hand out of the camera's view, or showing the camera the look's object when the pads
   /// hold it (Look::present), the base turned toward the failed action's object (or,
-  /// when that is in the hand or the action has none, the nearest reference marker), and
+  /// when that is in the hand or the action has none, the nearest reference marker; when
+  /// the pads lost the look's object, toward where it landed, standing back so the camera
+  /// sees it there: Look::dropped), and
   /// look_dwell_s of perceiving still. Its ticks reach the isolator as one more step,
   /// observe(o). A campaign can turn it off (diagnostic_look: false).
   bool look = true;
@@ -156,6 +158,8 @@ class Monitor {
   /// in the hand at `in_hand_p_W` (where the executor believes the hand holds it: the grasp
   /// frame from the arm's encoders on the believed base and the object's pose in it), and
   /// seen there unless outside the image or behind the robot's links; not seen without it.
+  /// During a look for a dropped object (Look::dropped), that object is expected on the
+  /// ground where it lands (Look::drop_p_W).
   isolation::Expectation Expect(const sim::Pose2& base_believed, const sim::SceneRays& robot_rays,
                                 bool close_commanded, bool grasp_closed,
                                 const std::optional<Eigen::Vector3d>& in_hand_p_W = std::nullopt) const;
@@ -194,14 +198,34 @@ class Monitor {
     /// presents it to the camera (sim::Episode::StartLook's present pose), and Expect has it
     /// there, in view, from then on.
     bool present = false;
+    /// The object was in the hand and the pads lost it (it fell): the look is at `drop_p_W`,
+    /// where it lands on the floor if it left the hand as the hand last held it (with the
+    /// hand's velocity, in free fall), and Expect has it there. The base faces it and
+    /// stands at `stand_xy_m`, where the camera's optical axis meets it (the middle of the
+    /// image: close by, the floor it fell on is below the image or behind the base).
+    bool dropped = false;
+    Eigen::Vector3d drop_p_W = Eigen::Vector3d::Zero();
+    /// Where the base stands for the look (believed frame); none: it turns in place.
+    std::optional<Eigen::Vector2d> stand_xy_m;
+  };
+  /// Where the grasp frame was, and how fast it moved, at the last tick the pads held
+  /// `object` while the executor expected it in the hand (believed world frame).
+  struct LastHeld {
+    int object = isolation::kNoObject;
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  ///< [m/s]
+    double time_s = 0.0;                            ///< of that tick
   };
   /// The look after the running action failed with a check about `named` (kNoObject:
   /// none), or nullopt when nothing is related to it (no object argument, nothing held,
-  /// nothing named).
-  std::optional<Look> PlanLook(const sim::Pose2& base_believed, int named = isolation::kNoObject) const;
+  /// nothing named). `last_held`: where the hand last held the object it should hold, if
+  /// it held one in the failed action or since its grasp.
+  std::optional<Look> PlanLook(const sim::Pose2& base_believed, int named = isolation::kNoObject,
+                               const std::optional<LastHeld>& last_held = std::nullopt) const;
   /// From now on the running action is over and `look` runs: Expect has the world model
   /// as committed, without the action's own expectations, and the object the look
-  /// presents in the hand (Expectation::presented).
+  /// presents in the hand (Expectation::presented) or looks for where it fell
+  /// (Expectation::dropped).
   void BeginLook(const Look& look);
   /// The object the running look presents in the hand, or kNoObject.
   int presented() const { return presented_; }
@@ -233,6 +257,8 @@ class Monitor {
   int action_ = -1;
   bool looking_ = false;
   int presented_ = isolation::kNoObject;  // the look's object, when it shows it in the hand
+  int dropped_ = isolation::kNoObject;    // the look's object, when the pads lost it
+  Eigen::Vector3d drop_p_W_ = Eigen::Vector3d::Zero();
   std::vector<char> anchored_;  // per object: seen once and anchored (or checked) since
   std::vector<char> seen_in_action_;  // per object: detected at some tick of the running action
   std::vector<int> failing_;    // per check and object (+1 for the hand): ticks failed in a row
