@@ -159,7 +159,9 @@ INSTANTIATE_TEST_SUITE_P(
             Case{"faults/two_faults_tower", {{"vision", "external"}}},
             // The vision fault shows only in the look, which presents the held box; the weak
             // grip (3 N of the grasp's 30 N) reads weak against the commanded force.
-            Case{"faults/two_faults_held_transport", {{"vision", "gripper"}}}),
+            Case{"faults/two_faults_held_transport", {{"vision", "gripper"}}},
+            // The box slips out while carried; the look finds it on the floor, painted grey.
+            Case{"faults/two_faults_dropped_transport", {{"vision", "gripper"}}}),
         ::testing::Values(ControlMode::kOracle, ControlMode::kPerceived)),
     [](const ::testing::TestParamInfo<Param>& param) {
       std::string name = std::get<0>(param.param).scenario;

@@ -2,9 +2,9 @@
 # autoregressive emissions, run-length classes from 1, 2, 4, 8, 16, 32 ticks; the no-evidence symbols
 # unobserved, idle and no_reference tied across latents;
 # per-action tables (emissions, detection, onset) smoothed towards each type's). Samples per estimate:
-#   models.vision.cpt.success: 43979
+#   models.vision.cpt.success: 44237
 #   models.vision.cpt.failure: 2113
-#   models.vision.next.success: 43144
+#   models.vision.next.success: 43402
 #   models.vision.next.failure: 2066
 #   models.vision.prior: 340
 #   models.vision.onset: 503
@@ -18,9 +18,9 @@
 #   models.vision.by_action.move-to-obj.onset: 2
 #   models.vision.by_action.move-to-obj.detection.success: 52
 #   models.vision.by_action.move-to-obj.detection.failure: 22
-#   models.vision.by_action.observe.cpt.success: 5427
+#   models.vision.by_action.observe.cpt.success: 5685
 #   models.vision.by_action.observe.cpt.failure: 802
-#   models.vision.by_action.observe.next.success: 5286
+#   models.vision.by_action.observe.next.success: 5544
 #   models.vision.by_action.observe.next.failure: 767
 #   models.vision.by_action.observe.onset: 141
 #   models.vision.by_action.pick-up.cpt.success: 12231
@@ -46,9 +46,9 @@
 #   models.vision.by_action.stack.detection.failure: 5
 #   models.vision.tick_onset: 251
 #   models.gripper.cpt.success: 29927
-#   models.gripper.cpt.failure: 2410
+#   models.gripper.cpt.failure: 2668
 #   models.gripper.next.success: 29369
-#   models.gripper.next.failure: 2363
+#   models.gripper.next.failure: 2621
 #   models.gripper.prior: 240
 #   models.gripper.onset: 321
 #   models.gripper.recovery: 44
@@ -62,9 +62,9 @@
 #   models.gripper.by_action.move-to-loc.detection.success: 24
 #   models.gripper.by_action.move-to-loc.detection.failure: 17
 #   models.gripper.by_action.observe.cpt.success: 4595
-#   models.gripper.by_action.observe.cpt.failure: 1634
+#   models.gripper.by_action.observe.cpt.failure: 1892
 #   models.gripper.by_action.observe.next.success: 4463
-#   models.gripper.by_action.observe.next.failure: 1590
+#   models.gripper.by_action.observe.next.failure: 1848
 #   models.gripper.by_action.observe.onset: 70
 #   models.gripper.by_action.pick-up.cpt.success: 12049
 #   models.gripper.by_action.pick-up.cpt.failure: 707
@@ -88,9 +88,9 @@
 #   models.gripper.by_action.stack.detection.success: 9
 #   models.gripper.by_action.stack.detection.failure: 5
 #   models.gripper.tick_onset: 340
-#   models.localization.cpt.success: 36628
+#   models.localization.cpt.success: 36886
 #   models.localization.cpt.failure: 2608
-#   models.localization.next.success: 35849
+#   models.localization.next.success: 36107
 #   models.localization.next.failure: 2545
 #   models.localization.prior: 240
 #   models.localization.onset: 544
@@ -111,9 +111,9 @@
 #   models.localization.by_action.move-to-obj.onset: 44
 #   models.localization.by_action.move-to-obj.detection.success: 37
 #   models.localization.by_action.move-to-obj.detection.failure: 34
-#   models.localization.by_action.observe.cpt.success: 3814
+#   models.localization.by_action.observe.cpt.success: 4072
 #   models.localization.by_action.observe.cpt.failure: 2415
-#   models.localization.by_action.observe.next.success: 3696
+#   models.localization.by_action.observe.next.success: 3954
 #   models.localization.by_action.observe.next.failure: 2357
 #   models.localization.by_action.observe.onset: 118
 #   models.localization.by_action.pick-up.cpt.success: 12756
@@ -131,9 +131,9 @@
 #   models.localization.by_action.stack.detection.success: 14
 #   models.localization.by_action.stack.detection.failure: 0
 #   models.localization.tick_onset: 320
-#   models.external.cpt.success: 33805
+#   models.external.cpt.success: 34063
 #   models.external.cpt.failure: 2183
-#   models.external.next.success: 33090
+#   models.external.next.success: 33348
 #   models.external.next.failure: 2144
 #   models.external.prior: 240
 #   models.external.onset: 475
@@ -147,9 +147,9 @@
 #   models.external.by_action.move-to-obj.onset: 44
 #   models.external.by_action.move-to-obj.detection.success: 56
 #   models.external.by_action.move-to-obj.detection.failure: 15
-#   models.external.by_action.observe.cpt.success: 5019
+#   models.external.by_action.observe.cpt.success: 5277
 #   models.external.by_action.observe.cpt.failure: 1210
-#   models.external.by_action.observe.next.success: 4880
+#   models.external.by_action.observe.next.success: 5138
 #   models.external.by_action.observe.next.failure: 1173
 #   models.external.by_action.observe.onset: 139
 #   models.external.by_action.pick-up.cpt.success: 12034
@@ -188,15 +188,16 @@ features:
   closed_gap_m: 0.01
   finger_hold_tolerance_m: 0.025
   markers_frame: true
+  drop_radius_m: 0.25
 
 baselines:
   flat_ticks_per_action: 20
 
 probability_maps:  # calibrated probability = sigmoid(slope * logit(score) + intercept), the
                    # scores first conditioned on some model having failed when `conditioned`
-  exact: {slope: 0.634945932926, intercept: -1.48466201656}
-  paper: {slope: 0.748323314884, intercept: -0.983945351776, conditioned: true}
-  flat: {slope: 1.0619094998, intercept: -1.51440956401, conditioned: true}
+  exact: {slope: 0.628506184044, intercept: -1.46635298111}
+  paper: {slope: 0.744967772895, intercept: -0.974446046046, conditioned: true}
+  flat: {slope: 1.05159851235, intercept: -1.51320496441, conditioned: true}
 
 relations:
   move-to-loc: [localization, gripper]
@@ -215,8 +216,8 @@ models:
     tick_onset: 0.146245059289
     evidence_weight: 1
     cpt:
-      success: {unobserved: 0.513231530085, detected: 0.420864110791, displaced: 0.027984004797, unrecognised: 0.0126401181088, missing: 0.0252802362176}
-      failure: {unobserved: 0.513231530085, detected: 0.064553524684, displaced: 0.000581563285442, unrecognised: 0.419888692089, missing: 0.00174468985632}
+      success: {unobserved: 0.506902502157, detected: 0.427360120843, displaced: 0.0278085225592, unrecognised: 0.0125832445075, missing: 0.0253456099332}
+      failure: {unobserved: 0.506902502157, detected: 0.0653928581369, displaced: 0.00058912484808, unrecognised: 0.425348140314, missing: 0.00176737454424}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.032, pose: 0.272, held: 0.264, grip: 0.104, still: 0.208, seen: 0.12}
       failure: {effect: 0.209302325581, pose: 0.0232558139535, held: 0.0232558139535, grip: 0.0232558139535, still: 0.0697674418605, seen: 0.651162790698}
@@ -225,24 +226,24 @@ models:
         onset: 0.269801980198
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.00111001249385, detected: 0.973802662134, displaced: 0.0147044750139, unrecognised: 0.00282369548188, missing: 0.00755915487616}
-          failure: {unobserved: 0.00111001249385, detected: 0.114020470152, displaced: 3.21183822248e-05, unrecognised: 0.873695510852, missing: 0.0111418881192}
+          success: {unobserved: 0.00110370176703, detected: 0.973808978344, displaced: 0.0147044327555, unrecognised: 0.00282367570732, missing: 0.00755921142629}
+          failure: {unobserved: 0.00110370176703, detected: 0.114027644003, displaced: 3.25248139526e-05, unrecognised: 0.873696816009, missing: 0.0111393134073}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.978743844056, detected: 0.0197018073961, displaced: 3.67923189752e-06, unrecognised: 1.30445494548e-05, missing: 0.00153762476614}
-              2: {unobserved: 0.996984132699, detected: 0.0022508293616, displaced: 0.000746435175122, unrecognised: 6.4204230451e-06, missing: 1.21823411625e-05}
-              4: {unobserved: 0.986398385367, detected: 0.00182082706305, displaced: 1.10077312803e-06, unrecognised: 0.0117722815956, missing: 7.40520104311e-06}
-              8: {unobserved: 0.983316152439, detected: 0.0130299745432, displaced: 0.00130303776645, unrecognised: 2.24596126385e-06, missing: 0.00234858928988}
-              16: {unobserved: 0.982701832306, detected: 0.00537539325733, displaced: 0.000503992986987, unrecognised: 0.00201578638846, missing: 0.0094029950612}
-              32: {unobserved: 0.999147777677, detected: 2.41071585828e-06, displaced: 0.000106121128385, unrecognised: 9.1279532498e-07, missing: 0.000742777683667}
+              1: {unobserved: 0.978020655871, detected: 0.0204779269632, displaced: 3.55883398146e-06, unrecognised: 1.26176841161e-05, missing: 0.00148524064758}
+              2: {unobserved: 0.993474187346, detected: 0.00506425860629, displaced: 0.00072223362292, unrecognised: 6.22789978499e-06, missing: 0.000733092525109}
+              4: {unobserved: 0.980734917285, detected: 0.00582952334716, displaced: 1.09086330258e-06, unrecognised: 0.0116369319201, missing: 0.00179753658403}
+              8: {unobserved: 0.980814068052, detected: 0.015501831834, displaced: 0.00131370864286, unrecognised: 2.27006769027e-06, missing: 0.00236812140349}
+              16: {unobserved: 0.981599451077, detected: 0.00630547415568, displaced: 0.000511268942269, unrecognised: 0.0020448870559, missing: 0.00953891876946}
+              32: {unobserved: 0.999137592443, detected: 3.10766019878e-06, displaced: 0.000107290908842, unrecognised: 9.25181280553e-07, missing: 0.000751083807091}
             detected:
-              1: {unobserved: 0.000500878851774, detected: 0.936340617275, displaced: 0.00628970245844, unrecognised: 0.000743432207096, missing: 0.0561253692079}
-              2: {unobserved: 0.00182362491442, detected: 0.982498042215, displaced: 0.00512653325728, unrecognised: 0.00181867517045, missing: 0.00873312444266}
-              4: {unobserved: 6.4910544585e-05, detected: 0.986766611013, displaced: 0.00936111856922, unrecognised: 0.00377755985421, missing: 2.98000189595e-05}
-              8: {unobserved: 0.000167939275929, detected: 0.992301857839, displaced: 0.00482265909596, unrecognised: 0.00270242205455, missing: 5.12173503383e-06}
-              16: {unobserved: 2.00372920103e-05, detected: 0.996985830658, displaced: 5.60075603862e-07, unrecognised: 0.00299356012395, missing: 1.18502618959e-08}
-              32: {unobserved: 4.88119076224e-05, detected: 0.996819213621, displaced: 1.0862742385e-08, unrecognised: 0.00313193387883, missing: 2.97296107379e-08}
+              1: {unobserved: 0.000690696145652, detected: 0.936201055452, displaced: 0.00628402561046, unrecognised: 0.000735824294363, missing: 0.0560883984973}
+              2: {unobserved: 0.00184808718314, detected: 0.982485570553, displaced: 0.00512514440383, unrecognised: 0.00181533342322, missing: 0.00872586443707}
+              4: {unobserved: 7.89923546396e-05, detected: 0.986755410382, displaced: 0.00936020938084, unrecognised: 0.00377634964597, missing: 2.90382360961e-05}
+              8: {unobserved: 0.000163450119701, detected: 0.992306791857, displaced: 0.00482246399726, unrecognised: 0.00270169062128, missing: 5.60340454e-06}
+              16: {unobserved: 1.95776105877e-05, detected: 0.996986541345, displaced: 5.4704186186e-07, unrecognised: 0.00299332259748, missing: 1.14049506275e-08}
+              32: {unobserved: 4.88195959277e-05, detected: 0.996819207236, displaced: 1.06337098932e-08, unrecognised: 0.00313193324526, missing: 2.92893412848e-08}
             displaced:
               1: {unobserved: 0.0068953978762, detected: 0.0229019646418, displaced: 0.934519093214, unrecognised: 1.1215254874e-05, missing: 0.0356723290135}
               2: {unobserved: 0.00533085587532, detected: 0.0337180854696, displaced: 0.958824370873, unrecognised: 8.53774039027e-06, missing: 0.00211815004166}
@@ -251,34 +252,34 @@ models:
               16: {unobserved: 0.000153544540829, detected: 0.000135175378561, displaced: 0.709302309283, unrecognised: 0.0725865527001, missing: 0.217822418098}
               32: {unobserved: 0.00048366530361, detected: 0.000634201323345, displaced: 0.998406482381, unrecognised: 4.53000945247e-05, missing: 0.000430350897984}
             unrecognised:
-              1: {unobserved: 0.0133243600227, detected: 0.867616262865, displaced: 0.0308363077029, unrecognised: 0.0348275392689, missing: 0.0533955301407}
-              2: {unobserved: 0.0101544642675, detected: 0.328832273254, displaced: 0.0210554937645, unrecognised: 0.593966223935, missing: 0.0459915447786}
-              4: {unobserved: 0.0214054599695, detected: 0.168657510223, displaced: 0.00058528053597, unrecognised: 0.80232838284, missing: 0.00702336643164}
-              8: {unobserved: 0.00932362906262, detected: 0.0941340881359, displaced: 0.00051822436846, unrecognised: 0.889805366012, missing: 0.00621869242152}
-              16: {unobserved: 0.00257056700776, detected: 0.0468343806341, displaced: 0.000965657332661, unrecognised: 0.938041507034, missing: 0.0115878879919}
-              32: {unobserved: 0.00662724306688, detected: 0.377871205578, displaced: 0.00779115887791, unrecognised: 0.514216485942, missing: 0.0934939065349}
+              1: {unobserved: 0.0136710375024, detected: 0.867411373026, displaced: 0.0308344849631, unrecognised: 0.0347433890319, missing: 0.0533397154762}
+              2: {unobserved: 0.0101638715529, detected: 0.328827204984, displaced: 0.0210558351547, unrecognised: 0.593963902278, missing: 0.0459891860301}
+              4: {unobserved: 0.0214362582489, detected: 0.168639549014, displaced: 0.000584821475275, unrecognised: 0.802321513558, missing: 0.00701785770329}
+              8: {unobserved: 0.00935364553946, detected: 0.0941158683901, displaced: 0.000517814475435, unrecognised: 0.88979889789, missing: 0.00621377370522}
+              16: {unobserved: 0.00261786569855, detected: 0.0467986997422, displaced: 0.00096492164417, unrecognised: 0.938039453185, missing: 0.01157905973}
+              32: {unobserved: 0.00674918500407, detected: 0.377824819822, displaced: 0.00779020247056, unrecognised: 0.514153363057, missing: 0.0934824296467}
             missing:
-              1: {unobserved: 0.00445833473356, detected: 0.679921552042, displaced: 0.0369569483835, unrecognised: 0.00803712545881, missing: 0.270626039382}
-              2: {unobserved: 0.00172914552095, detected: 0.334765964911, displaced: 0.00296358620266, unrecognised: 0.0215428094455, missing: 0.638998493919}
-              4: {unobserved: 0.0106315702646, detected: 0.302535843552, displaced: 0.00971094702487, unrecognised: 0.0389304980202, missing: 0.638191141138}
-              8: {unobserved: 0.000867840317382, detected: 0.034370949135, displaced: 0.00744107714384, unrecognised: 0.00193285617886, missing: 0.955387277225}
-              16: {unobserved: 0.000686846882206, detected: 0.00503735862149, displaced: 0.000354387038697, unrecognised: 0.00151880159442, missing: 0.992402605863}
-              32: {unobserved: 0.00273277376537, detected: 0.0218095249892, displaced: 0.00153433844145, unrecognised: 0.00657573617765, missing: 0.967347626626}
+              1: {unobserved: 0.00534477271637, detected: 0.679332000678, displaced: 0.0369063783577, unrecognised: 0.00788551041286, missing: 0.270531337835}
+              2: {unobserved: 0.00172768408063, detected: 0.336840884372, displaced: 0.00291551829199, unrecognised: 0.0211950670919, missing: 0.637320846163}
+              4: {unobserved: 0.0107165561711, detected: 0.302573957058, displaced: 0.00970766131353, unrecognised: 0.0389165593724, missing: 0.638085266085}
+              8: {unobserved: 0.000982800982801, detected: 0.0344382199418, displaced: 0.00743654864823, unrecognised: 0.00191511238728, missing: 0.95522731804}
+              16: {unobserved: 0.000777831793875, detected: 0.00509149645889, displaced: 0.00035113768682, unrecognised: 0.00150487580066, missing: 0.99227465826}
+              32: {unobserved: 0.00309477756286, detected: 0.0220413632656, displaced: 0.00152009401831, unrecognised: 0.00651468864992, missing: 0.966829076503}
           failure:
             unobserved:
-              1: {unobserved: 0.978743844056, detected: 0.000145113533321, displaced: 0.000145113533321, unrecognised: 0.000435340599962, missing: 0.020530588277}
-              2: {unobserved: 0.996984132699, detected: 0.000430838185847, displaced: 0.000430838185847, unrecognised: 0.00129251455754, missing: 0.000861676371694}
-              4: {unobserved: 0.986398385367, detected: 0.00194308780468, displaced: 0.00194308780468, unrecognised: 0.00582926341405, missing: 0.00388617560937}
-              8: {unobserved: 0.983316152439, detected: 0.000113898866538, displaced: 0.000113898866538, unrecognised: 0.0162282520947, missing: 0.000227797733076}
-              16: {unobserved: 0.982701832306, detected: 0.000118092765254, displaced: 0.000118092765254, unrecognised: 0.016825796633, missing: 0.000236185530507}
-              32: {unobserved: 0.999147777677, detected: 0.000121746046176, displaced: 0.000121746046176, unrecognised: 0.000365238138529, missing: 0.000243492092353}
+              1: {unobserved: 0.978020655871, detected: 0.000171085870617, displaced: 0.000171085870617, unrecognised: 0.000513257611852, missing: 0.0211239147757}
+              2: {unobserved: 0.993474187346, detected: 0.000932258950587, displaced: 0.000932258950587, unrecognised: 0.00279677685176, missing: 0.00186451790117}
+              4: {unobserved: 0.980734917285, detected: 0.00275215467351, displaced: 0.00275215467351, unrecognised: 0.00825646402054, missing: 0.00550430934703}
+              8: {unobserved: 0.980814068052, detected: 0.000149342121025, displaced: 0.000149342121025, unrecognised: 0.0185885634639, missing: 0.00029868424205}
+              16: {unobserved: 0.981599451077, detected: 0.000143228747588, displaced: 0.000143228747588, unrecognised: 0.017827633933, missing: 0.000286457495177}
+              32: {unobserved: 0.999137592443, detected: 0.00012320107963, displaced: 0.00012320107963, unrecognised: 0.000369603238891, missing: 0.000246402159261}
             detected:
-              1: {unobserved: 0.000500878851774, detected: 0.189849978379, displaced: 0.000181046679193, unrecognised: 0.726498973466, missing: 0.0829691226238}
-              2: {unobserved: 0.00182362491442, detected: 0.459927787726, displaced: 0.000468337547652, unrecognised: 0.536843574716, missing: 0.000936675095304}
-              4: {unobserved: 6.4910544585e-05, detected: 0.135695206132, displaced: 0.000386485739807, unrecognised: 0.863080426104, missing: 0.000772971479614}
-              8: {unobserved: 0.000167939275929, detected: 0.312318815071, displaced: 0.000973069354258, unrecognised: 0.68459403759, missing: 0.00194613870852}
-              16: {unobserved: 2.00372920103e-05, detected: 0.316895058605, displaced: 0.00704211241344, unrecognised: 0.661958566863, missing: 0.0140842248269}
-              32: {unobserved: 4.88119076224e-05, detected: 0.316885939888, displaced: 0.0070419097753, unrecognised: 0.661939518878, missing: 0.0140838195506}
+              1: {unobserved: 0.000690696145652, detected: 0.189549007161, displaced: 0.000180179894475, unrecognised: 0.726455662408, missing: 0.0831244543904}
+              2: {unobserved: 0.00184808718314, detected: 0.459946647043, displaced: 0.000467784645859, unrecognised: 0.536801911836, missing: 0.000935569291717}
+              4: {unobserved: 7.89923546396e-05, detected: 0.135643129395, displaced: 0.000385890686371, unrecognised: 0.863120206191, missing: 0.000771781372743}
+              8: {unobserved: 0.000163450119701, detected: 0.312307745405, displaced: 0.000973165299503, unrecognised: 0.684609308577, missing: 0.00194633059901}
+              16: {unobserved: 1.95776105877e-05, detected: 0.316895204278, displaced: 0.00704211565063, unrecognised: 0.661958871159, missing: 0.0140842313013}
+              32: {unobserved: 4.88195959277e-05, detected: 0.316885937452, displaced: 0.00704190972116, unrecognised: 0.661939513789, missing: 0.0140838194423}
             displaced:
               1: {unobserved: 0.0068953978762, detected: 0.131702044009, displaced: 0.00118650490098, unrecognised: 0.856656538511, missing: 0.00355951470295}
               2: {unobserved: 0.00533085587532, detected: 0.131909528074, displaced: 0.00118837412679, unrecognised: 0.858006119544, missing: 0.00356512238038}
@@ -287,19 +288,19 @@ models:
               16: {unobserved: 0.000153544540829, detected: 0.132596124918, displaced: 0.00119455968394, unrecognised: 0.862472091806, missing: 0.00358367905182}
               32: {unobserved: 0.00048366530361, detected: 0.132552345462, displaced: 0.00119416527443, unrecognised: 0.862187328137, missing: 0.00358249582328}
             unrecognised:
-              1: {unobserved: 0.0133243600227, detected: 0.0654778791323, displaced: 8.7580002652e-06, unrecognised: 0.921180244845, missing: 8.7580002652e-06}
-              2: {unobserved: 0.0101544642675, detected: 0.0952912508908, displaced: 8.55033606279e-06, unrecognised: 0.89453718417, missing: 8.55033606279e-06}
-              4: {unobserved: 0.0214054599695, detected: 0.0449202448595, displaced: 3.42866248929e-05, unrecognised: 0.933605721921, missing: 3.42866248929e-05}
-              8: {unobserved: 0.00932362906262, detected: 0.146569585628, displaced: 3.53312324671e-05, unrecognised: 0.844036122844, missing: 3.53312324671e-05}
-              16: {unobserved: 0.00257056700776, detected: 0.00354498544682, displaced: 5.71771846262e-05, unrecognised: 0.993770093176, missing: 5.71771846262e-05}
-              32: {unobserved: 0.00662724306688, detected: 0.00755431919616, displaced: 0.000121843858003, unrecognised: 0.985574750021, missing: 0.000121843858003}
+              1: {unobserved: 0.0136710375024, detected: 0.065403011932, displaced: 8.73042509911e-06, unrecognised: 0.920908489715, missing: 8.73042509911e-06}
+              2: {unobserved: 0.0101638715529, detected: 0.095290303079, displaced: 8.54328923012e-06, unrecognised: 0.89452873879, missing: 8.54328923012e-06}
+              4: {unobserved: 0.0214362582489, detected: 0.0449177503179, displaced: 3.42581002314e-05, unrecognised: 0.933577475233, missing: 3.42581002314e-05}
+              8: {unobserved: 0.00935364553946, detected: 0.146566776577, displaced: 3.53019362429e-05, unrecognised: 0.844008974011, missing: 3.53019362429e-05}
+              16: {unobserved: 0.00261786569855, detected: 0.00354203820951, displaced: 5.71296485405e-05, unrecognised: 0.993725836795, missing: 5.71296485405e-05}
+              32: {unobserved: 0.00674918500407, detected: 0.0075477368716, displaced: 0.000121737691477, unrecognised: 0.985459602741, missing: 0.000121737691477}
             missing:
-              1: {unobserved: 0.00445833473356, detected: 0.137309128876, displaced: 0.137309128876, unrecognised: 0.583614278639, missing: 0.137309128876}
-              2: {unobserved: 0.00172914552095, detected: 0.199654170896, displaced: 0.199654170896, unrecognised: 0.399308341792, missing: 0.199654170896}
-              4: {unobserved: 0.0106315702646, detected: 0.197873685947, displaced: 0.197873685947, unrecognised: 0.395747371894, missing: 0.197873685947}
-              8: {unobserved: 0.000867840317382, detected: 0.199826431937, displaced: 0.199826431937, unrecognised: 0.399652863873, missing: 0.199826431937}
-              16: {unobserved: 0.000686846882206, detected: 0.199862630624, displaced: 0.199862630624, unrecognised: 0.399725261247, missing: 0.199862630624}
-              32: {unobserved: 0.00273277376537, detected: 0.199453445247, displaced: 0.199453445247, unrecognised: 0.398906890494, missing: 0.199453445247}
+              1: {unobserved: 0.00534477271637, detected: 0.137011844323, displaced: 0.137011844323, unrecognised: 0.583619694316, missing: 0.137011844323}
+              2: {unobserved: 0.00172768408063, detected: 0.199654463184, displaced: 0.199654463184, unrecognised: 0.399308926368, missing: 0.199654463184}
+              4: {unobserved: 0.0107165561711, detected: 0.197856688766, displaced: 0.197856688766, unrecognised: 0.395713377532, missing: 0.197856688766}
+              8: {unobserved: 0.000982800982801, detected: 0.199803439803, displaced: 0.199803439803, unrecognised: 0.399606879607, missing: 0.199803439803}
+              16: {unobserved: 0.000777831793875, detected: 0.199844433641, displaced: 0.199844433641, unrecognised: 0.399688867282, missing: 0.199844433641}
+              32: {unobserved: 0.00309477756286, detected: 0.199381044487, displaced: 0.199381044487, unrecognised: 0.398762088975, missing: 0.199381044487}
         detection:
           success: {effect: 0.00331034482759, pose: 0.597103448276, held: 0.0273103448276, grip: 0.0107586206897, still: 0.228413793103, seen: 0.133103448276}
           failure: {effect: 0.0448504983389, pose: 0.00498338870432, held: 0.00498338870432, grip: 0.00498338870432, still: 0.0506644518272, seen: 0.889534883721}
@@ -307,24 +308,24 @@ models:
         onset: 0.000553901544001
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.276668106315, detected: 0.430924150133, displaced: 0.18803003039, unrecognised: 0.0069680197679, missing: 0.0974096933933}
-          failure: {unobserved: 0.276668106315, detected: 0.0960075528094, displaced: 3.16081964715e-06, unrecognised: 0.626224689621, missing: 0.00109649043427}
+          success: {unobserved: 0.240891030479, detected: 0.480420636305, displaced: 0.177949293213, unrecognised: 0.00677232739732, missing: 0.093966712606}
+          failure: {unobserved: 0.240891030479, detected: 0.100756225686, displaced: 3.3601288478e-06, unrecognised: 0.657198584554, missing: 0.00115079915227}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.886864493085, detected: 0.11305513296, displaced: 1.90249748064e-07, unrecognised: 6.74521834044e-07, missing: 7.95091835802e-05}
-              2: {unobserved: 0.980871135509, detected: 0.0143463321321, displaced: 0.00478200098812, unrecognised: 1.83393468062e-07, missing: 3.47977349656e-07}
-              4: {unobserved: 0.994673276443, detected: 0.00259922523453, displaced: 1.4176719685e-08, unrecognised: 0.00272738877502, missing: 9.5370659699e-08}
-              8: {unobserved: 0.941551549042, detected: 0.0379299094054, displaced: 0.00789094057397, unrecognised: 1.76996835084e-08, missing: 0.012627583279}
-              16: {unobserved: 0.865751978332, detected: 0.122197878068, displaced: 0.00788682956297, unrecognised: 3.96953937027e-05, missing: 0.00412361864286}
-              32: {unobserved: 0.999918835969, detected: 2.29591986503e-07, displaced: 1.01067741319e-05, unrecognised: 8.69328880933e-08, missing: 7.07407317777e-05}
+              1: {unobserved: 0.894732743934, detected: 0.105200152421, displaced: 1.590568809e-07, unrecognised: 5.63928941374e-07, missing: 6.63806589519e-05}
+              2: {unobserved: 0.962486323339, detected: 0.0291770208613, displaced: 0.00416811516224, unrecognised: 1.55079598933e-07, missing: 0.00416838555744}
+              4: {unobserved: 0.964336500406, detected: 0.0236928187596, displaced: 1.288525581e-08, unrecognised: 0.00249985126476, missing: 0.00947081668461}
+              8: {unobserved: 0.923140294268, detected: 0.0551529742233, displaced: 0.00834788207547, unrecognised: 1.89253949268e-08, missing: 0.0133588305079}
+              16: {unobserved: 0.769057439717, detected: 0.2128622889, displaced: 0.0118304373501, unrecognised: 6.04025656173e-05, missing: 0.00618943146705}
+              32: {unobserved: 0.999137592443, detected: 3.10766019878e-06, displaced: 0.000107290908842, unrecognised: 9.25181280553e-07, missing: 0.000751083807091}
             detected:
-              1: {unobserved: 0.0587910463663, detected: 0.873254077685, displaced: 0.0553920197167, unrecognised: 0.00975754121887, missing: 0.00280531501322}
-              2: {unobserved: 0.0169882777952, detected: 0.95324687611, displaced: 0.0286417830605, unrecognised: 0.000355736059471, missing: 0.000767326974821}
-              4: {unobserved: 0.00279535945825, detected: 0.980716686301, displaced: 0.0135725496179, unrecognised: 0.00282929548815, missing: 8.61091351394e-05}
-              8: {unobserved: 0.000553904980257, detected: 0.994004891733, displaced: 0.0035641580584, unrecognised: 0.00186010594816, missing: 1.69392802769e-05}
-              16: {unobserved: 9.21440949022e-05, detected: 0.997099114038, displaced: 2.58938800336e-06, unrecognised: 0.00280609769195, missing: 5.4787114058e-08}
-              32: {unobserved: 0.000462786314041, detected: 0.999442158638, displaced: 1.04954078118e-07, unrecognised: 9.46628514362e-05, missing: 2.87242740113e-07}
+              1: {unobserved: 0.0866434085114, detected: 0.852141942557, displaced: 0.0447881917906, unrecognised: 0.0142237716936, missing: 0.00220268544702}
+              2: {unobserved: 0.0248561269576, detected: 0.950625192567, displaced: 0.0236167804866, unrecognised: 0.000285676944169, missing: 0.000616223044689}
+              4: {unobserved: 0.0133171634176, detected: 0.972939697799, displaced: 0.0113165727849, unrecognised: 0.00235659187239, missing: 6.99741258966e-05}
+              8: {unobserved: 0.000447939103553, detected: 0.993570628776, displaced: 0.0029566369352, unrecognised: 0.00154131661044, missing: 0.00148347857518}
+              16: {unobserved: 7.66884932825e-05, detected: 0.997534215552, displaced: 2.15215063628e-06, unrecognised: 0.00238689893506, missing: 4.48689094219e-08}
+              32: {unobserved: 0.00046285920696, detected: 0.99944209822, displaced: 1.02741199572e-07, unrecognised: 9.46568426581e-05, missing: 2.82988918118e-07}
             displaced:
               1: {unobserved: 0.0175281266569, detected: 0.19029239468, displaced: 0.759648292137, unrecognised: 5.53655498439e-06, missing: 0.0325256499715}
               2: {unobserved: 0.0221323423501, detected: 0.0440318500742, displaced: 0.911996908961, unrecognised: 3.15284542213e-06, missing: 0.0218357457697}
@@ -333,34 +334,34 @@ models:
               16: {unobserved: 1.00946237915e-05, detected: 6.66387087862e-06, displaced: 0.999751107867, unrecognised: 5.72599245768e-05, missing: 0.000174873713781}
               32: {unobserved: 2.5456068611e-05, detected: 1.71403640344e-05, displaced: 0.999944548294, unrecognised: 1.22431171674e-06, missing: 1.16309613091e-05}
             unrecognised:
-              1: {unobserved: 0.00874411126488, detected: 0.558311542698, displaced: 0.00133012298111, unrecognised: 0.229926746076, missing: 0.20168747698}
-              2: {unobserved: 0.0126910545764, detected: 0.419792953608, displaced: 0.100549884865, unrecognised: 0.446513368995, missing: 0.020452737956}
-              4: {unobserved: 0.0126182178599, detected: 0.0932594869254, displaced: 0.000323631971205, unrecognised: 0.889915079589, missing: 0.00388358365446}
-              8: {unobserved: 0.00806623868931, detected: 0.163957309777, displaced: 0.000171557428963, unrecognised: 0.825746204957, missing: 0.00205868914756}
-              16: {unobserved: 0.000179759930613, detected: 0.0137827621184, displaced: 0.000284180662235, unrecognised: 0.982343129342, missing: 0.00341016794683}
-              32: {unobserved: 0.0010355067292, detected: 0.379998258225, displaced: 0.0078350156335, unrecognised: 0.517111031811, missing: 0.094020187602}
+              1: {unobserved: 0.0191884058006, detected: 0.552417999292, displaced: 0.00131400791668, unrecognised: 0.227487726956, missing: 0.199591860035}
+              2: {unobserved: 0.0126940720075, detected: 0.419792162505, displaced: 0.100550993336, unrecognised: 0.446511326746, missing: 0.0204514454058}
+              4: {unobserved: 0.0126224040338, detected: 0.0932502212515, displaced: 0.000323380442374, unrecognised: 0.889923428964, missing: 0.00388056530849}
+              8: {unobserved: 0.00806904598571, detected: 0.163952668671, displaced: 0.000171421910746, unrecognised: 0.825749800504, missing: 0.00205706292895}
+              16: {unobserved: 0.000183067531367, detected: 0.0137724078629, displaced: 0.000283967172431, unrecognised: 0.982352951364, missing: 0.00340760606918}
+              32: {unobserved: 0.00105456015689, detected: 0.37999101045, displaced: 0.00783486619485, unrecognised: 0.51710116886, missing: 0.0940183943382}
             missing:
-              1: {unobserved: 0.0304970259099, detected: 0.076597975344, displaced: 0.111139121482, unrecognised: 0.0664827058187, missing: 0.715283171446}
-              2: {unobserved: 0.000802817563299, detected: 0.0202813600938, displaced: 0.0404221449091, unrecognised: 0.0284739476758, missing: 0.910019729758}
-              4: {unobserved: 0.00128513486715, detected: 0.00949239375508, displaced: 0.012298568826, unrecognised: 0.00271686707829, missing: 0.974207035474}
-              8: {unobserved: 6.3346008568e-05, detected: 0.00130189021611, displaced: 0.00785737710334, unrecognised: 7.32120180483e-05, missing: 0.990704174654}
-              16: {unobserved: 3.67297797971e-05, detected: 0.000138386501394, displaced: 9.73573376643e-06, unrecognised: 4.17245732847e-05, missing: 0.999773423412}
-              32: {unobserved: 0.000581441226675, detected: 0.00259570684664, displaced: 0.000182612541975, unrecognised: 0.000782625179893, missing: 0.995857614205}
+              1: {unobserved: 0.0695150141902, detected: 0.0891203200905, displaced: 0.0959815585886, unrecognised: 0.0572460556498, missing: 0.688137051481}
+              2: {unobserved: 0.000748663101604, detected: 0.0741260698268, displaced: 0.0374648093137, unrecognised: 0.0262708689785, missing: 0.861389588779}
+              4: {unobserved: 0.00129540788881, detected: 0.00949516023289, displaced: 0.0122982848064, unrecognised: 0.00271590080205, missing: 0.97419524627}
+              8: {unobserved: 7.17372980147e-05, detected: 0.0013044330089, displaced: 0.00785717385413, unrecognised: 7.25396323603e-05, missing: 0.990694116207}
+              16: {unobserved: 4.15952830949e-05, detected: 0.000139873447106, displaced: 9.64644462802e-06, unrecognised: 4.13419055487e-05, missing: 0.99976754292}
+              32: {unobserved: 0.000658463311247, detected: 0.00262321048684, displaced: 0.000180911068058, unrecognised: 0.000775333148821, missing: 0.995762081985}
           failure:
             unobserved:
-              1: {unobserved: 0.886864493085, detected: 8.7362955305e-05, displaced: 8.7362955305e-05, unrecognised: 0.000262088865915, missing: 0.112698692139}
-              2: {unobserved: 0.980871135509, detected: 0.00273269492729, displaced: 0.00273269492729, unrecognised: 0.00819808478188, missing: 0.00546538985459}
-              4: {unobserved: 0.994673276443, detected: 0.000760960508132, displaced: 0.000760960508132, unrecognised: 0.0022828815244, missing: 0.00152192101626}
-              8: {unobserved: 0.941551549042, detected: 3.07231590632e-05, displaced: 3.07231590632e-05, unrecognised: 0.0583255583218, missing: 6.14463181263e-05}
-              16: {unobserved: 0.865751978332, detected: 7.29583699523e-05, displaced: 7.29583699523e-05, unrecognised: 0.133956188188, missing: 0.000145916739905}
-              32: {unobserved: 0.999918835969, detected: 1.15948615406e-05, displaced: 1.15948615406e-05, unrecognised: 3.47845846219e-05, missing: 2.31897230812e-05}
+              1: {unobserved: 0.894732743934, detected: 9.54684388797e-05, displaced: 9.54684388797e-05, unrecognised: 0.000286405316639, missing: 0.104789913871}
+              2: {unobserved: 0.962486323339, detected: 0.00535909666579, displaced: 0.00535909666579, unrecognised: 0.0160772899974, missing: 0.0107181933316}
+              4: {unobserved: 0.964336500406, detected: 0.00509478565632, displaced: 0.00509478565632, unrecognised: 0.015284356969, missing: 0.0101895713126}
+              8: {unobserved: 0.923140294268, detected: 5.23682855618e-05, displaced: 5.23682855618e-05, unrecognised: 0.0766502325898, missing: 0.000104736571124}
+              16: {unobserved: 0.769057439717, detected: 0.000151453894403, displaced: 0.000151453894403, unrecognised: 0.230336744705, missing: 0.000302907788806}
+              32: {unobserved: 0.999137592443, detected: 0.00012320107963, displaced: 0.00012320107963, unrecognised: 0.000369603238891, missing: 0.000246402159261}
             detected:
-              1: {unobserved: 0.0587910463663, detected: 0.294802326269, displaced: 3.73730724154e-05, unrecognised: 0.645217869168, missing: 0.00115138512354}
-              2: {unobserved: 0.0169882777952, detected: 0.463569377155, displaced: 0.000137859173535, unrecognised: 0.519028767529, missing: 0.00027571834707}
-              4: {unobserved: 0.00279535945825, detected: 0.430602947006, displaced: 0.000514286362022, unrecognised: 0.565058834449, missing: 0.00102857272404}
-              8: {unobserved: 0.000553904980257, detected: 0.286238083481, displaced: 0.00217798019174, unrecognised: 0.706674070964, missing: 0.00435596038347}
-              16: {unobserved: 9.21440949022e-05, detected: 0.316872207857, displaced: 0.00704160461905, unrecognised: 0.661910834191, missing: 0.0140832092381}
-              32: {unobserved: 0.000462786314041, detected: 0.316754750816, displaced: 0.00703899446258, unrecognised: 0.661665479482, missing: 0.0140779889252}
+              1: {unobserved: 0.0866434085114, detected: 0.286087230336, displaced: 3.60298808231e-05, unrecognised: 0.626122743941, missing: 0.00111058733053}
+              2: {unobserved: 0.0248561269576, detected: 0.459870428551, displaced: 0.000136519151729, unrecognised: 0.514863887036, missing: 0.000273038303459}
+              4: {unobserved: 0.0133171634176, detected: 0.426180645025, displaced: 0.000508165219538, unrecognised: 0.558977695899, missing: 0.00101633043908}
+              8: {unobserved: 0.000447939103553, detected: 0.286263133302, displaced: 0.00217736642946, unrecognised: 0.706756828306, missing: 0.00435473285892}
+              16: {unobserved: 7.66884932825e-05, detected: 0.316877105759, displaced: 0.00704171346131, unrecognised: 0.661921065364, missing: 0.0140834269226}
+              32: {unobserved: 0.00046285920696, detected: 0.316754727716, displaced: 0.00703899394925, unrecognised: 0.661665431229, missing: 0.0140779878985}
             displaced:
               1: {unobserved: 0.0175281266569, detected: 0.130291968866, displaced: 0.00117380152132, unrecognised: 0.847484698392, missing: 0.00352140456395}
               2: {unobserved: 0.0221323423501, detected: 0.129681373954, displaced: 0.00116830066625, unrecognised: 0.843513081031, missing: 0.00350490199875}
@@ -369,41 +370,41 @@ models:
               16: {unobserved: 1.00946237915e-05, detected: 0.132615148742, displaced: 0.00119473106974, unrecognised: 0.862595832356, missing: 0.00358419320923}
               32: {unobserved: 2.5456068611e-05, detected: 0.132613111561, displaced: 0.00119471271676, unrecognised: 0.862582581504, missing: 0.00358413815029}
             unrecognised:
-              1: {unobserved: 0.00874411126488, detected: 0.279016180973, displaced: 3.19031409211e-06, unrecognised: 0.712233327133, missing: 3.19031409211e-06}
-              2: {unobserved: 0.0126910545764, detected: 0.208086491917, displaced: 2.62025977514e-06, unrecognised: 0.779217212987, missing: 2.62025977514e-06}
-              4: {unobserved: 0.0126182178599, detected: 0.0787590841283, displaced: 3.29743013487e-06, unrecognised: 0.908616103151, missing: 3.29743013487e-06}
-              8: {unobserved: 0.00806623868931, detected: 0.0256143971734, displaced: 2.28457839239e-06, unrecognised: 0.966314794981, missing: 2.28457839239e-06}
-              16: {unobserved: 0.000179759930613, detected: 0.000140663086682, displaced: 2.26875946261e-06, unrecognised: 0.999675039464, missing: 2.26875946261e-06}
-              32: {unobserved: 0.0010355067292, detected: 0.000639892997817, displaced: 1.03208548035e-05, unrecognised: 0.998303958563, missing: 1.03208548035e-05}
+              1: {unobserved: 0.0191884058006, detected: 0.276085899434, displaced: 3.14712568549e-06, unrecognised: 0.704719400514, missing: 3.14712568549e-06}
+              2: {unobserved: 0.0126940720075, detected: 0.208086035701, displaced: 2.61810708423e-06, unrecognised: 0.779214656077, missing: 2.61810708423e-06}
+              4: {unobserved: 0.0126224040338, detected: 0.078758723904, displaced: 3.29470396169e-06, unrecognised: 0.908612282654, missing: 3.29470396169e-06}
+              8: {unobserved: 0.00806904598571, detected: 0.0256142379475, displaced: 2.28269427784e-06, unrecognised: 0.966312150678, missing: 2.28269427784e-06}
+              16: {unobserved: 0.000183067531367, detected: 0.000140545940782, displaced: 2.26687001262e-06, unrecognised: 0.999671852788, missing: 2.26687001262e-06}
+              32: {unobserved: 0.00105456015689, detected: 0.000639329854618, displaced: 1.03117718487e-05, unrecognised: 0.998285486445, missing: 1.03117718487e-05}
             missing:
-              1: {unobserved: 0.0304970259099, detected: 0.161234188581, displaced: 0.161234188581, unrecognised: 0.485800408346, missing: 0.161234188581}
-              2: {unobserved: 0.000802817563299, detected: 0.199839436487, displaced: 0.199839436487, unrecognised: 0.399678872975, missing: 0.199839436487}
-              4: {unobserved: 0.00128513486715, detected: 0.199742973027, displaced: 0.199742973027, unrecognised: 0.399485946053, missing: 0.199742973027}
-              8: {unobserved: 6.3346008568e-05, detected: 0.199987330798, displaced: 0.199987330798, unrecognised: 0.399974661597, missing: 0.199987330798}
-              16: {unobserved: 3.67297797971e-05, detected: 0.199992654044, displaced: 0.199992654044, unrecognised: 0.399985308088, missing: 0.199992654044}
-              32: {unobserved: 0.000581441226675, detected: 0.199883711755, displaced: 0.199883711755, unrecognised: 0.399767423509, missing: 0.199883711755}
+              1: {unobserved: 0.0695150141902, detected: 0.154700264512, displaced: 0.154700264512, unrecognised: 0.466384192274, missing: 0.154700264512}
+              2: {unobserved: 0.000748663101604, detected: 0.19985026738, displaced: 0.19985026738, unrecognised: 0.399700534759, missing: 0.19985026738}
+              4: {unobserved: 0.00129540788881, detected: 0.199740918422, displaced: 0.199740918422, unrecognised: 0.399481836844, missing: 0.199740918422}
+              8: {unobserved: 7.17372980147e-05, detected: 0.19998565254, displaced: 0.19998565254, unrecognised: 0.399971305081, missing: 0.19998565254}
+              16: {unobserved: 4.15952830949e-05, detected: 0.199991680943, displaced: 0.199991680943, unrecognised: 0.399983361887, missing: 0.199991680943}
+              32: {unobserved: 0.000658463311247, detected: 0.199868307338, displaced: 0.199868307338, unrecognised: 0.399736614676, missing: 0.199868307338}
       pick-up:
         onset: 0.0701358507944
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.746681209095, detected: 0.2420531119, displaced: 0.00450692277909, unrecognised: 0.00458104390743, missing: 0.00217771231854}
-          failure: {unobserved: 0.746681209095, detected: 0.0397990013171, displaced: 9.39141216915e-06, unrecognised: 0.21348222394, missing: 2.81742365075e-05}
+          success: {unobserved: 0.746676251373, detected: 0.24205802915, displaced: 0.00450689534568, unrecognised: 0.00458106479137, missing: 0.00217775934004}
+          failure: {unobserved: 0.746676251373, detected: 0.0397972777999, displaced: 9.5098698613e-06, unrecognised: 0.213488431348, missing: 2.85296095839e-05}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.994320932709, detected: 0.000595392770308, displaced: 1.11187163087e-07, unrecognised: 3.94209032764e-07, missing: 0.00508316912455}
-              2: {unobserved: 0.999915244947, detected: 6.32551577031e-05, displaced: 2.09771009402e-05, unrecognised: 1.80433434523e-07, missing: 3.42360875761e-07}
-              4: {unobserved: 0.999838268554, detected: 2.16507379673e-05, displaced: 1.30888600241e-08, unrecognised: 0.000139979567129, missing: 8.80523310714e-08}
-              8: {unobserved: 0.999899008187, detected: 7.88739379131e-05, displaced: 7.88763781144e-06, unrecognised: 1.35954071662e-08, missing: 1.42166421906e-05}
-              16: {unobserved: 0.999943414564, detected: 1.75838837335e-05, displaced: 1.64865223091e-06, unrecognised: 6.59400192498e-06, missing: 3.07588978123e-05}
-              32: {unobserved: 0.997487128264, detected: 3.7841217695e-09, displaced: 0.000314108328683, unrecognised: 1.43282280593e-09, missing: 0.00219875819056}
+              1: {unobserved: 0.994281664572, detected: 0.000620737511213, displaced: 1.07877215914e-07, unrecognised: 3.82473765513e-07, missing: 0.00509710756561}
+              2: {unobserved: 0.999816604797, detected: 0.000142321084954, displaced: 2.02969636418e-05, unrecognised: 1.75022944777e-07, missing: 2.06021318532e-05}
+              4: {unobserved: 0.999770926484, detected: 6.93165677427e-05, displaced: 1.297102619e-08, unrecognised: 0.000138370177409, missing: 2.13738000479e-05}
+              8: {unobserved: 0.999883862397, detected: 9.3836754443e-05, displaced: 7.95223149431e-06, unrecognised: 1.37413298442e-08, missing: 1.43348753238e-05}
+              16: {unobserved: 0.999939808476, detected: 2.06263466003e-05, displaced: 1.67245319683e-06, unrecognised: 6.68919547239e-06, missing: 3.12035288502e-05}
+              32: {unobserved: 0.997487096305, detected: 4.87815240028e-09, displaced: 0.000314112161247, unrecognised: 1.45227437871e-09, missing: 0.0021987852032}
             detected:
-              1: {unobserved: 0.0245828637833, detected: 0.968504165795, displaced: 0.000238637024467, unrecognised: 0.00518393922731, missing: 0.00149039416958}
-              2: {unobserved: 0.0243293310278, detected: 0.966100487169, displaced: 0.00231032130038, unrecognised: 0.00689748876543, missing: 0.000362371736999}
-              4: {unobserved: 0.00129458606107, detected: 0.98877048401, displaced: 0.00493920360787, unrecognised: 0.00495662501661, missing: 3.91013048557e-05}
-              8: {unobserved: 0.115033326342, detected: 0.851904335718, displaced: 0.000956096636284, unrecognised: 0.0283267573785, missing: 0.00377948392536}
-              16: {unobserved: 0.0409168780886, detected: 0.928623555101, displaced: 4.07400949487e-06, unrecognised: 0.0304554066019, missing: 8.61992187262e-08}
-              32: {unobserved: 0.0109680356428, detected: 0.984620411079, displaced: 4.87097230393e-06, unrecognised: 0.00439335122393, missing: 1.3331082095e-05}
+              1: {unobserved: 0.0248399868108, detected: 0.968308595838, displaced: 0.000231647066522, unrecognised: 0.00517300412364, missing: 0.001446766161}
+              2: {unobserved: 0.0243615182234, detected: 0.966084100213, displaced: 0.00230852477767, unrecognised: 0.00689297629087, missing: 0.00035288049519}
+              4: {unobserved: 0.00131311206995, detected: 0.988755709624, displaced: 0.00493805059197, unrecognised: 0.0049550260475, missing: 3.81016668792e-05}
+              8: {unobserved: 0.115025453568, detected: 0.851912876385, displaced: 0.000955738135629, unrecognised: 0.0283255827181, missing: 0.00378034919298}
+              16: {unobserved: 0.0409135666067, detected: 0.928628645413, displaced: 3.97920747969e-06, unrecognised: 0.0304537258127, missing: 8.29601315853e-08}
+              32: {unobserved: 0.010969763205, detected: 0.984619262353, displaced: 4.76827165192e-06, unrecognised: 0.00439307251025, missing: 1.31336605149e-05}
             displaced:
               1: {unobserved: 0.0701125066275, detected: 0.0593855533029, displaced: 0.777973327205, unrecognised: 2.90815275696e-05, missing: 0.0924995313375}
               2: {unobserved: 0.0606617117506, detected: 0.0123621459836, displaced: 0.921932059702, unrecognised: 2.02498306517e-05, missing: 0.005023832733}
@@ -412,34 +413,34 @@ models:
               16: {unobserved: 0.000153544540829, detected: 0.000135175378561, displaced: 0.995002492499, unrecognised: 0.00116150689622, missing: 0.00354728068585}
               32: {unobserved: 0.00048366530361, detected: 0.000634201323345, displaced: 0.998406482381, unrecognised: 4.53000945247e-05, missing: 0.000430350897984}
             unrecognised:
-              1: {unobserved: 0.327081451664, detected: 0.546531786172, displaced: 0.000388294565807, unrecognised: 0.109737464013, missing: 0.0162610035857}
-              2: {unobserved: 0.148479216253, detected: 0.38046097241, displaced: 0.0150048380015, unrecognised: 0.423279884489, missing: 0.0327750888466}
-              4: {unobserved: 0.143322547986, detected: 0.147645506091, displaced: 0.000512364025915, unrecognised: 0.702371213586, missing: 0.00614836831097}
-              8: {unobserved: 0.101927925256, detected: 0.085334826101, displaced: 0.000469782915409, unrecognised: 0.806630070743, missing: 0.00563739498491}
-              16: {unobserved: 0.00257056700776, detected: 0.0468343806341, displaced: 0.000965657332661, unrecognised: 0.938041507034, missing: 0.0115878879919}
-              32: {unobserved: 0.00662724306688, detected: 0.377871205578, displaced: 0.00779115887791, unrecognised: 0.514216485942, missing: 0.0934939065349}
+              1: {unobserved: 0.327357915983, detected: 0.546361947488, displaced: 0.000387337955306, unrecognised: 0.109671514552, missing: 0.0162212840213}
+              2: {unobserved: 0.148488100911, detected: 0.380458296024, displaced: 0.0150049820253, unrecognised: 0.423275429919, missing: 0.0327731911213}
+              4: {unobserved: 0.143336920516, detected: 0.147631952031, displaced: 0.000511969680238, unrecognised: 0.70237552161, missing: 0.00614363616286}
+              8: {unobserved: 0.101963399274, detected: 0.085317524405, displaced: 0.000469407018188, unrecognised: 0.806616785085, missing: 0.00563288421826}
+              16: {unobserved: 0.00261786569855, detected: 0.0467986997422, displaced: 0.00096492164417, unrecognised: 0.938039453185, missing: 0.01157905973}
+              32: {unobserved: 0.00674918500407, detected: 0.377824819822, displaced: 0.00779020247056, unrecognised: 0.514153363057, missing: 0.0934824296467}
             missing:
-              1: {unobserved: 0.376403413101, detected: 0.129031267675, displaced: 0.0077964979162, unrecognised: 0.0323099492421, missing: 0.454458872066}
-              2: {unobserved: 0.0614681049144, detected: 0.0884645644857, displaced: 0.00532436836941, unrecognised: 0.0387037343798, missing: 0.806039227851}
-              4: {unobserved: 0.124526310171, detected: 0.0719328593565, displaced: 0.0931979060782, unrecognised: 0.020588275463, missing: 0.689754648931}
-              8: {unobserved: 0.000867840317382, detected: 0.034370949135, displaced: 0.00744107714384, unrecognised: 0.00193285617886, missing: 0.955387277225}
-              16: {unobserved: 0.000686846882206, detected: 0.00503735862149, displaced: 0.000354387038697, unrecognised: 0.00151880159442, missing: 0.992402605863}
-              32: {unobserved: 0.00273277376537, detected: 0.0218095249892, displaced: 0.00153433844145, unrecognised: 0.00657573617765, missing: 0.967347626626}
+              1: {unobserved: 0.378941849142, detected: 0.127634968968, displaced: 0.00764544694587, unrecognised: 0.0316838793738, missing: 0.45409385557}
+              2: {unobserved: 0.0614658697704, detected: 0.0921920795027, displaced: 0.00523801021776, unrecognised: 0.0380789852353, missing: 0.803025055274}
+              4: {unobserved: 0.124581301052, detected: 0.0719530357633, displaced: 0.0931947334005, unrecognised: 0.0205807277335, missing: 0.689690202051}
+              8: {unobserved: 0.000982800982801, detected: 0.0344382199418, displaced: 0.00743654864823, unrecognised: 0.00191511238728, missing: 0.95522731804}
+              16: {unobserved: 0.000777831793875, detected: 0.00509149645889, displaced: 0.00035113768682, unrecognised: 0.00150487580066, missing: 0.99227465826}
+              32: {unobserved: 0.00309477756286, detected: 0.0220413632656, displaced: 0.00152009401831, unrecognised: 0.00651468864992, missing: 0.966829076503}
           failure:
             unobserved:
-              1: {unobserved: 0.994320932709, detected: 3.87703930455e-05, displaced: 3.87703930455e-05, unrecognised: 0.000116311179137, missing: 0.00548521532583}
-              2: {unobserved: 0.999915244947, detected: 1.21078647077e-05, displaced: 1.21078647077e-05, unrecognised: 3.6323594123e-05, missing: 2.42157294153e-05}
-              4: {unobserved: 0.999838268554, detected: 2.31044923268e-05, displaced: 2.31044923268e-05, unrecognised: 6.93134769804e-05, missing: 4.62089846536e-05}
-              8: {unobserved: 0.999899008187, detected: 6.89460451199e-07, displaced: 6.89460451199e-07, unrecognised: 9.82339715174e-05, missing: 1.3789209024e-06}
-              16: {unobserved: 0.999943414564, detected: 3.8630279769e-07, displaced: 3.8630279769e-07, unrecognised: 5.50402245109e-05, missing: 7.7260559538e-07}
-              32: {unobserved: 0.997487128264, detected: 0.0003589816766, displaced: 0.0003589816766, unrecognised: 0.0010769450298, missing: 0.0007179633532}
+              1: {unobserved: 0.994281664572, detected: 4.45111732823e-05, displaced: 4.45111732823e-05, unrecognised: 0.000133533519847, missing: 0.0054957795614}
+              2: {unobserved: 0.999816604797, detected: 2.61993147706e-05, displaced: 2.61993147706e-05, unrecognised: 7.85979443117e-05, missing: 5.23986295412e-05}
+              4: {unobserved: 0.999770926484, detected: 3.27247880323e-05, displaced: 3.27247880323e-05, unrecognised: 9.81743640968e-05, missing: 6.54495760645e-05}
+              8: {unobserved: 0.999883862397, detected: 9.04007996519e-07, displaced: 9.04007996519e-07, unrecognised: 0.000112521570605, missing: 1.80801599304e-06}
+              16: {unobserved: 0.999939808476, detected: 4.68527142913e-07, displaced: 4.68527142913e-07, unrecognised: 5.83174155479e-05, missing: 9.37054285826e-07}
+              32: {unobserved: 0.997487096305, detected: 0.000358986242125, displaced: 0.000358986242125, unrecognised: 0.00107695872638, missing: 0.000717972484251}
             detected:
-              1: {unobserved: 0.0245828637833, detected: 0.308591069312, displaced: 0.000209059601775, unrecognised: 0.660176324216, missing: 0.00644068308706}
-              2: {unobserved: 0.0243293310278, detected: 0.404389402609, displaced: 0.000411783645538, unrecognised: 0.570045915427, missing: 0.000823567291076}
-              4: {unobserved: 0.00129458606107, detected: 0.116909046176, displaced: 0.00061843746186, unrecognised: 0.879941055377, missing: 0.00123687492372}
-              8: {unobserved: 0.115033326342, detected: 0.214609268066, displaced: 0.00094878789886, unrecognised: 0.667511041895, missing: 0.00189757579772}
-              16: {unobserved: 0.0409168780886, detected: 0.303934792155, displaced: 0.00675410649233, unrecognised: 0.634886010279, missing: 0.0135082129847}
-              32: {unobserved: 0.0109680356428, detected: 0.313425622508, displaced: 0.0069650138335, unrecognised: 0.654711300349, missing: 0.013930027667}
+              1: {unobserved: 0.0248399868108, detected: 0.30856925684, displaced: 0.000208138898249, unrecognised: 0.659966930857, missing: 0.00641568659413}
+              2: {unobserved: 0.0243615182234, detected: 0.404369223793, displaced: 0.000411260121938, unrecognised: 0.570035477618, missing: 0.000822520243876}
+              4: {unobserved: 0.00131311206995, detected: 0.116812256984, displaced: 0.000617661068143, unrecognised: 0.880021647742, missing: 0.00123532213629}
+              8: {unobserved: 0.115025453568, detected: 0.214625514909, displaced: 0.00094884812358, unrecognised: 0.667502487152, missing: 0.00189769624716}
+              16: {unobserved: 0.0409135666067, detected: 0.303935841568, displaced: 0.00675412981263, unrecognised: 0.634888202387, missing: 0.0135082596253}
+              32: {unobserved: 0.010969763205, detected: 0.313425075041, displaced: 0.00696500166757, unrecognised: 0.654710156752, missing: 0.0139300033351}
             displaced:
               1: {unobserved: 0.0701125066275, detected: 0.1233184131, displaced: 0.00111097669459, unrecognised: 0.802125173495, missing: 0.00333293008377}
               2: {unobserved: 0.0606617117506, detected: 0.12457174432, displaced: 0.00112226796685, unrecognised: 0.810277472062, missing: 0.00336680390054}
@@ -448,19 +449,19 @@ models:
               16: {unobserved: 0.000153544540829, detected: 0.132596124918, displaced: 0.00119455968394, unrecognised: 0.862472091806, missing: 0.00358367905182}
               32: {unobserved: 0.00048366530361, detected: 0.132552345462, displaced: 0.00119416527443, unrecognised: 0.862187328137, missing: 0.00358249582328}
             unrecognised:
-              1: {unobserved: 0.327081451664, detected: 0.123574977916, displaced: 8.18725351206e-06, unrecognised: 0.549327195913, missing: 8.18725351206e-06}
-              2: {unobserved: 0.148479216253, detected: 0.0608844125706, displaced: 8.54053947332e-06, unrecognised: 0.790619290098, missing: 8.54053947332e-06}
-              4: {unobserved: 0.143322547986, detected: 0.0988662757917, displaced: 1.2740341365e-05, unrecognised: 0.75778569554, missing: 1.2740341365e-05}
-              8: {unobserved: 0.101927925256, detected: 0.0317501486405, displaced: 5.14815696497e-05, unrecognised: 0.866218962964, missing: 5.14815696497e-05}
-              16: {unobserved: 0.00257056700776, detected: 0.00354498544682, displaced: 5.71771846262e-05, unrecognised: 0.993770093176, missing: 5.71771846262e-05}
-              32: {unobserved: 0.00662724306688, detected: 0.00755431919616, displaced: 0.000121843858003, unrecognised: 0.985574750021, missing: 0.000121843858003}
+              1: {unobserved: 0.327357915983, detected: 0.123515662203, displaced: 8.16210718237e-06, unrecognised: 0.5491100976, missing: 8.16210718237e-06}
+              2: {unobserved: 0.148488100911, detected: 0.0608835993228, displaced: 8.53350040491e-06, unrecognised: 0.790611232765, missing: 8.53350040491e-06}
+              4: {unobserved: 0.143336920516, detected: 0.0988648311496, displaced: 1.27297506675e-05, unrecognised: 0.757772788833, missing: 1.27297506675e-05}
+              8: {unobserved: 0.101963399274, detected: 0.0317472781068, displaced: 5.1439176231e-05, unrecognised: 0.866186444267, missing: 5.1439176231e-05}
+              16: {unobserved: 0.00261786569855, detected: 0.00354203820951, displaced: 5.71296485405e-05, unrecognised: 0.993725836795, missing: 5.71296485405e-05}
+              32: {unobserved: 0.00674918500407, detected: 0.0075477368716, displaced: 0.000121737691477, unrecognised: 0.985459602741, missing: 0.000121737691477}
             missing:
-              1: {unobserved: 0.376403413101, detected: 0.10370787133, displaced: 0.10370787133, unrecognised: 0.31247297291, missing: 0.10370787133}
-              2: {unobserved: 0.0614681049144, detected: 0.187706379017, displaced: 0.187706379017, unrecognised: 0.375412758034, missing: 0.187706379017}
-              4: {unobserved: 0.124526310171, detected: 0.175094737966, displaced: 0.175094737966, unrecognised: 0.350189475932, missing: 0.175094737966}
-              8: {unobserved: 0.000867840317382, detected: 0.199826431937, displaced: 0.199826431937, unrecognised: 0.399652863873, missing: 0.199826431937}
-              16: {unobserved: 0.000686846882206, detected: 0.199862630624, displaced: 0.199862630624, unrecognised: 0.399725261247, missing: 0.199862630624}
-              32: {unobserved: 0.00273277376537, detected: 0.199453445247, displaced: 0.199453445247, unrecognised: 0.398906890494, missing: 0.199453445247}
+              1: {unobserved: 0.378941849142, detected: 0.103255680296, displaced: 0.103255680296, unrecognised: 0.31129110997, missing: 0.103255680296}
+              2: {unobserved: 0.0614658697704, detected: 0.187706826046, displaced: 0.187706826046, unrecognised: 0.375413652092, missing: 0.187706826046}
+              4: {unobserved: 0.124581301052, detected: 0.17508373979, displaced: 0.17508373979, unrecognised: 0.350167479579, missing: 0.17508373979}
+              8: {unobserved: 0.000982800982801, detected: 0.199803439803, displaced: 0.199803439803, unrecognised: 0.399606879607, missing: 0.199803439803}
+              16: {unobserved: 0.000777831793875, detected: 0.199844433641, displaced: 0.199844433641, unrecognised: 0.399688867282, missing: 0.199844433641}
+              32: {unobserved: 0.00309477756286, detected: 0.199381044487, displaced: 0.199381044487, unrecognised: 0.398762088975, missing: 0.199381044487}
         detection:
           success: {effect: 0.0248333333333, pose: 0.034, held: 0.616333333333, grip: 0.138, still: 0.171833333333, seen: 0.015}
           failure: {effect: 0.125581395349, pose: 0.0139534883721, held: 0.0139534883721, grip: 0.0139534883721, still: 0.141860465116, seen: 0.690697674419}
@@ -468,24 +469,24 @@ models:
         onset: 0.00208441896821
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.99844482917, detected: 0.0013446137725, displaced: 8.94057661245e-05, unrecognised: 4.03837639258e-05, missing: 8.07675278516e-05}
-          failure: {unobserved: 0.99844482917, detected: 0.00020624129292, displaced: 1.85802966595e-06, unrecognised: 0.00134149741881, missing: 5.57408899784e-06}
+          success: {unobserved: 0.998424608633, detected: 0.00136536779822, displaced: 8.88451199974e-05, unrecognised: 4.02020591293e-05, missing: 8.09763895628e-05}
+          failure: {unobserved: 0.998424608633, detected: 0.000208922869447, displaced: 1.88218801304e-06, unrecognised: 0.00135893974541, missing: 5.64656403911e-06}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.995525019801, detected: 0.0041477489255, displaced: 7.74575136319e-07, unrecognised: 2.74622093786e-06, missing: 0.000323710477081}
-              2: {unobserved: 0.999652015311, detected: 0.000259711080185, displaced: 8.6127135591e-05, unrecognised: 7.40818043665e-07, missing: 1.40565474952e-06}
-              4: {unobserved: 0.999313049766, detected: 9.19609627805e-05, displaced: 5.55946024257e-08, unrecognised: 0.000594559676543, missing: 3.74000052682e-07}
-              8: {unobserved: 0.99956777597, detected: 0.000337564107338, displaced: 3.37574550893e-05, unrecognised: 5.81855249702e-08, missing: 6.08442821212e-05}
-              16: {unobserved: 0.999772989925, detected: 7.05432186001e-05, displaced: 6.61408119405e-06, unrecognised: 2.64538896123e-05, missing: 0.000123398885318}
-              32: {unobserved: 0.99999475878, detected: 1.48260507891e-08, displaced: 6.52651466086e-07, unrecognised: 5.61374738615e-09, missing: 4.56812843588e-06}
+              1: {unobserved: 0.995372769657, detected: 0.00431114251856, displaced: 7.49228206624e-07, unrecognised: 2.65635455076e-06, missing: 0.000312682241595}
+              2: {unobserved: 0.999247021617, detected: 0.000584337531495, displaced: 8.33346487984e-05, unrecognised: 7.18603821345e-07, missing: 8.4587599051e-05}
+              4: {unobserved: 0.999027016025, detected: 0.000294420371069, displaced: 5.50941061909e-08, unrecognised: 0.000587723834348, missing: 9.07846759611e-05}
+              8: {unobserved: 0.999502955131, detected: 0.000401601860984, displaced: 3.40339026648e-05, unrecognised: 5.88100437893e-08, missing: 6.13502954272e-05}
+              16: {unobserved: 0.99975852298, detected: 8.27490046678e-05, displaced: 6.7095661715e-06, unrecognised: 2.68357881352e-05, missing: 0.000125182661017}
+              32: {unobserved: 0.99999469614, detected: 1.91123013455e-08, displaced: 6.59845687836e-07, unrecognised: 5.6899217746e-09, missing: 4.61921160571e-06}
             detected:
-              1: {unobserved: 0.0170298809603, detected: 0.851410136497, displaced: 0.0114455122536, unrecognised: 0.0486321646049, missing: 0.0714823056845}
-              2: {unobserved: 0.00941749486547, detected: 0.937307198024, displaced: 0.0059877395984, unrecognised: 0.0149785830494, missing: 0.0323089844631}
-              4: {unobserved: 0.00706226725085, detected: 0.969525684802, displaced: 0.00708799169342, unrecognised: 0.00993472790981, missing: 0.00638932834401}
-              8: {unobserved: 0.0315725838747, detected: 0.953402572236, displaced: 0.00286047734525, unrecognised: 0.0102497021478, missing: 0.00191466439659}
-              16: {unobserved: 0.00672651892786, detected: 0.985987274384, displaced: 0.000375478441041, unrecognised: 0.00690278375211, missing: 7.94449505016e-06}
-              32: {unobserved: 0.0109680356428, detected: 0.984620411079, displaced: 4.87097230393e-06, unrecognised: 0.00439335122393, missing: 1.3331082095e-05}
+              1: {unobserved: 0.0234836689522, detected: 0.84786725676, displaced: 0.0111116561833, unrecognised: 0.0481388783349, missing: 0.0693985397696}
+              2: {unobserved: 0.0108852309885, detected: 0.937234477368, displaced: 0.00583087955481, unrecognised: 0.0145861575438, missing: 0.0314632545448}
+              4: {unobserved: 0.00859436818479, detected: 0.968591747923, displaced: 0.00690697647495, unrecognised: 0.00968086735393, missing: 0.00622604006328}
+              8: {unobserved: 0.0307286225037, detected: 0.954419119621, displaced: 0.00278351968229, unrecognised: 0.00997401537818, missing: 0.00209472281485}
+              16: {unobserved: 0.00657220387431, detected: 0.986310325862, displaced: 0.000366740448822, unrecognised: 0.00674308386129, missing: 7.64595363454e-06}
+              32: {unobserved: 0.010969763205, detected: 0.984619262353, displaced: 4.76827165192e-06, unrecognised: 0.00439307251025, missing: 1.31336605149e-05}
             displaced:
               1: {unobserved: 0.0262025119295, detected: 0.151598207593, displaced: 0.785994158504, unrecognised: 7.423871983e-05, missing: 0.0361308832537}
               2: {unobserved: 0.0213234235013, detected: 0.03656872706, displaced: 0.927186841486, unrecognised: 5.99014549006e-05, missing: 0.0148611064981}
@@ -494,34 +495,34 @@ models:
               16: {unobserved: 0.000291734627574, detected: 0.000378509742737, displaced: 0.986144499592, unrecognised: 0.00325237984281, missing: 0.0099328761947}
               32: {unobserved: 0.00048366530361, detected: 0.000634201323345, displaced: 0.998406482381, unrecognised: 4.53000945247e-05, missing: 0.000430350897984}
             unrecognised:
-              1: {unobserved: 0.0839434681428, detected: 0.529782298989, displaced: 0.00364455762843, unrecognised: 0.230002855596, missing: 0.152626819644}
-              2: {unobserved: 0.0345251785093, detected: 0.320736184444, displaced: 0.0205370922532, unrecognised: 0.579342345168, missing: 0.0448591996249}
-              4: {unobserved: 0.0299676439574, detected: 0.167181846325, displaced: 0.000580159641229, unrecognised: 0.795308434382, missing: 0.00696191569475}
-              8: {unobserved: 0.0121207177814, detected: 0.0938683087111, displaced: 0.00051676120695, unrecognised: 0.887293077817, missing: 0.0062011344834}
-              16: {unobserved: 0.00257056700776, detected: 0.0468343806341, displaced: 0.000965657332661, unrecognised: 0.938041507034, missing: 0.0115878879919}
-              32: {unobserved: 0.00662724306688, detected: 0.377871205578, displaced: 0.00779115887791, unrecognised: 0.514216485942, missing: 0.0934939065349}
+              1: {unobserved: 0.0861275362654, detected: 0.528521895149, displaced: 0.00363581540359, unrecognised: 0.229450836097, missing: 0.152263917085}
+              2: {unobserved: 0.0345571632798, detected: 0.320723663693, displaced: 0.0205369400419, unrecognised: 0.579326393778, missing: 0.0448558392074}
+              4: {unobserved: 0.0300107615484, detected: 0.167161872796, displaced: 0.000579697073608, unrecognised: 0.795291303699, missing: 0.00695636488329}
+              8: {unobserved: 0.0121597392013, detected: 0.0938492768455, displaced: 0.000516347720007, unrecognised: 0.887278463593, missing: 0.00619617264008}
+              16: {unobserved: 0.00261786569855, detected: 0.0467986997422, displaced: 0.00096492164417, unrecognised: 0.938039453185, missing: 0.01157905973}
+              32: {unobserved: 0.00674918500407, detected: 0.377824819822, displaced: 0.00779020247056, unrecognised: 0.514153363057, missing: 0.0934824296467}
             missing:
-              1: {unobserved: 0.0280875088215, detected: 0.366634647701, displaced: 0.0221532836058, unrecognised: 0.0918067928114, missing: 0.49131776706}
-              2: {unobserved: 0.00449577835447, detected: 0.206944831403, displaced: 0.0124552754082, unrecognised: 0.0905395039522, missing: 0.685564610882}
-              4: {unobserved: 0.0116947272911, detected: 0.163368111688, displaced: 0.011663571634, unrecognised: 0.0467584316178, missing: 0.76651515777}
-              8: {unobserved: 0.000867840317382, detected: 0.034370949135, displaced: 0.00744107714384, unrecognised: 0.00193285617886, missing: 0.955387277225}
-              16: {unobserved: 0.000686846882206, detected: 0.00503735862149, displaced: 0.000354387038697, unrecognised: 0.00151880159442, missing: 0.992402605863}
-              32: {unobserved: 0.00273277376537, detected: 0.0218095249892, displaced: 0.00153433844145, unrecognised: 0.00657573617765, missing: 0.967347626626}
+              1: {unobserved: 0.0336720681132, detected: 0.363001774411, displaced: 0.0217441256887, unrecognised: 0.0901109196477, missing: 0.491471112139}
+              2: {unobserved: 0.00449197860963, detected: 0.215664453255, displaced: 0.0122532501257, unrecognised: 0.0890779725934, missing: 0.678512345417}
+              4: {unobserved: 0.0117882117882, detected: 0.16341651609, displaced: 0.0116597095409, unrecognised: 0.0467420281734, missing: 0.766393534407}
+              8: {unobserved: 0.000982800982801, detected: 0.0344382199418, displaced: 0.00743654864823, unrecognised: 0.00191511238728, missing: 0.95522731804}
+              16: {unobserved: 0.000777831793875, detected: 0.00509149645889, displaced: 0.00035113768682, unrecognised: 0.00150487580066, missing: 0.99227465826}
+              32: {unobserved: 0.00309477756286, detected: 0.0220413632656, displaced: 0.00152009401831, unrecognised: 0.00651468864992, missing: 0.966829076503}
           failure:
             unobserved:
-              1: {unobserved: 0.995525019801, detected: 3.05502175412e-05, displaced: 3.05502175412e-05, unrecognised: 9.16506526236e-05, missing: 0.00432222911095}
-              2: {unobserved: 0.999652015311, detected: 4.9712098367e-05, displaced: 4.9712098367e-05, unrecognised: 0.000149136295101, missing: 9.9424196734e-05}
-              4: {unobserved: 0.999313049766, detected: 9.81357477112e-05, displaced: 9.81357477112e-05, unrecognised: 0.000294407243134, missing: 0.000196271495422}
-              8: {unobserved: 0.99956777597, detected: 2.95074783777e-06, displaced: 2.95074783777e-06, unrecognised: 0.000420421038722, missing: 5.90149567555e-06}
-              16: {unobserved: 0.999772989925, detected: 1.54977382223e-06, displaced: 1.54977382223e-06, unrecognised: 0.000220810979435, missing: 3.09954764446e-06}
-              32: {unobserved: 0.99999475878, detected: 7.48745671446e-07, displaced: 7.48745671446e-07, unrecognised: 2.24623701434e-06, missing: 1.49749134289e-06}
+              1: {unobserved: 0.995372769657, detected: 3.60180780247e-05, displaced: 3.60180780247e-05, unrecognised: 0.000108054234074, missing: 0.00444713995279}
+              2: {unobserved: 0.999247021617, detected: 0.000107568340452, displaced: 0.000107568340452, unrecognised: 0.000322705021357, missing: 0.000215136680905}
+              4: {unobserved: 0.999027016025, detected: 0.000138997710783, displaced: 0.000138997710783, unrecognised: 0.00041699313235, missing: 0.000277995421567}
+              8: {unobserved: 0.999502955131, detected: 3.86896686593e-06, displaced: 3.86896686593e-06, unrecognised: 0.000481569001656, missing: 7.73793373186e-06}
+              16: {unobserved: 0.99975852298, detected: 1.8796423568e-06, displaced: 1.8796423568e-06, unrecognised: 0.000233958450564, missing: 3.75928471361e-06}
+              32: {unobserved: 0.99999469614, detected: 7.57694216665e-07, displaced: 7.57694216665e-07, unrecognised: 2.27308264999e-06, missing: 1.51538843333e-06}
             detected:
-              1: {unobserved: 0.0170298809603, detected: 0.29062256372, displaced: 0.000467872509953, unrecognised: 0.677465522751, missing: 0.0144141600585}
-              2: {unobserved: 0.00941749486547, detected: 0.425043219699, displaced: 0.000840129099681, unrecognised: 0.563018898137, missing: 0.00168025819936}
-              4: {unobserved: 0.00706226725085, detected: 0.233294469192, displaced: 0.00123410500823, unrecognised: 0.755940948532, missing: 0.00246821001645}
-              8: {unobserved: 0.0315725838747, detected: 0.277354435585, displaced: 0.00211038468204, unrecognised: 0.684741826494, missing: 0.00422076936408}
-              16: {unobserved: 0.00672651892786, detected: 0.314769765128, displaced: 0.00699488366952, unrecognised: 0.657519064935, missing: 0.013989767339}
-              32: {unobserved: 0.0109680356428, detected: 0.313425622508, displaced: 0.0069650138335, unrecognised: 0.654711300349, missing: 0.013930027667}
+              1: {unobserved: 0.0234836689522, detected: 0.28871366513, displaced: 0.000464557308583, unrecognised: 0.67301856468, missing: 0.0143195439294}
+              2: {unobserved: 0.0108852309885, detected: 0.424420940957, displaced: 0.000838469984254, unrecognised: 0.562178418102, missing: 0.00167693996851}
+              4: {unobserved: 0.00859436818479, detected: 0.232926444948, displaced: 0.00123163099918, unrecognised: 0.754784293869, missing: 0.00246326199837}
+              8: {unobserved: 0.0307286225037, detected: 0.277591005408, displaced: 0.00211140473914, unrecognised: 0.685346157871, missing: 0.00422280947828}
+              16: {unobserved: 0.00657220387431, detected: 0.314818667786, displaced: 0.00699597039525, unrecognised: 0.657621217154, missing: 0.0139919407905}
+              32: {unobserved: 0.010969763205, detected: 0.313425075041, displaced: 0.00696500166757, unrecognised: 0.654710156752, missing: 0.0139300033351}
             displaced:
               1: {unobserved: 0.0262025119295, detected: 0.129141602361, displaced: 0.0011634378591, unrecognised: 0.840002134273, missing: 0.00349031357731}
               2: {unobserved: 0.0213234235013, detected: 0.12978864993, displaced: 0.00116926711649, unrecognised: 0.844210858103, missing: 0.00350780134946}
@@ -530,19 +531,19 @@ models:
               16: {unobserved: 0.000291734627574, detected: 0.132577798634, displaced: 0.00119439458228, unrecognised: 0.86235288841, missing: 0.00358318374685}
               32: {unobserved: 0.00048366530361, detected: 0.132552345462, displaced: 0.00119416527443, unrecognised: 0.862187328137, missing: 0.00358249582328}
             unrecognised:
-              1: {unobserved: 0.0839434681428, detected: 0.192602004993, displaced: 5.25125204025e-05, unrecognised: 0.723349501824, missing: 5.25125204025e-05}
-              2: {unobserved: 0.0345251785093, detected: 0.155035394803, displaced: 4.98024646329e-05, unrecognised: 0.810339821758, missing: 4.98024646329e-05}
-              4: {unobserved: 0.0299676439574, detected: 0.081249469101, displaced: 6.20159146178e-05, unrecognised: 0.888658855112, missing: 6.20159146178e-05}
-              8: {unobserved: 0.0121207177814, detected: 0.0349251635045, displaced: 5.66297266147e-05, unrecognised: 0.952840859261, missing: 5.66297266147e-05}
-              16: {unobserved: 0.00257056700776, detected: 0.00354498544682, displaced: 5.71771846262e-05, unrecognised: 0.993770093176, missing: 5.71771846262e-05}
-              32: {unobserved: 0.00662724306688, detected: 0.00755431919616, displaced: 0.000121843858003, unrecognised: 0.985574750021, missing: 0.000121843858003}
+              1: {unobserved: 0.0861275362654, detected: 0.192146115562, displaced: 5.23462481114e-05, unrecognised: 0.721621655676, missing: 5.23462481114e-05}
+              2: {unobserved: 0.0345571632798, detected: 0.155032069962, displaced: 4.97616163709e-05, unrecognised: 0.810311243525, missing: 4.97616163709e-05}
+              4: {unobserved: 0.0300107615484, detected: 0.0812455349467, displaced: 6.19647613663e-05, unrecognised: 0.888619773982, missing: 6.19647613663e-05}
+              8: {unobserved: 0.0121597392013, detected: 0.0349220059175, displaced: 5.65830938541e-05, unrecognised: 0.952805088694, missing: 5.65830938541e-05}
+              16: {unobserved: 0.00261786569855, detected: 0.00354203820951, displaced: 5.71296485405e-05, unrecognised: 0.993725836795, missing: 5.71296485405e-05}
+              32: {unobserved: 0.00674918500407, detected: 0.0075477368716, displaced: 0.000121737691477, unrecognised: 0.985459602741, missing: 0.000121737691477}
             missing:
-              1: {unobserved: 0.0280875088215, detected: 0.161634905797, displaced: 0.161634905797, unrecognised: 0.487007773787, missing: 0.161634905797}
-              2: {unobserved: 0.00449577835447, detected: 0.199100844329, displaced: 0.199100844329, unrecognised: 0.398201688658, missing: 0.199100844329}
-              4: {unobserved: 0.0116947272911, detected: 0.197661054542, displaced: 0.197661054542, unrecognised: 0.395322109084, missing: 0.197661054542}
-              8: {unobserved: 0.000867840317382, detected: 0.199826431937, displaced: 0.199826431937, unrecognised: 0.399652863873, missing: 0.199826431937}
-              16: {unobserved: 0.000686846882206, detected: 0.199862630624, displaced: 0.199862630624, unrecognised: 0.399725261247, missing: 0.199862630624}
-              32: {unobserved: 0.00273277376537, detected: 0.199453445247, displaced: 0.199453445247, unrecognised: 0.398906890494, missing: 0.199453445247}
+              1: {unobserved: 0.0336720681132, detected: 0.160659429166, displaced: 0.160659429166, unrecognised: 0.484349644387, missing: 0.160659429166}
+              2: {unobserved: 0.00449197860963, detected: 0.199101604278, displaced: 0.199101604278, unrecognised: 0.398203208556, missing: 0.199101604278}
+              4: {unobserved: 0.0117882117882, detected: 0.197642357642, displaced: 0.197642357642, unrecognised: 0.395284715285, missing: 0.197642357642}
+              8: {unobserved: 0.000982800982801, detected: 0.199803439803, displaced: 0.199803439803, unrecognised: 0.399606879607, missing: 0.199803439803}
+              16: {unobserved: 0.000777831793875, detected: 0.199844433641, displaced: 0.199844433641, unrecognised: 0.399688867282, missing: 0.199844433641}
+              32: {unobserved: 0.00309477756286, detected: 0.199381044487, displaced: 0.199381044487, unrecognised: 0.398762088975, missing: 0.199381044487}
         detection:
           success: {effect: 0.032, pose: 0.272, held: 0.264, grip: 0.104, still: 0.208, seen: 0.12}
           failure: {effect: 0.604651162791, pose: 0.0116279069767, held: 0.0116279069767, grip: 0.0116279069767, still: 0.0348837209302, seen: 0.325581395349}
@@ -550,24 +551,24 @@ models:
         onset: 0.0272496276176
         evidence_weight: 1
         cpt:
-          success: {unobserved: 0.664625290836, detected: 0.265257898051, displaced: 0.0028051554391, unrecognised: 0.0313959601617, missing: 0.0359156955121}
-          failure: {unobserved: 0.664625290836, detected: 0.0128349681373, displaced: 0.00011563034358, unrecognised: 0.322077219653, missing: 0.000346891030739}
+          success: {unobserved: 0.664620762986, detected: 0.265262013277, displaced: 0.00280511145643, unrecognised: 0.0313961513339, missing: 0.0359159609468}
+          failure: {unobserved: 0.664620762986, detected: 0.0129534222902, displaced: 0.00011669749811, unrecognised: 0.321959024731, missing: 0.000350092494331}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             unobserved:
-              1: {unobserved: 0.998819102448, detected: 0.00109454485534, displaced: 2.04401772084e-07, unrecognised: 7.24697191935e-07, missing: 8.54235981186e-05}
-              2: {unobserved: 0.999913626712, detected: 6.44628934111e-05, displaced: 2.13776183806e-05, unrecognised: 1.83878464299e-07, missing: 3.48897598926e-07}
-              4: {unobserved: 0.964961374662, detected: 0.00375640737045, displaced: 6.87073644744e-09, unrecognised: 0.0312821648754, missing: 4.62213179191e-08}
-              8: {unobserved: 0.978108913396, detected: 0.021068036063, displaced: 5.26612100621e-06, unrecognised: 9.07686952385e-09, missing: 0.000817775343182}
-              16: {unobserved: 0.964833257917, detected: 0.000522705915237, displaced: 0.000510307595767, unrecognised: 0.00611342887833, missing: 0.0280202996935}
-              32: {unobserved: 0.999998154164, detected: 5.22139020614e-09, displaced: 2.29848664457e-07, unrecognised: 1.9770312431e-09, missing: 1.60878857188e-06}
+              1: {unobserved: 0.998778925326, detected: 0.00113766260906, displaced: 1.9771299897e-07, unrecognised: 7.00982450894e-07, missing: 8.25133693097e-05}
+              2: {unobserved: 0.999813103218, detected: 0.000145038432638, displaced: 2.06844951671e-05, unrecognised: 1.78364671646e-07, missing: 2.09954899792e-05}
+              4: {unobserved: 0.964890845794, detected: 0.00378522134913, displaced: 6.81571119067e-09, unrecognised: 0.0313126950367, missing: 1.12310040886e-05}
+              8: {unobserved: 0.978088751556, detected: 0.0210876980112, displaced: 5.31168275433e-06, unrecognised: 9.17850351909e-09, missing: 0.000818229571928}
+              16: {unobserved: 0.964827653539, detected: 0.000525114870434, displaced: 0.000510366724112, unrecognised: 0.00611398943632, missing: 0.0280228754304}
+              32: {unobserved: 0.999998132104, detected: 6.73090794668e-09, displaced: 2.32382302035e-07, unrecognised: 2.003858091e-09, missing: 1.6267788762e-06}
             detected:
-              1: {unobserved: 0.00581849546811, detected: 0.696244002614, displaced: 0.00830641088115, unrecognised: 0.133792437326, missing: 0.15583865371}
-              2: {unobserved: 0.000210682211755, detected: 0.840109564206, displaced: 6.80354410409e-05, unrecognised: 0.0478925180634, missing: 0.111719200078}
-              4: {unobserved: 0.030942847042, detected: 0.903210566495, displaced: 0.00178870527591, unrecognised: 0.0329079938095, missing: 0.031149887378}
-              8: {unobserved: 0.0142285873638, detected: 0.970391174867, displaced: 1.98619992118e-05, unrecognised: 0.00979220426934, missing: 0.00556817150069}
-              16: {unobserved: 0.0200791355168, detected: 0.964491891434, displaced: 0.00236927670251, unrecognised: 0.0130596493337, missing: 4.70126370098e-08}
-              32: {unobserved: 0.0474455139952, detected: 0.942998176439, displaced: 3.31445003527e-08, unrecognised: 0.00955618571007, missing: 9.07112641232e-08}
+              1: {unobserved: 0.00599151927486, detected: 0.696136099754, displaced: 0.00830116271412, unrecognised: 0.133774249653, missing: 0.155796968604}
+              2: {unobserved: 0.000243517471777, detected: 0.840095160214, displaced: 6.62520545759e-05, unrecognised: 0.0478872851857, missing: 0.111707785074}
+              4: {unobserved: 0.030969081647, detected: 0.903190381845, displaced: 0.00178711779479, unrecognised: 0.0329053596283, missing: 0.0311480590845}
+              8: {unobserved: 0.0142169465173, detected: 0.970403923896, displaced: 1.93277496265e-05, unrecognised: 0.00979034742325, missing: 0.00556945441339}
+              16: {unobserved: 0.0200773200456, detected: 0.964494691221, displaced: 0.00236922717578, unrecognised: 0.0130587163119, missing: 4.5246018976e-08}
+              32: {unobserved: 0.0474455373406, detected: 0.942998157149, displaced: 3.24456740184e-08, unrecognised: 0.00955618369728, missing: 8.93679091383e-08}
             displaced:
               1: {unobserved: 0.0631012559648, detected: 0.388972489508, displaced: 0.535697339673, unrecognised: 2.50754295029e-05, missing: 0.0122038394248}
               2: {unobserved: 0.0142156156675, detected: 0.0182186823854, displaced: 0.960131997615, unrecognised: 2.98431383588e-05, missing: 0.00740386119376}
@@ -576,34 +577,34 @@ models:
               16: {unobserved: 0.000162074793097, detected: 0.000145573409482, displaced: 0.994621352403, unrecognised: 0.00125085293505, missing: 0.00382014645956}
               32: {unobserved: 0.00048366530361, detected: 0.000634201323345, displaced: 0.998406482381, unrecognised: 4.53000945247e-05, missing: 0.000430350897984}
             unrecognised:
-              1: {unobserved: 0.0506515639319, detected: 0.471577516104, displaced: 8.80036145514e-05, unrecognised: 0.280824833322, missing: 0.196858083028}
-              2: {unobserved: 0.0239311406642, detected: 0.303319709965, displaced: 0.0121167258539, unrecognised: 0.614214257745, missing: 0.0464181657717}
-              4: {unobserved: 0.00468244436834, detected: 0.166352187279, displaced: 4.90604493273e-05, unrecognised: 0.828327582512, missing: 0.000588725391927}
-              8: {unobserved: 0.00180906235543, detected: 0.0559105430312, displaced: 4.16396012547e-05, unrecognised: 0.941739079797, missing: 0.000499675215057}
-              16: {unobserved: 0.000803302189925, detected: 0.00867019366432, displaced: 0.000178766879677, unrecognised: 0.98820253471, missing: 0.00214520255612}
-              32: {unobserved: 0.00662724306688, detected: 0.377871205578, displaced: 0.00779115887791, unrecognised: 0.514216485942, missing: 0.0934939065349}
+              1: {unobserved: 0.05075362319, detected: 0.471522582023, displaced: 8.77879583546e-05, unrecognised: 0.280796914134, missing: 0.196839092695}
+              2: {unobserved: 0.0239344044163, detected: 0.303318553913, displaced: 0.0121166987904, unrecognised: 0.614212433377, missing: 0.0464179095032}
+              4: {unobserved: 0.00468918149194, detected: 0.166349981643, displaced: 4.90211806596e-05, unrecognised: 0.828323561517, missing: 0.000588254167915}
+              8: {unobserved: 0.00181488644796, detected: 0.0559088593827, displaced: 4.16061715906e-05, unrecognised: 0.941735373939, missing: 0.000499274059087}
+              16: {unobserved: 0.000818083030797, detected: 0.00866353601738, displaced: 0.000178629608606, unrecognised: 0.98819619604, missing: 0.00214355530327}
+              32: {unobserved: 0.00674918500407, detected: 0.377824819822, displaced: 0.00779020247056, unrecognised: 0.514153363057, missing: 0.0934824296467}
             missing:
-              1: {unobserved: 0.00123190828164, detected: 0.357780591564, displaced: 0.0049780141514, unrecognised: 0.123060489981, missing: 0.512948996022}
-              2: {unobserved: 0.000247020788707, detected: 0.254402928474, displaced: 0.00600084104491, unrecognised: 0.121187132259, missing: 0.618162077433}
-              4: {unobserved: 0.00125749755818, detected: 0.315912880958, displaced: 0.000662309673419, unrecognised: 0.0935102962685, missing: 0.588657015542}
-              8: {unobserved: 0.000413257293991, detected: 0.260703871433, displaced: 0.00232500618704, unrecognised: 0.000603931727577, missing: 0.735953933359}
-              16: {unobserved: 0.000686846882206, detected: 0.00503735862149, displaced: 0.000354387038697, unrecognised: 0.00151880159442, missing: 0.992402605863}
-              32: {unobserved: 0.00273277376537, detected: 0.0218095249892, displaced: 0.00153433844145, unrecognised: 0.00657573617765, missing: 0.967347626626}
+              1: {unobserved: 0.00147684509268, detected: 0.357656276235, displaced: 0.0049682496683, unrecognised: 0.123007730964, missing: 0.512890898041}
+              2: {unobserved: 0.000246812011518, detected: 0.254649241749, displaced: 0.00599513540944, unrecognised: 0.121145863312, missing: 0.617962947517}
+              4: {unobserved: 0.00126754965465, detected: 0.315914129095, displaced: 0.000662087221848, unrecognised: 0.093508920673, missing: 0.588647313356}
+              8: {unobserved: 0.000468000468, detected: 0.260719980724, displaced: 0.00232354747648, unrecognised: 0.000598376312066, missing: 0.735890095019}
+              16: {unobserved: 0.000777831793875, detected: 0.00509149645889, displaced: 0.00035113768682, unrecognised: 0.00150487580066, missing: 0.99227465826}
+              32: {unobserved: 0.00309477756286, detected: 0.0220413632656, displaced: 0.00152009401831, unrecognised: 0.00651468864992, missing: 0.966829076503}
           failure:
             unobserved:
-              1: {unobserved: 0.998819102448, detected: 8.06186296226e-06, displaced: 8.06186296226e-06, unrecognised: 2.41855888868e-05, missing: 0.00114058823761}
-              2: {unobserved: 0.999913626712, detected: 1.23390411221e-05, displaced: 1.23390411221e-05, unrecognised: 3.70171233664e-05, missing: 2.46780822443e-05}
-              4: {unobserved: 0.964961374662, detected: 0.00500551790541, displaced: 0.00500551790541, unrecognised: 0.0150165537162, missing: 0.0100110358108}
-              8: {unobserved: 0.978108913396, detected: 0.000149448137931, displaced: 0.000149448137931, unrecognised: 0.0212932940523, missing: 0.000298896275862}
-              16: {unobserved: 0.964833257917, detected: 0.000240079636815, displaced: 0.000240079636815, unrecognised: 0.0342064235356, missing: 0.000480159273629}
-              32: {unobserved: 0.999998154164, detected: 2.63690808252e-07, displaced: 2.63690808252e-07, unrecognised: 7.91072424756e-07, missing: 5.27381616504e-07}
+              1: {unobserved: 0.998778925326, detected: 9.50477058986e-06, displaced: 9.50477058986e-06, unrecognised: 2.85143117696e-05, missing: 0.00117355082087}
+              2: {unobserved: 0.999813103218, detected: 2.66995403509e-05, displaced: 2.66995403509e-05, unrecognised: 8.00986210528e-05, missing: 5.33990807018e-05}
+              4: {unobserved: 0.964890845794, detected: 0.00501559345795, displaced: 0.00501559345795, unrecognised: 0.0150467803739, missing: 0.0100311869159}
+              8: {unobserved: 0.978088751556, detected: 0.000170555817974, displaced: 0.000170555817974, unrecognised: 0.0212290251725, missing: 0.000341111635948}
+              16: {unobserved: 0.964827653539, detected: 0.000273779393994, displaced: 0.000273779393994, unrecognised: 0.0340772288853, missing: 0.000547558787988}
+              32: {unobserved: 0.999998132104, detected: 2.66842277751e-07, displaced: 2.66842277751e-07, unrecognised: 8.00526833253e-07, missing: 5.33684555502e-07}
             detected:
-              1: {unobserved: 0.00581849546811, detected: 0.29393729479, displaced: 0.000473208886888, unrecognised: 0.685192438337, missing: 0.0145785625178}
-              2: {unobserved: 0.000210682211755, detected: 0.305594000417, displaced: 0.000604028956443, unrecognised: 0.692383230502, missing: 0.00120805791289}
-              4: {unobserved: 0.030942847042, detected: 0.227683636808, displaced: 0.00120442425167, unrecognised: 0.737760243395, missing: 0.00240884850335}
-              8: {unobserved: 0.0142285873638, detected: 0.282321699298, displaced: 0.00214818049818, unrecognised: 0.697005171843, missing: 0.00429636099635}
-              16: {unobserved: 0.0200791355168, detected: 0.310538302125, displaced: 0.00690085115833, unrecognised: 0.648680008883, missing: 0.0138017023167}
-              32: {unobserved: 0.0474455139952, detected: 0.301865858241, displaced: 0.00670813018313, unrecognised: 0.630564237214, missing: 0.0134162603663}
+              1: {unobserved: 0.00599151927486, detected: 0.293885337619, displaced: 0.000472878834519, unrecognised: 0.685074217099, missing: 0.0145760471723}
+              2: {unobserved: 0.000243517471777, detected: 0.305458984749, displaced: 0.000603453235732, unrecognised: 0.692487138072, missing: 0.00120690647146}
+              4: {unobserved: 0.030969081647, detected: 0.227669603252, displaced: 0.001203834717, unrecognised: 0.73774981095, missing: 0.002407669434}
+              8: {unobserved: 0.0142169465173, detected: 0.282319807728, displaced: 0.00214737281964, unrecognised: 0.697021127296, missing: 0.00429474563928}
+              16: {unobserved: 0.0200773200456, detected: 0.31053887745, displaced: 0.00690086394334, unrecognised: 0.648681210674, missing: 0.0138017278867}
+              32: {unobserved: 0.0474455373406, detected: 0.301865850843, displaced: 0.00670813001873, unrecognised: 0.63056422176, missing: 0.0134162600375}
             displaced:
               1: {unobserved: 0.0631012559648, detected: 0.124248220535, displaced: 0.00111935333815, unrecognised: 0.808173110147, missing: 0.00335806001446}
               2: {unobserved: 0.0142156156675, detected: 0.130731262438, displaced: 0.00117775912107, unrecognised: 0.85034208541, missing: 0.0035332773632}
@@ -612,38 +613,38 @@ models:
               16: {unobserved: 0.000162074793097, detected: 0.132594993665, displaced: 0.00119454949248, unrecognised: 0.862464733572, missing: 0.00358364847744}
               32: {unobserved: 0.00048366530361, detected: 0.132552345462, displaced: 0.00119416527443, unrecognised: 0.862187328137, missing: 0.00358249582328}
             unrecognised:
-              1: {unobserved: 0.0506515639319, detected: 0.138935074442, displaced: 3.78803477748e-05, unrecognised: 0.810337600931, missing: 3.78803477748e-05}
-              2: {unobserved: 0.0239311406642, detected: 0.110822417653, displaced: 3.55998031463e-05, unrecognised: 0.865175242076, missing: 3.55998031463e-05}
-              4: {unobserved: 0.00468244436834, detected: 0.0833673459223, displaced: 6.36324429419e-05, unrecognised: 0.911822944824, missing: 6.36324429419e-05}
-              8: {unobserved: 0.00180906235543, detected: 0.0352897184236, displaced: 5.7220837531e-05, unrecognised: 0.962786777546, missing: 5.7220837531e-05}
-              16: {unobserved: 0.000803302189925, detected: 0.00355126652081, displaced: 5.72784922711e-05, unrecognised: 0.995530874305, missing: 5.72784922711e-05}
-              32: {unobserved: 0.00662724306688, detected: 0.00755431919616, displaced: 0.000121843858003, unrecognised: 0.985574750021, missing: 0.000121843858003}
+              1: {unobserved: 0.05075362319, detected: 0.138821696207, displaced: 3.78191093358e-05, unrecognised: 0.810349042384, missing: 3.78191093358e-05}
+              2: {unobserved: 0.0239344044163, detected: 0.110822266325, displaced: 3.55713182669e-05, unrecognised: 0.865172186622, missing: 3.55713182669e-05}
+              4: {unobserved: 0.00468918149194, detected: 0.0833664505568, displaced: 6.35823521636e-05, unrecognised: 0.911817203247, missing: 6.35823521636e-05}
+              8: {unobserved: 0.00181488644796, detected: 0.0352877158641, displaced: 5.71756428698e-05, unrecognised: 0.962783046402, missing: 5.71756428698e-05}
+              16: {unobserved: 0.000818083030797, detected: 0.00354842984092, displaced: 5.72327393697e-05, unrecognised: 0.99551902165, missing: 5.72327393697e-05}
+              32: {unobserved: 0.00674918500407, detected: 0.0075477368716, displaced: 0.000121737691477, unrecognised: 0.985459602741, missing: 0.000121737691477}
             missing:
-              1: {unobserved: 0.00123190828164, detected: 0.166101154048, displaced: 0.166101154048, unrecognised: 0.500464629575, missing: 0.166101154048}
-              2: {unobserved: 0.000247020788707, detected: 0.199950595842, displaced: 0.199950595842, unrecognised: 0.399901191685, missing: 0.199950595842}
-              4: {unobserved: 0.00125749755818, detected: 0.199748500488, displaced: 0.199748500488, unrecognised: 0.399497000977, missing: 0.199748500488}
-              8: {unobserved: 0.000413257293991, detected: 0.199917348541, displaced: 0.199917348541, unrecognised: 0.399834697082, missing: 0.199917348541}
-              16: {unobserved: 0.000686846882206, detected: 0.199862630624, displaced: 0.199862630624, unrecognised: 0.399725261247, missing: 0.199862630624}
-              32: {unobserved: 0.00273277376537, detected: 0.199453445247, displaced: 0.199453445247, unrecognised: 0.398906890494, missing: 0.199453445247}
+              1: {unobserved: 0.00147684509268, detected: 0.166012131889, displaced: 0.166012131889, unrecognised: 0.500486759239, missing: 0.166012131889}
+              2: {unobserved: 0.000246812011518, detected: 0.199950637598, displaced: 0.199950637598, unrecognised: 0.399901275195, missing: 0.199950637598}
+              4: {unobserved: 0.00126754965465, detected: 0.199746490069, displaced: 0.199746490069, unrecognised: 0.399492980138, missing: 0.199746490069}
+              8: {unobserved: 0.000468000468, detected: 0.199906399906, displaced: 0.199906399906, unrecognised: 0.399812799813, missing: 0.199906399906}
+              16: {unobserved: 0.000777831793875, detected: 0.199844433641, displaced: 0.199844433641, unrecognised: 0.399688867282, missing: 0.199844433641}
+              32: {unobserved: 0.00309477756286, detected: 0.199381044487, displaced: 0.199381044487, unrecognised: 0.398762088975, missing: 0.199381044487}
         detection:
           success: {effect: 0.0707096774194, pose: 0.0526451612903, held: 0.180129032258, grip: 0.213677419355, still: 0.233806451613, seen: 0.249032258065}
           failure: {effect: 0.295983086681, pose: 0.0126849894292, held: 0.0126849894292, grip: 0.0126849894292, still: 0.0380549682875, seen: 0.627906976744}
     next:  # P(symbol | previous symbol, the run it ends, latent)
       success:
         unobserved:
-          1: {unobserved: 0.974492612868, detected: 0.0236421688754, displaced: 4.41507827702e-06, unrecognised: 1.56534593458e-05, missing: 0.00184514971936}
-          2: {unobserved: 0.996380959239, detected: 0.00270099523392, displaced: 0.000895722210146, unrecognised: 7.70450765412e-06, missing: 1.4618809395e-05}
-          4: {unobserved: 0.986398385367, detected: 0.00182082706305, displaced: 1.10077312803e-06, unrecognised: 0.0117722815956, missing: 7.40520104311e-06}
-          8: {unobserved: 0.983316152439, detected: 0.0130299745432, displaced: 0.00130303776645, unrecognised: 2.24596126385e-06, missing: 0.00234858928988}
-          16: {unobserved: 0.982701832306, detected: 0.00537539325733, displaced: 0.000503992986987, unrecognised: 0.00201578638846, missing: 0.0094029950612}
-          32: {unobserved: 0.999147777677, detected: 2.41071585828e-06, displaced: 0.000106121128385, unrecognised: 9.1279532498e-07, missing: 0.000742777683667}
+          1: {unobserved: 0.973624787045, detected: 0.0245735123558, displaced: 4.27060077776e-06, unrecognised: 1.51412209393e-05, missing: 0.00178228877709}
+          2: {unobserved: 0.992169024815, detected: 0.00607711032755, displaced: 0.000866680347503, unrecognised: 7.47347974199e-06, missing: 0.00087971103013}
+          4: {unobserved: 0.980734917285, detected: 0.00582952334716, displaced: 1.09086330258e-06, unrecognised: 0.0116369319201, missing: 0.00179753658403}
+          8: {unobserved: 0.980814068052, detected: 0.015501831834, displaced: 0.00131370864286, unrecognised: 2.27006769027e-06, missing: 0.00236812140349}
+          16: {unobserved: 0.981599451077, detected: 0.00630547415568, displaced: 0.000511268942269, unrecognised: 0.0020448870559, missing: 0.00953891876946}
+          32: {unobserved: 0.999137592443, detected: 3.10766019878e-06, displaced: 0.000107290908842, unrecognised: 9.25181280553e-07, missing: 0.000751083807091}
         detected:
-          1: {unobserved: 0.0170298809603, detected: 0.851410136497, displaced: 0.0114455122536, unrecognised: 0.0486321646049, missing: 0.0714823056845}
-          2: {unobserved: 0.00941749486547, detected: 0.937307198024, displaced: 0.0059877395984, unrecognised: 0.0149785830494, missing: 0.0323089844631}
-          4: {unobserved: 0.00706226725085, detected: 0.969525684802, displaced: 0.00708799169342, unrecognised: 0.00993472790981, missing: 0.00638932834401}
-          8: {unobserved: 0.0315725838747, detected: 0.953402572236, displaced: 0.00286047734525, unrecognised: 0.0102497021478, missing: 0.00191466439659}
-          16: {unobserved: 0.00672651892786, detected: 0.985987274384, displaced: 0.000375478441041, unrecognised: 0.00690278375211, missing: 7.94449505016e-06}
-          32: {unobserved: 0.0109680356428, detected: 0.984620411079, displaced: 4.87097230393e-06, unrecognised: 0.00439335122393, missing: 1.3331082095e-05}
+          1: {unobserved: 0.0234836689522, detected: 0.84786725676, displaced: 0.0111116561833, unrecognised: 0.0481388783349, missing: 0.0693985397696}
+          2: {unobserved: 0.0108852309885, detected: 0.937234477368, displaced: 0.00583087955481, unrecognised: 0.0145861575438, missing: 0.0314632545448}
+          4: {unobserved: 0.00859436818479, detected: 0.968591747923, displaced: 0.00690697647495, unrecognised: 0.00968086735393, missing: 0.00622604006328}
+          8: {unobserved: 0.0307286225037, detected: 0.954419119621, displaced: 0.00278351968229, unrecognised: 0.00997401537818, missing: 0.00209472281485}
+          16: {unobserved: 0.00657220387431, detected: 0.986310325862, displaced: 0.000366740448822, unrecognised: 0.00674308386129, missing: 7.64595363454e-06}
+          32: {unobserved: 0.010969763205, detected: 0.984619262353, displaced: 4.76827165192e-06, unrecognised: 0.00439307251025, missing: 1.31336605149e-05}
         displaced:
           1: {unobserved: 0.0262025119295, detected: 0.151598207593, displaced: 0.785994158504, unrecognised: 7.423871983e-05, missing: 0.0361308832537}
           2: {unobserved: 0.0213234235013, detected: 0.03656872706, displaced: 0.927186841486, unrecognised: 5.99014549006e-05, missing: 0.0148611064981}
@@ -652,34 +653,34 @@ models:
           16: {unobserved: 0.000291734627574, detected: 0.000378509742737, displaced: 0.986144499592, unrecognised: 0.00325237984281, missing: 0.0099328761947}
           32: {unobserved: 0.00048366530361, detected: 0.000634201323345, displaced: 0.998406482381, unrecognised: 4.53000945247e-05, missing: 0.000430350897984}
         unrecognised:
-          1: {unobserved: 0.0839434681428, detected: 0.529782298989, displaced: 0.00364455762843, unrecognised: 0.230002855596, missing: 0.152626819644}
-          2: {unobserved: 0.0345251785093, detected: 0.320736184444, displaced: 0.0205370922532, unrecognised: 0.579342345168, missing: 0.0448591996249}
-          4: {unobserved: 0.0299676439574, detected: 0.167181846325, displaced: 0.000580159641229, unrecognised: 0.795308434382, missing: 0.00696191569475}
-          8: {unobserved: 0.0121207177814, detected: 0.0938683087111, displaced: 0.00051676120695, unrecognised: 0.887293077817, missing: 0.0062011344834}
-          16: {unobserved: 0.00257056700776, detected: 0.0468343806341, displaced: 0.000965657332661, unrecognised: 0.938041507034, missing: 0.0115878879919}
-          32: {unobserved: 0.00662724306688, detected: 0.377871205578, displaced: 0.00779115887791, unrecognised: 0.514216485942, missing: 0.0934939065349}
+          1: {unobserved: 0.0861275362654, detected: 0.528521895149, displaced: 0.00363581540359, unrecognised: 0.229450836097, missing: 0.152263917085}
+          2: {unobserved: 0.0345571632798, detected: 0.320723663693, displaced: 0.0205369400419, unrecognised: 0.579326393778, missing: 0.0448558392074}
+          4: {unobserved: 0.0300107615484, detected: 0.167161872796, displaced: 0.000579697073608, unrecognised: 0.795291303699, missing: 0.00695636488329}
+          8: {unobserved: 0.0121597392013, detected: 0.0938492768455, displaced: 0.000516347720007, unrecognised: 0.887278463593, missing: 0.00619617264008}
+          16: {unobserved: 0.00261786569855, detected: 0.0467986997422, displaced: 0.00096492164417, unrecognised: 0.938039453185, missing: 0.01157905973}
+          32: {unobserved: 0.00674918500407, detected: 0.377824819822, displaced: 0.00779020247056, unrecognised: 0.514153363057, missing: 0.0934824296467}
         missing:
-          1: {unobserved: 0.0280875088215, detected: 0.366634647701, displaced: 0.0221532836058, unrecognised: 0.0918067928114, missing: 0.49131776706}
-          2: {unobserved: 0.00449577835447, detected: 0.206944831403, displaced: 0.0124552754082, unrecognised: 0.0905395039522, missing: 0.685564610882}
-          4: {unobserved: 0.0116947272911, detected: 0.163368111688, displaced: 0.011663571634, unrecognised: 0.0467584316178, missing: 0.76651515777}
-          8: {unobserved: 0.000867840317382, detected: 0.034370949135, displaced: 0.00744107714384, unrecognised: 0.00193285617886, missing: 0.955387277225}
-          16: {unobserved: 0.000686846882206, detected: 0.00503735862149, displaced: 0.000354387038697, unrecognised: 0.00151880159442, missing: 0.992402605863}
-          32: {unobserved: 0.00273277376537, detected: 0.0218095249892, displaced: 0.00153433844145, unrecognised: 0.00657573617765, missing: 0.967347626626}
+          1: {unobserved: 0.0336720681132, detected: 0.363001774411, displaced: 0.0217441256887, unrecognised: 0.0901109196477, missing: 0.491471112139}
+          2: {unobserved: 0.00449197860963, detected: 0.215664453255, displaced: 0.0122532501257, unrecognised: 0.0890779725934, missing: 0.678512345417}
+          4: {unobserved: 0.0117882117882, detected: 0.16341651609, displaced: 0.0116597095409, unrecognised: 0.0467420281734, missing: 0.766393534407}
+          8: {unobserved: 0.000982800982801, detected: 0.0344382199418, displaced: 0.00743654864823, unrecognised: 0.00191511238728, missing: 0.95522731804}
+          16: {unobserved: 0.000777831793875, detected: 0.00509149645889, displaced: 0.00035113768682, unrecognised: 0.00150487580066, missing: 0.99227465826}
+          32: {unobserved: 0.00309477756286, detected: 0.0220413632656, displaced: 0.00152009401831, unrecognised: 0.00651468864992, missing: 0.966829076503}
       failure:
         unobserved:
-          1: {unobserved: 0.974492612868, detected: 0.000174136239985, displaced: 0.000174136239985, unrecognised: 0.000522408719954, missing: 0.0246367059324}
-          2: {unobserved: 0.996380959239, detected: 0.000517005823017, displaced: 0.000517005823017, unrecognised: 0.00155101746905, missing: 0.00103401164603}
-          4: {unobserved: 0.986398385367, detected: 0.00194308780468, displaced: 0.00194308780468, unrecognised: 0.00582926341405, missing: 0.00388617560937}
-          8: {unobserved: 0.983316152439, detected: 0.000113898866538, displaced: 0.000113898866538, unrecognised: 0.0162282520947, missing: 0.000227797733076}
-          16: {unobserved: 0.982701832306, detected: 0.000118092765254, displaced: 0.000118092765254, unrecognised: 0.016825796633, missing: 0.000236185530507}
-          32: {unobserved: 0.999147777677, detected: 0.000121746046176, displaced: 0.000121746046176, unrecognised: 0.000365238138529, missing: 0.000243492092353}
+          1: {unobserved: 0.973624787045, detected: 0.000205303044741, displaced: 0.000205303044741, unrecognised: 0.000615909134223, missing: 0.0253486977309}
+          2: {unobserved: 0.992169024815, detected: 0.0011187107407, displaced: 0.0011187107407, unrecognised: 0.00335613222211, missing: 0.00223742148141}
+          4: {unobserved: 0.980734917285, detected: 0.00275215467351, displaced: 0.00275215467351, unrecognised: 0.00825646402054, missing: 0.00550430934703}
+          8: {unobserved: 0.980814068052, detected: 0.000149342121025, displaced: 0.000149342121025, unrecognised: 0.0185885634639, missing: 0.00029868424205}
+          16: {unobserved: 0.981599451077, detected: 0.000143228747588, displaced: 0.000143228747588, unrecognised: 0.017827633933, missing: 0.000286457495177}
+          32: {unobserved: 0.999137592443, detected: 0.00012320107963, displaced: 0.00012320107963, unrecognised: 0.000369603238891, missing: 0.000246402159261}
         detected:
-          1: {unobserved: 0.0170298809603, detected: 0.29062256372, displaced: 0.000467872509953, unrecognised: 0.677465522751, missing: 0.0144141600585}
-          2: {unobserved: 0.00941749486547, detected: 0.425043219699, displaced: 0.000840129099681, unrecognised: 0.563018898137, missing: 0.00168025819936}
-          4: {unobserved: 0.00706226725085, detected: 0.233294469192, displaced: 0.00123410500823, unrecognised: 0.755940948532, missing: 0.00246821001645}
-          8: {unobserved: 0.0315725838747, detected: 0.277354435585, displaced: 0.00211038468204, unrecognised: 0.684741826494, missing: 0.00422076936408}
-          16: {unobserved: 0.00672651892786, detected: 0.314769765128, displaced: 0.00699488366952, unrecognised: 0.657519064935, missing: 0.013989767339}
-          32: {unobserved: 0.0109680356428, detected: 0.313425622508, displaced: 0.0069650138335, unrecognised: 0.654711300349, missing: 0.013930027667}
+          1: {unobserved: 0.0234836689522, detected: 0.28871366513, displaced: 0.000464557308583, unrecognised: 0.67301856468, missing: 0.0143195439294}
+          2: {unobserved: 0.0108852309885, detected: 0.424420940957, displaced: 0.000838469984254, unrecognised: 0.562178418102, missing: 0.00167693996851}
+          4: {unobserved: 0.00859436818479, detected: 0.232926444948, displaced: 0.00123163099918, unrecognised: 0.754784293869, missing: 0.00246326199837}
+          8: {unobserved: 0.0307286225037, detected: 0.277591005408, displaced: 0.00211140473914, unrecognised: 0.685346157871, missing: 0.00422280947828}
+          16: {unobserved: 0.00657220387431, detected: 0.314818667786, displaced: 0.00699597039525, unrecognised: 0.657621217154, missing: 0.0139919407905}
+          32: {unobserved: 0.010969763205, detected: 0.313425075041, displaced: 0.00696500166757, unrecognised: 0.654710156752, missing: 0.0139300033351}
         displaced:
           1: {unobserved: 0.0262025119295, detected: 0.129141602361, displaced: 0.0011634378591, unrecognised: 0.840002134273, missing: 0.00349031357731}
           2: {unobserved: 0.0213234235013, detected: 0.12978864993, displaced: 0.00116926711649, unrecognised: 0.844210858103, missing: 0.00350780134946}
@@ -688,19 +689,19 @@ models:
           16: {unobserved: 0.000291734627574, detected: 0.132577798634, displaced: 0.00119439458228, unrecognised: 0.86235288841, missing: 0.00358318374685}
           32: {unobserved: 0.00048366530361, detected: 0.132552345462, displaced: 0.00119416527443, unrecognised: 0.862187328137, missing: 0.00358249582328}
         unrecognised:
-          1: {unobserved: 0.0839434681428, detected: 0.192602004993, displaced: 5.25125204025e-05, unrecognised: 0.723349501824, missing: 5.25125204025e-05}
-          2: {unobserved: 0.0345251785093, detected: 0.155035394803, displaced: 4.98024646329e-05, unrecognised: 0.810339821758, missing: 4.98024646329e-05}
-          4: {unobserved: 0.0299676439574, detected: 0.081249469101, displaced: 6.20159146178e-05, unrecognised: 0.888658855112, missing: 6.20159146178e-05}
-          8: {unobserved: 0.0121207177814, detected: 0.0349251635045, displaced: 5.66297266147e-05, unrecognised: 0.952840859261, missing: 5.66297266147e-05}
-          16: {unobserved: 0.00257056700776, detected: 0.00354498544682, displaced: 5.71771846262e-05, unrecognised: 0.993770093176, missing: 5.71771846262e-05}
-          32: {unobserved: 0.00662724306688, detected: 0.00755431919616, displaced: 0.000121843858003, unrecognised: 0.985574750021, missing: 0.000121843858003}
+          1: {unobserved: 0.0861275362654, detected: 0.192146115562, displaced: 5.23462481114e-05, unrecognised: 0.721621655676, missing: 5.23462481114e-05}
+          2: {unobserved: 0.0345571632798, detected: 0.155032069962, displaced: 4.97616163709e-05, unrecognised: 0.810311243525, missing: 4.97616163709e-05}
+          4: {unobserved: 0.0300107615484, detected: 0.0812455349467, displaced: 6.19647613663e-05, unrecognised: 0.888619773982, missing: 6.19647613663e-05}
+          8: {unobserved: 0.0121597392013, detected: 0.0349220059175, displaced: 5.65830938541e-05, unrecognised: 0.952805088694, missing: 5.65830938541e-05}
+          16: {unobserved: 0.00261786569855, detected: 0.00354203820951, displaced: 5.71296485405e-05, unrecognised: 0.993725836795, missing: 5.71296485405e-05}
+          32: {unobserved: 0.00674918500407, detected: 0.0075477368716, displaced: 0.000121737691477, unrecognised: 0.985459602741, missing: 0.000121737691477}
         missing:
-          1: {unobserved: 0.0280875088215, detected: 0.161634905797, displaced: 0.161634905797, unrecognised: 0.487007773787, missing: 0.161634905797}
-          2: {unobserved: 0.00449577835447, detected: 0.199100844329, displaced: 0.199100844329, unrecognised: 0.398201688658, missing: 0.199100844329}
-          4: {unobserved: 0.0116947272911, detected: 0.197661054542, displaced: 0.197661054542, unrecognised: 0.395322109084, missing: 0.197661054542}
-          8: {unobserved: 0.000867840317382, detected: 0.199826431937, displaced: 0.199826431937, unrecognised: 0.399652863873, missing: 0.199826431937}
-          16: {unobserved: 0.000686846882206, detected: 0.199862630624, displaced: 0.199862630624, unrecognised: 0.399725261247, missing: 0.199862630624}
-          32: {unobserved: 0.00273277376537, detected: 0.199453445247, displaced: 0.199453445247, unrecognised: 0.398906890494, missing: 0.199453445247}
+          1: {unobserved: 0.0336720681132, detected: 0.160659429166, displaced: 0.160659429166, unrecognised: 0.484349644387, missing: 0.160659429166}
+          2: {unobserved: 0.00449197860963, detected: 0.199101604278, displaced: 0.199101604278, unrecognised: 0.398203208556, missing: 0.199101604278}
+          4: {unobserved: 0.0117882117882, detected: 0.197642357642, displaced: 0.197642357642, unrecognised: 0.395284715285, missing: 0.197642357642}
+          8: {unobserved: 0.000982800982801, detected: 0.199803439803, displaced: 0.199803439803, unrecognised: 0.399606879607, missing: 0.199803439803}
+          16: {unobserved: 0.000777831793875, detected: 0.199844433641, displaced: 0.199844433641, unrecognised: 0.399688867282, missing: 0.199844433641}
+          32: {unobserved: 0.00309477756286, detected: 0.199381044487, displaced: 0.199381044487, unrecognised: 0.398762088975, missing: 0.199381044487}
   gripper:
     prior: 0.0826446280992
     onset: 0.0804953560372
@@ -708,8 +709,8 @@ models:
     tick_onset: 0.122807017544
     evidence_weight: 1
     cpt:
-      success: {idle: 0.484620853813, holding: 0.510544569257, weak: 3.31135406185e-05, empty: 0.00307955927752, closed_empty: 0.00168879057155, off_command: 3.31135406185e-05}
-      failure: {idle: 0.484620853813, holding: 0.00186057453497, weak: 0.246991269517, empty: 0.209314635184, closed_empty: 0.0386069216006, off_command: 0.0186057453497}
+      success: {idle: 0.480786334223, holding: 0.514343118668, weak: 3.3359911705e-05, empty: 0.00310247178857, closed_empty: 0.00170135549696, off_command: 3.3359911705e-05}
+      failure: {idle: 0.480786334223, holding: 0.00152039140784, weak: 0.201831959391, empty: 0.263407811408, closed_empty: 0.0372495894921, off_command: 0.0152039140784}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.134328358209, pose: 0.373134328358, held: 0.208955223881, grip: 0.0149253731343, still: 0.149253731343, seen: 0.119402985075}
       failure: {effect: 0.04, pose: 0.02, held: 0.6, grip: 0.3, still: 0.02, seen: 0.02}
@@ -718,8 +719,8 @@ models:
         onset: 0.190677674579
         evidence_weight: 1
         cpt:
-          success: {idle: 0.00178388044348, holding: 0.99789493688, weak: 6.20141018707e-08, empty: 0.000317895928712, closed_empty: 3.1627191954e-06, off_command: 6.20141018707e-08}
-          failure: {idle: 0.00178388044348, holding: 0.0357905928484, weak: 0.2933121509, empty: 0.663004448347, closed_empty: 0.00412228438436, off_command: 0.0019866430768}
+          success: {idle: 0.00176976564745, holding: 0.997908982081, weak: 6.24759326222e-08, empty: 0.000317941047004, closed_empty: 3.18627256373e-06, off_command: 6.24759326222e-08}
+          failure: {idle: 0.00176976564745, holding: 0.0357401157304, weak: 0.288376027435, empty: 0.668515544271, closed_empty: 0.00397577969421, off_command: 0.00162276722213}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             idle:
@@ -744,19 +745,19 @@ models:
               16: {idle: 0.000240683541257, holding: 0.990380952272, weak: 6.42353711423e-05, empty: 0.00597388951623, closed_empty: 0.00327600392826, off_command: 6.42353711423e-05}
               32: {idle: 0.00057645193832, holding: 0.990048333591, weak: 6.42137977423e-05, empty: 0.00597188319004, closed_empty: 0.00327490368486, off_command: 6.42137977423e-05}
             empty:
-              1: {idle: 0.00031746031746, holding: 0.349544948611, weak: 0.00320044981876, empty: 0.640536241615, closed_empty: 0.00320044981876, off_command: 0.00320044981876}
-              2: {idle: 0.000270562770563, holding: 0.0152733568325, weak: 0.00305467136651, empty: 0.975292066297, closed_empty: 0.00305467136651, off_command: 0.00305467136651}
-              4: {idle: 0.000512032770097, holding: 0.00883630304585, weak: 0.00176726060917, empty: 0.985349882357, closed_empty: 0.00176726060917, off_command: 0.00176726060917}
-              8: {idle: 0.000369139904024, holding: 0.011196122564, weak: 0.0022392245128, empty: 0.981717063994, closed_empty: 0.0022392245128, off_command: 0.0022392245128}
-              16: {idle: 0.000471475719, holding: 0.056153287881, weak: 0.0112306575762, empty: 0.909683263671, closed_empty: 0.0112306575762, off_command: 0.0112306575762}
-              32: {idle: 0.000587889476778, holding: 0.0561467477822, weak: 0.0112293495564, empty: 0.909577314072, closed_empty: 0.0112293495564, off_command: 0.0112293495564}
+              1: {idle: 0.000214190093708, holding: 0.349492773459, weak: 0.00320364698826, empty: 0.640682095482, closed_empty: 0.00320364698826, off_command: 0.00320364698826}
+              2: {idle: 0.000182548375319, holding: 0.0152891093229, weak: 0.00305782186459, empty: 0.975354876708, closed_empty: 0.00305782186459, off_command: 0.00305782186459}
+              4: {idle: 0.000345467893078, holding: 0.0088474251204, weak: 0.00176948502408, empty: 0.985498651914, closed_empty: 0.00176948502408, off_command: 0.00176948502408}
+              8: {idle: 0.000243397833759, holding: 0.0112091469134, weak: 0.00224182938268, empty: 0.981821967105, closed_empty: 0.00224182938268, off_command: 0.00224182938268}
+              16: {idle: 0.000157492715962, holding: 0.0561709273755, weak: 0.0112341854751, empty: 0.909969023483, closed_empty: 0.0112341854751, off_command: 0.0112341854751}
+              32: {idle: 0.000147378504845, holding: 0.0561714955896, weak: 0.0112342991179, empty: 0.909978228552, closed_empty: 0.0112342991179, off_command: 0.0112342991179}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00626493502102, weak: 0.00626493502102, empty: 0.00626493502102, closed_empty: 0.862081162789, off_command: 0.00626493502102}
-              2: {idle: 0.14658210007, holding: 0.00732416577805, weak: 0.00732416577805, empty: 0.00732416577805, closed_empty: 0.824121236817, off_command: 0.00732416577805}
-              4: {idle: 0.0418604651163, holding: 0.0273754152824, weak: 0.0273754152824, empty: 0.0273754152824, closed_empty: 0.848637873754, off_command: 0.0273754152824}
-              8: {idle: 0.0299003322259, holding: 0.027717133365, weak: 0.027717133365, empty: 0.027717133365, closed_empty: 0.859231134314, off_command: 0.027717133365}
-              16: {idle: 0.0214669051878, holding: 0.0279580884232, weak: 0.0279580884232, empty: 0.0279580884232, closed_empty: 0.866700741119, off_command: 0.0279580884232}
-              32: {idle: 0.0239202657807, holding: 0.0278879924063, weak: 0.0278879924063, empty: 0.0278879924063, closed_empty: 0.864527764594, off_command: 0.0278879924063}
+              1: {idle: 0.110294117647, holding: 0.00631993128743, weak: 0.00631993128743, empty: 0.00631993128743, closed_empty: 0.864426157203, off_command: 0.00631993128743}
+              2: {idle: 0.143939393939, holding: 0.00738690839362, weak: 0.00738690839362, empty: 0.00738690839362, closed_empty: 0.826512972486, off_command: 0.00738690839362}
+              4: {idle: 0.0375, holding: 0.0275, weak: 0.0275, empty: 0.0275, closed_empty: 0.8525, off_command: 0.0275}
+              8: {idle: 0.0267857142857, holding: 0.027806122449, weak: 0.027806122449, empty: 0.027806122449, closed_empty: 0.861989795918, off_command: 0.027806122449}
+              16: {idle: 0.0170454545455, holding: 0.0280844155844, weak: 0.0280844155844, empty: 0.0280844155844, closed_empty: 0.870616883117, off_command: 0.0280844155844}
+              32: {idle: 0.0166666666667, holding: 0.0280952380952, weak: 0.0280952380952, empty: 0.0280952380952, closed_empty: 0.870952380952, off_command: 0.0280952380952}
             off_command:
               1: {idle: 0.211764705882, holding: 0.780841156817, weak: 5.06447760291e-05, empty: 0.00470996417071, closed_empty: 0.00258288357749, off_command: 5.06447760291e-05}
               2: {idle: 0.0840336134454, holding: 0.907374052165, weak: 5.8851605407e-05, empty: 0.00547319930285, closed_empty: 0.00300143187576, off_command: 5.8851605407e-05}
@@ -787,19 +788,19 @@ models:
               16: {idle: 0.000240683541257, holding: 6.26962663502e-05, weak: 0.999195050062, empty: 0.000376177598101, closed_empty: 6.26962663502e-05, off_command: 6.26962663502e-05}
               32: {idle: 0.00057645193832, holding: 0.000157135263284, weak: 0.998009330692, empty: 0.000942811579701, closed_empty: 0.000157135263284, off_command: 0.000157135263284}
             empty:
-              1: {idle: 0.00031746031746, holding: 8.92938255426e-05, weak: 0.012877521502, empty: 0.986358549053, closed_empty: 0.000267881476628, off_command: 8.92938255426e-05}
-              2: {idle: 0.000270562770563, holding: 7.30620142412e-05, weak: 0.0155857868149, empty: 0.9787292021, closed_empty: 0.00526832428586, off_command: 7.30620142412e-05}
-              4: {idle: 0.000512032770097, holding: 0.000263073623661, weak: 0.00157844174197, empty: 0.978413778581, closed_empty: 0.0189695996599, off_command: 0.000263073623661}
-              8: {idle: 0.000369139904024, holding: 0.000146144777463, weak: 0.000876868664777, empty: 0.998023267544, closed_empty: 0.000438434332389, off_command: 0.000146144777463}
-              16: {idle: 0.000471475719, holding: 0.000152284192907, weak: 0.000913705157444, empty: 0.997853398159, closed_empty: 0.000456852578722, off_command: 0.000152284192907}
-              32: {idle: 0.000587889476778, holding: 0.000192883739364, weak: 0.00115730243618, empty: 0.99729038939, closed_empty: 0.000578651218092, off_command: 0.000192883739364}
+              1: {idle: 0.000214190093708, holding: 5.62956731629e-05, weak: 0.0126808081828, empty: 0.986823523358, closed_empty: 0.000168887019489, off_command: 5.62956731629e-05}
+              2: {idle: 0.000182548375319, holding: 4.60615546312e-05, weak: 0.0154251181459, empty: 0.979112442766, closed_empty: 0.00518776760328, off_command: 4.60615546312e-05}
+              4: {idle: 0.000345467893078, holding: 0.000165843020076, weak: 0.000995058120458, empty: 0.979649411724, closed_empty: 0.0186783762222, off_command: 0.000165843020076}
+              8: {idle: 0.000243397833759, holding: 8.94222502884e-05, weak: 0.00053653350173, empty: 0.998772957413, closed_empty: 0.000268266750865, off_command: 8.94222502884e-05}
+              16: {idle: 0.000157492715962, holding: 4.60664478007e-05, weak: 0.000276398686804, empty: 0.999335776358, closed_empty: 0.000138199343402, off_command: 4.60664478007e-05}
+              32: {idle: 0.000147378504845, holding: 4.30245285788e-05, weak: 0.000258147171473, empty: 0.999379351681, closed_empty: 0.000129073585737, off_command: 4.30245285788e-05}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00768364549583, weak: 0.00768364549583, empty: 0.00768364549583, closed_empty: 0.856406320889, off_command: 0.00768364549583}
-              2: {idle: 0.14658210007, holding: 0.0058486663616, weak: 0.0058486663616, empty: 0.0058486663616, closed_empty: 0.830023234483, off_command: 0.0058486663616}
-              4: {idle: 0.0418604651163, holding: 0.00463242321459, weak: 0.00463242321459, empty: 0.00463242321459, closed_empty: 0.939609842025, off_command: 0.00463242321459}
-              8: {idle: 0.0299003322259, holding: 0.00295162170722, weak: 0.00295162170722, empty: 0.00295162170722, closed_empty: 0.958293180945, off_command: 0.00295162170722}
-              16: {idle: 0.0214669051878, holding: 0.00197210347865, weak: 0.00197210347865, empty: 0.00197210347865, closed_empty: 0.970644680898, off_command: 0.00197210347865}
-              32: {idle: 0.0239202657807, holding: 0.00224246528706, weak: 0.00224246528706, empty: 0.00224246528706, closed_empty: 0.967109873071, off_command: 0.00224246528706}
+              1: {idle: 0.110294117647, holding: 0.00656340405014, weak: 0.00656340405014, empty: 0.00656340405014, closed_empty: 0.863452266152, off_command: 0.00656340405014}
+              2: {idle: 0.143939393939, holding: 0.00500295159386, weak: 0.00500295159386, empty: 0.00500295159386, closed_empty: 0.836048799685, off_command: 0.00500295159386}
+              4: {idle: 0.0375, holding: 0.00397362385321, weak: 0.00397362385321, empty: 0.00397362385321, closed_empty: 0.946605504587, off_command: 0.00397362385321}
+              8: {idle: 0.0267857142857, holding: 0.00253148224608, weak: 0.00253148224608, empty: 0.00253148224608, closed_empty: 0.96308835673, off_command: 0.00253148224608}
+              16: {idle: 0.0170454545455, holding: 0.0014695333736, weak: 0.0014695333736, empty: 0.0014695333736, closed_empty: 0.97707641196, off_command: 0.0014695333736}
+              32: {idle: 0.0166666666667, holding: 0.00143203883495, weak: 0.00143203883495, empty: 0.00143203883495, closed_empty: 0.977605177994, off_command: 0.00143203883495}
             off_command:
               1: {idle: 0.211764705882, holding: 0.016226817422, weak: 0.016226817422, empty: 0.016226817422, closed_empty: 0.016226817422, off_command: 0.72332802443}
               2: {idle: 0.0840336134454, holding: 0.0163122159433, weak: 0.0163122159433, empty: 0.0163122159433, closed_empty: 0.0163122159433, off_command: 0.850717522781}
@@ -814,8 +815,8 @@ models:
         onset: 0.00223598211214
         evidence_weight: 1
         cpt:
-          success: {idle: 0.591061600744, holding: 0.386677182652, weak: 5.024350869e-08, empty: 0.0222585536979, closed_empty: 2.56241894319e-06, off_command: 5.024350869e-08}
-          failure: {idle: 0.591061600744, holding: 4.88204464395e-06, weak: 0.214062258347, empty: 0.158860558763, closed_empty: 0.0359618796548, off_command: 4.88204464395e-05}
+          success: {idle: 0.567590311742, holding: 0.408871051637, weak: 5.3521783566e-08, empty: 0.0235357999665, closed_empty: 2.72961096187e-06, off_command: 5.3521783566e-08}
+          failure: {idle: 0.567590311742, holding: 3.30612800598e-06, weak: 0.177300195237, empty: 0.219837316554, closed_empty: 0.0352358090586, off_command: 3.30612800598e-05}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             idle:
@@ -840,19 +841,19 @@ models:
               16: {idle: 1.48876417272e-05, holding: 0.990604630066, weak: 6.42498787174e-05, empty: 0.00597523872072, closed_empty: 0.00327674381459, off_command: 6.42498787174e-05}
               32: {idle: 8.54002871585e-05, holding: 0.990534778873, weak: 6.42453482211e-05, empty: 0.00597481738456, closed_empty: 0.00327651275927, off_command: 6.42453482211e-05}
             empty:
-              1: {idle: 0.0002035002035, holding: 0.103308555832, weak: 0.00159995357029, empty: 0.891688083254, closed_empty: 0.00159995357029, off_command: 0.00159995357029}
-              2: {idle: 0.000110059432093, holding: 0.00416448990061, weak: 0.000832897980122, empty: 0.993226756727, closed_empty: 0.000832897980122, off_command: 0.000832897980122}
-              4: {idle: 6.60687445287e-05, holding: 0.00139522636485, weak: 0.000279045272969, empty: 0.997701569072, closed_empty: 0.000279045272969, off_command: 0.000279045272969}
-              8: {idle: 3.43385957231e-05, holding: 0.00223931294493, weak: 0.000447862588986, empty: 0.996382760692, closed_empty: 0.000447862588986, off_command: 0.000447862588986}
-              16: {idle: 5.6016917109e-05, holding: 0.0561766282631, weak: 0.0112353256526, empty: 0.910061377862, closed_empty: 0.0112353256526, off_command: 0.0112353256526}
-              32: {idle: 8.70947373005e-05, holding: 0.0561748823181, weak: 0.0112349764636, empty: 0.910033093554, closed_empty: 0.0112349764636, off_command: 0.0112349764636}
+              1: {idle: 0.000137301342121, holding: 0.103293972967, weak: 0.00160164026599, empty: 0.891763804893, closed_empty: 0.00160164026599, off_command: 0.00160164026599}
+              2: {idle: 7.42569662316e-05, holding: 0.00416910131483, weak: 0.000833820262966, empty: 0.99325518093, closed_empty: 0.000833820262966, off_command: 0.000833820262966}
+              4: {idle: 4.45765023326e-05, holding: 0.00139697579107, weak: 0.000279395158213, empty: 0.997720262232, closed_empty: 0.000279395158213, off_command: 0.000279395158213}
+              8: {idle: 2.21270757963e-05, holding: 0.00224188891173, weak: 0.000448377782347, empty: 0.996390850665, closed_empty: 0.000448377782347, off_command: 0.000448377782347}
+              16: {idle: 9.26427740952e-06, holding: 0.0561792548159, weak: 0.0112358509632, empty: 0.910103928017, closed_empty: 0.0112358509632, off_command: 0.0112358509632}
+              32: {idle: 8.11257824835e-06, holding: 0.0561793195181, weak: 0.0112358639036, empty: 0.910104976193, closed_empty: 0.0112358639036, off_command: 0.0112358639036}
             closed_empty:
-              1: {idle: 0.0967363689662, holding: 0.00637879274527, weak: 0.00637879274527, empty: 0.00637879274527, closed_empty: 0.877748460053, off_command: 0.00637879274527}
-              2: {idle: 0.109936575053, holding: 0.00763866340023, weak: 0.00763866340023, empty: 0.00763866340023, closed_empty: 0.859508771346, off_command: 0.00763866340023}
-              4: {idle: 0.0251162790698, holding: 0.027853820598, weak: 0.027853820598, empty: 0.027853820598, closed_empty: 0.863468438538, off_command: 0.027853820598}
-              8: {idle: 0.0128144280968, holding: 0.0282053020544, weak: 0.0282053020544, empty: 0.0282053020544, closed_empty: 0.874364363686, off_command: 0.0282053020544}
-              16: {idle: 0.00660520159626, holding: 0.0283827085258, weak: 0.0283827085258, empty: 0.0283827085258, closed_empty: 0.8798639643, off_command: 0.0283827085258}
-              32: {idle: 0.00820123398196, holding: 0.0283371076005, weak: 0.0283371076005, empty: 0.0283371076005, closed_empty: 0.878450335616, off_command: 0.0283371076005}
+              1: {idle: 0.0945378151261, holding: 0.00643185450976, weak: 0.00643185450976, empty: 0.00643185450976, closed_empty: 0.879734766835, off_command: 0.00643185450976}
+              2: {idle: 0.107954545455, holding: 0.00769742002963, weak: 0.00769742002963, empty: 0.00769742002963, closed_empty: 0.861255774427, off_command: 0.00769742002963}
+              4: {idle: 0.0225, holding: 0.0279285714286, weak: 0.0279285714286, empty: 0.0279285714286, closed_empty: 0.865785714286, off_command: 0.0279285714286}
+              8: {idle: 0.0114795918367, holding: 0.0282434402332, weak: 0.0282434402332, empty: 0.0282434402332, closed_empty: 0.87554664723, off_command: 0.0282434402332}
+              16: {idle: 0.00464876033058, holding: 0.0284386068477, weak: 0.0284386068477, empty: 0.0284386068477, closed_empty: 0.881596812279, off_command: 0.0284386068477}
+              32: {idle: 0.00444444444444, holding: 0.0284444444444, weak: 0.0284444444444, empty: 0.0284444444444, closed_empty: 0.881777777778, off_command: 0.0284444444444}
             off_command:
               1: {idle: 0.211764705882, holding: 0.780841156817, weak: 5.06447760291e-05, empty: 0.00470996417071, closed_empty: 0.00258288357749, off_command: 5.06447760291e-05}
               2: {idle: 0.0840336134454, holding: 0.907374052165, weak: 5.8851605407e-05, empty: 0.00547319930285, closed_empty: 0.00300143187576, off_command: 5.8851605407e-05}
@@ -883,19 +884,19 @@ models:
               16: {idle: 1.48876417272e-05, holding: 2.00093025133e-06, weak: 0.999967103986, empty: 1.2005581508e-05, closed_empty: 2.00093025133e-06, off_command: 2.00093025133e-06}
               32: {idle: 8.54002871585e-05, holding: 1.25703272061e-05, weak: 0.999801466768, empty: 7.54219632367e-05, closed_empty: 1.25703272061e-05, off_command: 1.25703272061e-05}
             empty:
-              1: {idle: 0.0002035002035, holding: 6.42949136932e-05, weak: 0.0892687177715, empty: 0.910206307457, closed_empty: 0.00019288474108, off_command: 6.42949136932e-05}
-              2: {idle: 0.000110059432093, holding: 3.55460959731e-05, weak: 0.0886620615497, empty: 0.881567220214, closed_empty: 0.0295895666126, off_command: 3.55460959731e-05}
-              4: {idle: 6.60687445287e-05, holding: 2.86986477125e-05, weak: 0.000172191886275, empty: 0.979453319809, closed_empty: 0.0202510222646, off_command: 2.86986477125e-05}
-              8: {idle: 3.43385957231e-05, holding: 8.85715324758e-06, weak: 5.31429194855e-05, empty: 0.999868232719, closed_empty: 2.65714597427e-05, off_command: 8.85715324758e-06}
-              16: {idle: 5.6016917109e-05, holding: 9.61769664801e-06, weak: 5.7706179888e-05, empty: 0.99983818842, closed_empty: 2.8853089944e-05, off_command: 9.61769664801e-06}
-              32: {idle: 8.70947373005e-05, holding: 1.5430080911e-05, weak: 9.25804854661e-05, empty: 0.999743174373, closed_empty: 4.6290242733e-05, off_command: 1.5430080911e-05}
+              1: {idle: 0.000137301342121, holding: 4.05343134407e-05, weak: 0.0891280869634, empty: 0.910531940127, closed_empty: 0.000121602940322, off_command: 4.05343134407e-05}
+              2: {idle: 7.42569662316e-05, holding: 2.24093503254e-05, weak: 0.0885843158381, empty: 0.881746093865, closed_empty: 0.0295505146297, off_command: 2.24093503254e-05}
+              4: {idle: 4.45765023326e-05, holding: 1.80918411845e-05, weak: 0.000108551047107, empty: 0.979591368843, closed_empty: 0.0202193199252, off_command: 1.80918411845e-05}
+              8: {idle: 2.21270757963e-05, holding: 5.26009129002e-06, weak: 3.15605477401e-05, empty: 0.99992001192, closed_empty: 1.578027387e-05, off_command: 5.26009129002e-06}
+              16: {idle: 9.26427740952e-06, holding: 1.39594669333e-06, weak: 8.37568015996e-06, empty: 0.999975380309, closed_empty: 4.18784007998e-06, off_command: 1.39594669333e-06}
+              32: {idle: 8.11257824835e-06, holding: 1.21767053766e-06, weak: 7.30602322598e-06, empty: 0.999978493046, closed_empty: 3.65301161299e-06, off_command: 1.21767053766e-06}
             closed_empty:
-              1: {idle: 0.0967363689662, holding: 0.00568660715995, weak: 0.00568660715995, empty: 0.00568660715995, closed_empty: 0.880517202394, off_command: 0.00568660715995}
-              2: {idle: 0.109936575053, holding: 0.00342460158308, weak: 0.00342460158308, empty: 0.00342460158308, closed_empty: 0.876365018615, off_command: 0.00342460158308}
-              4: {idle: 0.0251162790698, holding: 0.00197081712945, weak: 0.00197081712945, empty: 0.00197081712945, closed_empty: 0.967000452412, off_command: 0.00197081712945}
-              8: {idle: 0.0128144280968, holding: 0.000801205822737, weak: 0.000801205822737, empty: 0.000801205822737, closed_empty: 0.983980748612, off_command: 0.000801205822737}
-              16: {idle: 0.00660520159626, holding: 0.000357591585868, weak: 0.000357591585868, empty: 0.000357591585868, closed_empty: 0.99196443206, off_command: 0.000357591585868}
-              32: {idle: 0.00820123398196, holding: 0.000462441939028, weak: 0.000462441939028, empty: 0.000462441939028, closed_empty: 0.989948998262, off_command: 0.000462441939028}
+              1: {idle: 0.0945378151261, holding: 0.00485913623638, weak: 0.00485913623638, empty: 0.00485913623638, closed_empty: 0.886025639928, off_command: 0.00485913623638}
+              2: {idle: 0.107954545455, holding: 0.00293083358297, weak: 0.00293083358297, empty: 0.00293083358297, closed_empty: 0.880322120214, off_command: 0.00293083358297}
+              4: {idle: 0.0225, holding: 0.00169185509249, weak: 0.00169185509249, empty: 0.00169185509249, closed_empty: 0.97073257963, off_command: 0.00169185509249}
+              8: {idle: 0.0114795918367, holding: 0.000687501018821, weak: 0.000687501018821, empty: 0.000687501018821, closed_empty: 0.985770404088, off_command: 0.000687501018821}
+              16: {idle: 0.00464876033058, holding: 0.000231576187346, weak: 0.000231576187346, empty: 0.000231576187346, closed_empty: 0.99442493492, off_command: 0.000231576187346}
+              32: {idle: 0.00444444444444, holding: 0.000219898336952, weak: 0.000219898336952, empty: 0.000219898336952, closed_empty: 0.994675962208, off_command: 0.000219898336952}
             off_command:
               1: {idle: 0.211764705882, holding: 0.016226817422, weak: 0.016226817422, empty: 0.016226817422, closed_empty: 0.016226817422, off_command: 0.72332802443}
               2: {idle: 0.0840336134454, holding: 0.0163122159433, weak: 0.0163122159433, empty: 0.0163122159433, closed_empty: 0.0163122159433, off_command: 0.850717522781}
@@ -907,8 +908,8 @@ models:
         onset: 0.0854321814074
         evidence_weight: 1
         cpt:
-          success: {idle: 0.596476773985, holding: 0.3995233256, weak: 1.58848881781e-08, empty: 1.47729460056e-06, closed_empty: 0.0039983913507, off_command: 1.58848881781e-08}
-          failure: {idle: 0.596476773985, holding: 4.28643326716e-05, weak: 0.0748049117853, empty: 0.177608916483, closed_empty: 0.000889434902936, off_command: 0.15017709851}
+          success: {idle: 0.596473170114, holding: 0.399526894726, weak: 1.60031447631e-08, empty: 1.48829246297e-06, closed_empty: 0.00399841486123, off_command: 1.60031447631e-08}
+          failure: {idle: 0.596473170114, holding: 3.5019763826e-05, weak: 0.0737490349196, empty: 0.178817577262, closed_empty: 0.000857984213736, off_command: 0.150067213727}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             idle:
@@ -933,19 +934,19 @@ models:
               16: {idle: 0.000240683541257, holding: 0.990380952272, weak: 6.42353711423e-05, empty: 0.00597388951623, closed_empty: 0.00327600392826, off_command: 6.42353711423e-05}
               32: {idle: 0.00057645193832, holding: 0.990048333591, weak: 6.42137977423e-05, empty: 0.00597188319004, closed_empty: 0.00327490368486, off_command: 6.42137977423e-05}
             empty:
-              1: {idle: 0.000293944738389, holding: 0.241122643614, weak: 0.00373429897865, empty: 0.747380514712, closed_empty: 0.00373429897865, off_command: 0.00373429897865}
-              2: {idle: 0.0002405002405, holding: 0.0152738161126, weak: 0.00305476322251, empty: 0.975321393979, closed_empty: 0.00305476322251, off_command: 0.00305476322251}
-              4: {idle: 0.000512032770097, holding: 0.00883630304585, weak: 0.00176726060917, empty: 0.985349882357, closed_empty: 0.00176726060917, off_command: 0.00176726060917}
-              8: {idle: 0.000369139904024, holding: 0.011196122564, weak: 0.0022392245128, empty: 0.981717063994, closed_empty: 0.0022392245128, off_command: 0.0022392245128}
-              16: {idle: 0.000471475719, holding: 0.056153287881, weak: 0.0112306575762, empty: 0.909683263671, closed_empty: 0.0112306575762, off_command: 0.0112306575762}
-              32: {idle: 0.000587889476778, holding: 0.0561467477822, weak: 0.0112293495564, empty: 0.909577314072, closed_empty: 0.0112293495564, off_command: 0.0112293495564}
+              1: {idle: 0.000198324160841, holding: 0.241066041316, weak: 0.00373788583637, empty: 0.747521977014, closed_empty: 0.00373788583637, off_command: 0.00373788583637}
+              2: {idle: 0.000162265222506, holding: 0.0152894194909, weak: 0.00305788389818, empty: 0.975374663592, closed_empty: 0.00305788389818, off_command: 0.00305788389818}
+              4: {idle: 0.000345467893078, holding: 0.0088474251204, weak: 0.00176948502408, empty: 0.985498651914, closed_empty: 0.00176948502408, off_command: 0.00176948502408}
+              8: {idle: 0.000243397833759, holding: 0.0112091469134, weak: 0.00224182938268, empty: 0.981821967105, closed_empty: 0.00224182938268, off_command: 0.00224182938268}
+              16: {idle: 0.000157492715962, holding: 0.0561709273755, weak: 0.0112341854751, empty: 0.909969023483, closed_empty: 0.0112341854751, off_command: 0.0112341854751}
+              32: {idle: 0.000147378504845, holding: 0.0561714955896, weak: 0.0112342991179, empty: 0.909978228552, closed_empty: 0.0112342991179, off_command: 0.0112342991179}
             closed_empty:
-              1: {idle: 0.136072161423, holding: 0.00145477469481, weak: 0.00145477469481, empty: 0.00145477469481, closed_empty: 0.858108739798, off_command: 0.00145477469481}
-              2: {idle: 0.198585696581, holding: 0.00194355193893, weak: 0.00194355193893, empty: 0.00194355193893, closed_empty: 0.793640095663, off_command: 0.00194355193893}
-              4: {idle: 0.0418604651163, holding: 0.0273754152824, weak: 0.0273754152824, empty: 0.0273754152824, closed_empty: 0.848637873754, off_command: 0.0273754152824}
-              8: {idle: 0.0299003322259, holding: 0.027717133365, weak: 0.027717133365, empty: 0.027717133365, closed_empty: 0.859231134314, off_command: 0.027717133365}
-              16: {idle: 0.0214669051878, holding: 0.0279580884232, weak: 0.0279580884232, empty: 0.0279580884232, closed_empty: 0.866700741119, off_command: 0.0279580884232}
-              32: {idle: 0.0239202657807, holding: 0.0278879924063, weak: 0.0278879924063, empty: 0.0278879924063, closed_empty: 0.864527764594, off_command: 0.0278879924063}
+              1: {idle: 0.135110294118, holding: 0.0014681670527, weak: 0.0014681670527, empty: 0.0014681670527, closed_empty: 0.859017037672, off_command: 0.0014681670527}
+              2: {idle: 0.197492163009, holding: 0.00196116001946, weak: 0.00196116001946, empty: 0.00196116001946, closed_empty: 0.794663196913, off_command: 0.00196116001946}
+              4: {idle: 0.0375, holding: 0.0275, weak: 0.0275, empty: 0.0275, closed_empty: 0.8525, off_command: 0.0275}
+              8: {idle: 0.0267857142857, holding: 0.027806122449, weak: 0.027806122449, empty: 0.027806122449, closed_empty: 0.861989795918, off_command: 0.027806122449}
+              16: {idle: 0.0170454545455, holding: 0.0280844155844, weak: 0.0280844155844, empty: 0.0280844155844, closed_empty: 0.870616883117, off_command: 0.0280844155844}
+              32: {idle: 0.0166666666667, holding: 0.0280952380952, weak: 0.0280952380952, empty: 0.0280952380952, closed_empty: 0.870952380952, off_command: 0.0280952380952}
             off_command:
               1: {idle: 0.302745098039, holding: 0.690714217324, weak: 4.47992098407e-05, empty: 0.00416632651519, closed_empty: 0.00228475970188, off_command: 4.47992098407e-05}
               2: {idle: 0.0720288115246, holding: 0.919266241578, weak: 5.96229239576e-05, empty: 0.00554493192805, closed_empty: 0.00304076912184, off_command: 5.96229239576e-05}
@@ -976,19 +977,19 @@ models:
               16: {idle: 0.000240683541257, holding: 6.26962663502e-05, weak: 0.999195050062, empty: 0.000376177598101, closed_empty: 6.26962663502e-05, off_command: 6.26962663502e-05}
               32: {idle: 0.00057645193832, holding: 0.000157135263284, weak: 0.998009330692, empty: 0.000942811579701, closed_empty: 0.000157135263284, off_command: 0.000157135263284}
             empty:
-              1: {idle: 0.000293944738389, holding: 7.65369541551e-05, weak: 0.011037787516, empty: 0.988285582975, closed_empty: 0.000229610862465, off_command: 7.65369541551e-05}
-              2: {idle: 0.0002405002405, holding: 6.26248527973e-05, weak: 0.0133593032597, empty: 0.981759220855, closed_empty: 0.00451572593935, off_command: 6.26248527973e-05}
-              4: {idle: 0.000512032770097, holding: 0.000263073623661, weak: 0.00157844174197, empty: 0.978413778581, closed_empty: 0.0189695996599, off_command: 0.000263073623661}
-              8: {idle: 0.000369139904024, holding: 0.000146144777463, weak: 0.000876868664777, empty: 0.998023267544, closed_empty: 0.000438434332389, off_command: 0.000146144777463}
-              16: {idle: 0.000471475719, holding: 0.000152284192907, weak: 0.000913705157444, empty: 0.997853398159, closed_empty: 0.000456852578722, off_command: 0.000152284192907}
-              32: {idle: 0.000587889476778, holding: 0.000192883739364, weak: 0.00115730243618, empty: 0.99729038939, closed_empty: 0.000578651218092, off_command: 0.000192883739364}
+              1: {idle: 0.000198324160841, holding: 4.82531744043e-05, weak: 0.0108692056503, empty: 0.988691204317, closed_empty: 0.000144759523213, off_command: 4.82531744043e-05}
+              2: {idle: 0.000162265222506, holding: 3.94814470026e-05, weak: 0.0132215681703, empty: 0.982090532876, closed_empty: 0.00444667083711, off_command: 3.94814470026e-05}
+              4: {idle: 0.000345467893078, holding: 0.000165843020076, weak: 0.000995058120458, empty: 0.979649411724, closed_empty: 0.0186783762222, off_command: 0.000165843020076}
+              8: {idle: 0.000243397833759, holding: 8.94222502884e-05, weak: 0.00053653350173, empty: 0.998772957413, closed_empty: 0.000268266750865, off_command: 8.94222502884e-05}
+              16: {idle: 0.000157492715962, holding: 4.60664478007e-05, weak: 0.000276398686804, empty: 0.999335776358, closed_empty: 0.000138199343402, off_command: 4.60664478007e-05}
+              32: {idle: 0.000147378504845, holding: 4.30245285788e-05, weak: 0.000258147171473, empty: 0.999379351681, closed_empty: 0.000129073585737, off_command: 4.30245285788e-05}
             closed_empty:
-              1: {idle: 0.136072161423, holding: 0.0074825940548, weak: 0.0074825940548, empty: 0.0074825940548, closed_empty: 0.833997462358, off_command: 0.0074825940548}
-              2: {idle: 0.198585696581, holding: 0.00549227392406, weak: 0.00549227392406, empty: 0.00549227392406, closed_empty: 0.779445207723, off_command: 0.00549227392406}
-              4: {idle: 0.0418604651163, holding: 0.00463242321459, weak: 0.00463242321459, empty: 0.00463242321459, closed_empty: 0.939609842025, off_command: 0.00463242321459}
-              8: {idle: 0.0299003322259, holding: 0.00295162170722, weak: 0.00295162170722, empty: 0.00295162170722, closed_empty: 0.958293180945, off_command: 0.00295162170722}
-              16: {idle: 0.0214669051878, holding: 0.00197210347865, weak: 0.00197210347865, empty: 0.00197210347865, closed_empty: 0.970644680898, off_command: 0.00197210347865}
-              32: {idle: 0.0239202657807, holding: 0.00224246528706, weak: 0.00224246528706, empty: 0.00224246528706, closed_empty: 0.967109873071, off_command: 0.00224246528706}
+              1: {idle: 0.135110294118, holding: 0.00638033389585, weak: 0.00638033389585, empty: 0.00638033389585, closed_empty: 0.839368370299, off_command: 0.00638033389585}
+              2: {idle: 0.197492163009, holding: 0.00468998086553, weak: 0.00468998086553, empty: 0.00468998086553, closed_empty: 0.783747913528, off_command: 0.00468998086553}
+              4: {idle: 0.0375, holding: 0.00397362385321, weak: 0.00397362385321, empty: 0.00397362385321, closed_empty: 0.946605504587, off_command: 0.00397362385321}
+              8: {idle: 0.0267857142857, holding: 0.00253148224608, weak: 0.00253148224608, empty: 0.00253148224608, closed_empty: 0.96308835673, off_command: 0.00253148224608}
+              16: {idle: 0.0170454545455, holding: 0.0014695333736, weak: 0.0014695333736, empty: 0.0014695333736, closed_empty: 0.97707641196, off_command: 0.0014695333736}
+              32: {idle: 0.0166666666667, holding: 0.00143203883495, weak: 0.00143203883495, empty: 0.00143203883495, closed_empty: 0.977605177994, off_command: 0.00143203883495}
             off_command:
               1: {idle: 0.302745098039, holding: 0.0118485755139, weak: 0.0118485755139, empty: 0.0118485755139, closed_empty: 0.0118485755139, off_command: 0.649860599905}
               2: {idle: 0.0720288115246, holding: 0.0121166011443, weak: 0.0121166011443, empty: 0.0121166011443, closed_empty: 0.0121166011443, off_command: 0.879504783898}
@@ -1003,8 +1004,8 @@ models:
         onset: 0.00328552473621
         evidence_weight: 1
         cpt:
-          success: {idle: 0.585828687818, holding: 0.413841980666, weak: 6.35874836836e-08, empty: 0.000325961379272, closed_empty: 3.24296166786e-06, off_command: 6.35874836836e-08}
-          failure: {idle: 0.585828687818, holding: 0.00149520329308, weak: 0.198488237156, empty: 0.168210370471, closed_empty: 0.0310254683313, off_command: 0.0149520329308}
+          success: {idle: 0.585813996172, holding: 0.413856597411, weak: 6.4061720201e-08, empty: 0.000326011146032, closed_empty: 3.26714773025e-06, off_command: 6.4061720201e-08}
+          failure: {idle: 0.585813996172, holding: 0.00121284334942, weak: 0.161004954636, empty: 0.210125110288, closed_empty: 0.0297146620609, off_command: 0.0121284334942}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             idle:
@@ -1029,19 +1030,19 @@ models:
               16: {idle: 0.000240683541257, holding: 0.990380952272, weak: 6.42353711423e-05, empty: 0.00597388951623, closed_empty: 0.00327600392826, off_command: 6.42353711423e-05}
               32: {idle: 0.00057645193832, holding: 0.990048333591, weak: 6.42137977423e-05, empty: 0.00597188319004, closed_empty: 0.00327490368486, off_command: 6.42137977423e-05}
             empty:
-              1: {idle: 0.000610500610501, holding: 0.349442485329, weak: 0.00319951166018, empty: 0.64034847908, closed_empty: 0.00319951166018, off_command: 0.00319951166018}
-              2: {idle: 0.000541125541126, holding: 0.0152692233124, weak: 0.00305384466249, empty: 0.975028117159, closed_empty: 0.00305384466249, off_command: 0.00305384466249}
-              4: {idle: 0.000512032770097, holding: 0.00883630304585, weak: 0.00176726060917, empty: 0.985349882357, closed_empty: 0.00176726060917, off_command: 0.00176726060917}
-              8: {idle: 0.000369139904024, holding: 0.011196122564, weak: 0.0022392245128, empty: 0.981717063994, closed_empty: 0.0022392245128, off_command: 0.0022392245128}
-              16: {idle: 0.000471475719, holding: 0.056153287881, weak: 0.0112306575762, empty: 0.909683263671, closed_empty: 0.0112306575762, off_command: 0.0112306575762}
-              32: {idle: 0.000587889476778, holding: 0.0561467477822, weak: 0.0112293495564, empty: 0.909577314072, closed_empty: 0.0112293495564, off_command: 0.0112293495564}
+              1: {idle: 0.000411904026362, holding: 0.349423659065, weak: 0.00320301344692, empty: 0.640555396568, closed_empty: 0.00320301344692, off_command: 0.00320301344692}
+              2: {idle: 0.000365096750639, holding: 0.0152863178113, weak: 0.00305726356226, empty: 0.975176794751, closed_empty: 0.00305726356226, off_command: 0.00305726356226}
+              4: {idle: 0.000345467893078, holding: 0.0088474251204, weak: 0.00176948502408, empty: 0.985498651914, closed_empty: 0.00176948502408, off_command: 0.00176948502408}
+              8: {idle: 0.000243397833759, holding: 0.0112091469134, weak: 0.00224182938268, empty: 0.981821967105, closed_empty: 0.00224182938268, off_command: 0.00224182938268}
+              16: {idle: 0.000157492715962, holding: 0.0561709273755, weak: 0.0112341854751, empty: 0.909969023483, closed_empty: 0.0112341854751, off_command: 0.0112341854751}
+              32: {idle: 0.000147378504845, holding: 0.0561714955896, weak: 0.0112342991179, empty: 0.909978228552, closed_empty: 0.0112342991179, off_command: 0.0112342991179}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00626493502102, weak: 0.00626493502102, empty: 0.00626493502102, closed_empty: 0.862081162789, off_command: 0.00626493502102}
-              2: {idle: 0.14658210007, holding: 0.00732416577805, weak: 0.00732416577805, empty: 0.00732416577805, closed_empty: 0.824121236817, off_command: 0.00732416577805}
-              4: {idle: 0.0418604651163, holding: 0.0273754152824, weak: 0.0273754152824, empty: 0.0273754152824, closed_empty: 0.848637873754, off_command: 0.0273754152824}
-              8: {idle: 0.0299003322259, holding: 0.027717133365, weak: 0.027717133365, empty: 0.027717133365, closed_empty: 0.859231134314, off_command: 0.027717133365}
-              16: {idle: 0.0214669051878, holding: 0.0279580884232, weak: 0.0279580884232, empty: 0.0279580884232, closed_empty: 0.866700741119, off_command: 0.0279580884232}
-              32: {idle: 0.0239202657807, holding: 0.0278879924063, weak: 0.0278879924063, empty: 0.0278879924063, closed_empty: 0.864527764594, off_command: 0.0278879924063}
+              1: {idle: 0.110294117647, holding: 0.00631993128743, weak: 0.00631993128743, empty: 0.00631993128743, closed_empty: 0.864426157203, off_command: 0.00631993128743}
+              2: {idle: 0.143939393939, holding: 0.00738690839362, weak: 0.00738690839362, empty: 0.00738690839362, closed_empty: 0.826512972486, off_command: 0.00738690839362}
+              4: {idle: 0.0375, holding: 0.0275, weak: 0.0275, empty: 0.0275, closed_empty: 0.8525, off_command: 0.0275}
+              8: {idle: 0.0267857142857, holding: 0.027806122449, weak: 0.027806122449, empty: 0.027806122449, closed_empty: 0.861989795918, off_command: 0.027806122449}
+              16: {idle: 0.0170454545455, holding: 0.0280844155844, weak: 0.0280844155844, empty: 0.0280844155844, closed_empty: 0.870616883117, off_command: 0.0280844155844}
+              32: {idle: 0.0166666666667, holding: 0.0280952380952, weak: 0.0280952380952, empty: 0.0280952380952, closed_empty: 0.870952380952, off_command: 0.0280952380952}
             off_command:
               1: {idle: 0.211764705882, holding: 0.780841156817, weak: 5.06447760291e-05, empty: 0.00470996417071, closed_empty: 0.00258288357749, off_command: 5.06447760291e-05}
               2: {idle: 0.0840336134454, holding: 0.907374052165, weak: 5.8851605407e-05, empty: 0.00547319930285, closed_empty: 0.00300143187576, off_command: 5.8851605407e-05}
@@ -1072,19 +1073,19 @@ models:
               16: {idle: 0.000240683541257, holding: 6.26962663502e-05, weak: 0.999195050062, empty: 0.000376177598101, closed_empty: 6.26962663502e-05, off_command: 6.26962663502e-05}
               32: {idle: 0.00057645193832, holding: 0.000157135263284, weak: 0.998009330692, empty: 0.000942811579701, closed_empty: 0.000157135263284, off_command: 0.000157135263284}
             empty:
-              1: {idle: 0.000610500610501, holding: 0.000267921108682, weak: 0.0386382800481, empty: 0.959411613798, closed_empty: 0.000803763326046, off_command: 0.000267921108682}
-              2: {idle: 0.000541125541126, holding: 0.000219205815934, weak: 0.0467615785195, empty: 0.936452485652, closed_empty: 0.0158063986558, off_command: 0.000219205815934}
-              4: {idle: 0.000512032770097, holding: 0.000263073623661, weak: 0.00157844174197, empty: 0.978413778581, closed_empty: 0.0189695996599, off_command: 0.000263073623661}
-              8: {idle: 0.000369139904024, holding: 0.000146144777463, weak: 0.000876868664777, empty: 0.998023267544, closed_empty: 0.000438434332389, off_command: 0.000146144777463}
-              16: {idle: 0.000471475719, holding: 0.000152284192907, weak: 0.000913705157444, empty: 0.997853398159, closed_empty: 0.000456852578722, off_command: 0.000152284192907}
-              32: {idle: 0.000587889476778, holding: 0.000192883739364, weak: 0.00115730243618, empty: 0.99729038939, closed_empty: 0.000578651218092, off_command: 0.000192883739364}
+              1: {idle: 0.000411904026362, holding: 0.000168903875072, weak: 0.0380462213307, empty: 0.960697355268, closed_empty: 0.000506711625217, off_command: 0.000168903875072}
+              2: {idle: 0.000365096750639, holding: 0.000138193073891, weak: 0.0462781707822, empty: 0.937516096318, closed_empty: 0.0155642500013, off_command: 0.000138193073891}
+              4: {idle: 0.000345467893078, holding: 0.000165843020076, weak: 0.000995058120458, empty: 0.979649411724, closed_empty: 0.0186783762222, off_command: 0.000165843020076}
+              8: {idle: 0.000243397833759, holding: 8.94222502884e-05, weak: 0.00053653350173, empty: 0.998772957413, closed_empty: 0.000268266750865, off_command: 8.94222502884e-05}
+              16: {idle: 0.000157492715962, holding: 4.60664478007e-05, weak: 0.000276398686804, empty: 0.999335776358, closed_empty: 0.000138199343402, off_command: 4.60664478007e-05}
+              32: {idle: 0.000147378504845, holding: 4.30245285788e-05, weak: 0.000258147171473, empty: 0.999379351681, closed_empty: 0.000129073585737, off_command: 4.30245285788e-05}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00768364549583, weak: 0.00768364549583, empty: 0.00768364549583, closed_empty: 0.856406320889, off_command: 0.00768364549583}
-              2: {idle: 0.14658210007, holding: 0.0058486663616, weak: 0.0058486663616, empty: 0.0058486663616, closed_empty: 0.830023234483, off_command: 0.0058486663616}
-              4: {idle: 0.0418604651163, holding: 0.00463242321459, weak: 0.00463242321459, empty: 0.00463242321459, closed_empty: 0.939609842025, off_command: 0.00463242321459}
-              8: {idle: 0.0299003322259, holding: 0.00295162170722, weak: 0.00295162170722, empty: 0.00295162170722, closed_empty: 0.958293180945, off_command: 0.00295162170722}
-              16: {idle: 0.0214669051878, holding: 0.00197210347865, weak: 0.00197210347865, empty: 0.00197210347865, closed_empty: 0.970644680898, off_command: 0.00197210347865}
-              32: {idle: 0.0239202657807, holding: 0.00224246528706, weak: 0.00224246528706, empty: 0.00224246528706, closed_empty: 0.967109873071, off_command: 0.00224246528706}
+              1: {idle: 0.110294117647, holding: 0.00656340405014, weak: 0.00656340405014, empty: 0.00656340405014, closed_empty: 0.863452266152, off_command: 0.00656340405014}
+              2: {idle: 0.143939393939, holding: 0.00500295159386, weak: 0.00500295159386, empty: 0.00500295159386, closed_empty: 0.836048799685, off_command: 0.00500295159386}
+              4: {idle: 0.0375, holding: 0.00397362385321, weak: 0.00397362385321, empty: 0.00397362385321, closed_empty: 0.946605504587, off_command: 0.00397362385321}
+              8: {idle: 0.0267857142857, holding: 0.00253148224608, weak: 0.00253148224608, empty: 0.00253148224608, closed_empty: 0.96308835673, off_command: 0.00253148224608}
+              16: {idle: 0.0170454545455, holding: 0.0014695333736, weak: 0.0014695333736, empty: 0.0014695333736, closed_empty: 0.97707641196, off_command: 0.0014695333736}
+              32: {idle: 0.0166666666667, holding: 0.00143203883495, weak: 0.00143203883495, empty: 0.00143203883495, closed_empty: 0.977605177994, off_command: 0.00143203883495}
             off_command:
               1: {idle: 0.211764705882, holding: 0.016226817422, weak: 0.016226817422, empty: 0.016226817422, closed_empty: 0.016226817422, off_command: 0.72332802443}
               2: {idle: 0.0840336134454, holding: 0.0163122159433, weak: 0.0163122159433, empty: 0.0163122159433, closed_empty: 0.0163122159433, off_command: 0.850717522781}
@@ -1099,8 +1100,8 @@ models:
         onset: 0.0621806109888
         evidence_weight: 1
         cpt:
-          success: {idle: 0.365754066645, holding: 0.633954656114, weak: 2.85219870971e-08, empty: 0.000289765576351, closed_empty: 1.45462134195e-06, off_command: 2.85219870971e-08}
-          failure: {idle: 0.365754066645, holding: 0.0335908794776, weak: 0.348210608352, empty: 0.241040806645, closed_empty: 0.00769513843128, off_command: 0.00370850044881}
+          success: {idle: 0.365747489424, holding: 0.633961200848, weak: 2.87343444899e-08, empty: 0.000289786807849, closed_empty: 1.46545156899e-06, off_command: 2.87343444899e-08}
+          failure: {idle: 0.365747489424, holding: 0.0334830730281, weak: 0.338804688246, empty: 0.251522183086, closed_empty: 0.00741573542882, off_command: 0.00302683078727}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             idle:
@@ -1125,19 +1126,19 @@ models:
               16: {idle: 0.000240683541257, holding: 0.990380952272, weak: 6.42353711423e-05, empty: 0.00597388951623, closed_empty: 0.00327600392826, off_command: 6.42353711423e-05}
               32: {idle: 0.00057645193832, holding: 0.990048333591, weak: 6.42137977423e-05, empty: 0.00597188319004, closed_empty: 0.00327490368486, off_command: 6.42137977423e-05}
             empty:
-              1: {idle: 0.000496031746032, holding: 0.430775516236, weak: 0.00279969485872, empty: 0.560329367442, closed_empty: 0.00279969485872, off_command: 0.00279969485872}
-              2: {idle: 0.000463821892393, holding: 0.0152704043182, weak: 0.00305408086363, empty: 0.975103531199, closed_empty: 0.00305408086363, off_command: 0.00305408086363}
-              4: {idle: 0.000512032770097, holding: 0.00883630304585, weak: 0.00176726060917, empty: 0.985349882357, closed_empty: 0.00176726060917, off_command: 0.00176726060917}
-              8: {idle: 0.000369139904024, holding: 0.011196122564, weak: 0.0022392245128, empty: 0.981717063994, closed_empty: 0.0022392245128, off_command: 0.0022392245128}
-              16: {idle: 0.000471475719, holding: 0.056153287881, weak: 0.0112306575762, empty: 0.909683263671, closed_empty: 0.0112306575762, off_command: 0.0112306575762}
-              32: {idle: 0.000587889476778, holding: 0.0561467477822, weak: 0.0112293495564, empty: 0.909577314072, closed_empty: 0.0112293495564, off_command: 0.0112293495564}
+              1: {idle: 0.000334672021419, holding: 0.430754700952, weak: 0.00280271925842, empty: 0.560502469251, closed_empty: 0.00280271925842, off_command: 0.00280271925842}
+              2: {idle: 0.000312940071976, holding: 0.015287115386, weak: 0.00305742307721, empty: 0.97522767531, closed_empty: 0.00305742307721, off_command: 0.00305742307721}
+              4: {idle: 0.000345467893078, holding: 0.0088474251204, weak: 0.00176948502408, empty: 0.985498651914, closed_empty: 0.00176948502408, off_command: 0.00176948502408}
+              8: {idle: 0.000243397833759, holding: 0.0112091469134, weak: 0.00224182938268, empty: 0.981821967105, closed_empty: 0.00224182938268, off_command: 0.00224182938268}
+              16: {idle: 0.000157492715962, holding: 0.0561709273755, weak: 0.0112341854751, empty: 0.909969023483, closed_empty: 0.0112341854751, off_command: 0.0112341854751}
+              32: {idle: 0.000147378504845, holding: 0.0561714955896, weak: 0.0112342991179, empty: 0.909978228552, closed_empty: 0.0112342991179, off_command: 0.0112342991179}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00626493502102, weak: 0.00626493502102, empty: 0.00626493502102, closed_empty: 0.862081162789, off_command: 0.00626493502102}
-              2: {idle: 0.14658210007, holding: 0.00732416577805, weak: 0.00732416577805, empty: 0.00732416577805, closed_empty: 0.824121236817, off_command: 0.00732416577805}
-              4: {idle: 0.0418604651163, holding: 0.0273754152824, weak: 0.0273754152824, empty: 0.0273754152824, closed_empty: 0.848637873754, off_command: 0.0273754152824}
-              8: {idle: 0.0299003322259, holding: 0.027717133365, weak: 0.027717133365, empty: 0.027717133365, closed_empty: 0.859231134314, off_command: 0.027717133365}
-              16: {idle: 0.0214669051878, holding: 0.0279580884232, weak: 0.0279580884232, empty: 0.0279580884232, closed_empty: 0.866700741119, off_command: 0.0279580884232}
-              32: {idle: 0.0239202657807, holding: 0.0278879924063, weak: 0.0278879924063, empty: 0.0278879924063, closed_empty: 0.864527764594, off_command: 0.0278879924063}
+              1: {idle: 0.110294117647, holding: 0.00631993128743, weak: 0.00631993128743, empty: 0.00631993128743, closed_empty: 0.864426157203, off_command: 0.00631993128743}
+              2: {idle: 0.143939393939, holding: 0.00738690839362, weak: 0.00738690839362, empty: 0.00738690839362, closed_empty: 0.826512972486, off_command: 0.00738690839362}
+              4: {idle: 0.0375, holding: 0.0275, weak: 0.0275, empty: 0.0275, closed_empty: 0.8525, off_command: 0.0275}
+              8: {idle: 0.0267857142857, holding: 0.027806122449, weak: 0.027806122449, empty: 0.027806122449, closed_empty: 0.861989795918, off_command: 0.027806122449}
+              16: {idle: 0.0170454545455, holding: 0.0280844155844, weak: 0.0280844155844, empty: 0.0280844155844, closed_empty: 0.870616883117, off_command: 0.0280844155844}
+              32: {idle: 0.0166666666667, holding: 0.0280952380952, weak: 0.0280952380952, empty: 0.0280952380952, closed_empty: 0.870952380952, off_command: 0.0280952380952}
             off_command:
               1: {idle: 0.211764705882, holding: 0.780841156817, weak: 5.06447760291e-05, empty: 0.00470996417071, closed_empty: 0.00258288357749, off_command: 5.06447760291e-05}
               2: {idle: 0.0840336134454, holding: 0.907374052165, weak: 5.8851605407e-05, empty: 0.00547319930285, closed_empty: 0.00300143187576, off_command: 5.8851605407e-05}
@@ -1168,19 +1169,19 @@ models:
               16: {idle: 0.000240683541257, holding: 6.26962663502e-05, weak: 0.999195050062, empty: 0.000376177598101, closed_empty: 6.26962663502e-05, off_command: 6.26962663502e-05}
               32: {idle: 0.00057645193832, holding: 0.000157135263284, weak: 0.998009330692, empty: 0.000942811579701, closed_empty: 0.000157135263284, off_command: 0.000157135263284}
             empty:
-              1: {idle: 0.000496031746032, holding: 0.000200930602392, weak: 0.0289772348421, empty: 0.9695220804, closed_empty: 0.000602791807175, off_command: 0.000200930602392}
-              2: {idle: 0.000463821892393, holding: 0.000164394826288, weak: 0.0350691497162, empty: 0.95228412734, closed_empty: 0.0118541113984, off_command: 0.000164394826288}
-              4: {idle: 0.000512032770097, holding: 0.000263073623661, weak: 0.00157844174197, empty: 0.978413778581, closed_empty: 0.0189695996599, off_command: 0.000263073623661}
-              8: {idle: 0.000369139904024, holding: 0.000146144777463, weak: 0.000876868664777, empty: 0.998023267544, closed_empty: 0.000438434332389, off_command: 0.000146144777463}
-              16: {idle: 0.000471475719, holding: 0.000152284192907, weak: 0.000913705157444, empty: 0.997853398159, closed_empty: 0.000456852578722, off_command: 0.000152284192907}
-              32: {idle: 0.000587889476778, holding: 0.000192883739364, weak: 0.00115730243618, empty: 0.99729038939, closed_empty: 0.000578651218092, off_command: 0.000192883739364}
+              1: {idle: 0.000334672021419, holding: 0.000126673556251, weak: 0.0285336861324, empty: 0.970498274065, closed_empty: 0.000380020668752, off_command: 0.000126673556251}
+              2: {idle: 0.000312940071976, holding: 0.000103640749981, weak: 0.0347072699997, empty: 0.953099777678, closed_empty: 0.0116727307499, off_command: 0.000103640749981}
+              4: {idle: 0.000345467893078, holding: 0.000165843020076, weak: 0.000995058120458, empty: 0.979649411724, closed_empty: 0.0186783762222, off_command: 0.000165843020076}
+              8: {idle: 0.000243397833759, holding: 8.94222502884e-05, weak: 0.00053653350173, empty: 0.998772957413, closed_empty: 0.000268266750865, off_command: 8.94222502884e-05}
+              16: {idle: 0.000157492715962, holding: 4.60664478007e-05, weak: 0.000276398686804, empty: 0.999335776358, closed_empty: 0.000138199343402, off_command: 4.60664478007e-05}
+              32: {idle: 0.000147378504845, holding: 4.30245285788e-05, weak: 0.000258147171473, empty: 0.999379351681, closed_empty: 0.000129073585737, off_command: 4.30245285788e-05}
             closed_empty:
-              1: {idle: 0.112859097127, holding: 0.00768364549583, weak: 0.00768364549583, empty: 0.00768364549583, closed_empty: 0.856406320889, off_command: 0.00768364549583}
-              2: {idle: 0.14658210007, holding: 0.0058486663616, weak: 0.0058486663616, empty: 0.0058486663616, closed_empty: 0.830023234483, off_command: 0.0058486663616}
-              4: {idle: 0.0418604651163, holding: 0.00463242321459, weak: 0.00463242321459, empty: 0.00463242321459, closed_empty: 0.939609842025, off_command: 0.00463242321459}
-              8: {idle: 0.0299003322259, holding: 0.00295162170722, weak: 0.00295162170722, empty: 0.00295162170722, closed_empty: 0.958293180945, off_command: 0.00295162170722}
-              16: {idle: 0.0214669051878, holding: 0.00197210347865, weak: 0.00197210347865, empty: 0.00197210347865, closed_empty: 0.970644680898, off_command: 0.00197210347865}
-              32: {idle: 0.0239202657807, holding: 0.00224246528706, weak: 0.00224246528706, empty: 0.00224246528706, closed_empty: 0.967109873071, off_command: 0.00224246528706}
+              1: {idle: 0.110294117647, holding: 0.00656340405014, weak: 0.00656340405014, empty: 0.00656340405014, closed_empty: 0.863452266152, off_command: 0.00656340405014}
+              2: {idle: 0.143939393939, holding: 0.00500295159386, weak: 0.00500295159386, empty: 0.00500295159386, closed_empty: 0.836048799685, off_command: 0.00500295159386}
+              4: {idle: 0.0375, holding: 0.00397362385321, weak: 0.00397362385321, empty: 0.00397362385321, closed_empty: 0.946605504587, off_command: 0.00397362385321}
+              8: {idle: 0.0267857142857, holding: 0.00253148224608, weak: 0.00253148224608, empty: 0.00253148224608, closed_empty: 0.96308835673, off_command: 0.00253148224608}
+              16: {idle: 0.0170454545455, holding: 0.0014695333736, weak: 0.0014695333736, empty: 0.0014695333736, closed_empty: 0.97707641196, off_command: 0.0014695333736}
+              32: {idle: 0.0166666666667, holding: 0.00143203883495, weak: 0.00143203883495, empty: 0.00143203883495, closed_empty: 0.977605177994, off_command: 0.00143203883495}
             off_command:
               1: {idle: 0.211764705882, holding: 0.016226817422, weak: 0.016226817422, empty: 0.016226817422, closed_empty: 0.016226817422, off_command: 0.72332802443}
               2: {idle: 0.0840336134454, holding: 0.0163122159433, weak: 0.0163122159433, empty: 0.0163122159433, closed_empty: 0.0163122159433, off_command: 0.850717522781}
@@ -1215,19 +1216,19 @@ models:
           16: {idle: 0.000240683541257, holding: 0.990380952272, weak: 6.42353711423e-05, empty: 0.00597388951623, closed_empty: 0.00327600392826, off_command: 6.42353711423e-05}
           32: {idle: 0.00057645193832, holding: 0.990048333591, weak: 6.42137977423e-05, empty: 0.00597188319004, closed_empty: 0.00327490368486, off_command: 6.42137977423e-05}
         empty:
-          1: {idle: 0.000661375661376, holding: 0.241034021648, weak: 0.00373292647829, empty: 0.747105823255, closed_empty: 0.00373292647829, off_command: 0.00373292647829}
-          2: {idle: 0.000541125541126, holding: 0.0152692233124, weak: 0.00305384466249, empty: 0.975028117159, closed_empty: 0.00305384466249, off_command: 0.00305384466249}
-          4: {idle: 0.000512032770097, holding: 0.00883630304585, weak: 0.00176726060917, empty: 0.985349882357, closed_empty: 0.00176726060917, off_command: 0.00176726060917}
-          8: {idle: 0.000369139904024, holding: 0.011196122564, weak: 0.0022392245128, empty: 0.981717063994, closed_empty: 0.0022392245128, off_command: 0.0022392245128}
-          16: {idle: 0.000471475719, holding: 0.056153287881, weak: 0.0112306575762, empty: 0.909683263671, closed_empty: 0.0112306575762, off_command: 0.0112306575762}
-          32: {idle: 0.000587889476778, holding: 0.0561467477822, weak: 0.0112293495564, empty: 0.909577314072, closed_empty: 0.0112293495564, off_command: 0.0112293495564}
+          1: {idle: 0.000446229361892, holding: 0.241006267936, weak: 0.00373695901122, empty: 0.747336625669, closed_empty: 0.00373695901122, off_command: 0.00373695901122}
+          2: {idle: 0.000365096750639, holding: 0.0152863178113, weak: 0.00305726356226, empty: 0.975176794751, closed_empty: 0.00305726356226, off_command: 0.00305726356226}
+          4: {idle: 0.000345467893078, holding: 0.0088474251204, weak: 0.00176948502408, empty: 0.985498651914, closed_empty: 0.00176948502408, off_command: 0.00176948502408}
+          8: {idle: 0.000243397833759, holding: 0.0112091469134, weak: 0.00224182938268, empty: 0.981821967105, closed_empty: 0.00224182938268, off_command: 0.00224182938268}
+          16: {idle: 0.000157492715962, holding: 0.0561709273755, weak: 0.0112341854751, empty: 0.909969023483, closed_empty: 0.0112341854751, off_command: 0.0112341854751}
+          32: {idle: 0.000147378504845, holding: 0.0561714955896, weak: 0.0112342991179, empty: 0.909978228552, closed_empty: 0.0112342991179, off_command: 0.0112342991179}
         closed_empty:
-          1: {idle: 0.112859097127, holding: 0.00626493502102, weak: 0.00626493502102, empty: 0.00626493502102, closed_empty: 0.862081162789, off_command: 0.00626493502102}
-          2: {idle: 0.14658210007, holding: 0.00732416577805, weak: 0.00732416577805, empty: 0.00732416577805, closed_empty: 0.824121236817, off_command: 0.00732416577805}
-          4: {idle: 0.0418604651163, holding: 0.0273754152824, weak: 0.0273754152824, empty: 0.0273754152824, closed_empty: 0.848637873754, off_command: 0.0273754152824}
-          8: {idle: 0.0299003322259, holding: 0.027717133365, weak: 0.027717133365, empty: 0.027717133365, closed_empty: 0.859231134314, off_command: 0.027717133365}
-          16: {idle: 0.0214669051878, holding: 0.0279580884232, weak: 0.0279580884232, empty: 0.0279580884232, closed_empty: 0.866700741119, off_command: 0.0279580884232}
-          32: {idle: 0.0239202657807, holding: 0.0278879924063, weak: 0.0278879924063, empty: 0.0278879924063, closed_empty: 0.864527764594, off_command: 0.0278879924063}
+          1: {idle: 0.110294117647, holding: 0.00631993128743, weak: 0.00631993128743, empty: 0.00631993128743, closed_empty: 0.864426157203, off_command: 0.00631993128743}
+          2: {idle: 0.143939393939, holding: 0.00738690839362, weak: 0.00738690839362, empty: 0.00738690839362, closed_empty: 0.826512972486, off_command: 0.00738690839362}
+          4: {idle: 0.0375, holding: 0.0275, weak: 0.0275, empty: 0.0275, closed_empty: 0.8525, off_command: 0.0275}
+          8: {idle: 0.0267857142857, holding: 0.027806122449, weak: 0.027806122449, empty: 0.027806122449, closed_empty: 0.861989795918, off_command: 0.027806122449}
+          16: {idle: 0.0170454545455, holding: 0.0280844155844, weak: 0.0280844155844, empty: 0.0280844155844, closed_empty: 0.870616883117, off_command: 0.0280844155844}
+          32: {idle: 0.0166666666667, holding: 0.0280952380952, weak: 0.0280952380952, empty: 0.0280952380952, closed_empty: 0.870952380952, off_command: 0.0280952380952}
         off_command:
           1: {idle: 0.211764705882, holding: 0.780841156817, weak: 5.06447760291e-05, empty: 0.00470996417071, closed_empty: 0.00258288357749, off_command: 5.06447760291e-05}
           2: {idle: 0.0840336134454, holding: 0.907374052165, weak: 5.8851605407e-05, empty: 0.00547319930285, closed_empty: 0.00300143187576, off_command: 5.8851605407e-05}
@@ -1258,19 +1259,19 @@ models:
           16: {idle: 0.000240683541257, holding: 6.26962663502e-05, weak: 0.999195050062, empty: 0.000376177598101, closed_empty: 6.26962663502e-05, off_command: 6.26962663502e-05}
           32: {idle: 0.00057645193832, holding: 0.000157135263284, weak: 0.998009330692, empty: 0.000942811579701, closed_empty: 0.000157135263284, off_command: 0.000157135263284}
         empty:
-          1: {idle: 0.000661375661376, holding: 0.000267907469855, weak: 0.0386363131228, empty: 0.959362773867, closed_empty: 0.000803722409566, off_command: 0.000267907469855}
-          2: {idle: 0.000541125541126, holding: 0.000219205815934, weak: 0.0467615785195, empty: 0.936452485652, closed_empty: 0.0158063986558, off_command: 0.000219205815934}
-          4: {idle: 0.000512032770097, holding: 0.000263073623661, weak: 0.00157844174197, empty: 0.978413778581, closed_empty: 0.0189695996599, off_command: 0.000263073623661}
-          8: {idle: 0.000369139904024, holding: 0.000146144777463, weak: 0.000876868664777, empty: 0.998023267544, closed_empty: 0.000438434332389, off_command: 0.000146144777463}
-          16: {idle: 0.000471475719, holding: 0.000152284192907, weak: 0.000913705157444, empty: 0.997853398159, closed_empty: 0.000456852578722, off_command: 0.000152284192907}
-          32: {idle: 0.000587889476778, holding: 0.000192883739364, weak: 0.00115730243618, empty: 0.99729038939, closed_empty: 0.000578651218092, off_command: 0.000192883739364}
+          1: {idle: 0.000446229361892, holding: 0.000168898075001, weak: 0.0380449148432, empty: 0.96066436542, closed_empty: 0.000506694225003, off_command: 0.000168898075001}
+          2: {idle: 0.000365096750639, holding: 0.000138193073891, weak: 0.0462781707822, empty: 0.937516096318, closed_empty: 0.0155642500013, off_command: 0.000138193073891}
+          4: {idle: 0.000345467893078, holding: 0.000165843020076, weak: 0.000995058120458, empty: 0.979649411724, closed_empty: 0.0186783762222, off_command: 0.000165843020076}
+          8: {idle: 0.000243397833759, holding: 8.94222502884e-05, weak: 0.00053653350173, empty: 0.998772957413, closed_empty: 0.000268266750865, off_command: 8.94222502884e-05}
+          16: {idle: 0.000157492715962, holding: 4.60664478007e-05, weak: 0.000276398686804, empty: 0.999335776358, closed_empty: 0.000138199343402, off_command: 4.60664478007e-05}
+          32: {idle: 0.000147378504845, holding: 4.30245285788e-05, weak: 0.000258147171473, empty: 0.999379351681, closed_empty: 0.000129073585737, off_command: 4.30245285788e-05}
         closed_empty:
-          1: {idle: 0.112859097127, holding: 0.00768364549583, weak: 0.00768364549583, empty: 0.00768364549583, closed_empty: 0.856406320889, off_command: 0.00768364549583}
-          2: {idle: 0.14658210007, holding: 0.0058486663616, weak: 0.0058486663616, empty: 0.0058486663616, closed_empty: 0.830023234483, off_command: 0.0058486663616}
-          4: {idle: 0.0418604651163, holding: 0.00463242321459, weak: 0.00463242321459, empty: 0.00463242321459, closed_empty: 0.939609842025, off_command: 0.00463242321459}
-          8: {idle: 0.0299003322259, holding: 0.00295162170722, weak: 0.00295162170722, empty: 0.00295162170722, closed_empty: 0.958293180945, off_command: 0.00295162170722}
-          16: {idle: 0.0214669051878, holding: 0.00197210347865, weak: 0.00197210347865, empty: 0.00197210347865, closed_empty: 0.970644680898, off_command: 0.00197210347865}
-          32: {idle: 0.0239202657807, holding: 0.00224246528706, weak: 0.00224246528706, empty: 0.00224246528706, closed_empty: 0.967109873071, off_command: 0.00224246528706}
+          1: {idle: 0.110294117647, holding: 0.00656340405014, weak: 0.00656340405014, empty: 0.00656340405014, closed_empty: 0.863452266152, off_command: 0.00656340405014}
+          2: {idle: 0.143939393939, holding: 0.00500295159386, weak: 0.00500295159386, empty: 0.00500295159386, closed_empty: 0.836048799685, off_command: 0.00500295159386}
+          4: {idle: 0.0375, holding: 0.00397362385321, weak: 0.00397362385321, empty: 0.00397362385321, closed_empty: 0.946605504587, off_command: 0.00397362385321}
+          8: {idle: 0.0267857142857, holding: 0.00253148224608, weak: 0.00253148224608, empty: 0.00253148224608, closed_empty: 0.96308835673, off_command: 0.00253148224608}
+          16: {idle: 0.0170454545455, holding: 0.0014695333736, weak: 0.0014695333736, empty: 0.0014695333736, closed_empty: 0.97707641196, off_command: 0.0014695333736}
+          32: {idle: 0.0166666666667, holding: 0.00143203883495, weak: 0.00143203883495, empty: 0.00143203883495, closed_empty: 0.977605177994, off_command: 0.00143203883495}
         off_command:
           1: {idle: 0.211764705882, holding: 0.016226817422, weak: 0.016226817422, empty: 0.016226817422, closed_empty: 0.016226817422, off_command: 0.72332802443}
           2: {idle: 0.0840336134454, holding: 0.0163122159433, weak: 0.0163122159433, empty: 0.0163122159433, closed_empty: 0.0163122159433, off_command: 0.850717522781}
@@ -1285,8 +1286,8 @@ models:
     tick_onset: 0.167701863354
     evidence_weight: 1
     cpt:
-      success: {no_reference: 0.00924982162878, consistent: 0.979605263213, common_shift: 0.000109263874097, partial_shift: 0.0110356512838}
-      failure: {no_reference: 0.00924982162878, consistent: 0.00227671431261, common_shift: 0.975951535339, partial_shift: 0.0125219287194}
+      success: {no_reference: 0.0140752366969, consistent: 0.974853969209, common_shift: 0.000108537197006, partial_shift: 0.0109622568976}
+      failure: {no_reference: 0.0140752366969, consistent: 0.00226562565294, common_shift: 0.971198196559, partial_shift: 0.0124609410912}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0338983050847, pose: 0.00847457627119, held: 0.364406779661, grip: 0.127118644068, still: 0.169491525424, seen: 0.296610169492}
       failure: {effect: 0.015625, pose: 0.90625, held: 0.015625, grip: 0.015625, still: 0.03125, seen: 0.015625}
@@ -1295,24 +1296,24 @@ models:
         onset: 0.267928367928
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.000636977448719, consistent: 0.999348928345, common_shift: 1.38178492375e-07, partial_shift: 1.39560277299e-05}
-          failure: {no_reference: 0.000636977448719, consistent: 0.0323482471624, common_shift: 0.837474937084, partial_shift: 0.129539838305}
+          success: {no_reference: 0.000648833505398, consistent: 0.999337166105, common_shift: 1.37258723676e-07, partial_shift: 1.38631310913e-05}
+          failure: {no_reference: 0.000648833505398, consistent: 0.03235410418, common_shift: 0.837434482552, partial_shift: 0.129562579762}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.601514312096, consistent: 0.398008578271, common_shift: 0.000238554816664, partial_shift: 0.000238554816664}
-              2: {no_reference: 0.876577408433, consistent: 0.122660370837, common_shift: 0.000381110364572, partial_shift: 0.000381110364572}
-              4: {no_reference: 0.923484148969, consistent: 0.07589663419, common_shift: 0.00030960842054, partial_shift: 0.00030960842054}
-              8: {no_reference: 0.993844259772, consistent: 0.00543153549508, common_shift: 0.000362102366339, partial_shift: 0.000362102366339}
-              16: {no_reference: 0.996306555863, consistent: 0.00325892129705, common_shift: 0.000217261419803, partial_shift: 0.000217261419803}
-              32: {no_reference: 0.995477415343, consistent: 0.00399051587394, common_shift: 0.000266034391596, partial_shift: 0.000266034391596}
+              1: {no_reference: 0.642324225505, consistent: 0.357432286187, common_shift: 0.000121744153748, partial_shift: 0.000121744153748}
+              2: {no_reference: 0.914149908592, consistent: 0.0854938300054, common_shift: 0.000178130701126, partial_shift: 0.000178130701126}
+              4: {no_reference: 0.954897197666, consistent: 0.0448561451794, common_shift: 0.000123328577322, partial_shift: 0.000123328577322}
+              8: {no_reference: 0.997714808044, consistent: 0.00201634584364, common_shift: 0.000134423056243, partial_shift: 0.000134423056243}
+              16: {no_reference: 0.998544753381, consistent: 0.00128404113426, common_shift: 8.56027422839e-05, partial_shift: 8.56027422839e-05}
+              32: {no_reference: 0.997015259486, consistent: 0.00263359457128, common_shift: 0.000175572971419, partial_shift: 0.000175572971419}
             consistent:
-              1: {no_reference: 3.60332519804e-07, consistent: 0.999406718298, common_shift: 1.22735592122e-08, partial_shift: 0.000592909095793}
-              2: {no_reference: 2.80935521198e-05, consistent: 0.999896413133, common_shift: 3.43602682624e-09, partial_shift: 7.54898792666e-05}
-              4: {no_reference: 3.21320892351e-08, consistent: 0.999972100827, common_shift: 1.05714227382e-09, partial_shift: 2.78659840449e-05}
-              8: {no_reference: 0.00221567877758, consistent: 0.997759087587, common_shift: 1.68203806775e-06, partial_shift: 2.3551597732e-05}
-              16: {no_reference: 0.00131243801485, consistent: 0.998684295844, common_shift: 1.23901785052e-10, partial_shift: 3.26601749914e-06}
-              32: {no_reference: 4.05487378311e-07, consistent: 0.999999390782, common_shift: 4.61699666831e-11, partial_shift: 2.03684419075e-07}
+              1: {no_reference: 5.16919999607e-07, consistent: 0.999406562899, common_shift: 1.22484379174e-08, partial_shift: 0.000592907932455}
+              2: {no_reference: 2.81378131668e-05, consistent: 0.999896369072, common_shift: 3.42899579513e-09, partial_shift: 7.54896856992e-05}
+              4: {no_reference: 4.60955329921e-08, consistent: 0.999972086921, common_shift: 1.05497933727e-09, partial_shift: 2.78659289571e-05}
+              8: {no_reference: 0.00222219219307, consistent: 0.997752578919, common_shift: 1.68172201028e-06, partial_shift: 2.35471660844e-05}
+              16: {no_reference: 0.00131779849758, consistent: 0.998678946855, common_shift: 1.23213383495e-10, partial_shift: 3.25452382784e-06}
+              32: {no_reference: 4.05112615327e-07, consistent: 0.999999391668, common_shift: 4.59604863176e-11, partial_shift: 2.03173846017e-07}
             common_shift:
               1: {no_reference: 1.16443325942e-05, consistent: 0.266620314096, common_shift: 0.600057884523, partial_shift: 0.133310157048}
               2: {no_reference: 8.76078671865e-06, consistent: 0.388915511683, common_shift: 0.499995619607, partial_shift: 0.111080107923}
@@ -1329,19 +1330,19 @@ models:
               32: {no_reference: 0.000812471436551, consistent: 0.00771209209119, common_shift: 0.00024100287785, partial_shift: 0.991234433594}
           failure:
             no_reference:
-              1: {no_reference: 0.601514312096, consistent: 0.000915708206597, common_shift: 0.392533584561, partial_shift: 0.00503639513628}
-              2: {no_reference: 0.876577408433, consistent: 0.000283621428342, common_shift: 0.121579052282, partial_shift: 0.00155991785588}
-              4: {no_reference: 0.923484148969, consistent: 0.000175831139865, common_shift: 0.075372948622, partial_shift: 0.000967071269255}
-              8: {no_reference: 0.993844259772, consistent: 1.41457071492e-05, common_shift: 0.00606379313129, partial_shift: 7.78013893206e-05}
-              16: {no_reference: 0.996306555863, consistent: 8.48742428952e-06, common_shift: 0.00363827587878, partial_shift: 4.66808335924e-05}
-              32: {no_reference: 0.995477415343, consistent: 1.03927644362e-05, common_shift: 0.0044550316883, partial_shift: 5.71602043988e-05}
+              1: {no_reference: 0.642324225505, consistent: 0.000821928244722, common_shift: 0.352333240904, partial_shift: 0.00452060534597}
+              2: {no_reference: 0.914149908592, consistent: 0.000197280945403, common_shift: 0.0845677652626, partial_shift: 0.00108504519971}
+              4: {no_reference: 0.954897197666, consistent: 0.00010364489238, common_shift: 0.0444291105336, partial_shift: 0.00057004690809}
+              8: {no_reference: 0.997714808044, consistent: 5.25130284824e-06, common_shift: 0.00225105848761, partial_shift: 2.88821656653e-05}
+              16: {no_reference: 0.998544753381, consistent: 3.34411325659e-06, common_shift: 0.00143350988266, partial_shift: 1.83926229112e-05}
+              32: {no_reference: 0.997015259486, consistent: 6.85884453647e-06, common_shift: 0.00294015802463, partial_shift: 3.77236449506e-05}
             consistent:
-              1: {no_reference: 3.60332519804e-07, consistent: 0.290678730018, common_shift: 0.68850914811, partial_shift: 0.0208117615388}
-              2: {no_reference: 2.80935521198e-05, consistent: 0.116329895331, common_shift: 0.858239669122, partial_shift: 0.0254023419945}
-              4: {no_reference: 3.21320892351e-08, consistent: 0.0158072009468, common_shift: 0.861241150599, partial_shift: 0.122951616322}
-              8: {no_reference: 0.00221567877758, consistent: 0.00558733564945, common_shift: 0.986609649924, partial_shift: 0.00558733564945}
-              16: {no_reference: 0.00131243801485, consistent: 0.0818596362283, common_shift: 0.834968289529, partial_shift: 0.0818596362283}
-              32: {no_reference: 4.05487378311e-07, consistent: 0.0819671798781, common_shift: 0.836065234756, partial_shift: 0.0819671798781}
+              1: {no_reference: 5.16919999607e-07, consistent: 0.290687593397, common_shift: 0.688502435664, partial_shift: 0.0208094540189}
+              2: {no_reference: 2.81378131668e-05, consistent: 0.116329724359, common_shift: 0.8582399959, partial_shift: 0.0254021419282}
+              4: {no_reference: 4.60955329921e-08, consistent: 0.0158068699607, common_shift: 0.861241121395, partial_shift: 0.122951962549}
+              8: {no_reference: 0.00222219219307, consistent: 0.005585008598, common_shift: 0.986607790611, partial_shift: 0.005585008598}
+              16: {no_reference: 0.00131779849758, consistent: 0.0818591968445, common_shift: 0.834963807813, partial_shift: 0.0818591968445}
+              32: {no_reference: 4.05112615327e-07, consistent: 0.0819671799088, common_shift: 0.83606523507, partial_shift: 0.0819671799088}
             common_shift:
               1: {no_reference: 1.16443325942e-05, consistent: 1.71920822795e-06, common_shift: 0.926954090667, partial_shift: 0.0730325457917}
               2: {no_reference: 8.76078671865e-06, consistent: 1.29662008559e-06, common_shift: 0.999976976392, partial_shift: 1.29662008559e-05}
@@ -1363,24 +1364,24 @@ models:
         onset: 0.132903328556
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.000206841385562, consistent: 0.99867968313, common_shift: 4.40623903901e-08, partial_shift: 0.00111343142236}
-          failure: {no_reference: 0.000206841385562, consistent: 0.0186053673715, common_shift: 0.925160853622, partial_shift: 0.056026937621}
+          success: {no_reference: 0.000210691322786, consistent: 0.998675865203, common_shift: 4.37692629719e-08, partial_shift: 0.00111339970454}
+          failure: {no_reference: 0.000210691322786, consistent: 0.018608211764, common_shift: 0.925146616273, partial_shift: 0.0560344806397}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.601514312096, consistent: 0.398008578271, common_shift: 0.000238554816664, partial_shift: 0.000238554816664}
-              2: {no_reference: 0.876577408433, consistent: 0.122660370837, common_shift: 0.000381110364572, partial_shift: 0.000381110364572}
-              4: {no_reference: 0.923484148969, consistent: 0.07589663419, common_shift: 0.00030960842054, partial_shift: 0.00030960842054}
-              8: {no_reference: 0.993844259772, consistent: 0.00543153549508, common_shift: 0.000362102366339, partial_shift: 0.000362102366339}
-              16: {no_reference: 0.996306555863, consistent: 0.00325892129705, common_shift: 0.000217261419803, partial_shift: 0.000217261419803}
-              32: {no_reference: 0.995477415343, consistent: 0.00399051587394, common_shift: 0.000266034391596, partial_shift: 0.000266034391596}
+              1: {no_reference: 0.642324225505, consistent: 0.357432286187, common_shift: 0.000121744153748, partial_shift: 0.000121744153748}
+              2: {no_reference: 0.914149908592, consistent: 0.0854938300054, common_shift: 0.000178130701126, partial_shift: 0.000178130701126}
+              4: {no_reference: 0.954897197666, consistent: 0.0448561451794, common_shift: 0.000123328577322, partial_shift: 0.000123328577322}
+              8: {no_reference: 0.997714808044, consistent: 0.00201634584364, common_shift: 0.000134423056243, partial_shift: 0.000134423056243}
+              16: {no_reference: 0.998544753381, consistent: 0.00128404113426, common_shift: 8.56027422839e-05, partial_shift: 8.56027422839e-05}
+              32: {no_reference: 0.997015259486, consistent: 0.00263359457128, common_shift: 0.000175572971419, partial_shift: 0.000175572971419}
             consistent:
-              1: {no_reference: 1.23435707476e-07, consistent: 0.999807124721, common_shift: 3.98999140378e-09, partial_shift: 0.000192747853702}
-              2: {no_reference: 0.00179159524587, consistent: 0.998185026838, common_shift: 1.06402994809e-09, partial_shift: 2.33768525041e-05}
-              4: {no_reference: 9.4105540727e-09, consistent: 0.999991997293, common_shift: 3.03227453132e-10, partial_shift: 7.99299354512e-06}
-              8: {no_reference: 3.16987949791e-06, consistent: 0.997837992094, common_shift: 3.99211006238e-07, partial_shift: 0.00215843881546}
-              16: {no_reference: 1.90693779122e-06, consistent: 0.999997376542, common_shift: 2.71813492074e-11, partial_shift: 7.16493003912e-07}
-              32: {no_reference: 0.000405242182098, consistent: 0.999594647481, common_shift: 2.50048485755e-11, partial_shift: 1.10311928339e-07}
+              1: {no_reference: 1.77076401249e-07, consistent: 0.999807071457, common_shift: 3.9818249464e-09, partial_shift: 0.000192747484397}
+              2: {no_reference: 0.00179160952617, consistent: 0.998185012619, common_shift: 1.0618526724e-09, partial_shift: 2.33767928827e-05}
+              4: {no_reference: 1.3500040491e-08, consistent: 0.99999199322, common_shift: 3.02607044454e-10, partial_shift: 7.9929777814e-06}
+              8: {no_reference: 4.75375235987e-06, consistent: 0.99783641103, common_shift: 3.99136943614e-07, partial_shift: 0.00215843608029}
+              16: {no_reference: 3.08772189703e-06, consistent: 0.999996198278, common_shift: 2.70303851434e-11, partial_shift: 7.13973028168e-07}
+              32: {no_reference: 0.000405241978855, consistent: 0.999594647961, common_shift: 2.48913976615e-11, partial_shift: 1.10035410868e-07}
             common_shift:
               1: {no_reference: 9.89768270504e-06, consistent: 0.266620779794, common_shift: 0.600058932626, partial_shift: 0.133310389897}
               2: {no_reference: 7.18833782043e-06, consistent: 0.388916123238, common_shift: 0.499996405831, partial_shift: 0.111080282593}
@@ -1397,19 +1398,19 @@ models:
               32: {no_reference: 0.000812471436551, consistent: 0.00771209209119, common_shift: 0.00024100287785, partial_shift: 0.991234433594}
           failure:
             no_reference:
-              1: {no_reference: 0.601514312096, consistent: 0.000915708206597, common_shift: 0.392533584561, partial_shift: 0.00503639513628}
-              2: {no_reference: 0.876577408433, consistent: 0.000283621428342, common_shift: 0.121579052282, partial_shift: 0.00155991785588}
-              4: {no_reference: 0.923484148969, consistent: 0.000175831139865, common_shift: 0.075372948622, partial_shift: 0.000967071269255}
-              8: {no_reference: 0.993844259772, consistent: 1.41457071492e-05, common_shift: 0.00606379313129, partial_shift: 7.78013893206e-05}
-              16: {no_reference: 0.996306555863, consistent: 8.48742428952e-06, common_shift: 0.00363827587878, partial_shift: 4.66808335924e-05}
-              32: {no_reference: 0.995477415343, consistent: 1.03927644362e-05, common_shift: 0.0044550316883, partial_shift: 5.71602043988e-05}
+              1: {no_reference: 0.642324225505, consistent: 0.000821928244722, common_shift: 0.352333240904, partial_shift: 0.00452060534597}
+              2: {no_reference: 0.914149908592, consistent: 0.000197280945403, common_shift: 0.0845677652626, partial_shift: 0.00108504519971}
+              4: {no_reference: 0.954897197666, consistent: 0.00010364489238, common_shift: 0.0444291105336, partial_shift: 0.00057004690809}
+              8: {no_reference: 0.997714808044, consistent: 5.25130284824e-06, common_shift: 0.00225105848761, partial_shift: 2.88821656653e-05}
+              16: {no_reference: 0.998544753381, consistent: 3.34411325659e-06, common_shift: 0.00143350988266, partial_shift: 1.83926229112e-05}
+              32: {no_reference: 0.997015259486, consistent: 6.85884453647e-06, common_shift: 0.00294015802463, partial_shift: 3.77236449506e-05}
             consistent:
-              1: {no_reference: 1.23435707476e-07, consistent: 0.339125409378, common_shift: 0.636594062661, partial_shift: 0.0242804045252}
-              2: {no_reference: 0.00179159524587, consistent: 0.0232439672162, common_shift: 0.868518808473, partial_shift: 0.106445629065}
-              4: {no_reference: 9.4105540727e-09, consistent: 0.0594843309792, common_shift: 0.816744688411, partial_shift: 0.123770971199}
-              8: {no_reference: 3.16987949791e-06, consistent: 0.00808931039816, common_shift: 0.983818209324, partial_shift: 0.00808931039816}
-              16: {no_reference: 1.90693779122e-06, consistent: 0.0819670568084, common_shift: 0.836063979445, partial_shift: 0.0819670568084}
-              32: {no_reference: 0.000405242182098, consistent: 0.0819339965425, common_shift: 0.835726764733, partial_shift: 0.0819339965425}
+              1: {no_reference: 1.77076401249e-07, consistent: 0.339135847495, common_shift: 0.636586256032, partial_shift: 0.0242777193967}
+              2: {no_reference: 0.00179160952617, consistent: 0.0232437841396, common_shift: 0.868519133757, partial_shift: 0.106445472577}
+              4: {no_reference: 1.3500040491e-08, consistent: 0.0594841369119, common_shift: 0.816744670042, partial_shift: 0.123771179546}
+              8: {no_reference: 4.75375235987e-06, consistent: 0.00808639031389, common_shift: 0.98382246562, partial_shift: 0.00808639031389}
+              16: {no_reference: 3.08772189703e-06, consistent: 0.0819669600228, common_shift: 0.836062992233, partial_shift: 0.0819669600228}
+              32: {no_reference: 0.000405241978855, consistent: 0.0819339965591, common_shift: 0.835726764903, partial_shift: 0.0819339965591}
             common_shift:
               1: {no_reference: 9.89768270504e-06, consistent: 1.43267445012e-06, common_shift: 0.994683486612, partial_shift: 0.0053051830313}
               2: {no_reference: 7.18833782043e-06, consistent: 1.037296661e-06, common_shift: 0.999981401399, partial_shift: 1.037296661e-05}
@@ -1431,24 +1432,24 @@ models:
         onset: 0.000946275946276
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.00530286974075, consistent: 0.910588666086, common_shift: 0.000788521876717, partial_shift: 0.0833199422968}
-          failure: {no_reference: 0.00530286974075, consistent: 3.74481328157e-06, common_shift: 0.988915875858, partial_shift: 0.0057775095881}
+          success: {no_reference: 0.0348133336249, consistent: 0.884951084009, common_shift: 0.000752213346512, partial_shift: 0.0794833690199}
+          failure: {no_reference: 0.0348133336249, consistent: 3.61604393202e-06, common_shift: 0.95957699928, partial_shift: 0.00560605105085}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.667928593413, consistent: 0.331673815226, common_shift: 0.000198795680554, partial_shift: 0.000198795680554}
-              2: {no_reference: 0.834384938956, consistent: 0.165277011779, common_shift: 0.000169024632464, partial_shift: 0.000169024632464}
-              4: {no_reference: 0.948989432646, consistent: 0.0505977561267, common_shift: 0.000206405613693, partial_shift: 0.000206405613693}
-              8: {no_reference: 0.996922129886, consistent: 0.00271576774754, common_shift: 0.000181051183169, partial_shift: 0.000181051183169}
-              16: {no_reference: 0.998522622345, consistent: 0.00130356851882, common_shift: 8.69045679214e-05, partial_shift: 8.69045679214e-05}
-              32: {no_reference: 0.995477415343, consistent: 0.00399051587394, common_shift: 0.000266034391596, partial_shift: 0.000266034391596}
+              1: {no_reference: 0.811749592371, consistent: 0.188122255888, common_shift: 6.40758703934e-05, partial_shift: 6.40758703934e-05}
+              2: {no_reference: 0.935123048798, consistent: 0.0648081313503, common_shift: 3.44099260362e-05, partial_shift: 3.44099260362e-05}
+              4: {no_reference: 0.990979439533, consistent: 0.00897122903588, common_shift: 2.46657154645e-05, partial_shift: 2.46657154645e-05}
+              8: {no_reference: 0.999746089783, consistent: 0.000224038427071, common_shift: 1.49358951381e-05, partial_shift: 1.49358951381e-05}
+              16: {no_reference: 0.999884732941, consistent: 0.000101706228456, common_shift: 6.7804152304e-06, partial_shift: 6.7804152304e-06}
+              32: {no_reference: 0.997015259486, consistent: 0.00263359457128, common_shift: 0.000175572971419, partial_shift: 0.000175572971419}
             consistent:
-              1: {no_reference: 2.5121774268e-07, consistent: 0.94163346043, common_shift: 8.18237317216e-09, partial_shift: 0.0583662801703}
-              2: {no_reference: 1.97857312595e-05, consistent: 0.980166833935, common_shift: 2.30880058257e-09, partial_shift: 0.0198133780251}
-              4: {no_reference: 2.00990846244e-08, consistent: 0.993759031465, common_shift: 6.40426443227e-10, partial_shift: 0.00624094779562}
-              8: {no_reference: 0.0024051776559, consistent: 0.990352441932, common_shift: 0.00120572263453, partial_shift: 0.0060366577777}
-              16: {no_reference: 6.51615052897e-06, consistent: 0.997035373194, common_shift: 9.31394244163e-11, partial_shift: 0.00295811056277}
-              32: {no_reference: 8.17692168011e-07, consistent: 0.999998770216, common_shift: 9.33892317178e-11, partial_shift: 4.11997945349e-07}
+              1: {no_reference: 3.6038788705e-07, consistent: 0.941633355117, common_shift: 8.16562579942e-09, partial_shift: 0.0583662763297}
+              2: {no_reference: 1.98169034365e-05, consistent: 0.9801668032, common_shift: 2.3040761706e-09, partial_shift: 0.0198133775922}
+              4: {no_reference: 2.8833419814e-08, consistent: 0.993759022792, common_shift: 6.39116118025e-10, partial_shift: 0.00624094773533}
+              8: {no_reference: 0.00480104821037, consistent: 0.987965218151, common_shift: 0.00120428335393, partial_shift: 0.0060294502852}
+              16: {no_reference: 0.00475854838333, consistent: 0.992379180332, common_shift: 8.96215962342e-11, partial_shift: 0.00286227119465}
+              32: {no_reference: 7.73817106879e-07, consistent: 0.999998836946, common_shift: 8.80304706192e-11, partial_shift: 3.89149260928e-07}
             common_shift:
               1: {no_reference: 5.42338778358e-06, consistent: 0.213295466961, common_shift: 0.68005137617, partial_shift: 0.106647733481}
               2: {no_reference: 2.15650134613e-06, consistent: 0.42594589244, common_shift: 0.499998921749, partial_shift: 0.074053029309}
@@ -1465,19 +1466,19 @@ models:
               32: {no_reference: 0.000138293010477, consistent: 0.000717358920595, common_shift: 2.24174662686e-05, partial_shift: 0.999121930603}
           failure:
             no_reference:
-              1: {no_reference: 0.667928593413, consistent: 0.000763090172164, common_shift: 0.327111320468, partial_shift: 0.0041969959469}
-              2: {no_reference: 0.834384938956, consistent: 0.00038057846276, common_shift: 0.163141301036, partial_shift: 0.00209318154518}
-              4: {no_reference: 0.948989432646, consistent: 0.00011722075991, common_shift: 0.0502486324146, partial_shift: 0.000644714179504}
-              8: {no_reference: 0.996922129886, consistent: 7.0728535746e-06, common_shift: 0.00303189656565, partial_shift: 3.89006946603e-05}
-              16: {no_reference: 0.998522622345, consistent: 3.39496971581e-06, common_shift: 0.00145531035151, partial_shift: 1.8672333437e-05}
-              32: {no_reference: 0.995477415343, consistent: 1.03927644362e-05, common_shift: 0.0044550316883, partial_shift: 5.71602043988e-05}
+              1: {no_reference: 0.811749592371, consistent: 0.000432593813011, common_shift: 0.185438547844, partial_shift: 0.00237926597156}
+              2: {no_reference: 0.935123048798, consistent: 0.000149085295754, common_shift: 0.06390789678, partial_shift: 0.000819969126648}
+              4: {no_reference: 0.990979439533, consistent: 2.0728978476e-05, common_shift: 0.00888582210671, partial_shift: 0.000114009381618}
+              8: {no_reference: 0.999746089783, consistent: 5.83478094248e-07, common_shift: 0.000250117609734, partial_shift: 3.20912951837e-06}
+              16: {no_reference: 0.999884732941, consistent: 2.64880257948e-07, common_shift: 0.00011354533724, partial_shift: 1.45684141871e-06}
+              32: {no_reference: 0.997015259486, consistent: 6.85884453647e-06, common_shift: 0.00294015802463, partial_shift: 3.77236449506e-05}
             consistent:
-              1: {no_reference: 2.5121774268e-07, consistent: 0.25868775319, common_shift: 0.704891339323, partial_shift: 0.0364206562687}
-              2: {no_reference: 1.97857312595e-05, consistent: 0.0698852948258, common_shift: 0.860209624617, partial_shift: 0.0698852948258}
-              4: {no_reference: 2.00990846244e-08, consistent: 0.047421642013, common_shift: 0.833723484461, partial_shift: 0.118854853427}
-              8: {no_reference: 0.0024051776559, consistent: 0.0181646972872, common_shift: 0.96126542777, partial_shift: 0.0181646972872}
-              16: {no_reference: 6.51615052897e-06, consistent: 0.0819666790041, common_shift: 0.836060125841, partial_shift: 0.0819666790041}
-              32: {no_reference: 8.17692168011e-07, consistent: 0.0819671460908, common_shift: 0.836064890126, partial_shift: 0.0819671460908}
+              1: {no_reference: 3.6038788705e-07, consistent: 0.25870325357, common_shift: 0.704879735971, partial_shift: 0.0364166500708}
+              2: {no_reference: 1.98169034365e-05, consistent: 0.0698847899043, common_shift: 0.860210603288, partial_shift: 0.0698847899043}
+              4: {no_reference: 2.8833419814e-08, consistent: 0.0474206660764, common_shift: 0.833723411042, partial_shift: 0.118855894048}
+              8: {no_reference: 0.00480104821037, consistent: 0.0181182846777, common_shift: 0.958962382434, partial_shift: 0.0181182846777}
+              16: {no_reference: 0.00475854838333, consistent: 0.0815771681653, common_shift: 0.832087115286, partial_shift: 0.0815771681653}
+              32: {no_reference: 7.73817106879e-07, consistent: 0.0819671496871, common_shift: 0.836064926809, partial_shift: 0.0819671496871}
             common_shift:
               1: {no_reference: 5.42338778358e-06, consistent: 7.58476139892e-07, common_shift: 0.938361804898, partial_shift: 0.0616320132384}
               2: {no_reference: 2.15650134613e-06, consistent: 2.92785979502e-07, common_shift: 0.999994622853, partial_shift: 2.92785979502e-06}
@@ -1496,24 +1497,24 @@ models:
         onset: 0.000528154016526
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.0237444373686, consistent: 0.973430739166, common_shift: 3.42521575685e-08, partial_shift: 0.00282478921359}
-          failure: {no_reference: 0.0237444373686, consistent: 0.00224340611865, common_shift: 0.96167342286, partial_shift: 0.0123387336526}
+          success: {no_reference: 0.0237474617591, consistent: 0.973427742385, common_shift: 3.40243053611e-08, partial_shift: 0.00282476183173}
+          failure: {no_reference: 0.0237474617591, consistent: 0.00224339916869, common_shift: 0.961670443644, partial_shift: 0.0123386954278}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.81344644506, consistent: 0.186218087767, common_shift: 0.000167733586324, partial_shift: 0.000167733586324}
-              2: {no_reference: 0.955119057612, consistent: 0.0446037712136, common_shift: 0.000138585587117, partial_shift: 0.000138585587117}
-              4: {no_reference: 0.982996477549, consistent: 0.0168659187089, common_shift: 6.8801871231e-05, partial_shift: 6.8801871231e-05}
-              8: {no_reference: 0.999230532472, consistent: 0.000678941936885, common_shift: 4.52627957924e-05, partial_shift: 4.52627957924e-05}
-              16: {no_reference: 0.999726411545, consistent: 0.000241401577559, common_shift: 1.6093438504e-05, partial_shift: 1.6093438504e-05}
-              32: {no_reference: 0.999630809416, consistent: 0.000325756397873, common_shift: 2.17170931915e-05, partial_shift: 2.17170931915e-05}
+              1: {no_reference: 0.838952640941, consistent: 0.160876422702, common_shift: 8.54681786797e-05, partial_shift: 8.54681786797e-05}
+              2: {no_reference: 0.968781784943, consistent: 0.0310886654565, common_shift: 6.47748004095e-05, partial_shift: 6.47748004095e-05}
+              4: {no_reference: 0.989977155037, consistent: 0.00996803226208, common_shift: 2.74063505161e-05, partial_shift: 2.74063505161e-05}
+              8: {no_reference: 0.999714351005, consistent: 0.000252043230455, common_shift: 1.68028820303e-05, partial_shift: 1.68028820303e-05}
+              16: {no_reference: 0.999892203954, consistent: 9.51141580932e-05, common_shift: 6.34094387288e-06, partial_shift: 6.34094387288e-06}
+              32: {no_reference: 0.999756347713, consistent: 0.000214987311941, common_shift: 1.43324874628e-05, partial_shift: 1.43324874628e-05}
             consistent:
-              1: {no_reference: 1.59968248702e-07, consistent: 0.999750758887, common_shift: 5.1560161955e-09, partial_shift: 0.000249075989085}
-              2: {no_reference: 1.16360021366e-05, consistent: 0.999958724371, common_shift: 1.34902740813e-09, partial_shift: 2.96382773817e-05}
-              4: {no_reference: 1.14515300439e-08, consistent: 0.997634691535, common_shift: 3.6358721667e-10, partial_shift: 0.0023652966502}
-              8: {no_reference: 0.000606705769012, consistent: 0.998177377222, common_shift: 4.48449202338e-07, partial_shift: 0.00121546855939}
-              16: {no_reference: 0.00215390100135, consistent: 0.997845331974, common_shift: 2.90972536161e-11, partial_shift: 7.66995725262e-07}
-              32: {no_reference: 9.29864017056e-08, consistent: 0.999828480804, common_shift: 1.05633102172e-11, partial_shift: 0.000171426199191}
+              1: {no_reference: 2.29484663503e-07, consistent: 0.99975068986, common_shift: 5.1454631532e-09, partial_shift: 0.000249075509895}
+              2: {no_reference: 1.16543345153e-05, consistent: 0.999958706117, common_shift: 1.3462669524e-09, partial_shift: 2.9638201729e-05}
+              4: {no_reference: 1.64279507967e-08, consistent: 0.997634686584, common_shift: 3.62843310688e-10, partial_shift: 0.00236529662546}
+              8: {no_reference: 0.000608489297742, consistent: 0.99817559602, common_shift: 4.48365959167e-07, partial_shift: 0.0012154663158}
+              16: {no_reference: 0.00215516490859, consistent: 0.997844070764, common_shift: 2.89356474608e-11, partial_shift: 7.64298093794e-07}
+              32: {no_reference: 9.29004610245e-08, consistent: 0.999828481007, common_shift: 1.05153828238e-11, partial_shift: 0.000171426082384}
             common_shift:
               1: {no_reference: 4.94884135252e-05, consistent: 0.266610223978, common_shift: 0.60003517562, partial_shift: 0.133305111989}
               2: {no_reference: 3.50431468746e-05, consistent: 0.388905289976, common_shift: 0.499982478427, partial_shift: 0.11107718845}
@@ -1530,19 +1531,19 @@ models:
               32: {no_reference: 0.000812471436551, consistent: 0.00771209209119, common_shift: 0.00024100287785, partial_shift: 0.991234433594}
           failure:
             no_reference:
-              1: {no_reference: 0.81344644506, consistent: 0.000428694496224, common_shift: 0.183767040715, partial_shift: 0.00235781972923}
-              2: {no_reference: 0.955119057612, consistent: 0.000103135064851, common_shift: 0.0442105644663, partial_shift: 0.000567242856683}
-              4: {no_reference: 0.982996477549, consistent: 3.90735866366e-05, common_shift: 0.0167495441382, partial_shift: 0.000214904726501}
-              8: {no_reference: 0.999230532472, consistent: 1.76821339365e-06, common_shift: 0.000757974141412, partial_shift: 9.72517366508e-06}
-              16: {no_reference: 0.999726411545, consistent: 6.2869809552e-07, common_shift: 0.000269501916946, partial_shift: 3.45783952536e-06}
-              32: {no_reference: 0.999630809416, consistent: 8.48388933563e-07, common_shift: 0.000363676056188, partial_shift: 4.6661391346e-06}
+              1: {no_reference: 0.838952640941, consistent: 0.000370082020052, common_shift: 0.158641825929, partial_shift: 0.00203545111029}
+              2: {no_reference: 0.968781784943, consistent: 7.17385256009e-05, common_shift: 0.0307519146409, partial_shift: 0.000394561890805}
+              4: {no_reference: 0.989977155037, consistent: 2.30321983067e-05, common_shift: 0.00987313567412, partial_shift: 0.000126677090687}
+              8: {no_reference: 0.999714351005, consistent: 6.5641285603e-07, common_shift: 0.000281382310951, partial_shift: 3.61027070816e-06}
+              16: {no_reference: 0.999892203954, consistent: 2.47712093081e-07, common_shift: 0.000106185917234, partial_shift: 1.36241651194e-06}
+              32: {no_reference: 0.999756347713, consistent: 5.59905676446e-07, common_shift: 0.00024001289997, partial_shift: 3.07948122046e-06}
             consistent:
-              1: {no_reference: 1.59968248702e-07, consistent: 0.258687776795, common_shift: 0.704891403644, partial_shift: 0.0364206595921}
-              2: {no_reference: 1.16360021366e-05, consistent: 0.0698858643833, common_shift: 0.860216635231, partial_shift: 0.0698858643833}
-              4: {no_reference: 1.14515300439e-08, consistent: 0.047421642423, common_shift: 0.833723491671, partial_shift: 0.118854854455}
-              8: {no_reference: 0.000606705769012, consistent: 0.0181974447481, common_shift: 0.962998404735, partial_shift: 0.0181974447481}
-              16: {no_reference: 0.00215390100135, consistent: 0.0817906638523, common_shift: 0.834264771294, partial_shift: 0.0817906638523}
-              32: {no_reference: 9.29864017056e-08, consistent: 0.0819672054929, common_shift: 0.836065496028, partial_shift: 0.0819672054929}
+              1: {no_reference: 2.29484663503e-07, consistent: 0.258703287435, common_shift: 0.704879828242, partial_shift: 0.0364166548379}
+              2: {no_reference: 1.16543345153e-05, consistent: 0.069885360355, common_shift: 0.860217624955, partial_shift: 0.069885360355}
+              4: {no_reference: 1.64279507967e-08, consistent: 0.0474206666647, common_shift: 0.833723421385, partial_shift: 0.118855895523}
+              8: {no_reference: 0.000608489297742, consistent: 0.0181946131101, common_shift: 0.963002284482, partial_shift: 0.0181946131101}
+              16: {no_reference: 0.00215516490859, consistent: 0.0817905602534, common_shift: 0.834263714585, partial_shift: 0.0817905602534}
+              32: {no_reference: 9.29004610245e-08, consistent: 0.0819672055, common_shift: 0.8360654961, partial_shift: 0.0819672055}
             common_shift:
               1: {no_reference: 4.94884135252e-05, consistent: 1.28941267722e-05, common_shift: 0.95219076014, partial_shift: 0.0477468573199}
               2: {no_reference: 3.50431468746e-05, consistent: 9.07637467763e-06, common_shift: 0.999865116732, partial_shift: 9.07637467763e-05}
@@ -1564,24 +1565,24 @@ models:
         onset: 0.00136810980184
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.00301401581422, consistent: 0.991398628737, common_shift: 6.25434933649e-08, partial_shift: 0.0055872929048}
-          failure: {no_reference: 0.00301401581422, consistent: 0.00229104400809, common_shift: 0.982094198133, partial_shift: 0.0126007420445}
+          success: {no_reference: 0.00301953688409, consistent: 0.991393165557, common_shift: 6.21273658066e-08, partial_shift: 0.00558723543161}
+          failure: {no_reference: 0.00301953688409, consistent: 0.00229103132083, common_shift: 0.98208875953, partial_shift: 0.0126006722646}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.85822450864, consistent: 0.141263654933, common_shift: 0.000255918213606, partial_shift: 0.000255918213606}
-              2: {no_reference: 0.778478848193, consistent: 0.221327834145, common_shift: 9.6658831293e-05, partial_shift: 9.6658831293e-05}
-              4: {no_reference: 0.722144091673, consistent: 0.27764774165, common_shift: 0.000104083338278, partial_shift: 0.000104083338278}
-              8: {no_reference: 0.993844259772, consistent: 0.00543153549508, common_shift: 0.000362102366339, partial_shift: 0.000362102366339}
-              16: {no_reference: 0.996306555863, consistent: 0.00325892129705, common_shift: 0.000217261419803, partial_shift: 0.000217261419803}
-              32: {no_reference: 0.995477415343, consistent: 0.00399051587394, common_shift: 0.000266034391596, partial_shift: 0.000266034391596}
+              1: {no_reference: 0.887374446789, consistent: 0.112354382782, common_shift: 0.000135585214465, partial_shift: 0.000135585214465}
+              2: {no_reference: 0.795177737152, consistent: 0.204734962186, common_shift: 4.36503311567e-05, partial_shift: 4.36503311567e-05}
+              4: {no_reference: 0.741475198564, consistent: 0.258444601754, common_shift: 4.00998410144e-05, partial_shift: 4.00998410144e-05}
+              8: {no_reference: 0.997714808044, consistent: 0.00201634584364, common_shift: 0.000134423056243, partial_shift: 0.000134423056243}
+              16: {no_reference: 0.998544753381, consistent: 0.00128404113426, common_shift: 8.56027422839e-05, partial_shift: 8.56027422839e-05}
+              32: {no_reference: 0.997015259486, consistent: 0.00263359457128, common_shift: 0.000175572971419, partial_shift: 0.000175572971419}
             consistent:
-              1: {no_reference: 3.75504415375e-07, consistent: 0.966433160465, common_shift: 1.24084333274e-08, partial_shift: 0.033566451622}
-              2: {no_reference: 2.9056759621e-05, consistent: 0.999895891485, common_shift: 3.415929513e-09, partial_shift: 7.50483391313e-05}
-              4: {no_reference: 2.95110426812e-08, consistent: 0.996916982228, common_shift: 9.43992489948e-10, partial_shift: 0.00308298731735}
-              8: {no_reference: 9.37902539238e-06, consistent: 0.99518820734, common_shift: 1.18298526842e-06, partial_shift: 0.00480123064963}
-              16: {no_reference: 5.75386255547e-06, consistent: 0.997383390962, common_shift: 8.22056969975e-11, partial_shift: 0.00261085509313}
-              32: {no_reference: 1.20414193737e-07, consistent: 0.999999819213, common_shift: 1.36818899608e-11, partial_shift: 6.03593203268e-08}
+              1: {no_reference: 5.38685052222e-07, consistent: 0.966433001061, common_shift: 1.23830359046e-08, partial_shift: 0.0335664478709}
+              2: {no_reference: 2.91025381896e-05, consistent: 0.999895845906, common_shift: 3.40893960073e-09, partial_shift: 7.50481465718e-05}
+              4: {no_reference: 4.23354744097e-08, consistent: 0.996916969474, common_shift: 9.42061060707e-10, partial_shift: 0.0030829872488}
+              8: {no_reference: 1.40653813881e-05, consistent: 0.995183535448, common_shift: 1.18276397638e-06, partial_shift: 0.00480121640674}
+              16: {no_reference: 9.31667906887e-06, consistent: 0.997379840401, common_shift: 8.17490331176e-11, partial_shift: 0.00261084283828}
+              32: {no_reference: 1.20302903509e-07, consistent: 0.999999819475, common_shift: 1.36198130827e-11, partial_shift: 6.02080184035e-08}
             common_shift:
               1: {no_reference: 4.94884135252e-05, consistent: 0.266610223978, common_shift: 0.60003517562, partial_shift: 0.133305111989}
               2: {no_reference: 3.50431468746e-05, consistent: 0.388905289976, common_shift: 0.499982478427, partial_shift: 0.11107718845}
@@ -1598,19 +1599,19 @@ models:
               32: {no_reference: 0.000812471436551, consistent: 0.00771209209119, common_shift: 0.00024100287785, partial_shift: 0.991234433594}
           failure:
             no_reference:
-              1: {no_reference: 0.85822450864, consistent: 0.000325795843799, common_shift: 0.139657818375, partial_shift: 0.0017918771409}
-              2: {no_reference: 0.778478848193, consistent: 0.000509048989217, common_shift: 0.218212333377, partial_shift: 0.00279976944069}
-              4: {no_reference: 0.722144091673, consistent: 0.000638504576776, common_shift: 0.273705628578, partial_shift: 0.00351177517227}
-              8: {no_reference: 0.993844259772, consistent: 1.41457071492e-05, common_shift: 0.00606379313129, partial_shift: 7.78013893206e-05}
-              16: {no_reference: 0.996306555863, consistent: 8.48742428952e-06, common_shift: 0.00363827587878, partial_shift: 4.66808335924e-05}
-              32: {no_reference: 0.995477415343, consistent: 1.03927644362e-05, common_shift: 0.0044550316883, partial_shift: 5.71602043988e-05}
+              1: {no_reference: 0.887374446789, consistent: 0.000258810156746, common_shift: 0.110943287192, partial_shift: 0.0014234558621}
+              2: {no_reference: 0.795177737152, consistent: 0.000470675441244, common_shift: 0.20176287248, partial_shift: 0.00258871492684}
+              4: {no_reference: 0.741475198564, consistent: 0.000594082270631, common_shift: 0.254663266677, partial_shift: 0.00326745248847}
+              8: {no_reference: 0.997714808044, consistent: 5.25130284824e-06, common_shift: 0.00225105848761, partial_shift: 2.88821656653e-05}
+              16: {no_reference: 0.998544753381, consistent: 3.34411325659e-06, common_shift: 0.00143350988266, partial_shift: 1.83926229112e-05}
+              32: {no_reference: 0.997015259486, consistent: 6.85884453647e-06, common_shift: 0.00294015802463, partial_shift: 3.77236449506e-05}
             consistent:
-              1: {no_reference: 3.75504415375e-07, consistent: 0.258687721039, common_shift: 0.704891251715, partial_shift: 0.0364206517421}
-              2: {no_reference: 2.9056759621e-05, consistent: 0.0698846469045, common_shift: 0.860201649431, partial_shift: 0.0698846469045}
-              4: {no_reference: 2.95110426812e-08, consistent: 0.0474216415666, common_shift: 0.833723476614, partial_shift: 0.118854852308}
-              8: {no_reference: 9.37902539238e-06, consistent: 0.0182083211673, common_shift: 0.96357397864, partial_shift: 0.0182083211673}
-              16: {no_reference: 5.75386255547e-06, consistent: 0.0819667414867, common_shift: 0.836060763164, partial_shift: 0.0819667414867}
-              32: {no_reference: 1.20414193737e-07, consistent: 0.0819672032447, common_shift: 0.836065473096, partial_shift: 0.0819672032447}
+              1: {no_reference: 5.38685052222e-07, consistent: 0.258703207444, common_shift: 0.704879610293, partial_shift: 0.0364166435778}
+              2: {no_reference: 2.91025381896e-05, consistent: 0.0698841409668, common_shift: 0.860202615528, partial_shift: 0.0698841409668}
+              4: {no_reference: 4.23354744097e-08, consistent: 0.0474206654362, common_shift: 0.833723399785, partial_shift: 0.118855892443}
+              8: {no_reference: 1.40653813881e-05, consistent: 0.0182054350083, common_shift: 0.963575064602, partial_shift: 0.0182054350083}
+              16: {no_reference: 9.31667906887e-06, consistent: 0.0819664494525, common_shift: 0.836057784416, partial_shift: 0.0819664494525}
+              32: {no_reference: 1.20302903509e-07, consistent: 0.0819672032539, common_shift: 0.836065473189, partial_shift: 0.0819672032539}
             common_shift:
               1: {no_reference: 4.94884135252e-05, consistent: 1.28941267722e-05, common_shift: 0.95219076014, partial_shift: 0.0477468573199}
               2: {no_reference: 3.50431468746e-05, consistent: 9.07637467763e-06, common_shift: 0.999865116732, partial_shift: 9.07637467763e-05}
@@ -1631,19 +1632,19 @@ models:
     next:  # P(symbol | previous symbol, the run it ends, latent)
       success:
         no_reference:
-          1: {no_reference: 0.75189289012, consistent: 0.247211396132, common_shift: 0.00044785687381, partial_shift: 0.00044785687381}
-          2: {no_reference: 0.876577408433, consistent: 0.122660370837, common_shift: 0.000381110364572, partial_shift: 0.000381110364572}
-          4: {no_reference: 0.923484148969, consistent: 0.07589663419, common_shift: 0.00030960842054, partial_shift: 0.00030960842054}
-          8: {no_reference: 0.993844259772, consistent: 0.00543153549508, common_shift: 0.000362102366339, partial_shift: 0.000362102366339}
-          16: {no_reference: 0.996306555863, consistent: 0.00325892129705, common_shift: 0.000217261419803, partial_shift: 0.000217261419803}
-          32: {no_reference: 0.995477415343, consistent: 0.00399051587394, common_shift: 0.000266034391596, partial_shift: 0.000266034391596}
+          1: {no_reference: 0.802905281882, consistent: 0.196620169868, common_shift: 0.000237274125314, partial_shift: 0.000237274125314}
+          2: {no_reference: 0.914149908592, consistent: 0.0854938300054, common_shift: 0.000178130701126, partial_shift: 0.000178130701126}
+          4: {no_reference: 0.954897197666, consistent: 0.0448561451794, common_shift: 0.000123328577322, partial_shift: 0.000123328577322}
+          8: {no_reference: 0.997714808044, consistent: 0.00201634584364, common_shift: 0.000134423056243, partial_shift: 0.000134423056243}
+          16: {no_reference: 0.998544753381, consistent: 0.00128404113426, common_shift: 8.56027422839e-05, partial_shift: 8.56027422839e-05}
+          32: {no_reference: 0.997015259486, consistent: 0.00263359457128, common_shift: 0.000175572971419, partial_shift: 0.000175572971419}
         consistent:
-          1: {no_reference: 4.45911493257e-06, consistent: 0.98635834712, common_shift: 2.8229190887e-07, partial_shift: 0.0136369114732}
-          2: {no_reference: 0.00063561661671, consistent: 0.99615587533, common_shift: 1.46033058707e-07, partial_shift: 0.0032083620205}
-          4: {no_reference: 1.22101939093e-06, consistent: 0.997964484943, common_shift: 7.7171387178e-08, partial_shift: 0.00203421686662}
-          8: {no_reference: 0.000739770627824, consistent: 0.996478384427, common_shift: 0.000185433804876, partial_shift: 0.0025964111408}
-          16: {no_reference: 0.000829994673627, consistent: 0.998546990432, common_shift: 2.36342056445e-08, partial_shift: 0.000622991260221}
-          32: {no_reference: 6.78684499449e-05, consistent: 0.999864136452, common_shift: 1.54092294953e-08, partial_shift: 6.79796886073e-05}
+          1: {no_reference: 6.39688499513e-06, consistent: 0.986356435698, common_shift: 2.81714139372e-07, partial_shift: 0.0136368857029}
+          2: {no_reference: 0.000636618022898, consistent: 0.996154882383, common_shift: 1.45734238975e-07, partial_shift: 0.00320835386018}
+          4: {no_reference: 1.7516302537e-06, consistent: 0.997963958497, common_shift: 7.70134933231e-08, partial_shift: 0.00203421285883}
+          8: {no_reference: 0.00110940695698, consistent: 0.996109262691, common_shift: 0.000185399548847, partial_shift: 0.00259593080306}
+          16: {no_reference: 0.00134393095568, consistent: 0.998035245036, common_shift: 2.35029561258e-08, partial_shift: 0.000620800505321}
+          32: {no_reference: 6.78057239903e-05, consistent: 0.999864369652, common_shift: 1.53393154063e-08, partial_shift: 6.78092848021e-05}
         common_shift:
           1: {no_reference: 4.94884135252e-05, consistent: 0.266610223978, common_shift: 0.60003517562, partial_shift: 0.133305111989}
           2: {no_reference: 3.50431468746e-05, consistent: 0.388905289976, common_shift: 0.499982478427, partial_shift: 0.11107718845}
@@ -1660,19 +1661,19 @@ models:
           32: {no_reference: 0.000812471436551, consistent: 0.00771209209119, common_shift: 0.00024100287785, partial_shift: 0.991234433594}
       failure:
         no_reference:
-          1: {no_reference: 0.75189289012, consistent: 0.000570142726649, common_shift: 0.244401182157, partial_shift: 0.00313578499657}
-          2: {no_reference: 0.876577408433, consistent: 0.000283621428342, common_shift: 0.121579052282, partial_shift: 0.00155991785588}
-          4: {no_reference: 0.923484148969, consistent: 0.000175831139865, common_shift: 0.075372948622, partial_shift: 0.000967071269255}
-          8: {no_reference: 0.993844259772, consistent: 1.41457071492e-05, common_shift: 0.00606379313129, partial_shift: 7.78013893206e-05}
-          16: {no_reference: 0.996306555863, consistent: 8.48742428952e-06, common_shift: 0.00363827587878, partial_shift: 4.66808335924e-05}
-          32: {no_reference: 0.995477415343, consistent: 1.03927644362e-05, common_shift: 0.0044550316883, partial_shift: 5.71602043988e-05}
+          1: {no_reference: 0.802905281882, consistent: 0.000452917774305, common_shift: 0.194150752586, partial_shift: 0.00249104775868}
+          2: {no_reference: 0.914149908592, consistent: 0.000197280945403, common_shift: 0.0845677652626, partial_shift: 0.00108504519971}
+          4: {no_reference: 0.954897197666, consistent: 0.00010364489238, common_shift: 0.0444291105336, partial_shift: 0.00057004690809}
+          8: {no_reference: 0.997714808044, consistent: 5.25130284824e-06, common_shift: 0.00225105848761, partial_shift: 2.88821656653e-05}
+          16: {no_reference: 0.998544753381, consistent: 3.34411325659e-06, common_shift: 0.00143350988266, partial_shift: 1.83926229112e-05}
+          32: {no_reference: 0.997015259486, consistent: 6.85884453647e-06, common_shift: 0.00294015802463, partial_shift: 3.77236449506e-05}
         consistent:
-          1: {no_reference: 4.45911493257e-06, consistent: 0.258686664658, common_shift: 0.704888373212, partial_shift: 0.0364205030143}
-          2: {no_reference: 0.00063561661671, consistent: 0.0698422564513, common_shift: 0.859679870481, partial_shift: 0.0698422564513}
-          4: {no_reference: 1.22101939093e-06, consistent: 0.0474215850633, common_shift: 0.833722483225, partial_shift: 0.118854710692}
-          8: {no_reference: 0.000739770627824, consistent: 0.0181950218377, common_shift: 0.962870185697, partial_shift: 0.0181950218377}
-          16: {no_reference: 0.000829994673627, consistent: 0.0818991807645, common_shift: 0.835371643797, partial_shift: 0.0818991807645}
-          32: {no_reference: 6.78684499449e-05, consistent: 0.0819616501271, common_shift: 0.836008831296, partial_shift: 0.0819616501271}
+          1: {no_reference: 6.39688499513e-06, consistent: 0.258701691908, common_shift: 0.704875480965, partial_shift: 0.0364164302417}
+          2: {no_reference: 0.000636618022898, consistent: 0.0698416840334, common_shift: 0.85968001391, partial_shift: 0.0698416840334}
+          4: {no_reference: 1.7516302537e-06, consistent: 0.0474205843803, common_shift: 0.833721974706, partial_shift: 0.118855689284}
+          8: {no_reference: 0.00110940695698, consistent: 0.0181854935579, common_shift: 0.962519605927, partial_shift: 0.0181854935579}
+          16: {no_reference: 0.00134393095568, consistent: 0.0818570548397, common_shift: 0.834941959365, partial_shift: 0.0818570548397}
+          32: {no_reference: 6.78057239903e-05, consistent: 0.0819616552685, common_shift: 0.836008883739, partial_shift: 0.0819616552685}
         common_shift:
           1: {no_reference: 4.94884135252e-05, consistent: 1.28941267722e-05, common_shift: 0.95219076014, partial_shift: 0.0477468573199}
           2: {no_reference: 3.50431468746e-05, consistent: 9.07637467763e-06, common_shift: 0.999865116732, partial_shift: 9.07637467763e-05}
@@ -1694,8 +1695,8 @@ models:
     tick_onset: 0.11963190184
     evidence_weight: 1
     cpt:
-      success: {no_reference: 0.289877215401, as_expected: 0.654082090271, displaced: 0.0041392026717, gone: 0.0327907048531, all_shifted: 0.0191107868034}
-      failure: {no_reference: 0.289877215401, as_expected: 0.194469167523, displaced: 0.205330477411, gone: 0.309805934432, all_shifted: 0.000517205232774}
+      success: {no_reference: 0.29487533098, as_expected: 0.649483010904, displaced: 0.00410972959374, gone: 0.0325572195476, all_shifted: 0.0189747089754}
+      failure: {no_reference: 0.29487533098, as_expected: 0.193100419193, displaced: 0.203885283031, gone: 0.307625401852, all_shifted: 0.000513564944662}
     detection:  # P(the check that found the failure | latent at the failed action)
       success: {effect: 0.0408163265306, pose: 0.34693877551, held: 0.183673469388, grip: 0.102040816327, still: 0.0408163265306, seen: 0.285714285714}
       failure: {effect: 0.0232558139535, pose: 0.0232558139535, held: 0.325581395349, grip: 0.0232558139535, still: 0.418604651163, seen: 0.186046511628}
@@ -1704,24 +1705,24 @@ models:
         onset: 0.045756995716
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.000289039002294, as_expected: 0.974446859812, displaced: 0.000409131575921, gone: 0.0199609388966, all_shifted: 0.00489403071271}
-          failure: {no_reference: 0.000289039002294, as_expected: 0.406590935336, displaced: 0.476301684578, gone: 0.116805514138, all_shifted: 1.28269453073e-05}
+          success: {no_reference: 0.00029402266525, as_expected: 0.974442140852, displaced: 0.000409115581722, gone: 0.0199607713706, all_shifted: 0.00489394953052}
+          failure: {no_reference: 0.00029402266525, as_expected: 0.406605378614, displaced: 0.476322528789, gone: 0.116765331752, all_shifted: 1.2738180297e-05}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.996585008575, as_expected: 0.00260525119044, displaced: 7.04121943362e-05, gone: 0.000704121943362, all_shifted: 3.52060971681e-05}
-              2: {no_reference: 0.998252547289, as_expected: 0.00133310825345, displaced: 3.6029952796e-05, gone: 0.00036029952796, all_shifted: 1.8014976398e-05}
-              4: {no_reference: 0.975551852932, as_expected: 0.0244357394434, displaced: 1.07892385727e-06, gone: 1.07892385727e-05, all_shifted: 5.39461928636e-07}
-              8: {no_reference: 0.974879549294, as_expected: 0.0244139021194, displaced: 8.62649588782e-07, gone: 0.000705254612591, all_shifted: 4.31324794391e-07}
-              16: {no_reference: 0.991154414222, as_expected: 0.00340985971269, displaced: 4.20324428346e-07, gone: 0.00543509557843, all_shifted: 2.10162214173e-07}
-              32: {no_reference: 0.998566915761, as_expected: 2.14574012205e-05, displaced: 0.000468899144976, gone: 0.000942437728053, all_shifted: 2.89964881359e-07}
+              1: {no_reference: 0.996604259374, as_expected: 0.00259056501383, displaced: 7.00152706441e-05, gone: 0.000700152706441, all_shifted: 3.5007635322e-05}
+              2: {no_reference: 0.998262521515, as_expected: 0.00132549905062, displaced: 3.58242986654e-05, gone: 0.000358242986654, all_shifted: 1.79121493327e-05}
+              4: {no_reference: 0.975633334413, as_expected: 0.0243545991548, displaced: 1.04925500554e-06, gone: 1.04925500554e-05, all_shifted: 5.24627502772e-07}
+              8: {no_reference: 0.975016031933, as_expected: 0.0242814695523, displaced: 8.37150416221e-07, gone: 0.000701242789503, all_shifted: 4.18575208111e-07}
+              16: {no_reference: 0.991432907171, as_expected: 0.00330232320028, displaced: 3.97222041057e-07, gone: 0.00526417379604, all_shifted: 1.98611020528e-07}
+              32: {no_reference: 0.998631705329, as_expected: 1.99990655786e-05, displaced: 0.000447900408607, gone: 0.000900124939501, all_shifted: 2.70257642955e-07}
             as_expected:
-              1: {no_reference: 4.43060887721e-05, as_expected: 0.864803427668, displaced: 0.000110492370622, gone: 0.129811413051, all_shifted: 0.00523036082187}
-              2: {no_reference: 0.000214744163924, as_expected: 0.958111086198, displaced: 8.93542931749e-06, gone: 0.0400747226846, all_shifted: 0.00159051152382}
-              4: {no_reference: 2.8004862279e-05, as_expected: 0.969007959968, displaced: 0.000910709113791, gone: 0.0246038613532, all_shifted: 0.00544946470287}
-              8: {no_reference: 0.000149853145068, as_expected: 0.996461042388, displaced: 1.37220601945e-06, gone: 0.00226010930376, all_shifted: 0.00112762295667}
-              16: {no_reference: 1.54721723042e-05, as_expected: 0.999982585023, displaced: 9.57573631675e-07, gone: 9.84081377575e-07, all_shifted: 1.15012947086e-09}
-              32: {no_reference: 6.97659107707e-08, as_expected: 0.999980279288, displaced: 2.10140545001e-09, gone: 1.9646838607e-05, all_shifted: 2.00588702047e-09}
+              1: {no_reference: 4.43154132463e-05, as_expected: 0.864803419572, displaced: 0.000110492342645, gone: 0.129811411886, all_shifted: 0.00523036078675}
+              2: {no_reference: 0.000214747918954, as_expected: 0.958111082677, displaced: 8.93542516108e-06, gone: 0.0400747224625, all_shifted: 0.00159051151635}
+              4: {no_reference: 2.80062144773e-05, as_expected: 0.969007958677, displaced: 0.000910709111698, gone: 0.0246038613001, all_shifted: 0.00544946469711}
+              8: {no_reference: 0.000149853711287, as_expected: 0.996461041836, displaced: 1.37220547755e-06, gone: 0.00226010929163, all_shifted: 0.00112762295569}
+              16: {no_reference: 1.59400384825e-05, as_expected: 0.999982117156, displaced: 9.57575570757e-07, gone: 9.84079753228e-07, all_shifted: 1.14997485927e-09}
+              32: {no_reference: 7.00938388041e-08, as_expected: 0.999980289003, displaced: 2.10004536059e-09, gone: 1.96367989185e-05, all_shifted: 2.00458875329e-09}
             displaced:
               1: {no_reference: 0.0187215382021, as_expected: 0.328835676154, displaced: 0.483202849234, gone: 0.000803428169814, all_shifted: 0.16843650824}
               2: {no_reference: 0.00581065759637, as_expected: 0.0889614269779, displaced: 0.901657834828, gone: 0.00119002686578, all_shifted: 0.00238005373156}
@@ -1745,19 +1746,19 @@ models:
               32: {no_reference: 0.000475330354596, as_expected: 0.00142134785122, displaced: 0.000258426882039, gone: 0.00167977473325, all_shifted: 0.996165120179}
           failure:
             no_reference:
-              1: {no_reference: 0.996585008575, as_expected: 2.97660734374e-05, displaced: 5.20906285155e-05, gone: 0.00332569320499, all_shifted: 7.44151835936e-06}
-              2: {no_reference: 0.998252547289, as_expected: 1.5231313709e-05, displaced: 0.00167510397049, gone: 5.33095979816e-05, all_shifted: 3.80782842725e-06}
-              4: {no_reference: 0.975551852932, as_expected: 0.0119773499318, displaced: 0.000191896134933, gone: 0.0122514872674, all_shifted: 2.74137335619e-05}
-              8: {no_reference: 0.974879549294, as_expected: 0.00335144837773, displaced: 0.00669904372381, gone: 0.0150661055732, all_shifted: 3.85303165272e-06}
-              16: {no_reference: 0.991154414222, as_expected: 3.96742593274e-05, displaced: 0.00436328149989, gone: 0.00443271145371, all_shifted: 9.91856483185e-06}
-              32: {no_reference: 0.998566915761, as_expected: 1.24911853037e-05, displaced: 2.18595742815e-05, gone: 0.00139561068322, all_shifted: 3.12279632592e-06}
+              1: {no_reference: 0.996604259374, as_expected: 2.89189293794e-05, displaced: 5.0608126414e-05, gone: 0.0033089838381, all_shifted: 7.22973234486e-06}
+              2: {no_reference: 0.998262521515, as_expected: 1.47967772408e-05, displaced: 0.00166719379338, gone: 5.17887203428e-05, all_shifted: 3.6991943102e-06}
+              4: {no_reference: 0.975633334413, as_expected: 0.0119432361387, displaced: 0.000186741842796, gone: 0.0122100101998, all_shifted: 2.66774061137e-05}
+              8: {no_reference: 0.975016031933, as_expected: 0.00333319006254, displaced: 0.00666264077468, gone: 0.0149843978798, all_shifted: 3.73935039851e-06}
+              16: {no_reference: 0.991432907171, as_expected: 3.75181107655e-05, displaced: 0.00422726924854, gone: 0.00429292594238, all_shifted: 9.37952769136e-06}
+              32: {no_reference: 0.998631705329, as_expected: 1.16527206656e-05, displaced: 2.03922611648e-05, gone: 0.00133333650933, all_shifted: 2.91318016641e-06}
             as_expected:
-              1: {no_reference: 4.43060887721e-05, as_expected: 0.959519801506, displaced: 0.00683678327141, gone: 0.0332192878415, all_shifted: 0.000379821292856}
-              2: {no_reference: 0.000214744163924, as_expected: 0.973833489158, displaced: 0.0135372434903, gone: 0.0122741831497, all_shifted: 0.00014034003784}
-              4: {no_reference: 2.8004862279e-05, as_expected: 0.811209532139, displaced: 0.152302657408, gone: 0.0364376584978, all_shifted: 2.21470930097e-05}
-              8: {no_reference: 0.000149853145068, as_expected: 0.852426272262, displaced: 0.120538618249, gone: 0.0268750883787, all_shifted: 1.01679650056e-05}
-              16: {no_reference: 1.54721723042e-05, as_expected: 0.99919657069, displaced: 0.000506543874227, gone: 0.000253271937114, all_shifted: 2.8141326346e-05}
-              32: {no_reference: 6.97659107707e-08, as_expected: 0.982972081275, displaced: 0.0109464743311, gone: 0.00547323716553, all_shifted: 0.000608137462837}
+              1: {no_reference: 4.43154132463e-05, as_expected: 0.959519845415, displaced: 0.00683655138585, gone: 0.0332194793755, all_shifted: 0.000379808410325}
+              2: {no_reference: 0.000214747918954, as_expected: 0.97383352386, displaced: 0.0135372023583, gone: 0.0122741913009, all_shifted: 0.000140334561939}
+              4: {no_reference: 2.80062144773e-05, as_expected: 0.811209519949, displaced: 0.152302673088, gone: 0.0364376545896, all_shifted: 2.21461595742e-05}
+              8: {no_reference: 0.000149853711287, as_expected: 0.852426266951, displaced: 0.120538621169, gone: 0.0268750906385, all_shifted: 1.01675303111e-05}
+              16: {no_reference: 1.59400384825e-05, as_expected: 0.999196236604, displaced: 0.000506457872502, gone: 0.000253228936251, all_shifted: 2.81365484724e-05}
+              32: {no_reference: 7.00938388041e-08, as_expected: 0.982972655993, displaced: 0.0109461046588, gone: 0.00547305232939, all_shifted: 0.000608116925487}
             displaced:
               1: {no_reference: 0.0187215382021, as_expected: 0.000192157723284, displaced: 0.94942943636, gone: 0.0315607888534, all_shifted: 9.60788616421e-05}
               2: {no_reference: 0.00581065759637, as_expected: 0.00484268663792, displaced: 0.918452984934, gone: 0.070832465592, all_shifted: 6.12052393065e-05}
@@ -1786,24 +1787,24 @@ models:
         onset: 0.000743417042092
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.378409804801, as_expected: 0.452371771824, displaced: 0.0168769951117, gone: 0.0220995278474, all_shifted: 0.130241900416}
-          failure: {no_reference: 0.378409804801, as_expected: 0.133019382557, displaced: 0.151616217814, gone: 0.33695299466, all_shifted: 1.60016676682e-06}
+          success: {no_reference: 0.402793405158, as_expected: 0.434738313844, displaced: 0.0162037805567, gone: 0.0212177867969, all_shifted: 0.125046713645}
+          failure: {no_reference: 0.402793405158, as_expected: 0.127800438866, displaced: 0.145667978914, gone: 0.32373665045, all_shifted: 1.5266129838e-06}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.999640527218, as_expected: 0.000274236967415, displaced: 7.41180993013e-06, gone: 7.41180993013e-05, all_shifted: 3.70590496506e-06}
-              2: {no_reference: 0.994347363738, as_expected: 0.00431232044707, displaced: 0.000116549201272, gone: 0.00116549201272, all_shifted: 5.82746006361e-05}
-              4: {no_reference: 0.993456322243, as_expected: 0.00654331601876, displaced: 3.14555060429e-08, gone: 3.14555060429e-07, all_shifted: 1.57277530215e-08}
-              8: {no_reference: 0.958115363546, as_expected: 0.0418713367111, displaced: 1.62381161892e-08, gone: 1.32753860793e-05, all_shifted: 8.11905809462e-09}
-              16: {no_reference: 0.99519680271, as_expected: 0.00467818212863, displaced: 9.66695632007e-09, gone: 0.000125000661415, all_shifted: 4.83347816003e-09}
-              32: {no_reference: 0.999972598772, as_expected: 4.10275357948e-07, displaced: 8.9655668256e-06, gone: 1.80198418367e-05, all_shifted: 5.54426159389e-09}
+              1: {no_reference: 0.999646277018, as_expected: 0.000269850522274, displaced: 7.29325735876e-06, gone: 7.29325735876e-05, all_shifted: 3.64662867938e-06}
+              2: {no_reference: 0.994410028655, as_expected: 0.00426451422222, displaced: 0.000115257141141, gone: 0.00115257141141, all_shifted: 5.76285705706e-05}
+              4: {no_reference: 0.993534101856, as_expected: 0.00646555040792, displaced: 3.02378964134e-08, gone: 3.02378964134e-07, all_shifted: 1.51189482067e-08}
+              8: {no_reference: 0.958898576812, as_expected: 0.0410884461553, displaced: 1.54644141363e-08, gone: 1.29538356511e-05, all_shifted: 7.73220706814e-09}
+              16: {no_reference: 0.995863711892, as_expected: 0.00403187756179, displaced: 7.87767994568e-09, gone: 0.000104398729319, all_shifted: 3.93883997284e-09}
+              32: {no_reference: 0.999979173597, as_expected: 3.04399780495e-07, displaced: 6.81735781742e-06, gone: 1.37005318036e-05, all_shifted: 4.11351054723e-09}
             as_expected:
-              1: {no_reference: 0.0084079998909, as_expected: 0.868590034819, displaced: 0.0671519267981, gone: 0.0557689678938, all_shifted: 8.10705981948e-05}
-              2: {no_reference: 0.0108553806382, as_expected: 0.951750123233, displaced: 0.0116747172254, gone: 0.0140286173578, all_shifted: 0.0116911615455}
-              4: {no_reference: 9.09154984587e-05, as_expected: 0.979565264142, displaced: 0.00330722904333, gone: 0.00711496552843, all_shifted: 0.00992162578782}
-              8: {no_reference: 0.00211516966213, as_expected: 0.986650089039, displaced: 0.00372894929106, gone: 4.33680047001e-05, all_shifted: 0.00746242400275}
-              16: {no_reference: 7.32463780274e-05, as_expected: 0.996891160244, displaced: 0.0015177256839, gone: 0.00151786178827, all_shifted: 5.90535497106e-09}
-              32: {no_reference: 4.80844509588e-07, as_expected: 0.999854130663, displaced: 1.55473519024e-08, gone: 0.000145358104782, all_shifted: 1.48406540887e-08}
+              1: {no_reference: 0.00840803009911, as_expected: 0.868590008434, displaced: 0.067151925832, gone: 0.0557689650794, all_shifted: 8.10705559949e-05}
+              2: {no_reference: 0.0108553929326, as_expected: 0.951750111716, displaced: 0.0116747171482, gone: 0.0140286167367, all_shifted: 0.0116911614668}
+              4: {no_reference: 9.09198882602e-05, as_expected: 0.979565259937, displaced: 0.00330722903172, gone: 0.00711496538116, all_shifted: 0.00992162576139}
+              8: {no_reference: 0.00211517137772, as_expected: 0.986650087374, displaced: 0.00372894928644, gone: 4.3367966518e-05, all_shifted: 0.00746242399492}
+              16: {no_reference: 0.00146050284146, as_expected: 0.995503518368, displaced: 0.00151791839105, gone: 0.00151805449443, all_shifted: 5.90531215239e-09}
+              32: {no_reference: 4.78273626773e-07, as_expected: 0.99985577005, displaced: 1.53702216055e-08, gone: 0.000143721634144, all_shifted: 1.46715751689e-08}
             displaced:
               1: {no_reference: 0.0548153145556, as_expected: 0.49072447112, displaced: 0.446258324258, gone: 0.000265623252014, all_shifted: 0.00793626681453}
               2: {no_reference: 0.00268184196756, as_expected: 0.133324131489, displaced: 0.862872110371, gone: 0.000373972057449, all_shifted: 0.000747944114898}
@@ -1827,19 +1828,19 @@ models:
               32: {no_reference: 7.09448290442e-05, as_expected: 0.000114621088453, displaced: 2.08401979006e-05, gone: 0.000135461286354, all_shifted: 0.999658132598}
           failure:
             no_reference:
-              1: {no_reference: 0.999640527218, as_expected: 3.13327088815e-06, displaced: 5.48322405427e-06, gone: 0.000350072968947, all_shifted: 7.83317722038e-07}
-              2: {no_reference: 0.994347363738, as_expected: 4.26756695206e-07, displaced: 0.0056506091674, gone: 1.49364843322e-06, all_shifted: 1.06689173801e-07}
-              4: {no_reference: 0.993456322243, as_expected: 0.00618009766565, displaced: 5.59463950242e-06, gone: 0.00035718621771, all_shifted: 7.99234214632e-07}
-              8: {no_reference: 0.958115363546, as_expected: 0.00324453740226, displaced: 0.012871141271, gone: 0.0257688963047, all_shifted: 6.14763524385e-08}
-              16: {no_reference: 0.99519680271, as_expected: 4.66100898559e-07, displaced: 0.00240089949389, gone: 0.00240171517046, all_shifted: 1.1652522464e-07}
-              32: {no_reference: 0.999972598772, as_expected: 2.388371951e-07, displaced: 4.17965091425e-07, gone: 2.66847166964e-05, all_shifted: 5.97092987749e-08}
+              1: {no_reference: 0.999646277018, as_expected: 3.01238847702e-06, displaced: 5.27167983479e-06, gone: 0.000344685816469, all_shifted: 7.53097119256e-07}
+              2: {no_reference: 0.994410028655, as_expected: 4.1000592156e-07, displaced: 0.00558802381722, gone: 1.43502072546e-06, all_shifted: 1.0250148039e-07}
+              4: {no_reference: 0.993534101856, as_expected: 0.00610787424031, displaced: 5.38160930248e-06, gone: 0.00035187349279, all_shifted: 7.68801328925e-07}
+              8: {no_reference: 0.958898576812, as_expected: 0.00318374648931, displaced: 0.0126305466896, gone: 0.0252870714588, all_shifted: 5.85499283216e-08}
+              16: {no_reference: 0.995863711892, as_expected: 3.79829208234e-07, displaced: 0.00206757431, gone: 0.00206823901112, all_shifted: 9.49573020586e-08}
+              32: {no_reference: 0.999979173597, as_expected: 1.77362567208e-07, displaced: 3.10384492615e-07, gone: 2.02943152105e-05, all_shifted: 4.43406418021e-08}
             as_expected:
-              1: {no_reference: 0.0084079998909, as_expected: 0.909545890612, displaced: 0.00338795917634, gone: 0.078469930366, all_shifted: 0.000188219954241}
-              2: {no_reference: 0.0108553806382, as_expected: 0.977887312632, displaced: 0.00587215907632, gone: 0.00532427122544, all_shifted: 6.08764278758e-05}
-              4: {no_reference: 9.09154984587e-05, as_expected: 0.989433677323, displaced: 0.00921317620721, gone: 0.00124796207499, all_shifted: 1.42688961612e-05}
-              8: {no_reference: 0.00211516966213, as_expected: 0.990693047226, displaced: 0.00443099152535, gone: 0.00275392909392, all_shifted: 6.86249307995e-06}
-              16: {no_reference: 7.32463780274e-05, as_expected: 0.999616962863, displaced: 0.000199151201983, gone: 9.95756009917e-05, all_shifted: 1.10639556657e-05}
-              32: {no_reference: 4.80844509588e-07, as_expected: 0.995945315184, displaced: 0.00260627398195, gone: 0.00130313699097, all_shifted: 0.000144792998997}
+              1: {no_reference: 0.00840803009911, as_expected: 0.909545884303, displaced: 0.00338784380652, gone: 0.0784700282468, all_shifted: 0.000188213544807}
+              2: {no_reference: 0.0108553929326, as_expected: 0.977887317817, displaced: 0.00587214081791, gone: 0.00532427438379, all_shifted: 6.08740482348e-05}
+              4: {no_reference: 9.09198882602e-05, as_expected: 0.989433668868, displaced: 0.00921318396481, gone: 0.00124795898409, all_shifted: 1.42682945913e-05}
+              8: {no_reference: 0.00211517137772, as_expected: 0.990693043378, displaced: 0.00443099261171, gone: 0.00275393043307, all_shifted: 6.86219966486e-06}
+              16: {no_reference: 0.00146050284146, as_expected: 0.99823019483, displaced: 0.000198837211305, gone: 9.94186056525e-05, all_shifted: 1.10465117392e-05}
+              32: {no_reference: 4.78273626773e-07, as_expected: 0.995945454864, displaced: 0.00260618583999, gone: 0.00130309292, all_shifted: 0.000144788102222}
             displaced:
               1: {no_reference: 0.0548153145556, as_expected: 0.000125641038304, displaced: 0.837622600681, gone: 0.107373623206, all_shifted: 6.28205191522e-05}
               2: {no_reference: 0.00268184196756, as_expected: 0.0329308579252, displaced: 0.895379021771, gone: 0.0689748476889, all_shifted: 3.34306472004e-05}
@@ -1865,24 +1866,24 @@ models:
         onset: 0.089274868238
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.546365249268, as_expected: 0.450885603307, displaced: 0.0022471577325, gone: 0.000494326615521, all_shifted: 7.66307737662e-06}
-          failure: {no_reference: 0.546365249268, as_expected: 0.256139271028, displaced: 0.121463150548, gone: 0.0760236104195, all_shifted: 8.71873639243e-06}
+          success: {no_reference: 0.546369164445, as_expected: 0.450881859716, displaced: 0.00224713644775, gone: 0.000494230910106, all_shifted: 7.60848059397e-06}
+          failure: {no_reference: 0.546369164445, as_expected: 0.256161564855, displaced: 0.121460299492, gone: 0.0760003123035, all_shifted: 8.65890412419e-06}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.993616358554, as_expected: 0.0048699945052, displaced: 0.000131621473114, gone: 0.00131621473114, all_shifted: 6.58107365568e-05}
-              2: {no_reference: 0.99994381181, as_expected: 4.28652171529e-05, displaced: 1.15851938251e-06, gone: 1.15851938251e-05, all_shifted: 5.79259691255e-07}
-              4: {no_reference: 0.999598552593, as_expected: 0.000401243669022, displaced: 1.77163194955e-08, gone: 1.77163194955e-07, all_shifted: 8.85815974773e-09}
-              8: {no_reference: 0.999791011225, as_expected: 0.000203110666551, displaced: 7.17678526441e-09, gone: 5.86734286682e-06, all_shifted: 3.58839263221e-09}
-              16: {no_reference: 0.999960493141, as_expected: 1.52293868365e-05, displaced: 1.87728641512e-09, gone: 2.42746564467e-05, all_shifted: 9.3864320756e-10}
-              32: {no_reference: 0.998300452649, as_expected: 6.06349573266e-08, displaced: 0.000566490928702, gone: 0.00113299496767, all_shifted: 8.19391315224e-10}
+              1: {no_reference: 0.993617546875, as_expected: 0.00486908795109, displaced: 0.000131596971651, gone: 0.00131596971651, all_shifted: 6.57984858256e-05}
+              2: {no_reference: 0.999944132525, as_expected: 4.26205482514e-05, displaced: 1.1519067095e-06, gone: 1.1519067095e-05, all_shifted: 5.75953354748e-07}
+              4: {no_reference: 0.999599890549, as_expected: 0.000399911316171, displaced: 1.72291462323e-08, gone: 1.72291462323e-07, all_shifted: 8.61457311613e-09}
+              8: {no_reference: 0.999792146688, as_expected: 0.000202008898106, displaced: 6.96464572563e-09, gone: 5.8339666348e-06, all_shifted: 3.48232286282e-09}
+              16: {no_reference: 0.999961736968, as_expected: 1.4749098706e-05, displaced: 1.77410469431e-09, gone: 2.35112719787e-05, all_shifted: 8.87052347156e-10}
+              32: {no_reference: 0.998300726949, as_expected: 5.65109159998e-08, displaced: 0.000566401185984, gone: 0.00113281459054, all_shifted: 7.63661027024e-10}
             as_expected:
-              1: {no_reference: 7.68494991092e-05, as_expected: 0.995834230416, displaced: 0.000192856385231, gone: 0.00385741912586, all_shifted: 3.86445739049e-05}
-              2: {no_reference: 0.000314795422115, as_expected: 0.998689553721, displaced: 1.32976465638e-05, gone: 0.000962424971014, all_shifted: 1.99282394891e-05}
-              4: {no_reference: 3.7328834073e-05, as_expected: 0.999735974688, displaced: 6.67051956622e-06, gone: 0.000200037281488, all_shifted: 1.99886772217e-05}
-              8: {no_reference: 0.0838072907317, as_expected: 0.916166076974, displaced: 1.9685644296e-06, gone: 1.87681572753e-05, all_shifted: 5.89557280486e-06}
-              16: {no_reference: 0.0242679029992, as_expected: 0.97572718552, displaced: 2.42078051245e-06, gone: 2.48779304557e-06, all_shifted: 2.90756858559e-09}
-              32: {no_reference: 9.30363643959e-08, as_expected: 0.997359301051, displaced: 2.80462083613e-09, gone: 0.0026406004304, all_shifted: 2.67713807085e-09}
+              1: {no_reference: 7.68656725333e-05, as_expected: 0.995834215341, displaced: 0.000192856335762, gone: 0.00385741809662, all_shifted: 3.86445539833e-05}
+              2: {no_reference: 0.000314800926649, as_expected: 0.998689548452, displaced: 1.32976403674e-05, gone: 0.000962424748012, all_shifted: 1.99282326875e-05}
+              4: {no_reference: 3.73306364739e-05, as_expected: 0.99973597294, displaced: 6.67051753791e-06, gone: 0.000200037231343, all_shifted: 1.99886742647e-05}
+              8: {no_reference: 0.0838072915386, as_expected: 0.916166076185, displaced: 1.96856365189e-06, gone: 1.87681407576e-05, all_shifted: 5.89557185498e-06}
+              16: {no_reference: 0.0242690771303, as_expected: 0.97572601139, displaced: 2.42078454142e-06, gone: 2.48778804189e-06, all_shifted: 2.90717667342e-09}
+              32: {no_reference: 9.3473672985e-08, as_expected: 0.997359314018, displaced: 2.80280560554e-09, gone: 0.00264058703045, all_shifted: 2.67540535075e-09}
             displaced:
               1: {no_reference: 0.0705936920223, as_expected: 0.311452827718, displaced: 0.594456705237, gone: 0.000760957504014, all_shifted: 0.0227358175182}
               2: {no_reference: 0.0517934446506, as_expected: 0.063448611528, displaced: 0.882211709294, gone: 0.00084874484234, all_shifted: 0.00169748968468}
@@ -1906,19 +1907,19 @@ models:
               32: {no_reference: 0.000475330354596, as_expected: 0.00142134785122, displaced: 0.000258426882039, gone: 0.00167977473325, all_shifted: 0.996165120179}
           failure:
             no_reference:
-              1: {no_reference: 0.993616358554, as_expected: 9.34129479586e-07, displaced: 1.63472658928e-06, gone: 0.00638083905757, all_shifted: 2.33532369897e-07}
-              2: {no_reference: 0.99994381181, as_expected: 4.89752852379e-07, displaced: 5.38618640028e-05, gone: 1.71413498333e-06, all_shifted: 1.22438213095e-07}
-              4: {no_reference: 0.999598552593, as_expected: 0.000196672412674, displaced: 3.15100385769e-06, gone: 0.000201173846756, all_shifted: 4.50143408241e-07}
-              8: {no_reference: 0.999791011225, as_expected: 2.78822660377e-05, displaced: 5.57324769036e-05, gone: 0.000125341976482, all_shifted: 3.20551718196e-08}
-              16: {no_reference: 0.999960493141, as_expected: 1.77196334647e-07, displaced: 1.94876351045e-05, gone: 1.97977286901e-05, all_shifted: 4.42990836618e-08}
-              32: {no_reference: 0.998300452649, as_expected: 1.05391629038e-07, displaced: 1.84435350817e-07, gone: 0.00169923117583, all_shifted: 2.63479072596e-08}
+              1: {no_reference: 0.993617546875, as_expected: 9.07461044284e-07, displaced: 1.5880568275e-06, gone: 0.00637973074194, all_shifted: 2.26865261071e-07}
+              2: {no_reference: 0.999944132525, as_expected: 4.75780618675e-07, displaced: 5.3607517472e-05, gone: 1.66523216536e-06, all_shifted: 1.18945154669e-07}
+              4: {no_reference: 0.999599890549, as_expected: 0.000196112251867, displaced: 3.06636851882e-06, gone: 0.000200492778322, all_shifted: 4.38052645545e-07}
+              8: {no_reference: 0.999792146688, as_expected: 2.77303665769e-05, displaced: 5.54296237494e-05, gone: 0.000124662211979, all_shifted: 3.11094043137e-08}
+              16: {no_reference: 0.999961736968, as_expected: 1.67566372334e-07, displaced: 1.88801663624e-05, gone: 1.9173407514e-05, all_shifted: 4.18915930834e-08}
+              32: {no_reference: 0.998300726949, as_expected: 9.83330282033e-08, displaced: 1.72082799356e-07, gone: 0.00169897805202, all_shifted: 2.45832570508e-08}
             as_expected:
-              1: {no_reference: 7.68494991092e-05, as_expected: 0.945990846237, displaced: 0.00911871739793, gone: 0.0443069914551, all_shifted: 0.000506595410996}
-              2: {no_reference: 0.000314795422115, as_expected: 0.907563142182, displaced: 0.0823819941218, gone: 0.00962996162481, all_shifted: 0.000110106649244}
-              4: {no_reference: 3.7328834073e-05, as_expected: 0.872158938407, displaced: 0.126180613843, gone: 0.00160477035996, all_shifted: 1.83485556875e-05}
-              8: {no_reference: 0.0838072907317, as_expected: 0.750969628429, displaced: 0.0584514952458, gone: 0.10676019, all_shifted: 1.13955932085e-05}
-              16: {no_reference: 0.0242679029992, as_expected: 0.974760639917, displaced: 0.000624508125222, gone: 0.000312254062611, all_shifted: 3.46948958457e-05}
-              32: {no_reference: 9.30363643959e-08, as_expected: 0.9829720584, displaced: 0.0109464740763, gone: 0.00547323703816, all_shifted: 0.000608137448685}
+              1: {no_reference: 7.68656725333e-05, as_expected: 0.945990897318, displaced: 0.00911840874888, gone: 0.0443072499971, all_shifted: 0.000506578263827}
+              2: {no_reference: 0.000314800926649, as_expected: 0.907563161528, displaced: 0.0823819674219, gone: 0.00962996777332, all_shifted: 0.000110102350194}
+              4: {no_reference: 3.73306364739e-05, as_expected: 0.87215892898, displaced: 0.126180626204, gone: 0.0016047663973, all_shifted: 1.83477822578e-05}
+              8: {no_reference: 0.0838072915386, as_expected: 0.750969621923, displaced: 0.058451497794, gone: 0.106760193638, all_shifted: 1.13951060575e-05}
+              16: {no_reference: 0.0242690771303, as_expected: 0.974759622898, displaced: 0.000624407124401, gone: 0.0003122035622, all_shifted: 3.46892846889e-05}
+              32: {no_reference: 9.3473672985e-08, as_expected: 0.982972633011, displaced: 0.0109461044029, gone: 0.00547305220143, all_shifted: 0.00060811691127}
             displaced:
               1: {no_reference: 0.0705936920223, as_expected: 0.000228294376391, displaced: 0.812764947937, gone: 0.116298918476, all_shifted: 0.000114147188196}
               2: {no_reference: 0.0517934446506, as_expected: 0.00640470946478, displaced: 0.92137350995, gone: 0.0203473887655, all_shifted: 8.0947169369e-05}
@@ -1947,24 +1948,24 @@ models:
         onset: 0.0378636805236
         evidence_weight: 1
         cpt:
-          success: {no_reference: 0.158121071226, as_expected: 0.720573340599, displaced: 0.00432359465686, gone: 0.116968231796, all_shifted: 1.37617221924e-05}
-          failure: {no_reference: 0.158121071226, as_expected: 0.118164972311, displaced: 0.455590452348, gone: 0.268072338673, all_shifted: 5.11654412451e-05}
+          success: {no_reference: 0.158128217516, as_expected: 0.720566992761, displaced: 0.0043235552164, gone: 0.116967570832, all_shifted: 1.36636746603e-05}
+          failure: {no_reference: 0.158128217516, as_expected: 0.118097925154, displaced: 0.455711263551, gone: 0.268011759035, all_shifted: 5.08347440171e-05}
         next:  # P(symbol | previous symbol, the run it ends, latent)
           success:
             no_reference:
-              1: {no_reference: 0.999624726217, as_expected: 0.000286291339609, displaced: 7.73760377321e-06, gone: 7.73760377321e-05, all_shifted: 3.8688018866e-06}
-              2: {no_reference: 0.999897208664, as_expected: 7.84181325561e-05, displaced: 2.119408988e-06, gone: 2.119408988e-05, all_shifted: 1.059704494e-06}
-              4: {no_reference: 0.905851728431, as_expected: 0.0941480562187, displaced: 1.87261106684e-08, gone: 1.87261106684e-07, all_shifted: 9.36305533418e-09}
-              8: {no_reference: 0.900543049244, as_expected: 0.0954845760604, displaced: 1.70735206275e-08, gone: 0.00397234908501, all_shifted: 8.53676031376e-09}
-              16: {no_reference: 0.920856606127, as_expected: 0.0284951840494, displaced: 6.64143088809e-09, gone: 0.0506481998615, all_shifted: 3.32071544405e-09}
-              32: {no_reference: 0.998566915761, as_expected: 2.14574012205e-05, displaced: 0.000468899144976, gone: 0.000942437728053, all_shifted: 2.89964881359e-07}
+              1: {no_reference: 0.999626841689, as_expected: 0.000284677474047, displaced: 7.69398578507e-06, gone: 7.69398578507e-05, all_shifted: 3.84699289253e-06}
+              2: {no_reference: 0.999897795383, as_expected: 7.79705323894e-05, displaced: 2.1073116862e-06, gone: 2.1073116862e-05, all_shifted: 1.0536558431e-06}
+              4: {no_reference: 0.90585444448, as_expected: 0.094145346094, displaced: 1.82109177843e-08, gone: 1.82109177843e-07, all_shifted: 9.10545889213e-09}
+              8: {no_reference: 0.900548030363, as_expected: 0.0954797661608, displaced: 1.65684623683e-08, gone: 0.00397217862404, all_shifted: 8.28423118413e-09}
+              16: {no_reference: 0.920865391393, as_expected: 0.0284919061482, displaced: 6.27604865151e-09, gone: 0.0506426930443, all_shifted: 3.13802432575e-09}
+              32: {no_reference: 0.998631705329, as_expected: 1.99990655786e-05, displaced: 0.000447900408607, gone: 0.000900124939501, all_shifted: 2.70257642955e-07}
             as_expected:
-              1: {no_reference: 0.00207203255967, as_expected: 0.688854241832, displaced: 0.00627310010799, gone: 0.302783095212, all_shifted: 1.75302884481e-05}
-              2: {no_reference: 0.0413926833376, as_expected: 0.744386275479, displaced: 1.02487791305e-05, gone: 0.214195433286, all_shifted: 1.5359118172e-05}
-              4: {no_reference: 0.0160993395882, as_expected: 0.872044349773, displaced: 0.00180855283003, gone: 0.110018453874, all_shifted: 2.93039350854e-05}
-              8: {no_reference: 0.0144891981377, as_expected: 0.958761910676, displaced: 4.34640143185e-06, gone: 0.0267315279255, all_shifted: 1.30168592378e-05}
-              16: {no_reference: 6.74539348671e-05, as_expected: 0.992222157566, displaced: 0.00385513400009, gone: 0.00385524948785, all_shifted: 5.01083259841e-09}
-              32: {no_reference: 6.98683069216e-08, as_expected: 0.978891482004, displaced: 2.10449726763e-09, gone: 0.0211084440147, all_shifted: 2.00883830092e-09}
+              1: {no_reference: 0.00207204000406, as_expected: 0.68885423601, displaced: 0.00627310006313, gone: 0.302783093644, all_shifted: 1.75302794844e-05}
+              2: {no_reference: 0.0413926876703, as_expected: 0.744386271805, displaced: 1.02487743592e-05, gone: 0.214195432638, all_shifted: 1.53591129364e-05}
+              4: {no_reference: 0.0160993423191, as_expected: 0.872044347276, displaced: 0.00180855282457, gone: 0.11001845365, all_shifted: 2.93039307353e-05}
+              8: {no_reference: 0.0144891999464, as_expected: 0.958761908932, displaced: 4.34639971267e-06, gone: 0.026731527865, all_shifted: 1.30168571343e-05}
+              16: {no_reference: 6.949368818e-05, as_expected: 0.992220125624, displaced: 0.00385513010258, gone: 0.00385524557473, all_shifted: 5.01015507988e-09}
+              32: {no_reference: 7.01967162583e-08, as_expected: 0.978891491736, displaced: 2.1031351771e-09, gone: 0.0211084339568, all_shifted: 2.00753812359e-09}
             displaced:
               1: {no_reference: 0.0196130400212, as_expected: 0.688009068692, displaced: 0.278099926797, gone: 0.000462400657542, all_shifted: 0.013815563832}
               2: {no_reference: 0.00871598639456, as_expected: 0.0759023240952, displaced: 0.912335679304, gone: 0.00101533673545, all_shifted: 0.00203067347089}
@@ -1988,19 +1989,19 @@ models:
               32: {no_reference: 0.000475330354596, as_expected: 0.00142134785122, displaced: 0.000258426882039, gone: 0.00167977473325, all_shifted: 0.996165120179}
           failure:
             no_reference:
-              1: {no_reference: 0.999624726217, as_expected: 3.27099708104e-06, displaced: 5.72424489182e-06, gone: 0.000365460791757, all_shifted: 8.17749270259e-07}
-              2: {no_reference: 0.999897208664, as_expected: 8.95959629943e-07, displaced: 9.8535527676e-05, gone: 3.1358587048e-06, all_shifted: 2.23989907486e-07}
-              4: {no_reference: 0.905851728431, as_expected: 0.00502408600289, displaced: 8.04938230087e-05, gone: 0.0890321926255, all_shifted: 1.14991175727e-05}
-              8: {no_reference: 0.900543049244, as_expected: 0.0475740815428, displaced: 0.00156724161504, gone: 0.050314726181, all_shifted: 9.01416948321e-07}
-              16: {no_reference: 0.920856606127, as_expected: 0.000354974290167, displaced: 0.0390392355013, gone: 0.0396604405091, all_shifted: 8.87435725417e-05}
-              32: {no_reference: 0.998566915761, as_expected: 1.24911853037e-05, displaced: 2.18595742815e-05, gone: 0.00139561068322, all_shifted: 3.12279632592e-06}
+              1: {no_reference: 0.999626841689, as_expected: 3.17790432741e-06, displaced: 5.56133257297e-06, gone: 0.000363624597593, all_shifted: 7.94476081852e-07}
+              2: {no_reference: 0.999897795383, as_expected: 8.70398661223e-07, displaced: 9.807022314e-05, gone: 3.04639531428e-06, all_shifted: 2.17599665306e-07}
+              4: {no_reference: 0.90585444448, as_expected: 0.00501145122442, displaced: 7.83579614322e-05, gone: 0.0890445523392, all_shifted: 1.11939944903e-05}
+              8: {no_reference: 0.900548030363, as_expected: 0.0475827037343, displaced: 0.00155914763336, gone: 0.0503092432115, all_shifted: 8.75058332171e-07}
+              16: {no_reference: 0.920865391393, as_expected: 0.000346556418871, displaced: 0.039047469675, gone: 0.039653943408, all_shifted: 8.66391047177e-05}
+              32: {no_reference: 0.998631705329, as_expected: 1.16527206656e-05, displaced: 2.03922611648e-05, gone: 0.00133333650933, all_shifted: 2.91318016641e-06}
             as_expected:
-              1: {no_reference: 0.00207203255967, as_expected: 0.944103276266, displaced: 0.00910052248917, gone: 0.0442185841022, all_shifted: 0.000505584582732}
-              2: {no_reference: 0.0413926833376, as_expected: 0.751112994118, displaced: 0.0239224008613, gone: 0.183323919152, all_shifted: 0.000248002530537}
-              4: {no_reference: 0.0160993395882, as_expected: 0.890868906509, displaced: 0.0818219212845, gone: 0.0110831110107, all_shifted: 0.00012672160743}
-              8: {no_reference: 0.0144891981377, as_expected: 0.82234315715, displaced: 0.143214252171, gone: 0.0199037944406, all_shifted: 4.95981003705e-05}
-              16: {no_reference: 6.74539348671e-05, as_expected: 0.996134630366, displaced: 0.00244151723544, gone: 0.00122075861772, all_shifted: 0.000135639846413}
-              32: {no_reference: 6.98683069216e-08, as_expected: 0.982972081174, displaced: 0.0109464743299, gone: 0.00547323716497, all_shifted: 0.000608137462774}
+              1: {no_reference: 0.00207204000406, as_expected: 0.944103335473, displaced: 0.00910021453529, gone: 0.0442188425137, all_shifted: 0.000505567474183}
+              2: {no_reference: 0.0413926876703, as_expected: 0.751113021223, displaced: 0.0239223303908, gone: 0.183323967839, all_shifted: 0.000247992876747}
+              4: {no_reference: 0.0160993423191, as_expected: 0.890868854812, displaced: 0.0818220014936, gone: 0.0110830850931, all_shifted: 0.000126716282429}
+              8: {no_reference: 0.0144891999464, as_expected: 0.822343131049, displaced: 0.143214267904, gone: 0.0199038051181, all_shifted: 4.95959822262e-05}
+              16: {no_reference: 6.949368818e-05, as_expected: 0.996132757494, displaced: 0.00244140995431, gone: 0.00122070497715, all_shifted: 0.00013563388635}
+              32: {no_reference: 7.01967162583e-08, as_expected: 0.982972655891, displaced: 0.0109461046576, gone: 0.00547305232882, all_shifted: 0.000608116925425}
             displaced:
               1: {no_reference: 0.0196130400212, as_expected: 0.00032296911518, displaced: 0.815373885889, gone: 0.164528620417, all_shifted: 0.00016148455759}
               2: {no_reference: 0.00871598639456, as_expected: 0.00969477099543, displaced: 0.950666990821, gone: 0.0307997225356, all_shifted: 0.000122529253524}
@@ -2028,19 +2029,19 @@ models:
     next:  # P(symbol | previous symbol, the run it ends, latent)
       success:
         no_reference:
-          1: {no_reference: 0.996585008575, as_expected: 0.00260525119044, displaced: 7.04121943362e-05, gone: 0.000704121943362, all_shifted: 3.52060971681e-05}
-          2: {no_reference: 0.998252547289, as_expected: 0.00133310825345, displaced: 3.6029952796e-05, gone: 0.00036029952796, all_shifted: 1.8014976398e-05}
-          4: {no_reference: 0.975551852932, as_expected: 0.0244357394434, displaced: 1.07892385727e-06, gone: 1.07892385727e-05, all_shifted: 5.39461928636e-07}
-          8: {no_reference: 0.974879549294, as_expected: 0.0244139021194, displaced: 8.62649588782e-07, gone: 0.000705254612591, all_shifted: 4.31324794391e-07}
-          16: {no_reference: 0.991154414222, as_expected: 0.00340985971269, displaced: 4.20324428346e-07, gone: 0.00543509557843, all_shifted: 2.10162214173e-07}
-          32: {no_reference: 0.998566915761, as_expected: 2.14574012205e-05, displaced: 0.000468899144976, gone: 0.000942437728053, all_shifted: 2.89964881359e-07}
+          1: {no_reference: 0.996604259374, as_expected: 0.00259056501383, displaced: 7.00152706441e-05, gone: 0.000700152706441, all_shifted: 3.5007635322e-05}
+          2: {no_reference: 0.998262521515, as_expected: 0.00132549905062, displaced: 3.58242986654e-05, gone: 0.000358242986654, all_shifted: 1.79121493327e-05}
+          4: {no_reference: 0.975633334413, as_expected: 0.0243545991548, displaced: 1.04925500554e-06, gone: 1.04925500554e-05, all_shifted: 5.24627502772e-07}
+          8: {no_reference: 0.975016031933, as_expected: 0.0242814695523, displaced: 8.37150416221e-07, gone: 0.000701242789503, all_shifted: 4.18575208111e-07}
+          16: {no_reference: 0.991432907171, as_expected: 0.00330232320028, displaced: 3.97222041057e-07, gone: 0.00526417379604, all_shifted: 1.98611020528e-07}
+          32: {no_reference: 0.998631705329, as_expected: 1.99990655786e-05, displaced: 0.000447900408607, gone: 0.000900124939501, all_shifted: 2.70257642955e-07}
         as_expected:
-          1: {no_reference: 0.00173679867987, as_expected: 0.81834399251, displaced: 0.00848599814214, gone: 0.169732785857, all_shifted: 0.00170042481077}
-          2: {no_reference: 0.0138509985731, as_expected: 0.901306631174, displaced: 0.00113313200632, gone: 0.0820110937003, all_shifted: 0.00169814454659}
-          4: {no_reference: 0.00317295089621, as_expected: 0.95987486306, displaced: 0.00108731411223, gone: 0.0326066593426, all_shifted: 0.00325821258932}
-          8: {no_reference: 0.0273332136604, as_expected: 0.966057417193, displaced: 0.000488541045537, gone: 0.00465771657771, all_shifted: 0.00146311152372}
-          16: {no_reference: 0.00528838849358, as_expected: 0.993392825248, displaced: 0.000650005974164, gone: 0.000667999570297, all_shifted: 7.80713881827e-07}
-          32: {no_reference: 1.42810819348e-05, as_expected: 0.991960272333, displaced: 8.58214015648e-07, gone: 0.0080237691663, all_shifted: 8.19204287664e-07}
+          1: {no_reference: 0.00173716419925, as_expected: 0.818343673917, displaced: 0.00848599603222, gone: 0.169732741904, all_shifted: 0.00170042394756}
+          2: {no_reference: 0.0138512407726, as_expected: 0.901306408858, displaced: 0.00113313148133, gone: 0.0820110749161, all_shifted: 0.00169814397152}
+          4: {no_reference: 0.00317310410028, as_expected: 0.95987471881, displaced: 0.00108731378255, gone: 0.0326066511969, all_shifted: 0.00325821211013}
+          8: {no_reference: 0.0273333169388, as_expected: 0.966057318439, displaced: 0.00048854085274, gone: 0.00465771248048, all_shifted: 0.00146311128861}
+          16: {no_reference: 0.00544830515331, as_expected: 0.993232908173, displaced: 0.00065000744141, gone: 0.000667998622848, all_shifted: 7.80609111999e-07}
+          32: {no_reference: 1.43482088032e-05, as_expected: 0.9919643065, displaced: 8.57658555249e-07, gone: 0.00801966895867, all_shifted: 8.18674075465e-07}
         displaced:
           1: {no_reference: 0.0411873840445, as_expected: 0.455350935265, displaced: 0.469108874969, gone: 0.00111253673209, all_shifted: 0.0332402689895}
           2: {no_reference: 0.0139455782313, as_expected: 0.106129777633, displaced: 0.875665586331, gone: 0.00141968593505, all_shifted: 0.00283937187009}
@@ -2064,19 +2065,19 @@ models:
           32: {no_reference: 0.000475330354596, as_expected: 0.00142134785122, displaced: 0.000258426882039, gone: 0.00167977473325, all_shifted: 0.996165120179}
       failure:
         no_reference:
-          1: {no_reference: 0.996585008575, as_expected: 2.97660734374e-05, displaced: 5.20906285155e-05, gone: 0.00332569320499, all_shifted: 7.44151835936e-06}
-          2: {no_reference: 0.998252547289, as_expected: 1.5231313709e-05, displaced: 0.00167510397049, gone: 5.33095979816e-05, all_shifted: 3.80782842725e-06}
-          4: {no_reference: 0.975551852932, as_expected: 0.0119773499318, displaced: 0.000191896134933, gone: 0.0122514872674, all_shifted: 2.74137335619e-05}
-          8: {no_reference: 0.974879549294, as_expected: 0.00335144837773, displaced: 0.00669904372381, gone: 0.0150661055732, all_shifted: 3.85303165272e-06}
-          16: {no_reference: 0.991154414222, as_expected: 3.96742593274e-05, displaced: 0.00436328149989, gone: 0.00443271145371, all_shifted: 9.91856483185e-06}
-          32: {no_reference: 0.998566915761, as_expected: 1.24911853037e-05, displaced: 2.18595742815e-05, gone: 0.00139561068322, all_shifted: 3.12279632592e-06}
+          1: {no_reference: 0.996604259374, as_expected: 2.89189293794e-05, displaced: 5.0608126414e-05, gone: 0.0033089838381, all_shifted: 7.22973234486e-06}
+          2: {no_reference: 0.998262521515, as_expected: 1.47967772408e-05, displaced: 0.00166719379338, gone: 5.17887203428e-05, all_shifted: 3.6991943102e-06}
+          4: {no_reference: 0.975633334413, as_expected: 0.0119432361387, displaced: 0.000186741842796, gone: 0.0122100101998, all_shifted: 2.66774061137e-05}
+          8: {no_reference: 0.975016031933, as_expected: 0.00333319006254, displaced: 0.00666264077468, gone: 0.0149843978798, all_shifted: 3.73935039851e-06}
+          16: {no_reference: 0.991432907171, as_expected: 3.75181107655e-05, displaced: 0.00422726924854, gone: 0.00429292594238, all_shifted: 9.37952769136e-06}
+          32: {no_reference: 0.998631705329, as_expected: 1.16527206656e-05, displaced: 2.03922611648e-05, gone: 0.00133333650933, all_shifted: 2.91318016641e-06}
         as_expected:
-          1: {no_reference: 0.00173679867987, as_expected: 0.93363313897, displaced: 0.0109274632713, gone: 0.0530955177858, all_shifted: 0.000607081292848}
-          2: {no_reference: 0.0138509985731, as_expected: 0.929402386614, displaced: 0.0296007879349, gone: 0.0268389567455, all_shifted: 0.000306870132154}
-          4: {no_reference: 0.00317295089621, as_expected: 0.902573053302, displaced: 0.0828968895212, gone: 0.0112287198172, all_shifted: 0.000128386463263}
-          8: {no_reference: 0.0273332136604, as_expected: 0.879172423985, displaced: 0.0576036180167, gone: 0.0358015308004, all_shifted: 8.92135378183e-05}
-          16: {no_reference: 0.00528838849358, as_expected: 0.990933525814, displaced: 0.00242876937383, gone: 0.00121438468692, all_shifted: 0.00013493163188}
-          32: {no_reference: 1.42810819348e-05, as_expected: 0.982958111947, displaced: 0.0109463187672, gone: 0.00547315938362, all_shifted: 0.000608128820402}
+          1: {no_reference: 0.00173716419925, as_expected: 0.933632872715, displaced: 0.0109270902436, gone: 0.0530958122734, all_shifted: 0.000607060569087}
+          2: {no_reference: 0.0138512407726, as_expected: 0.929402234579, displaced: 0.0296006948266, gone: 0.0268389716962, all_shifted: 0.000306858125603}
+          4: {no_reference: 0.00317310410028, as_expected: 0.902572864713, displaced: 0.0828969582736, gone: 0.0112286918645, all_shifted: 0.000128381048928}
+          8: {no_reference: 0.0273333169388, as_expected: 0.879172293572, displaced: 0.05760363178, gone: 0.0358015479862, all_shifted: 8.92097228171e-05}
+          16: {no_reference: 0.00544830515331, as_expected: 0.990774374823, displaced: 0.00242827715781, gone: 0.0012141385789, all_shifted: 0.000134904286545}
+          32: {no_reference: 1.43482088032e-05, as_expected: 0.982958620995, displaced: 0.010945948369, gone: 0.00547297418451, all_shifted: 0.000608108242723}
         displaced:
           1: {no_reference: 0.0411873840445, as_expected: 0.000579406068757, displaced: 0.862779428699, gone: 0.0951640781535, all_shifted: 0.000289703034379}
           2: {no_reference: 0.0139455782313, as_expected: 0.0174676362846, displaced: 0.912872354725, gone: 0.0554936626325, all_shifted: 0.000220768127045}
