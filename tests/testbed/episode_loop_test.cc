@@ -113,6 +113,25 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
   }
 }
 
+// A degrade fault on red_box (object 0), begun in pick-up(red_box) as the hand closes over it.
+sim::FaultSpec DegradeAtTheGrasp() {
+  sim::FaultSpec degrade;
+  degrade.type = sim::FaultType::kVision;
+  degrade.mode = "degrade";
+  degrade.target = 0;
+  degrade.onset = {1, 1.0};
+  return degrade;
+}
+
+// Vision(red_box)'s symbols in the diagnostic look of an episode of `s`, whose detection must be
+// by `check`.
+std::string LookVisionSymbols(EpisodeRunner& runner, const Scenario& s, const std::string& check) {
+  const record::EpisodeRecord r = runner.Run(s, s.seed, 0);
+  EXPECT_TRUE(r.detection && r.detection->check == check) << (r.detection ? r.detection->reason : "no detection");
+  EXPECT_EQ(r.features.back().action_index, static_cast<int>(s.plan.size())) << "no look";
+  return r.features.back().models.at("Vision(red_box)");
+}
+
 // The look presents what the hand holds (sim::ManipulationParams::present_x_m): a grip
 // too weak for the grasp's force (a "grip" detection while carrying, the box still between
 // the pads) makes the look show red_box to the camera. Once the hand is there (before, the
@@ -122,18 +141,7 @@ TEST(EpisodeLoop, ReisolationFromTheRecordEqualsTheLoop) {
 TEST(EpisodeLoop, TheLookShowsTheHeldObjectToTheCamera) {
   Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
   scenario.faults[0].intensity = 0.1;  // 1.5 N per pad: below the grip band, enough to hold 100 g
-  sim::FaultSpec degrade;
-  degrade.type = sim::FaultType::kVision;
-  degrade.mode = "degrade";
-  degrade.target = 0;
-  degrade.onset = {1, 1.0};  // pick-up(red_box), as the hand closes over it
   EpisodeRunner runner(DefaultParams());
-  const auto look_symbols = [&](const Scenario& s) {
-    const record::EpisodeRecord r = runner.Run(s, s.seed, 0);
-    EXPECT_TRUE(r.detection && r.detection->check == "grip") << (r.detection ? r.detection->reason : "no detection");
-    EXPECT_EQ(r.features.back().action_index, static_cast<int>(s.plan.size())) << "no look";
-    return r.features.back().models.at("Vision(red_box)");
-  };
   // The symbols from the first one seen on: all `symbol`, and at least the dwell's 10 ticks.
   const auto seen_as = [](const std::string& symbols, int symbol) {
     const std::size_t first = symbols.find_first_not_of('0' + isolation::kVisionUnobserved);
@@ -141,10 +149,10 @@ TEST(EpisodeLoop, TheLookShowsTheHeldObjectToTheCamera) {
     const std::string seen = symbols.substr(first);
     return seen.size() >= 10 && seen == std::string(seen.size(), static_cast<char>('0' + symbol));
   };
-  const std::string healthy = look_symbols(scenario);
+  const std::string healthy = LookVisionSymbols(runner, scenario, "grip");
   EXPECT_TRUE(seen_as(healthy, isolation::kVisionDetected)) << healthy;
-  scenario.faults.push_back(degrade);
-  const std::string degraded = look_symbols(scenario);
+  scenario.faults.push_back(DegradeAtTheGrasp());
+  const std::string degraded = LookVisionSymbols(runner, scenario, "grip");
   EXPECT_TRUE(seen_as(degraded, isolation::kVisionUnrecognised)) << degraded;
 }
 
@@ -156,25 +164,14 @@ TEST(EpisodeLoop, TheLookShowsTheHeldObjectToTheCamera) {
 TEST(EpisodeLoop, TheLookFindsTheDroppedObjectOnTheFloor) {
   Scenario scenario = LoadScenario(SourcePath("scenarios/faults/gripper_weak_transport.yaml"));
   EpisodeRunner runner(DefaultParams());
-  const auto look_symbols = [&](const Scenario& s) {
-    const record::EpisodeRecord r = runner.Run(s, s.seed, 0);
-    EXPECT_TRUE(r.detection && r.detection->check == "held") << (r.detection ? r.detection->reason : "no detection");
-    EXPECT_EQ(r.features.back().action_index, static_cast<int>(s.plan.size())) << "no look";
-    return r.features.back().models.at("Vision(red_box)");
-  };
   const auto count = [](const std::string& symbols, int symbol) {
     return std::count(symbols.begin(), symbols.end(), static_cast<char>('0' + symbol));
   };
-  const std::string healthy = look_symbols(scenario);
+  const std::string healthy = LookVisionSymbols(runner, scenario, "held");
   EXPECT_GE(count(healthy, isolation::kVisionDetected), 10) << healthy;
   EXPECT_EQ(count(healthy, isolation::kVisionUnrecognised), 0) << healthy;
-  sim::FaultSpec degrade;
-  degrade.type = sim::FaultType::kVision;
-  degrade.mode = "degrade";
-  degrade.target = 0;
-  degrade.onset = {1, 1.0};  // pick-up(red_box), as the hand closes over it
-  scenario.faults.push_back(degrade);
-  const std::string degraded = look_symbols(scenario);
+  scenario.faults.push_back(DegradeAtTheGrasp());
+  const std::string degraded = LookVisionSymbols(runner, scenario, "held");
   EXPECT_GE(count(degraded, isolation::kVisionUnrecognised), 10) << degraded;
   EXPECT_EQ(count(degraded, isolation::kVisionDetected), 0) << degraded;
 }
