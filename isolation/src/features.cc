@@ -197,39 +197,12 @@ bool ShapedSegmentFor(const Observation& obs, const Expectation& expect, const P
   return false;
 }
 
-// Vision(o) of the object the hand presents (Expectation::presented), `e` where the
-// executor believes the hand holds it. It moves with the robot, so the markers' frame does
-// not apply; the pads cut its height and outline, so the template's match is rare and its
-// shape says nothing, but its colour is o's: detected when o is detected there or a segment
-// there is coloured like o; unrecognised when only something else is there; missing when
-// nothing is. Unobserved once the pads no longer hold it (it fell: the hand has nothing to
-// judge the camera by).
-int InHandVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
-                        const FeatureParams& params) noexcept {
-  if (!e.visible || obs.holding != object) return kVisionUnobserved;
-  const double tolerance_m = params.position_tolerance_m;
-  if (const ObjectPercept* d = FindDetection(obs, object)) {
-    if ((d->p_W - e.p_W).norm() <= tolerance_m) return kVisionDetected;
-  }
-  for (const SegmentPercept& s : obs.segments) {
-    if ((s.p_W - e.p_W).norm() > tolerance_m) continue;
-    if (std::find(s.coloured_like.begin(), s.coloured_like.end(), object) != s.coloured_like.end()) {
-      return kVisionDetected;
-    }
-  }
-  return SomethingElseNear(obs, object, e.p_W, tolerance_m) ? kVisionUnrecognised : kVisionMissing;
-}
-
-// Vision(o) of the object the pads lost (Expectation::dropped), `e` on the floor where it
-// lands. It may have bounced or tumbled, so it is looked for within drop_radius_m (planar) of
-// there, relative to the robot (no markers' frame), and by colour as
-// well as by template (a tumbled box can fail the template's height gate): detected when o is
-// detected there or a segment there is coloured like o; unrecognised when only something else
-// is there; missing when nothing is.
-int DroppedVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
-                         const FeatureParams& params) noexcept {
-  if (!e.visible) return kVisionUnobserved;
-  const auto near = [&](const Eigen::Vector3d& p_W) { return (p_W - e.p_W).head<2>().norm() <= params.drop_radius_m; };
+// Vision(o) of an object judged where `near` says (a predicate of a position), by template or
+// colour alike: detected when o is detected there or a segment there is coloured like o;
+// unrecognised when only something else (a segment, another object) is there; missing when
+// nothing is.
+template <typename Near>
+int ByTemplateOrColour(int object, const Observation& obs, Near&& near) noexcept {
   for (const ObjectPercept& p : obs.objects) {
     if (p.object == object && near(p.p_W)) return kVisionDetected;
   }
@@ -243,6 +216,32 @@ int DroppedVisionFeature(int object, const ExpectedObject& e, const Observation&
   }
   for (const ObjectPercept& p : obs.objects) something = something || (p.object != object && near(p.p_W));
   return something ? kVisionUnrecognised : kVisionMissing;
+}
+
+// Vision(o) of the object the hand presents (Expectation::presented), `e` where the
+// executor believes the hand holds it. It moves with the robot, so the markers' frame does
+// not apply; the pads cut its height and outline, so the template's match is rare and its
+// shape says nothing, but its colour is o's (ByTemplateOrColour within position_tolerance_m).
+// Unobserved once the pads no longer hold it (it fell: the hand has nothing to judge the
+// camera by).
+int InHandVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
+                        const FeatureParams& params) noexcept {
+  if (!e.visible || obs.holding != object) return kVisionUnobserved;
+  return ByTemplateOrColour(object, obs, [&](const Eigen::Vector3d& p_W) {
+    return (p_W - e.p_W).norm() <= params.position_tolerance_m;
+  });
+}
+
+// Vision(o) of the object the pads lost (Expectation::dropped), `e` on the floor where it
+// lands. It may have bounced or tumbled, so it is looked for within drop_radius_m (planar) of
+// there, relative to the robot (no markers' frame), by colour as well as by template (a
+// tumbled box can fail the template's height gate): ByTemplateOrColour.
+int DroppedVisionFeature(int object, const ExpectedObject& e, const Observation& obs,
+                         const FeatureParams& params) noexcept {
+  if (!e.visible) return kVisionUnobserved;
+  return ByTemplateOrColour(object, obs, [&](const Eigen::Vector3d& p_W) {
+    return (p_W - e.p_W).head<2>().norm() <= params.drop_radius_m;
+  });
 }
 
 }  // namespace
