@@ -5,5 +5,5 @@ faultline_test(campaign_process_test SOURCES campaign_process_test.cc LIBS fault
 add_dependencies(campaign_process_test faultline)
 # `faultline replay` and the episode video through the real program (decoded with OpenCV).
 faultline_test(replay_process_test SOURCES replay_process_test.cc
-  LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio fmt::fmt)
 add_dependencies(replay_process_test faultline)

@@ -1,7 +1,8 @@
 // `faultline replay` and the episode video through the real program: a one-episode smoke
 // campaign, its episode replayed (its record equal to the stored one, with and without a
 // video), a doctored record named by its field with exit 4, the input errors with exit 1,
-// and the video decoded: one frame per perception tick, the layout's size, and the camera
+// the episode without its fault (the counterfactual) and every cause of a two-cause
+// episode taken out in turn (`counterfactuals`), and the video decoded: one frame per perception tick, the layout's size, and the camera
 // panel showing the frame perception consumed.
 #include <algorithm>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -135,6 +137,134 @@ TEST_F(ReplayCommand, InputErrorsNameTheirPlaceWithExitOne) {
   const auto none = Faultline({"replay", unrecorded, "--episode", "0"}, *dir_, "unrecorded");
   EXPECT_EQ(none.exit_code(), kExitInputError);
   EXPECT_THAT(none.err, HasSubstr("episode 0 has no record"));
+}
+
+// The counterfactual: the smoke campaign's episode 0 holds one fault (the campaign draws a
+// fault-free episode with weight 1 of 5; the test says so if a change of the campaign makes
+// it draw none). Run without it, the episode keeps its seed and scenario, records no fault,
+// and senses exactly what it sensed until the fault began: a fault cannot change what came
+// before it, so a symbol that differs earlier means the fault's removal perturbed something
+// else (a random stream, the jitter). The comparison names the removed fault, and every
+// isolator's probability of its model with and without it.
+TEST_F(ReplayCommand, WithoutItsFaultTheEpisodeSensesTheSameUntilTheFaultBegan) {
+  const nlohmann::json stored = nlohmann::json::parse(Lines(run_ + "/episodes.jsonl").at(0));
+  ASSERT_EQ(stored.at("faults").size(), 1u) << "the smoke campaign's episode 0 no longer holds exactly one fault";
+  const nlohmann::json& fault = stored.at("faults").at(0);
+  ASSERT_TRUE(fault.at("manifested").get<bool>()) << "the test needs a fault that began and changed the episode";
+  const double start_s = fault.at("start_s").get<double>();
+  const std::string out = *dir_ + "/without.jsonl";
+  const auto r = Faultline({"replay", run_, "--episode", "0", "--without-fault", "0", "--out", out}, *dir_, "without");
+  ASSERT_EQ(r.exit_code(), 0) << r.out << r.err;
+  const std::string type = fault.at("type");
+  const std::string target = fault.at("target");
+  EXPECT_THAT(r.out, HasSubstr("counterfactual of episode 0"));
+  EXPECT_THAT(r.out, HasSubstr("without " + type + "(" + target + ") " + fault.at("mode").get<std::string>()));
+  EXPECT_THAT(r.out, HasSubstr("exact "));
+
+  const nlohmann::json without = nlohmann::json::parse(Lines(out).at(0));
+  EXPECT_EQ(without.at("seed"), stored.at("seed"));
+  EXPECT_EQ(without.at("scenario"), stored.at("scenario"));
+  EXPECT_TRUE(without.at("faults").empty());
+  int before = 0;
+  for (const nlohmann::json& a : stored.at("features")) {
+    const nlohmann::json* b = nullptr;
+    for (const nlohmann::json& c : without.at("features")) {
+      if (c.at("action_index") == a.at("action_index")) b = &c;
+    }
+    const std::vector<double> times = a.at("times");
+    for (std::size_t t = 0; t < times.size() && times[t] < start_s; ++t) {
+      ASSERT_NE(b, nullptr) << "action " << a.at("action_index") << " sensed before the fault, not without it";
+      for (const auto& [model, symbols] : a.at("models").items()) {
+        ASSERT_TRUE(b->at("models").contains(model)) << model;
+        EXPECT_EQ(b->at("models").at(model).get<std::string>().at(t), symbols.get<std::string>().at(t))
+            << model << " at " << times[t] << " s, before the fault began at " << start_s << " s";
+        ++before;
+      }
+    }
+  }
+  EXPECT_GT(before, 0) << "no tick before the fault began: nothing compared";
+  // The removed fault manifested: without it the episode senses something else.
+  EXPECT_NE(without.at("features"), stored.at("features"));
+
+  const auto beyond = Faultline({"replay", run_, "--episode", "0", "--without-fault", "1"}, *dir_, "no-fault");
+  EXPECT_EQ(beyond.exit_code(), kExitInputError);
+  EXPECT_THAT(beyond.err, HasSubstr("episode 0 has no fault 1 (it has 1 fault, 0 to 0)"));
+  const auto twice =
+      Faultline({"replay", run_, "--episode", "0", "--without-fault", "0", "--without-fault", "0"}, *dir_, "twice");
+  EXPECT_EQ(twice.exit_code(), kExitInputError);
+  EXPECT_THAT(twice.err, HasSubstr("a fault to take out is named twice"));
+}
+
+// `counterfactuals` on a one-episode campaign whose episode has two causes (a vision degrade
+// and a localization bias, both begun in move-to-obj before the pose check raised the
+// detection; master seed 1 draws such an episode, asserted below): one row per cause, the
+// probability it gives without a cause equals what `replay --without-fault` records for
+// the same run, and the localization bias is what raised the pose check, so without it the
+// detection changes. A corrupt record is named with exit 1.
+TEST(Counterfactuals, EachCauseOfATwoCauseEpisodeIsTakenOutInTurn) {
+  const std::string dir = MakeTempDir("counterfactuals");
+  const std::string spec = dir + "/two_causes.yaml";
+  std::ofstream(spec) << "name: two_causes\nmaster_seed: 1\nepisodes: 1\ntimeout_s: 120\n"
+                      << "params: " << SourcePath("scenarios/params/default.yaml") << "\n"
+                      << "scenarios:\n  - {path: " << SourcePath("scenarios/transport.yaml") << ", weight: 1}\n"
+                      << "randomisation:\n  jitter: {position_m: 0.03, yaw_deg: 10}\n  multiple_probability: 1.0\n"
+                      << "  faults:\n    none: {weight: 0}\n"
+                      << "    vision: {weight: 1, modes: [degrade], onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
+                      << "             intensity: {degrade: [0.9, 1.0]}, persistent: 1.0}\n"
+                      << "    localization: {weight: 1, modes: [bias], onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
+                      << "                   intensity: {bias: [0.2, 0.3]}, persistent: 1.0, direction_deg: [0, 360],\n"
+                      << "                   yaw_deg: [-15, 15]}\n";
+  const std::string run = dir + "/run";
+  const auto campaign = Faultline({"campaign", spec, "--out", run}, dir, "campaign");
+  ASSERT_EQ(campaign.exit_code(), 0) << campaign.err;
+  const nlohmann::json stored = nlohmann::json::parse(Lines(run + "/episodes.jsonl").at(0));
+  ASSERT_TRUE(stored.at("detection").is_object());
+  const double detected_s = stored.at("detection").at("time_s").get<double>();
+  int localization = -1;
+  for (std::size_t k = 0; k < stored.at("faults").size(); ++k) {
+    const nlohmann::json& f = stored.at("faults").at(k);
+    ASSERT_TRUE(f.at("manifested").get<bool>() && f.at("start_s").get<double>() <= detected_s)
+        << "master seed 1 no longer draws an episode with two causes: " << f.dump();
+    if (f.at("type") == "localization") localization = static_cast<int>(k);
+  }
+  ASSERT_EQ(stored.at("detection").at("check"), "pose");
+  ASSERT_GE(localization, 0);
+
+  const std::string md = dir + "/study.md";
+  const auto r = Faultline({"counterfactuals", run, "--out", md}, dir, "study");
+  ASSERT_EQ(r.exit_code(), 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Episodes with two or more causes: 1;"));
+  std::vector<std::string> rows;
+  for (const std::string& line : Lines(md)) {
+    if (line.rfind("| 0 |", 0) == 0) rows.push_back(line);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  const std::string& row = rows.at(static_cast<std::size_t>(localization));
+  EXPECT_THAT(row, HasSubstr("| Localization(Robot) | bias |"));
+  EXPECT_THAT(row, HasSubstr("| changed |"));
+  EXPECT_EQ(row.substr(row.rfind("| ", row.size() - 3)), "| changed |") << "the detection column: " << row;
+
+  const std::string without = dir + "/without.jsonl";
+  const auto replay = Faultline(
+      {"replay", run, "--episode", "0", "--without-fault", std::to_string(localization), "--out", without}, dir,
+      "replay");
+  ASSERT_EQ(replay.exit_code(), 0) << replay.err;
+  const nlohmann::json w = nlohmann::json::parse(Lines(without).at(0));
+  std::string probability = "no detection";
+  if (w.at("isolation").is_object()) {
+    for (const nlohmann::json& c : w.at("isolation").at("exact")) {
+      if (c.at("model") == "Localization(Robot)") probability = fmt::format("{:.3g}", c.at("probability").get<double>());
+    }
+  }
+  EXPECT_THAT(row, HasSubstr("| " + probability + " |")) << row;
+
+  std::vector<std::string> lines = Lines(run + "/episodes.jsonl");
+  lines.at(0) = lines.at(0).substr(0, 40);
+  WriteLines(run + "/episodes.jsonl", lines);
+  const auto corrupt = Faultline({"counterfactuals", run, "--out", md}, dir, "corrupt");
+  EXPECT_EQ(corrupt.exit_code(), kExitInputError);
+  EXPECT_THAT(corrupt.err, HasSubstr("episodes.jsonl:1"));
+  std::filesystem::remove_all(dir);
 }
 
 // The video of a replayed episode: the replay with a video still equals the stored record

@@ -1,6 +1,8 @@
 // The typed episode record: ToJson/FromJson round trips, schema-1 records read as they
 // were meant, the faults' consequences derived for old schemas and checked for schema 4,
 // later schemas and malformed records refused with the key named.
+#include <stdexcept>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -68,6 +70,58 @@ TEST(FirstDifference, IgnoresTheMachinesFieldsAndNamesTheFirstOther) {
   EXPECT_EQ(FirstDifference(stored, replayed), "isolation.exact[1].probability: stored 0.125, replayed 0.25");
   replayed.features.clear();
   EXPECT_EQ(FirstDifference(stored, replayed), "features: stored 1 entries, replayed 0");
+}
+
+// The counterfactual's reading, model by model: the first tick whose symbol differs (by
+// name, "absent" where one record has no such tick), a model only one record has, and every
+// isolator's probability of the removed fault's model in both.
+TEST(FirstSymbolDifference, NamesTheFirstDifferingTickOrAMissingOne) {
+  const EpisodeRecord stored = FullRecord();
+  EpisodeRecord without = stored;
+  EXPECT_EQ(FirstSymbolDifference(stored, without, "Vision(red_box)"), std::nullopt);
+  without.features[0].models["Vision(red_box)"] = "011";
+  const auto d = FirstSymbolDifference(stored, without, "Vision(red_box)");
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->action_index, 0);
+  EXPECT_EQ(d->tick, 1);
+  EXPECT_DOUBLE_EQ(d->time_s, 0.2);
+  EXPECT_EQ(d->stored, "unobserved");
+  EXPECT_EQ(d->replayed, "detected");
+  EXPECT_EQ(FirstSymbolDifference(stored, without, "ExternalEvent"), std::nullopt);
+  // One tick fewer (the episode ended sooner), and an action only one record has.
+  without.features[0].models["ExternalEvent"] = "22";
+  const auto shorter = FirstSymbolDifference(stored, without, "ExternalEvent");
+  ASSERT_TRUE(shorter.has_value());
+  EXPECT_EQ(shorter->tick, 2);
+  EXPECT_EQ(shorter->stored, "displaced");
+  EXPECT_EQ(shorter->replayed, "absent");
+  without.features.push_back({1, {0.4}, {{"Gripper(Robot)", "1"}}});
+  const auto extra = FirstSymbolDifference(stored, without, "Gripper(Robot)");
+  ASSERT_TRUE(extra.has_value());
+  EXPECT_EQ(extra->action_index, 1);
+  EXPECT_EQ(extra->stored, "absent");
+  EXPECT_EQ(extra->replayed, "holding");
+  EXPECT_THROW(FirstSymbolDifference(stored, without, "Camera(red_box)"), std::invalid_argument);
+}
+
+TEST(CounterfactualComparison, ReadsTheEpisodeWithoutItsFaultAgainstTheStoredOne) {
+  const EpisodeRecord stored = FullRecord();
+  EpisodeRecord without = stored;
+  without.faults.erase(without.faults.begin());
+  without.status = kSucceeded;
+  without.detection.reset();
+  without.isolation.reset();
+  without.features[0].models["Vision(red_box)"] = "011";
+  const std::string text = CounterfactualComparison(stored, without, {stored.faults[0]});
+  EXPECT_THAT(text, HasSubstr("without vision(red_box) degrade: onset action 1 + 0.50 s, started at 3.25 s, manifested\n"));
+  EXPECT_THAT(text, HasSubstr("status: stored failed, without succeeded\n"));
+  EXPECT_THAT(text, HasSubstr("detection: stored pick-up(red_box) by the held check at 6.00 s; without: none\n"));
+  EXPECT_THAT(text, HasSubstr("symbols ExternalEvent: same\n"));
+  EXPECT_THAT(text, HasSubstr("symbols Vision(red_box): first differ at action 0 tick 1 (0.20 s): stored unobserved, "
+                              "without detected\n"));
+  for (const std::string& isolator : kIsolatorNames) {
+    EXPECT_THAT(text, HasSubstr(isolator + " Vision(red_box): stored 0.75, without no isolation\n"));
+  }
 }
 
 TEST(EpisodeRecord, RoundTripsThroughJson) {

@@ -15,7 +15,8 @@ target_link_libraries(faultline_cli
           faultline::isolation_yaml faultline::version nlohmann_json::nlohmann_json fmt::fmt)
 faultline_warnings(faultline_cli)
 if(FAULTLINE_BUILD_SIM)
-  target_sources(faultline_cli PRIVATE run_command.cc render_command.cc campaign_command.cc replay_command.cc)
+  target_sources(faultline_cli PRIVATE run_command.cc render_command.cc campaign_command.cc replay_command.cc
+                                     counterfactuals_command.cc)
   target_link_libraries(faultline_cli PRIVATE faultline::testbed faultline::campaign faultline::video)
   target_compile_definitions(faultline_cli PRIVATE FAULTLINE_WITH_SIM)
 endif()

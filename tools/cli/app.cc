@@ -24,6 +24,7 @@ void AddAllCommands(CLI::App& app) {
   AddRenderCommand(app);
   AddCampaignCommand(app);
   AddReplayCommand(app);
+  AddCounterfactualsCommand(app);
 #endif
 }
 

@@ -37,6 +37,7 @@ void AddRunCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCampaignCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
+void AddCounterfactualsCommand(CLI::App& app);
 
 /// Builds the whole program's CLI (the commands this build has); used by main() and the
 /// CLI tests.
