@@ -240,7 +240,7 @@ TEST(Counterfactuals, EachCauseOfATwoCauseEpisodeIsTakenOutInTurn) {
   }
   ASSERT_EQ(rows.size(), 2u);
   const std::string& row = rows.at(static_cast<std::size_t>(localization));
-  EXPECT_THAT(row, HasSubstr("| Localization(Robot) | bias |"));
+  EXPECT_THAT(row, HasSubstr("| 0 | " + std::to_string(localization) + " | Localization(Robot) | bias |"));
   EXPECT_THAT(row, HasSubstr("| changed |"));
   EXPECT_EQ(row.substr(row.rfind("| ", row.size() - 3)), "| changed |") << "the detection column: " << row;
 

@@ -256,14 +256,15 @@ std::string CausesWithoutReport(const CausesWithout& study, const std::string& d
   md += fmt::format("- With a cause that left every model's symbols and the detection as they were without it: {} "
                     "({}): episodes {}. Any isolator reading the records: at most {} ({}), on the same terms.\n\n",
                     unseen_all, share(unseen_all), join(all_list), n - unseen_all, share(n - unseen_all));
-  md += "| episode | cause | mode | other causes | `exact`, named | `exact` P | P without it | its model's symbols "
-        "| every model's symbols | detection |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "| episode | fault | cause | mode | other causes | `exact`, named | `exact` P | P without it | its model's "
+        "symbols | every model's symbols | detection |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CauseWithout& c : study.causes) {
     std::string others;
     for (const record::FaultTruth& f : c.other_causes) {
       others += fmt::format("{}{} {}", others.empty() ? "" : ", ", record::FaultModelName(f.type, f.target), f.mode);
     }
-    md += fmt::format("| {} | {} | {} | {} | {} | {:.3g} | {} | {} | {} | {} |\n", c.episode, c.model, c.truth.mode,
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.3g} | {} | {} | {} | {} |\n", c.episode, c.fault, c.model,
+                      c.truth.mode,
                       others, c.named ? "yes" : "no", c.probability,
                       c.probability_without ? fmt::format("{:.3g}", *c.probability_without) : std::string("no detection"),
                       c.own_symbols_same ? "same" : "changed", c.all_symbols_same ? "same" : "changed",

@@ -26,15 +26,6 @@ constexpr int kWindows = 3;  // all, failed, look
 constexpr const char* kWindowNames[kWindows] = {"all", "failed", "look"};
 constexpr int kFormat = 1;   // the forest file's layout version
 
-// The model type of a record's model name ("Vision(red_box)" -> vision); nullopt if none.
-std::optional<FailureType> TypeOfModel(const std::string& name) {
-  for (FailureType t : kAllFailureTypes) {
-    const std::string label(isolation::FailureTypeLabel(t));
-    if (name == label || name.rfind(label + "(", 0) == 0) return t;
-  }
-  return std::nullopt;
-}
-
 // Offset of type t's first symbol within one window.
 int TypeOffset(FailureType t) {
   int offset = 0;
@@ -101,7 +92,7 @@ std::vector<float> FeatureVector(const FeatureLayout& layout, const std::vector<
   };
   for (const record::ActionFeatures& step : features) {
     for (const auto& [model, symbols] : step.models) {
-      const std::optional<FailureType> type = TypeOfModel(model);
+      const std::optional<FailureType> type = record::ModelFailureType(model);
       if (!type) throw InputError(fmt::format("features: unknown model '{}'", model));
       std::vector<int> windows = {0};
       if (step.action_index == detection.action_index) windows.push_back(1);
@@ -316,7 +307,7 @@ std::vector<record::Candidate> Forest::Isolate(const std::vector<record::ActionF
   std::string vision_choice;
   double least = 2.0;
   for (const auto& [model, symbols] : failed->models) {
-    if (TypeOfModel(model) != FailureType::kVision) continue;
+    if (record::ModelFailureType(model) != FailureType::kVision) continue;
     int ticks = 0, detected = 0;
     for (const record::ActionFeatures& step : features) {
       if (step.action_index != detection.action_index && step.action_index != look_index) continue;
@@ -330,7 +321,7 @@ std::vector<record::Candidate> Forest::Isolate(const std::vector<record::ActionF
     if (rate < least) least = rate, vision_choice = model;  // map order: first by name on a tie
   }
   for (const auto& [model, symbols] : failed->models) {
-    const FailureType t = *TypeOfModel(model);
+    const FailureType t = *record::ModelFailureType(model);
     record::Candidate c;
     c.model = model;
     c.type = std::string(isolation::FailureTypeKey(t));

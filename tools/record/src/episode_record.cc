@@ -478,4 +478,12 @@ std::string FaultModelName(const std::string& type, const std::string& target) {
   throw std::invalid_argument("unknown fault type '" + type + "'");
 }
 
+std::optional<isolation::FailureType> ModelFailureType(const std::string& model) {
+  for (isolation::FailureType type : isolation::kAllFailureTypes) {
+    const std::string label(isolation::FailureTypeLabel(type));
+    if (model == label || model.rfind(label + "(", 0) == 0) return type;
+  }
+  return std::nullopt;
+}
+
 }  // namespace faultline::record

@@ -13,14 +13,6 @@
 namespace faultline::record {
 namespace {
 
-isolation::FailureType ModelType(const std::string& model) {
-  for (isolation::FailureType type : isolation::kAllFailureTypes) {
-    const std::string label(isolation::FailureTypeLabel(type));
-    if (model == label || model.rfind(label + "(", 0) == 0) return type;
-  }
-  throw std::invalid_argument("unknown model '" + model + "'");
-}
-
 // Action index -> that action's ticks of `model` ("" when the record has none) and times.
 struct ModelTicks {
   std::string symbols;
@@ -70,7 +62,9 @@ std::optional<std::string> FirstDifference(const EpisodeRecord& stored, const Ep
 
 std::optional<SymbolDifference> FirstSymbolDifference(const EpisodeRecord& stored, const EpisodeRecord& replayed,
                                                       const std::string& model) {
-  const isolation::FailureType type = ModelType(model);
+  const std::optional<isolation::FailureType> known = ModelFailureType(model);
+  if (!known) throw std::invalid_argument("unknown model '" + model + "'");
+  const isolation::FailureType type = *known;
   const std::map<int, ModelTicks> a = TicksOf(stored, model);
   const std::map<int, ModelTicks> b = TicksOf(replayed, model);
   std::set<int> actions;

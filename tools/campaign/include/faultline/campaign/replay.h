@@ -99,7 +99,8 @@ CausesWithout RunCausesWithout(const std::string& dir, const CausesProgress& pro
 /// The study as Markdown: what it measures, per episode whether every cause was named and
 /// whether a cause left its own model's symbols (or every model's) and the detection
 /// unchanged, the bounds that puts on an isolator reading the records, and one row per
-/// cause. `dir` is named in the commands it gives.
+/// cause (with its fault index, for `replay --without-fault`). `dir` is named in the
+/// commands it gives.
 std::string CausesWithoutReport(const CausesWithout& study, const std::string& dir);
 
 }  // namespace faultline::campaign

@@ -62,6 +62,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "faultline/isolation/features.h"
+
 namespace faultline::record {
 
 /// The schema this build writes.
@@ -304,5 +306,9 @@ std::vector<std::string> RecordInputFiles(const std::vector<std::string>& inputs
 /// Model name of an injected fault: Vision(<target>), Gripper(Robot),
 /// Localization(Robot), ExternalEvent. Throws std::invalid_argument for an unknown type.
 std::string FaultModelName(const std::string& type, const std::string& target);
+
+/// The model type of a model name ("Vision(red_box)" -> kVision, "ExternalEvent" ->
+/// kExternal); nullopt for a name of none of the four types.
+std::optional<isolation::FailureType> ModelFailureType(const std::string& model);
 
 }  // namespace faultline::record
