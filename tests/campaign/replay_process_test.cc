@@ -2,8 +2,9 @@
 // campaign, its episode replayed (its record equal to the stored one, with and without a
 // video), a doctored record named by its field with exit 4, the input errors with exit 1,
 // the episode without its fault (the counterfactual) and every cause of a two-cause
-// episode taken out in turn (`counterfactuals`), and the video decoded: one frame per perception tick, the layout's size, and the camera
-// panel showing the frame perception consumed.
+// episode taken out in turn (`counterfactuals`), and the video decoded: one frame per
+// perception tick, the layout's size, and the camera panel showing the frame perception
+// consumed.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -209,9 +210,11 @@ TEST(Counterfactuals, EachCauseOfATwoCauseEpisodeIsTakenOutInTurn) {
                       << "scenarios:\n  - {path: " << SourcePath("scenarios/transport.yaml") << ", weight: 1}\n"
                       << "randomisation:\n  jitter: {position_m: 0.03, yaw_deg: 10}\n  multiple_probability: 1.0\n"
                       << "  faults:\n    none: {weight: 0}\n"
-                      << "    vision: {weight: 1, modes: [degrade], onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
+                      << "    vision: {weight: 1, modes: [degrade],\n"
+                      << "             onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
                       << "             intensity: {degrade: [0.9, 1.0]}, persistent: 1.0}\n"
-                      << "    localization: {weight: 1, modes: [bias], onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
+                      << "    localization: {weight: 1, modes: [bias],\n"
+                      << "                   onset: {actions: [move-to-obj], time_s: [0.0, 0.5]},\n"
                       << "                   intensity: {bias: [0.2, 0.3]}, persistent: 1.0, direction_deg: [0, 360],\n"
                       << "                   yaw_deg: [-15, 15]}\n";
   const std::string run = dir + "/run";
@@ -253,7 +256,8 @@ TEST(Counterfactuals, EachCauseOfATwoCauseEpisodeIsTakenOutInTurn) {
   std::string probability = "no detection";
   if (w.at("isolation").is_object()) {
     for (const nlohmann::json& c : w.at("isolation").at("exact")) {
-      if (c.at("model") == "Localization(Robot)") probability = fmt::format("{:.3g}", c.at("probability").get<double>());
+      if (c.at("model") != "Localization(Robot)") continue;
+      probability = fmt::format("{:.3g}", c.at("probability").get<double>());
     }
   }
   EXPECT_THAT(row, HasSubstr("| " + probability + " |")) << row;

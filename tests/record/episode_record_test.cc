@@ -113,7 +113,8 @@ TEST(CounterfactualComparison, ReadsTheEpisodeWithoutItsFaultAgainstTheStoredOne
   without.isolation.reset();
   without.features[0].models["Vision(red_box)"] = "011";
   const std::string text = CounterfactualComparison(stored, without, {stored.faults[0]});
-  EXPECT_THAT(text, HasSubstr("without vision(red_box) degrade: onset action 1 + 0.50 s, started at 3.25 s, manifested\n"));
+  EXPECT_THAT(text,
+              HasSubstr("without vision(red_box) degrade: onset action 1 + 0.50 s, started at 3.25 s, manifested\n"));
   EXPECT_THAT(text, HasSubstr("status: stored failed, without succeeded\n"));
   EXPECT_THAT(text, HasSubstr("detection: stored pick-up(red_box) by the held check at 6.00 s; without: none\n"));
   EXPECT_THAT(text, HasSubstr("symbols ExternalEvent: same\n"));

@@ -133,9 +133,9 @@ ReplayOutcome ReplayEpisode(const std::string& dir, int episode, const testbed::
                                  campaign.episodes - 1));
   }
   bool found = false;
-  for (auto& [record, where] : StoredRecords(dir)) {
-    if (record.episode != episode || found) continue;
-    out.stored = std::move(record);
+  for (auto& [r, where] : StoredRecords(dir)) {
+    if (r.episode != episode || found) continue;
+    out.stored = std::move(r);
     out.stored_where = std::move(where);
     found = true;
   }
@@ -147,12 +147,12 @@ ReplayOutcome ReplayEpisode(const std::string& dir, int episode, const testbed::
   return out;
 }
 
-std::vector<int> EpisodeCauses(const record::EpisodeRecord& record) {
+std::vector<int> EpisodeCauses(const record::EpisodeRecord& r) {
   std::vector<int> out;
-  if (!record.scored() || !record.detection) return out;
-  for (std::size_t k = 0; k < record.faults.size(); ++k) {
-    const record::FaultTruth& f = record.faults[k];
-    if (f.manifested && f.started && f.start_s <= record.detection->time_s) out.push_back(static_cast<int>(k));
+  if (!r.scored() || !r.detection) return out;
+  for (std::size_t k = 0; k < r.faults.size(); ++k) {
+    const record::FaultTruth& f = r.faults[k];
+    if (f.manifested && f.started && f.start_s <= r.detection->time_s) out.push_back(static_cast<int>(k));
   }
   return out;
 }
@@ -165,42 +165,45 @@ CausesWithout RunCausesWithout(const std::string& dir, const CausesProgress& pro
   std::stable_sort(stored.begin(), stored.end(),
                    [](const auto& a, const auto& b) { return a.first.episode < b.first.episode; });
   int total = 0;
-  for (const auto& [record, where] : stored) {
-    const std::size_t causes = EpisodeCauses(record).size();
+  for (const auto& entry : stored) {
+    const std::size_t causes = EpisodeCauses(entry.first).size();
     if (causes >= 2) total += static_cast<int>(causes);
   }
   testbed::EpisodeRunner runner(campaign.params, learned::LoadForestBeside(campaign.params_resolved_path));
   int done = 0;
-  for (const auto& [record, where] : stored) {
-    const std::vector<int> causes = EpisodeCauses(record);
+  for (const auto& entry : stored) {
+    const record::EpisodeRecord& stored_record = entry.first;
+    const std::string& where = entry.second;
+    const std::vector<int> causes = EpisodeCauses(stored_record);
     if (causes.size() < 2) continue;
     ++out.episodes;
     for (int k : causes) {
-      if (progress) progress(done, total, record.episode);
+      if (progress) progress(done, total, stored_record.episode);
       std::vector<record::FaultTruth> removed;
-      const EpisodeSpec spec = SpecWithout(campaign, dir, record, where, {k}, &removed);
-      const record::EpisodeRecord without = runner.Run(EpisodeScenario(campaign, spec), spec.seed, record.episode, {});
+      const EpisodeSpec spec = SpecWithout(campaign, dir, stored_record, where, {k}, &removed);
+      const record::EpisodeRecord without =
+          runner.Run(EpisodeScenario(campaign, spec), spec.seed, stored_record.episode, {});
       CauseWithout c;
-      c.episode = record.episode;
+      c.episode = stored_record.episode;
       c.fault = k;
       c.truth = removed.front();
       c.model = record::FaultModelName(c.truth.type, c.truth.target);
       for (int j : causes) {
-        if (j != k) c.other_causes.push_back(record.faults[static_cast<std::size_t>(j)]);
+        if (j != k) c.other_causes.push_back(stored_record.faults[static_cast<std::size_t>(j)]);
       }
-      c.probability = ExactProbability(record, c.model).value_or(0.0);
-      c.named = record.isolation && c.probability >= record.isolation->threshold;
+      c.probability = ExactProbability(stored_record, c.model).value_or(0.0);
+      c.named = stored_record.isolation && c.probability >= stored_record.isolation->threshold;
       c.probability_without = ExactProbability(without, c.model);
-      c.detection_same = SameDetection(record, without);
-      c.own_symbols_same = !record::FirstSymbolDifference(record, without, c.model);
+      c.detection_same = SameDetection(stored_record, without);
+      c.own_symbols_same = !record::FirstSymbolDifference(stored_record, without, c.model);
       std::set<std::string> models;
-      for (const record::EpisodeRecord* r : {&record, &without}) {
+      for (const record::EpisodeRecord* r : {&stored_record, &without}) {
         for (const record::ActionFeatures& a : r->features) {
           for (const auto& [model, symbols] : a.models) models.insert(model);
         }
       }
       c.all_symbols_same = std::none_of(models.begin(), models.end(), [&](const std::string& model) {
-        return record::FirstSymbolDifference(record, without, model).has_value();
+        return record::FirstSymbolDifference(stored_record, without, model).has_value();
       });
       out.causes.push_back(std::move(c));
       ++done;
@@ -266,7 +269,8 @@ std::string CausesWithoutReport(const CausesWithout& study, const std::string& d
     md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.3g} | {} | {} | {} | {} |\n", c.episode, c.fault, c.model,
                       c.truth.mode,
                       others, c.named ? "yes" : "no", c.probability,
-                      c.probability_without ? fmt::format("{:.3g}", *c.probability_without) : std::string("no detection"),
+                      c.probability_without ? fmt::format("{:.3g}", *c.probability_without)
+                                            : std::string("no detection"),
                       c.own_symbols_same ? "same" : "changed", c.all_symbols_same ? "same" : "changed",
                       c.detection_same ? "same" : "changed");
   }
