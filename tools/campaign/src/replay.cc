@@ -105,16 +105,6 @@ std::vector<std::pair<record::EpisodeRecord, std::string>> StoredRecords(const s
   return out;
 }
 
-std::optional<double> ExactProbability(const record::EpisodeRecord& r, const std::string& model) {
-  if (!r.isolation) return std::nullopt;
-  const auto it = r.isolation->isolators.find("exact");
-  if (it == r.isolation->isolators.end()) return std::nullopt;
-  for (const record::Candidate& c : it->second) {
-    if (c.model == model) return c.probability;
-  }
-  return 0.0;  // not a candidate: no related action
-}
-
 bool SameDetection(const record::EpisodeRecord& a, const record::EpisodeRecord& b) {
   if (!a.detection || !b.detection) return !a.detection && !b.detection;
   return a.detection->action_index == b.detection->action_index && a.detection->check == b.detection->check &&
@@ -191,17 +181,12 @@ CausesWithout RunCausesWithout(const std::string& dir, const CausesProgress& pro
       for (int j : causes) {
         if (j != k) c.other_causes.push_back(stored_record.faults[static_cast<std::size_t>(j)]);
       }
-      c.probability = ExactProbability(stored_record, c.model).value_or(0.0);
+      c.probability = record::CandidateProbability(stored_record, "exact", c.model).value_or(0.0);
       c.named = stored_record.isolation && c.probability >= stored_record.isolation->threshold;
-      c.probability_without = ExactProbability(without, c.model);
+      c.probability_without = record::CandidateProbability(without, "exact", c.model);
       c.detection_same = SameDetection(stored_record, without);
       c.own_symbols_same = !record::FirstSymbolDifference(stored_record, without, c.model);
-      std::set<std::string> models;
-      for (const record::EpisodeRecord* r : {&stored_record, &without}) {
-        for (const record::ActionFeatures& a : r->features) {
-          for (const auto& [model, symbols] : a.models) models.insert(model);
-        }
-      }
+      const std::set<std::string> models = record::FeatureModels(stored_record, without);
       c.all_symbols_same = std::none_of(models.begin(), models.end(), [&](const std::string& model) {
         return record::FirstSymbolDifference(stored_record, without, model).has_value();
       });

@@ -39,12 +39,8 @@ std::string DetectionText(const EpisodeRecord& r) {
 
 std::string ProbabilityText(const EpisodeRecord& r, const std::string& isolator, const std::string& model) {
   if (!r.isolation) return "no isolation";
-  const auto it = r.isolation->isolators.find(isolator);
-  if (it == r.isolation->isolators.end()) return "not run";
-  for (const Candidate& c : it->second) {
-    if (c.model == model) return fmt::format("{:.3g}", c.probability);
-  }
-  return "not a candidate";
+  const std::optional<double> p = CandidateProbability(r, isolator, model);
+  return p ? fmt::format("{:.3g}", *p) : std::string("not run");
 }
 
 }  // namespace
@@ -58,6 +54,27 @@ std::optional<std::string> FirstDifference(const EpisodeRecord& stored, const Ep
     b.erase(key);
   }
   return common::FirstJsonDifference(a, b, "stored", "replayed");
+}
+
+std::set<std::string> FeatureModels(const EpisodeRecord& stored, const EpisodeRecord& replayed) {
+  std::set<std::string> models;
+  for (const EpisodeRecord* r : {&stored, &replayed}) {
+    for (const ActionFeatures& a : r->features) {
+      for (const auto& [model, symbols] : a.models) models.insert(model);
+    }
+  }
+  return models;
+}
+
+std::optional<double> CandidateProbability(const EpisodeRecord& record, const std::string& isolator,
+                                           const std::string& model) {
+  if (!record.isolation) return std::nullopt;
+  const auto it = record.isolation->isolators.find(isolator);
+  if (it == record.isolation->isolators.end()) return std::nullopt;
+  for (const Candidate& c : it->second) {
+    if (c.model == model) return c.probability;
+  }
+  return 0.0;
 }
 
 std::optional<SymbolDifference> FirstSymbolDifference(const EpisodeRecord& stored, const EpisodeRecord& replayed,
@@ -95,13 +112,7 @@ std::string CounterfactualComparison(const EpisodeRecord& stored, const EpisodeR
   }
   out += fmt::format("status: stored {}, without {}\n", stored.status, replayed.status);
   out += fmt::format("detection: stored {}; without: {}\n", DetectionText(stored), DetectionText(replayed));
-  std::set<std::string> models;
-  for (const EpisodeRecord* r : {&stored, &replayed}) {
-    for (const ActionFeatures& a : r->features) {
-      for (const auto& [model, symbols] : a.models) models.insert(model);
-    }
-  }
-  for (const std::string& model : models) {
+  for (const std::string& model : FeatureModels(stored, replayed)) {
     const std::optional<SymbolDifference> d = FirstSymbolDifference(stored, replayed, model);
     if (!d) {
       out += fmt::format("symbols {}: same\n", model);

@@ -5,6 +5,7 @@
 /// `--without-fault` reads the same episode without some of its faults against it.
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,15 @@ struct SymbolDifference {
 /// model name that is none of the four types' (record::FaultModelName).
 std::optional<SymbolDifference> FirstSymbolDifference(const EpisodeRecord& stored, const EpisodeRecord& replayed,
                                                       const std::string& model);
+
+/// Every model either record has symbols for (EpisodeRecord::features), sorted by name.
+std::set<std::string> FeatureModels(const EpisodeRecord& stored, const EpisodeRecord& replayed);
+
+/// `isolator`'s probability of `model` in `record` (at the end of the diagnostic look):
+/// nullopt when the record has no isolation or no such isolator, 0 when the model is not
+/// among its candidates.
+std::optional<double> CandidateProbability(const EpisodeRecord& record, const std::string& isolator,
+                                           const std::string& model);
 
 /// The same episode without the faults `removed` (their truth, as `stored` records them)
 /// read against the stored one, for a person, one line each: both outcomes and detections;
